@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(granvisc VERSION 0.1.0
+        DESCRIPTION "Granular viscosities from plastic yield surfaces (Rauter, Barker & Fellin 2020)"
+        LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GRANVISC_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(GRANVISC_BUILD_BENCHMARKS "Build the benchmark targets (not part of 'all')" ON)
+
+# Warnings for granvisc's own targets (not for third-party headers, found as SYSTEM).
+add_library(granvisc_warnings INTERFACE)
+target_compile_options(granvisc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+add_library(granvisc::warnings ALIAS granvisc_warnings)
+
+# Dependencies: Debian 12 packages libeigen3-dev libcli11-dev nlohmann-json3-dev
+# libsundials-dev catch2.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(solver1d)
+add_subdirectory(app)
+
+if(GRANVISC_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,47 @@
+// granvisc CLI: what every subcommand shares - exit codes, error types, output helpers.
+//
+// Exit codes: 0 success; 2 bad input (a usage error or a parameter out of range, reported
+// before any computation); 1 a failed computation. Errors are one line on stderr, naming the
+// value and what was expected; --json output goes to stdout and nothing else does.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace granvisc::app {
+
+/// Bad input: exit code 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+/// A computation that failed (solver divergence, I/O): exit code 1.
+struct ComputationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Warnings and progress go to stderr, prefixed "granvisc: warning: ".
+void warn(const std::string& message);
+
+/// A double as text with `digits` significant digits (no trailing zeros in fixed notation).
+std::string fmt(double value, int digits = 6);
+
+/// JSON number, or null for a non-finite value (JSON has no inf or NaN).
+nlohmann::json number_or_null(double v);
+
+/// Split "a,b c" at commas and white space.
+std::vector<std::string> split_list(const std::string& text);
+
+/// Parse a floating-point number; throws UsageError naming `what` when it is not a finite number.
+double parse_finite(const std::string& text, const std::string& what);
+
+/// Print a JSON document on stdout (one document, newline-terminated).
+void print_json(const nlohmann::json& doc);
+
+/// True when stderr is a terminal (progress lines are shown only then).
+bool stderr_is_terminal();
+
+}  // namespace granvisc::app

@@ -1,0 +1,11 @@
+// granvisc CLI: the subcommands. Each setup_<name> adds the subcommand to the app, with its
+// options and a callback that runs it (defined in <name>.cpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace granvisc::app {
+
+void setup_element(CLI::App& app);
+
+}  // namespace granvisc::app

@@ -1,0 +1,134 @@
+// granvisc collapse: one description of an axisymmetric granular collapse (paper section 4).
+//
+// The same CollapseCase feeds both granvisc's own axisymmetric finite-volume module
+// (granvisc::axisym) and the OpenFOAM case writer (granvisc::foam), so both describe the very
+// same geometry, material and numerics. Lengths in m, times in s, SI throughout.
+//
+// Geometry (r, z), axis at r = 0, base at z = 0:
+//   cylinder: sand fills r < r0, z < h0.
+//   ring:     sand fills r_inner < r < r_inner + r0, z < h0 (r0 is the ring's radial width).
+// Domain [0, domain_r] x [0, domain_z]; no-slip base and outer wall, open top, symmetry axis.
+// Grid: n_r = round(domain_r / cell), n_z = round(domain_z / cell); a cell that does not divide
+// both lengths into whole cells to within cell_tolerance is refused (validate()). The paper's
+// 1.67 mm is 1/600 m: 300 x 120 cells on the low cylinder's 0.5 m x 0.2 m.
+//
+// Presets (paper section 4 and ../shared/REFERENCES.md):
+//   cylinder-low   h0 = 0.1, r0 = 0.2, domain 0.5 x 0.2  (a = h0/r0 = 1/2)
+//   cylinder-tall  h0 = 0.2, r0 = 0.1, domain 0.4 x 0.3  (a = 2)
+//   ring           h0 = 0.1, r0 = 0.1, r_inner = 2.5 h0 = 0.25, domain 0.6 x 0.2  (a = 1)
+// Material: sand rho = 1430 kg/m^3, phi = 36.5 deg, nu in [1e-5, 1] m^2/s; air rho = 1 kg/m^3,
+// nu = 1.48e-5 m^2/s.
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "granvisc/rheology/params.hpp"
+#include "granvisc/rheology/viscosity.hpp"
+
+namespace granvisc::collapse {
+
+enum class Shape { cylinder, ring };
+
+struct Geometry {
+    Shape shape = Shape::cylinder;
+    double h0 = 0.1;        ///< initial height [m]; > 0, < domain_z
+    double r0 = 0.2;        ///< cylinder radius, or ring width [m]; > 0
+    double r_inner = 0.0;   ///< ring inner radius [m]; 0 for a cylinder, > 0 for a ring
+    double domain_r = 0.5;  ///< domain radius [m]; > outer radius of the sand
+    double domain_z = 0.2;  ///< domain height [m]; > h0
+    double outer_radius() const { return shape == Shape::ring ? r_inner + r0 : r0; }
+    double aspect_ratio() const { return h0 / r0; }
+    /// Initial sand volume of the full (360 deg) body [m^3].
+    double sand_volume() const {
+        const double ro = outer_radius(), ri = shape == Shape::ring ? r_inner : 0.0;
+        return M_PI * (ro * ro - ri * ri) * h0;
+    }
+};
+
+struct Air {
+    double rho = 1.0;      ///< air density [kg/m^3]; > 0
+    double nu = 1.48e-5;   ///< air kinematic viscosity [m^2/s]; > 0
+};
+
+struct Numerics {
+    double cell = 1.0 / 600.0;  ///< cell size [m] (square cells); divides the domain
+    double t_end = 0.5;          ///< end time [s]; > 0
+    double max_courant = 1.0;    ///< advective Courant number limiting the time step; (0, 5]
+    double max_dt = 5e-3;        ///< upper bound of the time step [s]; > 0
+    std::vector<double> write_times = {0.1, 0.2, 0.5};  ///< profile/VTK output times [s]
+    double cell_tolerance = 5e-3;  ///< relative mismatch allowed between cell and domain/n
+    int cells_r(const Geometry& g) const { return static_cast<int>(std::lround(g.domain_r / cell)); }
+    int cells_z(const Geometry& g) const { return static_cast<int>(std::lround(g.domain_z / cell)); }
+};
+
+struct CollapseCase {
+    std::string name = "cylinder-low";
+    Geometry geometry;
+    rheology::ViscosityParams sand;  ///< surface, friction, rho = 1430, cap [1e-5, 1] m^2/s
+    Air air;
+    Numerics numerics;
+    double gravity = 9.81;           ///< |g| [m/s^2], acting in -z
+    double runout_threshold = 1e-3;  ///< h(r) below which the deposit ends [m]
+};
+
+/// The three cases of the paper by name: "cylinder-low", "cylinder-tall", "ring".
+inline CollapseCase preset(const std::string& name) {
+    CollapseCase c;
+    c.name = name;
+    c.sand.rho = 1430.0;
+    c.sand.nu_min = 1e-5;
+    c.sand.nu_max = 1.0;
+    c.sand.friction.phi = 36.5 * M_PI / 180.0;
+    if (name == "cylinder-low") {
+        c.geometry = {Shape::cylinder, 0.1, 0.2, 0.0, 0.5, 0.2};
+    } else if (name == "cylinder-tall") {
+        c.geometry = {Shape::cylinder, 0.2, 0.1, 0.0, 0.4, 0.3};
+    } else if (name == "ring") {
+        c.geometry = {Shape::ring, 0.1, 0.1, 0.25, 0.6, 0.2};
+    } else {
+        throw std::invalid_argument("case '" + name + "': expected one of cylinder-low, cylinder-tall, ring");
+    }
+    return c;
+}
+
+/// Lube et al. (2004) final runout r_inf [m] for a cylinder of aspect ratio a = h0/r0:
+/// (r_inf - r0)/r0 = 1.24 a for a < 1.7, 1.6 a^(1/2) above.
+inline double lube_runout(double h0, double r0) {
+    const double a = h0 / r0;
+    return r0 * (1.0 + (a < 1.7 ? 1.24 * a : 1.6 * std::sqrt(a)));
+}
+
+inline void validate(const CollapseCase& c) {
+    using rheology::detail::require;
+    const Geometry& g = c.geometry;
+    rheology::validate(c.sand);
+    require(g.h0 > 0 && std::isfinite(g.h0), "geometry.h0", g.h0, "> 0 m");
+    require(g.r0 > 0 && std::isfinite(g.r0), "geometry.r0", g.r0, "> 0 m");
+    if (g.shape == Shape::ring)
+        require(g.r_inner > 0 && std::isfinite(g.r_inner), "geometry.r_inner", g.r_inner, "> 0 m for a ring");
+    require(g.domain_z > g.h0 && std::isfinite(g.domain_z), "geometry.domain_z", g.domain_z, "> h0 m");
+    require(g.domain_r > g.outer_radius() && std::isfinite(g.domain_r), "geometry.domain_r", g.domain_r,
+            "> the outer radius of the sand m");
+    const Numerics& n = c.numerics;
+    require(n.cell > 0 && std::isfinite(n.cell), "numerics.cell", n.cell, "> 0 m");
+    for (double len : {g.domain_r, g.domain_z}) {
+        const long k = std::lround(len / n.cell);
+        if (k < 4 || std::fabs(len / static_cast<double>(k) - n.cell) > n.cell_tolerance * n.cell)
+            throw std::invalid_argument("numerics.cell = " + rheology::detail::num(n.cell) +
+                                        " m does not divide the domain length " + rheology::detail::num(len) +
+                                        " m into whole cells (at least 4): expected domain/n for a whole n");
+    }
+    require(n.t_end > 0 && std::isfinite(n.t_end), "numerics.t_end", n.t_end, "> 0 s");
+    require(n.max_courant > 0 && n.max_courant <= 5, "numerics.max_courant", n.max_courant, "in (0, 5]");
+    require(n.max_dt > 0 && std::isfinite(n.max_dt), "numerics.max_dt", n.max_dt, "> 0 s");
+    for (double t : n.write_times) require(t > 0 && std::isfinite(t), "numerics.write_times", t, "> 0 s");
+    require(c.air.rho > 0 && std::isfinite(c.air.rho), "air.rho", c.air.rho, "> 0 kg/m^3");
+    require(c.air.nu > 0 && std::isfinite(c.air.nu), "air.nu", c.air.nu, "> 0 m^2/s");
+    require(c.gravity > 0 && std::isfinite(c.gravity), "gravity", c.gravity, "> 0 m/s^2");
+    require(c.runout_threshold > 0 && std::isfinite(c.runout_threshold), "runout_threshold", c.runout_threshold, "> 0 m");
+}
+
+}  // namespace granvisc::collapse

@@ -1,0 +1,96 @@
+// granvisc rheology kernel: friction laws mu, the scalar that every yield surface scales.
+//
+// The paper's viscosities (eqs. 24, 28, 30) all contain mu = sin(phi); section 2.3 and the
+// conclusion note that mu can be replaced by mu(I). granvisc offers three laws:
+//   constant:          mu = sin(phi)                                      (paper, eq. 23)
+//   mu_i:              mu(I) = mu_s + (mu_2 - mu_s) I / (I_0 + I)          (Jop et al. 2006)
+//   mu_i_regularised:  Barker & Gray (2017, J. Fluid Mech. 828:5-32, eqs. 3.9, 6.3, 6.4):
+//       I >= I_1^N:  mu = (mu_s I_0 + mu_d I + mu_inf I^2) / (I_0 + I)
+//       I <  I_1^N:  mu = sqrt(alpha / ln(A_minus / I)),
+//                    A_minus = I_1^N exp(alpha / mu(I_1^N)^2)   (continuity at I_1^N)
+// with the inertial number
+//   I = |gamma_dot| d / sqrt(p / rho_s),  |gamma_dot| = 2 ||D||  (||D|| of eq. 8),
+// so that simple shear du/dz gives |gamma_dot| = |du/dz|.
+// Limits: I = 0 (||D|| = 0) gives mu_s (mu(I)) or 0 (regularised: mu -> 0 as I -> 0, the
+// regularisation's defining property); p = 0 with ||D|| > 0 gives I = inf and mu -> mu_2
+// (mu(I)) or mu_inf-dominated growth (regularised), but the viscosity mu p / (2||D||) is 0 there.
+#ifndef GRANVISC_RHEOLOGY_FRICTION_HPP
+#define GRANVISC_RHEOLOGY_FRICTION_HPP
+
+#include <cmath>
+#include <limits>
+
+namespace granvisc {
+namespace rheology {
+
+enum class FrictionLaw { constant, mu_i, mu_i_regularised };
+
+inline const char* to_string(FrictionLaw f) {
+    switch (f) {
+        case FrictionLaw::constant: return "constant";
+        case FrictionLaw::mu_i: return "mu_i";
+        case FrictionLaw::mu_i_regularised: return "mu_i_regularised";
+    }
+    return "unknown";
+}
+
+/// Parameters of the friction law. Validation lives in params.hpp (it needs exceptions).
+struct FrictionParams {
+    FrictionLaw law = FrictionLaw::constant;
+    double phi = 36.5 * 3.14159265358979323846 / 180.0;  ///< friction angle [rad], (0, pi/2); constant law: mu = sin(phi)
+    // mu(I), Jop, Forterre & Pouliquen (2006), glass beads:
+    double mu_s = 0.382;   ///< static friction coefficient [-], tan(20.9 deg); > 0
+    double mu_2 = 0.643;   ///< limiting friction coefficient [-], tan(32.76 deg); > mu_s
+    double i_0 = 0.279;    ///< inertial-number scale I_0 [-]; > 0
+    // Partially regularised mu(I), Barker & Gray (2017):
+    double mu_d = 0.557;   ///< mu_d [-] of the regularised law; > mu_s
+    double mu_inf = 0.05;  ///< mu_inf [-], coefficient of the I^2 growth; >= 0
+    double alpha_reg = 1.9;  ///< alpha [-] of the low-I branch; > 0
+    double i_1n = 0.0;     ///< I_1^N [-]: where the low-I branch takes over; must be set (> 0) for mu_i_regularised
+    double grain_diameter = 0.5e-3;  ///< d [m]; > 0 (used by the mu(I) laws only)
+    double rho_s = 2500.0;           ///< intrinsic grain density rho_s [kg/m^3] in I; > 0
+};
+
+/// I = 2 ||D|| d / sqrt(p / rho_s). Returns +inf for p <= 0 with ||D|| > 0, and 0 at rest.
+inline double inertial_number(double norm_d, double p, const FrictionParams& f) {
+    if (!(norm_d > 0.0)) return 0.0;
+    if (!(p > 0.0)) return std::numeric_limits<double>::infinity();
+    return 2.0 * norm_d * f.grain_diameter / std::sqrt(p / f.rho_s);
+}
+
+namespace detail {
+inline double mu_barker_gray_upper(double i, const FrictionParams& f) {
+    return (f.mu_s * f.i_0 + f.mu_d * i + f.mu_inf * i * i) / (f.i_0 + i);
+}
+}  // namespace detail
+
+/// mu(I) of the law; I >= 0 (+inf allowed).
+inline double friction_coefficient(const FrictionParams& f, double i) {
+    switch (f.law) {
+        case FrictionLaw::constant: return std::sin(f.phi);
+        case FrictionLaw::mu_i:
+            if (std::isinf(i)) return f.mu_2;
+            return f.mu_s + (f.mu_2 - f.mu_s) * i / (f.i_0 + i);
+        case FrictionLaw::mu_i_regularised: {
+            if (i >= f.i_1n) {
+                if (std::isinf(i)) return std::numeric_limits<double>::infinity();
+                return detail::mu_barker_gray_upper(i, f);
+            }
+            if (!(i > 0.0)) return 0.0;
+            const double m1 = detail::mu_barker_gray_upper(f.i_1n, f);
+            // ln(A_minus / I) = alpha / mu(I_1^N)^2 + ln(I_1^N / I) > alpha / mu1^2 > 0
+            return std::sqrt(f.alpha_reg / (f.alpha_reg / (m1 * m1) + std::log(f.i_1n / i)));
+        }
+    }
+    return std::sin(f.phi);
+}
+
+/// True when the law needs the inertial number (so a caller can skip computing it).
+constexpr bool needs_inertial_number(const FrictionParams& f) {
+    return f.law != FrictionLaw::constant;
+}
+
+}  // namespace rheology
+}  // namespace granvisc
+
+#endif

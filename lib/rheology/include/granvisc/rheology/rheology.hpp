@@ -1,0 +1,14 @@
+// granvisc rheology kernel: everything in one include.
+#ifndef GRANVISC_RHEOLOGY_HPP
+#define GRANVISC_RHEOLOGY_HPP
+#include "barodesy.hpp"
+#include "flow_rule.hpp"
+#include "friction.hpp"
+#include "lode.hpp"
+#include "params.hpp"
+#include "principal.hpp"
+#include "stress.hpp"
+#include "tensor.hpp"
+#include "viscosity.hpp"
+#include "yield_surface.hpp"
+#endif

@@ -1,0 +1,119 @@
+// granvisc rheology kernel: yield surfaces as Lode-angle factors of a friction law.
+//
+// With alignment T_dev = 2 eta D (eq. 16) and T = T_dev - p I, every pressure-dependent
+// surface of the paper fixes the deviatoric radius
+//     y = ||T_dev|| / p = mu * g(theta, mu),        eta = p y / (2 ||D||),
+// where mu is the friction coefficient (sin(phi), or mu(I)) and g the Lode-angle factor:
+//   Drucker-Prager (eqs. 23-24):  g = 1
+//   Mohr-Coulomb   (eqs. 26-28):  g = sqrt(3) / (sqrt(3) cos(theta) + mu sin(theta))
+//   Matsuoka-Nakai (eqs. 29-34):  y solves  k j y^3 + (k - 3) y^2 - (k - 9) = 0,
+//       j = I3(D) / ||D||^3 = (2 / (3 sqrt 3)) sin(3 theta), obtained by inserting
+//       T_i = -p + 2 eta d_i into I1(T) I2(T) / I3(T) = k (eq. 29); with z = 1/y this is the
+//       depressed cubic (k - 9) z^3 - (k - 3) z - k j = 0, convex for z > 0, solved by Newton
+//       from the theta = 0 root z0 = sqrt((k - 3)/(k - 9)), which converges monotonically.
+//       (The paper's closed form, eqs. 30-33, prints the theta = 0 branch as
+//       (9 - k)/sqrt(3 - k), which is imaginary; sqrt((9 - k)/(3 - k)) = sin(phi) is meant.
+//       Table 1 and the yield condition are what granvisc is tested against.)
+//       k from eq. 34 (isochoric calibration: MN = DP = MC at theta = 0):
+//           k = (9 - 3 mu^2) / (1 - mu^2),
+//       or the meridian calibration (MN = MC at theta = +-30 deg):
+//           k = (9 - mu^2) / (1 - mu^2).
+//   von Mises (eq. 22): ||T_dev|| = tau_y, pressure independent: eta = tau_y / (2 ||D||).
+// Sign convention: theta < 0 in compression (paper's), where MC and MN exceed DP.
+// MC and MN require mu < 1 (mu = sin(phi)); mu is limited to mu_limit (below) for them.
+#ifndef GRANVISC_RHEOLOGY_YIELD_SURFACE_HPP
+#define GRANVISC_RHEOLOGY_YIELD_SURFACE_HPP
+
+#include <cmath>
+
+#include "lode.hpp"
+
+namespace granvisc {
+namespace rheology {
+
+enum class Surface { von_mises, drucker_prager, mohr_coulomb, matsuoka_nakai };
+
+/// Short names used on the command line, in JSON and in OpenFOAM dictionaries.
+inline const char* short_name(Surface s) {
+    switch (s) {
+        case Surface::von_mises: return "vm";
+        case Surface::drucker_prager: return "dp";
+        case Surface::mohr_coulomb: return "mc";
+        case Surface::matsuoka_nakai: return "mn";
+    }
+    return "?";
+}
+inline const char* long_name(Surface s) {
+    switch (s) {
+        case Surface::von_mises: return "von Mises";
+        case Surface::drucker_prager: return "Drucker-Prager";
+        case Surface::mohr_coulomb: return "Mohr-Coulomb";
+        case Surface::matsuoka_nakai: return "Matsuoka-Nakai";
+    }
+    return "?";
+}
+
+/// Does the surface depend on the Lode angle (so a caller must compute it)?
+constexpr bool depends_on_lode_angle(Surface s) {
+    return s == Surface::mohr_coulomb || s == Surface::matsuoka_nakai;
+}
+
+enum class MnCalibration {
+    isochoric,  ///< eq. 34: MN = DP = MC at theta = 0 (the paper's choice, the default)
+    meridian    ///< MN = MC at theta = +-30 deg (common in soil mechanics)
+};
+
+/// Largest friction coefficient MC and MN accept: mu = sin(phi) < 1. Larger mu (only reachable
+/// by a mu(I) law at extreme I) is limited to this value for these two surfaces.
+constexpr double mu_limit = 0.999;
+
+/// k_MN of eq. 29 for friction coefficient mu (= sin(phi)) and the chosen calibration.
+inline double matsuoka_nakai_k(double mu, MnCalibration c) {
+    const double m2 = mu * mu;
+    return c == MnCalibration::isochoric ? (9.0 - 3.0 * m2) / (1.0 - m2) : (9.0 - m2) / (1.0 - m2);
+}
+
+/// y = ||T_dev||/p of Matsuoka-Nakai for j = I3(D)/||D||^3, by Newton on the convex cubic in
+/// z = 1/y (see the file header). 0 < mu <= mu_limit.
+inline double matsuoka_nakai_radius(double mu, double j, MnCalibration c) {
+    const double k = matsuoka_nakai_k(mu, c);
+    const double a = k - 9.0, b = k - 3.0, q = k * j;
+    double z = std::sqrt(b / a);
+    for (int it = 0; it < 60; ++it) {
+        const double z2 = z * z;
+        const double dz = (a * z2 * z - b * z - q) / (3.0 * a * z2 - b);
+        z -= dz;
+        if (std::fabs(dz) <= 1e-15 * z) break;
+    }
+    return 1.0 / z;
+}
+
+/// y = ||T_dev||/p of Mohr-Coulomb at Lode angle theta (eq. 28 times 2||D||/p).
+inline double mohr_coulomb_radius(double mu, double sin_theta, double cos_theta) {
+    return sqrt3 * mu / (sqrt3 * cos_theta + mu * sin_theta);
+}
+
+/// y = ||T_dev|| / p for a pressure-dependent surface, given mu and the deviatoric invariants.
+/// For von Mises use von_mises_radius instead.
+inline double deviatoric_radius(Surface s, double mu, const DeviatoricInvariants& inv,
+                                MnCalibration c = MnCalibration::isochoric) {
+    switch (s) {
+        case Surface::drucker_prager: return mu;
+        case Surface::mohr_coulomb: {
+            if (!(mu > 0.0)) return 0.0;
+            const double m = std::fmin(mu, mu_limit);
+            return mohr_coulomb_radius(m, std::sin(inv.theta), std::cos(inv.theta));
+        }
+        case Surface::matsuoka_nakai: {
+            if (!(mu > 0.0)) return 0.0;
+            return matsuoka_nakai_radius(std::fmin(mu, mu_limit), inv.j, c);
+        }
+        case Surface::von_mises: return mu;  // not pressure dependent: caller uses tau_y
+    }
+    return mu;
+}
+
+}  // namespace rheology
+}  // namespace granvisc
+
+#endif

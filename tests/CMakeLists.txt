@@ -1,0 +1,8 @@
+# granvisc tests: Catch2 v2, one executable per library folder, each test case registered with
+# CTest. A shared main keeps each test executable's compile small.
+include(Catch)
+add_library(granvisc_catch_main STATIC catch_main.cpp)
+target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2)
+
+add_subdirectory(rheology)
+add_subdirectory(cli)
