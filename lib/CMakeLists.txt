@@ -1,5 +1,5 @@
 add_subdirectory(rheology)
 add_subdirectory(io)
 add_subdirectory(plot)
-add_subdirectory(element)
+
 add_subdirectory(collapse)
