@@ -3,3 +3,4 @@ add_subdirectory(io)
 add_subdirectory(plot)
 
 add_subdirectory(collapse)
+add_subdirectory(foam)

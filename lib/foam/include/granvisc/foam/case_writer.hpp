@@ -1,0 +1,48 @@
+// granvisc foam: write a complete OpenFOAM case for a collapse (granvisc collapse --openfoam).
+//
+// The case (OpenFOAM v1912 syntax, every dictionary readable by foamDictionary):
+//   system/    blockMeshDict (the symmetric wedge, wedge.hpp), controlDict, fvSchemes,
+//              fvSolution, setFieldsDict, decomposeParDict
+//   constant/  transportProperties (sand: the plug-in with kinematic coefficients; air), g, hRef,
+//              turbulenceProperties
+//   0/         U, p_rgh, alpha.sand (and alpha.air for multiphaseInterFoam)
+//   plugin/    the viscosity plug-in's sources with granvisc's rheology kernel (Make/, *.H, *.C,
+//              include/granvisc/rheology/*.hpp), built by Allrun with wmake into plugin/lib
+//   Allrun, Allclean
+// Everything is checked before anything is written: the case (collapse::validate, which refuses
+// a cell that does not divide the domain), the options (a wedge angle outside (0, 10] deg), the
+// sand model (dp, mc or mn with a constant friction coefficient: what the plug-in offers), and
+// the target (an existing non-empty DIR without force). The case is assembled in a temporary
+// folder beside DIR and renamed at the end (io::StagedFolder), so an interrupted write leaves no
+// half case.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "granvisc/collapse/case.hpp"
+#include "granvisc/foam/options.hpp"
+
+namespace granvisc::foam {
+
+struct WrittenCase {
+    std::filesystem::path dir;        ///< the case folder
+    std::vector<std::string> files;   ///< relative paths of the files written, in order
+    std::string model;                ///< the plug-in's model name, e.g. granularDruckerPrager
+    std::string solver;               ///< interFoam or multiphaseInterFoam
+    int cells_r = 0, cells_z = 0;     ///< the wedge's cells
+    double wedge_angle = 0;           ///< [rad]
+    double write_interval = 0;        ///< [s]
+    double sand_volume_wedge = 0;     ///< initial sand volume inside the wedge sector [m^3]
+};
+
+/// All checks of write_case, without writing (std::invalid_argument naming the value).
+void validate_for_openfoam(const collapse::CollapseCase& c, const OpenfoamOptions& o);
+
+/// Write the case into `dir` (see the file header). Throws std::invalid_argument for bad input
+/// (before anything is written) and std::runtime_error for file-system failures.
+WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& o,
+                       const std::filesystem::path& dir, bool force);
+
+}  // namespace granvisc::foam

@@ -1,0 +1,44 @@
+// granvisc foam: the knobs of an OpenFOAM case that granvisc's own collapse module does not have.
+//
+// The physics, geometry and numerics of a case come from granvisc::collapse::CollapseCase (one
+// description feeds both writers); OpenfoamOptions only says how the axisymmetric problem is put
+// into OpenFOAM: the wedge, the solver, the MPI decomposition and the output format.
+//
+// The wedge: an axisymmetric case is a single layer of cells spanning wedge_angle about the
+// z axis, symmetric about the x-z plane (front patch at -wedge_angle/2, back at +wedge_angle/2),
+// both of OpenFOAM type `wedge`. OpenFOAM accepts small angles only (its wedge treatment assumes
+// sin(a) ~ a): (0, 10] deg are accepted here, 5 deg is customary.
+// Angles in rad inside; the CLI takes --wedge-deg.
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace granvisc::foam {
+
+enum class Solver {
+    inter_foam,            ///< interFoam: two phases sand + air, alpha.sand transported (MULES)
+    multiphase_inter_foam  ///< multiphaseInterFoam: phases sand, air with alpha.sand, alpha.air
+};
+
+/// OpenFOAM's name of the solver executable: "interFoam" or "multiphaseInterFoam".
+const char* solver_name(Solver s);
+/// The inverse of solver_name; throws std::invalid_argument listing the valid names.
+Solver parse_solver(const std::string& name);
+
+constexpr double max_wedge_angle = 10.0 * M_PI / 180.0;  ///< largest wedge_angle accepted [rad]
+
+struct OpenfoamOptions {
+    double wedge_angle = 5.0 * M_PI / 180.0;  ///< total wedge opening angle [rad]; (0, 10 deg]
+    Solver solver = Solver::inter_foam;       ///< the solver Allrun runs
+    int procs = 1;             ///< MPI ranks (decomposePar + mpirun in Allrun); [1, 4096]
+    int write_precision = 12;  ///< significant digits of written fields (17: exact doubles); [6, 17]
+    double initial_dt = 1e-4;  ///< first time step [s], then adjusted to max_courant; > 0
+    bool write_inputs = false; ///< plug-in writes the D and p it used (D_nu1, p_nu1): for checks
+};
+
+/// Throws std::invalid_argument naming the field, its value and the range (degrees for angles).
+void validate(const OpenfoamOptions& o);
+
+}  // namespace granvisc::foam

@@ -1,0 +1,60 @@
+/*---------------------------------------------------------------------------*\
+  granvisc OpenFOAM plug-in: Mohr-Coulomb granular viscosity.
+
+Class
+    Foam::viscosityModels::granularMohrCoulomb
+
+Description
+    nu = clamp(p y / (2 ||D|| rho), nuMin, nuMax) on the Mohr-Coulomb yield
+    surface (Rauter, Barker & Fellin 2020, eqs. 26-28: y depends on the Lode angle), ||D|| = sqrt(tr(dev(D)^2)/2)
+    (eq. 8), evaluated by granvisc's rheology kernel; everything else
+    (coefficients, pressure lookup) is in granularViscosity.H.
+
+    transportProperties, in the phase's dictionary:
+        transportModel  granularMohrCoulomb;
+        granularMohrCoulombCoeffs
+        {
+            phi     36.5;                      // [deg]
+            rho     [1 -3 0 0 0 0 0] 1430;     // [kg/m^3]
+            nuMin   [0 2 -1 0 0 0 0] 1e-05;    // [m^2/s]
+            nuMax   [0 2 -1 0 0 0 0] 1;        // [m^2/s]
+            pMin    [1 -1 -2 0 0 0 0] 0;       // [Pa]
+        }
+
+SourceFiles
+    granularMohrCoulomb.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularMohrCoulomb_H
+#define granularMohrCoulomb_H
+
+#include "granularViscosity.H"
+
+namespace Foam
+{
+namespace viscosityModels
+{
+
+class granularMohrCoulomb
+:
+    public granularViscosity
+{
+public:
+
+    TypeName("granularMohrCoulomb");
+
+    granularMohrCoulomb
+    (
+        const word& name,
+        const dictionary& viscosityProperties,
+        const volVectorField& U,
+        const surfaceScalarField& phi
+    );
+
+    virtual ~granularMohrCoulomb() = default;
+};
+
+} // End namespace viscosityModels
+} // End namespace Foam
+
+#endif

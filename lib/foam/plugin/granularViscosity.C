@@ -1,0 +1,312 @@
+/*---------------------------------------------------------------------------*\
+  granvisc OpenFOAM plug-in: the shared base of the granular viscosity models.
+  See granularViscosity.H for the equations, the coefficients and the handling
+  of the pressure.  All rheology is granvisc::rheology::kinematic_viscosity.
+\*---------------------------------------------------------------------------*/
+
+#include "granularViscosity.H"
+#include "fvc.H"
+#include "fvcGrad.H"
+
+#include <stdexcept>
+
+namespace
+{
+
+// OpenFOAM's symmTensor (xx xy xz yy yz zz) as the kernel's Sym3
+inline granvisc::rheology::Sym3 toSym3(const Foam::symmTensor& d)
+{
+    granvisc::rheology::Sym3 s;
+    s.xx = d.xx();
+    s.yy = d.yy();
+    s.zz = d.zz();
+    s.xy = d.xy();
+    s.xz = d.xz();
+    s.yz = d.yz();
+    return s;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::viscosityModels::granularViscosity::granularViscosity
+(
+    const word& modelType,
+    granvisc::rheology::Surface surface,
+    const word& name,
+    const dictionary& viscosityProperties,
+    const volVectorField& U,
+    const surfaceScalarField& phi
+)
+:
+    viscosityModel(name, viscosityProperties, U, phi),
+    modelType_(modelType),
+    surface_(surface),
+    coeffs_(),
+    prm_(),
+    pName_("p"),
+    writeInputs_(false),
+    corrected_(false),
+    nu_
+    (
+        IOobject
+        (
+            name,
+            U_.time().timeName(),
+            U_.db(),
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        U_.mesh(),
+        dimensionedScalar(dimViscosity, Zero)
+    )
+{
+    readCoeffs(viscosityProperties);
+
+    // Pitfall 1: p is not registered yet.  nuMax is the kernel's value at
+    // rest (D = 0); it is replaced by the first correct().
+    nu_ = dimensionedScalar("nuMax", dimViscosity, prm_.nu_max);
+
+    Info<< "    " << modelType_ << " (granvisc kernel, surface "
+        << granvisc::rheology::long_name(surface_) << "): phi "
+        << prm_.friction.phi*180.0/constant::mathematical::pi
+        << " deg, rho " << prm_.rho << " kg/m^3, nu in [" << prm_.nu_min
+        << ", " << prm_.nu_max << "] m^2/s, pMin " << prm_.p_min
+        << " Pa, pressure field " << pName_ << nl;
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::viscosityModels::granularViscosity::readCoeffs
+(
+    const dictionary& viscosityProperties
+)
+{
+    coeffs_ = viscosityProperties.optionalSubDict(modelType_ + "Coeffs");
+
+    const scalar phiDeg = coeffs_.get<scalar>("phi");
+    const dimensionedScalar rho("rho", dimDensity, coeffs_);
+    const dimensionedScalar nuMin("nuMin", dimViscosity, coeffs_);
+    const dimensionedScalar nuMax("nuMax", dimViscosity, coeffs_);
+    const dimensionedScalar pMin("pMin", dimPressure, coeffs_);
+    pName_ = coeffs_.getOrDefault<word>("pName", "p");
+    writeInputs_ = coeffs_.getOrDefault<bool>("writeInputs", false);
+
+    // nu = eta/rho must use the density the mixture uses for this phase
+    if (viscosityProperties.found("rho"))
+    {
+        const dimensionedScalar rhoPhase
+        (
+            "rho", dimDensity, viscosityProperties
+        );
+        if (mag(rhoPhase.value() - rho.value()) > 1e-12*rho.value())
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << modelType_ << "Coeffs: rho = " << rho.value()
+                << " kg/m^3 differs from the phase's rho = "
+                << rhoPhase.value() << " kg/m^3: expected the same density"
+                << exit(FatalIOError);
+        }
+    }
+
+    granvisc::rheology::ViscosityParams prm;
+    prm.surface = surface_;
+    prm.friction.law = granvisc::rheology::FrictionLaw::constant;
+    prm.friction.phi = phiDeg*constant::mathematical::pi/180.0;
+    prm.rho = rho.value();
+    prm.nu_min = nuMin.value();
+    prm.nu_max = nuMax.value();
+    prm.p_min = pMin.value();
+    if (surface_ == granvisc::rheology::Surface::matsuoka_nakai)
+    {
+        const word cal =
+            coeffs_.getOrDefault<word>("calibration", "isochoric");
+        if (cal == "isochoric")
+        {
+            prm.mn_calibration = granvisc::rheology::MnCalibration::isochoric;
+        }
+        else if (cal == "meridian")
+        {
+            prm.mn_calibration = granvisc::rheology::MnCalibration::meridian;
+        }
+        else
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << modelType_ << "Coeffs: calibration = " << cal
+                << ": expected isochoric or meridian" << exit(FatalIOError);
+        }
+    }
+
+    try
+    {
+        granvisc::rheology::validate(prm);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << modelType_ << "Coeffs: " << e.what() << exit(FatalIOError);
+    }
+    prm_ = prm;
+}
+
+
+const Foam::volScalarField*
+Foam::viscosityModels::granularViscosity::pressure() const
+{
+    const objectRegistry& db = U_.db();
+    const Time& runTime = U_.time();
+    if (!db.foundObject<volScalarField>(pName_))
+    {
+        // Pitfall 1: the mixture calls correct() from its own constructor,
+        // before the solver has created p.  Only then is a missing p
+        // expected; the caller keeps nu = nuMax (the value at rest) until the
+        // first correct() of the time loop, which precedes the first momentum
+        // equation.  Any later absence is an error, never a silent zero.
+        if (runTime.timeIndex() == runTime.startTimeIndex())
+        {
+            return nullptr;
+        }
+        FatalErrorInFunction
+            << modelType_ << ": no pressure field '" << pName_
+            << "' registered at time " << runTime.timeName()
+            << ". Expected the static pressure [Pa] of interFoam or"
+            << " multiphaseInterFoam; registered volScalarFields: "
+            << db.sortedNames<volScalarField>() << exit(FatalError);
+    }
+    const volScalarField& p = db.lookupObject<volScalarField>(pName_);
+    if (p.dimensions() != dimPressure)
+    {
+        FatalErrorInFunction
+            << modelType_ << ": pressure field '" << pName_
+            << "' has dimensions " << p.dimensions()
+            << ", expected " << dimPressure << " (static pressure in Pa;"
+            << " a kinematic pressure p/rho cannot be used)"
+            << exit(FatalError);
+    }
+    return &p;
+}
+
+
+// * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
+
+void Foam::viscosityModels::granularViscosity::correct()
+{
+    using granvisc::rheology::kinematic_viscosity;
+
+    const volScalarField* pPtr = pressure();
+    if (!pPtr)
+    {
+        Info<< "    " << modelType_ << ": '" << pName_ << "' not registered"
+            << " yet (mixture under construction): nu = nuMax = "
+            << prm_.nu_max << " m^2/s until the first time step" << nl;
+        return;
+    }
+    const volScalarField& p = *pPtr;
+    const volSymmTensorField D(symm(fvc::grad(U_)));
+
+    // Pitfall 3, made visible once: p below the floor (e.g. p = rho*gh < 0
+    // before the first pressure solve when hRef = 0)
+    if (!corrected_)
+    {
+        label nFloored = 0;
+        forAll(p, celli)
+        {
+            if (p[celli] < prm_.p_min)
+            {
+                ++nFloored;
+            }
+        }
+        reduce(nFloored, sumOp<label>());
+        Info<< "    " << modelType_ << ": first evaluation at time "
+            << U_.time().timeName() << ": " << nFloored
+            << " cells with " << pName_ << " < pMin = " << prm_.p_min
+            << " Pa (floored to pMin; min " << pName_ << " = "
+            << gMin(p.primitiveField()) << " Pa)" << nl;
+        corrected_ = true;
+    }
+
+    // Cells
+    scalarField& nuI = nu_.primitiveFieldRef();
+    const symmTensorField& DI = D.primitiveField();
+    const scalarField& pI = p.primitiveField();
+    forAll(nuI, celli)
+    {
+        nuI[celli] = kinematic_viscosity(prm_, toSym3(DI[celli]), pI[celli]);
+    }
+
+    // Boundary faces of non-constraint patches, from the boundary values of
+    // D and p; constraint (wedge, empty, symmetry) and coupled (processor)
+    // patches are then evaluated by their own rules
+    volScalarField::Boundary& nuB = nu_.boundaryFieldRef();
+    forAll(nuB, patchi)
+    {
+        if (nuB[patchi].coupled() || nuB[patchi].type() != "calculated")
+        {
+            continue;
+        }
+        const symmTensorField& Dp = D.boundaryField()[patchi];
+        const scalarField& pp = p.boundaryField()[patchi];
+        scalarField& nup = nuB[patchi];
+        forAll(nup, facei)
+        {
+            nup[facei] = kinematic_viscosity(prm_, toSym3(Dp[facei]), pp[facei]);
+        }
+    }
+    nu_.correctBoundaryConditions();
+
+    if (writeInputs_)
+    {
+        if (!Dused_.valid())
+        {
+            Dused_.reset
+            (
+                new volSymmTensorField
+                (
+                    IOobject
+                    (
+                        "D_" + name_,
+                        U_.time().timeName(),
+                        U_.db(),
+                        IOobject::NO_READ,
+                        IOobject::AUTO_WRITE
+                    ),
+                    D
+                )
+            );
+            pUsed_.reset
+            (
+                new volScalarField
+                (
+                    IOobject
+                    (
+                        "p_" + name_,
+                        U_.time().timeName(),
+                        U_.db(),
+                        IOobject::NO_READ,
+                        IOobject::AUTO_WRITE
+                    ),
+                    p
+                )
+            );
+        }
+        else
+        {
+            Dused_() == D;
+            pUsed_() == p;
+        }
+    }
+}
+
+
+bool Foam::viscosityModels::granularViscosity::read
+(
+    const dictionary& viscosityProperties
+)
+{
+    viscosityModel::read(viscosityProperties);
+    readCoeffs(viscosityProperties);
+    return true;
+}

@@ -1,0 +1,104 @@
+// granvisc foam: constant/ dictionaries (transportProperties with the plug-in's coefficients in
+// kinematic units, g, hRef, turbulenceProperties); see dictionaries.hpp for the mapping.
+#include <stdexcept>
+
+#include "format.hpp"
+#include "granvisc/foam/dictionaries.hpp"
+
+namespace granvisc::foam {
+
+using detail::num;
+
+std::string plugin_model_name(rheology::Surface s) {
+    switch (s) {
+        case rheology::Surface::drucker_prager: return "granularDruckerPrager";
+        case rheology::Surface::mohr_coulomb: return "granularMohrCoulomb";
+        case rheology::Surface::matsuoka_nakai: return "granularMatsuokaNakai";
+        case rheology::Surface::von_mises: break;
+    }
+    throw std::invalid_argument(std::string("sand.surface = ") + rheology::short_name(s) +
+                                ": expected dp, mc or mn (the OpenFOAM plug-in's surfaces)");
+}
+
+namespace {
+
+std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o, const std::string& indent) {
+    const rheology::ViscosityParams& v = c.sand;
+    const std::string model = plugin_model_name(v.surface);
+    const std::string i2 = indent + "    ", i3 = i2 + "    ";
+    std::string s = indent + "sand\n" + indent + "{\n";
+    s += i2 + "transportModel  " + model + ";\n";
+    s += i2 + model + "Coeffs\n" + i2 + "{\n";
+    s += i3 + "phi             " + num(v.friction.phi * 180.0 / M_PI) + ";  // friction angle [deg]\n";
+    s += i3 + "rho             [1 -3 0 0 0 0 0] " + num(v.rho) + ";  // [kg/m^3], nu = eta/rho\n";
+    s += i3 + "nuMin           [0 2 -1 0 0 0 0] " + num(v.nu_min) + ";  // [m^2/s]\n";
+    s += i3 + "nuMax           [0 2 -1 0 0 0 0] " + num(v.nu_max) + ";  // [m^2/s]\n";
+    s += i3 + "pMin            [1 -1 -2 0 0 0 0] " + num(v.p_min) + ";  // pressure floor [Pa]\n";
+    s += i3 + "strainRateFloor [0 0 -1 0 0 0 0] " + num(v.strain_rate_floor) + ";  // ||D|| at rest [1/s]\n";
+    if (v.surface == rheology::Surface::matsuoka_nakai)
+        s += i3 + "calibration     " +
+             std::string(v.mn_calibration == rheology::MnCalibration::isochoric ? "isochoric" : "meridian") +
+             ";  // k_MN, eq. 34 or the meridians\n";
+    s += i3 + "pName           p;  // static pressure [Pa]\n";
+    s += i3 + "writeInputs     " + std::string(o.write_inputs ? "true" : "false") + ";  // write D_, p_ used\n";
+    s += i2 + "}\n";
+    s += i2 + "rho             [1 -3 0 0 0 0 0] " + num(v.rho) + ";\n";
+    s += indent + "}\n";
+    return s;
+}
+
+std::string air_phase(const collapse::CollapseCase& c, const std::string& indent) {
+    const std::string i2 = indent + "    ";
+    std::string s = indent + "air\n" + indent + "{\n";
+    s += i2 + "transportModel  Newtonian;\n";
+    s += i2 + "nu              [0 2 -1 0 0 0 0] " + num(c.air.nu) + ";\n";
+    s += i2 + "rho             [1 -3 0 0 0 0 0] " + num(c.air.rho) + ";\n";
+    s += indent + "}\n";
+    return s;
+}
+
+}  // namespace
+
+std::string transport_properties(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
+    std::string s = detail::header("dictionary", "constant", "transportProperties");
+    s += "// Sand: granvisc's granular viscosity (Rauter, Barker & Fellin 2020), evaluated by the\n"
+         "// plug-in with granvisc's own rheology kernel; ||D|| = sqrt(tr(dev(D)^2)/2) (eq. 8).\n";
+    if (o.solver == Solver::inter_foam) {
+        s += "phases          (sand air);\n\n";
+        s += sand_phase(c, o, "");
+        s += "\n";
+        s += air_phase(c, "");
+        s += "\nsigma           [1 0 -2 0 0 0 0] 0;\n";
+    } else {
+        s += "phases\n(\n";
+        s += sand_phase(c, o, "    ");
+        s += air_phase(c, "    ");
+        s += ");\n\nsigmas\n(\n    (sand air) 0\n);\n";
+    }
+    s += detail::footer();
+    return s;
+}
+
+std::string gravity(const collapse::CollapseCase& c) {
+    std::string s = detail::header("uniformDimensionedVectorField", "constant", "g");
+    s += "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 0 " + num(-c.gravity) + ");\n";
+    s += detail::footer();
+    return s;
+}
+
+std::string h_ref(const collapse::CollapseCase& c) {
+    std::string s = detail::header("uniformDimensionedScalarField", "constant", "hRef");
+    s += "// Reference height of p_rgh = p - rho g (z - hRef): the open top, where p = 0.\n";
+    s += "dimensions      [0 1 0 0 0 0 0];\nvalue           " + num(c.geometry.domain_z) + ";\n";
+    s += detail::footer();
+    return s;
+}
+
+std::string turbulence_properties() {
+    std::string s = detail::header("dictionary", "constant", "turbulenceProperties");
+    s += "simulationType  laminar;\n";
+    s += detail::footer();
+    return s;
+}
+
+}  // namespace granvisc::foam

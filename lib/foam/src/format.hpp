@@ -1,0 +1,43 @@
+// granvisc foam (private): formatting of OpenFOAM dictionaries.
+//
+// num() writes the shortest decimal that reads back as the same double (std::to_chars), so a
+// dictionary carries exactly the numbers of the CollapseCase; header() is the FoamFile block
+// every OpenFOAM file starts with.
+#pragma once
+
+#include <charconv>
+#include <string>
+
+namespace granvisc::foam::detail {
+
+inline std::string num(double v) {
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+inline std::string vec(double x, double y, double z) {
+    std::string s(1, '(');  // appended piecewise: g++ 12 warns (-Wrestrict) on "(" + string
+    s.append(num(x)).append(1, ' ').append(num(y)).append(1, ' ').append(num(z)).append(1, ')');
+    return s;
+}
+
+/// The FoamFile header and the banner line; `location` may be empty.
+inline std::string header(const std::string& cls, const std::string& location, const std::string& object) {
+    std::string s =
+        "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+        "  Written by granvisc (Rauter, Barker & Fellin 2020 granular collapse).\n"
+        "  OpenFOAM v1912 syntax.\n"
+        "\\*---------------------------------------------------------------------------*/\n"
+        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       " + cls + ";\n";
+    if (!location.empty()) s += "    location    \"" + location + "\";\n";
+    s += "    object      " + object + ";\n}\n"
+         "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
+    return s;
+}
+
+inline const char* footer() {
+    return "\n// ************************************************************************* //\n";
+}
+
+}  // namespace granvisc::foam::detail

@@ -1,0 +1,40 @@
+// granvisc foam: validation of OpenfoamOptions and the solver names (see options.hpp).
+#include "granvisc/foam/options.hpp"
+
+#include <sstream>
+
+namespace granvisc::foam {
+
+namespace {
+std::string num(double v) {
+    std::ostringstream s;
+    s.precision(12);
+    s << v;
+    return s.str();
+}
+}  // namespace
+
+const char* solver_name(Solver s) {
+    return s == Solver::inter_foam ? "interFoam" : "multiphaseInterFoam";
+}
+
+Solver parse_solver(const std::string& name) {
+    if (name == "interFoam") return Solver::inter_foam;
+    if (name == "multiphaseInterFoam") return Solver::multiphase_inter_foam;
+    throw std::invalid_argument("solver = '" + name + "': expected interFoam or multiphaseInterFoam");
+}
+
+void validate(const OpenfoamOptions& o) {
+    if (!(std::isfinite(o.wedge_angle) && o.wedge_angle > 0 && o.wedge_angle <= max_wedge_angle * (1 + 1e-12)))
+        throw std::invalid_argument("wedge_angle = " + num(o.wedge_angle * 180.0 / M_PI) +
+                                    " deg: expected a wedge opening angle in (0, 10] deg");
+    if (o.procs < 1 || o.procs > 4096)
+        throw std::invalid_argument("procs = " + std::to_string(o.procs) + ": expected an MPI rank count in [1, 4096]");
+    if (o.write_precision < 6 || o.write_precision > 17)
+        throw std::invalid_argument("write_precision = " + std::to_string(o.write_precision) +
+                                    ": expected significant digits in [6, 17]");
+    if (!(std::isfinite(o.initial_dt) && o.initial_dt > 0))
+        throw std::invalid_argument("initial_dt = " + num(o.initial_dt) + " s: expected > 0 s");
+}
+
+}  // namespace granvisc::foam

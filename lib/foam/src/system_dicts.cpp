@@ -1,0 +1,126 @@
+// granvisc foam: system/ dictionaries (controlDict, fvSchemes, fvSolution, setFieldsDict,
+// decomposeParDict); the mapping from CollapseCase is described in dictionaries.hpp.
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+#include "format.hpp"
+#include "granvisc/foam/dictionaries.hpp"
+
+namespace granvisc::foam {
+
+using detail::num;
+using detail::vec;
+
+double write_interval(const collapse::Numerics& n) {
+    if (n.write_times.empty()) return n.t_end / 10.0;
+    std::int64_t g = 0;
+    for (double t : n.write_times) g = std::gcd(g, static_cast<std::int64_t>(std::llround(t * 1e6)));
+    return g > 0 ? static_cast<double>(g) * 1e-6 : n.t_end / 10.0;
+}
+
+std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
+    const collapse::Numerics& n = c.numerics;
+    std::string s = detail::header("dictionary", "system", "controlDict");
+    s += std::string("application     ") + solver_name(o.solver) + ";\n\n";
+    s += "startFrom       latestTime;\nstartTime       0;\nstopAt          endTime;\n";
+    s += "endTime         " + num(n.t_end) + ";\n";
+    s += "deltaT          " + num(std::fmin(o.initial_dt, n.max_dt)) + ";\n\n";
+    s += "writeControl    adjustableRunTime;\n";
+    s += "writeInterval   " + num(write_interval(n)) + ";\n";
+    s += "purgeWrite      0;\nwriteFormat     ascii;\n";
+    s += "writePrecision  " + std::to_string(o.write_precision) + ";\n";
+    s += "writeCompression off;\ntimeFormat      general;\ntimePrecision   12;\n";
+    s += "runTimeModifiable yes;\n\n";
+    s += "adjustTimeStep  yes;\n";
+    s += "maxCo           " + num(n.max_courant) + ";\n";
+    s += "maxAlphaCo      " + num(n.max_courant) + ";\n";
+    s += "maxDeltaT       " + num(n.max_dt) + ";\n\n";
+    s += "// granvisc's viscosity plug-in, built by Allrun (wmake libso in plugin/)\n";
+    s += std::string("libs            (\"$FOAM_CASE/") + plugin_library + "\");\n";
+    s += detail::footer();
+    return s;
+}
+
+std::string fv_schemes(const OpenfoamOptions& /*o*/) {
+    std::string s = detail::header("dictionary", "system", "fvSchemes");
+    s += "ddtSchemes\n{\n    default         Euler;\n}\n\n"
+         "gradSchemes\n{\n    default         Gauss linear;\n}\n\n"
+         "divSchemes\n{\n"
+         "    div(rhoPhi,U)   Gauss linearUpwind grad(U);\n"
+         "    div(phi,alpha)  Gauss vanLeer;\n"
+         "    div(phirb,alpha) Gauss linear;\n"
+         "    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;\n}\n\n"
+         "laplacianSchemes\n{\n    default         Gauss linear corrected;\n}\n\n"
+         "interpolationSchemes\n{\n    default         linear;\n}\n\n"
+         "snGradSchemes\n{\n    default         corrected;\n}\n";
+    s += detail::footer();
+    return s;
+}
+
+std::string fv_solution(const OpenfoamOptions& o) {
+    std::string s = detail::header("dictionary", "system", "fvSolution");
+    s += "solvers\n{\n";
+    if (o.solver == Solver::inter_foam) {
+        s += "    \"alpha.sand.*\"\n    {\n"
+             "        nAlphaCorr      2;\n        nAlphaSubCycles 1;\n        cAlpha          1;\n"
+             "        MULESCorr       yes;\n        nLimiterIter    3;\n"
+             "        solver          smoothSolver;\n        smoother        symGaussSeidel;\n"
+             "        tolerance       1e-08;\n        relTol          0;\n    }\n\n";
+    } else {
+        s += "    \"alpha.*\"\n    {\n        nAlphaSubCycles 2;\n        cAlpha          1;\n    }\n\n";
+    }
+    s += "    \"pcorr.*\"\n    {\n        solver          PCG;\n        preconditioner  DIC;\n"
+         "        tolerance       1e-05;\n        relTol          0;\n    }\n\n"
+         "    p_rgh\n    {\n        solver          GAMG;\n        smoother        DIC;\n"
+         "        tolerance       1e-07;\n        relTol          0.01;\n    }\n\n"
+         "    p_rghFinal\n    {\n        $p_rgh;\n        relTol          0;\n    }\n\n"
+         "    \"U.*\"\n    {\n        solver          PBiCGStab;\n        preconditioner  DILU;\n"
+         "        tolerance       1e-08;\n        relTol          0;\n    }\n}\n\n";
+    s += "PIMPLE\n{\n    momentumPredictor yes;\n    nOuterCorrectors 1;\n    nCorrectors     3;\n"
+         "    nNonOrthogonalCorrectors 0;\n}\n\n"
+         "relaxationFactors\n{\n    equations\n    {\n        \".*\"            1;\n    }\n}\n";
+    s += detail::footer();
+    return s;
+}
+
+std::string set_fields_dict(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
+    const collapse::Geometry& g = c.geometry;
+    const bool multi = o.solver == Solver::multiphase_inter_foam;
+    std::string s = detail::header("dictionary", "system", "setFieldsDict");
+    s += "// The initial sand: cells whose centre lies in the column (cylinder) or annulus (ring).\n";
+    s += "defaultFieldValues\n(\n    volScalarFieldValue alpha.sand 0\n";
+    if (multi) s += "    volScalarFieldValue alpha.air 1\n";
+    s += ");\n\nregions\n(\n";
+    const std::string p1 = vec(0, 0, -g.domain_z), p2 = vec(0, 0, g.h0);
+    if (g.shape == collapse::Shape::cylinder) {
+        s += "    cylinderToCell\n    {\n        p1          " + p1 + ";\n        p2          " + p2 +
+             ";\n        radius      " + num(g.r0) + ";\n";
+    } else {
+        s += "    cylinderAnnulusToCell\n    {\n        p1          " + p1 + ";\n        p2          " + p2 +
+             ";\n        outerRadius " + num(g.outer_radius()) + ";\n        innerRadius " + num(g.r_inner) +
+             ";\n";
+    }
+    s += "        fieldValues\n        (\n            volScalarFieldValue alpha.sand 1\n";
+    if (multi) s += "            volScalarFieldValue alpha.air 0\n";
+    s += "        );\n    }\n);\n";
+    s += detail::footer();
+    return s;
+}
+
+std::string decompose_par_dict(const OpenfoamOptions& o) {
+    // n_x * n_z = procs with n_z the largest divisor not above sqrt(procs); the wedge's single
+    // layer of cells (y) is never split.
+    int nz = 1;
+    for (int d = 1; d * d <= o.procs; ++d)
+        if (o.procs % d == 0) nz = d;
+    const int nx = o.procs / nz;
+    std::string s = detail::header("dictionary", "system", "decomposeParDict");
+    s += "numberOfSubdomains " + std::to_string(o.procs) + ";\n\nmethod          simple;\n\n";
+    s += "simpleCoeffs\n{\n    n               (" + std::to_string(nx) + " 1 " + std::to_string(nz) +
+         ");\n    delta           0.001;\n}\n";
+    s += detail::footer();
+    return s;
+}
+
+}  // namespace granvisc::foam

@@ -1,0 +1,42 @@
+// granvisc foam test driver: write an OpenFOAM collapse case through the library API
+// (what `granvisc collapse --openfoam` calls), for manual runs and the OpenFOAM tests.
+//   granvisc_foam_write_case DIR [case=cylinder-low] [model=dp|mc|mn] [cell=0.005]
+//                            [solver=interFoam] [procs=1] [write_inputs=0|1] [force=0|1]
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "granvisc/foam/case_writer.hpp"
+
+int main(int argc, char** argv) {
+    using namespace granvisc;
+    if (argc < 2) {
+        std::cerr << "usage: granvisc_foam_write_case DIR [case] [dp|mc|mn] [cell] [solver] [procs] [write_inputs] [force]\n";
+        return 2;
+    }
+    try {
+        collapse::CollapseCase c = collapse::preset(argc > 2 ? argv[2] : "cylinder-low");
+        const std::string model = argc > 3 ? argv[3] : "dp";
+        if (model == "dp") c.sand.surface = rheology::Surface::drucker_prager;
+        else if (model == "mc") c.sand.surface = rheology::Surface::mohr_coulomb;
+        else if (model == "mn") c.sand.surface = rheology::Surface::matsuoka_nakai;
+        else throw std::invalid_argument("model = '" + model + "': expected dp, mc or mn");
+        c.numerics.cell = argc > 4 ? std::stod(argv[4]) : 0.005;
+        foam::OpenfoamOptions o;
+        if (argc > 5) o.solver = foam::parse_solver(argv[5]);
+        if (argc > 6) o.procs = std::stoi(argv[6]);
+        o.write_inputs = argc > 7 && std::string(argv[7]) == "1";
+        const bool force = argc > 8 && std::string(argv[8]) == "1";
+        const foam::WrittenCase w = foam::write_case(c, o, argv[1], force);
+        std::cout << w.dir.string() << ": " << w.model << ", " << w.solver << ", " << w.cells_r << " x "
+                  << w.cells_z << " cells, " << w.files.size() << " files\n";
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}
