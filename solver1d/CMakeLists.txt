@@ -1,1 +1,15 @@
 # solver1d: the inclined-layer DAE on SUNDIALS IDA (issue 3).
+# granvisc::solver1d - 1D (Bagnold-verified) and quasi-2D (downslope-marching) modes, the
+# epsilon-scaling analysis of the Lode angle. No printing: results are returned as data.
+add_library(granvisc_solver1d STATIC
+  src/ida.cpp
+  src/layer.cpp
+  src/layer1d.cpp
+)
+target_include_directories(granvisc_solver1d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granvisc_solver1d
+  PUBLIC granvisc::rheology SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+         SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
+         SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+  PRIVATE granvisc::warnings Threads::Threads)
+add_library(granvisc::solver1d ALIAS granvisc_solver1d)

@@ -1,0 +1,105 @@
+// granvisc solver1d: the SUNDIALS RAII wrappers and the single flag check (see ida.hpp).
+#include "granvisc/solver1d/ida.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace granvisc::solver1d {
+
+std::string ida_flag_name(int flag) {
+    char* name = IDAGetReturnFlagName(flag);
+    std::string out = name ? name : "unknown";
+    std::free(name);
+    return out;
+}
+
+void validate(const IdaOptions& o) {
+    auto bad = [](const std::string& field, double v, const std::string& range) {
+        std::ostringstream s;
+        s << field << " = " << v << ": expected " << range;
+        throw std::invalid_argument(s.str());
+    };
+    if (!(o.rtol > 0 && o.rtol < 0.1)) bad("rtol", o.rtol, "a relative tolerance in (0, 0.1)");
+    if (!(o.atol > 0 && std::isfinite(o.atol))) bad("atol", o.atol, "> 0");
+    if (!(o.max_steps >= 1)) bad("max_steps", static_cast<double>(o.max_steps), ">= 1");
+    if (!(o.max_order >= 1 && o.max_order <= 5)) bad("max_order", o.max_order, "an integer in [1, 5]");
+}
+
+Context::Context() {
+    if (SUNContext_Create(nullptr, &ctx_) != 0 || !ctx_)
+        throw std::runtime_error("SUNContext_Create failed");
+}
+Context::~Context() { SUNContext_Free(&ctx_); }
+
+Vector::Vector(const Context& ctx, long n) : n_(n) {
+    v_ = N_VNew_Serial(static_cast<sunindextype>(n), ctx.get());
+    if (!v_) throw std::runtime_error("N_VNew_Serial(" + std::to_string(n) + ") failed");
+    N_VConst(0.0, v_);
+}
+Vector::~Vector() { if (v_) N_VDestroy(v_); }
+
+LinearSystem::LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth) {
+    const auto n = static_cast<sunindextype>(y.size());
+    if (kind == Kind::band) {
+        const auto b = static_cast<sunindextype>(half_bandwidth);
+        a_ = SUNBandMatrix(n, b, b, ctx.get());
+        if (a_) ls_ = SUNLinSol_Band(y.get(), a_, ctx.get());
+    } else {
+        a_ = SUNDenseMatrix(n, n, ctx.get());
+        if (a_) ls_ = SUNLinSol_Dense(y.get(), a_, ctx.get());
+    }
+    if (!a_ || !ls_) {
+        if (a_) SUNMatDestroy(a_);
+        throw std::runtime_error("creating the SUNDIALS matrix/linear solver failed");
+    }
+}
+LinearSystem::~LinearSystem() {
+    if (ls_) SUNLinSolFree(ls_);
+    if (a_) SUNMatDestroy(a_);
+}
+
+namespace {
+void capture_error(int, const char* module, const char* function, char* msg, void* user) {
+    auto* s = static_cast<std::string*>(user);
+    *s = std::string(module ? module : "") + "/" + (function ? function : "") + ": " +
+         (msg ? msg : "");
+}
+}  // namespace
+
+Ida::Ida(const Context& ctx, std::string independent)
+    : message_(std::make_unique<std::string>()), independent_(std::move(independent)) {
+    mem_ = IDACreate(ctx.get());
+    if (!mem_) throw std::runtime_error("IDACreate failed");
+    check(IDASetErrHandlerFn(mem_, capture_error, message_.get()), "IDASetErrHandlerFn", 0.0);
+}
+Ida::~Ida() { if (mem_) IDAFree(&mem_); }
+
+void Ida::check(int flag, const char* function, double reached) const {
+    if (flag >= 0) return;
+    const std::string name = ida_flag_name(flag);
+    std::ostringstream s;
+    s.precision(6);
+    s << function << " failed with " << name << " (flag " << flag << ") at " << independent_ << " = " << reached;
+    if (!message_->empty()) s << " [" << *message_ << "]";
+    throw IdaError(s.str(), function, name, reached);
+}
+
+IdaStats Ida::stats() const {
+    IdaStats st;
+    long nre_ls = 0;
+    IDAGetNumSteps(mem_, &st.steps);
+    IDAGetNumResEvals(mem_, &st.residual_evals);
+    IDAGetNumLinResEvals(mem_, &nre_ls);
+    st.residual_evals += nre_ls;
+    IDAGetNumJacEvals(mem_, &st.jacobian_evals);
+    IDAGetNumNonlinSolvIters(mem_, &st.nonlinear_iters);
+    IDAGetNumNonlinSolvConvFails(mem_, &st.nonlinear_conv_fails);
+    IDAGetNumErrTestFails(mem_, &st.error_test_fails);
+    IDAGetLastOrder(mem_, &st.last_order);
+    IDAGetLastStep(mem_, &st.last_step);
+    return st;
+}
+
+}  // namespace granvisc::solver1d

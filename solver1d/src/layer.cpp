@@ -1,0 +1,58 @@
+// granvisc solver1d: layer parameters and the Bagnold solution (equations in layer.hpp).
+#include "granvisc/solver1d/layer.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace granvisc::solver1d {
+
+rheology::ViscosityParams default_layer_viscosity() {
+    rheology::ViscosityParams v;
+    v.friction.law = rheology::FrictionLaw::mu_i;  // Jop et al. glass beads (kernel defaults)
+    // The upper cap: 0.01 m^2/s, about 10x the largest yield viscosity of the default Bagnold
+    // flow (1.3e-3 m^2/s at the bed), so it never touches a flowing layer; the paper's 1 m^2/s
+    // makes the start from rest (where every face passes from the cap to the yield branch)
+    // about 5x more expensive without changing the steady state.
+    v.nu_max = 0.01;
+    return v;
+}
+
+void validate(const LayerParams& p) {
+    auto bad = [](const std::string& field, double v, const std::string& range) {
+        std::ostringstream s;
+        s.precision(12);
+        s << field << " = " << v << ": expected " << range;
+        throw std::invalid_argument(s.str());
+    };
+    if (!(std::isfinite(p.slope) && p.slope > 0 && p.slope < rheology::pi / 2))
+        bad("slope", p.slope * 180.0 / rheology::pi, "deg: a bed inclination in (0, 90) deg");
+    if (!(std::isfinite(p.depth) && p.depth > 0)) bad("depth", p.depth, "> 0 m");
+    if (!(std::isfinite(p.gravity) && p.gravity > 0)) bad("gravity", p.gravity, "> 0 m/s^2");
+    if (p.viscosity.surface == rheology::Surface::von_mises)
+        throw std::invalid_argument(
+            "surface = vm: expected a pressure-dependent yield surface (dp, mc, mn) for a "
+            "granular layer");
+    rheology::validate(p.viscosity);
+}
+
+double bagnold_inertial_number(const LayerParams& p) {
+    const auto& f = p.viscosity.friction;
+    const double t = std::tan(p.slope);
+    if (f.law != rheology::FrictionLaw::mu_i || !(t > f.mu_s && t < f.mu_2))
+        return std::numeric_limits<double>::quiet_NaN();
+    return f.i_0 * (t - f.mu_s) / (f.mu_2 - t);
+}
+
+double bagnold_velocity(const LayerParams& p, double h, double z) {
+    const double i = bagnold_inertial_number(p);
+    const auto& f = p.viscosity.friction;
+    const double phi_s = p.viscosity.rho / f.rho_s;
+    const double c = (2.0 / 3.0) * (i / f.grain_diameter) *
+                     std::sqrt(phi_s * p.gravity * std::cos(p.slope));
+    const double s = std::fmax(h - z, 0.0);
+    return c * (h * std::sqrt(h) - s * std::sqrt(s));
+}
+
+}  // namespace granvisc::solver1d
