@@ -3,4 +3,5 @@ add_subdirectory(io)
 add_subdirectory(plot)
 
 add_subdirectory(collapse)
+add_subdirectory(axisym)
 add_subdirectory(foam)

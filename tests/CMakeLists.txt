@@ -3,4 +3,5 @@
 include(Catch)
 add_library(granvisc_catch_main STATIC catch_main.cpp)
 target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2)
+add_subdirectory(axisym)
 add_subdirectory(foam)

@@ -1,0 +1,19 @@
+# granvisc::axisym - the bundled axisymmetric two-phase finite-volume module (paper section 4):
+# grid, volume fraction, properties, implicit momentum, projection, multigrid-preconditioned CG,
+# diagnostics and writers, and the collapse run driver. OpenMP for the hot loops (parallel.hpp).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+add_library(granvisc_axisym STATIC
+  src/parallel.cpp
+  src/sparse.cpp
+  src/linear_solver.cpp
+  src/vof.cpp
+  src/properties.cpp
+  src/momentum.cpp
+  src/projection.cpp
+  src/solver.cpp
+)
+target_include_directories(granvisc_axisym PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(granvisc_axisym
+  PUBLIC granvisc::rheology granvisc::collapse
+  PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX granvisc::warnings granvisc::io granvisc::plot)
+add_library(granvisc::axisym ALIAS granvisc_axisym)

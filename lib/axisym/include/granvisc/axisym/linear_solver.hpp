@@ -1,0 +1,70 @@
+// granvisc axisym: conjugate gradients for the SPD systems of a time step, with a choice of
+// preconditioner (swappable, measured in the README):
+//   multigrid  aggregation multigrid on the structured grid: unknowns are grouped 2 x 2 by
+//              their (component, i, j) grid index, the coarse operators are Galerkin
+//              products P^T A P with piecewise-constant P (so coefficient jumps of 1e8 between
+//              static sand and air are inherited exactly, not re-discretised), a symmetric
+//              block Gauss-Seidel smoother (forward before, backward after the coarse
+//              correction; fixed blocks, so the result does not depend on the thread count)
+//              and a dense Cholesky solve on the coarsest level. A V- or W-cycle.
+//   jacobi     the diagonal (for comparison).
+//   ldlt       Eigen's SimplicialLDLT direct solve (for comparison and tests).
+// Convergence: ||b - A x||_2 <= rel_tol ||b||_2 (or abs_tol). Both matrices of the collapse
+// solver are symmetric positive definite (see momentum.hpp and projection.hpp).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/sparse.hpp"
+
+namespace granvisc::axisym {
+
+enum class Preconditioner { multigrid, jacobi, ldlt };
+const char* to_string(Preconditioner p);
+/// "multigrid", "jacobi" or "ldlt"; throws std::invalid_argument listing them.
+Preconditioner preconditioner_from_string(const std::string& name);
+
+struct LinearSolverOptions {
+    Preconditioner preconditioner = Preconditioner::multigrid;  ///< see above
+    double rel_tol = 1e-8;    ///< relative residual ||r|| / ||b|| to reach; (0, 1)
+    double abs_tol = 1e-300;  ///< absolute residual that also counts as converged; >= 0
+    int max_iterations = 500; ///< CG iterations before the solve counts as failed; >= 1
+    int smoothing_sweeps = 1; ///< Gauss-Seidel sweeps before and after the coarse correction; >= 1
+    int coarse_size = 64;     ///< unknowns at or below which a level is solved directly; >= 4
+    bool w_cycle = true;      ///< W-cycle (true) or V-cycle (false)
+    double coarse_scale = 1.0;  ///< over-correction factor of the coarse-grid correction; (0, 3)
+};
+void validate(const LinearSolverOptions& o);
+
+/// Grid index of an unknown, used to aggregate it: component (0 = p or u, 1 = w), i, j.
+struct UnknownKey {
+    int component = 0, i = 0, j = 0;
+};
+
+struct SolveStats {
+    int iterations = 0;
+    double residual = 0;  ///< final ||r|| / ||b||
+    bool converged = false;
+};
+
+class LinearSolver {
+public:
+    /// `pattern`: the matrix's sparsity (values ignored); keys: one per unknown.
+    LinearSolver(const Csr& pattern, std::vector<UnknownKey> keys, LinearSolverOptions options);
+    ~LinearSolver();
+    LinearSolver(const LinearSolver&) = delete;
+    LinearSolver& operator=(const LinearSolver&) = delete;
+    /// Solve A x = b with x as initial guess. A must have the pattern given at construction.
+    SolveStats solve(const Csr& a, const std::vector<double>& b, std::vector<double>& x);
+    const LinearSolverOptions& options() const { return options_; }
+    int levels() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    LinearSolverOptions options_;
+};
+
+}  // namespace granvisc::axisym

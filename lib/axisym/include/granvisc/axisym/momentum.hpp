@@ -1,0 +1,64 @@
+// granvisc axisym: the momentum stage, with the complete viscous term implicit.
+//
+// Predictor of an incremental pressure-correction scheme, on the staggered faces:
+//   rho^{n+1} (u* - u^n)/dt + rho^{n+1} (u^n . grad) u^n = -grad p^n - rho^{n+1} g e_z + div(2 eta D(u*)).
+// The viscous term is the whole of div(2 eta D), including the cross terms du/dz + dw/dr and the
+// hoop term -2 eta u / r^2. It is discretised from the dissipation (per radian)
+//   Q(u) = sum_cells 2 eta (D_rr^2 + D_zz^2) V + sum_u-faces 2 eta (u/r)^2 V
+//        + sum_corners eta (du/dz + dw/dr)^2 V f,                        (2 eta D:D dV)
+// (f: the corner's share of its control area, properties.hpp corner_shear); the viscous matrix is
+// the Hessian of Q/2, a sum of rank-one terms w_e a_e a_e^T, hence symmetric positive semi-
+// definite by construction, and with the mass term rho V/dt positive definite. Conjugate
+// gradients (linear_solver.hpp) solve the coupled (u, w) system at once. The explicit
+// advection is first-order upwind in advective form (stable for sum of Courant numbers <= 1).
+// Gravity and grad p^n enter at the faces exactly as in the projection (balanced force), so a
+// fluid at rest in hydrostatic balance gets no force. Boundaries: see grid.hpp/properties.hpp.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "granvisc/axisym/grid.hpp"
+#include "granvisc/axisym/linear_solver.hpp"
+#include "granvisc/axisym/properties.hpp"
+#include "granvisc/axisym/sparse.hpp"
+
+namespace granvisc::axisym {
+
+/// (v . grad) v at the faces, first-order upwind (a_u on u-faces, a_w on w-faces) [m/s^2].
+void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w,
+                        std::vector<double>& a_u, std::vector<double>& a_w);
+
+class Momentum {
+public:
+    Momentum(const Grid& g, const LinearSolverOptions& options);
+    /// u, w: in u^n, out u*. p: p^n in cells. with_advection: include (u.grad)u.
+    SolveStats solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
+                     bool with_advection, std::vector<double>& u, std::vector<double>& w);
+    /// The viscous matrix alone (Hessian of Q/2) for the eta in pr: for tests.
+    const Csr& assemble(const Properties& pr, double dt, bool with_mass);
+    int unknowns() const { return a_.n; }
+    /// Unknown number of u-face k / w-face k (-1: a Dirichlet face).
+    const std::vector<int>& u_id() const { return uid_; }
+    const std::vector<int>& w_id() const { return wid_; }
+
+private:
+    struct Element {
+        std::int8_t n = 0;
+        std::int8_t kind = 0;       // 0: cell (2 eta V), 1: u-face hoop (2 eta V), 2: corner (eta V f)
+        std::uint32_t source = 0;   // cell, u-face or corner index
+        double volume = 0;          // V (times f for corners)
+        int id[4] = {0, 0, 0, 0};
+        double coef[4] = {0, 0, 0, 0};
+        std::int32_t pos[16] = {};
+    };
+    Grid g_;
+    std::vector<int> uid_, wid_;
+    std::vector<Element> elements_;
+    Csr a_;
+    std::unique_ptr<LinearSolver> solver_;
+    std::vector<double> rhs_, x_, adv_u_, adv_w_;
+};
+
+}  // namespace granvisc::axisym

@@ -1,0 +1,75 @@
+// granvisc axisym: deterministic parallel loops on both cores (OpenMP).
+//
+// OpenMP keeps one pool of threads alive, so the many short loops of a multigrid V-cycle pay
+// no thread start-up; it ships with g++. Results never depend on the number of threads:
+//   - parallel_for splits [0, n) statically; every index is written by exactly one thread;
+//   - reductions (dot products, maxima) are summed over a fixed number of chunks
+//     (kReductionChunks, independent of the thread count) and the chunk sums are added in
+//     order, so the same input gives bit-identical output on 1 or 2 threads.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace granvisc::axisym {
+
+inline constexpr int kReductionChunks = 16;
+/// Loops shorter than this run on one thread (the fork/join would cost more than it saves).
+inline constexpr std::ptrdiff_t kParallelThreshold = 4096;
+
+/// Set the number of threads used by the axisym module (<= 0: all cores). Returns it.
+int set_threads(int n);
+int threads();
+
+template <class F>
+void parallel_for(std::ptrdiff_t n, F&& f) {
+#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
+    for (std::ptrdiff_t k = 0; k < n; ++k) f(k);
+}
+
+/// Run f(chunk, begin, end) for a fixed partition of [0, n) into `chunks` contiguous ranges.
+template <class F>
+void parallel_chunks(std::ptrdiff_t n, int chunks, F&& f) {
+#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
+    for (int c = 0; c < chunks; ++c) {
+        const std::ptrdiff_t b = n * c / chunks, e = n * (c + 1) / chunks;
+        f(c, b, e);
+    }
+}
+
+/// Deterministic sum of g(k) over [0, n).
+template <class G>
+double parallel_sum(std::ptrdiff_t n, G&& g) {
+    std::array<double, kReductionChunks> part{};
+    parallel_chunks(n, kReductionChunks, [&](int c, std::ptrdiff_t b, std::ptrdiff_t e) {
+        double s = 0;
+        for (std::ptrdiff_t k = b; k < e; ++k) s += g(k);
+        part[c] = s;
+    });
+    double s = 0;
+    for (double v : part) s += v;
+    return s;
+}
+
+/// Deterministic maximum of g(k) over [0, n) (NaN propagates).
+template <class G>
+double parallel_max(std::ptrdiff_t n, G&& g, double init = 0.0) {
+    std::array<double, kReductionChunks> part;
+    part.fill(init);
+    parallel_chunks(n, kReductionChunks, [&](int c, std::ptrdiff_t b, std::ptrdiff_t e) {
+        double m = init;
+        for (std::ptrdiff_t k = b; k < e; ++k) {
+            const double v = g(k);
+            if (!(v <= m)) m = v;  // NaN wins
+        }
+        part[c] = m;
+    });
+    double m = init;
+    for (double v : part)
+        if (!(v <= m)) m = v;
+    return m;
+}
+
+}  // namespace granvisc::axisym

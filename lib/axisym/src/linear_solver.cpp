@@ -1,0 +1,298 @@
+// granvisc axisym: preconditioned conjugate gradients with aggregation multigrid (see
+// linear_solver.hpp for the method and its conventions).
+#include "granvisc/axisym/linear_solver.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+#include "granvisc/axisym/parallel.hpp"
+#include "granvisc/rheology/params.hpp"
+
+namespace granvisc::axisym {
+
+const char* to_string(Preconditioner p) {
+    switch (p) {
+        case Preconditioner::multigrid: return "multigrid";
+        case Preconditioner::jacobi: return "jacobi";
+        case Preconditioner::ldlt: return "ldlt";
+    }
+    return "unknown";
+}
+
+Preconditioner preconditioner_from_string(const std::string& name) {
+    if (name == "multigrid") return Preconditioner::multigrid;
+    if (name == "jacobi") return Preconditioner::jacobi;
+    if (name == "ldlt") return Preconditioner::ldlt;
+    throw std::invalid_argument("linear solver '" + name + "': expected one of multigrid, jacobi, ldlt");
+}
+
+void validate(const LinearSolverOptions& o) {
+    using rheology::detail::require;
+    require(o.rel_tol > 0 && o.rel_tol < 1, "rel_tol", o.rel_tol, "in (0, 1)");
+    require(o.abs_tol >= 0 && std::isfinite(o.abs_tol), "abs_tol", o.abs_tol, ">= 0");
+    require(o.max_iterations >= 1, "max_iterations", o.max_iterations, ">= 1");
+    require(o.smoothing_sweeps >= 1, "smoothing_sweeps", o.smoothing_sweeps, ">= 1");
+    require(o.coarse_size >= 4, "coarse_size", o.coarse_size, ">= 4");
+    require(o.coarse_scale > 0 && o.coarse_scale < 3, "coarse_scale", o.coarse_scale, "in (0, 3)");
+}
+
+namespace {
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+    return parallel_sum(static_cast<std::ptrdiff_t>(a.size()), [&](std::ptrdiff_t k) { return a[k] * b[k]; });
+}
+
+/// Number of Gauss-Seidel blocks of a level: fixed by its size only (determinism).
+int gs_blocks(int n) { return std::clamp(n / 2048, 1, 16); }
+
+struct Level {
+    Csr own;                     // coarse levels own their matrix; level 0 points to the caller's
+    const Csr* a = nullptr;
+    std::vector<int> agg;        // fine unknown -> coarse unknown (not on the coarsest level)
+    std::vector<std::int64_t> galerkin;  // fine entry -> coarse entry
+    std::vector<std::int64_t> child_ptr; // coarse unknown -> its fine unknowns (on the next level)
+    std::vector<int> child;
+    std::vector<double> r, xold, b, x, b2, x2;
+    int blocks = 1;
+};
+
+}  // namespace
+
+struct LinearSolver::Impl {
+    std::vector<Level> lv;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt_dense;
+    bool use_ldlt_dense = false;
+    // ldlt
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct;
+    bool analysed = false;
+    std::vector<double> r, z, p, q;
+
+    void build(const Csr& pattern, std::vector<UnknownKey> keys, const LinearSolverOptions& o);
+    void update(const Csr& a);
+    void smooth(Level& L, const double* b, double* x, bool forward);
+    void cycle(std::size_t l, const double* b, double* x, const LinearSolverOptions& o);
+};
+
+void LinearSolver::Impl::build(const Csr& pattern, std::vector<UnknownKey> keys, const LinearSolverOptions& o) {
+    lv.clear();
+    lv.emplace_back();
+    lv[0].a = &pattern;
+    for (;;) {
+        Level& f = lv.back();
+        const int n = f.a->n;
+        f.r.assign(n, 0.0);
+        f.xold.assign(n, 0.0);
+        f.b.assign(n, 0.0);
+        f.x.assign(n, 0.0);
+        f.b2.assign(n, 0.0);
+        f.x2.assign(n, 0.0);
+        f.blocks = gs_blocks(n);
+        if (n <= o.coarse_size) break;
+        std::map<std::tuple<int, int, int>, int> index;
+        for (const auto& k : keys) index.emplace(std::make_tuple(k.component, k.j / 2, k.i / 2), 0);
+        const int nc = static_cast<int>(index.size());
+        if (nc == n) break;  // no further coarsening possible
+        int next = 0;
+        std::vector<UnknownKey> ckeys(nc);
+        for (auto& [key, id] : index) {
+            id = next++;
+            ckeys[id] = {std::get<0>(key), std::get<2>(key), std::get<1>(key)};
+        }
+        f.agg.resize(n);
+        for (int i = 0; i < n; ++i) f.agg[i] = index[std::make_tuple(keys[i].component, keys[i].j / 2, keys[i].i / 2)];
+        PatternBuilder pb(nc);
+        const Csr& fa = *f.a;
+        for (int i = 0; i < n; ++i)
+            for (std::int64_t k = fa.ptr[i]; k < fa.ptr[i + 1]; ++k) pb.add(f.agg[i], f.agg[fa.col[k]]);
+        Level c;
+        c.own = pb.build();
+        f.galerkin.resize(fa.nnz());
+        for (int i = 0; i < n; ++i)
+            for (std::int64_t k = fa.ptr[i]; k < fa.ptr[i + 1]; ++k)
+                f.galerkin[k] = c.own.position(f.agg[i], f.agg[fa.col[k]]);
+        f.child_ptr.assign(nc + 1, 0);
+        for (int i = 0; i < n; ++i) ++f.child_ptr[f.agg[i] + 1];
+        for (int k = 0; k < nc; ++k) f.child_ptr[k + 1] += f.child_ptr[k];
+        f.child.resize(n);
+        std::vector<std::int64_t> fill(f.child_ptr.begin(), f.child_ptr.end() - 1);
+        for (int i = 0; i < n; ++i) f.child[fill[f.agg[i]]++] = i;
+        keys = std::move(ckeys);
+        lv.push_back(std::move(c));
+        lv.back().a = &lv.back().own;
+        // the vector may have reallocated: re-point the owned matrices
+        for (std::size_t l = 1; l < lv.size(); ++l) lv[l].a = &lv[l].own;
+    }
+}
+
+void LinearSolver::Impl::update(const Csr& a) {
+    lv[0].a = &a;
+    for (std::size_t l = 0; l + 1 < lv.size(); ++l) {
+        const Csr& fa = *lv[l].a;
+        Csr& ca = lv[l + 1].own;
+        ca.set_zero();
+        const auto& g = lv[l].galerkin;
+        for (std::int64_t k = 0; k < fa.nnz(); ++k) ca.val[g[k]] += fa.val[k];
+    }
+    const Csr& c = *lv.back().a;
+    Eigen::MatrixXd d = Eigen::MatrixXd::Zero(c.n, c.n);
+    for (int i = 0; i < c.n; ++i)
+        for (std::int64_t k = c.ptr[i]; k < c.ptr[i + 1]; ++k) d(i, c.col[k]) = c.val[k];
+    llt.compute(d);
+    use_ldlt_dense = llt.info() != Eigen::Success;
+    if (use_ldlt_dense) ldlt_dense.compute(d);
+}
+
+void LinearSolver::Impl::smooth(Level& L, const double* b, double* x, bool forward) {
+    const Csr& a = *L.a;
+    const int n = a.n;
+    std::copy(x, x + n, L.xold.begin());
+    const double* xo = L.xold.data();
+    parallel_chunks(n, L.blocks, [&](int, std::ptrdiff_t beg, std::ptrdiff_t end) {
+        auto row = [&](std::ptrdiff_t i) {
+            double s = b[i];
+            for (std::int64_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) {
+                const int j = a.col[k];
+                if (j == i) continue;
+                s -= a.val[k] * ((j >= beg && j < end) ? x[j] : xo[j]);
+            }
+            x[i] = s / a.val[a.diag[i]];
+        };
+        if (forward)
+            for (std::ptrdiff_t i = beg; i < end; ++i) row(i);
+        else
+            for (std::ptrdiff_t i = end - 1; i >= beg; --i) row(i);
+    });
+}
+
+void LinearSolver::Impl::cycle(std::size_t l, const double* b, double* x, const LinearSolverOptions& o) {
+    Level& L = lv[l];
+    const int n = L.a->n;
+    if (l + 1 == lv.size()) {
+        Eigen::Map<const Eigen::VectorXd> bb(b, n);
+        Eigen::Map<Eigen::VectorXd> xx(x, n);
+        xx = use_ldlt_dense ? Eigen::VectorXd(ldlt_dense.solve(bb)) : Eigen::VectorXd(llt.solve(bb));
+        return;
+    }
+    std::fill(x, x + n, 0.0);
+    for (int s = 0; s < o.smoothing_sweeps; ++s) smooth(L, b, x, true);
+    multiply(*L.a, x, L.r.data());
+    parallel_for(n, [&](std::ptrdiff_t i) { L.r[i] = b[i] - L.r[i]; });
+    Level& C = lv[l + 1];
+    const int nc = C.a->n;
+    parallel_for(nc, [&](std::ptrdiff_t k) {
+        double s = 0;
+        for (std::int64_t m = L.child_ptr[k]; m < L.child_ptr[k + 1]; ++m) s += L.r[L.child[m]];
+        C.b[k] = s;
+    });
+    cycle(l + 1, C.b.data(), C.x.data(), o);
+    if (o.w_cycle && l + 2 < lv.size()) {
+        multiply(*C.a, C.x.data(), C.b2.data());
+        parallel_for(nc, [&](std::ptrdiff_t k) { C.b2[k] = C.b[k] - C.b2[k]; });
+        cycle(l + 1, C.b2.data(), C.x2.data(), o);
+        parallel_for(nc, [&](std::ptrdiff_t k) { C.x[k] += C.x2[k]; });
+    }
+    const double sc = o.coarse_scale;
+    parallel_for(n, [&](std::ptrdiff_t i) { x[i] += sc * C.x[L.agg[i]]; });
+    for (int s = 0; s < o.smoothing_sweeps; ++s) smooth(L, b, x, false);
+}
+
+LinearSolver::LinearSolver(const Csr& pattern, std::vector<UnknownKey> keys, LinearSolverOptions options)
+    : impl_(std::make_unique<Impl>()), options_(options) {
+    validate(options_);
+    if (static_cast<int>(keys.size()) != pattern.n) throw std::logic_error("LinearSolver: one key per unknown");
+    if (options_.preconditioner == Preconditioner::multigrid) impl_->build(pattern, std::move(keys), options_);
+    impl_->r.assign(pattern.n, 0.0);
+    impl_->z.assign(pattern.n, 0.0);
+    impl_->p.assign(pattern.n, 0.0);
+    impl_->q.assign(pattern.n, 0.0);
+}
+
+LinearSolver::~LinearSolver() = default;
+
+int LinearSolver::levels() const { return static_cast<int>(impl_->lv.size()); }
+
+SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b, std::vector<double>& x) {
+    Impl& m = *impl_;
+    const LinearSolverOptions& o = options_;
+    SolveStats st;
+    const int n = a.n;
+    const double bn = std::sqrt(dot(b, b));
+    if (!(bn > 0)) {
+        std::fill(x.begin(), x.end(), 0.0);
+        st.converged = true;
+        return st;
+    }
+    if (o.preconditioner == Preconditioner::ldlt) {
+        Eigen::SparseMatrix<double> s(n, n);
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(a.nnz());
+        for (int i = 0; i < n; ++i)
+            for (std::int64_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) t.emplace_back(i, a.col[k], a.val[k]);
+        s.setFromTriplets(t.begin(), t.end());
+        if (!m.analysed) {
+            m.direct.analyzePattern(s);
+            m.analysed = true;
+        }
+        m.direct.factorize(s);
+        Eigen::Map<const Eigen::VectorXd> bb(b.data(), n);
+        Eigen::VectorXd xx = m.direct.solve(bb);
+        std::copy(xx.data(), xx.data() + n, x.begin());
+        multiply(a, x.data(), m.r.data());
+        for (int i = 0; i < n; ++i) m.r[i] = b[i] - m.r[i];
+        st.residual = std::sqrt(dot(m.r, m.r)) / bn;
+        st.converged = m.direct.info() == Eigen::Success && std::isfinite(st.residual);
+        st.iterations = 1;
+        return st;
+    }
+    if (o.preconditioner == Preconditioner::multigrid) m.update(a);
+    auto precondition = [&](const std::vector<double>& r, std::vector<double>& z) {
+        if (o.preconditioner == Preconditioner::multigrid)
+            m.cycle(0, r.data(), z.data(), o);
+        else
+            parallel_for(n, [&](std::ptrdiff_t i) { z[i] = r[i] / a.val[a.diag[i]]; });
+    };
+    multiply(a, x.data(), m.r.data());
+    parallel_for(n, [&](std::ptrdiff_t i) { m.r[i] = b[i] - m.r[i]; });
+    double rn = std::sqrt(dot(m.r, m.r));
+    st.residual = rn / bn;
+    if (rn <= o.rel_tol * bn || rn <= o.abs_tol) {
+        st.converged = true;
+        return st;
+    }
+    precondition(m.r, m.z);
+    m.p = m.z;
+    double rz = dot(m.r, m.z);
+    for (int it = 1; it <= o.max_iterations; ++it) {
+        multiply(a, m.p.data(), m.q.data());
+        const double pq = dot(m.p, m.q);
+        if (!(pq > 0) || !std::isfinite(pq)) break;  // not SPD or broken down
+        const double alpha = rz / pq;
+        parallel_for(n, [&](std::ptrdiff_t i) {
+            x[i] += alpha * m.p[i];
+            m.r[i] -= alpha * m.q[i];
+        });
+        rn = std::sqrt(dot(m.r, m.r));
+        st.iterations = it;
+        st.residual = rn / bn;
+        if (rn <= o.rel_tol * bn || rn <= o.abs_tol) {
+            st.converged = true;
+            return st;
+        }
+        if (!std::isfinite(rn)) break;
+        precondition(m.r, m.z);
+        const double rz_new = dot(m.r, m.z);
+        const double beta = rz_new / rz;
+        rz = rz_new;
+        parallel_for(n, [&](std::ptrdiff_t i) { m.p[i] = m.z[i] + beta * m.p[i]; });
+    }
+    return st;
+}
+
+}  // namespace granvisc::axisym

@@ -1,0 +1,196 @@
+// granvisc axisym: implicit momentum predictor (see momentum.hpp).
+#include "granvisc/axisym/momentum.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "granvisc/axisym/parallel.hpp"
+
+namespace granvisc::axisym {
+
+void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w,
+                        std::vector<double>& a_u, std::vector<double>& a_w) {
+    const int nr = g.nr, nz = g.nz;
+    const double ih = 1.0 / g.h;
+    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+        if (i == 0 || i == nr) { a_u[k] = 0; return; }
+        const double uc = u[k];
+        const double wv = 0.25 * (w[g.w(i - 1, j)] + w[g.w(i, j)] + w[g.w(i - 1, j + 1)] + w[g.w(i, j + 1)]);
+        const double dudr = uc > 0 ? (uc - u[g.u(i - 1, j)]) * ih : (u[g.u(i + 1, j)] - uc) * ih;
+        double dudz;
+        if (wv > 0) {
+            const double below = j > 0 ? u[g.u(i, j - 1)] : -uc;  // u = 0 on the base
+            dudz = (uc - below) * ih;
+        } else {
+            const double above = j < nz - 1 ? u[g.u(i, j + 1)] : -uc;  // u = 0 on the open top
+            dudz = (above - uc) * ih;
+        }
+        a_u[k] = uc * dudr + wv * dudz;
+    });
+    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
+        if (!g.w_free(j)) { a_w[k] = 0; return; }
+        const double wc = w[k];
+        const int jb = j > 0 ? j - 1 : 0, jt = j < nz ? j : nz - 1;
+        const double uv = 0.25 * (u[g.u(i, jb)] + u[g.u(i + 1, jb)] + u[g.u(i, jt)] + u[g.u(i + 1, jt)]);
+        double dwdr;
+        if (uv > 0) dwdr = i > 0 ? (wc - w[g.w(i - 1, j)]) * ih : 0.0;
+        else dwdr = ((i < nr - 1 ? w[g.w(i + 1, j)] : -wc) - wc) * ih;
+        double dwdz;
+        if (wc > 0) dwdz = (wc - (j > 0 ? w[g.w(i, j - 1)] : wc)) * ih;
+        else dwdz = ((j < nz ? w[g.w(i, j + 1)] : wc) - wc) * ih;
+        a_w[k] = uv * dwdr + wc * dwdz;
+    });
+}
+
+Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
+    const int nr = g.nr, nz = g.nz;
+    uid_.assign(g.u_size(), -1);
+    wid_.assign(g.w_size(), -1);
+    std::vector<UnknownKey> keys;
+    int n = 0;
+    for (int j = 0; j < nz; ++j)
+        for (int i = 1; i < nr; ++i) {
+            uid_[g.u(i, j)] = n++;
+            keys.push_back({0, i, j});
+        }
+    for (int j = 0; j <= nz; ++j)
+        for (int i = 0; i < nr; ++i)
+            if (g.w_free(j)) {
+                wid_[g.w(i, j)] = n++;
+                keys.push_back({1, i, j});
+            }
+    auto id_of = [&](const StencilTerm& t) { return t.component == 0 ? uid_[t.index] : wid_[t.index]; };
+    const double h = g.h, ih = 1.0 / h;
+    auto push = [&](Element e) {
+        int m = 0;  // drop Dirichlet terms
+        for (int a = 0; a < e.n; ++a)
+            if (e.id[a] >= 0) { e.id[m] = e.id[a]; e.coef[m] = e.coef[a]; ++m; }
+        e.n = static_cast<std::int8_t>(m);
+        if (m > 0) elements_.push_back(e);
+    };
+    for (int j = 0; j < nz; ++j)
+        for (int i = 0; i < nr; ++i) {
+            Element e;
+            e.kind = 0;
+            e.source = static_cast<std::uint32_t>(g.c(i, j));
+            e.volume = g.cell_volume(i);
+            e.n = 2;
+            e.id[0] = uid_[g.u(i + 1, j)]; e.coef[0] = ih;
+            e.id[1] = uid_[g.u(i, j)]; e.coef[1] = -ih;
+            push(e);
+            e.n = 2;
+            e.id[0] = wid_[g.w(i, j + 1)]; e.coef[0] = ih;
+            e.id[1] = wid_[g.w(i, j)]; e.coef[1] = -ih;
+            push(e);
+        }
+    for (int j = 0; j < nz; ++j)
+        for (int i = 1; i < nr; ++i) {
+            Element e;
+            e.kind = 1;
+            e.source = static_cast<std::uint32_t>(g.u(i, j));
+            e.volume = g.r_face(i) * h * h;
+            e.n = 1;
+            e.id[0] = uid_[g.u(i, j)];
+            e.coef[0] = 1.0 / g.r_face(i);
+            push(e);
+        }
+    for (int j = 0; j <= nz; ++j)
+        for (int i = 1; i <= nr; ++i) {
+            const CornerStencil s = corner_shear(g, i, j);
+            if (s.n == 0 || s.fraction == 0) continue;
+            Element e;
+            e.kind = 2;
+            e.source = static_cast<std::uint32_t>(corner_index(g, i, j));
+            e.volume = g.r_face(i) * h * h * s.fraction;
+            e.n = static_cast<std::int8_t>(s.n);
+            for (int a = 0; a < s.n; ++a) { e.id[a] = id_of(s.t[a]); e.coef[a] = s.t[a].coef; }
+            push(e);
+        }
+    PatternBuilder pb(n);
+    for (const auto& e : elements_)
+        for (int a = 0; a < e.n; ++a)
+            for (int b = 0; b < e.n; ++b) pb.add(e.id[a], e.id[b]);
+    a_ = pb.build();
+    for (auto& e : elements_)
+        for (int a = 0; a < e.n; ++a)
+            for (int b = 0; b < e.n; ++b) e.pos[a * e.n + b] = static_cast<std::int32_t>(a_.position(e.id[a], e.id[b]));
+    solver_ = std::make_unique<LinearSolver>(a_, std::move(keys), options);
+    rhs_.assign(n, 0.0);
+    x_.assign(n, 0.0);
+    adv_u_.assign(g.u_size(), 0.0);
+    adv_w_.assign(g.w_size(), 0.0);
+}
+
+const Csr& Momentum::assemble(const Properties& pr, double dt, bool with_mass) {
+    a_.set_zero();
+    for (const auto& e : elements_) {
+        double wgt;
+        switch (e.kind) {
+            case 0: wgt = 2.0 * pr.eta[e.source] * e.volume; break;
+            case 1: wgt = 2.0 * pr.eta_u[e.source] * e.volume; break;
+            default: wgt = pr.eta_corner[e.source] * e.volume; break;
+        }
+        for (int a = 0; a < e.n; ++a) {
+            const double wa = wgt * e.coef[a];
+            for (int b = 0; b < e.n; ++b) a_.val[e.pos[a * e.n + b]] += wa * e.coef[b];
+        }
+    }
+    if (with_mass) {
+        const Grid& g = g_;
+        for (std::size_t k = 0; k < uid_.size(); ++k)
+            if (uid_[k] >= 0) {
+                const int i = static_cast<int>(k % (g.nr + 1));
+                a_.val[a_.diag[uid_[k]]] += pr.rho_u[k] * g.r_face(i) * g.h * g.h / dt;
+            }
+        for (std::size_t k = 0; k < wid_.size(); ++k)
+            if (wid_[k] >= 0) {
+                const int i = static_cast<int>(k % g.nr), j = static_cast<int>(k / g.nr);
+                const double half = (j == 0 || j == g.nz) ? 0.5 : 1.0;
+                a_.val[a_.diag[wid_[k]]] += pr.rho_w[k] * g.cell_volume(i) * half / dt;
+            }
+    }
+    return a_;
+}
+
+SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
+                           bool with_advection, std::vector<double>& u, std::vector<double>& w) {
+    const Grid& g = g_;
+    const int nr = g.nr, nz = g.nz;
+    const double h = g.h, ih = 1.0 / h;
+    assemble(pr, dt, true);
+    if (with_advection) momentum_advection(g, u, w, adv_u_, adv_w_);
+    else { std::fill(adv_u_.begin(), adv_u_.end(), 0.0); std::fill(adv_w_.begin(), adv_w_.end(), 0.0); }
+    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
+        const int id = uid_[k];
+        if (id < 0) return;
+        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+        const double vol = g.r_face(i) * h * h;
+        const double dpdr = (p[g.c(i, j)] - p[g.c(i - 1, j)]) * ih;
+        rhs_[id] = vol * (pr.rho_u[k] * (u[k] / dt - adv_u_[k]) - dpdr);
+        x_[id] = u[k];
+    });
+    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
+        const int id = wid_[k];
+        if (id < 0) return;
+        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
+        double dpdz, half = 1.0;
+        if (j == nz) { dpdz = (0.0 - p[g.c(i, nz - 1)]) * 2.0 * ih; half = 0.5; }
+        else if (j == 0) { dpdz = (p[g.c(i, 0)] - 0.0) * 2.0 * ih; half = 0.5; }
+        else dpdz = (p[g.c(i, j)] - p[g.c(i, j - 1)]) * ih;
+        const double vol = g.cell_volume(i) * half;
+        rhs_[id] = vol * (pr.rho_w[k] * (w[k] / dt - adv_w_[k] - gravity) - dpdz);
+        x_[id] = w[k];
+    });
+    const SolveStats st = solver_->solve(a_, rhs_, x_);
+    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
+        u[k] = uid_[k] >= 0 ? x_[uid_[k]] : 0.0;
+    });
+    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
+        w[k] = wid_[k] >= 0 ? x_[wid_[k]] : 0.0;
+    });
+    return st;
+}
+
+}  // namespace granvisc::axisym

@@ -1,0 +1,131 @@
+// granvisc axisym: strain rate, density and viscosity of the mixture (see properties.hpp).
+#include "granvisc/axisym/properties.hpp"
+
+#include <cmath>
+
+#include "granvisc/axisym/parallel.hpp"
+
+namespace granvisc::axisym {
+
+void validate(const Materials& m) {
+    using rheology::detail::require;
+    rheology::validate(m.sand);
+    require(m.rho_air > 0 && std::isfinite(m.rho_air), "air.rho", m.rho_air, "> 0 kg/m^3");
+    require(m.nu_air > 0 && std::isfinite(m.nu_air), "air.nu", m.nu_air, "> 0 m^2/s");
+}
+
+CornerStencil corner_shear(const Grid& g, int i, int j) {
+    CornerStencil s;
+    const int nr = g.nr, nz = g.nz;
+    const double ih = 1.0 / g.h;
+    if (i == 0) {  // on the axis: u = 0 and dw/dr = 0 (symmetry); the r-weight is 0 anyway
+        s.fraction = 0;
+        return s;
+    }
+    if (j == 0 || j == nz) s.fraction *= 0.5;
+    if (i == nr) s.fraction *= 0.5;
+    // du/dz
+    if (i < nr) {
+        if (j == 0) {
+            s.t[s.n++] = {0, g.u(i, 0), 2.0 * ih};
+        } else if (j == nz) {
+            s.t[s.n++] = {0, g.u(i, nz - 1), -2.0 * ih};
+        } else {
+            s.t[s.n++] = {0, g.u(i, j), ih};
+            s.t[s.n++] = {0, g.u(i, j - 1), -ih};
+        }
+    }
+    // dw/dr
+    if (g.w_free(j)) {
+        if (i == nr) {
+            s.t[s.n++] = {1, g.w(nr - 1, j), -2.0 * ih};
+        } else {
+            s.t[s.n++] = {1, g.w(i, j), ih};
+            s.t[s.n++] = {1, g.w(i - 1, j), -ih};
+        }
+    }
+    return s;
+}
+
+void Properties::resize(const Grid& g) {
+    rho_u.assign(g.u_size(), 0.0);
+    rho_w.assign(g.w_size(), 0.0);
+    eta.assign(g.cells(), 0.0);
+    eta_sand.assign(g.cells(), 0.0);
+    eta_u.assign(g.u_size(), 0.0);
+    eta_corner.assign(static_cast<std::size_t>(g.nr + 1) * (g.nz + 1), 0.0);
+    gamma_corner.assign(eta_corner.size(), 0.0);
+    for (auto* v : {&d_rr, &d_zz, &d_tt, &d_rz}) v->assign(g.cells(), 0.0);
+}
+
+void compute_strain_rate(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, Properties& pr) {
+    const int nr = g.nr;
+    const std::ptrdiff_t nc = static_cast<std::ptrdiff_t>(pr.gamma_corner.size());
+    parallel_for(nc, [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+        const CornerStencil s = corner_shear(g, i, j);
+        double v = 0;
+        for (int m = 0; m < s.n; ++m) v += s.t[m].coef * (s.t[m].component == 0 ? u[s.t[m].index] : w[s.t[m].index]);
+        pr.gamma_corner[k] = v;
+    });
+    const double ih = 1.0 / g.h;
+    parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
+        const double ue = u[g.u(i + 1, j)], uw = u[g.u(i, j)];
+        pr.d_rr[k] = (ue - uw) * ih;
+        pr.d_zz[k] = (w[g.w(i, j + 1)] - w[g.w(i, j)]) * ih;
+        pr.d_tt[k] = 0.5 * (ue + uw) / g.r_centre(i);
+        pr.d_rz[k] = 0.125 * (pr.gamma_corner[corner_index(g, i, j)] + pr.gamma_corner[corner_index(g, i + 1, j)] +
+                              pr.gamma_corner[corner_index(g, i, j + 1)] + pr.gamma_corner[corner_index(g, i + 1, j + 1)]);
+    });
+}
+
+void compute_density(const Grid& g, const std::vector<double>& alpha, const Materials& m, Properties& pr) {
+    const int nr = g.nr, nz = g.nz;
+    const double rs = m.sand.rho, ra = m.rho_air;
+    auto rho = [&](double a) { return a * rs + (1.0 - a) * ra; };
+    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+        const double al = alpha[g.c(i > 0 ? i - 1 : 0, j)], ar = alpha[g.c(i < nr ? i : nr - 1, j)];
+        pr.rho_u[k] = rho(0.5 * (al + ar));
+    });
+    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
+        const double ab = alpha[g.c(i, j > 0 ? j - 1 : 0)], at = alpha[g.c(i, j < nz ? j : nz - 1)];
+        pr.rho_w[k] = rho(0.5 * (ab + at));
+    });
+}
+
+void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const std::vector<double>& p,
+                       const Materials& m, Properties& pr) {
+    const int nr = g.nr, nz = g.nz;
+    const double eta_air = m.air_viscous_stress ? m.rho_air * m.nu_air : 0.0;
+    const double rs = m.sand.rho;
+    parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+        const double a = alpha[k];
+        double es = 0;
+        if (a > 0) es = rs * rheology::kinematic_viscosity(m.sand, cell_strain_rate(pr, k), p[k]);
+        pr.eta_sand[k] = es;
+        pr.eta[k] = a * es + (1.0 - a) * eta_air;
+    });
+    parallel_for(static_cast<std::ptrdiff_t>(pr.eta_corner.size()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+        double s = 0;
+        int n = 0;
+        for (int dj = -1; dj <= 0; ++dj)
+            for (int di = -1; di <= 0; ++di) {
+                const int ci = i + di, cj = j + dj;
+                if (ci < 0 || ci >= nr || cj < 0 || cj >= nz) continue;
+                s += pr.eta[g.c(ci, cj)];
+                ++n;
+            }
+        pr.eta_corner[k] = s / n;
+    });
+    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+        if (i == 0 || i == nr) { pr.eta_u[k] = 0; return; }
+        pr.eta_u[k] = 0.5 * (pr.eta[g.c(i - 1, j)] + pr.eta[g.c(i, j)]);
+    });
+}
+
+}  // namespace granvisc::axisym

@@ -1,0 +1,146 @@
+// granvisc axisym: the time step as named stages (see solver.hpp).
+#include "granvisc/axisym/solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "granvisc/axisym/parallel.hpp"
+
+namespace granvisc::axisym {
+
+namespace {
+double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void validate(const SolverOptions& o) {
+    using rheology::detail::require;
+    require(o.max_courant > 0 && o.max_courant <= 5, "max_courant", o.max_courant, "in (0, 5]");
+    require(o.max_dt > 0 && std::isfinite(o.max_dt), "max_dt", o.max_dt, "> 0 s");
+    require(o.dt_growth >= 1 && std::isfinite(o.dt_growth), "dt_growth", o.dt_growth, ">= 1");
+    require(o.max_sweep_courant > 0 && o.max_sweep_courant <= 0.5, "max_sweep_courant", o.max_sweep_courant, "in (0, 0.5]");
+    require(o.blowup_courant > o.max_courant, "blowup_courant", o.blowup_courant, "> max_courant");
+    require(o.gravity >= 0 && std::isfinite(o.gravity), "gravity", o.gravity, ">= 0 m/s^2");
+    validate(o.momentum_solver);
+    validate(o.pressure_solver);
+}
+
+Simulation::Simulation(const Grid& g, const Materials& m, const SolverOptions& o, std::vector<double> alpha0)
+    : g_(g), m_(m), o_(o), alpha_(std::move(alpha0)), mom_(g, o.momentum_solver), proj_(g, o.pressure_solver) {
+    validate(m_);
+    validate(o_);
+    if (alpha_.size() != g.cells()) throw std::invalid_argument("alpha: one value per cell expected");
+    u_.assign(g.u_size(), 0.0);
+    w_.assign(g.w_size(), 0.0);
+    p_.assign(g.cells(), 0.0);
+    pr_.resize(g);
+}
+
+void Simulation::initialise() {
+    compute_density(g_, alpha_, m_, pr_);
+    proj_.hydrostatic(pr_, o_.gravity, p_);
+    refresh_properties();
+}
+
+void Simulation::refresh_properties() {
+    compute_strain_rate(g_, u_, w_, pr_);
+    compute_viscosity(g_, alpha_, p_, m_, pr_);
+}
+
+void Simulation::advect_interface(double dt, VofStats& stats) {
+    advect_volume_fraction(g_, alpha_, u_, w_, dt, steps_ % 2 == 0, o_.max_sweep_courant, stats);
+}
+
+void Simulation::update_properties() {
+    compute_density(g_, alpha_, m_, pr_);
+    compute_strain_rate(g_, u_, w_, pr_);
+    compute_viscosity(g_, alpha_, p_, m_, pr_);
+}
+
+SolveStats Simulation::momentum(double dt) {
+    return mom_.solve(pr_, p_, o_.gravity, dt, o_.momentum_advection, u_, w_);
+}
+
+SolveStats Simulation::projection(double dt) { return proj_.project(pr_, dt, u_, w_, p_); }
+
+double Simulation::courant_rate() const {
+    const Grid& g = g_;
+    return parallel_max(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % g.nr), j = static_cast<int>(k / g.nr);
+        return (std::fmax(std::fabs(u_[g.u(i, j)]), std::fabs(u_[g.u(i + 1, j)])) +
+                std::fmax(std::fabs(w_[g.w(i, j)]), std::fabs(w_[g.w(i, j + 1)]))) / g.h;
+    });
+}
+
+void Simulation::diagnostics(StepReport& rep) const {
+    rep.courant = rep.dt * courant_rate();
+    rep.max_divergence = proj_.max_divergence(u_, w_);
+    auto finite = [](const std::vector<double>& v) {
+        return parallel_max(static_cast<std::ptrdiff_t>(v.size()), [&](std::ptrdiff_t k) { return std::isfinite(v[k]) ? 0.0 : 1.0; }) == 0.0;
+    };
+    rep.finite = finite(u_) && finite(w_) && finite(p_) && finite(alpha_) && std::isfinite(rep.courant);
+}
+
+StepReport Simulation::step(double dt) {
+    StepReport rep;
+    rep.dt = dt;
+    double t0 = now();
+    advect_interface(dt, rep.vof);
+    double t1 = now();
+    times_.interface += t1 - t0;
+    update_properties();
+    t0 = now();
+    times_.properties += t0 - t1;
+    rep.momentum = momentum(dt);
+    t1 = now();
+    times_.momentum += t1 - t0;
+    rep.pressure = projection(dt);
+    t0 = now();
+    times_.projection += t0 - t1;
+    t_ += dt;
+    ++steps_;
+    rep.t = t_;
+    diagnostics(rep);
+    times_.diagnostics += now() - t0;
+    return rep;
+}
+
+double Simulation::stable_dt(double dt_prev) const {
+    const double rate = courant_rate();
+    double dt = o_.max_dt;
+    if (rate > 0) dt = std::fmin(dt, o_.max_courant / rate);
+    if (dt_prev > 0) dt = std::fmin(dt, o_.dt_growth * dt_prev);
+    return dt;
+}
+
+std::string Simulation::dt_limit(double dt_prev) const {
+    const double rate = courant_rate();
+    const double dc = rate > 0 ? o_.max_courant / rate : INFINITY;
+    const double dg = dt_prev > 0 ? o_.dt_growth * dt_prev : INFINITY;
+    if (o_.max_dt <= dc && o_.max_dt <= dg) return "max_dt";
+    return dc <= dg ? "courant" : "growth";
+}
+
+double Simulation::sand_volume() const {
+    const Grid& g = g_;
+    return 2.0 * M_PI * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+        return alpha_[k] * g.cell_volume(static_cast<int>(k % g.nr));
+    });
+}
+
+void Simulation::set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w,
+                           std::vector<double> p, double t) {
+    if (alpha.size() != g_.cells() || u.size() != g_.u_size() || w.size() != g_.w_size() || p.size() != g_.cells())
+        throw std::invalid_argument("set_state: field sizes do not match the grid");
+    alpha_ = std::move(alpha);
+    u_ = std::move(u);
+    w_ = std::move(w);
+    p_ = std::move(p);
+    t_ = t;
+    compute_density(g_, alpha_, m_, pr_);
+    refresh_properties();
+}
+
+}  // namespace granvisc::axisym

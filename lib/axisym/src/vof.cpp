@@ -1,0 +1,172 @@
+// granvisc axisym: PLIC volume-of-fluid advection (see vof.hpp).
+#include "granvisc/axisym/vof.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "granvisc/axisym/parallel.hpp"
+
+namespace granvisc::axisym {
+
+double line_area(double nx, double ny, double a) {
+    if (nx < 0) { a -= nx; nx = -nx; }
+    if (ny < 0) { a -= ny; ny = -ny; }
+    const double s = nx + ny;
+    if (!(s > 0)) return a >= 0 ? 1.0 : 0.0;
+    nx /= s; ny /= s; a /= s;
+    if (a <= 0) return 0.0;
+    if (a >= 1) return 1.0;
+    double area;
+    if (nx < 1e-10) area = a / ny;
+    else if (ny < 1e-10) area = a / nx;
+    else {
+        double v = a * a;
+        const double ax = a - nx, ay = a - ny;
+        if (ax > 0) v -= ax * ax;
+        if (ay > 0) v -= ay * ay;
+        area = v / (2.0 * nx * ny);
+    }
+    return std::clamp(area, 0.0, 1.0);
+}
+
+double line_constant(double nx, double ny, double c) {
+    double n1 = std::fabs(nx), n2 = std::fabs(ny);
+    const double s = n1 + n2;
+    c = std::clamp(c, 0.0, 1.0);
+    if (!(s > 0)) return c;  // no interface direction: unused
+    if (n1 > n2) std::swap(n1, n2);
+    double a;
+    const double v1 = n1 / 2.0;
+    if (c <= v1 / n2) a = std::sqrt(2.0 * c * n1 * n2);
+    else if (c <= 1.0 - v1 / n2) a = c * n2 + v1;
+    else a = n1 + n2 - std::sqrt(2.0 * n1 * n2 * (1.0 - c));
+    if (nx < 0) a += nx;
+    if (ny < 0) a += ny;
+    return a;
+}
+
+namespace {
+
+/// Youngs gradient (sum of |components|, in fraction per cell) below which a cell has no interface.
+constexpr double kNoInterface = 1e-9;
+
+/// Sand fraction in the strip [x0, x0 + s] (along the sweep direction) of a cell with
+/// interface normal (nd, nt) (d: sweep direction, t: transverse) and line constant a.
+double strip_fraction(double alpha, double nd, double nt, double a, double x0, double s) {
+    if (alpha <= 0.0) return 0.0;
+    if (alpha >= 1.0) return 1.0;
+    if (nd == 0.0 && nt == 0.0) return alpha;
+    return line_area(nd * s, nt, a - nd * x0);
+}
+
+/// One sweep in direction dir (0: r, 1: z) with Courant-safe dt.
+void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>& vel, double dt, int dir,
+           const std::vector<double>& alpha_c, std::vector<double>& nrm_r, std::vector<double>& nrm_z,
+           std::vector<double>& line, std::vector<double>& flux) {
+    const int nr = g.nr, nz = g.nz;
+    const double h = g.h;
+    auto a_at = [&](int i, int j) {
+        i = std::clamp(i, 0, nr - 1);  // mirror at the axis, zero gradient elsewhere
+        j = std::clamp(j, 0, nz - 1);
+        return alpha[g.c(i, j)];
+    };
+    // reconstruction (Youngs normal, pointing out of the sand, and line constant)
+    parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
+        const double c = alpha[k];
+        if (c <= 0.0 || c >= 1.0) {
+            nrm_r[k] = nrm_z[k] = 0.0;
+            line[k] = 0.0;
+            return;
+        }
+        const double gr = (a_at(i + 1, j + 1) + 2 * a_at(i + 1, j) + a_at(i + 1, j - 1)) -
+                          (a_at(i - 1, j + 1) + 2 * a_at(i - 1, j) + a_at(i - 1, j - 1));
+        const double gz = (a_at(i + 1, j + 1) + 2 * a_at(i, j + 1) + a_at(i - 1, j + 1)) -
+                          (a_at(i + 1, j - 1) + 2 * a_at(i, j - 1) + a_at(i - 1, j - 1));
+        double nx = -gr, ny = -gz;
+        const double s = std::fabs(nx) + std::fabs(ny);
+        // a gradient at round-off level is no interface (a uniform mixture): the strip then
+        // carries the cell's own fraction, instead of a line of arbitrary direction
+        if (s > kNoInterface) { nx /= s; ny /= s; } else { nx = ny = 0.0; }
+        nrm_r[k] = nx;
+        nrm_z[k] = ny;
+        line[k] = line_constant(nx, ny, c);
+    });
+    // face fluxes F_f / (h^2) (sand volume per radian, divided by h^2)
+    if (dir == 0) {
+        parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
+            const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+            const double v = vel[k];
+            if (i == 0 || i == nr || v == 0.0) { flux[k] = 0.0; return; }
+            const double s = std::fabs(v) * dt / h;
+            const std::size_t up = v > 0 ? g.c(i - 1, j) : g.c(i, j);
+            const double x0 = v > 0 ? 1.0 - s : 0.0;
+            const double f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], x0, s);
+            flux[k] = g.r_face(i) / h * v * dt / h * f;  // (A u dt f) / h^2 with A = r h
+        });
+    } else {
+        parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
+            const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
+            const double v = vel[k];
+            if (v == 0.0 || (j == 0 && !g.w_free(0))) { flux[k] = 0.0; return; }
+            const double s = std::fabs(v) * dt / h;
+            double f;
+            if ((j == 0 && v > 0) || (j == nz && v < 0)) {
+                f = alpha[g.c(i, j == 0 ? 0 : nz - 1)];  // inflow: zero-gradient alpha
+            } else {
+                const std::size_t up = v > 0 ? g.c(i, j - 1) : g.c(i, j);
+                const double x0 = v > 0 ? 1.0 - s : 0.0;
+                // sweep direction z: swap the roles of the normal components (same line constant)
+                f = strip_fraction(alpha[up], nrm_z[up], nrm_r[up], line[up], x0, s);
+            }
+            flux[k] = g.r_centre(i) / h * v * dt / h * f;
+        });
+    }
+    parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
+        const double vol = g.r_centre(i) / h;  // V / h^3
+        double net, div;
+        if (dir == 0) {
+            net = flux[g.u(i + 1, j)] - flux[g.u(i, j)];
+            div = (g.r_face(i + 1) * vel[g.u(i + 1, j)] - g.r_face(i) * vel[g.u(i, j)]) / (h * h) * dt;
+        } else {
+            net = flux[g.w(i, j + 1)] - flux[g.w(i, j)];
+            div = g.r_centre(i) * (vel[g.w(i, j + 1)] - vel[g.w(i, j)]) / (h * h) * dt;
+        }
+        alpha[k] = alpha[k] + (-net + alpha_c[k] * div) / vol;
+    });
+}
+
+}  // namespace
+
+void advect_volume_fraction(const Grid& g, std::vector<double>& alpha, const std::vector<double>& u,
+                            const std::vector<double>& w, double dt, bool r_first, double max_sweep_courant,
+                            VofStats& stats) {
+    const double umax = parallel_max(static_cast<std::ptrdiff_t>(u.size()), [&](std::ptrdiff_t k) { return std::fabs(u[k]); });
+    const double wmax = parallel_max(static_cast<std::ptrdiff_t>(w.size()), [&](std::ptrdiff_t k) { return std::fabs(w[k]); });
+    const double co = std::max(umax, wmax) * dt / g.h;
+    const int n = std::max(1, static_cast<int>(std::ceil(co / max_sweep_courant)));
+    stats.substeps = n;
+    stats.max_sweep_courant = co / n;
+    const double sdt = dt / n;
+    std::vector<double> alpha_c(alpha.size()), nr_(alpha.size()), nz_(alpha.size()), line(alpha.size());
+    std::vector<double> fu(u.size()), fw(w.size());
+    double clipped = 0;
+    for (int s = 0; s < n; ++s) {
+        for (std::size_t k = 0; k < alpha.size(); ++k) alpha_c[k] = alpha[k] > 0.5 ? 1.0 : 0.0;
+        const bool rf = (s % 2 == 0) ? r_first : !r_first;
+        for (int pass = 0; pass < 2; ++pass) {
+            const int dir = (pass == 0) == rf ? 0 : 1;
+            if (dir == 0) sweep(g, alpha, u, sdt, 0, alpha_c, nr_, nz_, line, fu);
+            else sweep(g, alpha, w, sdt, 1, alpha_c, nr_, nz_, line, fw);
+        }
+        for (double& a : alpha) {
+            const double c = std::clamp(a, 0.0, 1.0);
+            clipped = std::max(clipped, std::fabs(a - c));
+            a = c;
+        }
+    }
+    stats.clipped = clipped;
+}
+
+}  // namespace granvisc::axisym
