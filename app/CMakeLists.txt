@@ -2,9 +2,10 @@
 add_executable(granvisc
   main.cpp
   cli_common.cpp
-
+  element.cpp
+  element_figure.cpp
 )
 target_link_libraries(granvisc PRIVATE
-  granvisc::rheology granvisc::plot granvisc::io
+  granvisc::rheology granvisc::element granvisc::plot granvisc::io
   CLI11::CLI11 nlohmann_json::nlohmann_json granvisc::warnings)
 target_compile_definitions(granvisc PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
         "Run 'granvisc <subcommand> --help' for the options of each.");
 
     // One line per subcommand; each file's setup_<name> declares its flags and its callback.
+    granvisc::app::setup_element(app);
 
 
     try {

@@ -6,6 +6,6 @@
 
 namespace granvisc::app {
 
-
+void setup_element(CLI::App& app);
 
 }  // namespace granvisc::app

@@ -3,5 +3,11 @@
 include(Catch)
 add_library(granvisc_catch_main STATIC catch_main.cpp)
 target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2)
+
+add_subdirectory(rheology)
+add_subdirectory(cli)
 add_subdirectory(axisym)
+add_subdirectory(solver1d)
+
+
 add_subdirectory(foam)

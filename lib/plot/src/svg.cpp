@@ -172,6 +172,10 @@ std::string to_svg(const Figure& f) {
               << "<text x=\"" << lx + 30 << "\" y=\"" << ly + 4 << "\">" << esc(s.label) << "</text>\n";
         }
     }
+    for (const auto& l : f.labels)
+        if (std::isfinite(l.x) && std::isfinite(l.y))
+            o << "<text x=\"" << num(sx(l.x)) << "\" y=\"" << num(sy(l.y)) << "\" text-anchor=\"" << esc(l.anchor)
+              << "\" fill=\"#333\">" << esc(l.text) << "</text>\n";
     o << "</svg>\n";
     return o.str();
 }

@@ -29,8 +29,16 @@ struct Axis {
     std::optional<double> min, max;  ///< default: from the data
 };
 
+/// A text placed at data coordinates.
+struct Label {
+    double x = 0, y = 0;
+    std::string text;
+    std::string anchor = "middle";  ///< SVG text-anchor: start, middle, end
+};
+
 struct Figure {
     std::string title;
+    std::vector<Label> labels;
     Axis x, y;
     std::vector<Series> series;
     std::vector<std::string> notes;  ///< lines of small text under the title

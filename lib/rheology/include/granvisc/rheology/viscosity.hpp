@@ -63,20 +63,20 @@ inline YieldViscosity yield_viscosity(const ViscosityParams& prm, const Sym3& d,
         out.inv.at_rest = !(out.inv.norm > 0.0);
     }
     const double r = out.inv.norm;
-    if (out.inv.at_rest || r <= prm.strain_rate_floor) {
-        out.at_rest = true;
-        out.eta = std::numeric_limits<double>::infinity();
-        return out;
-    }
+    out.at_rest = out.inv.at_rest || r <= prm.strain_rate_floor;
     if (prm.surface == Surface::von_mises) {
-        out.eta = prm.tau_y / (2.0 * r);
+        out.eta = out.at_rest ? std::numeric_limits<double>::infinity() : prm.tau_y / (2.0 * r);
         out.radius = out.pressure > 0 ? prm.tau_y / out.pressure : 0.0;
         return out;
     }
     if (needs_inertial_number(prm.friction))
-        out.inertial_number = inertial_number(r, out.pressure, prm.friction);
-    if (!(out.pressure > 0.0)) return out;  // no pressure, no friction: eta = 0
+        out.inertial_number = out.at_rest ? 0.0 : inertial_number(r, out.pressure, prm.friction);
+    if (!(out.pressure > 0.0) && !out.at_rest) return out;  // no pressure, no friction: eta = 0
     out.mu = friction_coefficient(prm.friction, out.inertial_number);
+    if (out.at_rest) {  // the yield radius is undefined without a direction; eta -> +inf
+        out.eta = std::numeric_limits<double>::infinity();
+        return out;
+    }
     out.radius = deviatoric_radius(prm.surface, out.mu, out.inv, prm.mn_calibration);
     out.eta = out.pressure * out.radius / (2.0 * r);
     return out;

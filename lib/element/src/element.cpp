@@ -1,0 +1,202 @@
+#include "granvisc/element/element.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace granvisc::element {
+
+using namespace granvisc::rheology;
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::string num(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
+
+Surface surface_of(Model m) {
+    switch (m) {
+        case Model::vm: return Surface::von_mises;
+        case Model::mc: return Surface::mohr_coulomb;
+        case Model::mn: return Surface::matsuoka_nakai;
+        default: return Surface::drucker_prager;
+    }
+}
+
+/// Angle between the deviator of the associated flow direction and D, sign of lambda chosen so
+/// that the angle is at most 90 deg (dissipative flow).
+double flow_rule_angle(const Sym3& n, const Sym3& d) {
+    const double a = deviatoric_angle(n, d);
+    return a > pi / 2 ? pi - a : a;
+}
+}  // namespace
+
+Model model_from_name(const std::string& s) {
+    if (s == "vm") return Model::vm;
+    if (s == "dp") return Model::dp;
+    if (s == "mc") return Model::mc;
+    if (s == "mn") return Model::mn;
+    if (s == "barodesy") return Model::barodesy;
+    throw std::invalid_argument("model '" + s + "': expected one of vm, dp, mc, mn, barodesy");
+}
+
+const char* name(Model m) {
+    switch (m) {
+        case Model::vm: return "vm";
+        case Model::dp: return "dp";
+        case Model::mc: return "mc";
+        case Model::mn: return "mn";
+        case Model::barodesy: return "barodesy";
+    }
+    return "?";
+}
+
+const char* long_name(Model m) {
+    return m == Model::barodesy ? "Barodesy" : rheology::long_name(surface_of(m));
+}
+
+void Setup::validate() const {
+    if (!(std::isfinite(p) && p >= 0))
+        throw std::invalid_argument("p = " + num(p) + " Pa: expected a finite pressure >= 0");
+    if (models.empty()) throw std::invalid_argument("models: expected at least one of vm, dp, mc, mn, barodesy");
+    rheology::ViscosityParams v = viscosity;
+    v.surface = Surface::drucker_prager;  // tau_y is checked below
+    rheology::validate(v);
+    if (!std::isfinite(tau_y)) throw std::invalid_argument("tau_y = " + num(tau_y) + " Pa: expected a finite yield stress");
+}
+
+std::vector<Sym3> table1_tensors() {
+    const double s = 1.0 / sqrt3;
+    return {Sym3::diagonal(-2 * s, s, s), Sym3::diagonal(-1, 0, 1), Sym3::diagonal(2 * s, -s, -s)};
+}
+
+Sym3 unit_strain_rate(double theta) {
+    // Principal values of a unit-norm deviator: d2 = -(2/sqrt3) sin(theta), d1 - d3 = 2 cos(theta).
+    const double d2 = -2.0 / sqrt3 * std::sin(theta), c = std::cos(theta);
+    return Sym3::diagonal(0.5 * (-d2 + 2 * c), d2, 0.5 * (-d2 - 2 * c));
+}
+
+Report evaluate(const double l[3][3], const Setup& setup) {
+    Report rep;
+    const Sym3 sym{l[0][0], l[1][1], l[2][2], 0.5 * (l[0][1] + l[1][0]), 0.5 * (l[0][2] + l[2][0]),
+                   0.5 * (l[1][2] + l[2][1])};
+    const Sym3 skew_as_sym{0, 0, 0, 0.5 * (l[0][1] - l[1][0]), 0.5 * (l[0][2] - l[2][0]), 0.5 * (l[1][2] - l[2][1])};
+    // ||W|| (eq. 8) of the skew part W: tr(W^2) = -2 (w01^2 + w02^2 + w12^2), so ||W||^2 = sum w^2.
+    const double skew = std::sqrt(skew_as_sym.xy * skew_as_sym.xy + skew_as_sym.xz * skew_as_sym.xz +
+                                  skew_as_sym.yz * skew_as_sym.yz);
+    rep = evaluate(sym, setup);
+    rep.tensor.skew_norm = skew;
+    if (skew > 0) {
+        rep.warnings.insert(rep.warnings.begin(),
+                            "the tensor is not symmetric: its symmetric part is used (skew part of norm " + num(skew) +
+                                " 1/s removed)");
+    }
+    return rep;
+}
+
+Report evaluate(const Sym3& d_in, const Setup& setup) {
+    setup.validate();
+    if (!all_finite(d_in)) throw std::invalid_argument("strain rate: expected finite components");
+    Report rep;
+    rep.p = setup.p;
+    rep.phi = setup.viscosity.friction.phi;
+    const double tr = trace(d_in);
+    const Sym3 d = deviator(d_in);
+    TensorInfo& ti = rep.tensor;
+    ti.d = d;
+    ti.trace_removed = tr;
+    if (tr != 0.0)
+        rep.warnings.push_back("the tensor has trace " + num(tr) +
+                               " 1/s: projected onto its deviator (incompressible flow, tr D = 0)");
+    const DeviatoricInvariants inv = deviatoric_invariants(d);
+    ti.norm = inv.norm;
+    ti.i1 = trace(d);
+    ti.i2 = invariant2(d);
+    ti.i3 = invariant3(d);
+    ti.theta = inv.theta;
+    ti.type = deformation_type(inv);
+    rep.at_rest = inv.at_rest || inv.norm <= setup.viscosity.strain_rate_floor;
+    if (rep.at_rest)
+        rep.warnings.push_back("||D|| = " + num(inv.norm) + " 1/s is at or below the strain-rate floor " +
+                               num(setup.viscosity.strain_rate_floor) +
+                               " 1/s: at rest, nu = nu_max and the stress is hydrostatic");
+
+    const double p = setup.p;
+    const double mu_dp = [&] {
+        ViscosityParams v = setup.viscosity;
+        v.surface = Surface::drucker_prager;
+        return yield_viscosity(v, d, p).radius;
+    }();
+    const double t_paper_dp = std::sqrt(mu_dp * mu_dp + 1.0 / 6.0);
+
+    for (Model m : setup.models) {
+        ModelResult r;
+        r.model = m;
+        r.non_alignment = nan;
+        if (m == Model::barodesy) {
+            const double mu = sin(setup.viscosity.friction.phi);
+            const double k = matsuoka_nakai_k(mu, setup.viscosity.mn_calibration);
+            r.mu = mu;
+            r.t = barodesy_stress(d, p, k);
+            r.eta = nan;
+            r.eta_normd_over_p = nan;
+            r.nu = nan;
+            r.yield_residual = nan;
+            r.mn_residual = p > 0 && !rep.at_rest ? yield_residual(Surface::matsuoka_nakai, r.t, mu, 0.0, setup.viscosity.mn_calibration) : nan;
+            r.non_alignment = rep.at_rest ? nan : deviatoric_angle(r.t, d);
+        } else {
+            ViscosityParams v = setup.viscosity;
+            v.surface = surface_of(m);
+            v.tau_y = setup.tau_y >= 0 ? setup.tau_y : std::sin(v.friction.phi) * p;
+            if (m == Model::vm && !(v.tau_y > 0))
+                throw std::invalid_argument("tau_y = " + num(v.tau_y) + " Pa: von Mises needs a yield stress > 0 (p > 0 or --tau-y)");
+            const YieldViscosity yv = yield_viscosity(v, d, p);
+            r.mu = yv.mu;
+            r.eta = yv.eta;
+            r.eta_normd_over_p = rep.at_rest || !(p > 0) ? nan : yv.eta * inv.norm / p;
+            r.t = aligned_stress(yv.eta, d, p);
+            r.nu = capped_kinematic_viscosity(v, yv.eta);
+            r.nu_clipped = !(yv.eta / v.rho >= v.nu_min && yv.eta / v.rho <= v.nu_max);
+            r.yield_residual = p > 0 ? yield_residual(v.surface, r.t, m == Model::vm ? 0.0 : yv.mu, v.tau_y, v.mn_calibration) : nan;
+            if (!rep.at_rest && p > 0) {
+                if (m == Model::mn) r.non_alignment = flow_rule_angle(matsuoka_nakai_normal(r.t), d);
+                if (m == Model::dp) r.non_alignment = flow_rule_angle(drucker_prager_normal(r.t, yv.mu), d);
+            }
+        }
+        const Sym3 tdev = deviator(r.t);
+        const double tdev_norm = scaled_norm(tdev);
+        if (p > 0) {
+            r.tdev_norm_over_p = tdev_norm / p;
+            r.tdev_relative_to_dp = r.tdev_norm_over_p / mu_dp;
+            r.t_norm_over_p = scaled_norm(r.t) / p;
+            r.t_paper_over_p = scaled_norm(tdev - (p / 3.0) * Sym3::identity()) / p;
+            r.t_paper_relative_to_dp = r.t_paper_over_p / t_paper_dp;
+        } else {
+            r.tdev_norm_over_p = r.tdev_relative_to_dp = r.t_norm_over_p = r.t_paper_over_p = r.t_paper_relative_to_dp = nan;
+        }
+        rep.results.push_back(r);
+    }
+    return rep;
+}
+
+std::vector<SweepPoint> lode_sweep(int n, const Setup& setup) {
+    if (n < 2 || n > 1000000) throw std::invalid_argument("lode sweep N = " + std::to_string(n) + ": expected 2 ... 1000000");
+    std::vector<SweepPoint> out;
+    Setup s = setup;
+    if (!(s.p > 0)) s.p = 1.0;
+    for (int i = 0; i < n; ++i) {
+        SweepPoint pt;
+        pt.theta = -pi / 6 + (pi / 3) * i / (n - 1);
+        const Report r = evaluate(unit_strain_rate(pt.theta), s);
+        for (const auto& m : r.results) pt.radius.push_back(m.tdev_norm_over_p);
+        out.push_back(pt);
+    }
+    return out;
+}
+
+}  // namespace granvisc::element

@@ -1,0 +1,51 @@
+// Run the granvisc executable as a user would: capture stdout, stderr and the exit code.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace granvisc::test {
+
+struct CliResult {
+    int code = -1;
+    std::string out, err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+/// Run `GRANVISC_EXE <args>` through the shell (args are shell words, quote as needed).
+inline CliResult run_cli(const std::string& args) {
+    static int counter = 0;
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    const auto out = dir / ("granvisc-cli-" + tag + ".out"), err = dir / ("granvisc-cli-" + tag + ".err");
+    const std::string cmd = std::string("'") + GRANVISC_EXE + "' " + args + " </dev/null >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return r;
+}
+
+/// Count the lines of a text.
+inline int line_count(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+}  // namespace granvisc::test
