@@ -50,13 +50,66 @@ namespace {
 /// Youngs gradient (sum of |components|, in fraction per cell) below which a cell has no interface.
 constexpr double kNoInterface = 1e-9;
 
-/// Sand fraction in the strip [x0, x0 + s] (along the sweep direction) of a cell with
-/// interface normal (nd, nt) (d: sweep direction, t: transverse) and line constant a.
-double strip_fraction(double alpha, double nd, double nt, double a, double x0, double s) {
+/// The r-weighted area int (i0 + x) dA of {x0 <= x <= x1, y0 <= y <= y1, nx x + ny y <= a} in
+/// cell-local coordinates (x radial, y axial, both in [0, 1]); i0 = r_left / h of the cell.
+double weighted_cut_area(double nx, double ny, double a, double i0, double x0, double x1, double y0, double y1) {
+    double px[8], py[8];
+    const double rx[4] = {x0, x1, x1, x0}, ry[4] = {y0, y0, y1, y1};
+    int m = 0;
+    for (int k = 0; k < 4; ++k) {  // Sutherland-Hodgman against one half-plane
+        const int l = (k + 1) % 4;
+        const double dk = nx * rx[k] + ny * ry[k] - a, dl = nx * rx[l] + ny * ry[l] - a;
+        if (dk <= 0) { px[m] = rx[k]; py[m] = ry[k]; ++m; }
+        if ((dk < 0 && dl > 0) || (dk > 0 && dl < 0)) {
+            const double t = dk / (dk - dl);
+            px[m] = rx[k] + t * (rx[l] - rx[k]);
+            py[m] = ry[k] + t * (ry[l] - ry[k]);
+            ++m;
+        }
+    }
+    if (m < 3) return 0.0;
+    double area = 0, mx = 0;
+    for (int k = 0; k < m; ++k) {
+        const int l = (k + 1) % m;
+        const double cr = px[k] * py[l] - px[l] * py[k];
+        area += cr;
+        mx += (px[k] + px[l]) * cr;
+    }
+    return std::max(0.0, i0 * 0.5 * area + mx / 6.0);
+}
+
+/// Weighted volume int (i0 + x) dA of the whole rectangle.
+double weighted_rect(double i0, double x0, double x1, double y0, double y1) {
+    return (y1 - y0) * (i0 * (x1 - x0) + 0.5 * (x1 * x1 - x0 * x0));
+}
+
+/// The line constant a for which the r-weighted sand fraction of the cell is c (Illinois
+/// regula falsi from the planar constant's bracket; to 1e-14 in fraction).
+double weighted_line_constant(double nx, double ny, double c, double i0) {
+    const double vol = weighted_rect(i0, 0, 1, 0, 1);
+    double lo = std::min(0.0, nx) + std::min(0.0, ny), hi = std::max(0.0, nx) + std::max(0.0, ny);
+    double flo = -c, fhi = 1.0 - c;
+    int side = 0;
+    double a = line_constant(nx, ny, c);
+    for (int it = 0; it < 60; ++it) {
+        const double f = weighted_cut_area(nx, ny, a, i0, 0, 1, 0, 1) / vol - c;
+        if (std::fabs(f) < 1e-14) break;
+        if (f < 0) { lo = a; flo = f; if (side == -1) fhi *= 0.5; side = -1; }
+        else { hi = a; fhi = f; if (side == 1) flo *= 0.5; side = 1; }
+        a = (lo * fhi - hi * flo) / (fhi - flo);
+        if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
+    }
+    return a;
+}
+
+/// Sand fraction (r-weighted) of the strip [x0, x1] x [y0, y1] of a cell.
+double strip_fraction(double alpha, double nx, double ny, double a, double i0, double x0, double x1, double y0,
+                      double y1) {
     if (alpha <= 0.0) return 0.0;
     if (alpha >= 1.0) return 1.0;
-    if (nd == 0.0 && nt == 0.0) return alpha;
-    return line_area(nd * s, nt, a - nd * x0);
+    if (nx == 0.0 && ny == 0.0) return alpha;
+    const double v = weighted_rect(i0, x0, x1, y0, y1);
+    return v > 0 ? std::clamp(weighted_cut_area(nx, ny, a, i0, x0, x1, y0, y1) / v, 0.0, 1.0) : alpha;
 }
 
 /// One sweep in direction dir (0: r, 1: z) with Courant-safe dt.
@@ -90,7 +143,7 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
         if (s > kNoInterface) { nx /= s; ny /= s; } else { nx = ny = 0.0; }
         nrm_r[k] = nx;
         nrm_z[k] = ny;
-        line[k] = line_constant(nx, ny, c);
+        line[k] = (nx == 0.0 && ny == 0.0) ? 0.0 : weighted_line_constant(nx, ny, c, static_cast<double>(i));
     });
     // face fluxes F_f / (h^2) (sand volume per radian, divided by h^2)
     if (dir == 0) {
@@ -98,10 +151,18 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
             const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
             const double v = vel[k];
             if (i == 0 || i == nr || v == 0.0) { flux[k] = 0.0; return; }
-            const double s = std::fabs(v) * dt / h;
-            const std::size_t up = v > 0 ? g.c(i - 1, j) : g.c(i, j);
-            const double x0 = v > 0 ? 1.0 - s : 0.0;
-            const double f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], x0, s);
+            // strip width s (in cells) whose annular volume is the volume flux A u dt = i h^2 u dt
+            const double co = std::fabs(v) * dt / h, fi = static_cast<double>(i);
+            double f;
+            if (v > 0) {  // upwind cell i - 1, strip [1 - s, 1]
+                const double s = fi - std::sqrt(std::max(0.0, fi * fi - 2.0 * fi * co));
+                const std::size_t up = g.c(i - 1, j);
+                f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], fi - 1.0, 1.0 - s, 1.0, 0.0, 1.0);
+            } else {      // upwind cell i, strip [0, s]
+                const double s = -fi + std::sqrt(fi * fi + 2.0 * fi * co);
+                const std::size_t up = g.c(i, j);
+                f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], fi, 0.0, s, 0.0, 1.0);
+            }
             flux[k] = g.r_face(i) / h * v * dt / h * f;  // (A u dt f) / h^2 with A = r h
         });
     } else {
@@ -115,9 +176,8 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
                 f = alpha[g.c(i, j == 0 ? 0 : nz - 1)];  // inflow: zero-gradient alpha
             } else {
                 const std::size_t up = v > 0 ? g.c(i, j - 1) : g.c(i, j);
-                const double x0 = v > 0 ? 1.0 - s : 0.0;
-                // sweep direction z: swap the roles of the normal components (same line constant)
-                f = strip_fraction(alpha[up], nrm_z[up], nrm_r[up], line[up], x0, s);
+                const double y0 = v > 0 ? 1.0 - s : 0.0;
+                f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], static_cast<double>(i), 0.0, 1.0, y0, y0 + s);
             }
             flux[k] = g.r_centre(i) / h * v * dt / h * f;
         });

@@ -5,14 +5,18 @@
 // Yue (2010, J. Comput. Phys. 229:2853): each sweep d (r, then z; the order alternates every
 // step) updates
 //   alpha* V = alpha V - sum_faces F_f + dt alpha_c sum_faces (A u)_f,      alpha_c = [alpha^n > 1/2],
-// where F_f = A_f u_f dt f_f is the sand volume crossing face f, f_f the fraction of sand in
-// the swept strip of the upwind cell, cut by that cell's interface line (Youngs normal from a
-// 3 x 3 stencil, line constant from alpha: Scardovelli & Zaleski 2000). Areas are the axi-
-// symmetric A_f = r_f h (r-faces) or r_i h (z-faces), volumes V = r_i h^2 (per radian). Since
-// alpha_c is fixed over the sweeps and sum_d sum_f (A u)_f = 0 for a discretely divergence-
-// free u, the sand volume sum alpha V changes only through the open boundary (to round-off),
-// and full and empty cells stay exactly full and empty. The sweeps are sub-cycled so that the
-// per-direction Courant number stays <= max_sweep_courant (boundedness needs <= 1/2).
+// where F_f = A_f u_f dt f_f is the sand volume crossing face f and f_f the sand fraction of the
+// swept strip of the upwind cell, cut by that cell's interface line. Everything is measured in
+// the axisymmetric volume (the weight r): the line (Youngs normal from a 3 x 3 stencil) is placed
+// so that the r-weighted volume under it is alpha V (the planar constant of Scardovelli &
+// Zaleski 2000 refined by regula falsi), the strip's width is chosen so that its annular volume
+// is exactly A_f u_f dt, and f_f is the r-weighted fraction of the clipped polygon. Then the
+// strip is a part of the cell in the same measure, which is what bounds alpha in [0, 1] (for a
+// per-direction Courant number <= 1/2); areas A_f = r_f h (r-faces) or r_i h (z-faces), volumes
+// V = r_i h^2 (per radian). Since alpha_c is fixed over the sweeps and sum_d sum_f (A u)_f = 0
+// for a discretely divergence-free u, the sand volume sum alpha V changes only through the open
+// boundary (to round-off), and full and empty cells stay exactly full and empty. The sweeps
+// are sub-cycled so that the per-direction Courant number stays <= max_sweep_courant.
 // Boundaries: no flux through the axis, the outer wall and a wall base; zero-gradient alpha
 // at an open top/base.
 #pragma once
