@@ -2,3 +2,25 @@
 # against the real OpenFOAM (granvisc_foam_openfoam_tests; needs tests/foam/install-openfoam.sh).
 add_executable(granvisc_foam_write_case write_case.cpp)
 target_link_libraries(granvisc_foam_write_case PRIVATE granvisc::foam granvisc::warnings)
+
+# The writer, without OpenFOAM.
+add_executable(test_foam test_writer.cpp)
+target_link_libraries(test_foam PRIVATE granvisc::foam granvisc_catch_main granvisc::warnings)
+target_compile_definitions(test_foam PRIVATE GRANVISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GRANVISC_FOAM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/writer")
+catch_discover_tests(test_foam TEST_PREFIX "foam: ")
+
+# Against the real OpenFOAM v1912. Never skipped: without OpenFOAM these tests fail with a
+# message telling to run tests/foam/install-openfoam.sh. The wmake test builds the plug-in
+# once (CTest fixture granvisc_foam_plugin); the run tests use that library.
+set(foam_test_dir ${CMAKE_CURRENT_BINARY_DIR}/openfoam)
+add_executable(test_foam_wmake test_wmake.cpp openfoam_helpers.cpp)
+add_executable(test_foam_openfoam test_openfoam.cpp openfoam_helpers.cpp)
+foreach(t test_foam_wmake test_foam_openfoam)
+  target_link_libraries(${t} PRIVATE granvisc::foam granvisc_catch_main granvisc::warnings)
+  target_compile_definitions(${t} PRIVATE GRANVISC_FOAM_TEST_DIR="${foam_test_dir}")
+endforeach()
+catch_discover_tests(test_foam_wmake TEST_PREFIX "foam: "
+                     PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 300)
+catch_discover_tests(test_foam_openfoam TEST_PREFIX "foam: "
+                     PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 120)

@@ -1,0 +1,308 @@
+// granvisc foam tests against the real OpenFOAM v1912: for each of the paper's cases (5 mm
+// cells) the written case meshes (blockMesh; checkMesh "Mesh OK.", two geometric directions,
+// equal front and back wedge angles), setFields places the sand volume of the geometry (to
+// 0.5 %), and 10 time steps run with each of DP, MC and MN with floating-point trapping on;
+// after the last step, the nu OpenFOAM wrote equals granvisc's kernel evaluated on OpenFOAM's
+// own U and p to 1e-10 relative.
+//
+// Which U and p: the mixture corrects nu before the momentum equation, from the U and p of the
+// previous time step (nOuterCorrectors 1). So nu written at step 10 is compared with
+// kinematic_viscosity(D, p) where p is the p written at step 9 and D = symm(grad U) with
+// grad U computed by OpenFOAM's postProcess -func "grad(U)" from the U written at step 9 (the
+// same Gauss linear gradient the plug-in takes). Fields are written with 17 digits (exact
+// doubles). The plug-in's own record of what it used (writeInputs: D_<nu>, p_<nu>) is checked
+// against the same D and p.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "granvisc/foam/case_writer.hpp"
+#include "granvisc/foam/dictionaries.hpp"
+#include "granvisc/foam/wedge.hpp"
+#include "granvisc/rheology/viscosity.hpp"
+#include "openfoam_helpers.hpp"
+
+using namespace granvisc;
+namespace ft = granvisc::foam::test;
+using ft::fs::path;
+
+namespace {
+
+constexpr double test_cell = 0.005;  // [m]: coarse, for CI time
+constexpr double test_dt = 0.002;    // [s], fixed
+constexpr int test_steps = 10;
+
+rheology::Surface surface_of(const std::string& model) {
+    if (model == "dp") return rheology::Surface::drucker_prager;
+    if (model == "mc") return rheology::Surface::mohr_coulomb;
+    return rheology::Surface::matsuoka_nakai;
+}
+
+collapse::CollapseCase test_case(const std::string& name, const std::string& model) {
+    collapse::CollapseCase c = collapse::preset(name);
+    c.sand.surface = surface_of(model);
+    c.numerics.cell = test_cell;
+    return c;
+}
+
+void require_openfoam() {
+    const std::string missing = ft::openfoam_missing();
+    if (!missing.empty()) FAIL(missing);
+    if (!ft::fs::exists(ft::plugin_library_path()))
+        FAIL("the plug-in library " + ft::plugin_library_path().string() +
+             " is missing: the wmake test (foam: the plug-in ... compiles with wmake) must run first");
+}
+
+/// Write the case, install the plug-in library built by the wmake test, mesh it, set the sand.
+path prepare(const collapse::CollapseCase& c, const foam::OpenfoamOptions& o, const std::string& tag) {
+    ft::fs::create_directories(ft::work_dir());
+    const path dir = ft::work_dir() / tag;
+    foam::write_case(c, o, dir, true);
+    ft::fs::copy_file(ft::plugin_library_path(), dir / "plugin" / "lib" / "libgranularViscosity.so",
+                      ft::fs::copy_options::overwrite_existing);
+    REQUIRE(ft::run(dir, "blockMesh", "log.blockMesh") == 0);
+    REQUIRE(ft::run(dir, "checkMesh", "log.checkMesh") == 0);
+    REQUIRE(ft::run(dir, "setFields", "log.setFields") == 0);
+    return dir;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + what.size())) ++n;
+    return n;
+}
+
+double wedge_angle_in_log(const std::string& log, const std::string& patch) {
+    const std::string key = "Wedge " + patch + " with angle ";
+    const std::size_t p = log.find(key);
+    if (p == std::string::npos) return -1;
+    return std::stod(log.substr(p + key.size()));
+}
+
+void check_mesh(const std::string& name) {
+    require_openfoam();
+    const collapse::CollapseCase c = test_case(name, "dp");
+    foam::OpenfoamOptions o;
+    const path dir = prepare(c, o, "mesh-" + name);
+    const std::string log = ft::read_text(dir / "log.checkMesh");
+    INFO(log);
+    CHECK(log.find("Mesh OK.") != std::string::npos);
+    CHECK(log.find("Mesh has 2 geometric (non-empty/wedge) directions") != std::string::npos);
+    const foam::WedgeMesh m = foam::wedge_mesh(c, o);
+    CHECK(log.find("cells:            " + std::to_string(m.n_r * m.n_z)) != std::string::npos);
+
+    // checkMesh's own report of the wedge angles (it does not flag unequal ones)
+    const double half_deg = 0.5 * o.wedge_angle * 180.0 / M_PI;
+    CHECK(wedge_angle_in_log(log, "front") == Approx(half_deg).epsilon(1e-6));
+    CHECK(wedge_angle_in_log(log, "back") == Approx(half_deg).epsilon(1e-6));
+
+    // and from the points: every off-axis point lies on the plane at +a/2 or -a/2
+    const std::vector<double> pts = ft::read_list_file(dir / "constant" / "polyMesh" / "points", 3);
+    std::size_t front = 0, back = 0, axis = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < pts.size(); i += 3) {
+        const double x = pts[i], y = pts[i + 1];
+        if (std::hypot(x, y) < 1e-12) {
+            ++axis;
+            continue;
+        }
+        (y < 0 ? front : back) += 1;
+        worst = std::max(worst, std::fabs(std::atan2(std::fabs(y), x) - 0.5 * o.wedge_angle));
+    }
+    CHECK(front == back);
+    CHECK(front == static_cast<std::size_t>(m.n_r * (m.n_z + 1)));
+    CHECK(axis == static_cast<std::size_t>(m.n_z + 1));
+    CHECK(worst < 1e-12);
+}
+
+void check_sand_volume(const std::string& name) {
+    require_openfoam();
+    const collapse::CollapseCase c = test_case(name, "dp");
+    foam::OpenfoamOptions o;
+    const path dir = prepare(c, o, "sand-" + name);
+    REQUIRE(ft::run(dir, "postProcess -func writeCellVolumes -time 0", "log.writeCellVolumes") == 0);
+    const std::vector<double> v = ft::read_internal_field(dir / "0" / "V", 1);
+    const std::vector<double> a = ft::read_internal_field(dir / "0" / "alpha.sand", 1, v.size());
+    REQUIRE(a.size() == v.size());
+    double sand = 0;
+    std::size_t fractional = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        sand += a[i] * v[i];
+        if (a[i] != 0.0 && a[i] != 1.0) ++fractional;
+    }
+    const double geometric = foam::sand_volume_in_wedge(c, o.wedge_angle);
+    std::printf("%s: setFields sand volume %.10g m^3, geometric %.10g m^3, relative difference %.3g\n",
+                name.c_str(), sand, geometric, sand / geometric - 1);
+    CHECK(fractional == 0);  // cylinderToCell fills whole cells
+    CHECK(std::fabs(sand / geometric - 1) < 5e-3);
+}
+
+struct NuComparison {
+    std::size_t cells = 0, uncapped = 0, uncapped_sand = 0;
+    double max_rel_error = 0, max_d_error = 0, max_p_error = 0, max_rel_vs_dp = 0;
+};
+
+NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const std::string& nu_name) {
+    const std::vector<path> times = ft::time_dirs(dir);
+    REQUIRE(times.size() == static_cast<std::size_t>(test_steps));
+    const path last = times.back(), prev = times[times.size() - 2];
+    REQUIRE(ft::run(dir, "postProcess -func 'grad(U)' -time " + prev.filename().string(), "log.gradU") == 0);
+
+    const std::vector<double> nu = ft::read_internal_field(last / nu_name, 1);
+    const std::size_t n = nu.size();
+    const std::vector<double> p = ft::read_internal_field(prev / "p", 1, n);
+    const std::vector<double> g = ft::read_internal_field(prev / "grad(U)", 9, n);
+    const std::vector<double> d_used = ft::read_internal_field(last / ("D_" + nu_name), 6, n);
+    const std::vector<double> p_used = ft::read_internal_field(last / ("p_" + nu_name), 1, n);
+    const std::vector<double> alpha = ft::read_internal_field(prev / "alpha.sand", 1, n);
+    REQUIRE(p.size() == n);
+    REQUIRE(g.size() == 9 * n);
+
+    // the kernel's parameters as the plug-in reads them: phi written in degrees
+    rheology::ViscosityParams prm = c.sand;
+    prm.friction.phi = (c.sand.friction.phi * 180.0 / M_PI) * M_PI / 180.0;
+    rheology::ViscosityParams dp = prm;
+    dp.surface = rheology::Surface::drucker_prager;
+
+    NuComparison out;
+    out.cells = n;
+    double d_scale = 0, p_scale = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double* t = &g[9 * i];  // xx xy xz yx yy yz zx zy zz
+        const rheology::Sym3 d{t[0], t[4], t[8], 0.5 * (t[1] + t[3]), 0.5 * (t[2] + t[6]), 0.5 * (t[5] + t[7])};
+        const double expected = rheology::kinematic_viscosity(prm, d, p[i]);
+        out.max_rel_error = std::max(out.max_rel_error, std::fabs(nu[i] - expected) / expected);
+        const bool uncapped = expected > prm.nu_min * (1 + 1e-9) && expected < prm.nu_max * (1 - 1e-9);
+        if (uncapped) {
+            ++out.uncapped;
+            if (alpha[i] > 0.5) ++out.uncapped_sand;
+            const double nu_dp = rheology::kinematic_viscosity(dp, d, p[i]);
+            out.max_rel_vs_dp = std::max(out.max_rel_vs_dp, std::fabs(expected - nu_dp) / nu_dp);
+        }
+        const double* u = &d_used[6 * i];  // xx xy xz yy yz zz
+        const double du[6] = {u[0] - d.xx, u[1] - d.xy, u[2] - d.xz, u[3] - d.yy, u[4] - d.yz, u[5] - d.zz};
+        for (double e : du) out.max_d_error = std::max(out.max_d_error, std::fabs(e));
+        d_scale = std::max(d_scale, rheology::max_abs(d));
+        out.max_p_error = std::max(out.max_p_error, std::fabs(p_used[i] - p[i]));
+        p_scale = std::max(p_scale, std::fabs(p[i]));
+    }
+    out.max_d_error /= d_scale;
+    out.max_p_error /= p_scale;
+    return out;
+}
+
+void check_run(const std::string& name, const std::string& model, foam::Solver solver) {
+    require_openfoam();
+    const collapse::CollapseCase c = test_case(name, model);
+    foam::OpenfoamOptions o;
+    o.solver = solver;
+    o.write_precision = 17;
+    o.write_inputs = true;
+    const std::string solver_name = foam::solver_name(solver);
+    const path dir = prepare(c, o, "run-" + name + "-" + model + "-" + solver_name);
+
+    // 10 fixed steps, every one written
+    const std::string set = "foamDictionary system/controlDict -entry ";
+    REQUIRE(ft::run(dir,
+                    set + "adjustTimeStep -set no && " + set + "deltaT -set " + std::to_string(test_dt) + " && " +
+                        set + "endTime -set " + std::to_string(test_steps * test_dt) + " && " + set +
+                        "writeControl -set timeStep && " + set + "writeInterval -set 1",
+                    "log.foamDictionary") == 0);
+    const int rc = ft::run(dir, solver_name, "log." + solver_name);
+    const std::string log = ft::read_text(dir / ("log." + solver_name));
+    INFO(log.substr(log.size() > 4000 ? log.size() - 4000 : 0));
+    REQUIRE(rc == 0);
+    CHECK(log.find("trapFpe: Floating point exception trapping enabled") != std::string::npos);
+    CHECK(log.find("Selecting incompressible transport model " + foam::plugin_model_name(c.sand.surface)) !=
+          std::string::npos);
+    CHECK(count(log, "\nTime = ") == static_cast<std::size_t>(test_steps));
+    CHECK(log.find("\nEnd") != std::string::npos);
+
+    const std::string nu_name = solver == foam::Solver::inter_foam ? "nu1" : "nu.sand";
+    const NuComparison r = compare_nu(dir, c, nu_name);
+    std::printf("%s %s %s: %zu cells, %zu uncapped (%zu in sand); max |nu - kernel|/kernel = %.3g; D used vs symm(grad U) "
+                "%.3g; p used vs p %.3g; max |nu - nu_DP|/nu_DP (uncapped) = %.3g\n",
+                name.c_str(), model.c_str(), solver_name.c_str(), r.cells, r.uncapped, r.uncapped_sand, r.max_rel_error,
+                r.max_d_error, r.max_p_error, r.max_rel_vs_dp);
+    CHECK(r.max_rel_error <= 1e-10);
+    CHECK(r.max_d_error <= 1e-12);
+    CHECK(r.max_p_error == 0.0);
+    CHECK(r.uncapped_sand >= 20);  // the comparison is not only of capped values, and covers sand
+    if (c.sand.surface == rheology::Surface::drucker_prager)
+        CHECK(r.max_rel_vs_dp == 0.0);
+    else
+        CHECK(r.max_rel_vs_dp > 1e-3);  // the Lode angle matters: the surface is really MC/MN
+}
+
+}  // namespace
+
+TEST_CASE("cylinder-low: blockMesh, checkMesh Mesh OK, 2 geometric directions, equal wedge angles", "[openfoam]") {
+    check_mesh("cylinder-low");
+}
+TEST_CASE("cylinder-tall: blockMesh, checkMesh Mesh OK, 2 geometric directions, equal wedge angles", "[openfoam]") {
+    check_mesh("cylinder-tall");
+}
+TEST_CASE("ring: blockMesh, checkMesh Mesh OK, 2 geometric directions, equal wedge angles", "[openfoam]") {
+    check_mesh("ring");
+}
+
+TEST_CASE("cylinder-low: setFields sand volume within 0.5% of the geometry", "[openfoam]") {
+    check_sand_volume("cylinder-low");
+}
+TEST_CASE("cylinder-tall: setFields sand volume within 0.5% of the geometry", "[openfoam]") {
+    check_sand_volume("cylinder-tall");
+}
+TEST_CASE("ring: setFields sand volume within 0.5% of the geometry", "[openfoam]") {
+    check_sand_volume("ring");
+}
+
+#define GRANVISC_FOAM_RUN_TEST(CASE, MODEL)                                                          \
+    TEST_CASE(CASE " " MODEL ": 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", \
+              "[openfoam][run]") {                                                                  \
+        check_run(CASE, MODEL, foam::Solver::inter_foam);                                           \
+    }
+GRANVISC_FOAM_RUN_TEST("cylinder-low", "dp")
+GRANVISC_FOAM_RUN_TEST("cylinder-low", "mc")
+GRANVISC_FOAM_RUN_TEST("cylinder-low", "mn")
+GRANVISC_FOAM_RUN_TEST("cylinder-tall", "dp")
+GRANVISC_FOAM_RUN_TEST("cylinder-tall", "mc")
+GRANVISC_FOAM_RUN_TEST("cylinder-tall", "mn")
+GRANVISC_FOAM_RUN_TEST("ring", "dp")
+GRANVISC_FOAM_RUN_TEST("ring", "mc")
+GRANVISC_FOAM_RUN_TEST("ring", "mn")
+
+TEST_CASE("ring mn: 10 multiphaseInterFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", "[openfoam][run]") {
+    check_run("ring", "mn", foam::Solver::multiphase_inter_foam);
+}
+
+TEST_CASE("cylinder-low dp: Allrun in parallel (decomposePar, mpirun -np 2, reconstructPar)", "[openfoam][run]") {
+    require_openfoam();
+    const collapse::CollapseCase c = test_case("cylinder-low", "dp");
+    foam::OpenfoamOptions o;
+    o.procs = 2;
+    ft::fs::create_directories(ft::work_dir());
+    const path dir = ft::work_dir() / "allrun-cylinder-low-dp-np2";
+    foam::write_case(c, o, dir, true);
+    ft::fs::copy_file(ft::plugin_library_path(), dir / "plugin" / "lib" / "libgranularViscosity.so",
+                      ft::fs::copy_options::overwrite_existing);
+    const std::string set = "foamDictionary system/controlDict -entry ";
+    REQUIRE(ft::run(dir,
+                    set + "adjustTimeStep -set no && " + set + "deltaT -set 0.002 && " + set +
+                        "endTime -set 0.01 && " + set + "writeInterval -set 0.01",
+                    "log.foamDictionary") == 0);
+    const int rc = ft::run(dir, "./Allrun", "log.Allrun");
+    INFO(ft::read_text(dir / "log.Allrun"));
+    REQUIRE(rc == 0);
+    const std::string log = ft::read_text(dir / "log.interFoam");
+    CHECK(log.find("trapFpe: Floating point exception trapping enabled") != std::string::npos);
+    CHECK(log.find("nProcs : 2") != std::string::npos);
+    CHECK(ft::fs::is_directory(dir / "processor1"));
+    const std::vector<path> times = ft::time_dirs(dir);
+    REQUIRE(times.size() == 1);
+    const std::vector<double> nu = ft::read_internal_field(times.back() / "nu1", 1);
+    const foam::WedgeMesh m = foam::wedge_mesh(c, o);
+    CHECK(nu.size() == static_cast<std::size_t>(m.n_r * m.n_z));
+}

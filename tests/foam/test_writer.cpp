@@ -1,0 +1,187 @@
+// granvisc foam tests: the case writer without OpenFOAM. Bad input is refused before anything
+// is written (wedge angle outside (0, 10] deg, a cell that does not divide the domain, a model
+// the plug-in lacks, an existing non-empty folder without force); the case is complete; the
+// plug-in sources in the case are the repository's files byte for byte.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "granvisc/foam/case_writer.hpp"
+#include "granvisc/foam/dictionaries.hpp"
+#include "granvisc/foam/plugin_sources.hpp"
+
+using namespace granvisc;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path p = fs::path(GRANVISC_FOAM_TEST_DIR) / name;
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+std::string slurp(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::set<std::string> entries(const fs::path& dir) {
+    std::set<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
+    return out;
+}
+
+collapse::CollapseCase coarse(const std::string& name) {
+    collapse::CollapseCase c = collapse::preset(name);
+    c.numerics.cell = 0.005;
+    return c;
+}
+
+// Expect write_case to throw std::invalid_argument whose message contains `field`, and the
+// parent folder to be exactly as before (nothing written, no staging folder left).
+void expect_refused(const collapse::CollapseCase& c, const foam::OpenfoamOptions& o, const std::string& field) {
+    const fs::path parent = scratch("refused");
+    const fs::path dir = parent / "case";
+    try {
+        foam::write_case(c, o, dir, false);
+        FAIL("write_case accepted a case it should refuse (" + field + ")");
+    } catch (const std::invalid_argument& e) {
+        INFO(e.what());
+        CHECK(std::string(e.what()).find(field) != std::string::npos);
+    }
+    CHECK(entries(parent).empty());
+}
+
+}  // namespace
+
+TEST_CASE("a wedge angle outside 0 < a <= 10 deg is refused before anything is written", "[writer]") {
+    for (double deg : {0.0, -5.0, 10.5, 45.0, std::nan("")}) {
+        foam::OpenfoamOptions o;
+        o.wedge_angle = deg * M_PI / 180.0;
+        expect_refused(coarse("cylinder-low"), o, "wedge_angle");
+    }
+    foam::OpenfoamOptions ten;
+    ten.wedge_angle = 10.0 * M_PI / 180.0;
+    CHECK_NOTHROW(foam::validate(ten));
+}
+
+TEST_CASE("a cell that does not divide the domain into whole cells is refused", "[writer]") {
+    collapse::CollapseCase c = coarse("cylinder-low");
+    c.numerics.cell = 0.0045;  // 0.5 m / 0.0045 m = 111.1 cells
+    expect_refused(c, foam::OpenfoamOptions{}, "numerics.cell");
+}
+
+TEST_CASE("surfaces and friction laws the plug-in does not offer are refused", "[writer]") {
+    collapse::CollapseCase vm = coarse("cylinder-low");
+    vm.sand.surface = rheology::Surface::von_mises;
+    vm.sand.tau_y = 100;
+    expect_refused(vm, foam::OpenfoamOptions{}, "sand.surface");
+    collapse::CollapseCase mui = coarse("cylinder-low");
+    mui.sand.friction.law = rheology::FrictionLaw::mu_i;
+    expect_refused(mui, foam::OpenfoamOptions{}, "friction.law");
+    foam::OpenfoamOptions procs;
+    procs.procs = 0;
+    expect_refused(coarse("ring"), procs, "procs");
+    CHECK_THROWS_WITH(foam::parse_solver("pisoFoam"), Catch::Contains("interFoam or multiphaseInterFoam"));
+}
+
+TEST_CASE("an existing non-empty folder is refused without force and left untouched", "[writer]") {
+    const fs::path parent = scratch("existing");
+    const fs::path dir = parent / "case";
+    fs::create_directories(dir);
+    { std::ofstream(dir / "keep.txt") << "mine"; }
+    CHECK_THROWS_AS(foam::write_case(coarse("cylinder-low"), foam::OpenfoamOptions{}, dir, false),
+                    std::invalid_argument);
+    CHECK(entries(dir) == std::set<std::string>{"keep.txt"});
+    CHECK(slurp(dir / "keep.txt") == "mine");
+    CHECK(entries(parent) == std::set<std::string>{"case"});
+
+    // with force the folder is replaced by the case
+    foam::write_case(coarse("cylinder-low"), foam::OpenfoamOptions{}, dir, true);
+    CHECK_FALSE(fs::exists(dir / "keep.txt"));
+    CHECK(fs::exists(dir / "system" / "controlDict"));
+    CHECK(entries(parent) == std::set<std::string>{"case"});
+}
+
+TEST_CASE("the case is complete: system, constant, 0, Allrun and the plug-in", "[writer]") {
+    const fs::path parent = scratch("complete");
+    for (foam::Solver s : {foam::Solver::inter_foam, foam::Solver::multiphase_inter_foam}) {
+        foam::OpenfoamOptions o;
+        o.solver = s;
+        const fs::path dir = parent / foam::solver_name(s);
+        const foam::WrittenCase w = foam::write_case(coarse("ring"), o, dir, false);
+        for (const char* f : {"system/blockMeshDict", "system/controlDict", "system/fvSchemes", "system/fvSolution",
+                              "system/setFieldsDict", "system/decomposeParDict", "constant/transportProperties",
+                              "constant/g", "constant/hRef", "constant/turbulenceProperties", "0/U", "0/p_rgh",
+                              "0/alpha.sand", "Allrun", "Allclean", "plugin/Make/files", "plugin/Make/options",
+                              "plugin/include/granvisc/rheology/viscosity.hpp"}) {
+            INFO(f);
+            CHECK(fs::is_regular_file(dir / f));
+        }
+        CHECK(fs::exists(dir / "0/alpha.air") == (s == foam::Solver::multiphase_inter_foam));
+        CHECK(fs::is_directory(dir / "plugin/lib"));
+        CHECK((fs::status(dir / "Allrun").permissions() & fs::perms::owner_exec) != fs::perms::none);
+        CHECK(w.cells_r == 120);  // 0.6 m / 5 mm
+        CHECK(w.cells_z == 40);   // 0.2 m / 5 mm
+        CHECK(slurp(dir / "system/controlDict").find(std::string("application     ") + foam::solver_name(s)) !=
+              std::string::npos);
+    }
+    CHECK(entries(parent) == std::set<std::string>{"interFoam", "multiphaseInterFoam"});
+}
+
+TEST_CASE("the plug-in in the case is the repository's sources and kernel, byte for byte", "[writer]") {
+    const fs::path src = fs::path(GRANVISC_SOURCE_DIR);
+    std::set<std::string> expected;
+    for (const auto& e : fs::recursive_directory_iterator(src / "lib/foam/plugin")) {
+        const std::string rel = fs::relative(e.path(), src / "lib/foam/plugin").string();
+        if (e.is_regular_file() && rel.find("lnInclude") == std::string::npos && rel.find("linux64") == std::string::npos)
+            expected.insert(rel);
+    }
+    for (const auto& e : fs::directory_iterator(src / "lib/rheology/include/granvisc/rheology"))
+        expected.insert("include/granvisc/rheology/" + e.path().filename().string());
+
+    std::set<std::string> embedded;
+    for (std::size_t i = 0; i < foam::plugin_file_count(); ++i) {
+        const foam::EmbeddedFile& f = foam::plugin_files()[i];
+        embedded.insert(f.path);
+        const std::string rel = f.path;
+        const fs::path repo = rel.rfind("include/", 0) == 0
+                                  ? src / "lib/rheology/include" / rel.substr(8)
+                                  : src / "lib/foam/plugin" / rel;
+        INFO(rel);
+        CHECK(slurp(repo) == f.text);
+    }
+    CHECK(embedded == expected);
+}
+
+TEST_CASE("write interval: the greatest common divisor of the write times", "[writer]") {
+    collapse::Numerics n;
+    n.write_times = {0.1, 0.2, 0.5};
+    CHECK(foam::write_interval(n) == Approx(0.1).epsilon(1e-12));
+    n.write_times = {0.15, 0.5};
+    CHECK(foam::write_interval(n) == Approx(0.05).epsilon(1e-12));
+    n.write_times = {};
+    n.t_end = 0.5;
+    CHECK(foam::write_interval(n) == Approx(0.05).epsilon(1e-12));
+}
+
+TEST_CASE("transportProperties carries the sand's coefficients in kinematic units", "[writer]") {
+    collapse::CollapseCase c = coarse("cylinder-tall");
+    c.sand.surface = rheology::Surface::matsuoka_nakai;
+    const std::string t = foam::transport_properties(c, foam::OpenfoamOptions{});
+    CHECK(t.find("transportModel  granularMatsuokaNakai;") != std::string::npos);
+    CHECK(t.find("phi             36.5;") != std::string::npos);
+    CHECK(t.find("nuMin           [0 2 -1 0 0 0 0] 1e-05;") != std::string::npos);
+    CHECK(t.find("nuMax           [0 2 -1 0 0 0 0] 1;") != std::string::npos);
+    CHECK(t.find("rho             [1 -3 0 0 0 0 0] 1430;") != std::string::npos);
+    CHECK(t.find("calibration     isochoric;") != std::string::npos);
+    CHECK(t.find("nu              [0 2 -1 0 0 0 0] 1.48e-05;") != std::string::npos);
+}
