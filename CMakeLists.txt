@@ -32,6 +32,10 @@ add_subdirectory(lib)
 add_subdirectory(solver1d)
 add_subdirectory(app)
 
+if(GRANVISC_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()
+
 if(GRANVISC_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   enable_testing()

@@ -17,8 +17,8 @@
 // everywhere, +-30 deg included. Where |sin 3theta| < 0.99 the cheap cos = sqrt(1 - sin^2) is
 // already accurate to a few ulp and is used instead.
 //
-// Magnitudes: the tensor is divided by its largest component first, so the invariants neither
-// overflow nor underflow for any finite tensor (1e-300 ... 1e300). ||D|| = 0 gives theta = 0
+// Magnitudes: a tensor outside ~1e+-100 is divided by its largest component first, so the
+// invariants neither overflow nor underflow for any finite tensor (1e-300 ... 1e300). ||D|| = 0 gives theta = 0
 // (a definition: a tensor at rest has no deformation type), reported through `at_rest`.
 #ifndef GRANVISC_RHEOLOGY_LODE_HPP
 #define GRANVISC_RHEOLOGY_LODE_HPP
@@ -73,16 +73,23 @@ inline double discriminant_root(const Sym3& s, double norm_s) {
 
 /// Deviatoric invariants and the Lode angle (eq. 12) of A. Uses dev(A): a trace in A (a
 /// rounded or compressible input) is removed, never silently folded into the angle.
-inline DeviatoricInvariants deviatoric_invariants(const Sym3& a) {
+/// with_angle = false skips theta itself (left 0; sin3 and cos3 are always computed), for hot
+/// loops whose yield surface needs only sin(3 theta) and cos(3 theta).
+inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle = true) {
     DeviatoricInvariants out;
-    const Sym3 d = deviator(a);
-    const double m = max_abs(d);
-    if (!(m > 0.0)) return out;  // at rest (or NaN input: caller validates finiteness)
-    const Sym3 s = (1.0 / m) * d;  // largest component exactly 1 in magnitude
-    const double ns = norm(s);
+    Sym3 s = deviator(a);
+    double n2 = norm_squared(s), m = 1.0;
+    // Rescale only where the cubic invariant could over- or underflow (|A| outside ~1e+-100).
+    if (!(n2 > 1e-200 && n2 < 1e200)) {
+        m = max_abs(s);
+        if (!(m > 0.0)) return out;  // at rest (or NaN input: callers validate finiteness)
+        s = (1.0 / m) * s;           // largest component exactly 1 in magnitude
+        n2 = norm_squared(s);
+    }
+    const double ns = std::sqrt(n2);
     out.norm = m * ns;
     out.at_rest = false;
-    double j = invariant3(s) / (ns * ns * ns);
+    double j = invariant3(s) / (n2 * ns);
     j = std::fmax(-j_max, std::fmin(j_max, j));
     out.j = j;
     out.sin3 = j / j_max;
@@ -90,10 +97,29 @@ inline DeviatoricInvariants deviatoric_invariants(const Sym3& a) {
         out.cos3 = std::sqrt((1.0 - out.sin3) * (1.0 + out.sin3));
     } else {
         // sqrt(Delta)/||S||^3 = 2 cos(3 theta) (Delta = 4 J2^3 - 27 J3^2 for deviatoric S).
-        out.cos3 = std::fmin(1.0, 0.5 * detail::discriminant_root(s, ns));
+        // Delta is homogeneous: evaluate it on S scaled to unit largest component.
+        const double ms = max_abs(s);
+        out.cos3 = std::fmin(1.0, 0.5 * detail::discriminant_root((1.0 / ms) * s, ns / ms));
     }
-    out.theta = std::atan2(out.sin3, out.cos3) / 3.0;
+    if (with_angle) out.theta = std::atan2(out.sin3, out.cos3) / 3.0;
     return out;
+}
+
+/// (cos theta, sin theta) from (cos 3theta, sin 3theta) without trigonometric functions:
+/// c = cos(theta) in [sqrt3/2, 1] is the root of 4 c^3 - 3 c = cos(3 theta), where the cubic's
+/// slope 12 c^2 - 3 >= 6 (well conditioned, unlike arcsin near +-30 deg); Newton from a linear
+/// guess converges in 3-4 steps to round-off. Then sin(3 theta) = sin(theta) (4 c^2 - 1) with
+/// 4 c^2 - 1 >= 2 gives sin(theta).
+inline void lode_cos_sin(const DeviatoricInvariants& inv, double& c, double& s) {
+    const double c3 = inv.cos3;
+    c = 0.8660254037844386 + 0.1339745962155614 * c3;
+    for (int it = 0; it < 8; ++it) {
+        const double c2 = c * c;
+        const double dc = ((4.0 * c2 - 3.0) * c - c3) / (12.0 * c2 - 3.0);
+        c -= dc;
+        if (std::fabs(dc) <= 1e-16) break;
+    }
+    s = inv.sin3 / (4.0 * c * c - 1.0);
 }
 
 /// The Lode angle [rad] of A (eq. 12, accurate everywhere); 0 for a tensor at rest.

@@ -13,7 +13,9 @@
 //                      granular material carries no tension). p = 0 gives eta = 0 -> nu_min.
 //   nu_min, nu_max     the cap on the kinematic viscosity.
 // Only what the surface and the friction law need is computed: no Lode angle for DP and von
-// Mises, no inertial number for a constant friction coefficient.
+// Mises, no inertial number for a constant friction coefficient, and no theta itself (only
+// sin/cos of 3 theta) in the hot loop. Hot loops hold a ViscosityModel, which computes what is
+// constant across cells (sin(phi), the MN cubic) once.
 #ifndef GRANVISC_RHEOLOGY_VISCOSITY_HPP
 #define GRANVISC_RHEOLOGY_VISCOSITY_HPP
 
@@ -52,34 +54,94 @@ struct YieldViscosity {
     bool at_rest = false;        ///< ||D|| <= strain_rate_floor
 };
 
-/// eta(D, p) on the yield surface, uncapped.
+/// A viscosity law ready for evaluation: the parameters plus what is constant across cells
+/// (sin(phi), the Matsuoka-Nakai cubic for constant friction), computed once. Construct one
+/// per solver or per field update and call it in the hot loop. It does not validate: call
+/// validate(params) (params.hpp) where the parameters enter.
+class ViscosityModel {
+public:
+    explicit ViscosityModel(const ViscosityParams& prm)
+        : prm_(prm), mu_const_(std::sin(prm.friction.phi)),
+          mn_const_(std::fmin(mu_const_, mu_limit), prm.mn_calibration),
+          constant_friction_(!needs_inertial_number(prm.friction)) {}
+
+    const ViscosityParams& params() const { return prm_; }
+
+    /// eta(D, p) on the yield surface, uncapped, with what it was computed from (theta included).
+    YieldViscosity yield_viscosity(const Sym3& d, double p) const {
+        YieldViscosity out;
+        out.eta = eta<true>(d, p, &out);
+        return out;
+    }
+
+    /// The hot-loop entry point: capped kinematic viscosity nu [m^2/s] for D [1/s] and p [Pa].
+    /// The same arithmetic as yield_viscosity, without theta itself and without the report.
+    double kinematic_viscosity(const Sym3& d, double p) const { return capped(eta<false>(d, p, nullptr)); }
+
+    /// Capped dynamic viscosity rho * nu [Pa s].
+    double dynamic_viscosity(const Sym3& d, double p) const { return prm_.rho * kinematic_viscosity(d, p); }
+
+    /// The cap: nu = clamp(eta / rho, nu_min, nu_max) [m^2/s]; eta = +inf gives nu_max.
+    double capped(double eta) const {
+        const double nu = eta / prm_.rho;
+        return nu < prm_.nu_min ? prm_.nu_min : (nu > prm_.nu_max ? prm_.nu_max : nu);
+    }
+
+private:
+    /// The one implementation: eta on the yield surface; with Report, `out` receives the
+    /// intermediate quantities (and theta).
+    template <bool Report>
+    inline double eta(const Sym3& d, double p_in, YieldViscosity* out) const {
+        const double p = p_in > prm_.p_min ? p_in : prm_.p_min;
+        DeviatoricInvariants inv;
+        if (depends_on_lode_angle(prm_.surface)) {
+            inv = deviatoric_invariants(d, Report);
+        } else {
+            const Sym3 dev = deviator(d);
+            const double n2 = norm_squared(dev);
+            inv.norm = (n2 > 1e-290 && n2 < 1e290) ? std::sqrt(n2) : scaled_norm(dev);
+            inv.at_rest = !(inv.norm > 0.0);
+        }
+        const double r = inv.norm;
+        const bool at_rest = inv.at_rest || r <= prm_.strain_rate_floor;
+        const double inf = std::numeric_limits<double>::infinity();
+        double result = 0.0, mu = 0.0, radius = 0.0, i_num = 0.0;
+        if (prm_.surface == Surface::von_mises) {
+            result = at_rest ? inf : prm_.tau_y / (2.0 * r);
+            radius = p > 0 ? prm_.tau_y / p : 0.0;
+        } else {
+            if (!constant_friction_) i_num = at_rest ? 0.0 : inertial_number(r, p, prm_.friction);
+            if (p > 0.0 || at_rest) {  // no pressure (and moving): no friction, eta = 0
+                mu = constant_friction_ ? mu_const_ : friction_coefficient(prm_.friction, i_num);
+                if (at_rest) {
+                    result = inf;  // the yield radius needs a direction; eta -> +inf
+                } else {
+                    radius = deviatoric_radius(prm_.surface, mu, inv, prm_.mn_calibration,
+                                               constant_friction_ ? &mn_const_ : nullptr);
+                    result = p * radius / (2.0 * r);
+                }
+            }
+        }
+        if (Report) {
+            out->mu = mu;
+            out->radius = radius;
+            out->pressure = p;
+            out->inertial_number = i_num;
+            out->inv = inv;
+            out->at_rest = at_rest;
+        }
+        return result;
+    }
+
+    ViscosityParams prm_;
+    double mu_const_;
+    MatsuokaNakaiCubic mn_const_;
+    bool constant_friction_;
+};
+
+/// eta(D, p) on the yield surface, uncapped (convenience: builds a ViscosityModel per call).
 inline YieldViscosity yield_viscosity(const ViscosityParams& prm, const Sym3& d, double p) {
-    YieldViscosity out;
-    out.pressure = std::fmax(p, prm.p_min);
-    if (depends_on_lode_angle(prm.surface)) {
-        out.inv = deviatoric_invariants(d);
-    } else {
-        out.inv.norm = scaled_norm(deviator(d));
-        out.inv.at_rest = !(out.inv.norm > 0.0);
-    }
-    const double r = out.inv.norm;
-    out.at_rest = out.inv.at_rest || r <= prm.strain_rate_floor;
-    if (prm.surface == Surface::von_mises) {
-        out.eta = out.at_rest ? std::numeric_limits<double>::infinity() : prm.tau_y / (2.0 * r);
-        out.radius = out.pressure > 0 ? prm.tau_y / out.pressure : 0.0;
-        return out;
-    }
-    if (needs_inertial_number(prm.friction))
-        out.inertial_number = out.at_rest ? 0.0 : inertial_number(r, out.pressure, prm.friction);
-    if (!(out.pressure > 0.0) && !out.at_rest) return out;  // no pressure, no friction: eta = 0
-    out.mu = friction_coefficient(prm.friction, out.inertial_number);
-    if (out.at_rest) {  // the yield radius is undefined without a direction; eta -> +inf
-        out.eta = std::numeric_limits<double>::infinity();
-        return out;
-    }
-    out.radius = deviatoric_radius(prm.surface, out.mu, out.inv, prm.mn_calibration);
-    out.eta = out.pressure * out.radius / (2.0 * r);
-    return out;
+    return ViscosityModel(prm).yield_viscosity(d, p);
 }
 
 /// The cap: nu = clamp(eta / rho, nu_min, nu_max) [m^2/s]; eta = +inf gives nu_max.
@@ -88,9 +150,9 @@ inline double capped_kinematic_viscosity(const ViscosityParams& prm, double eta)
     return nu < prm.nu_min ? prm.nu_min : (nu > prm.nu_max ? prm.nu_max : nu);
 }
 
-/// The hot-loop entry point: capped kinematic viscosity nu [m^2/s] for D [1/s] and p [Pa].
+/// Capped kinematic viscosity nu [m^2/s] (convenience; hot loops hold a ViscosityModel).
 inline double kinematic_viscosity(const ViscosityParams& prm, const Sym3& d, double p) {
-    return capped_kinematic_viscosity(prm, yield_viscosity(prm, d, p).eta);
+    return ViscosityModel(prm).kinematic_viscosity(d, p);
 }
 
 /// Capped dynamic viscosity rho * nu [Pa s].

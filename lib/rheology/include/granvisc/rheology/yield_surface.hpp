@@ -73,19 +73,33 @@ inline double matsuoka_nakai_k(double mu, MnCalibration c) {
     return c == MnCalibration::isochoric ? (9.0 - 3.0 * m2) / (1.0 - m2) : (9.0 - m2) / (1.0 - m2);
 }
 
+/// The constants of the Matsuoka-Nakai cubic for one friction coefficient, so that a hot loop
+/// with constant friction computes them once.
+struct MatsuokaNakaiCubic {
+    double a = 0, b = 0, k = 0, z0 = 0;  ///< a = k - 9, b = k - 3, z0 = sqrt(b/a) (theta = 0 root)
+    MatsuokaNakaiCubic() = default;
+    MatsuokaNakaiCubic(double mu, MnCalibration c)
+        : a(matsuoka_nakai_k(mu, c) - 9.0), b(matsuoka_nakai_k(mu, c) - 3.0), k(matsuoka_nakai_k(mu, c)),
+          z0(std::sqrt(b / a)) {}
+};
+
 /// y = ||T_dev||/p of Matsuoka-Nakai for j = I3(D)/||D||^3, by Newton on the convex cubic in
-/// z = 1/y (see the file header). 0 < mu <= mu_limit.
-inline double matsuoka_nakai_radius(double mu, double j, MnCalibration c) {
-    const double k = matsuoka_nakai_k(mu, c);
-    const double a = k - 9.0, b = k - 3.0, q = k * j;
-    double z = std::sqrt(b / a);
+/// z = 1/y (see the file header), from the theta = 0 root.
+inline double matsuoka_nakai_radius(const MatsuokaNakaiCubic& m, double j) {
+    const double q = m.k * j;
+    double z = m.z0;
     for (int it = 0; it < 60; ++it) {
         const double z2 = z * z;
-        const double dz = (a * z2 * z - b * z - q) / (3.0 * a * z2 - b);
+        const double dz = (m.a * z2 * z - m.b * z - q) / (3.0 * m.a * z2 - m.b);
         z -= dz;
         if (std::fabs(dz) <= 1e-15 * z) break;
     }
     return 1.0 / z;
+}
+
+/// The same for a given mu (0 < mu <= mu_limit) and calibration.
+inline double matsuoka_nakai_radius(double mu, double j, MnCalibration c) {
+    return matsuoka_nakai_radius(MatsuokaNakaiCubic(mu, c), j);
 }
 
 /// y = ||T_dev||/p of Mohr-Coulomb at Lode angle theta (eq. 28 times 2||D||/p).
@@ -93,22 +107,27 @@ inline double mohr_coulomb_radius(double mu, double sin_theta, double cos_theta)
     return sqrt3 * mu / (sqrt3 * cos_theta + mu * sin_theta);
 }
 
-/// y = ||T_dev|| / p for a pressure-dependent surface, given mu and the deviatoric invariants.
-/// For von Mises use von_mises_radius instead.
+/// y = ||T_dev|| / p for a pressure-dependent surface, given mu and the deviatoric invariants
+/// (theta itself is not needed: MC uses cos/sin(theta) from cos/sin(3 theta), MN only j).
+/// `mn` may carry the precomputed cubic for this mu; pass nullptr to compute it here.
+/// For von Mises the radius is tau_y / p (see viscosity.hpp).
 inline double deviatoric_radius(Surface s, double mu, const DeviatoricInvariants& inv,
-                                MnCalibration c = MnCalibration::isochoric) {
+                                MnCalibration c = MnCalibration::isochoric,
+                                const MatsuokaNakaiCubic* mn = nullptr) {
     switch (s) {
         case Surface::drucker_prager: return mu;
         case Surface::mohr_coulomb: {
             if (!(mu > 0.0)) return 0.0;
-            const double m = std::fmin(mu, mu_limit);
-            return mohr_coulomb_radius(m, std::sin(inv.theta), std::cos(inv.theta));
+            double ct, st;
+            lode_cos_sin(inv, ct, st);
+            return mohr_coulomb_radius(std::fmin(mu, mu_limit), st, ct);
         }
         case Surface::matsuoka_nakai: {
             if (!(mu > 0.0)) return 0.0;
+            if (mn) return matsuoka_nakai_radius(*mn, inv.j);
             return matsuoka_nakai_radius(std::fmin(mu, mu_limit), inv.j, c);
         }
-        case Surface::von_mises: return mu;  // not pressure dependent: caller uses tau_y
+        case Surface::von_mises: return mu;
     }
     return mu;
 }
