@@ -9,3 +9,5 @@ target_link_libraries(granvisc PRIVATE
   granvisc::rheology granvisc::element granvisc::plot granvisc::io
   CLI11::CLI11 nlohmann_json::nlohmann_json granvisc::warnings)
 target_compile_definitions(granvisc PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")
+target_sources(granvisc PRIVATE collapse.cpp collapse_figures.cpp)
+target_link_libraries(granvisc PRIVATE granvisc::axisym)

@@ -7,5 +7,6 @@
 namespace granvisc::app {
 
 void setup_element(CLI::App& app);
+void setup_collapse(CLI::App& app);
 
 }  // namespace granvisc::app

@@ -11,6 +11,9 @@ add_library(granvisc_axisym STATIC
   src/momentum.cpp
   src/projection.cpp
   src/solver.cpp
+  src/diagnostics.cpp
+  src/vtk.cpp
+  src/collapse_run.cpp
 )
 target_include_directories(granvisc_axisym PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granvisc_axisym

@@ -13,15 +13,13 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "granvisc/axisym/threads.hpp"
+
 namespace granvisc::axisym {
 
 inline constexpr int kReductionChunks = 16;
 /// Loops shorter than this run on one thread (the fork/join would cost more than it saves).
 inline constexpr std::ptrdiff_t kParallelThreshold = 4096;
-
-/// Set the number of threads used by the axisym module (<= 0: all cores). Returns it.
-int set_threads(int n);
-int threads();
 
 template <class F>
 void parallel_for(std::ptrdiff_t n, F&& f) {

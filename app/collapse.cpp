@@ -1,0 +1,391 @@
+// granvisc collapse: the paper's axisymmetric granular collapses (section 4).
+//
+// Parses the flags into a collapse::CollapseCase (every geometric, material and numerical
+// parameter is a flag over the --case preset) plus axisym::RunSettings, then
+//   --run            runs granvisc's own axisymmetric solver (granvisc::axisym) for each model
+//                    and writes the outputs into --out DIR (created fresh; --force replaces it);
+//   (--openfoam DIR  the OpenFOAM case writer of issue 5 hooks in at the marked place below);
+//   neither          prints the case (text or --json).
+// Text by default, one JSON document with --json; progress on stderr only when it is a
+// terminal. Ctrl-C ends the run after the current step, writes the current state and exits with
+// code 130. A blow-up writes the last good state and exits with code 1. No physics here.
+#include <atomic>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "collapse_figures.hpp"
+#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/axisym/threads.hpp"
+#include "granvisc/axisym/vtk.hpp"
+#include "granvisc/collapse/case.hpp"
+#include "granvisc/io/files.hpp"
+#include "subcommands.hpp"
+
+namespace granvisc::app {
+
+namespace {
+
+namespace ax = granvisc::axisym;
+namespace co = granvisc::collapse;
+namespace rh = granvisc::rheology;
+using nlohmann::json;
+
+/// Set by SIGINT; the run polls it after every step (a signal handler can do nothing else).
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+struct CollapseOptions {
+    std::string case_name = "cylinder-low";
+    bool run = false;
+    std::string models = "dp,mc,mn";
+    std::string out;
+    bool force = false, json = false;
+    std::string diagnostics = "all";
+    // geometry / material / numerics: applied over the preset only when given
+    std::string shape;
+    double h0 = 0, r0 = 0, r_inner = 0, domain_r = 0, domain_z = 0;
+    double phi_deg = 36.5, rho_sand = 1430, nu_min = 1e-5, nu_max = 1.0, p_min = 0, strain_rate_floor = 0;
+    std::string friction = "constant", mn_calibration = "isochoric";
+    double grain_diameter = 0.5e-3, rho_grain = 2500, mu_s = 0.382, mu_2 = 0.643, i_0 = 0.279;
+    double rho_air = 1.0, nu_air = 1.48e-5;
+    bool inviscid_air = false;
+    double cell = 1.0 / 600.0, t_end = 0.5, max_courant = 1.0, max_dt = 5e-3, gravity = 9.81;
+    std::string write_times = "0.1,0.2,0.5";
+    double runout_threshold = 1e-3;
+    std::string linear_solver = "multigrid";
+    double rel_tol = 1e-8;
+    int threads = 0;
+    double lode_field_time = 0.2;
+};
+
+bool given(const CLI::App* sub, const char* flag) { return sub->count(flag) > 0; }
+
+/// The case: the preset, then every flag that was given. Throws UsageError / invalid_argument.
+co::CollapseCase make_case(const CollapseOptions& o, const CLI::App* sub) {
+    co::CollapseCase c = co::preset(o.case_name);
+    auto& g = c.geometry;
+    if (given(sub, "--shape")) {
+        if (o.shape == "cylinder") g.shape = co::Shape::cylinder;
+        else if (o.shape == "ring") g.shape = co::Shape::ring;
+        else throw UsageError("--shape '" + o.shape + "': expected cylinder or ring");
+        if (g.shape == co::Shape::cylinder) g.r_inner = 0.0;
+    }
+    if (given(sub, "--h0")) g.h0 = o.h0;
+    if (given(sub, "--r0")) g.r0 = o.r0;
+    if (given(sub, "--r-inner")) g.r_inner = o.r_inner;
+    if (given(sub, "--domain-r")) g.domain_r = o.domain_r;
+    if (given(sub, "--domain-z")) g.domain_z = o.domain_z;
+    if (!(std::isfinite(o.phi_deg) && o.phi_deg > 0 && o.phi_deg < 90))
+        throw UsageError("--phi-deg " + fmt(o.phi_deg) + ": expected a friction angle in (0, 90) deg");
+    c.sand.friction.phi = o.phi_deg * M_PI / 180.0;
+    c.sand.rho = o.rho_sand;
+    c.sand.nu_min = o.nu_min;
+    c.sand.nu_max = o.nu_max;
+    c.sand.p_min = o.p_min;
+    c.sand.strain_rate_floor = o.strain_rate_floor;
+    if (o.friction == "constant") c.sand.friction.law = rh::FrictionLaw::constant;
+    else if (o.friction == "mu_i") c.sand.friction.law = rh::FrictionLaw::mu_i;
+    else throw UsageError("--friction '" + o.friction + "': expected constant or mu_i");
+    c.sand.friction.grain_diameter = o.grain_diameter;
+    c.sand.friction.rho_s = o.rho_grain;
+    c.sand.friction.mu_s = o.mu_s;
+    c.sand.friction.mu_2 = o.mu_2;
+    c.sand.friction.i_0 = o.i_0;
+    if (o.mn_calibration == "isochoric") c.sand.mn_calibration = rh::MnCalibration::isochoric;
+    else if (o.mn_calibration == "meridian") c.sand.mn_calibration = rh::MnCalibration::meridian;
+    else throw UsageError("--mn-calibration '" + o.mn_calibration + "': expected isochoric or meridian");
+    c.air.rho = o.rho_air;
+    c.air.nu = o.nu_air;
+    c.numerics.cell = o.cell;
+    c.numerics.t_end = o.t_end;
+    c.numerics.max_courant = o.max_courant;
+    c.numerics.max_dt = o.max_dt;
+    c.numerics.write_times.clear();
+    for (const auto& t : split_list(o.write_times)) c.numerics.write_times.push_back(parse_finite(t, "--write-times entry"));
+    c.gravity = o.gravity;
+    c.runout_threshold = o.runout_threshold;
+    co::validate(c);  // std::invalid_argument naming the field -> exit 2
+    return c;
+}
+
+std::vector<rh::Surface> parse_models(const std::string& text) {
+    std::vector<rh::Surface> v;
+    for (const auto& m : split_list(text)) {
+        if (m == "dp") v.push_back(rh::Surface::drucker_prager);
+        else if (m == "mc") v.push_back(rh::Surface::mohr_coulomb);
+        else if (m == "mn") v.push_back(rh::Surface::matsuoka_nakai);
+        else throw UsageError("--models: '" + m + "' is not one of dp, mc, mn");
+    }
+    if (v.empty()) throw UsageError("--models '" + text + "': expected at least one of dp, mc, mn");
+    return v;
+}
+
+ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
+    ax::RunSettings s;
+    s.air_viscous_stress = !o.inviscid_air;
+    try {
+        s.diagnostics = ax::DiagnosticSet::from_names(split_list(o.diagnostics));
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--diagnostics: ") + e.what());
+    }
+    if (!have_out) s.diagnostics.vtk = false;  // nowhere to write fields: do not compute them
+    try {
+        s.solver.momentum_solver.preconditioner = ax::preconditioner_from_string(o.linear_solver);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--linear-solver: ") + e.what());
+    }
+    s.solver.pressure_solver.preconditioner = s.solver.momentum_solver.preconditioner;
+    s.solver.momentum_solver.rel_tol = s.solver.pressure_solver.rel_tol = o.rel_tol;
+    s.lode_field_time = o.lode_field_time;
+    ax::validate(s.solver.momentum_solver);
+    ax::validate(s);
+    if (o.threads < 0) throw UsageError("--threads " + std::to_string(o.threads) + ": expected >= 0 (0: all cores)");
+    return s;
+}
+
+json case_json(const co::CollapseCase& c) {
+    const auto& g = c.geometry;
+    return {{"name", c.name},
+            {"shape", g.shape == co::Shape::ring ? "ring" : "cylinder"},
+            {"h0", g.h0}, {"r0", g.r0}, {"r_inner", g.r_inner}, {"domain_r", g.domain_r}, {"domain_z", g.domain_z},
+            {"aspect_ratio", g.aspect_ratio()}, {"sand_volume", g.sand_volume()},
+            {"phi_deg", c.sand.friction.phi * 180.0 / M_PI}, {"rho_sand", c.sand.rho},
+            {"nu_min", c.sand.nu_min}, {"nu_max", c.sand.nu_max}, {"rho_air", c.air.rho}, {"nu_air", c.air.nu},
+            {"cell", c.numerics.cell}, {"cells_r", c.numerics.cells_r(g)}, {"cells_z", c.numerics.cells_z(g)},
+            {"t_end", c.numerics.t_end}, {"max_courant", c.numerics.max_courant}, {"max_dt", c.numerics.max_dt},
+            {"write_times", c.numerics.write_times}, {"gravity", c.gravity},
+            {"runout_threshold", c.runout_threshold}, {"lube_runout", co::lube_runout(g.h0, g.r0)}};
+}
+
+json run_json(const ax::RunResult& r, double r0) {
+    json j = {{"model", r.model},
+              {"status", r.status},
+              {"runout", r.runout},
+              {"final_height", r.final_height},
+              {"volume_error", r.volume_error},
+              {"steps", r.steps},
+              {"dt_mean", r.dt_mean},
+              {"wall_s", r.wall_s},
+              {"dissipation_fraction_lode_5deg", number_or_null(r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg)},
+              {"relative_runout", (r.runout - r0) / r0},
+              {"dt_min", r.dt_min}, {"dt_max", r.dt_max}, {"dt_limited_by", r.dt_limit_mostly},
+              {"max_courant", r.max_courant}, {"max_alpha_excess", r.max_alpha_excess},
+              {"t_reached", r.t_end_reached},
+              {"momentum_iterations_per_step", r.steps ? double(r.momentum_iterations) / double(r.steps) : 0.0},
+              {"pressure_iterations_per_step", r.steps ? double(r.pressure_iterations) / double(r.steps) : 0.0},
+              {"stage_wall_s", {{"interface", r.stage_times.interface}, {"properties", r.stage_times.properties},
+                                {"momentum", r.stage_times.momentum}, {"projection", r.stage_times.projection},
+                                {"diagnostics", r.stage_times.diagnostics}}}};
+    json snaps = json::array();
+    for (const auto& s : r.snapshots) {
+        json sj = {{"label", s.label}, {"t", s.t}, {"runout", s.runout}, {"final_height", s.final_height}};
+        if (s.ratios.mc_dp.cells > 0)
+            sj["stress_ratios"] = {{"mc_dp", {{"max", s.ratios.mc_dp.max}, {"p99", s.ratios.mc_dp.p99}, {"min", s.ratios.mc_dp.min}}},
+                                   {"mn_dp", {{"max", s.ratios.mn_dp.max}, {"p99", s.ratios.mn_dp.p99}, {"min", s.ratios.mn_dp.min}}},
+                                   {"cells", s.ratios.mc_dp.cells}};
+        sj["shear_band_area"] = s.bands.isochoric_area;
+        sj["fast_area"] = s.bands.fast_area;
+        snaps.push_back(sj);
+    }
+    j["snapshots"] = snaps;
+    if (!r.dissipation.energy.empty())
+        j["dissipation"] = {{"edges_deg", r.dissipation.edges_deg}, {"energy_J", r.dissipation.energy}};
+    return j;
+}
+
+void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& runs, const ax::RunSettings& s,
+                const std::string& out) {
+    const double lube = co::lube_runout(c.geometry.h0, c.geometry.r0);
+    std::cout << "collapse " << c.name << ": h0 = " << fmt(c.geometry.h0) << " m, r0 = " << fmt(c.geometry.r0)
+              << " m, a = " << fmt(c.geometry.aspect_ratio(), 4) << ", cell " << fmt(c.numerics.cell * 1e3, 4)
+              << " mm (" << c.numerics.cells_r(c.geometry) << " x " << c.numerics.cells_z(c.geometry)
+              << "), t_end " << fmt(c.numerics.t_end) << " s\n";
+    std::cout << "Lube et al. (2004) runout: " << fmt(lube, 4) << " m\n";
+    std::cout << "effects: implicit viscous term (complete, hoop term), air viscous stress "
+              << (s.air_viscous_stress ? "on" : "off (inviscid air)") << ", momentum advection on\n";
+    std::string dn;
+    for (const auto& n : s.diagnostics.names()) dn += (dn.empty() ? "" : ", ") + n;
+    std::cout << "diagnostics: " << (dn.empty() ? "none" : dn) << "\n\n";
+    std::printf("%-5s %-10s %-10s %-9s %-10s %-7s %-10s %-8s %-9s %s\n", "model", "runout_m", "vs_Lube", "h_inf_m",
+                "vol_err", "steps", "dt_mean_s", "wall_s", "E|th|<5", "status");
+    for (const auto& r : runs)
+        std::printf("%-5s %-10.4f %+-10.3f %-9.4f %-10.2e %-7ld %-10.3g %-8.2f %-9s %s\n", r.model.c_str(), r.runout,
+                    (r.runout - lube) / lube, r.final_height, r.volume_error, r.steps, r.dt_mean, r.wall_s,
+                    r.dissipation.energy.empty() ? "-" : fmt(r.dissipation_fraction_lode_5deg, 3).c_str(),
+                    r.status.c_str());
+    std::cout << std::flush;
+    if (!out.empty()) std::cout << "\noutput: " << out << '\n';
+}
+
+void run_collapse_command(const CollapseOptions& o, const CLI::App* sub) {
+    // everything is checked before any computation
+    const co::CollapseCase c = make_case(o, sub);
+    const std::vector<rh::Surface> models = parse_models(o.models);
+    const bool have_out = !o.out.empty();
+    const ax::RunSettings settings = make_settings(o, have_out);
+
+    // --openfoam DIR (issue 5): write the OpenFOAM case of `c` here and return, e.g.
+    //   if (!o.openfoam.empty()) { foam::write_case(c, models, o.openfoam, o.force); return; }
+
+    if (!o.run) {
+        if (o.json) print_json(case_json(c));
+        else std::cout << case_json(c).dump(2) << "\n(add --run to simulate it)\n";
+        return;
+    }
+    if (have_out) io::check_output_target(o.out, o.force);
+    ax::set_threads(o.threads);
+    std::unique_ptr<io::StagedFolder> folder;
+    if (have_out) folder = std::make_unique<io::StagedFolder>(o.out, o.force);
+    const ax::Grid grid = ax::case_grid(c);
+
+    g_interrupted.store(false);
+    auto old_handler = std::signal(SIGINT, on_sigint);
+    const bool progress = stderr_is_terminal();
+    std::vector<ax::RunResult> runs;
+    std::string failure;
+    for (const auto model : models) {
+        ax::RunCallbacks cb;
+        cb.stop = [] { return g_interrupted.load(); };
+        const std::string mname = rh::short_name(model);
+        if (progress)
+            cb.progress = [&](const ax::Progress& p) {
+                std::fprintf(stderr, "\r%s: step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s   ", mname.c_str(),
+                             p.step, p.t, p.dt, p.wall_s, p.eta_s);
+            };
+        if (folder)
+            cb.on_state = [&](const ax::Simulation& sim, const std::string& label, const std::vector<double>* mc,
+                              const std::vector<double>* mn) {
+                if (!settings.diagnostics.vtk && label != "last_good" && label != "interrupted") return;
+                std::string name = label;
+                for (char& ch : name)
+                    if (ch == '=') ch = '_';
+                io::write_file_atomic(folder->file("vtk/" + mname + "_" + name + ".vtk"),
+                                      ax::vtk_legacy(sim, "granvisc collapse " + c.name + " " + mname + " " + label, mc, mn));
+            };
+        runs.push_back(ax::run_collapse(c, model, settings, cb));
+        if (progress) std::fprintf(stderr, "\n");
+        if (runs.back().status != "completed") {
+            failure = mname + ": " + runs.back().status;
+            break;
+        }
+    }
+    std::signal(SIGINT, old_handler);
+
+    const double lube = co::lube_runout(c.geometry.h0, c.geometry.r0);
+    json summary = {{"case", c.name}, {"cell", c.numerics.cell}, {"runs", json::array()}};
+    for (const auto& r : runs) summary["runs"].push_back(run_json(r, c.geometry.r0));
+    summary["lube_runout"] = lube;
+    summary["case_parameters"] = case_json(c);
+    summary["effects"] = {{"implicit_viscous_term", true}, {"hoop_term", true}, {"cross_terms", true},
+                          {"air_viscous_stress", settings.air_viscous_stress}, {"momentum_advection", true},
+                          {"friction_law", rh::to_string(c.sand.friction.law)}};
+    summary["diagnostics"] = settings.diagnostics.names();
+    summary["linear_solver"] = ax::to_string(settings.solver.momentum_solver.preconditioner);
+    summary["threads"] = ax::threads();
+    summary["output"] = have_out ? json(o.out) : json(nullptr);
+
+    if (folder) {
+        const auto& d = settings.diagnostics;
+        io::write_file_atomic(folder->file("summary.json"), summary.dump(2) + "\n");
+        if (d.profiles) {
+            io::write_file_atomic(folder->file("profiles.csv"), profiles_csv(runs));
+            io::write_file_atomic(folder->file("profiles.json"), profiles_json(runs).dump(1) + "\n");
+            io::write_file_atomic(folder->file("profiles.svg"), profiles_svg(runs, c.name, lube, c.geometry.outer_radius()));
+        }
+        if (d.dissipation) {
+            io::write_file_atomic(folder->file("dissipation.csv"), dissipation_csv(runs));
+            io::write_file_atomic(folder->file("dissipation.svg"), dissipation_svg(runs, c.name));
+        }
+        if (d.lode_field)
+            for (const auto& r : runs)
+                if (r.lode.t >= 0) io::write_file_atomic(folder->file("lode_" + r.model + ".svg"), lode_svg(r, grid, c.name));
+        folder->commit();
+    }
+    if (o.json) print_json(summary);
+    else print_text(c, runs, settings, have_out ? o.out : "");
+    if (g_interrupted.load()) {
+        std::cerr << "granvisc: interrupted: the state at t = " << fmt(runs.back().t_end_reached)
+                  << " s was written" << (have_out ? " to " + o.out : std::string(" (no --out given)")) << '\n';
+        std::cout.flush();
+        std::exit(130);
+    }
+    if (!failure.empty())
+        throw ComputationError(failure + (have_out ? "; the last good state is in " + o.out + "/vtk" : std::string()));
+}
+
+}  // namespace
+
+void setup_collapse(CLI::App& app) {
+    auto opt = std::make_shared<CollapseOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "collapse",
+        "Axisymmetric granular collapses (paper section 4): cylinder-low (h0/r0 = 1/2), cylinder-tall (2), ring (1, "
+        "r_inner = 2.5 h0), run with granvisc's two-phase finite-volume solver (--run).");
+    sub->footer(
+        "Examples:\n"
+        "  granvisc collapse --case cylinder-low --run --cell 5e-3 --out low5mm\n"
+        "  granvisc collapse --case cylinder-tall --run --models dp,mn --cell 2.5e-3 --json\n"
+        "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
+        "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/*.vtk.");
+    sub->add_option("--case", opt->case_name, "preset: cylinder-low, cylinder-tall or ring")->capture_default_str();
+    sub->add_flag("--run", opt->run, "simulate the case with granvisc's axisymmetric solver");
+    sub->add_option("--models", opt->models, "yield surfaces to run: any of dp, mc, mn (comma separated)")->capture_default_str();
+    sub->add_option("--out", opt->out, "output folder (created fresh; refused if it exists, unless --force)");
+    sub->add_flag("--force", opt->force, "replace an existing --out folder");
+    sub->add_flag("--json", opt->json, "print one JSON summary on stdout instead of text");
+    sub->add_option("--diagnostics", opt->diagnostics,
+                    "all, none, or any of profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios")
+        ->capture_default_str();
+    sub->add_option("--shape", opt->shape, "cylinder or ring (default: the preset's)");
+    sub->add_option("--h0", opt->h0, "initial height h0 [m] (default: the preset's)");
+    sub->add_option("--r0", opt->r0, "cylinder radius, or ring width, r0 [m] (default: the preset's)");
+    sub->add_option("--r-inner", opt->r_inner, "inner radius of a ring [m] (default: the preset's)");
+    sub->add_option("--domain-r", opt->domain_r, "domain radius [m] (default: the preset's)");
+    sub->add_option("--domain-z", opt->domain_z, "domain height [m] (default: the preset's)");
+    sub->add_option("--phi-deg", opt->phi_deg, "friction angle phi [deg], (0, 90)")->capture_default_str();
+    sub->add_option("--rho-sand", opt->rho_sand, "bulk density of the sand [kg/m^3]")->capture_default_str();
+    sub->add_option("--nu-min", opt->nu_min, "lower cap of the sand's kinematic viscosity [m^2/s]")->capture_default_str();
+    sub->add_option("--nu-max", opt->nu_max, "upper cap of the sand's kinematic viscosity [m^2/s] (static zones sit at it)")
+        ->capture_default_str();
+    sub->add_option("--p-min", opt->p_min, "pressure floor before the rheology [Pa]")->capture_default_str();
+    sub->add_option("--strain-rate-floor", opt->strain_rate_floor, "||D|| [1/s] at or below which the sand is at rest")
+        ->capture_default_str();
+    sub->add_option("--friction", opt->friction, "friction law: constant (mu = sin phi) or mu_i (Jop et al. 2006)")
+        ->capture_default_str();
+    sub->add_option("--mn-calibration", opt->mn_calibration, "Matsuoka-Nakai calibration: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)")
+        ->capture_default_str();
+    sub->add_option("--grain-diameter", opt->grain_diameter, "grain diameter d [m] (mu_i)")->capture_default_str();
+    sub->add_option("--rho-grain", opt->rho_grain, "grain density rho_s in I [kg/m^3] (mu_i)")->capture_default_str();
+    sub->add_option("--mu-s", opt->mu_s, "mu_s of mu(I)")->capture_default_str();
+    sub->add_option("--mu-2", opt->mu_2, "mu_2 of mu(I)")->capture_default_str();
+    sub->add_option("--i0", opt->i_0, "I_0 of mu(I)")->capture_default_str();
+    sub->add_option("--rho-air", opt->rho_air, "air density [kg/m^3]")->capture_default_str();
+    sub->add_option("--nu-air", opt->nu_air, "air kinematic viscosity [m^2/s]")->capture_default_str();
+    sub->add_flag("--inviscid-air", opt->inviscid_air, "neglect the air's viscous stress (eta_air = 0)");
+    sub->add_option("--cell", opt->cell, "cell size [m]; must divide the domain (1.67e-3 = 1/600 m: the paper's)")
+        ->capture_default_str();
+    sub->add_option("--t-end", opt->t_end, "end time [s]")->capture_default_str();
+    sub->add_option("--max-courant", opt->max_courant, "advective Courant number limiting dt, (0, 5]")->capture_default_str();
+    sub->add_option("--max-dt", opt->max_dt, "largest time step [s]")->capture_default_str();
+    sub->add_option("--gravity", opt->gravity, "|g| [m/s^2]")->capture_default_str();
+    sub->add_option("--write-times", opt->write_times, "profile/VTK output times [s] (t_end is always added)")
+        ->capture_default_str();
+    sub->add_option("--runout-threshold", opt->runout_threshold, "h below which the deposit ends [m]")->capture_default_str();
+    sub->add_option("--lode-field-time", opt->lode_field_time, "time of the Lode-angle map [s] (nearest output time)")
+        ->capture_default_str();
+    sub->add_option("--linear-solver", opt->linear_solver, "CG preconditioner: multigrid, jacobi, or ldlt (direct)")
+        ->capture_default_str();
+    sub->add_option("--rel-tol", opt->rel_tol, "relative residual of the linear solves")->capture_default_str();
+    sub->add_option("--threads", opt->threads, "threads (0: all cores)")->capture_default_str();
+    sub->callback([opt, sub] { run_collapse_command(*opt, sub); });
+}
+
+}  // namespace granvisc::app

@@ -1,0 +1,98 @@
+// granvisc axisym: one granular collapse (a collapse::CollapseCase) run to its end time with one
+// yield surface, with the diagnostics it asks for.
+//
+// Set-up: the sand fills the cylinder r < r0 or the ring r_inner < r < r_inner + r0 below h0;
+// cells cut by the body get their exact (r-weighted) volume fraction, so the discrete sand
+// volume is the body's pi (r_o^2 - r_i^2) h0. The pressure starts hydrostatic
+// (projection.hpp). Time steps land exactly on the write times (numerics.write_times, and
+// t_end). At each write time: the profile h(r), VTK fields, shear bands and stress ratios
+// (each only when asked for); the Lode-angle map at the write time closest to 0.2 s.
+//
+// Failure handling: a step whose fields are not finite, whose Courant number exceeds
+// blowup_courant, or whose linear solve failed (residual above failed_residual) is a blow-up:
+// the state before that step is restored, handed to on_state(..., "last_good") and the run
+// returns with status "blow-up: <reason>". A stop request (Ctrl-C: stop() returns true) ends the
+// run after the current step with status "interrupted", the current state handed to on_state.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/diagnostics.hpp"
+#include "granvisc/axisym/solver.hpp"
+#include "granvisc/collapse/case.hpp"
+
+namespace granvisc::axisym {
+
+/// Numerics and effects beyond the CollapseCase (the lead's scene maps onto this struct).
+struct RunSettings {
+    SolverOptions solver;         ///< linear solvers etc.; max_courant, max_dt, gravity come from the case
+    bool air_viscous_stress = true;  ///< false: inviscid air (properties.hpp)
+    DiagnosticSet diagnostics;    ///< which diagnostics to compute
+    DiagnosticParams diagnostic_params;
+    double lode_field_time = 0.2; ///< time of the Lode-angle map [s]; > 0
+    double failed_residual = 1e-3;  ///< a linear solve ending above this relative residual fails; (0, 1)
+};
+void validate(const RunSettings& s);
+
+struct Progress {
+    long step = 0;
+    double t = 0, dt = 0, t_end = 0, wall_s = 0;
+    double eta_s = 0;  ///< estimated remaining wall time [s]
+};
+
+struct ProfileSnapshot {
+    double t = 0;
+    std::string label;          ///< "t=0.1" or "end"
+    std::vector<double> h;      ///< h(r_i) [m]
+    double runout = 0, final_height = 0;
+    ShearBands bands;           ///< when shear_bands is on
+    StressRatios ratios;        ///< when stress_ratios is on
+};
+
+struct LodeField {
+    double t = -1;              ///< < 0: not taken
+    std::vector<double> theta_deg;  ///< NaN outside the sand or where ||D|| <= shear-band rate / 100
+    std::vector<double> h;      ///< the profile at that time (overlay)
+};
+
+struct RunResult {
+    std::string model;          ///< "dp", "mc", "mn"
+    std::string status = "completed";  ///< "completed", "interrupted", "blow-up: ..."
+    double runout = 0, final_height = 0;
+    double volume_error = 0;    ///< |V_end / V_0 - 1| of the sand
+    double max_alpha_excess = 0;  ///< largest clip of alpha outside [0, 1] in any step
+    long steps = 0;
+    double dt_mean = 0, dt_min = 0, dt_max = 0;
+    std::string dt_limit_mostly;  ///< the limit that set most steps: courant, max_dt, growth
+    double max_courant = 0;
+    double wall_s = 0;
+    long momentum_iterations = 0, pressure_iterations = 0;
+    StageTimes stage_times;
+    double t_end_reached = 0;
+    std::vector<ProfileSnapshot> snapshots;
+    DissipationHistogram dissipation;
+    double dissipation_fraction_lode_5deg = 0;
+    LodeField lode;
+    std::vector<double> r;      ///< cell-centre radii of the profiles [m]
+};
+
+struct RunCallbacks {
+    std::function<bool()> stop;                     ///< true: stop after this step
+    std::function<void(const Progress&)> progress;  ///< after every step
+    /// A state to keep: at the write times ("t=0.1", ..., "end"), "interrupted" or "last_good".
+    std::function<void(const Simulation&, const std::string& label, const std::vector<double>* mc_dp,
+                       const std::vector<double>* mn_dp)>
+        on_state;
+};
+
+/// Grid of the case (validate(case) first).
+Grid case_grid(const collapse::CollapseCase& c);
+/// Initial alpha of the case.
+std::vector<double> initial_alpha(const collapse::CollapseCase& c, const Grid& g);
+
+RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surface, const RunSettings& settings,
+                       const RunCallbacks& callbacks = {});
+
+}  // namespace granvisc::axisym

@@ -1,0 +1,83 @@
+// granvisc axisym: the paper's diagnostics of a collapse (section 4, Figs. 6-17).
+//
+//   deposit profile   h(r_i) = sum_j alpha_ij h (the sand column above each radius) [m];
+//   runout            the radius where h(r), going outward from the axis, first falls below the
+//                     threshold (1 mm by default), linear between cell centres [m];
+//   final height      max_r h(r) [m];
+//   dissipation       power density T:D = 2 eta_s D:D = 4 eta_s ||D||^2 of the sand (the stress
+//                     the sand's capped viscosity gives; ||D|| = sqrt(tr(D^2)/2), eq. 8), weighted
+//                     by alpha and integrated over the full 3D body and time [J], binned by the
+//                     Lode angle theta of D (Fig. 17);
+//   shear bands       r-z section area [m^2] of sand cells (alpha >= 1/2) with ||D|| > 1 1/s and
+//                     |theta| < 5 deg, and of all sand cells with ||D|| > 1 1/s (Fig. 16);
+//   stress ratios     ||T_dev|| of MC and of MN over that of DP for the same D and p, i.e. the
+//                     ratio of the (uncapped) yield-surface radii at the flow's Lode angle, in
+//                     sand cells that deform (||D|| > 0) and carry pressure (Figs. 8, 11, 15).
+// Only the diagnostics a run asks for are computed (DiagnosticSet).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/solver.hpp"
+
+namespace granvisc::axisym {
+
+struct DiagnosticSet {
+    bool profiles = true;       ///< h(r), runout and final height at the write times
+    bool vtk = true;            ///< field files at the write times
+    bool lode_field = true;     ///< the Lode-angle map at t = 0.2 s
+    bool dissipation = true;    ///< energy histogram over theta
+    bool shear_bands = true;    ///< shear-band areas at the write times
+    bool stress_ratios = true;  ///< MC/DP and MN/DP stress ratios at the write times
+    /// Names: profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios; "all", "none".
+    static DiagnosticSet from_names(const std::vector<std::string>& names);
+    std::vector<std::string> names() const;
+};
+
+struct DiagnosticParams {
+    double shear_band_rate = 1.0;     ///< ||D|| above which a cell is in a shear band [1/s]; > 0
+    double shear_band_lode = 5.0 * M_PI / 180.0;  ///< |theta| below which shear counts as isochoric [rad]; (0, pi/6)
+    int lode_bins = 12;               ///< bins of the dissipation histogram over [-30, 30] deg; >= 2, even
+    double sand_fraction = 0.5;       ///< alpha at and above which a cell counts as sand; (0, 1)
+};
+void validate(const DiagnosticParams& d);
+
+/// h(r) at the cell centres [m].
+std::vector<double> deposit_profile(const Grid& g, const std::vector<double>& alpha);
+/// First radius where h falls below `threshold` going outward (linear interpolation) [m].
+double runout_radius(const Grid& g, const std::vector<double>& h, double threshold);
+
+/// Dissipated energy binned by the Lode angle, accumulated step by step.
+struct DissipationHistogram {
+    std::vector<double> edges_deg;  ///< bin edges [deg]
+    std::vector<double> energy;     ///< [J] per bin
+    void reset(int bins);
+    /// Add dt times the current dissipation of the sand (uses the strain rate in pr).
+    void accumulate(const Simulation& s, double dt, const DiagnosticParams& d);
+    double total() const;
+    /// Fraction of the energy dissipated at |theta| < limit_deg (bins entirely inside).
+    double fraction_within(double limit_deg) const;
+};
+
+struct ShearBands {
+    double isochoric_area = 0;  ///< ||D|| > rate and |theta| < lode limit [m^2]
+    double fast_area = 0;       ///< ||D|| > rate [m^2]
+};
+ShearBands shear_bands(const Simulation& s, const DiagnosticParams& d);
+
+struct RatioStats {
+    double max = 0, p99 = 0, min = 0;
+    long cells = 0;
+};
+struct StressRatios {
+    RatioStats mc_dp, mn_dp;
+};
+/// Per-cell ratios (0 where undefined) and their statistics.
+StressRatios stress_ratios(const Simulation& s, const DiagnosticParams& d, std::vector<double>* mc_dp = nullptr,
+                           std::vector<double>* mn_dp = nullptr);
+
+/// ||D|| and theta [rad] in every cell (theta 0 at rest).
+void strain_invariants(const Simulation& s, std::vector<double>& norm_d, std::vector<double>& theta);
+
+}  // namespace granvisc::axisym

@@ -1,0 +1,20 @@
+// granvisc axisym: the state as a legacy ASCII VTK file (STRUCTURED_POINTS) that ParaView opens.
+//
+// The r-z section is the x-y plane (x = r, y = z, one layer of cells); CELL_DATA at the cell
+// centres: alpha [-], velocity (u_r, u_z, 0) [m/s] (face values averaged), p [Pa], normD =
+// ||D|| = sqrt(tr(D^2)/2) [1/s] (eq. 8), theta_deg (the Lode angle of D, 0 at rest) [deg],
+// eta (mixture viscosity) [Pa s], and, when given, ratio_mc_dp and ratio_mn_dp (||T_dev|| of MC
+// and MN over DP for the same D and p; 0 where undefined: outside the sand or at rest).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/solver.hpp"
+
+namespace granvisc::axisym {
+
+std::string vtk_legacy(const Simulation& s, const std::string& title, const std::vector<double>* ratio_mc_dp = nullptr,
+                       const std::vector<double>* ratio_mn_dp = nullptr);
+
+}  // namespace granvisc::axisym
