@@ -1,5 +1,6 @@
 // granvisc foam tests: the viscosity plug-in, as written into a case, compiles with wmake
-// against Debian's OpenFOAM v1912 (headers and wmake from install-openfoam.sh). This test is
+// against Debian's OpenFOAM v1912 (headers and wmake from install-openfoam.sh), built by the
+// case's own `./Allrun plugin`. This test is
 // the CTest fixture that provides the library to the run tests (test_openfoam.cpp).
 #include <catch2/catch.hpp>
 
@@ -19,14 +20,16 @@ TEST_CASE("the plug-in written into a case compiles with wmake, without warnings
     ft::fs::remove(ft::plugin_library_path());
     ft::fs::create_directories(ft::plugin_library_path().parent_path());
 
-    const std::string cmd = "bash -c 'set +eu; . \"" + (ft::openfoam_cache() / "wmake-env.sh").string() +
-                            "\"; export FOAM_USER_LIBBIN=\"" + ft::plugin_library_path().parent_path().string() +
-                            "\"; wmake libso'";
-    const int rc = ft::run(dir / "plugin", cmd, "log.wmake");
-    const std::string log = ft::read_text(dir / "plugin" / "log.wmake");
+    // the case's own Allrun builds the plug-in (wmake libso into plugin/lib)
+    const int rc = ft::run(dir, "./Allrun plugin", "log.Allrun");
+    INFO(ft::read_text(dir / "log.Allrun"));
+    const std::string log = ft::read_text(dir / "log.wmake");
     INFO(log);
     REQUIRE(rc == 0);
-    REQUIRE(ft::fs::exists(ft::plugin_library_path()));
+    const ft::fs::path lib = dir / "plugin" / "lib" / "libgranularViscosity.so";
+    REQUIRE(ft::fs::exists(lib));
+    CHECK_FALSE(ft::fs::exists(dir / "constant" / "polyMesh"));  // 'plugin' stops after the build
+    ft::fs::copy_file(lib, ft::plugin_library_path(), ft::fs::copy_options::overwrite_existing);
     CHECK(log.find("warning:") == std::string::npos);
     CHECK(log.find("error") == std::string::npos);
 }

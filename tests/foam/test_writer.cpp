@@ -185,3 +185,15 @@ TEST_CASE("transportProperties carries the sand's coefficients in kinematic unit
     CHECK(t.find("calibration     isochoric;") != std::string::npos);
     CHECK(t.find("nu              [0 2 -1 0 0 0 0] 1.48e-05;") != std::string::npos);
 }
+
+TEST_CASE("maxDeltaT: the viscous limit viscous_number cell^2 / nu_max below max_dt", "[writer]") {
+    foam::OpenfoamOptions o;
+    o.viscous_number = 0.5;
+    // 5 mm cells, nu_max = 1 m^2/s: 0.5 * 25e-6 / 1 = 1.25e-5 s
+    CHECK(foam::max_delta_t(0.005, 1.0, 5e-3, o) == Approx(1.25e-5).epsilon(1e-14));
+    CHECK(foam::max_delta_t(0.005, 1e-6, 5e-3, o) == 5e-3);  // a Newtonian-like cap: max_dt rules
+    const std::string cd = foam::control_dict(coarse("cylinder-low"), o);
+    CHECK(cd.find("maxDeltaT       1.25e-05;") != std::string::npos);
+    o.viscous_number = 0;
+    CHECK_THROWS_WITH(foam::validate(o), Catch::Contains("viscous_number"));
+}

@@ -35,6 +35,12 @@ void validate(const OpenfoamOptions& o) {
                                     ": expected significant digits in [6, 17]");
     if (!(std::isfinite(o.initial_dt) && o.initial_dt > 0))
         throw std::invalid_argument("initial_dt = " + num(o.initial_dt) + " s: expected > 0 s");
+    if (!(std::isfinite(o.viscous_number) && o.viscous_number > 0 && o.viscous_number <= 10))
+        throw std::invalid_argument("viscous_number = " + num(o.viscous_number) + ": expected in (0, 10]");
+}
+
+double max_delta_t(double cell, double nu_max, double max_dt, const OpenfoamOptions& o) {
+    return std::fmin(max_dt, o.viscous_number * cell * cell / nu_max);
 }
 
 }  // namespace granvisc::foam

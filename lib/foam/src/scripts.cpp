@@ -7,6 +7,7 @@
 // and checkMesh, which must report "Mesh OK." (checkMesh exits 0 even when checks fail);
 // (3) setFields; (4) the solver, serial or decomposePar + mpirun + reconstructPar.
 // Runs need only WM_PROJECT_DIR (default /usr/share/openfoam, Debian's package).
+// `./Allrun plugin` stops after (1).
 #include "format.hpp"
 #include "granvisc/foam/dictionaries.hpp"
 
@@ -20,6 +21,7 @@ std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
         "# granvisc collapse case '" + c.name + "', sand model " + plugin_model_name(c.sand.surface) +
         ", solver " + solver + ", " + n + " process(es).\n"
         "# Logs go to log.<step>; the script stops at the first failing step.\n"
+        "# './Allrun plugin' only builds the viscosity plug-in.\n"
         "cd \"${0%/*}\" || exit 1\n"
         "CASE=\"$PWD\"\n"
         "export WM_PROJECT_DIR=\"${WM_PROJECT_DIR:-/usr/share/openfoam}\"\n"
@@ -28,19 +30,21 @@ std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
         "\n"
         "# 1. The viscosity plug-in (granvisc's rheology kernel), built once into plugin/lib\n"
         "if [ ! -f \"" + std::string(plugin_library) + "\" ]; then\n"
+        "    WMAKE_ENV=\"\"\n"
+        "    if ! command -v wmake > /dev/null 2>&1; then\n"
+        "        WMAKE_ENV=\"${GRANVISC_OPENFOAM_CACHE:-/opt/granvisc-openfoam}/wmake-env.sh\"\n"
+        "        [ -f \"$WMAKE_ENV\" ] || fail \"wmake not found: source your OpenFOAM's etc/bashrc,\" \\\n"
+        "            \"or on Debian run granvisc's tests/foam/install-openfoam.sh\"\n"
+        "    fi\n"
         "    echo \"Allrun: wmake libso (plug-in)\" >&2\n"
         "    (\n"
-        "        if ! command -v wmake > /dev/null 2>&1; then\n"
-        "            env=\"${GRANVISC_OPENFOAM_CACHE:-/opt/granvisc-openfoam}/wmake-env.sh\"\n"
-        "            [ -f \"$env\" ] || { echo \"wmake not found: source your OpenFOAM's etc/bashrc, or on Debian\"\\\n"
-        "                \" run granvisc's tests/foam/install-openfoam.sh\"; exit 1; }\n"
-        "            set +eu; . \"$env\"\n"
-        "        fi\n"
+        "        if [ -n \"$WMAKE_ENV\" ]; then set +eu; . \"$WMAKE_ENV\"; fi\n"
         "        export FOAM_USER_LIBBIN=\"$CASE/plugin/lib\"\n"
         "        cd plugin && wmake libso\n"
         "    ) > log.wmake 2>&1 || fail \"plug-in build failed, see log.wmake\"\n"
         "    [ -f \"" + std::string(plugin_library) + "\" ] || fail \"wmake wrote no library, see log.wmake\"\n"
         "fi\n"
+        "[ \"$1\" = plugin ] && exit 0\n"
         "\n"
         "# 2. The wedge mesh\n"
         "rm -rf constant/polyMesh\n"

@@ -25,7 +25,8 @@ std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions&
     s += std::string("application     ") + solver_name(o.solver) + ";\n\n";
     s += "startFrom       latestTime;\nstartTime       0;\nstopAt          endTime;\n";
     s += "endTime         " + num(n.t_end) + ";\n";
-    s += "deltaT          " + num(std::fmin(o.initial_dt, n.max_dt)) + ";\n\n";
+    const double dt_max = max_delta_t(n.cell, c.sand.nu_max, n.max_dt, o);
+    s += "deltaT          " + num(std::fmin(o.initial_dt, dt_max)) + ";\n\n";
     s += "writeControl    adjustableRunTime;\n";
     s += "writeInterval   " + num(write_interval(n)) + ";\n";
     s += "purgeWrite      0;\nwriteFormat     ascii;\n";
@@ -35,7 +36,10 @@ std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions&
     s += "adjustTimeStep  yes;\n";
     s += "maxCo           " + num(n.max_courant) + ";\n";
     s += "maxAlphaCo      " + num(n.max_courant) + ";\n";
-    s += "maxDeltaT       " + num(n.max_dt) + ";\n\n";
+    s += "// min(max_dt, viscous_number cell^2 / nu_max) = min(" + num(n.max_dt) + ", " + num(o.viscous_number) +
+         " * " + num(n.cell) + "^2 / " + num(c.sand.nu_max) + "): the explicit part of the\n"
+         "// viscous term limits the step where nu = nu_max (the Courant number alone does not)\n";
+    s += "maxDeltaT       " + num(dt_max) + ";\n\n";
     s += "// granvisc's viscosity plug-in, built by Allrun (wmake libso in plugin/)\n";
     s += std::string("libs            (\"$FOAM_CASE/") + plugin_library + "\");\n";
     s += detail::footer();

@@ -10,11 +10,13 @@
 //   g      (0 0 -gravity);  hRef = domain_z, so p = p_rgh + rho g (hRef - z) is the static
 //          pressure relative to the open top (p = 0 there and >= 0 in the initial guess: the
 //          granular pressure entering the rheology is not shifted by an arbitrary datum)
-//   time   endTime t_end, maxCo = maxAlphaCo = max_courant, maxDeltaT max_dt, written every
+//   time   endTime t_end, maxCo = maxAlphaCo = max_courant, maxDeltaT = min(max_dt,
+//          viscous_number cell^2 / nu_max) (see OpenfoamOptions::viscous_number), written every
 //          gcd(write_times) so that every requested time is among the written ones
 //   walls  bottom and outer no slip (U), fixedFluxPressure (p_rgh), zeroGradient (alpha);
 //   top    open: totalPressure p0 = 0, pressureInletOutletVelocity, air flows in
-// The PIMPLE loop solves the momentum predictor (high viscosity: the viscous term implicit).
+// The PIMPLE loop solves the momentum predictor: the solvers take the Laplacian part of the
+// viscous term implicitly; its remainder div(mu dev2(T(grad U))) is explicit, hence maxDeltaT.
 #pragma once
 
 #include <string>

@@ -34,11 +34,21 @@ struct OpenfoamOptions {
     Solver solver = Solver::inter_foam;       ///< the solver Allrun runs
     int procs = 1;             ///< MPI ranks (decomposePar + mpirun in Allrun); [1, 4096]
     int write_precision = 12;  ///< significant digits of written fields (17: exact doubles); [6, 17]
-    double initial_dt = 1e-4;  ///< first time step [s], then adjusted to max_courant; > 0
+    double initial_dt = 1e-6;  ///< first time step [s], then adjusted (see max_delta_t); > 0
+    /// Viscous stability number C of the time-step limit dt <= C cell^2 / nu_max [-]; (0, 10].
+    /// interFoam and multiphaseInterFoam limit dt by the Courant number only, but treat part of
+    /// the viscous term, div(mu dev2(T(grad U))), explicitly: with nu up to nu_max = 1 m^2/s
+    /// steps above ~cell^2/nu_max blow up (at 5 mm cells, maxCo 1 alone gives dt ~ 2 ms and the
+    /// sand leaves the domain by t = 0.1 s; C = 1 stays stable). The paper (section 4) takes the
+    /// viscosity into the stability criterion likewise (time steps ~1e-6 s at 1.67 mm cells).
+    double viscous_number = 0.5;
     bool write_inputs = false; ///< plug-in writes the D and p it used (D_nu1, p_nu1): for checks
 };
 
 /// Throws std::invalid_argument naming the field, its value and the range (degrees for angles).
 void validate(const OpenfoamOptions& o);
+
+/// The largest time step OpenFOAM may take [s]: min(max_dt, viscous_number cell^2 / nu_max).
+double max_delta_t(double cell, double nu_max, double max_dt, const OpenfoamOptions& o);
 
 }  // namespace granvisc::foam
