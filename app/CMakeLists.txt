@@ -11,3 +11,4 @@ target_link_libraries(granvisc PRIVATE
 target_compile_definitions(granvisc PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")
 target_sources(granvisc PRIVATE collapse.cpp collapse_figures.cpp)
 target_link_libraries(granvisc PRIVATE granvisc::axisym)
+target_link_libraries(granvisc PRIVATE granvisc::foam)

@@ -4,7 +4,8 @@
 // parameter is a flag over the --case preset) plus axisym::RunSettings, then
 //   --run            runs granvisc's own axisymmetric solver (granvisc::axisym) for each model
 //                    and writes the outputs into --out DIR (created fresh; --force replaces it);
-//   (--openfoam DIR  the OpenFOAM case writer of issue 5 hooks in at the marked place below);
+//   --openfoam DIR   writes an OpenFOAM case of the same description for one --model
+//                    (granvisc::foam: wedge mesh, dictionaries, Allrun, the viscosity plug-in);
 //   neither          prints the case (text or --json).
 // Text by default, one JSON document with --json; progress on stderr only when it is a
 // terminal. Ctrl-C ends the run after the current step, writes the current state and exits with
@@ -26,6 +27,7 @@
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/axisym/vtk.hpp"
 #include "granvisc/collapse/case.hpp"
+#include "granvisc/foam/case_writer.hpp"
 #include "granvisc/io/files.hpp"
 #include "subcommands.hpp"
 
@@ -61,9 +63,13 @@ struct CollapseOptions {
     std::string write_times = "0.1,0.2,0.5";
     double runout_threshold = 1e-3;
     std::string linear_solver = "multigrid";
-    double rel_tol = 1e-8;
+    double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;
+    // --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam)
+    std::string openfoam, model = "dp", solver = "interFoam";
+    double wedge_deg = 5.0;
+    int procs = 1;
 };
 
 bool given(const CLI::App* sub, const char* flag) { return sub->count(flag) > 0; }
@@ -143,9 +149,11 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
         throw UsageError(std::string("--linear-solver: ") + e.what());
     }
     s.solver.pressure_solver.preconditioner = s.solver.momentum_solver.preconditioner;
-    s.solver.momentum_solver.rel_tol = s.solver.pressure_solver.rel_tol = o.rel_tol;
+    s.solver.momentum_solver.rel_tol = o.rel_tol_momentum;
+    s.solver.pressure_solver.rel_tol = o.rel_tol_pressure;
     s.lode_field_time = o.lode_field_time;
     ax::validate(s.solver.momentum_solver);
+    ax::validate(s.solver.pressure_solver);
     ax::validate(s);
     if (o.threads < 0) throw UsageError("--threads " + std::to_string(o.threads) + ": expected >= 0 (0: all cores)");
     return s;
@@ -225,6 +233,36 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     if (!out.empty()) std::cout << "\noutput: " << out << '\n';
 }
 
+/// --openfoam DIR: one model's OpenFOAM case; every check happens before anything is written.
+void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
+    if (o.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
+    std::vector<rh::Surface> model;
+    try {
+        model = parse_models(o.model);
+    } catch (const UsageError&) {
+    }
+    if (model.size() != 1) throw UsageError("--model '" + o.model + "': expected one of dp, mc, mn");
+    c.sand.surface = model.front();
+    granvisc::foam::OpenfoamOptions fo;
+    fo.wedge_angle = o.wedge_deg * M_PI / 180.0;
+    fo.procs = o.procs;
+    fo.solver = granvisc::foam::parse_solver(o.solver);
+    const granvisc::foam::WrittenCase w = granvisc::foam::write_case(c, fo, o.openfoam, o.force);
+    const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"solver", w.solver},
+                    {"procs", fo.procs}, {"wedge_deg", o.wedge_deg}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
+                    {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
+                    {"max_delta_t", granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo)},
+                    {"sand_volume_wedge", w.sand_volume_wedge}, {"files", w.files},
+                    {"run", "cd " + w.dir.string() + " && ./Allrun"}};
+    if (o.json) {
+        print_json(j);
+        return;
+    }
+    std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << ", " << w.solver << " on "
+              << fo.procs << " process(es), wedge " << fmt(o.wedge_deg) << " deg, " << w.cells_r << " x " << w.cells_z
+              << " cells, " << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
+}
+
 void run_collapse_command(const CollapseOptions& o, const CLI::App* sub) {
     // everything is checked before any computation
     const co::CollapseCase c = make_case(o, sub);
@@ -232,8 +270,10 @@ void run_collapse_command(const CollapseOptions& o, const CLI::App* sub) {
     const bool have_out = !o.out.empty();
     const ax::RunSettings settings = make_settings(o, have_out);
 
-    // --openfoam DIR (issue 5): write the OpenFOAM case of `c` here and return, e.g.
-    //   if (!o.openfoam.empty()) { foam::write_case(c, models, o.openfoam, o.force); return; }
+    if (!o.openfoam.empty()) {
+        write_openfoam_case(c, o);
+        return;
+    }
 
     if (!o.run) {
         if (o.json) print_json(case_json(c));
@@ -334,6 +374,7 @@ void setup_collapse(CLI::App& app) {
         "  granvisc collapse --case cylinder-low --run --cell 5e-3 --out low5mm\n"
         "  granvisc collapse --case cylinder-tall --run --models dp,mn --cell 2.5e-3 --json\n"
         "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
+        "  granvisc collapse --case ring --model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
         "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/*.vtk.");
     sub->add_option("--case", opt->case_name, "preset: cylinder-low, cylinder-tall or ring")->capture_default_str();
     sub->add_flag("--run", opt->run, "simulate the case with granvisc's axisymmetric solver");
@@ -383,8 +424,15 @@ void setup_collapse(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--linear-solver", opt->linear_solver, "CG preconditioner: multigrid, jacobi, or ldlt (direct)")
         ->capture_default_str();
-    sub->add_option("--rel-tol", opt->rel_tol, "relative residual of the linear solves")->capture_default_str();
+    sub->add_option("--rel-tol-momentum", opt->rel_tol_momentum, "relative residual of the momentum solve")->capture_default_str();
+    sub->add_option("--rel-tol-pressure", opt->rel_tol_pressure, "relative residual of the pressure solve")->capture_default_str();
     sub->add_option("--threads", opt->threads, "threads (0: all cores)")->capture_default_str();
+    sub->add_option("--openfoam", opt->openfoam,
+                    "write an OpenFOAM v1912 case of this description into DIR (with --model; run DIR/Allrun)");
+    sub->add_option("--model", opt->model, "yield surface of the --openfoam case: dp, mc or mn")->capture_default_str();
+    sub->add_option("--wedge-deg", opt->wedge_deg, "--openfoam wedge opening angle [deg], (0, 10]")->capture_default_str();
+    sub->add_option("--procs", opt->procs, "--openfoam MPI processes for Allrun (decomposePar + mpirun)")->capture_default_str();
+    sub->add_option("--solver", opt->solver, "--openfoam solver: interFoam or multiphaseInterFoam")->capture_default_str();
     sub->callback([opt, sub] { run_collapse_command(*opt, sub); });
 }
 

@@ -24,3 +24,11 @@ catch_discover_tests(test_foam_wmake TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 300)
 catch_discover_tests(test_foam_openfoam TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 120)
+
+# The command line: granvisc collapse --openfoam (exit codes, nothing written on bad input).
+add_executable(test_foam_cli test_cli_openfoam.cpp)
+target_link_libraries(test_foam_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_foam_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>"
+                           GRANVISC_FOAM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli")
+add_dependencies(test_foam_cli granvisc)
+catch_discover_tests(test_foam_cli TEST_PREFIX "foam: ")

@@ -1,0 +1,117 @@
+// granvisc foam tests: `granvisc collapse --openfoam DIR` at the command line. Bad input
+// (an existing non-empty DIR without --force, a wedge angle outside (0, 10] deg, a cell that
+// does not divide the domain, an unknown model or solver): exit code 2, one line on stderr,
+// nothing on stdout, nothing written. --json: exactly one JSON document on stdout.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path p = fs::path(GRANVISC_FOAM_TEST_DIR) / name;
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+Result granvisc(const fs::path& cwd, const std::string& args) {
+    const std::string cmd = "cd '" + cwd.string() + "' && '" GRANVISC_EXE "' " + args + " > stdout.txt 2> stderr.txt";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    r.out = slurp(cwd / "stdout.txt");
+    r.err = slurp(cwd / "stderr.txt");
+    fs::remove(cwd / "stdout.txt");
+    fs::remove(cwd / "stderr.txt");
+    return r;
+}
+
+std::set<std::string> entries(const fs::path& dir) {
+    std::set<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
+    return out;
+}
+
+void expect_usage_error(const std::string& args, const std::string& mentions) {
+    const fs::path cwd = scratch("cli-refused");
+    const Result r = granvisc(cwd, "collapse --openfoam case " + args);
+    INFO(args << "\nstderr: " << r.err);
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find(mentions) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(entries(cwd).empty());  // nothing written, no staging folder left
+}
+
+}  // namespace
+
+TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "[cli]") {
+    expect_usage_error("--wedge-deg 0", "wedge");
+    expect_usage_error("--wedge-deg 10.5", "(0, 10] deg");
+    expect_usage_error("--cell 4.5e-3", "numerics.cell");
+    expect_usage_error("--model vm", "--model");
+    expect_usage_error("--solver simpleFoam", "interFoam or multiphaseInterFoam");
+    expect_usage_error("--procs 0", "procs");
+    expect_usage_error("--run", "--openfoam and --run");
+}
+
+TEST_CASE("collapse --openfoam: an existing non-empty DIR without --force exits 2, untouched", "[cli]") {
+    const fs::path cwd = scratch("cli-existing");
+    fs::create_directories(cwd / "case");
+    { std::ofstream(cwd / "case" / "mine.txt") << "keep"; }
+    const Result r = granvisc(cwd, "collapse --cell 5e-3 --openfoam case");
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("--force") != std::string::npos);
+    CHECK(entries(cwd) == std::set<std::string>{"case"});
+    CHECK(entries(cwd / "case") == std::set<std::string>{"mine.txt"});
+    CHECK(slurp(cwd / "case" / "mine.txt") == "keep");
+
+    const Result forced = granvisc(cwd, "collapse --cell 5e-3 --openfoam case --force");
+    CHECK(forced.code == 0);
+    CHECK(fs::exists(cwd / "case" / "Allrun"));
+    CHECK_FALSE(fs::exists(cwd / "case" / "mine.txt"));
+}
+
+TEST_CASE("collapse --openfoam --json prints one JSON document describing the case", "[cli]") {
+    const fs::path cwd = scratch("cli-json");
+    const Result r =
+        granvisc(cwd, "collapse --case cylinder-tall --model mc --cell 5e-3 --procs 2 --solver multiphaseInterFoam "
+                      "--wedge-deg 4 --openfoam tall --json");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.out);  // throws unless exactly one document
+    CHECK(j["model"] == "granularMohrCoulomb");
+    CHECK(j["solver"] == "multiphaseInterFoam");
+    CHECK(j["cells_r"] == 80);  // 0.4 m / 5 mm
+    CHECK(j["cells_z"] == 60);  // 0.3 m / 5 mm
+    CHECK(j["procs"] == 2);
+    CHECK(j["wedge_deg"] == 4.0);
+    CHECK(fs::exists(cwd / "tall" / "0" / "alpha.air"));
+    CHECK(slurp(cwd / "tall" / "system" / "decomposeParDict").find("numberOfSubdomains 2;") != std::string::npos);
+    CHECK(r.err.empty());
+}
