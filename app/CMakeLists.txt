@@ -4,6 +4,7 @@ add_executable(granvisc
   cli_common.cpp
   element.cpp
   element_figure.cpp
+  scene_cli.cpp
 )
 target_link_libraries(granvisc PRIVATE
   granvisc::rheology granvisc::element granvisc::plot granvisc::io

@@ -4,6 +4,7 @@
 // and draws Fig. 3 (the yield surfaces in the deviatoric plane) with --svg. No physics here.
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -12,6 +13,8 @@
 
 #include "cli_common.hpp"
 #include "element_figure.hpp"
+#include "granvisc/element/element_scene.hpp"
+#include "scene_cli.hpp"
 #include "granvisc/element/element.hpp"
 #include "granvisc/io/files.hpp"
 #include "subcommands.hpp"
@@ -24,86 +27,27 @@ namespace rh = granvisc::rheology;
 namespace el = granvisc::element;
 using nlohmann::json;
 
-struct ElementOptions {
-    std::string tensor;          // "Dxx Dyy Dzz Dxy Dxz Dyz" or 9 row-major components
-    bool table1 = false;
-    int lode_sweep = 0;
-    std::string svg;
-    bool json = false;
-    bool force = false;
-    double phi_deg = 36.5;
-    double p = 1.0;
-    double rho = 1430.0;
-    std::string models = "dp,mc,mn";
-    std::string mn_calibration = "isochoric";
-    std::string friction = "constant";
-    double grain_diameter = 0.5e-3, rho_s = 2500.0, mu_s = 0.382, mu_2 = 0.643, i_0 = 0.279;
-    double mu_d = 0.557, mu_inf = 0.05, alpha_reg = 1.9, i_1n = 0.0;
-    double nu_min = 1e-5, nu_max = 1.0;
-    double tau_y = -1.0;
-    double strain_rate_floor = 0.0;
-};
-
-/// The tensor given on the command line as a 3x3 array (6 components: symmetric).
-void parse_tensor(const std::string& text, double l[3][3]) {
-    const std::vector<std::string> parts = split_list(text);
-    std::vector<double> v;
-    for (const auto& s : parts) v.push_back(parse_finite(s, "--tensor component"));
+/// The tensor of the scene as a 3x3 array (6 components: symmetric).
+void tensor_matrix(const std::vector<double>& v, double l[3][3]) {
     if (v.size() == 6) {
         const double m[3][3] = {{v[0], v[3], v[4]}, {v[3], v[1], v[5]}, {v[4], v[5], v[2]}};
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) l[i][j] = m[i][j];
         return;
     }
-    if (v.size() == 9) {
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) l[i][j] = v[static_cast<std::size_t>(3 * i + j)];
-        return;
-    }
-    throw UsageError("--tensor '" + text + "' has " + std::to_string(v.size()) +
-                     " numbers: expected 6 (Dxx Dyy Dzz Dxy Dxz Dyz) or 9 (row-major)");
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) l[i][j] = v[static_cast<std::size_t>(3 * i + j)];
 }
 
-el::Setup make_setup(const ElementOptions& o) {
-    el::Setup s;
-    if (!std::isfinite(o.phi_deg) || !(o.phi_deg > 0 && o.phi_deg < 90))
-        throw UsageError("--phi " + fmt(o.phi_deg) + ": expected a friction angle in (0, 90) deg");
-    if (!std::isfinite(o.p) || o.p < 0) throw UsageError("--p " + fmt(o.p) + ": expected a pressure >= 0 Pa");
-    s.p = o.p;
-    s.models.clear();
-    for (const auto& m : split_list(o.models)) {
-        try {
-            s.models.push_back(el::model_from_name(m));
-        } catch (const std::invalid_argument&) {
-            throw UsageError("--models: '" + m + "' is not one of vm, dp, mc, mn, barodesy");
-        }
-    }
-    if (s.models.empty()) throw UsageError("--models '" + o.models + "': expected one or more of vm, dp, mc, mn, barodesy");
-    rh::ViscosityParams& v = s.viscosity;
-    v.friction.phi = o.phi_deg * rh::pi / 180.0;
-    v.rho = o.rho;
-    v.nu_min = o.nu_min;
-    v.nu_max = o.nu_max;
-    v.strain_rate_floor = o.strain_rate_floor;
-    if (o.mn_calibration == "isochoric") v.mn_calibration = rh::MnCalibration::isochoric;
-    else if (o.mn_calibration == "meridian") v.mn_calibration = rh::MnCalibration::meridian;
-    else throw UsageError("--mn-calibration '" + o.mn_calibration + "': expected isochoric or meridian");
-    if (o.friction == "constant") v.friction.law = rh::FrictionLaw::constant;
-    else if (o.friction == "mu_i") v.friction.law = rh::FrictionLaw::mu_i;
-    else if (o.friction == "mu_i_regularised") v.friction.law = rh::FrictionLaw::mu_i_regularised;
-    else throw UsageError("--friction '" + o.friction + "': expected constant, mu_i or mu_i_regularised");
-    v.friction.grain_diameter = o.grain_diameter;
-    v.friction.rho_s = o.rho_s;
-    v.friction.mu_s = o.mu_s;
-    v.friction.mu_2 = o.mu_2;
-    v.friction.i_0 = o.i_0;
-    v.friction.mu_d = o.mu_d;
-    v.friction.mu_inf = o.mu_inf;
-    v.friction.alpha_reg = o.alpha_reg;
-    v.friction.i_1n = o.i_1n;
-    s.tau_y = o.tau_y;
-    s.validate();
-    return s;
+/// auto: the simplest surface accurate enough for this tensor's Lode angle.
+scene::SurfaceChoice choose_for(const el::Report& r, const el::Request& rq) {
+    const double mu = std::sin(rq.setup.viscosity.friction.phi);
+    return scene::choose_surface(r.tensor.theta, mu, rq.auto_tolerance, "the Lode angle of this tensor",
+                                 rq.setup.viscosity.mn_calibration);
+}
+
+el::Model model_of(rh::Surface s) {
+    return s == rh::Surface::drucker_prager ? el::Model::dp : (s == rh::Surface::mohr_coulomb ? el::Model::mc : el::Model::mn);
 }
 
 json sym_json(const rh::Sym3& a) {
@@ -237,46 +181,80 @@ void print_table1_text(const std::vector<el::Report>& rows) {
                  "and ||T||/p = 0.862 in the same row both follow from 0.760, the value on the MN yield surface (residual above).\n";
 }
 
-void run_element(const ElementOptions& o) {
-    const int modes = (o.tensor.empty() ? 0 : 1) + (o.table1 ? 1 : 0) + (o.lode_sweep > 0 ? 1 : 0);
-    if (modes == 0 && o.svg.empty())
-        throw UsageError("element: expected one of --tensor, --table1, --lode-sweep N (or --svg FILE)");
-    if (modes > 1) throw UsageError("element: --tensor, --table1 and --lode-sweep are exclusive: give one");
-    if (o.lode_sweep < 0 || o.lode_sweep == 1 || o.lode_sweep > 1000000)
-        throw UsageError("--lode-sweep " + std::to_string(o.lode_sweep) + ": expected a number of angles from 2 to 1000000");
-    const el::Setup setup = make_setup(o);
-    double l[3][3] = {};
-    if (!o.tensor.empty()) parse_tensor(o.tensor, l);
-    if (!o.svg.empty()) io::check_output_target(o.svg, o.force);
+/// Evaluate one tensor; with auto, add the chosen surface (once) and record the choice.
+el::Report evaluate_with_auto(const el::Request& rq, const std::function<el::Report(const el::Setup&)>& eval, json& choice) {
+    el::Report r = eval(rq.setup.models.empty() ? el::Setup{rq.setup.p, {el::Model::dp}, rq.setup.viscosity, rq.setup.tau_y} : rq.setup);
+    if (!rq.auto_surface) return r;
+    const scene::SurfaceChoice ch = choose_for(r, rq);
+    el::Setup s = rq.setup;
+    const el::Model m = model_of(ch.surface);
+    bool present = false;
+    for (auto x : s.models) present |= x == m;
+    if (!present) s.models.push_back(m);
+    r = eval(s);
+    choice = {{"chosen", el::name(m)}, {"reason", ch.reason}, {"lode_bound_deg", ch.theta_max * 180 / rh::pi},
+              {"stress_error_mc_vs_dp", ch.stress_error_mc}, {"stress_error_mn_vs_dp", ch.stress_error_mn},
+              {"tolerance", ch.tolerance}};
+    return r;
+}
+
+void run_element(const SceneCli& cli) {
+    const json sc = resolve_scene(el::scene_schema(), cli);
+    if (cli.print) {
+        print_scene(sc);
+        return;
+    }
+    const el::Request rq = el::request_from_scene(sc);
+    {
+        el::Setup check = rq.setup;  // "auto" alone: the surfaces are chosen per tensor
+        if (check.models.empty()) check.models = {el::Model::dp};
+        check.validate();
+    }
+    const bool as_json = scene::at(sc, "output.json").get<bool>();
+    const bool force = scene::at(sc, "output.force").get<bool>();
+    const std::string svg = scene::at(sc, "output.svg").is_null() ? "" : scene::at(sc, "output.svg").get<std::string>();
+    if (!svg.empty()) io::check_output_target(svg, force);
 
     json doc;
     std::vector<el::Report> reports;
-    if (!o.tensor.empty()) {
-        reports.push_back(el::evaluate(l, setup));
+    if (!rq.tensor.empty()) {
+        double l[3][3] = {};
+        tensor_matrix(rq.tensor, l);
+        json choice;
+        reports.push_back(evaluate_with_auto(rq, [&](const el::Setup& s) { return el::evaluate(l, s); }, choice));
         for (const auto& w : reports.back().warnings) warn(w);
         doc = report_json(reports.back());
-        if (!o.json) print_report_text(reports.back(), setup);
-    } else if (o.table1) {
+        if (!choice.is_null()) doc["auto"] = choice;
+        if (!as_json) {
+            print_report_text(reports.back(), rq.setup);
+            if (!choice.is_null()) std::cout << "\nauto: " << choice["chosen"].get<std::string>() << ": " << choice["reason"].get<std::string>() << "\n";
+        }
+    } else if (rq.table1) {
         json rows = json::array();
         for (const auto& d : el::table1_tensors()) {
-            reports.push_back(el::evaluate(d, setup));
+            json choice;
+            reports.push_back(evaluate_with_auto(rq, [&](const el::Setup& s) { return el::evaluate(d, s); }, choice));
             rows.push_back(report_json(reports.back()));
+            if (!choice.is_null()) rows.back()["auto"] = choice;
         }
         doc["rows"] = rows;
-        if (!o.json) print_table1_text(reports);
-    } else if (o.lode_sweep > 0) {
-        const auto sweep = el::lode_sweep(o.lode_sweep, setup);
+        if (!as_json) print_table1_text(reports);
+    } else if (rq.lode_sweep > 0) {
+        const auto sweep = el::lode_sweep(rq.lode_sweep, rq.setup);
         json pts = json::array();
         for (const auto& pt : sweep) {
             json j = {{"theta_deg", pt.theta * 180 / rh::pi}};
-            for (std::size_t k = 0; k < setup.models.size(); ++k) j[el::name(setup.models[k])] = number_or_null(pt.radius[k]);
+            for (std::size_t k = 0; k < rq.setup.models.size(); ++k) j[el::name(rq.setup.models[k])] = number_or_null(pt.radius[k]);
             pts.push_back(j);
         }
-        doc = {{"phi_deg", o.phi_deg}, {"quantity", "||T_dev||/p at the Lode angle of D (aligned models)"}, {"lode_sweep", pts}};
-        if (!o.json) {
-            std::cout << "Deviatoric radius ||T_dev||/p (||A|| = sqrt(tr(A^2)/2)) against the Lode angle, phi = " << fmt(o.phi_deg) << " deg\n";
+        doc = {{"phi_deg", rq.setup.viscosity.friction.phi * 180 / rh::pi},
+               {"quantity", "||T_dev||/p at the Lode angle of D (aligned models)"},
+               {"lode_sweep", pts}};
+        if (!as_json) {
+            std::cout << "Deviatoric radius ||T_dev||/p (||A|| = sqrt(tr(A^2)/2)) against the Lode angle, phi = "
+                      << fmt(rq.setup.viscosity.friction.phi * 180 / rh::pi) << " deg\n";
             std::cout << "  theta [deg]";
-            for (auto m : setup.models) {
+            for (auto m : rq.setup.models) {
                 std::string nm = el::name(m);
                 std::cout << "  " << std::string(nm.size() < 10 ? 10 - nm.size() : 0, ' ') << nm;
             }
@@ -288,51 +266,26 @@ void run_element(const ElementOptions& o) {
             }
         }
     }
-    if (!o.svg.empty()) {
-        io::write_file_atomic(o.svg, deviatoric_plane_svg(setup, reports));
-        if (!o.json) std::cout << "\nWrote " << o.svg << " (Fig. 3: the yield surfaces in the deviatoric plane)\n";
+    if (!svg.empty()) {
+        el::Setup fig = rq.setup;
+        if (fig.models.empty()) fig.models = {el::Model::dp, el::Model::mc, el::Model::mn};
+        io::write_file_atomic(svg, deviatoric_plane_svg(fig, reports));
+        if (!as_json) std::cout << "\nWrote " << svg << " (Fig. 3: the yield surfaces in the deviatoric plane)\n";
     }
-    if (o.json) print_json(doc);
+    if (as_json) {
+        doc["scene"] = sc;
+        print_json(doc);
+    }
 }
 
 }  // namespace
 
 void setup_element(CLI::App& app) {
-    auto opt = std::make_shared<ElementOptions>();
+    auto cli = std::make_shared<SceneCli>();
     CLI::App* sub = app.add_subcommand(
         "element",
         "Element test (paper section 3): viscosity and stress of each yield surface for a strain-rate tensor.");
-    sub->add_option("--tensor", opt->tensor,
-                    "strain rate D [1/s]: \"Dxx Dyy Dzz Dxy Dxz Dyz\" or 9 components row-major (spaces or commas); "
-                    "a trace or a skew part is removed with a warning");
-    sub->add_flag("--table1", opt->table1, "reproduce the paper's Table 1 (three tensors, DP/MC/MN)");
-    sub->add_option("--lode-sweep", opt->lode_sweep, "||T_dev||/p of each surface at N Lode angles from -30 to 30 deg (Fig. 3 data)");
-    sub->add_option("--svg", opt->svg, "draw the surfaces in the deviatoric plane (Fig. 3) into this SVG file");
-    sub->add_flag("--json", opt->json, "print one JSON document on stdout instead of text");
-    sub->add_flag("--force", opt->force, "overwrite an existing --svg file");
-    sub->add_option("--phi", opt->phi_deg, "friction angle phi [deg], (0, 90)")->capture_default_str();
-    sub->add_option("--p", opt->p, "pressure p [Pa], >= 0")->capture_default_str();
-    sub->add_option("--rho", opt->rho, "density rho [kg/m^3] for nu = eta/rho")->capture_default_str();
-    sub->add_option("--models", opt->models, "any of vm, dp, mc, mn, barodesy (comma separated)")->capture_default_str();
-    sub->add_option("--mn-calibration", opt->mn_calibration,
-                    "k_MN: isochoric (eq. 34, MN = DP at theta = 0) or meridian (MN = MC at theta = +-30 deg)")
-        ->capture_default_str();
-    sub->add_option("--friction", opt->friction, "friction law: constant (mu = sin phi), mu_i (Jop et al. 2006), mu_i_regularised (Barker & Gray 2017)")
-        ->capture_default_str();
-    sub->add_option("--grain-diameter", opt->grain_diameter, "grain diameter d [m] (mu(I) laws)")->capture_default_str();
-    sub->add_option("--rho-s", opt->rho_s, "grain density rho_s [kg/m^3] in I = 2||D|| d / sqrt(p/rho_s)")->capture_default_str();
-    sub->add_option("--mu-s", opt->mu_s, "mu_s of mu(I)")->capture_default_str();
-    sub->add_option("--mu-2", opt->mu_2, "mu_2 of mu(I)")->capture_default_str();
-    sub->add_option("--i0", opt->i_0, "I_0 of mu(I)")->capture_default_str();
-    sub->add_option("--mu-d", opt->mu_d, "mu_d of the regularised mu(I)")->capture_default_str();
-    sub->add_option("--mu-inf", opt->mu_inf, "mu_inf of the regularised mu(I)")->capture_default_str();
-    sub->add_option("--alpha-reg", opt->alpha_reg, "alpha of the regularised mu(I)")->capture_default_str();
-    sub->add_option("--i1n", opt->i_1n, "I_1^N of the regularised mu(I) (required for it)")->capture_default_str();
-    sub->add_option("--nu-min", opt->nu_min, "lower viscosity cap nu_min [m^2/s]")->capture_default_str();
-    sub->add_option("--nu-max", opt->nu_max, "upper viscosity cap nu_max [m^2/s]")->capture_default_str();
-    sub->add_option("--tau-y", opt->tau_y, "von Mises yield stress [Pa]; default sin(phi) p (agrees with DP)");
-    sub->add_option("--strain-rate-floor", opt->strain_rate_floor, "||D|| [1/s] at or below which the material is at rest")
-        ->capture_default_str();
+    add_scene_options(sub, el::scene_schema(), *cli);
     sub->footer(
         "Examples:\n"
         "  granvisc element --table1\n"
@@ -342,7 +295,7 @@ void setup_element(CLI::App& app) {
         "  granvisc element --lode-sweep 61 --svg fig3.svg\n"
         "Sign convention: strain rate positive in extension, stress positive in tension, p positive in\n"
         "compression; Lode angle -30 deg in triaxial compression (one negative, two positive rates).");
-    sub->callback([opt] { run_element(*opt); });
+    sub->callback([cli] { run_element(*cli); });
 }
 
 }  // namespace granvisc::app

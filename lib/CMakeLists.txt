@@ -1,6 +1,7 @@
 add_subdirectory(rheology)
 add_subdirectory(io)
 add_subdirectory(plot)
+add_subdirectory(scene)
 add_subdirectory(element)
 add_subdirectory(collapse)
 add_subdirectory(axisym)

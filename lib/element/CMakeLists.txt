@@ -1,5 +1,5 @@
 # granvisc::element - the element test of paper section 3 (one tensor, every yield surface).
-add_library(granvisc_element STATIC src/element.cpp)
+add_library(granvisc_element STATIC src/element.cpp src/element_scene.cpp)
 target_include_directories(granvisc_element PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(granvisc_element PUBLIC granvisc::rheology PRIVATE granvisc::warnings)
+target_link_libraries(granvisc_element PUBLIC granvisc::rheology granvisc::scene PRIVATE granvisc::warnings)
 add_library(granvisc::element ALIAS granvisc_element)

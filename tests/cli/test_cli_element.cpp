@@ -86,12 +86,12 @@ TEST_CASE("bad input: exit code 2, one line naming the value, nothing on stdout"
         {"element --tensor \"1 2 x 0 0 0\"", "'x'"},
         {"element --tensor \"-1 0 1 0 0 0\" --models dp,mcc", "mcc"},
         {"element --tensor \"-1 0 1 0 0 0\" --phi 90", "90"},
-        {"element --tensor \"-1 0 1 0 0 0\" --phi 0", "--phi 0"},
+        {"element --tensor \"-1 0 1 0 0 0\" --phi 0", "material.phi_deg: 0 deg"},
         {"element --tensor \"-1 0 1 0 0 0\" --phi -5", "-5"},
         {"element --tensor \"-1 0 1 0 0 0\" --p -1", "-1"},
         {"element --tensor \"-1 0 1 0 0 0\" --mn-calibration foo", "foo"},
         {"element --tensor \"-1 0 1 0 0 0\" --table1", "exclusive"},
-        {"element", "expected one of --tensor"},
+        {"element", "expected one of tensor (--tensor)"},
     };
     for (const auto& c : cases) {
         const auto r = run_cli(c.args);

@@ -1,0 +1,38 @@
+#include "scene_cli.hpp"
+
+#include <iostream>
+
+namespace granvisc::app {
+
+void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli) {
+    sub->add_option("--scene", cli.file, "read the study from this JSON scene file (flags given here override its keys)");
+    sub->add_flag("--print-scene", cli.print, "print the fully resolved scene (every default filled in) as JSON and exit");
+    for (const auto& k : schema.keys) {
+        if (k.flag.empty()) continue;
+        std::string help = k.help;
+        if (!k.unit.empty()) help += " [" + k.unit + "]";
+        if (!k.value.is_null()) help += " (default " + k.value.dump() + ")";
+        help += "; scene key " + k.path;
+        if (k.type == scene::Type::boolean)
+            cli.options[k.path] = sub->add_flag(k.flag, cli.switches[k.path], help);
+        else
+            cli.options[k.path] = sub->add_option(k.flag, cli.given[k.path], help);
+    }
+}
+
+nlohmann::json resolve_scene(const scene::Schema& schema, const SceneCli& cli) {
+    nlohmann::json file = nullptr;
+    if (!cli.file.empty()) file = scene::read_scene_file(cli.file);
+    nlohmann::json overrides = nlohmann::json::object();
+    for (const auto& [path, opt] : cli.options) {
+        if (opt->count() == 0) continue;
+        const scene::Key& key = *schema.find(path);
+        overrides[path] = key.type == scene::Type::boolean ? nlohmann::json(cli.switches.at(path))
+                                                           : scene::parse_flag_value(key, cli.given.at(path));
+    }
+    return scene::resolve(schema, file, overrides);
+}
+
+void print_scene(const nlohmann::json& scene) { std::cout << scene.dump(2) << '\n'; }
+
+}  // namespace granvisc::app

@@ -1,0 +1,127 @@
+#include "granvisc/element/element_scene.hpp"
+
+#include <cmath>
+
+namespace granvisc::element {
+
+using nlohmann::json;
+
+void add_material_keys(scene::Schema& s) {
+    const double inf = std::numeric_limits<double>::infinity();
+    s.add(scene::number_key("material.phi_deg", 36.5, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true));
+    s.add(scene::number_key("material.rho", 1430.0, "kg/m^3", "bulk density rho (nu = eta / rho)", "--rho", 0, inf, true, false));
+    s.add(scene::number_key("material.nu_min", 1e-5, "m^2/s", "lower viscosity cap", "--nu-min", 0, inf, false, false));
+    s.add(scene::number_key("material.nu_max", 1.0, "m^2/s", "upper viscosity cap", "--nu-max", 0, inf, true, false));
+    s.add(scene::number_key("material.strain_rate_floor", 0.0, "1/s", "||D|| at or below which the material is at rest",
+           "--strain-rate-floor", 0, inf, false, false));
+    s.add(scene::number_key("material.p_min", 0.0, "Pa", "pressure floor applied before the rheology", "--p-min", 0, inf, false, false));
+    s.add(scene::number_key("material.grain_diameter", 0.5e-3, "m", "grain diameter d in I (mu(I) laws)", "--grain-diameter", 0, inf, true, false));
+    s.add(scene::number_key("material.rho_s", 2500.0, "kg/m^3", "grain density rho_s in I = 2||D|| d / sqrt(p/rho_s)", "--rho-s", 0, inf, true, false));
+    s.add(scene::number_key("material.mu_s", 0.382, "", "mu_s of mu(I) (Jop et al. 2006: tan 20.9 deg)", "--mu-s", 0, 1, true, true));
+    s.add(scene::number_key("material.mu_2", 0.643, "", "mu_2 of mu(I) (tan 32.76 deg)", "--mu-2", 0, 1, true, true));
+    s.add(scene::number_key("material.i_0", 0.279, "", "I_0 of mu(I)", "--i0", 0, inf, true, false));
+    s.add(scene::number_key("material.mu_d", 0.557, "", "mu_d of the regularised mu(I) (Barker & Gray 2017)", "--mu-d", 0, 1, true, true));
+    s.add(scene::number_key("material.mu_inf", 0.05, "", "mu_inf of the regularised mu(I)", "--mu-inf", 0, inf, false, false));
+    s.add(scene::number_key("material.alpha_reg", 1.9, "", "alpha of the regularised mu(I)", "--alpha-reg", 0, inf, true, false));
+    s.add(scene::number_key("material.i_1n", nullptr, "", "I_1^N of the regularised mu(I) (required for it)", "--i1n", 0, inf, true, false));
+    s.add(scene::string_key("effects.friction", "constant", "friction law", "--friction",
+                            {"constant", "mu_i", "mu_i_regularised"}));
+    s.add(scene::string_key("effects.mn_calibration", "isochoric",
+                            "k_MN: eq. 34 (MN = DP at theta = 0) or the meridians (MN = MC at +-30 deg)", "--mn-calibration",
+                            {"isochoric", "meridian"}));
+}
+
+rheology::ViscosityParams viscosity_from_scene(const json& sc) {
+    namespace rh = rheology;
+    rh::ViscosityParams v;
+    auto num = [&](const char* path) { return scene::at(sc, path).get<double>(); };
+    v.friction.phi = num("material.phi_deg") * rh::pi / 180.0;
+    v.rho = num("material.rho");
+    v.nu_min = num("material.nu_min");
+    v.nu_max = num("material.nu_max");
+    v.strain_rate_floor = num("material.strain_rate_floor");
+    v.p_min = num("material.p_min");
+    v.friction.grain_diameter = num("material.grain_diameter");
+    v.friction.rho_s = num("material.rho_s");
+    v.friction.mu_s = num("material.mu_s");
+    v.friction.mu_2 = num("material.mu_2");
+    v.friction.i_0 = num("material.i_0");
+    v.friction.mu_d = num("material.mu_d");
+    v.friction.mu_inf = num("material.mu_inf");
+    v.friction.alpha_reg = num("material.alpha_reg");
+    const json& i1n = scene::at(sc, "material.i_1n");
+    v.friction.i_1n = i1n.is_null() ? 0.0 : i1n.get<double>();
+    const std::string f = scene::at(sc, "effects.friction").get<std::string>();
+    v.friction.law = f == "mu_i" ? rh::FrictionLaw::mu_i
+                   : f == "mu_i_regularised" ? rh::FrictionLaw::mu_i_regularised : rh::FrictionLaw::constant;
+    v.mn_calibration = scene::at(sc, "effects.mn_calibration").get<std::string>() == "meridian" ? rh::MnCalibration::meridian
+                                                                                           : rh::MnCalibration::isochoric;
+    if (v.nu_max <= v.nu_min)
+        throw scene::SceneError("material.nu_max: " + std::to_string(v.nu_max) + " m^2/s must exceed material.nu_min");
+    if (v.friction.law == rh::FrictionLaw::mu_i && !(v.friction.mu_2 > v.friction.mu_s))
+        throw scene::SceneError("material.mu_2: must exceed material.mu_s");
+    if (v.friction.law == rh::FrictionLaw::mu_i_regularised && i1n.is_null())
+        throw scene::SceneError("material.i_1n: must be given for effects.friction \"mu_i_regularised\"");
+    return v;
+}
+
+const scene::Schema& scene_schema() {
+    static const scene::Schema schema = [] {
+        const double inf = std::numeric_limits<double>::infinity();
+        scene::Schema s;
+        s.command = "element";
+        add_material_keys(s);
+        s.add(scene::number_key("material.tau_y", nullptr, "Pa", "von Mises yield stress (default sin(phi) p: agrees with DP)",
+               "--tau-y", 0, inf, true, false));
+        s.add(scene::numbers_key("geometry.tensor", nullptr, "1/s",
+                                 "strain rate D: Dxx Dyy Dzz Dxy Dxz Dyz, or 9 components row-major", "--tensor", -inf, inf));
+        s.add(scene::number_key("geometry.p", 1.0, "Pa", "pressure p", "--p", 0, inf, false, false));
+        s.add(scene::boolean_key("geometry.table1", false, "the paper's Table 1 (three tensors)", "--table1"));
+        s.add(scene::integer_key("geometry.lode_sweep", 0, "N Lode angles from -30 to 30 deg (Fig. 3 data); 0: none",
+                                 "--lode-sweep", 0, 1000000));
+        s.add(scene::names_key("effects.yield_surface", json::array({"dp", "mc", "mn"}),
+                               "yield surfaces to evaluate; auto: the simplest accurate enough for this tensor", "--models",
+                               {"vm", "dp", "mc", "mn", "barodesy", "auto"}));
+        s.add(scene::number_key("effects.auto_tolerance", 0.01, "", "relative ||T_dev|| error that auto accepts from DP",
+               "--auto-tol", 0, 1, true, true));
+        s.add(scene::string_key("output.svg", nullptr, "draw Fig. 3 (the surfaces in the deviatoric plane) into this SVG file", "--svg"));
+        s.add(scene::boolean_key("output.json", false, "one JSON document on stdout instead of text", "--json"));
+        s.add(scene::boolean_key("output.force", false, "overwrite an existing output file", "--force"));
+        return s;
+    }();
+    return schema;
+}
+
+Request request_from_scene(const json& sc) {
+    Request r;
+    r.setup.viscosity = viscosity_from_scene(sc);
+    r.setup.p = scene::at(sc, "geometry.p").get<double>();
+    const json& tau = scene::at(sc, "material.tau_y");
+    r.setup.tau_y = tau.is_null() ? -1.0 : tau.get<double>();
+    const json& t = scene::at(sc, "geometry.tensor");
+    if (!t.is_null()) {
+        r.tensor = t.get<std::vector<double>>();
+        if (r.tensor.size() != 6 && r.tensor.size() != 9)
+            throw scene::SceneError("geometry.tensor: " + std::to_string(r.tensor.size()) +
+                                    " numbers: expected 6 (Dxx Dyy Dzz Dxy Dxz Dyz) or 9 (row-major)");
+    }
+    r.table1 = scene::at(sc, "geometry.table1").get<bool>();
+    r.lode_sweep = scene::at(sc, "geometry.lode_sweep").get<int>();
+    if (r.lode_sweep == 1) throw scene::SceneError("geometry.lode_sweep: 1 is out of range: expected 0 (none) or 2 ... 1000000");
+    r.auto_tolerance = scene::at(sc, "effects.auto_tolerance").get<double>();
+    r.setup.models.clear();
+    for (const auto& m : scene::at(sc, "effects.yield_surface")) {
+        const std::string name = m.get<std::string>();
+        if (name == "auto") { r.auto_surface = true; continue; }
+        r.setup.models.push_back(model_from_name(name));
+    }
+    if (r.setup.models.empty() && !r.auto_surface)
+        throw scene::SceneError("effects.yield_surface: expected at least one of vm, dp, mc, mn, barodesy, auto");
+    const int modes = (r.tensor.empty() ? 0 : 1) + (r.table1 ? 1 : 0) + (r.lode_sweep > 0 ? 1 : 0);
+    if (modes > 1) throw scene::SceneError("geometry: tensor, table1 and lode_sweep are exclusive: give one");
+    if (modes == 0 && scene::at(sc, "output.svg").is_null())
+        throw scene::SceneError("geometry: expected one of tensor (--tensor), table1 (--table1), lode_sweep (--lode-sweep N), or output.svg (--svg FILE)");
+    return r;
+}
+
+}  // namespace granvisc::element

@@ -1,0 +1,72 @@
+// granvisc scenes: `effects.yield_surface: auto`, the simplest surface accurate enough.
+//
+// Drucker-Prager, Mohr-Coulomb and Matsuoka-Nakai coincide at theta = 0 (isochoric shear) and
+// differ most at theta = +-30 deg (Table 1: up to 44 % for MC in triaxial compression). Given a
+// bound theta_max on the Lode angle that matters for a scene (from the element's own tensor, a
+// shallow flow's pilot run, or a collapse's pilot run), the largest relative difference of the
+// deviatoric stress ||T_dev|| of MC and MN against DP over |theta| <= theta_max is
+//     e_s = max_{|theta| <= theta_max} |y_s(theta) / y_DP - 1|,   s in {MC, MN},
+// (both are monotone in theta, so the maximum sits at an end of the interval). auto chooses
+// DP when both e_MC and e_MN are below the tolerance (DP does not need the Lode angle at all,
+// so it is also the cheapest), and Matsuoka-Nakai otherwise (smooth, calibrated to DP at
+// theta = 0, and the closest of the three to Barodesy's critical states, paper Fig. 2).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "granvisc/rheology/rheology.hpp"
+
+namespace granvisc::scene {
+
+struct SurfaceChoice {
+    rheology::Surface surface = rheology::Surface::drucker_prager;
+    double theta_max = 0;        ///< the Lode-angle bound used [rad]
+    double stress_error_mc = 0;  ///< e_MC: what DP would miss against MC, relative
+    double stress_error_mn = 0;  ///< e_MN
+    double tolerance = 0.01;
+    std::string reason;          ///< one sentence for the summary
+};
+
+/// e_s for surface s and friction coefficient mu over |theta| <= theta_max [rad].
+inline double stress_difference_vs_dp(rheology::Surface s, double mu, double theta_max,
+                                      rheology::MnCalibration c = rheology::MnCalibration::isochoric) {
+    namespace rh = rheology;
+    double worst = 0;
+    for (double t : {-theta_max, theta_max}) {
+        const double d2 = -2.0 / rh::sqrt3 * std::sin(t), ct = std::cos(t);
+        const rh::Sym3 d = rh::Sym3::diagonal(0.5 * (-d2 + 2 * ct), d2, 0.5 * (-d2 - 2 * ct));
+        const rh::DeviatoricInvariants inv = rh::deviatoric_invariants(d);
+        worst = std::fmax(worst, std::fabs(rh::deviatoric_radius(s, mu, inv, c) / mu - 1.0));
+    }
+    return worst;
+}
+
+/// The choice for a Lode-angle bound theta_max [rad]; `source` says where the bound came from.
+inline SurfaceChoice choose_surface(double theta_max, double mu, double tolerance, const std::string& source,
+                                    rheology::MnCalibration c = rheology::MnCalibration::isochoric) {
+    SurfaceChoice ch;
+    ch.theta_max = std::fmin(std::fabs(theta_max), rheology::pi / 6);
+    ch.tolerance = tolerance;
+    ch.stress_error_mc = stress_difference_vs_dp(rheology::Surface::mohr_coulomb, mu, ch.theta_max, c);
+    ch.stress_error_mn = stress_difference_vs_dp(rheology::Surface::matsuoka_nakai, mu, ch.theta_max, c);
+    const double deg = ch.theta_max * 180 / rheology::pi;
+    char buf[400];
+    if (ch.stress_error_mc < tolerance && ch.stress_error_mn < tolerance) {
+        ch.surface = rheology::Surface::drucker_prager;
+        std::snprintf(buf, sizeof buf,
+                      "|theta| <= %.3g deg (%s): MC and MN differ from DP by at most %.2g%% and %.2g%% in ||T_dev||, "
+                      "below the tolerance %.3g%%, so DP (no Lode angle needed) is accurate enough",
+                      deg, source.c_str(), 100 * ch.stress_error_mc, 100 * ch.stress_error_mn, 100 * tolerance);
+    } else {
+        ch.surface = rheology::Surface::matsuoka_nakai;
+        std::snprintf(buf, sizeof buf,
+                      "|theta| reaches %.3g deg (%s): DP would miss MC by up to %.2g%% and MN by up to %.2g%% in ||T_dev||, "
+                      "above the tolerance %.3g%%, so the deformation type matters: Matsuoka-Nakai (smooth, equal to DP in shear)",
+                      deg, source.c_str(), 100 * ch.stress_error_mc, 100 * ch.stress_error_mn, 100 * tolerance);
+    }
+    ch.reason = buf;
+    return ch;
+}
+
+}  // namespace granvisc::scene

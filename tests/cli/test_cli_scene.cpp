@@ -1,0 +1,81 @@
+// Scenes on the command line (issue 6): --scene, --print-scene, overrides, refusals with the key's path.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+
+using granvisc::test::line_count;
+using granvisc::test::run_cli;
+using nlohmann::json;
+
+namespace {
+std::string write_scene(const std::string& name, const std::string& text) {
+    const auto p = std::filesystem::temp_directory_path() / ("granvisc-scene-" + std::to_string(::getpid()) + "-" + name + ".json");
+    std::ofstream(p) << text;
+    return p.string();
+}
+}  // namespace
+
+TEST_CASE("--print-scene prints every key with its default, and flags override the file", "[cli][scene]") {
+    const std::string f = write_scene("a", R"({"command": "element", "material": {"phi_deg": 30}, "geometry": {"table1": true}})");
+    auto r = run_cli("element --scene '" + f + "' --print-scene");
+    REQUIRE(r.code == 0);
+    json sc = json::parse(r.out);
+    CHECK(sc["command"] == "element");
+    CHECK(sc["material"]["phi_deg"].get<double>() == 30.0);
+    CHECK(sc["material"]["rho"].get<double>() == 1430.0);  // default filled in
+    CHECK(sc["geometry"]["table1"] == true);
+    r = run_cli("element --scene '" + f + "' --phi 40 --print-scene");
+    CHECK(json::parse(r.out)["material"]["phi_deg"].get<double>() == 40.0);
+    // and the JSON output records the resolved scene, so the run can be repeated exactly
+    r = run_cli("element --scene '" + f + "' --json");
+    REQUIRE(r.code == 0);
+    sc = json::parse(r.out)["scene"];
+    CHECK(sc["material"]["phi_deg"].get<double>() == 30.0);
+    const std::string again = write_scene("b", sc.dump());
+    const auto r2 = run_cli("element --scene '" + again + "' --json");
+    CHECK(json::parse(r2.out)["rows"] == json::parse(r.out)["rows"]);
+    std::filesystem::remove(f);
+    std::filesystem::remove(again);
+}
+
+TEST_CASE("bad scenes are refused with the key's path, exit 2, before any computation", "[cli][scene]") {
+    struct Case { const char* text; const char* says; };
+    const Case cases[] = {
+        {R"({"effects": {"yield_surface": "mcc"}})", "effects.yield_surface: \"mcc\" is not one of vm, dp, mc, mn, barodesy, auto"},
+        {R"({"material": {"phi_deg": "steep"}})", "material.phi_deg: \"steep\" is not a number"},
+        {R"({"material": {"phi_deg": 95}})", "material.phi_deg: 95 deg is out of range: expected (0, 90)"},
+        {R"({"material": {"colour": "red"}})", "material.colour: unknown key"},
+        {R"({"weather": {}})", "weather: unknown section"},
+        {R"({"command": "shallow"})", "does not match the subcommand"},
+        {R"({"geometry": {"tensor": [1, 2, 3]}})", "geometry.tensor: 3 numbers"},
+        {R"({"geometry": {"table1": true, "lode_sweep": 5}})", "exclusive"},
+        {R"({not json)", "not valid JSON"},
+    };
+    for (const auto& c : cases) {
+        const std::string f = write_scene("bad", c.text);
+        const auto r = run_cli("element --scene '" + f + "'");
+        INFO(c.text << "\nstderr: " << r.err);
+        CHECK(r.code == 2);
+        CHECK(r.out.empty());
+        CHECK(line_count(r.err) == 1);
+        CHECK_THAT(r.err, Catch::Contains(c.says));
+        std::filesystem::remove(f);
+    }
+}
+
+TEST_CASE("yield_surface auto: DP in shear, a Lode-dependent surface in triaxial compression, with the reason", "[cli][scene]") {
+    auto r = run_cli("element --tensor \"0 0 0 0 0.5 0\" --models auto --json");
+    REQUIRE(r.code == 0);
+    json doc = json::parse(r.out);
+    CHECK(doc["auto"]["chosen"] == "dp");
+    CHECK(doc["auto"]["stress_error_mc_vs_dp"].get<double>() < 1e-12);
+    r = run_cli("element --tensor \"-2 1 1 0 0 0\" --models auto --json");
+    doc = json::parse(r.out);
+    CHECK(doc["auto"]["chosen"] == "mn");
+    CHECK(std::fabs(doc["auto"]["stress_error_mc_vs_dp"].get<double>() - 0.44) < 0.01);
+    CHECK_THAT(doc["auto"]["reason"].get<std::string>(), Catch::Contains("deformation type matters"));
+}
