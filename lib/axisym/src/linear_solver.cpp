@@ -48,8 +48,17 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
     return parallel_sum(static_cast<std::ptrdiff_t>(a.size()), [&](std::ptrdiff_t k) { return a[k] * b[k]; });
 }
 
-/// Number of Gauss-Seidel blocks of a level: fixed by its size only (determinism).
-int gs_blocks(int n) { return std::clamp(n / 2048, 1, 16); }
+/// Number of Gauss-Seidel blocks of a level, fixed by its size and bandwidth only (so the result
+/// does not depend on the thread count): blocks of one colour (even or odd) never couple, which
+/// needs blocks at least one bandwidth long; an even number, or 1.
+int gs_blocks(const Csr& a) {
+    int bw = 0;
+    for (int i = 0; i < a.n; ++i)
+        for (std::int64_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) bw = std::max(bw, std::abs(a.col[k] - i));
+    int nb = std::min(16, a.n / std::max(1, 2 * bw + 2));
+    if (nb < 2) return 1;
+    return nb - nb % 2;
+}
 
 struct Level {
     Csr own;                     // coarse levels own their matrix; level 0 points to the caller's
@@ -58,7 +67,7 @@ struct Level {
     std::vector<std::int64_t> galerkin;  // fine entry -> coarse entry
     std::vector<std::int64_t> child_ptr; // coarse unknown -> its fine unknowns (on the next level)
     std::vector<int> child;
-    std::vector<double> r, xold, b, x, b2, x2;
+    std::vector<double> r, b, x, b2, x2, inv_diag;
     int blocks = 1;
 };
 
@@ -88,25 +97,25 @@ void LinearSolver::Impl::build(const Csr& pattern, std::vector<UnknownKey> keys,
         Level& f = lv.back();
         const int n = f.a->n;
         f.r.assign(n, 0.0);
-        f.xold.assign(n, 0.0);
+        f.inv_diag.assign(n, 0.0);
         f.b.assign(n, 0.0);
         f.x.assign(n, 0.0);
         f.b2.assign(n, 0.0);
         f.x2.assign(n, 0.0);
-        f.blocks = gs_blocks(n);
+        f.blocks = gs_blocks(*f.a);
         if (n <= o.coarse_size) break;
         std::map<std::tuple<int, int, int>, int> index;
-        for (const auto& k : keys) index.emplace(std::make_tuple(k.component, k.j / 2, k.i / 2), 0);
+        for (const auto& k : keys) index.emplace(std::make_tuple(k.j / 2, k.i / 2, k.component), 0);
         const int nc = static_cast<int>(index.size());
         if (nc == n) break;  // no further coarsening possible
         int next = 0;
         std::vector<UnknownKey> ckeys(nc);
         for (auto& [key, id] : index) {
             id = next++;
-            ckeys[id] = {std::get<0>(key), std::get<2>(key), std::get<1>(key)};
+            ckeys[id] = {std::get<2>(key), std::get<1>(key), std::get<0>(key)};
         }
         f.agg.resize(n);
-        for (int i = 0; i < n; ++i) f.agg[i] = index[std::make_tuple(keys[i].component, keys[i].j / 2, keys[i].i / 2)];
+        for (int i = 0; i < n; ++i) f.agg[i] = index[std::make_tuple(keys[i].j / 2, keys[i].i / 2, keys[i].component)];
         PatternBuilder pb(nc);
         const Csr& fa = *f.a;
         for (int i = 0; i < n; ++i)
@@ -140,6 +149,8 @@ void LinearSolver::Impl::update(const Csr& a) {
         const auto& g = lv[l].galerkin;
         for (std::int64_t k = 0; k < fa.nnz(); ++k) ca.val[g[k]] += fa.val[k];
     }
+    for (auto& L : lv)
+        for (int i = 0; i < L.a->n; ++i) L.inv_diag[i] = 1.0 / L.a->val[L.a->diag[i]];
     const Csr& c = *lv.back().a;
     Eigen::MatrixXd d = Eigen::MatrixXd::Zero(c.n, c.n);
     for (int i = 0; i < c.n; ++i)
@@ -150,25 +161,33 @@ void LinearSolver::Impl::update(const Csr& a) {
 }
 
 void LinearSolver::Impl::smooth(Level& L, const double* b, double* x, bool forward) {
+    // multiplicative block Gauss-Seidel in two colours: the even blocks (in parallel), then the
+    // odd ones; backward = the adjoint (odd blocks first, rows in reverse), so that forward
+    // before and backward after the coarse correction make a symmetric preconditioner.
     const Csr& a = *L.a;
-    const int n = a.n;
-    std::copy(x, x + n, L.xold.begin());
-    const double* xo = L.xold.data();
-    parallel_chunks(n, L.blocks, [&](int, std::ptrdiff_t beg, std::ptrdiff_t end) {
+    const int n = a.n, nb = L.blocks;
+    const double* inv = L.inv_diag.data();
+    auto block = [&](int blk) {
+        const std::ptrdiff_t beg = static_cast<std::ptrdiff_t>(n) * blk / nb, end = static_cast<std::ptrdiff_t>(n) * (blk + 1) / nb;
         auto row = [&](std::ptrdiff_t i) {
             double s = b[i];
-            for (std::int64_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) {
-                const int j = a.col[k];
-                if (j == i) continue;
-                s -= a.val[k] * ((j >= beg && j < end) ? x[j] : xo[j]);
-            }
-            x[i] = s / a.val[a.diag[i]];
+            for (std::int64_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) s -= a.val[k] * x[a.col[k]];
+            x[i] += s * inv[i];
         };
         if (forward)
             for (std::ptrdiff_t i = beg; i < end; ++i) row(i);
         else
             for (std::ptrdiff_t i = end - 1; i >= beg; --i) row(i);
-    });
+    };
+    if (nb == 1) {
+        block(0);
+        return;
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+        const int colour = forward ? pass : 1 - pass;
+#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
+        for (int blk = colour; blk < nb; blk += 2) block(blk);
+    }
 }
 
 void LinearSolver::Impl::cycle(std::size_t l, const double* b, double* x, const LinearSolverOptions& o) {

@@ -50,17 +50,19 @@ Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
     wid_.assign(g.w_size(), -1);
     std::vector<UnknownKey> keys;
     int n = 0;
-    for (int j = 0; j < nz; ++j)
-        for (int i = 1; i < nr; ++i) {
-            uid_[g.u(i, j)] = n++;
-            keys.push_back({0, i, j});
-        }
+    // interleaved by grid position (j, i, component): a banded matrix, so that the block
+    // Gauss-Seidel smoother of linear_solver.cpp can run its blocks in two colours
     for (int j = 0; j <= nz; ++j)
-        for (int i = 0; i < nr; ++i)
-            if (g.w_free(j)) {
+        for (int i = 0; i <= nr; ++i) {
+            if (j < nz && i > 0 && i < nr) {
+                uid_[g.u(i, j)] = n++;
+                keys.push_back({0, i, j});
+            }
+            if (i < nr && g.w_free(j)) {
                 wid_[g.w(i, j)] = n++;
                 keys.push_back({1, i, j});
             }
+        }
     auto id_of = [&](const StencilTerm& t) { return t.component == 0 ? uid_[t.index] : wid_[t.index]; };
     const double h = g.h, ih = 1.0 / h;
     auto push = [&](Element e) {

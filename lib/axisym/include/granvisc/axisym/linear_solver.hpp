@@ -33,7 +33,7 @@ struct LinearSolverOptions {
     int max_iterations = 500; ///< CG iterations before the solve counts as failed; >= 1
     int smoothing_sweeps = 1; ///< Gauss-Seidel sweeps before and after the coarse correction; >= 1
     int coarse_size = 64;     ///< unknowns at or below which a level is solved directly; >= 4
-    bool w_cycle = true;      ///< W-cycle (true) or V-cycle (false)
+    bool w_cycle = false;     ///< W-cycle (true) or V-cycle (false)
     double coarse_scale = 1.0;  ///< over-correction factor of the coarse-grid correction; (0, 3)
 };
 void validate(const LinearSolverOptions& o);

@@ -35,8 +35,12 @@ struct SolverOptions {
     double blowup_courant = 10;  ///< a step whose Courant number exceeds this is a blow-up; > max_courant
     double gravity = 9.81;       ///< |g| [m/s^2] in -z; >= 0
     bool momentum_advection = true;  ///< include (u . grad) u (false: Stokes flow)
-    LinearSolverOptions momentum_solver;  ///< the coupled viscous system
-    LinearSolverOptions pressure_solver;  ///< the pressure Poisson equation
+    /// the coupled viscous system (1e-6 is not enough: the Bingham plug test then misses the plug
+    /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast)
+    LinearSolverOptions momentum_solver{.rel_tol = 1e-8};
+    /// the pressure equation: 1e-8 keeps div u (and the sand volume) at round-off; the coarse
+    /// correction over-scaled by 1.6 halves the iterations of plain aggregation on the Laplacian
+    LinearSolverOptions pressure_solver{.rel_tol = 1e-8, .coarse_scale = 1.6};
 };
 void validate(const SolverOptions& o);
 
