@@ -1,0 +1,60 @@
+// bench_collapse: the low cylinder (paper section 4, h0 = 0.1 m, r0 = 0.2 m, 0.5 x 0.2 m) to
+// t = 0.5 s with granvisc's axisymmetric solver: wall time, steps, linear-solver iterations,
+// stage times, peak memory, runout, for a list of cell sizes (the mesh-refinement study) and
+// thread counts. Not part of ctest (numbers go in the README with the machine).
+//   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
+// Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
+// 0.2 GB, runout 0.335 m.
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/axisym/threads.hpp"
+
+using namespace granvisc;
+
+int main(int argc, char** argv) {
+    std::vector<double> cells;
+    int threads = 0;
+    double t_end = 0.5;
+    bool diagnostics = false;
+    rheology::Surface surface = rheology::Surface::drucker_prager;
+    for (int a = 1; a < argc; ++a) {
+        const std::string s = argv[a];
+        if (s == "--threads" && a + 1 < argc) threads = std::atoi(argv[++a]);
+        else if (s == "--t-end" && a + 1 < argc) t_end = std::atof(argv[++a]);
+        else if (s == "--diagnostics") diagnostics = true;
+        else if (s == "--model" && a + 1 < argc) {
+            const std::string m = argv[++a];
+            surface = m == "mc" ? rheology::Surface::mohr_coulomb
+                      : m == "mn" ? rheology::Surface::matsuoka_nakai : rheology::Surface::drucker_prager;
+        } else cells.push_back(std::atof(s.c_str()));
+    }
+    if (cells.empty()) cells.push_back(1.0 / 600.0);
+    const int nt = axisym::set_threads(threads);
+    std::printf("# low cylinder, %s, t_end %.3g s, %d thread(s), diagnostics %s\n", rheology::short_name(surface), t_end,
+                nt, diagnostics ? "all" : "none");
+    std::printf("%-9s %-9s %-6s %-8s %-10s %-10s %-8s %-7s %-7s %-30s %-8s\n", "cell_mm", "cells", "steps", "wall_s",
+                "runout_m", "h_inf_m", "vol_err", "mom_it", "p_it", "stages vof/prop/mom/proj [s]", "maxrss_MB");
+    for (double cell : cells) {
+        collapse::CollapseCase c = collapse::preset("cylinder-low");
+        c.numerics.cell = cell;
+        c.numerics.t_end = t_end;
+        axisym::RunSettings s;
+        if (!diagnostics) s.diagnostics = axisym::DiagnosticSet::from_names({"none"});
+        const axisym::RunResult r = axisym::run_collapse(c, surface, s);
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        const auto& st = r.stage_times;
+        std::printf("%-9.4g %-9d %-6ld %-8.2f %-10.4f %-10.4f %-8.1e %-7.1f %-7.1f %5.2f/%5.2f/%6.2f/%6.2f         %-8.0f %s\n",
+                    cell * 1e3, c.numerics.cells_r(c.geometry) * c.numerics.cells_z(c.geometry), r.steps, r.wall_s, r.runout,
+                    r.final_height, r.volume_error, double(r.momentum_iterations) / double(r.steps),
+                    double(r.pressure_iterations) / double(r.steps), st.interface, st.properties, st.momentum,
+                    st.projection, ru.ru_maxrss / 1024.0, r.status.c_str());
+        std::fflush(stdout);
+    }
+}
