@@ -1,0 +1,166 @@
+#!/usr/bin/env python3
+"""Side by side: the paper's low cylinder (h0 = 0.1 m, r0 = 0.2 m) in granvisc's own
+axisymmetric module and in the real OpenFOAM, from the same case description.
+
+    python3 examples/side_by_side.py [--cell 0.01] [--model dp] [--t-end 0.5]
+                                     [--granvisc build/app/granvisc] [--work DIR] [--procs 1]
+
+1. granvisc collapse --case cylinder-low --run --models MODEL --cell C --json   (granvisc's module)
+2. granvisc collapse --case cylinder-low --model MODEL --cell C --openfoam DIR, then DIR/Allrun
+   (the plug-in is built first with './Allrun plugin' and not timed)
+3. prints one JSON document: runout, final height, steps and wall time of each.
+
+Runout and final height of the OpenFOAM result are computed as granvisc's module does
+(lib/axisym diagnostics.hpp): h(r_i) = sum_j alpha_ij dz, the runout is where h first falls below
+the case's runout_threshold going outward (linear between cell centres), the final height is
+max h. Needs python3 (standard library only), a built granvisc and OpenFOAM
+(tests/foam/install-openfoam.sh). Progress goes to stderr.
+"""
+import argparse
+import json
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+
+
+def log(msg):
+    print("side_by_side: " + msg, file=sys.stderr, flush=True)
+
+
+def read_internal_field(path):
+    """internalField of an ascii OpenFOAM scalar field as a list of floats (None if uniform)."""
+    with open(path) as f:
+        text = f.read()
+    rest = text[text.index("internalField") + len("internalField"):].lstrip()
+    if rest.startswith("uniform"):
+        return None
+    rest = rest[rest.index(">") + 1:]
+    m = re.match(r"\s*(\d+)\s*\(", rest)
+    n = int(m.group(1))
+    values = rest[m.end():].split(")", 1)[0].split()
+    return [float(v) for v in values[:n]]
+
+
+def profile(alpha, nr, nz, cell):
+    """h(r_i) = sum_j alpha_ij dz; blockMesh numbers the cells of the one block r fastest."""
+    return [sum(alpha[i + nr * j] for j in range(nz)) * cell for i in range(nr)]
+
+
+def runout_radius(h, cell, threshold):
+    """As granvisc::axisym::runout_radius: first drop below threshold, linear between centres."""
+    nr = len(h)
+    i0 = 0
+    while i0 < nr and h[i0] < threshold:
+        i0 += 1
+    if i0 == nr:
+        return 0.0
+    for i in range(i0 + 1, nr):
+        if h[i] < threshold:
+            r1, r2 = (i - 0.5) * cell, (i + 0.5) * cell
+            return r1 + (h[i - 1] - threshold) / (h[i - 1] - h[i]) * (r2 - r1)
+    return nr * cell
+
+
+def machine():
+    model = ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return {"cpu": model, "cores": os.cpu_count(), "system": platform.platform()}
+
+
+def run_granvisc(exe, args):
+    out = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if out.returncode != 0:
+        sys.exit("side_by_side: granvisc %s failed (exit %d): %s" % (" ".join(args), out.returncode, out.stderr.strip()))
+    return json.loads(out.stdout)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--cell", type=float, default=0.01, help="cell size [m] (divides 0.5 m and 0.2 m)")
+    ap.add_argument("--model", default="dp", choices=["dp", "mc", "mn"])
+    ap.add_argument("--t-end", type=float, default=0.5, help="end time [s]")
+    ap.add_argument("--procs", type=int, default=1, help="MPI processes for OpenFOAM")
+    ap.add_argument("--granvisc", default=os.path.join(REPO, "build", "app", "granvisc"))
+    ap.add_argument("--work", help="folder for the OpenFOAM case (default: a temporary one, removed)")
+    a = ap.parse_args()
+
+    exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
+    if not exe:
+        sys.exit("side_by_side: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
+    common = ["collapse", "--case", "cylinder-low", "--cell", repr(a.cell), "--t-end", repr(a.t_end),
+              "--write-times", repr(a.t_end)]
+
+    # 1. granvisc's module
+    log("granvisc collapse --run (%s, %g m cells)" % (a.model, a.cell))
+    gv = run_granvisc(exe, common + ["--run", "--models", a.model, "--diagnostics", "none", "--json"])
+    r = gv["runs"][0]
+    case = gv["case_parameters"]
+    result = {
+        "case": "cylinder-low", "model": a.model, "cell": a.cell, "t_end": a.t_end,
+        "cells": [case["cells_r"], case["cells_z"]], "lube_runout": gv["lube_runout"],
+        "granvisc": {"runout": r["runout"], "final_height": r["final_height"], "steps": r["steps"],
+                     "wall_s": r["wall_s"], "dt_mean": r["dt_mean"], "volume_error": r["volume_error"],
+                     "status": r["status"], "threads": gv.get("threads")},
+    }
+
+    # 2. OpenFOAM
+    work = a.work or tempfile.mkdtemp(prefix="granvisc-side-by-side-")
+    os.makedirs(work, exist_ok=True)
+    case_dir = os.path.join(work, "openfoam-cylinder-low-" + a.model)
+    log("granvisc collapse --openfoam %s" % case_dir)
+    fo = run_granvisc(exe, common + ["--model", a.model, "--procs", str(a.procs), "--openfoam", case_dir,
+                                     "--force", "--json"])
+    env = dict(os.environ)
+    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    log("./Allrun plugin (wmake, not timed)")
+    t0 = time.monotonic()
+    if subprocess.run(["./Allrun", "plugin"], cwd=case_dir, env=env).returncode != 0:
+        sys.exit("side_by_side: building the plug-in failed, see %s/log.wmake" % case_dir)
+    plugin_s = time.monotonic() - t0
+    log("./Allrun (blockMesh, setFields, %s)" % fo["solver"])
+    t0 = time.monotonic()
+    rc = subprocess.run(["./Allrun"], cwd=case_dir, env=env).returncode
+    wall = time.monotonic() - t0
+    if rc != 0:
+        sys.exit("side_by_side: OpenFOAM's Allrun failed, see the logs in %s" % case_dir)
+    with open(os.path.join(case_dir, "log." + fo["solver"])) as f:
+        solver_log = f.read()
+    steps = len(re.findall(r"^Time = ", solver_log, re.M))
+    clock = re.findall(r"ClockTime = ([0-9.eE+-]+) s", solver_log)
+    times = sorted((float(d), d) for d in os.listdir(case_dir) if re.fullmatch(r"[0-9.eE+-]+", d) and float(d) > 0)
+    last = os.path.join(case_dir, times[-1][1])
+    alpha = read_internal_field(os.path.join(last, "alpha.sand"))
+    nr, nz = fo["cells_r"], fo["cells_z"]
+    h = profile(alpha, nr, nz, a.cell)
+    import math
+    volume = sum(h[i] * math.pi * ((i + 1) ** 2 - i ** 2) * a.cell ** 2 for i in range(nr))
+    result["openfoam"] = {
+        "runout": runout_radius(h, a.cell, case["runout_threshold"]), "final_height": max(h),
+        "steps": steps, "wall_s": wall, "solver_clock_s": float(clock[-1]) if clock else None,
+        "dt_mean": float(times[-1][0]) / steps if steps else None,
+        "volume_error": volume / case["sand_volume"] - 1, "t_reached": float(times[-1][0]),
+        "solver": fo["solver"], "procs": a.procs, "max_delta_t": fo["max_delta_t"], "plugin_build_s": plugin_s,
+    }
+    result["machine"] = machine()
+    if not a.work:
+        shutil.rmtree(work, ignore_errors=True)
+    print(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()
