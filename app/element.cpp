@@ -199,11 +199,12 @@ el::Report evaluate_with_auto(const el::Request& rq, const std::function<el::Rep
 }
 
 void run_element(const SceneCli& cli) {
-    const json sc = resolve_scene(el::scene_schema(), cli);
-    if (cli.print) {
-        print_scene(sc);
+    if (cli.keys) {  // the schema alone: no scene needed
+        scene_info_requested(el::scene_schema(), cli, nullptr);
         return;
     }
+    const json sc = resolve_scene(el::scene_schema(), cli);
+    if (scene_info_requested(el::scene_schema(), cli, sc)) return;
     const el::Request rq = el::request_from_scene(sc);
     {
         el::Setup check = rq.setup;  // "auto" alone: the surfaces are chosen per tensor

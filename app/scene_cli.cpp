@@ -7,6 +7,7 @@ namespace granvisc::app {
 void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli) {
     sub->add_option("--scene", cli.file, "read the study from this JSON scene file (flags given here override its keys)");
     sub->add_flag("--print-scene", cli.print, "print the fully resolved scene (every default filled in) as JSON and exit");
+    sub->add_flag("--scene-keys", cli.keys, "print every scene key (type, unit, default, range, flag) as a Markdown table and exit");
     for (const auto& k : schema.keys) {
         if (k.flag.empty()) continue;
         std::string help = k.help;
@@ -34,5 +35,17 @@ nlohmann::json resolve_scene(const scene::Schema& schema, const SceneCli& cli) {
 }
 
 void print_scene(const nlohmann::json& scene) { std::cout << scene.dump(2) << '\n'; }
+
+bool scene_info_requested(const scene::Schema& schema, const SceneCli& cli, const nlohmann::json& resolved) {
+    if (cli.keys) {
+        std::cout << scene::markdown_table(schema);
+        return true;
+    }
+    if (cli.print) {
+        print_scene(resolved);
+        return true;
+    }
+    return false;
+}
 
 }  // namespace granvisc::app

@@ -16,6 +16,7 @@ namespace granvisc::app {
 struct SceneCli {
     std::string file;                          ///< --scene FILE
     bool print = false;                        ///< --print-scene
+    bool keys = false;                         ///< --scene-keys: the schema as a Markdown table
     std::map<std::string, std::string> given;  ///< path -> text of the flag (only set ones count)
     std::map<std::string, bool> switches;      ///< boolean keys: a flag without a value sets true
     std::map<std::string, CLI::Option*> options;
@@ -26,6 +27,9 @@ void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli
 
 /// The resolved scene: defaults < file < flags that were given. Throws scene::SceneError (exit 2).
 nlohmann::json resolve_scene(const scene::Schema& schema, const SceneCli& cli);
+
+/// Handle --print-scene and --scene-keys: print and return true (the caller then stops).
+bool scene_info_requested(const scene::Schema& schema, const SceneCli& cli, const nlohmann::json& resolved);
 
 /// Print the resolved scene (for --print-scene) as one JSON document on stdout.
 void print_scene(const nlohmann::json& scene);

@@ -73,9 +73,10 @@ inline double discriminant_root(const Sym3& s, double norm_s) {
 
 /// Deviatoric invariants and the Lode angle (eq. 12) of A. Uses dev(A): a trace in A (a
 /// rounded or compressible input) is removed, never silently folded into the angle.
-/// with_angle = false skips theta itself (left 0; sin3 and cos3 are always computed), for hot
-/// loops whose yield surface needs only sin(3 theta) and cos(3 theta).
-inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle = true) {
+/// with_angle = false skips theta itself (left 0), for hot loops whose yield surface needs only
+/// sin(3 theta) and cos(3 theta).
+/// with_cos3 = false also skips cos(3 theta) (left 1), for surfaces that need only j (MN).
+inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle = true, bool with_cos3 = true) {
     DeviatoricInvariants out;
     Sym3 s = deviator(a);
     double n2 = norm_squared(s), m = 1.0;
@@ -90,9 +91,10 @@ inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle
     out.norm = m * ns;
     out.at_rest = false;
     double j = invariant3(s) / (n2 * ns);
-    j = std::fmax(-j_max, std::fmin(j_max, j));
+    j = j < -j_max ? -j_max : (j > j_max ? j_max : j);
     out.j = j;
     out.sin3 = j / j_max;
+    if (!with_cos3 && !with_angle) return out;
     if (std::fabs(out.sin3) < 0.99) {
         out.cos3 = std::sqrt((1.0 - out.sin3) * (1.0 + out.sin3));
     } else {
@@ -113,11 +115,11 @@ inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle
 inline void lode_cos_sin(const DeviatoricInvariants& inv, double& c, double& s) {
     const double c3 = inv.cos3;
     c = 0.8660254037844386 + 0.1339745962155614 * c3;
-    for (int it = 0; it < 8; ++it) {
+    for (int it = 0; it < 8; ++it) {  // quadratic convergence: a step below 1e-8 leaves ~1e-16
         const double c2 = c * c;
         const double dc = ((4.0 * c2 - 3.0) * c - c3) / (12.0 * c2 - 3.0);
         c -= dc;
-        if (std::fabs(dc) <= 1e-16) break;
+        if (std::fabs(dc) <= 1e-8) break;
     }
     s = inv.sin3 / (4.0 * c * c - 1.0);
 }

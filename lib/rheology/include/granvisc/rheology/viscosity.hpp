@@ -95,7 +95,7 @@ private:
         const double p = p_in > prm_.p_min ? p_in : prm_.p_min;
         DeviatoricInvariants inv;
         if (depends_on_lode_angle(prm_.surface)) {
-            inv = deviatoric_invariants(d, Report);
+            inv = deviatoric_invariants(d, Report, Report || prm_.surface == Surface::mohr_coulomb);
         } else {
             const Sym3 dev = deviator(d);
             const double n2 = norm_squared(dev);

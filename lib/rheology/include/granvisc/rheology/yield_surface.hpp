@@ -9,8 +9,8 @@
 //   Matsuoka-Nakai (eqs. 29-34):  y solves  k j y^3 + (k - 3) y^2 - (k - 9) = 0,
 //       j = I3(D) / ||D||^3 = (2 / (3 sqrt 3)) sin(3 theta), obtained by inserting
 //       T_i = -p + 2 eta d_i into I1(T) I2(T) / I3(T) = k (eq. 29); with z = 1/y this is the
-//       depressed cubic (k - 9) z^3 - (k - 3) z - k j = 0, convex for z > 0, solved by Newton
-//       from the theta = 0 root z0 = sqrt((k - 3)/(k - 9)), which converges monotonically.
+//       depressed cubic (k - 9) z^3 - (k - 3) z - k j = 0, convex for z > 0, solved by Halley's
+//       method from the theta = 0 root z0 = sqrt((k - 3)/(k - 9)).
 //       (The paper's closed form, eqs. 30-33, prints the theta = 0 branch as
 //       (9 - k)/sqrt(3 - k), which is imaginary; sqrt((9 - k)/(3 - k)) = sin(phi) is meant.
 //       Table 1 and the yield condition are what granvisc is tested against.)
@@ -88,11 +88,14 @@ struct MatsuokaNakaiCubic {
 inline double matsuoka_nakai_radius(const MatsuokaNakaiCubic& m, double j) {
     const double q = m.k * j;
     double z = m.z0;
+    // Halley's method (cubic convergence): 2-4 steps. Stop once a step is below 1e-6 z: the
+    // error left after it is of order (1e-6)^3, far below round-off.
     for (int it = 0; it < 60; ++it) {
         const double z2 = z * z;
-        const double dz = (m.a * z2 * z - m.b * z - q) / (3.0 * m.a * z2 - m.b);
+        const double g = m.a * z2 * z - m.b * z - q, g1 = 3.0 * m.a * z2 - m.b, g2 = 6.0 * m.a * z;
+        const double dz = 2.0 * g * g1 / (2.0 * g1 * g1 - g * g2);
         z -= dz;
-        if (std::fabs(dz) <= 1e-15 * z) break;
+        if (std::fabs(dz) <= 1e-6 * z) break;
     }
     return 1.0 / z;
 }
