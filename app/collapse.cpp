@@ -59,7 +59,8 @@ struct CollapseOptions {
     double grain_diameter = 0.5e-3, rho_grain = 2500, mu_s = 0.382, mu_2 = 0.643, i_0 = 0.279;
     double rho_air = 1.0, nu_air = 1.48e-5;
     bool inviscid_air = false;
-    double cell = 1.0 / 600.0, t_end = 0.5, max_courant = 1.0, max_dt = 5e-3, gravity = 9.81;
+    std::string cell = "1/600";
+    double t_end = 0.5, max_courant = 1.0, max_dt = 5e-3, gravity = 9.81;
     std::string write_times = "0.1,0.2,0.5";
     double runout_threshold = 1e-3;
     std::string linear_solver = "multigrid";
@@ -110,7 +111,13 @@ co::CollapseCase make_case(const CollapseOptions& o, const CLI::App* sub) {
     else throw UsageError("--mn-calibration '" + o.mn_calibration + "': expected isochoric or meridian");
     c.air.rho = o.rho_air;
     c.air.nu = o.nu_air;
-    c.numerics.cell = o.cell;
+    {  // a number, or a fraction such as 1/600 (the paper's 1.67 mm: 300 x 120 cells)
+        const auto slash = o.cell.find('/');
+        c.numerics.cell = slash == std::string::npos
+                              ? parse_finite(o.cell, "--cell")
+                              : parse_finite(o.cell.substr(0, slash), "--cell numerator") /
+                                    parse_finite(o.cell.substr(slash + 1), "--cell denominator");
+    }
     c.numerics.t_end = o.t_end;
     c.numerics.max_courant = o.max_courant;
     c.numerics.max_dt = o.max_dt;
@@ -180,6 +187,7 @@ json run_json(const ax::RunResult& r, double r0) {
               {"final_height", r.final_height},
               {"volume_error", r.volume_error},
               {"steps", r.steps},
+              {"rejected_steps", r.rejected_steps},
               {"dt_mean", r.dt_mean},
               {"wall_s", r.wall_s},
               {"dissipation_fraction_lode_5deg", number_or_null(r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg)},
@@ -411,7 +419,7 @@ void setup_collapse(CLI::App& app) {
     sub->add_option("--rho-air", opt->rho_air, "air density [kg/m^3]")->capture_default_str();
     sub->add_option("--nu-air", opt->nu_air, "air kinematic viscosity [m^2/s]")->capture_default_str();
     sub->add_flag("--inviscid-air", opt->inviscid_air, "neglect the air's viscous stress (eta_air = 0)");
-    sub->add_option("--cell", opt->cell, "cell size [m]; must divide the domain (1.67e-3 = 1/600 m: the paper's)")
+    sub->add_option("--cell", opt->cell, "cell size [m], a number or a fraction; must divide the domain (1/600: the paper's 1.67 mm, 300 x 120 cells on the low cylinder)")
         ->capture_default_str();
     sub->add_option("--t-end", opt->t_end, "end time [s]")->capture_default_str();
     sub->add_option("--max-courant", opt->max_courant, "advective Courant number limiting dt, (0, 5]")->capture_default_str();

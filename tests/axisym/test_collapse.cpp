@@ -104,6 +104,7 @@ TEST_CASE("a blow-up hands over the last good state, a stop request ends the run
         c.numerics.max_dt = 0.2;
         RunSettings s = quiet();
         s.solver.blowup_courant = 5.5;
+        s.max_retries = 0;  // no second attempt with a smaller step
         std::string label;
         double t_state = -1;
         RunCallbacks cb;

@@ -32,6 +32,8 @@ void validate(const RunSettings& s) {
     validate(s.diagnostic_params);
     require(s.lode_field_time > 0 && std::isfinite(s.lode_field_time), "lode_field_time", s.lode_field_time, "> 0 s");
     require(s.failed_residual > 0 && s.failed_residual < 1, "failed_residual", s.failed_residual, "in (0, 1)");
+    require(s.reject_courant > 1 && std::isfinite(s.reject_courant), "reject_courant", s.reject_courant, "> 1");
+    require(s.max_retries >= 0, "max_retries", s.max_retries, ">= 0");
 }
 
 Grid case_grid(const collapse::CollapseCase& c) {
@@ -145,16 +147,28 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         ++limits[lands ? "write_time" : limit];
         good_alpha = sim.alpha(); good_u = sim.u(); good_w = sim.w(); good_p = sim.p();
         good_t = sim.time();
-        const StepReport rep = sim.step(dt);
+        const long good_steps = sim.steps();
+        StepReport rep;
         std::string failure;
-        if (!rep.finite) failure = "non-finite velocity, pressure or volume fraction";
-        else if (rep.courant > so.blowup_courant)
-            failure = "Courant number " + rheology::detail::num(rep.courant) + " far above max_courant " +
-                      rheology::detail::num(so.max_courant);
-        else if (!rep.momentum.converged && !(rep.momentum.residual < settings.failed_residual))
-            failure = "momentum solve failed (relative residual " + rheology::detail::num(rep.momentum.residual) + ")";
-        else if (!rep.pressure.converged && !(rep.pressure.residual < settings.failed_residual))
-            failure = "pressure solve failed (relative residual " + rheology::detail::num(rep.pressure.residual) + ")";
+        for (int attempt = 0;; ++attempt) {
+            rep = sim.step(dt);
+            failure.clear();
+            if (!rep.finite) failure = "non-finite velocity, pressure or volume fraction";
+            else if (rep.courant > so.blowup_courant)
+                failure = "Courant number " + rheology::detail::num(rep.courant) + " far above max_courant " +
+                          rheology::detail::num(so.max_courant);
+            else if (!rep.momentum.converged && !(rep.momentum.residual < settings.failed_residual))
+                failure = "momentum solve failed (relative residual " + rheology::detail::num(rep.momentum.residual) + ")";
+            else if (!rep.pressure.converged && !(rep.pressure.residual < settings.failed_residual))
+                failure = "pressure solve failed (relative residual " + rheology::detail::num(rep.pressure.residual) + ")";
+            const bool too_fast = rep.courant > settings.reject_courant * so.max_courant;
+            if ((failure.empty() && !too_fast) || attempt >= settings.max_retries) break;
+            // reject the step: back to the state before it, with a smaller step
+            sim.set_state(good_alpha, good_u, good_w, good_p, good_t, good_steps);
+            dt *= std::isfinite(rep.courant) && rep.courant > 0 ? std::min(0.5, 0.8 * so.max_courant / rep.courant) : 0.25;
+            lands = false;
+            ++res.rejected_steps;
+        }
         if (!failure.empty()) {
             res.status = "blow-up at t = " + rheology::detail::num(sim.time()) + " s (step " +
                          std::to_string(sim.steps()) + "): " + failure;

@@ -185,7 +185,16 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
         rhs_[id] = vol * (pr.rho_w[k] * (w[k] / dt - adv_w_[k] - gravity) - dpdz);
         x_[id] = w[k];
     });
+    // initial guess: u^n + (dt / dt_prev) (u*_prev - u^{n-1}) (the acceleration changes slowly)
+    std::vector<double> start = x_;
+    if (last_dt_ > 0 && last_increment_.size() == x_.size()) {
+        const double s = dt / last_dt_;
+        parallel_for(static_cast<std::ptrdiff_t>(x_.size()), [&](std::ptrdiff_t k) { x_[k] += s * last_increment_[k]; });
+    }
     const SolveStats st = solver_->solve(a_, rhs_, x_);
+    last_increment_.resize(x_.size());
+    parallel_for(static_cast<std::ptrdiff_t>(x_.size()), [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start[k]; });
+    last_dt_ = dt;
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         u[k] = uid_[k] >= 0 ? x_[uid_[k]] : 0.0;
     });

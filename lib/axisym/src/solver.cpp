@@ -131,7 +131,7 @@ double Simulation::sand_volume() const {
 }
 
 void Simulation::set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w,
-                           std::vector<double> p, double t) {
+                           std::vector<double> p, double t, long steps) {
     if (alpha.size() != g_.cells() || u.size() != g_.u_size() || w.size() != g_.w_size() || p.size() != g_.cells())
         throw std::invalid_argument("set_state: field sizes do not match the grid");
     alpha_ = std::move(alpha);
@@ -139,6 +139,7 @@ void Simulation::set_state(std::vector<double> alpha, std::vector<double> u, std
     w_ = std::move(w);
     p_ = std::move(p);
     t_ = t;
+    if (steps >= 0) steps_ = steps;
     compute_density(g_, alpha_, m_, pr_);
     refresh_properties();
 }

@@ -8,8 +8,11 @@
 // t_end). At each write time: the profile h(r), VTK fields, shear bands and stress ratios
 // (each only when asked for); the Lode-angle map at the write time closest to 0.2 s.
 //
-// Failure handling: a step whose fields are not finite, whose Courant number exceeds
-// blowup_courant, or whose linear solve failed (residual above failed_residual) is a blow-up:
+// Failure handling: a step that ends far above the Courant limit (reject_courant x max_courant)
+// or fails is redone from its start with a smaller dt (at most max_retries times; the velocity
+// can jump within a step when the sand at a corner starts to yield). A step that still has
+// non-finite fields, a Courant number above blowup_courant, or a failed linear solve (residual
+// above failed_residual) is a blow-up:
 // the state before that step is restored, handed to on_state(..., "last_good") and the run
 // returns with status "blow-up: <reason>". A stop request (Ctrl-C: stop() returns true) ends the
 // run after the current step with status "interrupted", the current state handed to on_state.
@@ -33,6 +36,10 @@ struct RunSettings {
     DiagnosticParams diagnostic_params;
     double lode_field_time = 0.2; ///< time of the Lode-angle map [s]; > 0
     double failed_residual = 1e-3;  ///< a linear solve ending above this relative residual fails; (0, 1)
+    /// a step ending with a Courant number above reject_courant x max_courant (or failing) is redone
+    /// from its start with a smaller dt, at most max_retries times; > 1
+    double reject_courant = 2.0;
+    int max_retries = 6;            ///< >= 0
 };
 void validate(const RunSettings& s);
 
@@ -64,6 +71,7 @@ struct RunResult {
     double volume_error = 0;    ///< |V_end / V_0 - 1| of the sand
     double max_alpha_excess = 0;  ///< largest clip of alpha outside [0, 1] in any step
     long steps = 0;
+    long rejected_steps = 0;    ///< steps redone with a smaller dt
     double dt_mean = 0, dt_min = 0, dt_max = 0;
     std::string dt_limit_mostly;  ///< the limit that set most steps: courant, max_dt, growth
     double max_courant = 0;

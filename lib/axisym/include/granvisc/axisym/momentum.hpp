@@ -59,6 +59,9 @@ private:
     Csr a_;
     std::unique_ptr<LinearSolver> solver_;
     std::vector<double> rhs_, x_, adv_u_, adv_w_;
+    // initial guess: u^n plus the last step's increment u* - u^n, scaled by dt / dt_prev
+    std::vector<double> last_increment_;
+    double last_dt_ = 0;
 };
 
 }  // namespace granvisc::axisym

@@ -98,7 +98,9 @@ public:
     double courant_rate() const;
 
     /// Overwrite the state (restart, tests).
-    void set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w, std::vector<double> p, double t);
+    /// steps >= 0 also resets the step counter (a rejected step).
+    void set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w, std::vector<double> p, double t,
+                   long steps = -1);
 
 private:
     Grid g_;
