@@ -103,7 +103,7 @@ TEST_CASE("bad input: exit code 2, one line naming the value, nothing on stdout"
     }
 }
 
-TEST_CASE("--svg writes Fig. 3 atomically and refuses to overwrite without --force", "[cli][element]") {
+TEST_CASE("element --svg writes Fig. 3 atomically and refuses to overwrite without --force", "[cli][element]") {
     const auto dir = std::filesystem::temp_directory_path() / ("granvisc-svg-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto svg = (dir / "fig3.svg").string();

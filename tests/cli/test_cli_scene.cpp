@@ -19,7 +19,7 @@ std::string write_scene(const std::string& name, const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("--print-scene prints every key with its default, and flags override the file", "[cli][scene]") {
+TEST_CASE("element --print-scene prints every key with its default, and flags override the file", "[cli][scene]") {
     const std::string f = write_scene("a", R"({"command": "element", "material": {"phi_deg": 30}, "geometry": {"table1": true}})");
     auto r = run_cli("element --scene '" + f + "' --print-scene");
     REQUIRE(r.code == 0);
