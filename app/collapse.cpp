@@ -162,7 +162,7 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
     ax::validate(s.solver.momentum_solver);
     ax::validate(s.solver.pressure_solver);
     ax::validate(s);
-    if (o.threads < 0) throw UsageError("--threads " + std::to_string(o.threads) + ": expected >= 0 (0: all cores)");
+    if (o.threads < 0) throw UsageError("--threads " + std::to_string(o.threads) + ": expected >= 0 (0: automatic)");
     return s;
 }
 
@@ -434,7 +434,7 @@ void setup_collapse(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--rel-tol-momentum", opt->rel_tol_momentum, "relative residual of the momentum solve")->capture_default_str();
     sub->add_option("--rel-tol-pressure", opt->rel_tol_pressure, "relative residual of the pressure solve")->capture_default_str();
-    sub->add_option("--threads", opt->threads, "threads (0: all cores)")->capture_default_str();
+    sub->add_option("--threads", opt->threads, "threads (0: the cores the load average leaves idle; results do not depend on it)")->capture_default_str();
     sub->add_option("--openfoam", opt->openfoam,
                     "write an OpenFOAM v1912 case of this description into DIR (with --model; run DIR/Allrun)");
     sub->add_option("--model", opt->model, "yield surface of the --openfoam case: dp, mc or mn")->capture_default_str();

@@ -3,7 +3,8 @@
 
 namespace granvisc::axisym {
 
-/// Set the number of threads used by the axisym module (<= 0: all cores). Returns it.
+/// Set the number of threads used by the axisym module (<= 0: the cores that the 1-minute load
+/// average leaves idle, at least 1). Returns it. Results do not depend on it.
 int set_threads(int n);
 /// The number of threads a parallel loop uses now.
 int threads();
