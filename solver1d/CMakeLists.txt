@@ -5,6 +5,8 @@ add_library(granvisc_solver1d STATIC
   src/ida.cpp
   src/layer.cpp
   src/layer1d.cpp
+  src/march.cpp
+  src/sweep.cpp
 )
 target_include_directories(granvisc_solver1d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granvisc_solver1d

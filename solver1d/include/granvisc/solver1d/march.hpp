@@ -1,0 +1,112 @@
+// granvisc solver1d: the quasi-2D mode - a steady layer that spreads laterally as it flows down
+// the slope, marched downslope with x as IDA's independent variable.
+//
+// Geometry and assumptions. A layer of depth h(x) on a plane inclined at zeta, in a channel
+// whose width b(x) is prescribed and varies over the length L = H / eps (H the inlet depth):
+//     exponential:  b(x) / b(0) = r^(x / x_end),      linear:  b(x) / b(0) = 1 + (r - 1) x / x_end,
+// r = width_ratio, x_end = length_factor * L. The flow is steady, symmetric about the channel
+// axis y = 0 and evaluated there, with the lateral velocity of a self-similar spreading
+// v = u y b'/b, so that on the axis D_xy = D_yz = 0 and
+//     D_xx = du/dx|_z,   D_yy = u b'/b,   D_zz = dw/dz = -(D_xx + D_yy),   D_xz = (du/dz)/2,
+// (the w_x part of D_xz, O(eps^2) relative, is neglected); D is traceless (incompressible) and
+// genuinely three-dimensional: D_yy != 0 makes I3(D) != 0, hence theta != 0; a plane flow
+// (b' = 0) has theta = 0 exactly. The full tensor goes to the kernel, so DP, MC and MN differ.
+// Pressure lithostatic, p = rho g cos(zeta) (h - z) (normal acceleration and normal deviatoric
+// stress neglected: O(eps) and O(eps^2)). Momentum along x (boundary-layer form), per unit mass:
+//     u du/dx + w du/dz = g sin(zeta) + (1/rho) d tau_xz / dz,
+//     tau_xz = rho nu du/dz,   nu = kinematic_viscosity(prm, D_nu, p),
+// continuity  du/dx + dv/dy + dw/dz = 0  ->  w(z) = -int_0^z (du/dx + u b'/b) dz',
+// flux        b(x) int_0^h u dz = Q (the inlet's flux): an algebraic row that fixes h(x).
+// Boundary rows as in the 1D mode: u = 0 at the bed, du/dz = 0 at the surface.
+// Two terms of the full shallow-flow balance are left out, deliberately, because each makes the
+// downslope march ill-posed (measured, see the README):
+//   * the hydrostatic pressure gradient -g cos(zeta) dh/dx (O(eps cot zeta) relative to the
+//     driving force): coupled implicitly, with the flux row, it lets the slow fluid near the bed
+//     carry upstream influence, and even a plane uniform layer departs from its equilibrium
+//     (h grew 8% within H/2);
+//   * D_xx in the tensor D_nu the viscosity sees: D_nu = [[0, 0, D_xz], [0, D_yy, 0],
+//     [D_xz, 0, -D_yy]]. D_xx = du/dx is O(eps) relative to D_xz and enters ||D|| and theta at
+//     O(eps^2) except next to the free surface; there, its feedback (implicit through u', or
+//     lagged one station) diverges (the inlet fixed point grew 33 -> 1e6 for MC).
+//   The yield surface still sees a three-dimensional D (D_yy != 0, theta != 0), so DP, MC and MN
+//   give different flows; every reported theta, eq. 45 estimate and dissipation uses the full
+//   tensor of the solution, D_xx from u' (IDA's y') included.
+// Discretisation: the depth is mapped to eta = z / h in [0, 1] with N_z cells; unknowns
+// (u_b, u_1 ... u_N, u_s, h) scaled by the inlet mean velocity and H, x by L. du/dx|_z =
+// u'(x, eta) - eta (h'/h) du/deta uses the derivatives IDA provides, with h' from the
+// differentiated flux row, h' = -h (b'/b + sum u' / sum u) (so h is purely algebraic). The
+// residual is dense in u' (w sums du/dx over the cells below): dense linear solver.
+// The inlet is the plane layer's discrete equilibrium (face gradients = the exact Bagnold
+// du/dz, see layer1d.hpp), so the friction law must be mu(I) with mu_s < tan(zeta) < mu_2.
+// IDACalcIC (IDA_YA_YDP_INIT) makes it consistent: u_b, u_s, h algebraic, du/dx differential.
+// Limits: the flow must stay downslope (u > 0, an IDA constraint; the marching is parabolic in
+// x only while u > 0), steady, and shallow: for eps >~ 0.2 the neglected terms are not small,
+// and the result carries a warning that the shallowness assumption is violated.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "granvisc/solver1d/ida.hpp"
+#include "granvisc/solver1d/layer.hpp"
+
+namespace granvisc::solver1d {
+
+enum class WidthShape { exponential, linear };
+const char* to_string(WidthShape s);
+/// "exponential" or "linear"; throws std::invalid_argument listing the valid names.
+WidthShape width_shape_from_string(const std::string& s);
+
+/// The downslope variation of the layer (the width; the depth follows from the flux).
+struct SpreadingParams {
+    double eps = 0.01;          ///< epsilon = H / L [-], the shallowness; in [1e-6, 10]
+    WidthShape width_shape = WidthShape::exponential;  ///< b(x) / b(0): exponential or linear
+    double width_ratio = 2.0;   ///< r = b(x_end) / b(0) [-]; in [0.2, 50], != 1 for a nonzero theta
+    double length_factor = 1.0; ///< x_end / L [-], the marched length in units of L; in (0, 100]
+    double shallow_eps_max = 0.2;  ///< eps above which the result warns that the shallowness assumption is violated; > 0
+};
+void validate(const SpreadingParams& s);
+
+struct MarchOptions {
+    int nz = 64;              ///< N_z, cells across the depth; in [4, 4096]
+    int stations = 100;       ///< output stations along x (uniform in (0, x_end]); in [2, 100000]
+    IdaOptions ida;           ///< tolerances on the scaled unknowns
+    double flow_floor = 0.1;  ///< a face counts as flowing when ||D|| >= flow_floor * max ||D|| at its station; in [0, 1)
+    double lode_bin_deg = 1.0;  ///< width of the Lode-angle bins of the dissipation histogram [deg]; in (0, 30]
+};
+void validate(const MarchOptions& o);
+
+/// One output station.
+struct Station {
+    double x = 0;             ///< [m]
+    double depth = 0;         ///< h [m]
+    double width_ratio = 1;   ///< b(x) / b(0) [-]
+    double mean_velocity = 0; ///< Q / (b h) [m/s]
+    double surface_velocity = 0;  ///< u_s [m/s]
+    double basal_shear_stress = 0;  ///< tau_xz at the bed [Pa]
+    double lode_max = 0;      ///< max |theta| over its flowing faces [rad]
+};
+
+struct MarchResult {
+    std::vector<Station> stations;  ///< the inlet (x = 0) first
+    double lode_max = 0;        ///< max |theta| over the flowing region [rad]
+    double lode_max_x = 0;      ///< where: x [m] ...
+    double lode_max_eta = 0;    ///< ... and z / h [-]
+    double lode_at_max = 0;     ///< theta (signed) there [rad]
+    double lode_eq45_max = 0;   ///< max |eq. 45 estimate| over the flowing region [rad]
+    double lode_eq45_at_max = 0;  ///< the eq. 45 estimate (signed) where |theta| is largest [rad]
+    std::vector<double> lode_bin_edges;  ///< [rad], ascending, from -pi/6 to pi/6
+    std::vector<double> power;  ///< dissipated power per bin [W] (integral of 4 rho nu ||D||^2 dV, b(0) = 1 m)
+    double power_fraction_5deg = 0;  ///< share of the power dissipated at |theta| < 5 deg [-]
+    double froude_inlet = 0;    ///< mean velocity / sqrt(g H cos zeta) at the inlet [-]
+    int capped_faces = 0;       ///< face samples (all stations) where eta/rho was outside [nu_min, nu_max]
+    std::vector<std::string> warnings;  ///< e.g. the shallowness assumption violated
+    IdaStats stats;
+    double wall_s = 0;
+};
+
+/// Runs the quasi-2D mode. Throws std::invalid_argument for bad parameters (before any work)
+/// and IdaError when IDA fails (naming the station x [m] reached).
+MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
+
+}  // namespace granvisc::solver1d

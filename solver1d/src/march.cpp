@@ -1,0 +1,328 @@
+// granvisc solver1d: the quasi-2D downslope march (equations and assumptions in march.hpp).
+#include "granvisc/solver1d/march.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "granvisc/solver1d/scaling.hpp"
+
+namespace granvisc::solver1d {
+
+const char* to_string(WidthShape s) {
+    return s == WidthShape::exponential ? "exponential" : "linear";
+}
+
+WidthShape width_shape_from_string(const std::string& s) {
+    if (s == "exponential" || s == "exp") return WidthShape::exponential;
+    if (s == "linear") return WidthShape::linear;
+    throw std::invalid_argument("width_shape = '" + s + "': expected one of exponential, linear");
+}
+
+namespace {
+[[noreturn]] void bad(const std::string& field, double v, const std::string& range) {
+    std::ostringstream s;
+    s.precision(12);
+    s << field << " = " << v << ": expected " << range;
+    throw std::invalid_argument(s.str());
+}
+}  // namespace
+
+void validate(const SpreadingParams& s) {
+    if (!(s.eps >= 1e-6 && s.eps <= 10)) bad("eps", s.eps, "a shallowness H/L in [1e-6, 10]");
+    if (!(s.width_ratio >= 0.2 && s.width_ratio <= 50)) bad("width_ratio", s.width_ratio, "b(x_end)/b(0) in [0.2, 50]");
+    if (!(s.length_factor > 0 && s.length_factor <= 100)) bad("length_factor", s.length_factor, "x_end/L in (0, 100]");
+    if (!(s.shallow_eps_max > 0 && std::isfinite(s.shallow_eps_max))) bad("shallow_eps_max", s.shallow_eps_max, "> 0");
+}
+
+void validate(const MarchOptions& o) {
+    if (!(o.nz >= 4 && o.nz <= 4096)) bad("nz", o.nz, "an integer in [4, 4096]");
+    if (!(o.stations >= 2 && o.stations <= 100000)) bad("stations", o.stations, "an integer in [2, 100000]");
+    validate(o.ida);
+    if (!(o.flow_floor >= 0 && o.flow_floor < 1)) bad("flow_floor", o.flow_floor, "a fraction of max ||D|| in [0, 1)");
+    if (!(o.lode_bin_deg > 0 && o.lode_bin_deg <= 30)) bad("lode_bin_deg", o.lode_bin_deg, "a bin width in (0, 30] deg");
+}
+
+namespace {
+
+/// The const problem: scales, geometry and material (scaled unknowns, see march.hpp).
+struct Problem {
+    const LayerParams* prm = nullptr;
+    const SpreadingParams* spread = nullptr;
+    int n = 0;
+    double deta = 0;           ///< 1 / N_z
+    double H = 0, L = 0, U0 = 0;  ///< inlet depth [m], length L = H / eps [m], inlet mean velocity [m/s]
+    double q = 0;              ///< scaled flux, w(0) h^(0) deta sum u^_k(0)
+    double sin_z = 0, g_cos = 0, forcing = 0;  ///< forcing = L / U0^2 [s^2/m]
+    double x_end = 0;          ///< x_end / L
+
+    /// b(x)/b(0) and beta^ = L b'/b at scaled station xs = x / L.
+    void width(double xs, double& w, double& beta) const {
+        const double r = spread->width_ratio, lf = spread->length_factor;
+        if (spread->width_shape == WidthShape::exponential) {
+            const double a = std::log(r) / lf;
+            w = std::exp(a * xs);
+            beta = a;
+        } else {
+            w = 1.0 + (r - 1.0) * xs / lf;
+            beta = (r - 1.0) / lf / w;
+        }
+    }
+};
+
+/// Per-face state computed from (y, y') at a station.
+struct FaceState {
+    rheology::Sym3 d;   ///< strain rate [1/s]
+    double p = 0;       ///< [Pa]
+    double dudz = 0;    ///< [1/s]
+    double nu = 0;      ///< capped kinematic viscosity [m^2/s]
+};
+
+/// Scratch space reused across residual calls (never shared between threads).
+struct Workspace {
+    std::vector<double> grad, xcell, wface;
+    std::vector<FaceState> face;
+};
+
+struct UserData {
+    const Problem* pb;
+    Workspace* ws;
+};
+
+/// Fills ws with the face states and the cell du/dx, w for the scaled state (y, yp) at xs.
+/// for_viscosity: the tensor the residual's viscosity sees (D_xx left out, see march.hpp);
+/// otherwise the full tensor of the solution (diagnostics).
+void evaluate(const Problem& pb, double xs, const double* y, const double* yp, Workspace& ws,
+              bool for_viscosity) {
+    const int n = pb.n;
+    double w = 1, beta = 0;
+    pb.width(xs, w, beta);
+    // dh/dx from the differentiated flux row, d/dx [b h sum u] = 0 (index reduction): h' is a
+    // function of u', so h stays a purely algebraic unknown (implicit h' makes the march unstable)
+    const double h = y[n + 2];
+    double su = 0, sdu = 0;
+    for (int k = 1; k <= n; ++k) { su += y[k]; sdu += yp[k]; }
+    const double dh = -h * (beta + sdu / su);
+    for (int f = 0; f <= n; ++f) {
+        const double s = (f == 0 || f == n) ? 0.5 * pb.deta : pb.deta;
+        ws.grad[f] = (y[f + 1] - y[f]) / s;  // du^/deta at face f
+    }
+    ws.wface[0] = 0.0;
+    for (int k = 1; k <= n; ++k) {
+        const double eta = (k - 0.5) * pb.deta;
+        const double gc = 0.5 * (ws.grad[k - 1] + ws.grad[k]);
+        ws.xcell[k] = yp[k] - eta * (dh / h) * gc;  // du^/dx^ at fixed z
+        ws.wface[k] = ws.wface[k - 1] - h * pb.deta * (ws.xcell[k] + y[k] * beta);
+    }
+    const auto& prm = *pb.prm;
+    for (int f = 0; f <= n; ++f) {
+        FaceState& fs = ws.face[f];
+        const double eta = f * pb.deta;
+        const double uf = (f == 0) ? y[0] : (f == n ? y[n + 1] : 0.5 * (y[f] + y[f + 1]));
+        const double xf = (f == 0) ? 0.0 : (f == n ? ws.xcell[n] : 0.5 * (ws.xcell[f] + ws.xcell[f + 1]));
+        fs.dudz = pb.U0 * ws.grad[f] / (pb.H * h);
+        fs.d = rheology::Sym3{};
+        fs.d.xz = 0.5 * fs.dudz;
+        fs.d.xx = for_viscosity ? 0.0 : pb.U0 * xf / pb.L;  // see march.hpp: D_xx and the viscosity
+        fs.d.yy = pb.U0 * uf * beta / pb.L;
+        fs.d.zz = -(fs.d.xx + fs.d.yy);
+        fs.p = std::fmax(prm.viscosity.rho * pb.g_cos * pb.H * h * (1.0 - eta), 0.0);
+        fs.nu = rheology::kinematic_viscosity(prm.viscosity, fs.d, fs.p);
+    }
+}
+
+int residual(double xs, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
+    const auto& ud = *static_cast<const UserData*>(user);
+    const Problem& pb = *ud.pb;
+    Workspace& ws = *ud.ws;
+    const double* y = N_VGetArrayPointer(yy);
+    const double* dy = N_VGetArrayPointer(yp);
+    double* r = N_VGetArrayPointer(rr);
+    const int n = pb.n;
+    const double h = y[n + 2];
+    if (!(h > 0.0) || !std::isfinite(h)) return 1;  // recoverable: IDA retries a smaller step
+    evaluate(pb, xs, y, dy, ws, true);
+    double w = 1, beta = 0;
+    pb.width(xs, w, beta);
+    const double g = pb.prm->gravity;
+    double sum = 0;
+    for (int k = 1; k <= n; ++k) {
+        const double gc = 0.5 * (ws.grad[k - 1] + ws.grad[k]);
+        const double wc = 0.5 * (ws.wface[k - 1] + ws.wface[k]);
+        const double inertia = y[k] * ws.xcell[k] + wc * gc / h;
+        const double flux_up = ws.face[k].nu * ws.face[k].dudz;
+        const double flux_dn = ws.face[k - 1].nu * ws.face[k - 1].dudz;
+        // no hydrostatic pressure gradient -g cos(zeta) dh/dx: see march.hpp (it makes the march
+        // ill-posed); the driving force is gravity along the bed
+        const double accel = g * pb.sin_z + (flux_up - flux_dn) / (pb.H * h * pb.deta);
+        r[k] = inertia - pb.forcing * accel;
+        sum += y[k];
+    }
+    r[0] = y[0];                 // no slip at the bed
+    r[n + 1] = y[n + 1] - y[n];  // stress-free surface
+    r[n + 2] = w * h * pb.deta * sum - pb.q;  // flux constraint
+    for (int i = 0; i < n + 3; ++i)
+        if (!std::isfinite(r[i])) return 1;  // recoverable: IDA retries a smaller step
+    return 0;
+}
+
+}  // namespace
+
+MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
+    validate(prm);
+    validate(spread);
+    validate(opt);
+    if (!std::isfinite(bagnold_inertial_number(prm)))
+        throw std::invalid_argument(
+            "slope: the quasi-2D inlet is the Bagnold profile, which needs the mu_i friction law "
+            "and mu_s < tan(slope) < mu_2");
+    const auto start = std::chrono::steady_clock::now();
+    const int n = opt.nz;
+    Problem pb;
+    pb.prm = &prm;
+    pb.spread = &spread;
+    pb.n = n;
+    pb.deta = 1.0 / n;
+    pb.H = prm.depth;
+    pb.L = prm.depth / spread.eps;
+    pb.U0 = 0.6 * bagnold_velocity(prm, prm.depth, prm.depth);
+    pb.sin_z = std::sin(prm.slope);
+    pb.g_cos = prm.gravity * std::cos(prm.slope);
+    pb.forcing = pb.L / (pb.U0 * pb.U0);
+    pb.x_end = spread.length_factor;
+    Workspace ws;
+    ws.grad.assign(n + 1, 0.0);
+    ws.xcell.assign(n + 1, 0.0);
+    ws.wface.assign(n + 1, 0.0);
+    ws.face.assign(n + 1, FaceState{});
+    UserData ud{&pb, &ws};
+
+    const long m = n + 3;
+    Context ctx;
+    Vector y(ctx, m), yp(ctx, m), id(ctx, m), constraints(ctx, m);
+    // The inlet: the discrete equilibrium of the plane layer. At steady state the face fluxes
+    // are exact, so the face gradients are the exact Bagnold du/dz(z_f) (theta = 0 there for
+    // every surface) and the cell values their sums; starting from it avoids an initial layer
+    // in x (which the exact u(z_k) would cause, the two differing by O(dz^(3/2))).
+    double sum = 0;
+    auto bagnold_gradient = [&](double z) {
+        const double dz = 1e-7 * prm.depth;  // not used for the value: closed form below
+        (void)dz;
+        const double i = bagnold_inertial_number(prm);
+        const double phi_s = prm.viscosity.rho / prm.viscosity.friction.rho_s;
+        return (i / prm.viscosity.friction.grain_diameter) *
+               std::sqrt(phi_s * prm.gravity * std::cos(prm.slope) * std::fmax(prm.depth - z, 0.0));
+    };
+    for (int k = 1; k <= n; ++k) {
+        const double zf = (k - 1) * pb.deta * prm.depth;  // the face below cell k
+        const double spacing = (k == 1 ? 0.5 : 1.0) * pb.deta * prm.depth;
+        y[k] = y[k - 1] + bagnold_gradient(zf) * spacing / pb.U0;
+        sum += y[k];
+        id[k] = 1.0;
+        constraints[k] = 1.0;  // u >= 0
+    }
+    y[0] = 0.0;
+    y[n + 1] = y[n];
+    y[n + 2] = 1.0;  // h is algebraic (id 0): fixed by the flux row
+    constraints[0] = 0.0;
+    constraints[n + 1] = 1.0;
+    constraints[n + 2] = 2.0;  // h > 0
+    pb.q = pb.deta * sum;
+
+    Ida ida(ctx, "x [m]");
+    void* mem = ida.get();
+    ida.check(IDAInit(mem, residual, 0.0, y.get(), yp.get()), "IDAInit", 0.0);
+    ida.check(IDASStolerances(mem, opt.ida.rtol, opt.ida.atol), "IDASStolerances", 0.0);
+    ida.check(IDASetUserData(mem, &ud), "IDASetUserData", 0.0);
+    LinearSystem ls(ctx, y, LinearSystem::Kind::dense);
+    ida.check(IDASetLinearSolver(mem, ls.solver(), ls.matrix()), "IDASetLinearSolver", 0.0);
+    ida.check(IDASetId(mem, id.get()), "IDASetId", 0.0);
+    ida.check(IDASetConstraints(mem, constraints.get()), "IDASetConstraints", 0.0);
+    ida.check(IDASetMaxNumSteps(mem, opt.ida.max_steps), "IDASetMaxNumSteps", 0.0);
+    ida.check(IDASetMaxOrd(mem, opt.ida.max_order), "IDASetMaxOrd", 0.0);
+    ida.check(IDASetStopTime(mem, pb.x_end), "IDASetStopTime", 0.0);
+    // Consistent inlet: u_b, u_s, h (algebraic) and du/dx (from the momentum rows).
+    ida.check(IDACalcIC(mem, IDA_YA_YDP_INIT, pb.x_end / opt.stations), "IDACalcIC", 0.0);
+    ida.check(IDAGetConsistentIC(mem, y.get(), yp.get()), "IDAGetConsistentIC", 0.0);
+
+    MarchResult res;
+    res.froude_inlet = pb.U0 / std::sqrt(prm.gravity * std::cos(prm.slope) * prm.depth);
+    if (spread.eps > spread.shallow_eps_max) {
+        std::ostringstream s;
+        s << "eps = " << spread.eps << " > " << spread.shallow_eps_max
+          << ": the shallowness assumption (lithostatic pressure, neglected d tau_xx/dx and dw/dx) "
+             "is violated; the quasi-2D result is indicative only";
+        res.warnings.push_back(s.str());
+    }
+    const double bin = opt.lode_bin_deg * rheology::pi / 180.0;
+    const int nbins = static_cast<int>(std::ceil(2.0 * (rheology::pi / 6.0) / bin - 1e-9));
+    for (int b = 0; b <= nbins; ++b)
+        res.lode_bin_edges.push_back(std::fmin(-rheology::pi / 6.0 + b * bin, rheology::pi / 6.0));
+    res.power.assign(nbins, 0.0);
+    double power_low = 0, power_total = 0;
+    const double dx = pb.x_end / opt.stations * pb.L;  // station spacing [m]
+
+    auto sample = [&](double xs, int index) {
+        evaluate(pb, xs, y.data(), yp.data(), ws, false);
+        double w = 1, beta = 0;
+        pb.width(xs, w, beta);
+        Station st;
+        st.x = xs * pb.L;
+        st.depth = y[n + 2] * pb.H;
+        st.width_ratio = w;
+        st.mean_velocity = pb.q * pb.U0 / (w * y[n + 2]);
+        st.surface_velocity = y[n + 1] * pb.U0;
+        st.basal_shear_stress = prm.viscosity.rho * ws.face[0].nu * ws.face[0].dudz;
+        double dmax = 0;
+        std::vector<rheology::DeviatoricInvariants> inv(n + 1);
+        for (int f = 0; f <= n; ++f) {
+            inv[f] = rheology::deviatoric_invariants(ws.face[f].d);
+            dmax = std::fmax(dmax, inv[f].norm);
+        }
+        const double xw = (index == 0 || index == opt.stations) ? 0.5 * dx : dx;  // trapezoid in x
+        for (int f = 0; f <= n; ++f) {
+            const FaceState& fs = ws.face[f];
+            const auto yv = rheology::yield_viscosity(prm.viscosity, fs.d, fs.p);
+            const double eor = yv.eta / prm.viscosity.rho;
+            if (!(eor >= prm.viscosity.nu_min && eor <= prm.viscosity.nu_max)) ++res.capped_faces;
+            const double r = inv[f].norm;
+            const double theta = inv[f].theta;
+            const double vol = w * st.depth * ((f == 0 || f == n) ? 0.5 : 1.0) * pb.deta * xw;  // b(0) = 1 m
+            const double pw = 4.0 * prm.viscosity.rho * fs.nu * r * r * vol;
+            int b = static_cast<int>(std::floor((theta + rheology::pi / 6.0) / bin));
+            b = std::clamp(b, 0, nbins - 1);
+            res.power[b] += pw;
+            power_total += pw;
+            if (std::fabs(theta) < 5.0 * rheology::pi / 180.0) power_low += pw;
+            if (!(r >= opt.flow_floor * dmax) || !(r > 0)) continue;  // not in the flowing region
+            const double t45 = lode_eq45(fs.d, spread.eps, pb.L, prm.gravity);
+            st.lode_max = std::fmax(st.lode_max, std::fabs(theta));
+            res.lode_eq45_max = std::fmax(res.lode_eq45_max, std::fabs(t45));
+            if (std::fabs(theta) > res.lode_max) {
+                res.lode_max = std::fabs(theta);
+                res.lode_at_max = theta;
+                res.lode_max_x = st.x;
+                res.lode_max_eta = f * pb.deta;
+                res.lode_eq45_at_max = t45;
+            }
+        }
+        res.stations.push_back(st);
+    };
+
+    sample(0.0, 0);
+    double xs = 0;
+    for (int s = 1; s <= opt.stations; ++s) {
+        const double xout = pb.x_end * s / opt.stations;
+        const int flag = IDASolve(mem, xout, &xs, y.get(), yp.get(), IDA_NORMAL);
+        ida.check(flag, "IDASolve", xs * pb.L);  // xs: where IDA stopped
+        sample(xs, s);
+    }
+    res.power_fraction_5deg = power_total > 0 ? power_low / power_total : 0.0;
+    res.stats = ida.stats();
+    res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return res;
+}
+
+}  // namespace granvisc::solver1d
