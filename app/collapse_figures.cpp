@@ -92,12 +92,13 @@ std::string dissipation_svg(const std::vector<axisym::RunResult>& runs, const st
     f.x.min = -30.0;
     f.x.max = 30.0;
     f.y.min = 0.0;
+    f.notes.push_back("5 deg bins; legend: share of the energy dissipated at |theta| < 5 deg");
     for (const auto& run : runs) {
         const auto& d = run.dissipation;
         if (d.energy.empty()) continue;
         const double tot = d.total();
         plot::Series s;
-        s.label = run.model + " (" + fmt(100 * run.dissipation_fraction_lode_5deg, 3) + "% at |theta| < 5 deg)";
+        s.label = run.model + " " + fmt(100 * run.dissipation_fraction_lode_5deg, 3) + "%";
         for (std::size_t b = 0; b < d.energy.size(); ++b) {
             s.x.push_back(0.5 * (d.edges_deg[b] + d.edges_deg[b + 1]));
             s.y.push_back(tot > 0 ? d.energy[b] / tot : 0.0);
