@@ -306,3 +306,29 @@ TEST_CASE("cylinder-low dp: Allrun in parallel (decomposePar, mpirun -np 2, reco
     const foam::WedgeMesh m = foam::wedge_mesh(c, o);
     CHECK(nu.size() == static_cast<std::size_t>(m.n_r * m.n_z));
 }
+
+TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, and a bad phi", "[openfoam][run]") {
+    require_openfoam();
+    const collapse::CollapseCase c = test_case("cylinder-low", "dp");
+    const path dir = prepare(c, foam::OpenfoamOptions{}, "refuse-cylinder-low-dp");
+    const std::string entry = "sand/granularDruckerPragerCoeffs/";
+    const std::string set = "foamDictionary constant/transportProperties -entry " + entry;
+    REQUIRE(ft::run(dir, "foamDictionary system/controlDict -entry endTime -set 1e-5", "log.foamDictionary") == 0);
+    struct Bad {
+        std::string key, value, message;
+    };
+    for (const Bad& b : {Bad{"pName", "pNotThere", "no pressure field 'pNotThere' registered"},
+                         Bad{"pName", "alpha.sand", "a kinematic pressure p/rho cannot be used"},
+                         Bad{"phi", "95", "phi = 95 deg: expected a friction angle in (0, 90) deg"}}) {
+        REQUIRE(ft::run(dir, "cp constant/transportProperties.orig constant/transportProperties 2>/dev/null || "
+                             "cp constant/transportProperties constant/transportProperties.orig",
+                        "log.cp") == 0);
+        REQUIRE(ft::run(dir, set + b.key + " -set " + b.value, "log.foamDictionary") == 0);
+        const int rc = ft::run(dir, "interFoam", "log.interFoam");
+        const std::string log = ft::read_text(dir / "log.interFoam");
+        INFO(b.key << " " << b.value << "\n" << log.substr(log.size() > 3000 ? log.size() - 3000 : 0));
+        CHECK(rc != 0);
+        CHECK(log.find(b.message) != std::string::npos);
+        CHECK(ft::time_dirs(dir).empty());  // nothing was written
+    }
+}
