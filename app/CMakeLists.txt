@@ -13,3 +13,5 @@ target_compile_definitions(granvisc PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}
 target_sources(granvisc PRIVATE collapse.cpp collapse_figures.cpp)
 target_link_libraries(granvisc PRIVATE granvisc::axisym)
 target_link_libraries(granvisc PRIVATE granvisc::foam)
+target_sources(granvisc PRIVATE shallow.cpp)
+target_link_libraries(granvisc PRIVATE granvisc::solver1d)

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     // One line per subcommand; each file's setup_<name> declares its flags and its callback.
     granvisc::app::setup_element(app);
     granvisc::app::setup_collapse(app);
+    granvisc::app::setup_shallow(app);
 
 
     try {

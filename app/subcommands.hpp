@@ -8,5 +8,6 @@ namespace granvisc::app {
 
 void setup_element(CLI::App& app);
 void setup_collapse(CLI::App& app);
+void setup_shallow(CLI::App& app);
 
 }  // namespace granvisc::app

@@ -28,7 +28,7 @@ struct SweepParams {
                                           rheology::Surface::mohr_coulomb,
                                           rheology::Surface::matsuoka_nakai};  ///< must include dp
     double tol = 0.01;          ///< relative difference vs DP that "matters" [-]; in (0, 1)
-    double fit_eps_max = 0.1;   ///< largest epsilon in the exponent fit [-]; > 0
+    double fit_eps_max = 0.02;  ///< largest epsilon in the exponent fit [-]; > 0 (max|theta| saturates at 30 deg near the surface for eps >~ 0.05)
     int threads = 2;            ///< worker threads; >= 1 (results do not depend on it)
 };
 void validate(const SweepParams& s);
