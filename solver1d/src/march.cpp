@@ -244,7 +244,7 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
     ida.check(IDASetMaxOrd(mem, opt.ida.max_order), "IDASetMaxOrd", 0.0);
     ida.check(IDASetStopTime(mem, pb.x_end), "IDASetStopTime", 0.0);
     // Consistent inlet: u_b, u_s, h (algebraic) and du/dx (from the momentum rows).
-    ida.check(IDACalcIC(mem, IDA_YA_YDP_INIT, pb.x_end / opt.stations), "IDACalcIC", 0.0);
+    ida.check(IDACalcIC(mem, IDA_YA_YDP_INIT, 1e-3 * pb.x_end), "IDACalcIC", 0.0);
     ida.check(IDAGetConsistentIC(mem, y.get(), yp.get()), "IDAGetConsistentIC", 0.0);
 
     MarchResult res;
