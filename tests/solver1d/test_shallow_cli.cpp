@@ -1,0 +1,108 @@
+// tests/solver1d: `granvisc shallow` run as a user would (the built binary, GRANVISC_EXE).
+// Checks: --json is exactly one JSON document with the keys issue 3 fixes; text by default;
+// --mode 1d reports the Bagnold error; --svg writes a file and refuses to overwrite it without
+// --force; bad input exits 2 with one line on stderr and nothing on stdout; an IDA failure
+// exits 1 naming the flag and the station.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unistd.h>
+
+#include "../cli/run_cli.hpp"
+
+using granvisc::test::line_count;
+using granvisc::test::run_cli;
+using nlohmann::json;
+
+TEST_CASE("shallow CLI: --json is one document with the fixed keys", "[solver1d][cli]") {
+    const auto r = run_cli("shallow --eps 0.01,0.02 --models dp,mc,mn --nz 32 --stations 20 --json");
+    REQUIRE(r.code == 0);
+    const json d = json::parse(r.out);  // throws if stdout is not exactly one JSON document
+    REQUIRE(d["runs"].size() == 6);
+    for (const auto& run : d["runs"]) {
+        for (const char* k : {"eps", "model", "lode_max_deg", "lode_eq45_deg", "flux_rel_diff_vs_dp",
+                              "dissipation_fraction_lode_5deg", "steps", "wall_s"})
+            CHECK(run.contains(k));
+        CHECK(run["lode_max_deg"].get<double>() > 0.0);
+        CHECK(run["stats"].contains("jacobian_evals"));
+    }
+    CHECK(d["runs"][0]["model"] == "dp");
+    CHECK(d["runs"][0]["flux_rel_diff_vs_dp"].get<double>() == 0.0);
+    CHECK(d.contains("lode_exponent"));
+    CHECK(d.contains("eps_threshold"));
+    CHECK(d["options"]["rtol"].get<double>() == 1e-6);  // the tolerances are echoed
+    CHECK(d["options"]["nz"].get<int>() == 32);
+}
+
+TEST_CASE("shallow CLI: text by default, and the 1D mode against Bagnold", "[solver1d][cli]") {
+    const auto t = run_cli("shallow --eps 0.01 --models dp --nz 16 --stations 10");
+    REQUIRE(t.code == 0);
+    CHECK(t.out.find("max|theta|") != std::string::npos);
+    CHECK(t.err.empty());
+    const auto r = run_cli("shallow --mode 1d --nz 32 --models dp,mn --json");
+    REQUIRE(r.code == 0);
+    const json d = json::parse(r.out);
+    REQUIRE(d["runs"].size() == 2);
+    for (const auto& run : d["runs"]) {
+        CHECK(run["error_max_rel"].get<double>() < 1e-3);
+        CHECK(run["lode_max_deg"].get<double>() == 0.0);
+        CHECK(run["steady"].get<bool>());
+    }
+}
+
+TEST_CASE("shallow CLI: --svg is written, and not overwritten without --force", "[solver1d][cli]") {
+    const auto svg = std::filesystem::temp_directory_path() /
+                     ("granvisc-shallow-" + std::to_string(::getpid()) + ".svg");
+    std::filesystem::remove(svg);
+    const std::string args = "shallow --eps 0.005,0.01 --models dp,mc --nz 16 --stations 10 --svg '" + svg.string() + "'";
+    auto r = run_cli(args);
+    REQUIRE(r.code == 0);
+    REQUIRE(std::filesystem::exists(svg));
+    CHECK(granvisc::test::slurp(svg).find("<svg") != std::string::npos);
+    r = run_cli(args);
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    r = run_cli(args + " --force");
+    CHECK(r.code == 0);
+    std::filesystem::remove(svg);
+}
+
+TEST_CASE("shallow CLI: bad input exits 2 with one line and nothing on stdout", "[solver1d][cli]") {
+    struct Case { const char* args; const char* expect; };
+    const Case cases[] = {
+        {"shallow --eps 0.01,abc", "--eps 'abc' is not a number"},
+        {"shallow --eps 0", "eps = 0: expected"},
+        {"shallow --models dp,xx", "'xx' is not a model"},
+        {"shallow --models mc", "includes dp"},
+        {"shallow --nz 2", "nz = 2: expected"},
+        {"shallow --rtol -1", "rtol = -1: expected"},
+        {"shallow --slope-deg 95", "slope = 95"},
+        {"shallow --slope-deg 15", "mu_s < tan(slope) < mu_2"},
+        {"shallow --width-shape cubic", "expected one of exponential, linear"},
+        {"shallow --mode 3d", "expected 1d or quasi2d"},
+        {"shallow --mode 1d --depth -1", "depth = -1: expected"},
+        {"shallow --mu-2 0.1", "mu_2 = 0.1: expected"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.args);
+        const auto r = run_cli(c.args);
+        CHECK(r.code == 2);
+        CHECK(r.out.empty());
+        CHECK(line_count(r.err) == 1);
+        CHECK(r.err.find(c.expect) != std::string::npos);
+    }
+}
+
+TEST_CASE("shallow CLI: an IDA failure exits 1 naming the flag and the station", "[solver1d][cli]") {
+    auto r = run_cli("shallow --eps 0.01 --models dp --max-steps 3 --json");
+    CHECK(r.code == 1);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("IDA_TOO_MUCH_WORK") != std::string::npos);
+    CHECK(r.err.find("x [m] = ") != std::string::npos);
+    r = run_cli("shallow --mode 1d --max-steps 3");
+    CHECK(r.code == 1);
+    CHECK(r.err.find("IDA_TOO_MUCH_WORK") != std::string::npos);
+    CHECK(r.err.find("t [s] = ") != std::string::npos);
+}
