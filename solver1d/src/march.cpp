@@ -264,6 +264,18 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
     double power_low = 0, power_total = 0;
     const double dx = pb.x_end / opt.stations * pb.L;  // station spacing [m]
 
+    // A flowing-region point with Lode angle theta and eq. 45 estimate t45 at z/h = eta.
+    auto consider = [&](Station& st, double theta, double t45, double eta) {
+        st.lode_max = std::fmax(st.lode_max, std::fabs(theta));
+        res.lode_eq45_max = std::fmax(res.lode_eq45_max, std::fabs(t45));
+        if (std::fabs(theta) > res.lode_max) {
+            res.lode_max = std::fabs(theta);
+            res.lode_at_max = theta;
+            res.lode_max_x = st.x;
+            res.lode_max_eta = eta;
+            res.lode_eq45_at_max = t45;
+        }
+    };
     auto sample = [&](double xs, int index) {
         evaluate(pb, xs, y.data(), yp.data(), ws, false);
         double w = 1, beta = 0;
@@ -297,16 +309,20 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
             power_total += pw;
             if (std::fabs(theta) < 5.0 * rheology::pi / 180.0) power_low += pw;
             if (!(r >= opt.flow_floor * dmax) || !(r > 0)) continue;  // not in the flowing region
-            const double t45 = lode_eq45(fs.d, spread.eps, pb.L, prm.gravity);
-            st.lode_max = std::fmax(st.lode_max, std::fabs(theta));
-            res.lode_eq45_max = std::fmax(res.lode_eq45_max, std::fabs(t45));
-            if (std::fabs(theta) > res.lode_max) {
-                res.lode_max = std::fabs(theta);
-                res.lode_at_max = theta;
-                res.lode_max_x = st.x;
-                res.lode_max_eta = f * pb.deta;
-                res.lode_eq45_at_max = t45;
-            }
+            consider(st, theta, lode_eq45(fs.d, spread.eps, pb.L, prm.gravity), f * pb.deta);
+        }
+        // The edge of the flowing region, ||D|| = flow_floor * max ||D||, lies between faces;
+        // theta there (linear interpolation in eta) makes max|theta| independent of where the
+        // faces happen to fall (it is largest at the edge, next to the free surface).
+        const double floor_d = opt.flow_floor * dmax;
+        for (int f = 1; f < n; ++f) {  // not into the surface face (du/dz = 0 there by the BC row)
+            const double r0 = inv[f - 1].norm, r1 = inv[f].norm;
+            if (!((r0 >= floor_d) != (r1 >= floor_d)) || !(floor_d > 0)) continue;
+            const double t = (r0 - floor_d) / (r0 - r1);
+            const double th = inv[f - 1].theta + t * (inv[f].theta - inv[f - 1].theta);
+            const double e0 = lode_eq45(ws.face[f - 1].d, spread.eps, pb.L, prm.gravity);
+            const double e1 = lode_eq45(ws.face[f].d, spread.eps, pb.L, prm.gravity);
+            consider(st, th, e0 + t * (e1 - e0), (f - 1 + t) * pb.deta);
         }
         res.stations.push_back(st);
     };

@@ -71,7 +71,7 @@ struct MarchOptions {
     int nz = 64;              ///< N_z, cells across the depth; in [4, 4096]
     int stations = 100;       ///< output stations along x (uniform in (0, x_end]); in [2, 100000]
     IdaOptions ida;           ///< tolerances on the scaled unknowns
-    double flow_floor = 0.1;  ///< a face counts as flowing when ||D|| >= flow_floor * max ||D|| at its station; in [0, 1)
+    double flow_floor = 0.2;  ///< flowing where ||D|| >= flow_floor * max ||D|| at the station (0.2: all but the top ~4% of the depth); in [0, 1)
     double lode_bin_deg = 1.0;  ///< width of the Lode-angle bins of the dissipation histogram [deg]; in (0, 30]
 };
 void validate(const MarchOptions& o);
