@@ -61,7 +61,10 @@ StagedFolder::StagedFolder(fs::path target, bool force) : target_(std::move(targ
     if (!fs::exists(parent))
         throw std::invalid_argument("output folder " + target_.string() + ": parent folder " +
                                     parent.string() + " does not exist");
-    staging_ = parent / ("." + abs.filename().string() + unique_suffix());
+    std::string name = ".";  // built by append: g++ 12 warns falsely (-Wrestrict) on "." + string
+    name += abs.filename().string();
+    name += unique_suffix();
+    staging_ = parent / name;
     fs::create_directories(staging_);
 }
 

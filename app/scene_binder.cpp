@@ -1,0 +1,27 @@
+#include "scene_binder.hpp"
+
+namespace granvisc::app {
+
+using nlohmann::json;
+
+void SceneBinder::bind(scene::Key key, Target target, bool keep_null) {
+    if (!keep_null) {
+        std::visit([&](auto* p) { key.value = *p; }, target);
+    } else {
+        key.value = nullptr;
+    }
+    targets_.emplace_back(key.path, target);
+    schema_.add(std::move(key));
+}
+
+void SceneBinder::apply(const json& resolved) const {
+    for (const auto& [path, target] : targets_) {
+        const json& v = scene::at(resolved, path);
+        if (v.is_null()) continue;
+        std::visit([&](auto* p) { *p = v.get<std::remove_pointer_t<decltype(p)>>(); }, target);
+    }
+}
+
+bool SceneBinder::is_set(const json& resolved, const std::string& path) { return !scene::at(resolved, path).is_null(); }
+
+}  // namespace granvisc::app

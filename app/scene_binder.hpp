@@ -1,0 +1,43 @@
+// granvisc CLI: a subcommand's scene keys bound to the fields of its options struct.
+//
+// A subcommand declares each knob once: its scene key (path, unit, range, flag, help) and the
+// field it fills. The default is the field's own initial value, so the schema, --print-scene and
+// the README table can never disagree with the code. After the scene is resolved (defaults <
+// --scene FILE < flags), apply() writes every non-null value into its field; a key whose
+// default is null ("take it from elsewhere", e.g. the preset of a collapse case) leaves its
+// field alone unless the scene or a flag sets it, and is_set() tells which.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "granvisc/scene/scene.hpp"
+
+namespace granvisc::app {
+
+class SceneBinder {
+public:
+    using Target = std::variant<double*, int*, bool*, std::string*, std::vector<double>*, std::vector<std::string>*>;
+
+    explicit SceneBinder(std::string command) { schema_.command = std::move(command); }
+
+    /// Bind a key to a field; with `keep_null`, the default is null (the field's value is not
+    /// written unless the scene sets the key).
+    void bind(scene::Key key, Target target, bool keep_null = false);
+
+    const scene::Schema& schema() const { return schema_; }
+
+    /// Write the resolved scene's values into the fields (null values are skipped).
+    void apply(const nlohmann::json& resolved) const;
+
+    /// Was this key given a non-null value by the scene or a flag?
+    static bool is_set(const nlohmann::json& resolved, const std::string& path);
+
+private:
+    scene::Schema schema_;
+    std::vector<std::pair<std::string, Target>> targets_;
+};
+
+}  // namespace granvisc::app
