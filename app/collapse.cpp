@@ -177,7 +177,8 @@ json case_json(const co::CollapseCase& c) {
             {"cell", c.numerics.cell}, {"cells_r", c.numerics.cells_r(g)}, {"cells_z", c.numerics.cells_z(g)},
             {"t_end", c.numerics.t_end}, {"max_courant", c.numerics.max_courant}, {"max_dt", c.numerics.max_dt},
             {"write_times", c.numerics.write_times}, {"gravity", c.gravity},
-            {"runout_threshold", c.runout_threshold}, {"lube_runout", co::lube_runout(g.h0, g.r0)}};
+            {"runout_threshold", c.runout_threshold},
+            {"lube_runout", number_or_null(g.shape == co::Shape::cylinder ? co::lube_runout(g.h0, g.r0) : NAN)}};
 }
 
 json run_json(const ax::RunResult& r, double r0) {
@@ -219,12 +220,13 @@ json run_json(const ax::RunResult& r, double r0) {
 
 void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& runs, const ax::RunSettings& s,
                 const std::string& out) {
-    const double lube = co::lube_runout(c.geometry.h0, c.geometry.r0);
+    const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     std::cout << "collapse " << c.name << ": h0 = " << fmt(c.geometry.h0) << " m, r0 = " << fmt(c.geometry.r0)
               << " m, a = " << fmt(c.geometry.aspect_ratio(), 4) << ", cell " << fmt(c.numerics.cell * 1e3, 4)
               << " mm (" << c.numerics.cells_r(c.geometry) << " x " << c.numerics.cells_z(c.geometry)
               << "), t_end " << fmt(c.numerics.t_end) << " s\n";
-    std::cout << "Lube et al. (2004) runout: " << fmt(lube, 4) << " m\n";
+    if (std::isfinite(lube)) std::cout << "Lube et al. (2004) runout: " << fmt(lube, 4) << " m\n";
+    else std::cout << "Lube et al. (2004): a law for cylinders, not compared for a ring (runout = outer front)\n";
     std::cout << "effects: implicit viscous term (complete, hoop term), air viscous stress "
               << (s.air_viscous_stress ? "on" : "off (inviscid air)") << ", momentum advection on\n";
     std::string dn;
@@ -327,10 +329,11 @@ void run_collapse_command(const CollapseOptions& o, const CLI::App* sub) {
     }
     std::signal(SIGINT, old_handler);
 
-    const double lube = co::lube_runout(c.geometry.h0, c.geometry.r0);
+    // Lube et al.'s law is for cylinders: NaN (null in JSON, not drawn) for a ring
+    const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     json summary = {{"case", c.name}, {"cell", c.numerics.cell}, {"runs", json::array()}};
     for (const auto& r : runs) summary["runs"].push_back(run_json(r, c.geometry.r0));
-    summary["lube_runout"] = lube;
+    summary["lube_runout"] = number_or_null(lube);
     summary["case_parameters"] = case_json(c);
     summary["effects"] = {{"implicit_viscous_term", true}, {"hoop_term", true}, {"cross_terms", true},
                           {"air_viscous_stress", settings.air_viscous_stress}, {"momentum_advection", true},

@@ -26,8 +26,9 @@ std::string profiles_svg(const std::vector<axisym::RunResult>& runs, const std::
     f.y.label = "h [m]";
     f.x.min = 0.0;
     f.y.min = 0.0;
-    f.notes.push_back("solid: end; dashed: earlier output times (t = 0.1, 0.2 s ...); grey: Lube et al. 2004 runout " +
-                      fmt(lube_runout, 4) + " m; dotted: initial radius " + fmt(r0, 4) + " m");
+    f.notes.push_back("solid: end; dashed: earlier output times (t = 0.1, 0.2 s ...); " +
+                      (std::isfinite(lube_runout) ? "grey: Lube et al. 2004 runout " + fmt(lube_runout, 4) + " m; " : std::string()) +
+                      "dotted: initial outer radius " + fmt(r0, 4) + " m");
     double hmax = 0;
     for (const auto& run : runs)
         for (std::size_t s = 0; s < run.snapshots.size(); ++s) {
@@ -48,7 +49,7 @@ std::string profiles_svg(const std::vector<axisym::RunResult>& runs, const std::
     lube.y = {0.0, 1.05 * hmax};
     lube.color = "#888888";
     lube.width = 2.5;
-    f.series.push_back(lube);
+    if (std::isfinite(lube_runout)) f.series.push_back(lube);
     plot::Series init;
     init.label = "";
     init.x = {r0, r0};
