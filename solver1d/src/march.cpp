@@ -244,7 +244,22 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
     ida.check(IDASetMaxOrd(mem, opt.ida.max_order), "IDASetMaxOrd", 0.0);
     ida.check(IDASetStopTime(mem, pb.x_end), "IDASetStopTime", 0.0);
     // Consistent inlet: u_b, u_s, h (algebraic) and du/dx (from the momentum rows).
-    ida.check(IDACalcIC(mem, IDA_YA_YDP_INIT, 1e-3 * pb.x_end), "IDACalcIC", 0.0);
+    ida.check(IDASetMaxNumItersIC(mem, 50), "IDASetMaxNumItersIC", 0.0);
+    ida.check(IDASetMaxNumJacsIC(mem, 20), "IDASetMaxNumJacsIC", 0.0);
+    // tout1 only sets the Newton iteration's step scale: a stiffer (smaller) one is tried when
+    // the first fails (fine grids at small eps, where du/dx at the inlet is large for MC, MN)
+    {
+        const std::vector<double> y0 = y.copy(), yp0 = yp.copy();
+        int flag = 0;
+        for (double scale : {1e-3, 1e-5, 1e-7}) {
+            std::copy(y0.begin(), y0.end(), y.data());
+            std::copy(yp0.begin(), yp0.end(), yp.data());
+            ida.check(IDAReInit(mem, 0.0, y.get(), yp.get()), "IDAReInit", 0.0);
+            flag = IDACalcIC(mem, IDA_YA_YDP_INIT, scale * pb.x_end);
+            if (flag >= 0) break;
+        }
+        ida.check(flag, "IDACalcIC", 0.0);
+    }
     ida.check(IDAGetConsistentIC(mem, y.get(), yp.get()), "IDAGetConsistentIC", 0.0);
 
     MarchResult res;
@@ -267,6 +282,7 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
     // A flowing-region point with Lode angle theta and eq. 45 estimate t45 at z/h = eta.
     auto consider = [&](Station& st, double theta, double t45, double eta) {
         st.lode_max = std::fmax(st.lode_max, std::fabs(theta));
+        if (st.x == 0.0) return;  // the inlet: an imposed profile (see march.hpp)
         res.lode_eq45_max = std::fmax(res.lode_eq45_max, std::fabs(t45));
         if (std::fabs(theta) > res.lode_max) {
             res.lode_max = std::fabs(theta);
@@ -293,7 +309,9 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
             inv[f] = rheology::deviatoric_invariants(ws.face[f].d);
             dmax = std::fmax(dmax, inv[f].norm);
         }
-        const double xw = (index == 0 || index == opt.stations) ? 0.5 * dx : dx;  // trapezoid in x
+        // the inlet's du/dx is IDACalcIC's response to the imposed profile, not the march's:
+        // it is left out of the statistics; stations 1..N carry dx each (right-endpoint rule)
+        const double xw = index == 0 ? 0.0 : dx;
         for (int f = 0; f <= n; ++f) {
             const FaceState& fs = ws.face[f];
             const auto yv = rheology::yield_viscosity(prm.viscosity, fs.d, fs.p);

@@ -39,6 +39,12 @@
 // The inlet is the plane layer's discrete equilibrium (face gradients = the exact Bagnold
 // du/dz, see layer1d.hpp), so the friction law must be mu(I) with mu_s < tan(zeta) < mu_2.
 // IDACalcIC (IDA_YA_YDP_INIT) makes it consistent: u_b, u_s, h algebraic, du/dx differential.
+// The inlet station is left out of the Lode-angle and dissipation statistics: its du/dx is the
+// response to the imposed (plane) profile, not to the spreading, and does not scale with eps
+// (with it, max|theta| at eps = 1e-4 was 0.115 deg instead of the 0.0229 deg of eps^1).
+// Statistics: max|theta| over the flowing faces (||D|| >= flow_floor max ||D|| at the station)
+// and at the edge of that region, interpolated linearly in eta between the faces that bracket
+// it (so that the value converges with N_z instead of jumping with the face positions).
 // Limits: the flow must stay downslope (u > 0, an IDA constraint; the marching is parabolic in
 // x only while u > 0), steady, and shallow: for eps >~ 0.2 the neglected terms are not small,
 // and the result carries a warning that the shallowness assumption is violated.
