@@ -102,6 +102,10 @@ TEST_CASE("runout of a profile and dissipation of simple shear", "[axisym][diagn
     // a ring deposit that starts away from the axis
     std::vector<double> ring = {0.0, 0.0, 0.02, 0.03, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     CHECK(runout_radius(g, ring, 1e-3) == Approx(0.035 + (0.03 - 0.001) / 0.03 * 0.01));
+    // a ring whose inner deposit reached the axis: the outer front counts, from r_start outward
+    std::vector<double> both = {0.01, 0.005, 0.0, 0.0, 0.02, 0.03, 0.01, 0.0, 0.0, 0.0};
+    CHECK(runout_radius(g, both, 1e-3) == Approx(0.015 + (0.005 - 0.001) / 0.005 * 0.01));
+    CHECK(runout_radius(g, both, 1e-3, 0.03) == Approx(0.065 + (0.01 - 0.001) / 0.01 * 0.01));
 
     // simple shear w = gamma r: theta = 0 everywhere away from the axis
     set_threads(1);

@@ -77,6 +77,8 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
     so.gravity = c.gravity;
     if (so.blowup_courant <= so.max_courant) so.blowup_courant = 10 * so.max_courant;
     const DiagnosticSet& want = settings.diagnostics;
+    // a ring's runout is its outer front: measured outward from the inner radius
+    const double r_start = c.geometry.shape == collapse::Shape::ring ? c.geometry.r_inner : 0.0;
     const DiagnosticParams& dpar = settings.diagnostic_params;
 
     Simulation sim(g, m, so, initial_alpha(c, g));
@@ -105,7 +107,7 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         s.t = sim.time();
         s.label = label;
         s.h = deposit_profile(g, sim.alpha());
-        s.runout = runout_radius(g, s.h, c.runout_threshold);
+        s.runout = runout_radius(g, s.h, c.runout_threshold, r_start);
         s.final_height = *std::max_element(s.h.begin(), s.h.end());
         if (want.shear_bands) s.bands = shear_bands(sim, dpar);
         std::vector<double> rmc, rmn;
@@ -210,7 +212,7 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         if (v > best) { best = v; res.dt_limit_mostly = k; }
     res.volume_error = std::fabs(sim.sand_volume() / v0 - 1.0);
     const auto h = deposit_profile(g, sim.alpha());
-    res.runout = runout_radius(g, h, c.runout_threshold);
+    res.runout = runout_radius(g, h, c.runout_threshold, r_start);
     res.final_height = *std::max_element(h.begin(), h.end());
     if (want.dissipation) res.dissipation_fraction_lode_5deg = res.dissipation.fraction_within(5.0);
     res.stage_times = sim.stage_times();

@@ -61,9 +61,10 @@ std::vector<double> deposit_profile(const Grid& g, const std::vector<double>& al
     return h;
 }
 
-double runout_radius(const Grid& g, const std::vector<double>& h, double threshold) {
-    // start at the first column that carries sand (a ring's deposit may not reach the axis)
+double runout_radius(const Grid& g, const std::vector<double>& h, double threshold, double r_start) {
+    // start at r_start, then at the first column there that carries sand
     int i0 = 0;
+    while (i0 < g.nr && g.r_centre(i0) < r_start) ++i0;
     while (i0 < g.nr && h[i0] < threshold) ++i0;
     if (i0 == g.nr) return 0.0;
     for (int i = i0 + 1; i < g.nr; ++i)

@@ -1,8 +1,9 @@
 // granvisc axisym: the paper's diagnostics of a collapse (section 4, Figs. 6-17).
 //
 //   deposit profile   h(r_i) = sum_j alpha_ij h (the sand column above each radius) [m];
-//   runout            the radius where h(r), going outward from the axis, first falls below the
-//                     threshold (1 mm by default), linear between cell centres [m];
+//   runout            the radius where h(r), going outward from the axis (a ring: from its inner
+//                     radius, i.e. the outer front), first falls below the threshold (1 mm by
+//                     default), linear between cell centres [m];
 //   final height      max_r h(r) [m];
 //   dissipation       power density T:D = 2 eta_s D:D = 4 eta_s ||D||^2 of the sand (the stress
 //                     the sand's capped viscosity gives; ||D|| = sqrt(tr(D^2)/2), eq. 8), weighted
@@ -45,8 +46,10 @@ void validate(const DiagnosticParams& d);
 
 /// h(r) at the cell centres [m].
 std::vector<double> deposit_profile(const Grid& g, const std::vector<double>& alpha);
-/// First radius where h falls below `threshold` going outward (linear interpolation) [m].
-double runout_radius(const Grid& g, const std::vector<double>& h, double threshold);
+/// First radius where h falls below `threshold` going outward from r_start (linear
+/// interpolation) [m]: r_start = 0 for a cylinder; the inner radius for a ring, whose runout is
+/// its outer front (material that spread inward, possibly to the axis, is not counted).
+double runout_radius(const Grid& g, const std::vector<double>& h, double threshold, double r_start = 0.0);
 
 /// Dissipated energy binned by the Lode angle, accumulated step by step.
 struct DissipationHistogram {
