@@ -4,8 +4,9 @@
 //              their (component, i, j) grid index, the coarse operators are Galerkin
 //              products P^T A P with piecewise-constant P (so coefficient jumps of 1e8 between
 //              static sand and air are inherited exactly, not re-discretised), a symmetric
-//              block Gauss-Seidel smoother (forward before, backward after the coarse
-//              correction; fixed blocks, so the result does not depend on the thread count)
+//              block Gauss-Seidel smoother in two colours of fixed blocks (forward before,
+//              backward after the coarse correction; unknowns numbered by grid position so the
+//              matrix is banded; the result does not depend on the thread count)
 //              and a dense Cholesky solve on the coarsest level. A V- or W-cycle.
 //   jacobi     the diagonal (for comparison).
 //   ldlt       Eigen's SimplicialLDLT direct solve (for comparison and tests).
