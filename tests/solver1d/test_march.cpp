@@ -106,7 +106,7 @@ TEST_CASE("quasi-2D: max|theta| ~ eps^1 for small eps, and the eq. 45 estimate a
     }
 }
 
-TEST_CASE("quasi-2D: eps = 1e-4 and eps = 1 finish without NaN; eps = 1 warns", "[solver1d]") {
+TEST_CASE("quasi-2D: eps = 1e-4 and eps = 1 finish without NaN, eps = 1 with a warning", "[solver1d]") {
     for (double eps : {1e-4, 1.0}) {
         for (auto s : {rheology::Surface::drucker_prager, rheology::Surface::matsuoka_nakai}) {
             LayerParams prm;
