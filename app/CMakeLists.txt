@@ -5,6 +5,7 @@ add_executable(granvisc
   element.cpp
   element_figure.cpp
   scene_cli.cpp
+  scene_binder.cpp
 )
 target_link_libraries(granvisc PRIVATE
   granvisc::rheology granvisc::element granvisc::plot granvisc::io

@@ -4,7 +4,9 @@
 // Parses options into the solver1d parameter structs, calls granvisc::solver1d, prints text
 // (default) or one JSON document (--json), draws max|theta| against epsilon with --svg. No
 // physics here. Angles in degrees at the command line only (_deg), radians inside.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -17,6 +19,9 @@
 #include "granvisc/plot/svg.hpp"
 #include "granvisc/solver1d/layer1d.hpp"
 #include "granvisc/solver1d/sweep.hpp"
+#include "granvisc/scene/auto_surface.hpp"
+#include "scene_binder.hpp"
+#include "scene_cli.hpp"
 #include "subcommands.hpp"
 
 namespace granvisc::app {
@@ -30,8 +35,8 @@ constexpr double deg = rh::pi / 180.0;
 
 struct ShallowOptions {
     std::string mode = "quasi2d";
-    std::string eps = "0.005,0.01,0.02,0.05,0.1,0.2,0.5";
-    std::string models = "dp,mc,mn";
+    std::vector<double> eps = {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5};
+    std::vector<std::string> models = {"dp", "mc", "mn"};  // "auto": the simplest accurate enough
     std::string width_shape = "exponential";
     std::string mn_calibration = "isochoric";
     double slope_deg = 25.0;
@@ -42,6 +47,7 @@ struct ShallowOptions {
     s1::SweepParams sweep;
     std::string svg;
     bool json = false, force = false;
+    nlohmann::json scene;  // the resolved scene, recorded in the JSON output
 };
 
 rh::Surface surface_from(const std::string& s) {
@@ -85,8 +91,15 @@ json params_json(const ShallowOptions& o) {
 
 void run_1d(ShallowOptions& o) {
     std::vector<rh::Surface> models;
-    for (const auto& m : split_list(o.models)) models.push_back(surface_from(m));
-    if (models.empty()) throw UsageError("--models: expected at least one of dp, mc, mn");
+    bool want_auto = false;
+    for (const auto& m : o.models) {
+        if (m == "auto") want_auto = true;
+        else models.push_back(surface_from(m));
+    }
+    // auto in plane shear: theta = 0 exactly, so all surfaces coincide and DP is the simplest.
+    if (want_auto && std::find(models.begin(), models.end(), rh::Surface::drucker_prager) == models.end())
+        models.push_back(rh::Surface::drucker_prager);
+    if (models.empty()) throw UsageError("--models: expected at least one of dp, mc, mn, auto");
     for (auto m : models) {  // every parameter checked before any computation
         s1::LayerParams p = o.layer;
         p.viscosity.surface = m;
@@ -177,10 +190,15 @@ std::string lode_svg(const s1::SweepResult& res, const std::vector<rh::Surface>&
 }
 
 void run_quasi2d(ShallowOptions& o) {
-    o.sweep.eps.clear();
-    for (const auto& e : split_list(o.eps)) o.sweep.eps.push_back(parse_finite(e, "--eps"));
+    o.sweep.eps = o.eps;
     o.sweep.models.clear();
-    for (const auto& m : split_list(o.models)) o.sweep.models.push_back(surface_from(m));
+    bool want_auto = false;
+    for (const auto& m : o.models) {
+        if (m == "auto") want_auto = true;
+        else o.sweep.models.push_back(surface_from(m));
+    }
+    if (std::find(o.sweep.models.begin(), o.sweep.models.end(), rh::Surface::drucker_prager) == o.sweep.models.end())
+        o.sweep.models.insert(o.sweep.models.begin(), rh::Surface::drucker_prager);  // the reference (and auto's pilot)
     s1::validate(o.layer);
     s1::validate(o.spread);
     s1::validate(o.march);
@@ -190,7 +208,29 @@ void run_quasi2d(ShallowOptions& o) {
                          ": the quasi-2D inlet is the Bagnold profile, which needs mu_s < tan(slope) < mu_2");
     if (!o.svg.empty()) io::check_output_target(o.svg, o.force);
 
-    const s1::SweepResult res = s1::run_sweep(o.layer, o.spread, o.march, o.sweep);
+    s1::SweepResult res = s1::run_sweep(o.layer, o.spread, o.march, o.sweep);
+    // auto: per epsilon, the Lode angle below which 95% of the DP run's power is dissipated
+    // bounds the stress error DP makes where the work is done (granvisc::scene::choose_surface).
+    json auto_choices = json::array();
+    if (want_auto) {
+        bool need_mn = false;
+        const double mu = std::tan(o.layer.slope);  // Bagnold: mu = tan(zeta) throughout the depth
+        for (const auto& r : res.runs) {
+            if (r.model != rh::Surface::drucker_prager || !r.error.empty()) continue;
+            const double q95 = scene::dissipation_quantile(r.result.lode_bin_edges, r.result.power, 0.95);
+            const scene::SurfaceChoice ch = scene::choose_surface(
+                q95, mu, o.sweep.tol, "95% of the dissipation of a DP pilot run, eps = " + fmt(r.eps, 3),
+                o.layer.viscosity.mn_calibration);
+            need_mn |= ch.surface != rh::Surface::drucker_prager;
+            auto_choices.push_back({{"eps", r.eps}, {"chosen", rh::short_name(ch.surface)}, {"reason", ch.reason},
+                                    {"lode_bound_deg", ch.theta_max / deg}, {"stress_error_mc_vs_dp", ch.stress_error_mc},
+                                    {"stress_error_mn_vs_dp", ch.stress_error_mn}, {"tolerance", ch.tolerance}});
+        }
+        if (need_mn && std::find(o.sweep.models.begin(), o.sweep.models.end(), rh::Surface::matsuoka_nakai) == o.sweep.models.end()) {
+            o.sweep.models.push_back(rh::Surface::matsuoka_nakai);
+            res = s1::run_sweep(o.layer, o.spread, o.march, o.sweep);
+        }
+    }
     for (const auto& r : res.runs)
         if (!r.error.empty())
             throw ComputationError("eps " + fmt(r.eps) + ", " + rh::short_name(r.model) + ": " + r.error);
@@ -243,7 +283,9 @@ void run_quasi2d(ShallowOptions& o) {
                     {"options", {{"nz", o.march.nz}, {"rtol", o.march.ida.rtol}, {"atol", o.march.ida.atol},
                                  {"max_steps", o.march.ida.max_steps}, {"stations", o.march.stations},
                                  {"flow_floor", o.march.flow_floor}, {"lode_bin_deg", o.march.lode_bin_deg}}},
-                    {"params", params_json(o)}});
+                    {"params", params_json(o)},
+                    {"auto", auto_choices},
+                    {"scene", o.scene}});
         return;
     }
     std::cout << "granvisc shallow: quasi-2D laterally spreading layer, marched downslope with SUNDIALS IDA\n"
@@ -269,6 +311,9 @@ void run_quasi2d(ShallowOptions& o) {
     else
         std::cout << "  MC and MN stay within " << fmt(100 * o.sweep.tol)
                   << "% of DP over the sweep: the deformation type does not matter here\n";
+    for (const auto& a : auto_choices)
+        std::cout << "  auto, eps = " << fmt(a["eps"].get<double>(), 3) << ": " << a["chosen"].get<std::string>() << ": "
+                  << a["reason"].get<std::string>() << "\n";
     std::cout << "  total " << fmt(res.wall_s, 3) << " s on " << o.sweep.threads << " threads\n";
     if (!o.svg.empty()) std::cout << "Wrote " << o.svg << "\n";
 }
@@ -296,39 +341,55 @@ void setup_shallow(CLI::App& app) {
         "quasi-2D epsilon sweep of the Lode angle (paper section 5, eqs. 38-45): does the yield surface matter?");
     auto& v = o->layer.viscosity;
     auto& f = v.friction;
-    sub->add_option("--mode", o->mode, "1d (uniform layer, error against Bagnold) or quasi2d (epsilon sweep)")->capture_default_str();
-    sub->add_option("--eps", o->eps, "epsilons H/L of the sweep (list)")->capture_default_str();
-    sub->add_option("--models", o->models, "yield surfaces (list of dp, mc, mn; dp is the reference)")->capture_default_str();
-    sub->add_option("--nz", o->march.nz, "cells across the depth N_z")->capture_default_str();
-    sub->add_option("--rtol", o->march.ida.rtol, "IDA relative tolerance")->capture_default_str();
-    sub->add_option("--atol", o->march.ida.atol, "IDA absolute tolerance (scaled unknowns)")->capture_default_str();
-    sub->add_option("--max-steps", o->march.ida.max_steps, "IDA step limit")->capture_default_str();
-    sub->add_option("--stations", o->march.stations, "quasi2d: output stations along x")->capture_default_str();
-    sub->add_option("--flow-floor", o->march.flow_floor, "quasi2d: flowing region ||D|| >= this x max ||D|| at the station")->capture_default_str();
-    sub->add_option("--lode-bin-deg", o->march.lode_bin_deg, "quasi2d: Lode-angle bin of the dissipation histogram [deg]")->capture_default_str();
-    sub->add_option("--tol", o->sweep.tol, "relative difference vs DP that matters")->capture_default_str();
-    sub->add_option("--fit-eps-max", o->sweep.fit_eps_max, "largest eps in the exponent fit")->capture_default_str();
-    sub->add_option("--threads", o->sweep.threads, "worker threads (results do not depend on it)")->capture_default_str();
-    sub->add_option("--steady-tol", o->one_d.steady_tol, "1d: steady when max|du/dt| sqrt(H/g)/sqrt(gH) < this")->capture_default_str();
-    sub->add_option("--slope-deg", o->slope_deg, "bed inclination zeta [deg]")->capture_default_str();
-    sub->add_option("--depth", o->layer.depth, "layer (inlet) depth H [m]")->capture_default_str();
-    sub->add_option("--gravity", o->layer.gravity, "g [m/s^2]")->capture_default_str();
-    sub->add_option("--rho", v.rho, "bulk density rho [kg/m^3]")->capture_default_str();
-    sub->add_option("--rho-s", f.rho_s, "grain density rho_s [kg/m^3] (solid fraction rho/rho_s)")->capture_default_str();
-    sub->add_option("--grain-diameter", f.grain_diameter, "grain diameter d [m]")->capture_default_str();
-    sub->add_option("--mu-s", f.mu_s, "mu(I): static friction coefficient mu_s")->capture_default_str();
-    sub->add_option("--mu-2", f.mu_2, "mu(I): limiting friction coefficient mu_2")->capture_default_str();
-    sub->add_option("--i0", f.i_0, "mu(I): inertial-number scale I_0")->capture_default_str();
-    sub->add_option("--nu-min", v.nu_min, "viscosity cap, lower [m^2/s]")->capture_default_str();
-    sub->add_option("--nu-max", v.nu_max, "viscosity cap, upper [m^2/s]")->capture_default_str();
-    sub->add_option("--mn-calibration", o->mn_calibration, "k_MN: isochoric (eq. 34) or meridian")->capture_default_str();
-    sub->add_option("--width-shape", o->width_shape, "quasi2d: b(x)/b(0), exponential or linear")->capture_default_str();
-    sub->add_option("--width-ratio", o->spread.width_ratio, "quasi2d: b(x_end)/b(0)")->capture_default_str();
-    sub->add_option("--length-factor", o->spread.length_factor, "quasi2d: x_end / L")->capture_default_str();
-    sub->add_option("--shallow-eps-max", o->spread.shallow_eps_max, "quasi2d: warn above this eps")->capture_default_str();
-    sub->add_option("--svg", o->svg, "quasi2d: write max|theta| against eps (log-log, with eq. 45) to FILE");
-    sub->add_flag("--json", o->json, "print one JSON document on stdout");
-    sub->add_flag("--force", o->force, "overwrite an existing --svg file");
+    auto binder = std::make_shared<SceneBinder>("shallow");
+    auto cli = std::make_shared<SceneCli>();
+    using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
+    const double inf = std::numeric_limits<double>::infinity();
+    SceneBinder& b = *binder;
+    b.bind(string_key("geometry.mode", {}, "1d: uniform layer, error against Bagnold; quasi2d: laterally spreading layer, epsilon sweep",
+                      "--mode", {"1d", "quasi2d"}), &o->mode);
+    b.bind(numbers_key("geometry.eps", {}, "", "aspect ratios eps = H/L of the sweep", "--eps", 1e-6, 10), &o->eps);
+    b.bind(number_key("geometry.slope_deg", {}, "deg", "bed inclination zeta", "--slope-deg", 0, 90, true, true), &o->slope_deg);
+    b.bind(number_key("geometry.depth", {}, "m", "layer (inlet) depth H", "--depth", 0, inf, true), &o->layer.depth);
+    b.bind(number_key("geometry.gravity", {}, "m/s^2", "gravitational acceleration g", "--gravity", 0, inf, true), &o->layer.gravity);
+    b.bind(string_key("geometry.width_shape", {}, "quasi2d: shape of the channel width b(x)/b(0)", "--width-shape",
+                      {"exponential", "linear"}), &o->width_shape);
+    b.bind(number_key("geometry.width_ratio", {}, "", "quasi2d: b(x_end)/b(0)", "--width-ratio", 0, inf, true), &o->spread.width_ratio);
+    b.bind(number_key("geometry.length_factor", {}, "", "quasi2d: x_end / L", "--length-factor", 0, inf, true), &o->spread.length_factor);
+    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density rho", "--rho", 0, inf, true), &v.rho);
+    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s (solid fraction rho/rho_s)", "--rho-s", 0, inf, true), &f.rho_s);
+    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d", "--grain-diameter", 0, inf, true), &f.grain_diameter);
+    b.bind(number_key("material.mu_s", {}, "", "mu(I): static friction coefficient mu_s", "--mu-s", 0, 1, true, true), &f.mu_s);
+    b.bind(number_key("material.mu_2", {}, "", "mu(I): limiting friction coefficient mu_2", "--mu-2", 0, 1, true, true), &f.mu_2);
+    b.bind(number_key("material.i_0", {}, "", "mu(I): inertial-number scale I_0", "--i0", 0, inf, true), &f.i_0);
+    b.bind(number_key("material.nu_min", {}, "m^2/s", "viscosity cap, lower", "--nu-min", 0, inf), &v.nu_min);
+    b.bind(number_key("material.nu_max", {}, "m^2/s", "viscosity cap, upper", "--nu-max", 0, inf, true), &v.nu_max);
+    b.bind(names_key("effects.yield_surface", {}, "yield surfaces (dp is the reference); auto: the simplest accurate enough",
+                     "--models", {"dp", "mc", "mn", "auto"}), &o->models);
+    b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian", "--mn-calibration",
+                      {"isochoric", "meridian"}), &o->mn_calibration);
+    b.bind(number_key("effects.tol", {}, "", "relative difference vs DP that matters (threshold, and auto's tolerance)", "--tol",
+                      0, 1, true, true), &o->sweep.tol);
+    b.bind(integer_key("numerics.nz", {}, "cells across the depth N_z", "--nz", 2, 100000), &o->march.nz);
+    b.bind(number_key("numerics.rtol", {}, "", "IDA relative tolerance", "--rtol", 0, 1, true, true), &o->march.ida.rtol);
+    b.bind(number_key("numerics.atol", {}, "", "IDA absolute tolerance (scaled unknowns)", "--atol", 0, 1, true, true), &o->march.ida.atol);
+    b.bind(integer_key("numerics.max_steps", {}, "IDA step limit", "--max-steps", 1, 1e9), &o->march.ida.max_steps);
+    b.bind(integer_key("numerics.stations", {}, "quasi2d: output stations along x", "--stations", 2, 1e6), &o->march.stations);
+    b.bind(number_key("numerics.flow_floor", {}, "", "quasi2d: flowing region ||D|| >= this x max ||D|| at the station",
+                      "--flow-floor", 0, 1, false, true), &o->march.flow_floor);
+    b.bind(number_key("numerics.lode_bin_deg", {}, "deg", "quasi2d: Lode-angle bin of the dissipation histogram",
+                      "--lode-bin-deg", 0, 60, true), &o->march.lode_bin_deg);
+    b.bind(number_key("numerics.fit_eps_max", {}, "", "largest eps in the exponent fit", "--fit-eps-max", 0, inf, true), &o->sweep.fit_eps_max);
+    b.bind(integer_key("numerics.threads", {}, "worker threads (results do not depend on it)", "--threads", 1, 256), &o->sweep.threads);
+    b.bind(number_key("numerics.steady_tol", {}, "", "1d: steady when max|du/dt| sqrt(H/g)/sqrt(gH) < this", "--steady-tol",
+                      0, 1, true), &o->one_d.steady_tol);
+    b.bind(number_key("numerics.shallow_eps_max", {}, "", "quasi2d: warn above this eps (shallowness violated)",
+                      "--shallow-eps-max", 0, inf, true), &o->spread.shallow_eps_max);
+    b.bind(string_key("output.svg", nullptr, "quasi2d: write max|theta| against eps (log-log, with eq. 45) to this file", "--svg"),
+           &o->svg, true);
+    b.bind(boolean_key("output.json", false, "print one JSON document on stdout", "--json"), &o->json);
+    b.bind(boolean_key("output.force", false, "overwrite an existing --svg file", "--force"), &o->force);
+    add_scene_options(sub, b.schema(), *cli);
     sub->footer(
         "Examples:\n"
         "  granvisc shallow                                  the 7-eps sweep, DP/MC/MN, N_z = 64\n"
@@ -336,7 +397,17 @@ void setup_shallow(CLI::App& app) {
         "  granvisc shallow --mode 1d --nz 256               error against the Bagnold profile\n"
         "Norm ||A|| = sqrt(tr(A^2)/2) (eq. 8); simple shear has ||D|| = |du/dz|/2. Lode angle < 0 in\n"
         "compression (one negative, two positive principal rates).");
-    sub->callback([o] { run_shallow(*o); });
+    sub->callback([o, binder, cli] {
+        if (cli->keys) {
+            scene_info_requested(binder->schema(), *cli, nullptr);
+            return;
+        }
+        const json sc = resolve_scene(binder->schema(), *cli);
+        if (scene_info_requested(binder->schema(), *cli, sc)) return;
+        binder->apply(sc);
+        o->scene = sc;
+        run_shallow(*o);
+    });
 }
 
 }  // namespace granvisc::app

@@ -73,16 +73,15 @@ TEST_CASE("shallow CLI: bad input exits 2 with one line and nothing on stdout", 
     struct Case { const char* args; const char* expect; };
     const Case cases[] = {
         {"shallow --eps 0.01,abc", "--eps 'abc' is not a number"},
-        {"shallow --eps 0", "eps = 0: expected"},
-        {"shallow --models dp,xx", "'xx' is not a model"},
-        {"shallow --models mc", "includes dp"},
+        {"shallow --eps 0", "geometry.eps[0]: 0 is out of range"},
+        {"shallow --models dp,xx", "effects.yield_surface[1]: \"xx\" is not one of dp, mc, mn, auto"},
         {"shallow --nz 2", "nz = 2: expected"},
-        {"shallow --rtol -1", "rtol = -1: expected"},
-        {"shallow --slope-deg 95", "slope = 95"},
+        {"shallow --rtol -1", "numerics.rtol: -1 is out of range"},
+        {"shallow --slope-deg 95", "geometry.slope_deg: 95 deg is out of range"},
         {"shallow --slope-deg 15", "mu_s < tan(slope) < mu_2"},
-        {"shallow --width-shape cubic", "expected one of exponential, linear"},
-        {"shallow --mode 3d", "expected 1d or quasi2d"},
-        {"shallow --mode 1d --depth -1", "depth = -1: expected"},
+        {"shallow --width-shape cubic", "geometry.width_shape: \"cubic\" is not one of exponential, linear"},
+        {"shallow --mode 3d", "geometry.mode: \"3d\" is not one of 1d, quasi2d"},
+        {"shallow --mode 1d --depth -1", "geometry.depth: -1 m is out of range"},
         {"shallow --mu-2 0.1", "mu_2 = 0.1: expected"},
     };
     for (const auto& c : cases) {
@@ -105,4 +104,17 @@ TEST_CASE("shallow CLI: an IDA failure exits 1 naming the flag and the station",
     CHECK(r.code == 1);
     CHECK(r.err.find("IDA_TOO_MUCH_WORK") != std::string::npos);
     CHECK(r.err.find("t [s] = ") != std::string::npos);
+}
+
+TEST_CASE("shallow scene: auto gives DP at eps = 0.01 and Matsuoka-Nakai where the flow is not shallow", "[solver1d][cli][scene]") {
+    const auto r = run_cli("shallow --eps 0.01,0.3 --models auto --json");
+    REQUIRE(r.code == 0);
+    const auto doc = nlohmann::json::parse(r.out);
+    REQUIRE(doc["auto"].size() == 2);
+    CHECK(doc["auto"][0]["eps"].get<double>() == 0.01);
+    CHECK(doc["auto"][0]["chosen"] == "dp");
+    CHECK(doc["auto"][0]["stress_error_mc_vs_dp"].get<double>() < 0.01);
+    CHECK(doc["auto"][1]["chosen"] == "mn");
+    CHECK(doc["scene"]["effects"]["yield_surface"][0] == "auto");
+    CHECK(doc["scene"]["geometry"]["eps"].size() == 2);
 }

@@ -14,6 +14,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "granvisc/rheology/rheology.hpp"
 
@@ -40,6 +42,42 @@ inline double stress_difference_vs_dp(rheology::Surface s, double mu, double the
         worst = std::fmax(worst, std::fabs(rh::deviatoric_radius(s, mu, inv, c) / mu - 1.0));
     }
     return worst;
+}
+
+/// The |theta| [rad] below which the fraction q of the dissipated power lies, from a histogram
+/// over theta (bin edges [rad], power per bin; signed bins are folded onto |theta|, uniform
+/// within a bin). The Lode angle that matters for a flow is where its work is done: a large
+/// theta in a thin, barely shearing layer (a free surface, a static zone) changes nothing.
+inline double dissipation_quantile(const std::vector<double>& edges, const std::vector<double>& power, double q) {
+    double total = 0;
+    for (double w : power) total += w;
+    if (!(total > 0) || edges.size() != power.size() + 1) return 0.0;
+    // fold onto |theta|: accumulate by increasing distance from 0
+    std::vector<std::pair<double, double>> segs;  // (|theta| low, high), power
+    std::vector<double> w;
+    for (std::size_t b = 0; b < power.size(); ++b) {
+        const double a = edges[b], c = edges[b + 1];
+        const double lo = (a < 0 && c > 0) ? 0.0 : std::fmin(std::fabs(a), std::fabs(c));
+        const double hi = std::fmax(std::fabs(a), std::fabs(c));
+        segs.push_back({lo, hi});
+        w.push_back(power[b]);
+    }
+    // bisection on the |theta| level: power below level L is monotone in L
+    auto below = [&](double level) {
+        double acc = 0;
+        for (std::size_t b = 0; b < segs.size(); ++b) {
+            const double lo = segs[b].first, hi = segs[b].second;
+            if (level >= hi) acc += w[b];
+            else if (level > lo) acc += w[b] * (level - lo) / (hi - lo);
+        }
+        return acc / total;
+    };
+    double lo = 0, hi = rheology::pi / 6;
+    for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (below(mid) < q ? lo : hi) = mid;
+    }
+    return hi;
 }
 
 /// The choice for a Lode-angle bound theta_max [rad]; `source` says where the bound came from.
