@@ -10,7 +10,9 @@
 // Text by default, one JSON document with --json; progress on stderr only when it is a
 // terminal. Ctrl-C ends the run after the current step, writes the current state and exits with
 // code 130. A blow-up writes the last good state and exits with code 1. No physics here.
+#include <algorithm>
 #include <atomic>
+#include <limits>
 #include <csignal>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +31,9 @@
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "granvisc/io/files.hpp"
+#include "granvisc/scene/auto_surface.hpp"
+#include "scene_binder.hpp"
+#include "scene_cli.hpp"
 #include "subcommands.hpp"
 
 namespace granvisc::app {
@@ -47,10 +52,11 @@ extern "C" void on_sigint(int) { g_interrupted.store(true); }
 struct CollapseOptions {
     std::string case_name = "cylinder-low";
     bool run = false;
-    std::string models = "dp,mc,mn";
+    std::vector<std::string> models = {"dp", "mc", "mn"};  // "auto": chosen from a coarse DP pilot run
     std::string out;
     bool force = false, json = false;
-    std::string diagnostics = "all";
+    std::vector<std::string> diagnostics = {"all"};
+    double auto_tolerance = 0.01;
     // geometry / material / numerics: applied over the preset only when given
     std::string shape;
     double h0 = 0, r0 = 0, r_inner = 0, domain_r = 0, domain_z = 0;
@@ -59,9 +65,9 @@ struct CollapseOptions {
     double grain_diameter = 0.5e-3, rho_grain = 2500, mu_s = 0.382, mu_2 = 0.643, i_0 = 0.279;
     double rho_air = 1.0, nu_air = 1.48e-5;
     bool inviscid_air = false;
-    std::string cell = "1/600";
+    double cell = 1.0 / 600.0;
     double t_end = 0.5, max_courant = 1.0, max_dt = 5e-3, gravity = 9.81;
-    std::string write_times = "0.1,0.2,0.5";
+    std::vector<double> write_times = {0.1, 0.2, 0.5};
     double runout_threshold = 1e-3;
     std::string linear_solver = "multigrid";
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
@@ -71,25 +77,26 @@ struct CollapseOptions {
     std::string openfoam, model = "dp", solver = "interFoam";
     double wedge_deg = 5.0;
     int procs = 1;
+    nlohmann::json scene;  // the resolved scene, recorded in every output
 };
 
-bool given(const CLI::App* sub, const char* flag) { return sub->count(flag) > 0; }
-
-/// The case: the preset, then every flag that was given. Throws UsageError / invalid_argument.
-co::CollapseCase make_case(const CollapseOptions& o, const CLI::App* sub) {
+/// The case: the preset, then every geometry key the scene (or a flag) set. Throws
+/// UsageError / invalid_argument.
+co::CollapseCase make_case(const CollapseOptions& o) {
+    auto given = [&](const char* path) { return SceneBinder::is_set(o.scene, path); };
     co::CollapseCase c = co::preset(o.case_name);
     auto& g = c.geometry;
-    if (given(sub, "--shape")) {
+    if (given("geometry.shape")) {
         if (o.shape == "cylinder") g.shape = co::Shape::cylinder;
         else if (o.shape == "ring") g.shape = co::Shape::ring;
         else throw UsageError("--shape '" + o.shape + "': expected cylinder or ring");
         if (g.shape == co::Shape::cylinder) g.r_inner = 0.0;
     }
-    if (given(sub, "--h0")) g.h0 = o.h0;
-    if (given(sub, "--r0")) g.r0 = o.r0;
-    if (given(sub, "--r-inner")) g.r_inner = o.r_inner;
-    if (given(sub, "--domain-r")) g.domain_r = o.domain_r;
-    if (given(sub, "--domain-z")) g.domain_z = o.domain_z;
+    if (given("geometry.h0")) g.h0 = o.h0;
+    if (given("geometry.r0")) g.r0 = o.r0;
+    if (given("geometry.r_inner")) g.r_inner = o.r_inner;
+    if (given("geometry.domain_r")) g.domain_r = o.domain_r;
+    if (given("geometry.domain_z")) g.domain_z = o.domain_z;
     if (!(std::isfinite(o.phi_deg) && o.phi_deg > 0 && o.phi_deg < 90))
         throw UsageError("--phi-deg " + fmt(o.phi_deg) + ": expected a friction angle in (0, 90) deg");
     c.sand.friction.phi = o.phi_deg * M_PI / 180.0;
@@ -111,33 +118,26 @@ co::CollapseCase make_case(const CollapseOptions& o, const CLI::App* sub) {
     else throw UsageError("--mn-calibration '" + o.mn_calibration + "': expected isochoric or meridian");
     c.air.rho = o.rho_air;
     c.air.nu = o.nu_air;
-    {  // a number, or a fraction such as 1/600 (the paper's 1.67 mm: 300 x 120 cells)
-        const auto slash = o.cell.find('/');
-        c.numerics.cell = slash == std::string::npos
-                              ? parse_finite(o.cell, "--cell")
-                              : parse_finite(o.cell.substr(0, slash), "--cell numerator") /
-                                    parse_finite(o.cell.substr(slash + 1), "--cell denominator");
-    }
+    c.numerics.cell = o.cell;  // the flag takes a fraction such as 1/600 (the paper's 1.67 mm: 300 x 120 cells)
     c.numerics.t_end = o.t_end;
     c.numerics.max_courant = o.max_courant;
     c.numerics.max_dt = o.max_dt;
-    c.numerics.write_times.clear();
-    for (const auto& t : split_list(o.write_times)) c.numerics.write_times.push_back(parse_finite(t, "--write-times entry"));
+    c.numerics.write_times = o.write_times;
     c.gravity = o.gravity;
     c.runout_threshold = o.runout_threshold;
     co::validate(c);  // std::invalid_argument naming the field -> exit 2
     return c;
 }
 
-std::vector<rh::Surface> parse_models(const std::string& text) {
+std::vector<rh::Surface> parse_models(const std::vector<std::string>& names) {
     std::vector<rh::Surface> v;
-    for (const auto& m : split_list(text)) {
+    for (const auto& m : names) {
+        if (m == "auto") continue;  // resolved by the pilot run
         if (m == "dp") v.push_back(rh::Surface::drucker_prager);
         else if (m == "mc") v.push_back(rh::Surface::mohr_coulomb);
         else if (m == "mn") v.push_back(rh::Surface::matsuoka_nakai);
         else throw UsageError("--models: '" + m + "' is not one of dp, mc, mn");
     }
-    if (v.empty()) throw UsageError("--models '" + text + "': expected at least one of dp, mc, mn");
     return v;
 }
 
@@ -145,7 +145,7 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
     ax::RunSettings s;
     s.air_viscous_stress = !o.inviscid_air;
     try {
-        s.diagnostics = ax::DiagnosticSet::from_names(split_list(o.diagnostics));
+        s.diagnostics = ax::DiagnosticSet::from_names(o.diagnostics);
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--diagnostics: ") + e.what());
     }
@@ -248,7 +248,7 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     if (o.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
     std::vector<rh::Surface> model;
     try {
-        model = parse_models(o.model);
+        model = parse_models({o.model});
     } catch (const UsageError&) {
     }
     if (model.size() != 1) throw UsageError("--model '" + o.model + "': expected one of dp, mc, mn");
@@ -273,10 +273,42 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
               << " cells, " << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
 }
 
-void run_collapse_command(const CollapseOptions& o, const CLI::App* sub) {
+/// auto: a coarse DP pilot run of the same case (cells of 10 mm where they divide the domain),
+/// and the Lode angle below which 95% of its energy is dissipated bounds the stress error DP
+/// makes where the work is done (granvisc::scene::choose_surface).
+scene::SurfaceChoice choose_by_pilot(const co::CollapseCase& c, const ax::RunSettings& settings, double tolerance, json& record) {
+    co::CollapseCase pilot = c;
+    pilot.numerics.cell = std::fmax(c.numerics.cell, 0.01);
+    try {
+        co::validate(pilot);
+    } catch (const std::invalid_argument&) {
+        pilot.numerics.cell = c.numerics.cell;
+    }
+    ax::RunSettings ps = settings;
+    ps.diagnostics = ax::DiagnosticSet::from_names({"dissipation"});
+    const ax::RunResult r = ax::run_collapse(pilot, rh::Surface::drucker_prager, ps, {});
+    if (r.status != "completed" || r.dissipation.energy.empty())
+        throw ComputationError("yield_surface auto: the DP pilot run did not complete (" + r.status + ")");
+    std::vector<double> edges;
+    for (double e : r.dissipation.edges_deg) edges.push_back(e * M_PI / 180.0);
+    const double q95 = scene::dissipation_quantile(edges, r.dissipation.energy, 0.95);
+    const scene::SurfaceChoice ch = scene::choose_surface(
+        q95, std::sin(c.sand.friction.phi), tolerance, "95% of the energy dissipated in a DP pilot run at " +
+                                                                      fmt(pilot.numerics.cell * 1e3, 3) + " mm cells",
+        c.sand.mn_calibration);
+    record = {{"chosen", rh::short_name(ch.surface)}, {"reason", ch.reason}, {"lode_bound_deg", ch.theta_max * 180 / M_PI},
+              {"stress_error_mc_vs_dp", ch.stress_error_mc}, {"stress_error_mn_vs_dp", ch.stress_error_mn},
+              {"tolerance", ch.tolerance}, {"pilot", {{"cell", pilot.numerics.cell}, {"steps", r.steps}, {"wall_s", r.wall_s},
+                                                       {"dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg}}}};
+    return ch;
+}
+
+void run_collapse_command(const CollapseOptions& o) {
     // everything is checked before any computation
-    const co::CollapseCase c = make_case(o, sub);
-    const std::vector<rh::Surface> models = parse_models(o.models);
+    const co::CollapseCase c = make_case(o);
+    std::vector<rh::Surface> models = parse_models(o.models);
+    const bool want_auto = std::find(o.models.begin(), o.models.end(), "auto") != o.models.end();
+    if (models.empty() && !want_auto) throw UsageError("--models: expected at least one of dp, mc, mn, auto");
     const bool have_out = !o.out.empty();
     const ax::RunSettings settings = make_settings(o, have_out);
 
@@ -295,6 +327,12 @@ void run_collapse_command(const CollapseOptions& o, const CLI::App* sub) {
     std::unique_ptr<io::StagedFolder> folder;
     if (have_out) folder = std::make_unique<io::StagedFolder>(o.out, o.force);
     const ax::Grid grid = ax::case_grid(c);
+    json auto_record;
+    if (want_auto) {
+        const scene::SurfaceChoice ch = choose_by_pilot(c, settings, o.auto_tolerance, auto_record);
+        if (std::find(models.begin(), models.end(), ch.surface) == models.end()) models.push_back(ch.surface);
+        if (!o.json) std::cerr << "granvisc: auto: " << rh::short_name(ch.surface) << ": " << ch.reason << '\n';
+    }
 
     g_interrupted.store(false);
     auto old_handler = std::signal(SIGINT, on_sigint);
@@ -342,6 +380,8 @@ void run_collapse_command(const CollapseOptions& o, const CLI::App* sub) {
     summary["linear_solver"] = ax::to_string(settings.solver.momentum_solver.preconditioner);
     summary["threads"] = ax::threads();
     summary["output"] = have_out ? json(o.out) : json(nullptr);
+    if (want_auto) summary["auto"] = auto_record;
+    summary["scene"] = o.scene;
 
     if (folder) {
         const auto& d = settings.diagnostics;
@@ -387,64 +427,90 @@ void setup_collapse(CLI::App& app) {
         "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
         "  granvisc collapse --case ring --model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
         "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/*.vtk.");
-    sub->add_option("--case", opt->case_name, "preset: cylinder-low, cylinder-tall or ring")->capture_default_str();
-    sub->add_flag("--run", opt->run, "simulate the case with granvisc's axisymmetric solver");
-    sub->add_option("--models", opt->models, "yield surfaces to run: any of dp, mc, mn (comma separated)")->capture_default_str();
-    sub->add_option("--out", opt->out, "output folder (created fresh; refused if it exists, unless --force)");
-    sub->add_flag("--force", opt->force, "replace an existing --out folder");
-    sub->add_flag("--json", opt->json, "print one JSON summary on stdout instead of text");
-    sub->add_option("--diagnostics", opt->diagnostics,
-                    "all, none, or any of profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios")
-        ->capture_default_str();
-    sub->add_option("--shape", opt->shape, "cylinder or ring (default: the preset's)");
-    sub->add_option("--h0", opt->h0, "initial height h0 [m] (default: the preset's)");
-    sub->add_option("--r0", opt->r0, "cylinder radius, or ring width, r0 [m] (default: the preset's)");
-    sub->add_option("--r-inner", opt->r_inner, "inner radius of a ring [m] (default: the preset's)");
-    sub->add_option("--domain-r", opt->domain_r, "domain radius [m] (default: the preset's)");
-    sub->add_option("--domain-z", opt->domain_z, "domain height [m] (default: the preset's)");
-    sub->add_option("--phi-deg", opt->phi_deg, "friction angle phi [deg], (0, 90)")->capture_default_str();
-    sub->add_option("--rho-sand", opt->rho_sand, "bulk density of the sand [kg/m^3]")->capture_default_str();
-    sub->add_option("--nu-min", opt->nu_min, "lower cap of the sand's kinematic viscosity [m^2/s]")->capture_default_str();
-    sub->add_option("--nu-max", opt->nu_max, "upper cap of the sand's kinematic viscosity [m^2/s] (static zones sit at it)")
-        ->capture_default_str();
-    sub->add_option("--p-min", opt->p_min, "pressure floor before the rheology [Pa]")->capture_default_str();
-    sub->add_option("--strain-rate-floor", opt->strain_rate_floor, "||D|| [1/s] at or below which the sand is at rest")
-        ->capture_default_str();
-    sub->add_option("--friction", opt->friction, "friction law: constant (mu = sin phi) or mu_i (Jop et al. 2006)")
-        ->capture_default_str();
-    sub->add_option("--mn-calibration", opt->mn_calibration, "Matsuoka-Nakai calibration: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)")
-        ->capture_default_str();
-    sub->add_option("--grain-diameter", opt->grain_diameter, "grain diameter d [m] (mu_i)")->capture_default_str();
-    sub->add_option("--rho-grain", opt->rho_grain, "grain density rho_s in I [kg/m^3] (mu_i)")->capture_default_str();
-    sub->add_option("--mu-s", opt->mu_s, "mu_s of mu(I)")->capture_default_str();
-    sub->add_option("--mu-2", opt->mu_2, "mu_2 of mu(I)")->capture_default_str();
-    sub->add_option("--i0", opt->i_0, "I_0 of mu(I)")->capture_default_str();
-    sub->add_option("--rho-air", opt->rho_air, "air density [kg/m^3]")->capture_default_str();
-    sub->add_option("--nu-air", opt->nu_air, "air kinematic viscosity [m^2/s]")->capture_default_str();
-    sub->add_flag("--inviscid-air", opt->inviscid_air, "neglect the air's viscous stress (eta_air = 0)");
-    sub->add_option("--cell", opt->cell, "cell size [m], a number or a fraction; must divide the domain (1/600: the paper's 1.67 mm, 300 x 120 cells on the low cylinder)")
-        ->capture_default_str();
-    sub->add_option("--t-end", opt->t_end, "end time [s]")->capture_default_str();
-    sub->add_option("--max-courant", opt->max_courant, "advective Courant number limiting dt, (0, 5]")->capture_default_str();
-    sub->add_option("--max-dt", opt->max_dt, "largest time step [s]")->capture_default_str();
-    sub->add_option("--gravity", opt->gravity, "|g| [m/s^2]")->capture_default_str();
-    sub->add_option("--write-times", opt->write_times, "profile/VTK output times [s] (t_end is always added)")
-        ->capture_default_str();
-    sub->add_option("--runout-threshold", opt->runout_threshold, "h below which the deposit ends [m]")->capture_default_str();
-    sub->add_option("--lode-field-time", opt->lode_field_time, "time of the Lode-angle map [s] (nearest output time)")
-        ->capture_default_str();
-    sub->add_option("--linear-solver", opt->linear_solver, "CG preconditioner: multigrid, jacobi, or ldlt (direct)")
-        ->capture_default_str();
-    sub->add_option("--rel-tol-momentum", opt->rel_tol_momentum, "relative residual of the momentum solve")->capture_default_str();
-    sub->add_option("--rel-tol-pressure", opt->rel_tol_pressure, "relative residual of the pressure solve")->capture_default_str();
-    sub->add_option("--threads", opt->threads, "threads (0: the cores the load average leaves idle; results do not depend on it)")->capture_default_str();
-    sub->add_option("--openfoam", opt->openfoam,
-                    "write an OpenFOAM v1912 case of this description into DIR (with --model; run DIR/Allrun)");
-    sub->add_option("--model", opt->model, "yield surface of the --openfoam case: dp, mc or mn")->capture_default_str();
-    sub->add_option("--wedge-deg", opt->wedge_deg, "--openfoam wedge opening angle [deg], (0, 10]")->capture_default_str();
-    sub->add_option("--procs", opt->procs, "--openfoam MPI processes for Allrun (decomposePar + mpirun)")->capture_default_str();
-    sub->add_option("--solver", opt->solver, "--openfoam solver: interFoam or multiphaseInterFoam")->capture_default_str();
-    sub->callback([opt, sub] { run_collapse_command(*opt, sub); });
+    auto binder = std::make_shared<SceneBinder>("collapse");
+    auto cli = std::make_shared<SceneCli>();
+    using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
+    const double inf = std::numeric_limits<double>::infinity();
+    SceneBinder& b = *binder;
+    CollapseOptions& o = *opt;
+    b.bind(string_key("geometry.case", {}, "preset: the paper's low cylinder, tall cylinder or ring", "--case",
+                      {"cylinder-low", "cylinder-tall", "ring"}), &o.case_name);
+    b.bind(string_key("geometry.shape", {}, "cylinder or ring (null: the preset's)", "--shape", {"cylinder", "ring"}), &o.shape, true);
+    b.bind(number_key("geometry.h0", {}, "m", "initial height h0 (null: the preset's)", "--h0", 0, inf, true), &o.h0, true);
+    b.bind(number_key("geometry.r0", {}, "m", "cylinder radius, or ring width, r0 (null: the preset's)", "--r0", 0, inf, true), &o.r0, true);
+    b.bind(number_key("geometry.r_inner", {}, "m", "inner radius of a ring (null: the preset's)", "--r-inner", 0, inf), &o.r_inner, true);
+    b.bind(number_key("geometry.domain_r", {}, "m", "domain radius (null: the preset's)", "--domain-r", 0, inf, true), &o.domain_r, true);
+    b.bind(number_key("geometry.domain_z", {}, "m", "domain height (null: the preset's)", "--domain-z", 0, inf, true), &o.domain_z, true);
+    b.bind(number_key("geometry.gravity", {}, "m/s^2", "|g|, acting in -z", "--gravity", 0, inf, true), &o.gravity);
+    b.bind(number_key("material.phi_deg", {}, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true), &o.phi_deg);
+    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density of the sand", "--rho", 0, inf, true), &o.rho_sand);
+    b.bind(number_key("material.nu_min", {}, "m^2/s", "lower cap of the sand's kinematic viscosity", "--nu-min", 0, inf), &o.nu_min);
+    b.bind(number_key("material.nu_max", {}, "m^2/s", "upper cap (static zones sit at it)", "--nu-max", 0, inf, true), &o.nu_max);
+    b.bind(number_key("material.p_min", {}, "Pa", "pressure floor before the rheology", "--p-min", 0, inf), &o.p_min);
+    b.bind(number_key("material.strain_rate_floor", {}, "1/s", "||D|| at or below which the sand is at rest",
+                      "--strain-rate-floor", 0, inf), &o.strain_rate_floor);
+    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d (mu_i)", "--grain-diameter", 0, inf, true), &o.grain_diameter);
+    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s in I (mu_i)", "--rho-s", 0, inf, true), &o.rho_grain);
+    b.bind(number_key("material.mu_s", {}, "", "mu_s of mu(I)", "--mu-s", 0, 1, true, true), &o.mu_s);
+    b.bind(number_key("material.mu_2", {}, "", "mu_2 of mu(I)", "--mu-2", 0, 1, true, true), &o.mu_2);
+    b.bind(number_key("material.i_0", {}, "", "I_0 of mu(I)", "--i0", 0, inf, true), &o.i_0);
+    b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", 0, inf, true), &o.rho_air);
+    b.bind(number_key("material.air_nu", {}, "m^2/s", "air kinematic viscosity", "--nu-air", 0, inf, true), &o.nu_air);
+    b.bind(names_key("effects.yield_surface", {}, "yield surfaces to run; auto: chosen from a coarse DP pilot run", "--models",
+                     {"dp", "mc", "mn", "auto"}), &o.models);
+    b.bind(number_key("effects.auto_tolerance", {}, "", "relative ||T_dev|| error that auto accepts from DP", "--auto-tol",
+                      0, 1, true, true), &o.auto_tolerance);
+    b.bind(string_key("effects.friction", {}, "friction law: constant (mu = sin phi) or mu_i (Jop et al. 2006)", "--friction",
+                      {"constant", "mu_i"}), &o.friction);
+    b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)",
+                      "--mn-calibration", {"isochoric", "meridian"}), &o.mn_calibration);
+    b.bind(boolean_key("effects.inviscid_air", false, "neglect the air's viscous stress (eta_air = 0)", "--inviscid-air"),
+           &o.inviscid_air);
+    b.bind(names_key("effects.diagnostics", {}, "diagnostics to compute (the others are not)", "--diagnostics",
+                     {"all", "none", "profiles", "vtk", "lode_field", "dissipation", "shear_bands", "stress_ratios"}),
+           &o.diagnostics);
+    b.bind(number_key("numerics.cell", {}, "m", "cell size (a fraction such as 1/600 on the command line); divides the domain",
+                      "--cell", 0, inf, true), &o.cell);
+    b.bind(number_key("numerics.t_end", {}, "s", "end time", "--t-end", 0, inf, true), &o.t_end);
+    b.bind(number_key("numerics.max_courant", {}, "", "advective Courant number limiting dt", "--max-courant", 0, 5, true), &o.max_courant);
+    b.bind(number_key("numerics.max_dt", {}, "s", "largest time step", "--max-dt", 0, inf, true), &o.max_dt);
+    b.bind(numbers_key("numerics.write_times", {}, "s", "profile/VTK output times (t_end is always added)", "--write-times",
+                       0, inf, true), &o.write_times);
+    b.bind(string_key("numerics.linear_solver", {}, "CG preconditioner: multigrid, jacobi, or ldlt (direct)", "--linear-solver",
+                      {"multigrid", "jacobi", "ldlt"}), &o.linear_solver);
+    b.bind(number_key("numerics.rel_tol_momentum", {}, "", "relative residual of the momentum solve", "--rel-tol-momentum",
+                      0, 1, true, true), &o.rel_tol_momentum);
+    b.bind(number_key("numerics.rel_tol_pressure", {}, "", "relative residual of the pressure solve", "--rel-tol-pressure",
+                      0, 1, true, true), &o.rel_tol_pressure);
+    b.bind(integer_key("numerics.threads", {}, "threads (0: the cores the load average leaves idle; results do not depend on it)",
+                       "--threads", 0, 256), &o.threads);
+    b.bind(number_key("output.runout_threshold", {}, "m", "h(r) below which the deposit ends", "--runout-threshold", 0, inf, true),
+           &o.runout_threshold);
+    b.bind(number_key("output.lode_field_time", {}, "s", "time of the Lode-angle map (nearest output time)", "--lode-field-time",
+                      0, inf), &o.lode_field_time);
+    b.bind(boolean_key("output.run", false, "simulate the case with granvisc's axisymmetric solver", "--run"), &o.run);
+    b.bind(string_key("output.folder", nullptr, "output folder (created fresh; refused if it exists, unless --force)", "--out"),
+           &o.out, true);
+    b.bind(boolean_key("output.force", false, "replace an existing output folder", "--force"), &o.force);
+    b.bind(boolean_key("output.json", false, "print one JSON summary on stdout instead of text", "--json"), &o.json);
+    b.bind(string_key("output.openfoam", nullptr, "write an OpenFOAM v1912 case of this description into DIR (run DIR/Allrun)",
+                      "--openfoam"), &o.openfoam, true);
+    b.bind(string_key("output.openfoam_model", {}, "yield surface of the OpenFOAM case", "--model", {"dp", "mc", "mn"}), &o.model);
+    b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle", "--wedge-deg", -inf, inf), &o.wedge_deg);
+    b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", -1e9, 1e9), &o.procs);
+    b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver"), &o.solver);
+    add_scene_options(sub, b.schema(), *cli);
+    sub->callback([opt, binder, cli] {
+        if (cli->keys) {
+            scene_info_requested(binder->schema(), *cli, nullptr);
+            return;
+        }
+        const json sc = resolve_scene(binder->schema(), *cli);
+        if (scene_info_requested(binder->schema(), *cli, sc)) return;
+        binder->apply(sc);
+        opt->scene = sc;
+        run_collapse_command(*opt);
+    });
 }
 
 }  // namespace granvisc::app

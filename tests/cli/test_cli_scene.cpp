@@ -79,3 +79,40 @@ TEST_CASE("yield_surface auto: DP in shear, a Lode-dependent surface in triaxial
     CHECK(std::fabs(doc["auto"]["stress_error_mc_vs_dp"].get<double>() - 0.44) < 0.01);
     CHECK_THAT(doc["auto"]["reason"].get<std::string>(), Catch::Contains("deformation type matters"));
 }
+
+TEST_CASE("collapse scene: auto gives the tall cylinder a Lode-dependent surface, with the pilot's evidence", "[cli][scene]") {
+    const auto r = run_cli("collapse --case cylinder-tall --run --models auto --cell 0.02 --threads 1 --json");
+    REQUIRE(r.code == 0);
+    const json doc = json::parse(r.out);
+    const std::string chosen = doc["auto"]["chosen"];
+    CHECK((chosen == "mc" || chosen == "mn"));
+    CHECK(doc["auto"]["stress_error_mc_vs_dp"].get<double>() > 0.05);
+    CHECK(doc["auto"]["pilot"]["dissipation_fraction_lode_5deg"].get<double>() < 0.9);
+    REQUIRE(doc["runs"].size() == 1);
+    CHECK(doc["runs"][0]["model"] == chosen);
+    CHECK(doc["scene"]["effects"]["yield_surface"][0] == "auto");
+}
+
+TEST_CASE("every example scene resolves, and the README documents every scene key", "[cli][scene]") {
+    const std::string readme = granvisc::test::slurp(std::string(GRANVISC_SOURCE_DIR) + "/README.md");
+    for (const char* sub : {"element", "shallow", "collapse"}) {
+        const auto r = run_cli(std::string(sub) + " --scene-keys");
+        REQUIRE(r.code == 0);
+        std::size_t pos = 0, n = 0;
+        while ((pos = r.out.find("| `", pos)) != std::string::npos) {
+            const std::size_t end = r.out.find('`', pos + 3);
+            const std::string key = r.out.substr(pos + 3, end - pos - 3);
+            INFO(sub << ": " << key);
+            CHECK(readme.find("`" + key + "`") != std::string::npos);
+            pos = end;
+            ++n;
+        }
+        CHECK(n > 10);
+    }
+    for (const auto& e : std::filesystem::directory_iterator(std::string(GRANVISC_SOURCE_DIR) + "/examples/scenes")) {
+        const json sc = json::parse(granvisc::test::slurp(e.path().string()));
+        const auto r = run_cli(sc["command"].get<std::string>() + " --scene '" + e.path().string() + "' --print-scene");
+        INFO(e.path().string() << "\n" << r.err);
+        CHECK(r.code == 0);
+    }
+}

@@ -73,7 +73,7 @@ TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "
     expect_usage_error("--wedge-deg 0", "wedge");
     expect_usage_error("--wedge-deg 10.5", "(0, 10] deg");
     expect_usage_error("--cell 4.5e-3", "numerics.cell");
-    expect_usage_error("--model vm", "--model");
+    expect_usage_error("--model vm", "output.openfoam_model: \"vm\"");
     expect_usage_error("--solver simpleFoam", "interFoam or multiphaseInterFoam");
     expect_usage_error("--procs 0", "procs");
     expect_usage_error("--run", "--openfoam and --run");

@@ -190,6 +190,13 @@ json parse_flag_value(const Key& k, const std::string& text) {
         std::size_t used = 0;
         double v = 0;
         try { v = std::stod(s, &used); } catch (const std::exception&) { used = 0; }
+        if (used < s.size() && used > 0 && s[used] == '/') {  // a fraction such as 1/600
+            std::size_t used2 = 0;
+            const std::string den = s.substr(used + 1);
+            double d = 0;
+            try { d = std::stod(den, &used2); } catch (const std::exception&) { used2 = 0; }
+            if (used2 == den.size() && !den.empty() && d != 0) { v /= d; used = s.size(); }
+        }
         if (used != s.size() || s.empty()) throw SceneError(k.flag + " '" + s + "' is not a number");
         if (!std::isfinite(v)) throw SceneError(k.flag + " '" + s + "' is not a finite number");
         return v;
