@@ -274,6 +274,9 @@ void run_element(const SceneCli& cli) {
         if (!as_json) std::cout << "\nWrote " << svg << " (Fig. 3: the yield surfaces in the deviatoric plane)\n";
     }
     if (as_json) {
+        doc["effects"] = {{"models", scene::at(sc, "effects.yield_surface")}, {"friction_law", rh::to_string(rq.setup.viscosity.friction.law)},
+                          {"mn_calibration", scene::at(sc, "effects.mn_calibration")},
+                          {"viscosity_cap", {rq.setup.viscosity.nu_min, rq.setup.viscosity.nu_max}}};
         doc["scene"] = sc;
         print_json(doc);
     }

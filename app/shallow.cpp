@@ -189,6 +189,9 @@ std::string lode_svg(const s1::SweepResult& res, const std::vector<rh::Surface>&
     return plot::to_svg(fig);
 }
 
+double v_cap_min(const ShallowOptions& o) { return o.layer.viscosity.nu_min; }
+double v_cap_max(const ShallowOptions& o) { return o.layer.viscosity.nu_max; }
+
 void run_quasi2d(ShallowOptions& o) {
     o.sweep.eps = o.eps;
     o.sweep.models.clear();
@@ -285,6 +288,9 @@ void run_quasi2d(ShallowOptions& o) {
                                  {"flow_floor", o.march.flow_floor}, {"lode_bin_deg", o.march.lode_bin_deg}}},
                     {"params", params_json(o)},
                     {"auto", auto_choices},
+                    {"effects", {{"yield_surfaces", o.models}, {"friction_law", rh::to_string(o.layer.viscosity.friction.law)},
+                                 {"viscosity_cap", {v_cap_min(o), v_cap_max(o)}}, {"pressure", "lithostatic"},
+                                 {"lode_angle_in_viscosity", "MC and MN runs only (DP does not use it)"}}},
                     {"scene", o.scene}});
         return;
     }

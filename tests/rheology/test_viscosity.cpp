@@ -106,14 +106,14 @@ TEST_CASE("exact tensors of Table 1 against closed forms to 1e-12", "[viscosity]
     }
 }
 
-TEST_CASE("every stress satisfies its own yield condition: 1e5 random tensors per surface and angle", "[viscosity][yield]") {
+TEST_CASE("every stress satisfies its own yield condition: 1e5 random tensors per surface and friction angle", "[viscosity][yield]") {
     std::mt19937_64 g(5);
     std::uniform_real_distribution<double> logmag(-6, 6);
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
         for (double phi : {15.0, 36.5, 60.0}) {
             ViscosityParams p = params(s, phi);
             double worst = 0;
-            for (int n = 0; n < 100000 / 3 + 1; ++n) {
+            for (int n = 0; n < 100000; ++n) {
                 const Sym3 d = std::pow(10.0, logmag(g)) * granvisc::test::random_deviatoric(g);
                 const double pr = std::pow(10.0, logmag(g));
                 const YieldViscosity yv = yield_viscosity(p, d, pr);
