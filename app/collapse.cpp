@@ -501,15 +501,7 @@ void setup_collapse(CLI::App& app) {
     b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver"), &o.solver);
     add_scene_options(sub, b.schema(), *cli);
     sub->callback([opt, binder, cli] {
-        if (cli->keys) {
-            scene_info_requested(binder->schema(), *cli, nullptr);
-            return;
-        }
-        const json sc = resolve_scene(binder->schema(), *cli);
-        if (scene_info_requested(binder->schema(), *cli, sc)) return;
-        binder->apply(sc);
-        opt->scene = sc;
-        run_collapse_command(*opt);
+        if (resolve_into(*binder, *cli, opt->scene)) run_collapse_command(*opt);
     });
 }
 

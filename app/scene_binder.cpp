@@ -22,6 +22,18 @@ void SceneBinder::apply(const json& resolved) const {
     }
 }
 
+bool resolve_into(const SceneBinder& binder, const SceneCli& cli, json& scene) {
+    if (cli.keys) {  // the schema alone: no scene needed
+        scene_info_requested(binder.schema(), cli, nullptr);
+        return false;
+    }
+    const json sc = resolve_scene(binder.schema(), cli);
+    if (scene_info_requested(binder.schema(), cli, sc)) return false;
+    binder.apply(sc);
+    scene = sc;
+    return true;
+}
+
 bool SceneBinder::is_set(const json& resolved, const std::string& path) { return !scene::at(resolved, path).is_null(); }
 
 }  // namespace granvisc::app

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "granvisc/scene/scene.hpp"
+#include "scene_cli.hpp"
 
 namespace granvisc::app {
 
@@ -39,5 +40,10 @@ private:
     scene::Schema schema_;
     std::vector<std::pair<std::string, Target>> targets_;
 };
+
+/// The callback's first half for a bound subcommand: handle --scene-keys and --print-scene
+/// (printing, returning false), or resolve the scene, write it into the bound fields and into
+/// `scene` (recorded in the outputs) and return true: the subcommand then runs.
+bool resolve_into(const SceneBinder& binder, const SceneCli& cli, nlohmann::json& scene);
 
 }  // namespace granvisc::app

@@ -404,15 +404,7 @@ void setup_shallow(CLI::App& app) {
         "Norm ||A|| = sqrt(tr(A^2)/2) (eq. 8); simple shear has ||D|| = |du/dz|/2. Lode angle < 0 in\n"
         "compression (one negative, two positive principal rates).");
     sub->callback([o, binder, cli] {
-        if (cli->keys) {
-            scene_info_requested(binder->schema(), *cli, nullptr);
-            return;
-        }
-        const json sc = resolve_scene(binder->schema(), *cli);
-        if (scene_info_requested(binder->schema(), *cli, sc)) return;
-        binder->apply(sc);
-        o->scene = sc;
-        run_shallow(*o);
+        if (resolve_into(*binder, *cli, o->scene)) run_shallow(*o);
     });
 }
 
