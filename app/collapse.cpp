@@ -257,13 +257,14 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     fo.wedge_angle = o.wedge_deg * M_PI / 180.0;
     fo.procs = o.procs;
     fo.solver = granvisc::foam::parse_solver(o.solver);
-    const granvisc::foam::WrittenCase w = granvisc::foam::write_case(c, fo, o.openfoam, o.force);
+    const granvisc::foam::WrittenCase w =
+        granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
     const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"solver", w.solver},
                     {"procs", fo.procs}, {"wedge_deg", o.wedge_deg}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
                     {"max_delta_t", granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo)},
                     {"sand_volume_wedge", w.sand_volume_wedge}, {"files", w.files},
-                    {"run", "cd " + w.dir.string() + " && ./Allrun"}};
+                    {"run", "cd " + w.dir.string() + " && ./Allrun"}, {"scene", o.scene}};
     if (o.json) {
         print_json(j);
         return;

@@ -21,7 +21,8 @@ void validate_for_openfoam(const collapse::CollapseCase& c, const OpenfoamOption
 }
 
 WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& o,
-                       const std::filesystem::path& dir, bool force) {
+                       const std::filesystem::path& dir, bool force,
+                       const std::vector<std::pair<std::string, std::string>>& extra_files) {
     validate_for_openfoam(c, o);
     io::check_output_target(dir, force);
 
@@ -47,6 +48,7 @@ WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& o
     for (std::size_t i = 0; i < plugin_file_count(); ++i)
         files.emplace_back(std::string("plugin/") + plugin_files()[i].path, plugin_files()[i].text);
 
+    for (const auto& f : extra_files) files.push_back(f);
     io::StagedFolder staged(dir, force);
     WrittenCase out;
     for (const auto& [rel, text] : files) {

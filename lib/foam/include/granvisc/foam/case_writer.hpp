@@ -42,7 +42,9 @@ void validate_for_openfoam(const collapse::CollapseCase& c, const OpenfoamOption
 
 /// Write the case into `dir` (see the file header). Throws std::invalid_argument for bad input
 /// (before anything is written) and std::runtime_error for file-system failures.
+/// `extra_files` (relative path, text) are written into the case too, e.g. the resolved scene.
 WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& o,
-                       const std::filesystem::path& dir, bool force);
+                       const std::filesystem::path& dir, bool force,
+                       const std::vector<std::pair<std::string, std::string>>& extra_files = {});
 
 }  // namespace granvisc::foam
