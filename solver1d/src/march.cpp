@@ -117,6 +117,7 @@ void evaluate(const Problem& pb, double xs, const double* y, const double* yp, W
         ws.wface[k] = ws.wface[k - 1] - h * pb.deta * (ws.xcell[k] + y[k] * beta);
     }
     const auto& prm = *pb.prm;
+    const rheology::ViscosityModel model(prm.viscosity);  // constants once per residual, not per face
     for (int f = 0; f <= n; ++f) {
         FaceState& fs = ws.face[f];
         const double eta = f * pb.deta;
@@ -129,7 +130,7 @@ void evaluate(const Problem& pb, double xs, const double* y, const double* yp, W
         fs.d.yy = pb.U0 * uf * beta / pb.L;
         fs.d.zz = -(fs.d.xx + fs.d.yy);
         fs.p = std::fmax(prm.viscosity.rho * pb.g_cos * pb.H * h * (1.0 - eta), 0.0);
-        fs.nu = rheology::kinematic_viscosity(prm.viscosity, fs.d, fs.p);
+        fs.nu = model.kinematic_viscosity(fs.d, fs.p);
     }
 }
 

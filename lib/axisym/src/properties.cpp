@@ -101,10 +101,11 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
     const int nr = g.nr, nz = g.nz;
     const double eta_air = m.air_viscous_stress ? m.rho_air * m.nu_air : 0.0;
     const double rs = m.sand.rho;
+    const rheology::ViscosityModel sand(m.sand);  // sin(phi), the MN cubic: once, not per cell
     parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
         const double a = alpha[k];
         double es = 0;
-        if (a > 0) es = rs * rheology::kinematic_viscosity(m.sand, cell_strain_rate(pr, k), p[k]);
+        if (a > 0) es = rs * sand.kinematic_viscosity(cell_strain_rate(pr, k), p[k]);
         pr.eta_sand[k] = es;
         pr.eta[k] = a * es + (1.0 - a) * eta_air;
     });

@@ -228,13 +228,16 @@ void Foam::viscosityModels::granularViscosity::correct()
         corrected_ = true;
     }
 
+    // One model per update: sin(phi) and the MN cubic once, not per cell
+    const ViscosityModel model(prm_);
+
     // Cells
     scalarField& nuI = nu_.primitiveFieldRef();
     const symmTensorField& DI = D.primitiveField();
     const scalarField& pI = p.primitiveField();
     forAll(nuI, celli)
     {
-        nuI[celli] = kinematic_viscosity(prm_, toSym3(DI[celli]), pI[celli]);
+        nuI[celli] = model.kinematic_viscosity(toSym3(DI[celli]), pI[celli]);
     }
 
     // Boundary faces of non-constraint patches, from the boundary values of
@@ -252,7 +255,7 @@ void Foam::viscosityModels::granularViscosity::correct()
         scalarField& nup = nuB[patchi];
         forAll(nup, facei)
         {
-            nup[facei] = kinematic_viscosity(prm_, toSym3(Dp[facei]), pp[facei]);
+            nup[facei] = model.kinematic_viscosity(toSym3(Dp[facei]), pp[facei]);
         }
     }
     nu_.correctBoundaryConditions();
