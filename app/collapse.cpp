@@ -98,7 +98,7 @@ co::CollapseCase make_case(const CollapseOptions& o) {
     if (given("geometry.domain_r")) g.domain_r = o.domain_r;
     if (given("geometry.domain_z")) g.domain_z = o.domain_z;
     if (!(std::isfinite(o.phi_deg) && o.phi_deg > 0 && o.phi_deg < 90))
-        throw UsageError("--phi-deg " + fmt(o.phi_deg) + ": expected a friction angle in (0, 90) deg");
+        throw UsageError("material.phi_deg: " + fmt(o.phi_deg) + " deg is out of range: expected (0, 90)");
     c.sand.friction.phi = o.phi_deg * M_PI / 180.0;
     c.sand.rho = o.rho_sand;
     c.sand.nu_min = o.nu_min;
@@ -497,9 +497,9 @@ void setup_collapse(CLI::App& app) {
     b.bind(string_key("output.openfoam", nullptr, "write an OpenFOAM v1912 case of this description into DIR (run DIR/Allrun)",
                       "--openfoam"), &o.openfoam, true);
     b.bind(string_key("output.openfoam_model", {}, "yield surface of the OpenFOAM case", "--model", {"dp", "mc", "mn"}), &o.model);
-    b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle", "--wedge-deg", -inf, inf), &o.wedge_deg);
-    b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", -1e9, 1e9), &o.procs);
-    b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver"), &o.solver);
+    b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle", "--wedge-deg", 0, 10, true), &o.wedge_deg);
+    b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", 1, 4096), &o.procs);
+    b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver", {"interFoam", "multiphaseInterFoam"}), &o.solver);
     add_scene_options(sub, b.schema(), *cli);
     sub->callback([opt, binder, cli] {
         if (resolve_into(*binder, *cli, opt->scene)) run_collapse_command(*opt);

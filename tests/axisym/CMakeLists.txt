@@ -10,13 +10,13 @@ catch_discover_tests(test_axisym TEST_PREFIX "axisym: " PROPERTIES ENVIRONMENT "
 # Bad flags: one line on stderr naming the value, nothing on stdout, exit code 2, before any
 # computation. Each entry: the flags | what the message must contain.
 foreach(entry
-    "--run --cell 0.0031|numerics.cell"
+    "--run --cell 0.0031|numerics.cell = 0.0031"
     "--run --case cylinder-medium|geometry.case: \"cylinder-medium\" is not one of"
     "--run --models dp,xx|effects.yield_surface[1]: \"xx\""
     "--run --phi 95|material.phi_deg: 95 deg is out of range"
-    "--run --nu-max 1e-6|nu_max"
+    "--run --nu-max 1e-6|nu_max = 1e-06"
     "--run --diagnostics profiles,nonsense|effects.diagnostics[1]: \"nonsense\""
-    "--run --h0 0.25|h0"
+    "--run --h0 0.25|geometry.h0 = 0.25: expected < geometry.domain_z = 0.2 m"
     "--run --t-end -1|numerics.t_end: -1 s is out of range"
     "--run --linear-solver gmres|numerics.linear_solver: \"gmres\""
     "--run --max-courant 0|numerics.max_courant: 0 is out of range")
@@ -29,11 +29,12 @@ foreach(entry
            COMMAND sh -c "\"$<TARGET_FILE:granvisc>\" collapse \"$@\" >out_${id}.txt 2>err_${id}.txt; rc=$?; test $rc -eq 2 && test ! -s out_${id}.txt && test $(wc -l < err_${id}.txt) -eq 1 && grep -qF -- '${expect}' err_${id}.txt" sh ${args}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
-# An existing output folder is refused (exit 2) without --force.
+# An existing output folder is refused (exit 2, one line naming --force, nothing on stdout, the
+# folder untouched) without --force.
 add_test(NAME "axisym: collapse refuses an existing --out folder"
-         COMMAND sh -c "mkdir -p existing && touch existing/x && \"$<TARGET_FILE:granvisc>\" collapse --run --cell 0.02 --case cylinder-tall --out existing >/dev/null 2>&1; test $? -eq 2"
+         COMMAND sh -c "rm -rf existing && mkdir -p existing && touch existing/x && \"$<TARGET_FILE:granvisc>\" collapse --run --cell 0.02 --case cylinder-tall --out existing >out_existing.txt 2>err_existing.txt; rc=$?; test $rc -eq 2 && test ! -s out_existing.txt && test $(wc -l < err_existing.txt) -eq 1 && grep -q -- --force err_existing.txt && test -f existing/x && test $(ls existing | wc -l) -eq 1"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# --json prints one JSON document with the fixed keys.
+# --json prints exactly one JSON document with the fixed keys, and nothing else on stdout.
 add_test(NAME "axisym: collapse --json summary"
-         COMMAND sh -c "\"$<TARGET_FILE:granvisc>\" collapse --run --case cylinder-tall --cell 0.02 --t-end 0.2 --models dp,mn --threads 1 --json > summary.json && grep -q '\"runs\"' summary.json && grep -q '\"dissipation_fraction_lode_5deg\"' summary.json && grep -q '\"dt_mean\"' summary.json && grep -q '\"case\": \"cylinder-tall\"' summary.json"
+         COMMAND sh -c "\"$<TARGET_FILE:granvisc>\" collapse --run --case cylinder-tall --cell 0.02 --t-end 0.2 --models dp,mn --threads 1 --json > summary.json && python3 -c 'import json; d = json.load(open(\"summary.json\")); r = d[\"runs\"]; assert d[\"case\"] == \"cylinder-tall\" and len(r) == 2 and all(k in r[0] for k in (\"model\", \"runout\", \"final_height\", \"volume_error\", \"steps\", \"dt_mean\", \"wall_s\", \"dissipation_fraction_lode_5deg\")) and \"scene\" in d'"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

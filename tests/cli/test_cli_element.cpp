@@ -85,7 +85,7 @@ TEST_CASE("bad input: exit code 2, one line naming the value, nothing on stdout"
         {"element --tensor \"1 2 3 4 5 6 7\"", "7 numbers"},
         {"element --tensor \"1 2 x 0 0 0\"", "'x'"},
         {"element --tensor \"-1 0 1 0 0 0\" --models dp,mcc", "mcc"},
-        {"element --tensor \"-1 0 1 0 0 0\" --phi 90", "90"},
+        {"element --tensor \"-1 0 1 0 0 0\" --phi 90", "material.phi_deg: 90 deg"},
         {"element --tensor \"-1 0 1 0 0 0\" --phi 0", "material.phi_deg: 0 deg"},
         {"element --tensor \"-1 0 1 0 0 0\" --phi -5", "-5"},
         {"element --tensor \"-1 0 1 0 0 0\" --p -1", "-1"},

@@ -27,6 +27,11 @@ if ! command -v blockMesh >/dev/null 2>&1 || ! command -v interFoam >/dev/null 2
     export DEBIAN_FRONTEND=noninteractive
     apt-get install -y openfoam >&2 || { apt-get update >&2 && apt-get install -y openfoam >&2; }
 fi
+# bzip2 unpacks the source tarball below; a bare Debian image may lack it.
+if ! command -v bzip2 >/dev/null 2>&1; then
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get install -y bzip2 >&2 || { apt-get update >&2 && apt-get install -y bzip2 >&2; }
+fi
 for tool in blockMesh checkMesh setFields interFoam multiphaseInterFoam foamDictionary decomposePar; do
     command -v "$tool" >/dev/null 2>&1 || { log "error: $tool missing after installing openfoam"; exit 1; }
 done
@@ -42,7 +47,14 @@ if [ ! -f "$CACHE/$ORIG" ]; then
     W=$(mktemp -d)
     trap 'rm -rf "$W"' EXIT
     mkdir -p "$W/sl" "$W/lists/partial" "$W/cache/archives/partial"
-    sed 's/^Types: deb$/Types: deb-src/' /etc/apt/sources.list.d/debian.sources > "$W/sl/src.sources"
+    if [ -f /etc/apt/sources.list.d/debian.sources ]; then   # deb822 (Debian 12's default)
+        sed 's/^Types: deb$/Types: deb-src/' /etc/apt/sources.list.d/debian.sources > "$W/sl/src.sources"
+    elif [ -f /etc/apt/sources.list ]; then                   # classic one-line format
+        sed -n 's/^deb \(.*\)$/deb-src \1/p' /etc/apt/sources.list > "$W/sl/src.list"
+    else
+        log "error: no apt sources found (/etc/apt/sources.list.d/debian.sources or /etc/apt/sources.list)"
+        exit 1
+    fi
     APTO=(-o Dir::Etc::SourceList=/dev/null -o Dir::Etc::SourceParts="$W/sl"
           -o Dir::State::Lists="$W/lists" -o Dir::Cache="$W/cache")
     log "downloading Debian's openfoam source package"

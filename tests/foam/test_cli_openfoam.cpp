@@ -70,12 +70,12 @@ void expect_usage_error(const std::string& args, const std::string& mentions) {
 }  // namespace
 
 TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "[cli]") {
-    expect_usage_error("--wedge-deg 0", "wedge");
-    expect_usage_error("--wedge-deg 10.5", "(0, 10] deg");
+    expect_usage_error("--wedge-deg 0", "output.wedge_deg: 0 deg is out of range: expected (0, 10]");
+    expect_usage_error("--wedge-deg 10.5", "output.wedge_deg: 10.5 deg is out of range: expected (0, 10]");
     expect_usage_error("--cell 4.5e-3", "numerics.cell");
     expect_usage_error("--model vm", "output.openfoam_model: \"vm\"");
-    expect_usage_error("--solver simpleFoam", "interFoam or multiphaseInterFoam");
-    expect_usage_error("--procs 0", "procs");
+    expect_usage_error("--solver simpleFoam", "output.solver: \"simpleFoam\" is not one of interFoam, multiphaseInterFoam");
+    expect_usage_error("--procs 0", "output.procs: 0 is out of range");
     expect_usage_error("--run", "--openfoam and --run");
 }
 

@@ -59,13 +59,17 @@ TEST_CASE("near +-30 deg the accurate angle beats eq. 12's arcsin by orders of m
     const Sym3 txc = Sym3::diagonal(-2, 1, 1);
     double q[3][3];
     std::mt19937_64 g(4);
-    double worst = 0;
+    double worst = 0, naive_worst = 0;
     for (int n = 0; n < 1000; ++n) {
         granvisc::test::random_rotation(g, q);
         const Sym3 r = deviator(granvisc::test::rotate(txc, q));
         worst = std::fmax(worst, std::fabs(lode_angle(r) + 30 * deg));
+        naive_worst = std::fmax(naive_worst, std::fabs(theta_naive_eq12(r) + 30 * deg));
     }
-    CHECK(worst < 1e-12);
+    INFO("accurate " << worst << " rad, eq. 12's arcsin " << naive_worst << " rad");
+    CHECK(naive_worst > 1e-10);   // the pitfall: half the digits lost
+    CHECK(worst < 1e-14);
+    CHECK(worst < 1e-3 * naive_worst);
 }
 
 TEST_CASE("rounded input (-1.155, 0.577, 0.577): the deviator gives -30 deg, eq. 12 naively -29.2 deg", "[lode]") {

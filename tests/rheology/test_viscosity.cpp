@@ -77,7 +77,8 @@ TEST_CASE("Table 1: published values to the paper's rounding", "[viscosity][tabl
     // condition decides: the value on the MN surface is 0.7596, which is what Table 1's other columns say.
     const double y = radius(Surface::matsuoka_nakai, rows[0].d);
     CHECK(std::fabs(y - 0.756) > 0.003);
-    CHECK_THAT(std::sqrt(0.380 * 2 * 0.380 * 2 + 1.0 / 6.0), WithinAbs(0.862, 0.002));
+    CHECK_THAT(std::sqrt(y * y + 1.0 / 6.0), WithinAbs(0.862, 0.0005));  // the row's ||T||/p, from the kernel
+    CHECK_THAT(y / 2, WithinAbs(0.380, 0.0005));                        // the row's eta||D||/p
     // Relative columns (1, 1.44, 1.27->1.28; 1, 0.96, 0.89) and ||T|| ratios (1.32, 1.20; 0.98, 0.925).
     const double dp = std::sin(36.5 * deg);
     CHECK_THAT(radius(Surface::mohr_coulomb, rows[0].d) / dp, WithinAbs(1.44, 0.005));

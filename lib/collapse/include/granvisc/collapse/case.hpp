@@ -109,7 +109,8 @@ inline void validate(const CollapseCase& c) {
     require(g.r0 > 0 && std::isfinite(g.r0), "geometry.r0", g.r0, "> 0 m");
     if (g.shape == Shape::ring)
         require(g.r_inner > 0 && std::isfinite(g.r_inner), "geometry.r_inner", g.r_inner, "> 0 m for a ring");
-    require(g.domain_z > g.h0 && std::isfinite(g.domain_z), "geometry.domain_z", g.domain_z, "> h0 m");
+    require(std::isfinite(g.domain_z), "geometry.domain_z", g.domain_z, "a finite height in m");
+    require(g.domain_z > g.h0, "geometry.h0", g.h0, "< geometry.domain_z = " + rheology::detail::num(g.domain_z) + " m");
     require(g.domain_r > g.outer_radius() && std::isfinite(g.domain_r), "geometry.domain_r", g.domain_r,
             "> the outer radius of the sand m");
     const Numerics& n = c.numerics;
