@@ -229,7 +229,7 @@ void Foam::viscosityModels::granularViscosity::correct()
     }
 
     // One model per update: sin(phi) and the MN cubic once, not per cell
-    const ViscosityModel model(prm_);
+    const granvisc::rheology::ViscosityModel model(prm_);
 
     // Cells
     scalarField& nuI = nu_.primitiveFieldRef();
