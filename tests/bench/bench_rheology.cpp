@@ -78,22 +78,21 @@ int main(int argc, char** argv) {
 
     struct Row { const char* name; double seconds; };
     std::vector<Row> rows = {{"memory-bound loop", t_mem}};
+    // The kernels: each surface with sin(phi), and DP with mu(I) (the inertial number per cell).
+    std::vector<std::pair<std::string, ViscosityParams>> kernels;
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
         ViscosityParams prm;
         prm.surface = s;
-        const ViscosityModel model(prm);
-        const double t = best_seconds(reps, [&] {
-            for (std::size_t i = 0; i < n; ++i) {
-                const double* d = &c.d[6 * i];
-                c.nu[i] = model.kinematic_viscosity(Sym3{d[0], d[1], d[2], d[3], d[4], d[5]}, c.p[i]);
-            }
-            sink += c.nu[n / 2];
-        });
-        rows.push_back({long_name(s), t});
+        kernels.emplace_back(long_name(s), prm);
     }
     {
         ViscosityParams prm;
         prm.friction.law = FrictionLaw::mu_i;
+        kernels.emplace_back("Drucker-Prager with mu(I)", prm);
+    }
+    std::vector<std::string> names;  // stable storage for the row names
+    names.reserve(kernels.size());
+    for (const auto& [name, prm] : kernels) {
         const ViscosityModel model(prm);
         const double t = best_seconds(reps, [&] {
             for (std::size_t i = 0; i < n; ++i) {
@@ -102,7 +101,8 @@ int main(int argc, char** argv) {
             }
             sink += c.nu[n / 2];
         });
-        rows.push_back({"Drucker-Prager with mu(I)", t});
+        names.push_back(name);
+        rows.push_back({names.back().c_str(), t});
     }
     const double t_dp = rows[1].seconds;
     if (json) {
