@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "granvisc/rheology/batch.hpp"
 #include "granvisc/rheology/viscosity.hpp"
 
 using namespace granvisc::rheology;
@@ -76,8 +77,13 @@ int main(int argc, char** argv) {
         sink += c.nu[n / 2];
     });
 
-    struct Row { const char* name; double seconds; };
-    std::vector<Row> rows = {{"memory-bound loop", t_mem}};
+    // Rows: a name, the seconds, and the DP row of the same entry point it is compared with.
+    struct Row {
+        std::string name;
+        double seconds;
+        std::size_t dp;
+    };
+    std::vector<Row> rows = {{"memory-bound loop (read 6+1, write 1)", t_mem, 1}};
     // The kernels: each surface with sin(phi), and DP with mu(I) (the inertial number per cell).
     std::vector<std::pair<std::string, ViscosityParams>> kernels;
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
@@ -90,33 +96,58 @@ int main(int argc, char** argv) {
         prm.friction.law = FrictionLaw::mu_i;
         kernels.emplace_back("Drucker-Prager with mu(I)", prm);
     }
-    std::vector<std::string> names;  // stable storage for the row names
-    names.reserve(kernels.size());
-    for (const auto& [name, prm] : kernels) {
-        const ViscosityModel model(prm);
-        const double t = best_seconds(reps, [&] {
-            for (std::size_t i = 0; i < n; ++i) {
-                const double* d = &c.d[6 * i];
-                c.nu[i] = model.kinematic_viscosity(Sym3{d[0], d[1], d[2], d[3], d[4], d[5]}, c.p[i]);
-            }
-            sink += c.nu[n / 2];
-        });
-        names.push_back(name);
-        rows.push_back({names.back().c_str(), t});
+    // Every cell within 1e-3 deg of theta = +-30 deg: the worst case of MC (the discriminant).
+    Cells tri = make_cells(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        double* d = &tri.d[6 * i];
+        const double a = d[0], s = (i % 2 ? 1.0 : -1.0) * (1.0 + 1e-5 * d[1]);
+        d[0] = 2 * a * s; d[1] = -a * s * (1 + 1e-5 * d[3]); d[2] = -d[0] - d[1];
+        d[3] = d[4] = d[5] = 0.0;
     }
-    const double t_dp = rows[1].seconds;
+    auto add_rows = [&](const std::string& entry, auto&& run_kernel) {
+        const std::size_t dp = rows.size();
+        for (const auto& [name, prm] : kernels) {
+            const double t = best_seconds(reps, [&] { sink += run_kernel(prm, c); });
+            rows.push_back({name + ", " + entry, t, dp});
+        }
+        ViscosityParams mc;
+        mc.surface = Surface::mohr_coulomb;
+        const double t = best_seconds(reps, [&] { sink += run_kernel(mc, tri); });
+        rows.push_back({"Mohr-Coulomb at theta = +-30 deg, " + entry, t, dp});
+    };
+    // The per-cell entry point every solver calls: ViscosityModel::kinematic_viscosity.
+    add_rows("per cell", [&](const ViscosityParams& prm, Cells& cc) {
+        const ViscosityModel model(prm);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double* d = &cc.d[6 * i];
+            cc.nu[i] = model.kinematic_viscosity(Sym3{d[0], d[1], d[2], d[3], d[4], d[5]}, cc.p[i]);
+        }
+        return cc.nu[n / 2];
+    });
+    // The same models through ViscosityBatch (batch.hpp), on each instruction set this CPU has.
+    std::string isas_run;
+    for (BatchIsa isa : {BatchIsa::baseline, BatchIsa::avx2, BatchIsa::avx512}) {
+        if (ViscosityBatch(ViscosityModel(ViscosityParams{}), isa).isa() != isa) continue;  // not on this CPU
+        add_rows(std::string("batch ") + to_string(isa), [&](const ViscosityParams& prm, Cells& cc) {
+            const ViscosityBatch batch(ViscosityModel(prm), isa);
+            batch(reinterpret_cast<const Sym3*>(cc.d.data()), cc.p.data(), cc.nu.data(), n);
+            return cc.nu[n / 2];
+        });
+    }
     if (json) {
         std::printf("{\"cells\": %zu, \"reps\": %d, \"results\": [", n, reps);
         for (std::size_t k = 0; k < rows.size(); ++k)
-            std::printf("%s{\"name\": \"%s\", \"seconds\": %.6g, \"evals_per_s\": %.6g, \"ns_per_eval\": %.4g, \"relative_to_dp\": %.4g}",
-                        k ? ", " : "", rows[k].name, rows[k].seconds, n / rows[k].seconds, 1e9 * rows[k].seconds / n,
-                        rows[k].seconds / t_dp);
+            std::printf("%s{\"name\": \"%s\", \"seconds\": %.6g, \"evals_per_s\": %.6g, \"ns_per_eval\": %.4g, "
+                        "\"relative_to_dp\": %.4g, \"relative_to_memory_bound\": %.4g}",
+                        k ? ", " : "", rows[k].name.c_str(), rows[k].seconds, n / rows[k].seconds,
+                        1e9 * rows[k].seconds / n, rows[k].seconds / rows[rows[k].dp].seconds, rows[k].seconds / t_mem);
         std::printf("], \"checksum\": %.17g}\n", sink);
     } else {
-        std::printf("%zu cells, best of %d, one core\n", n, reps);
-        std::printf("%-28s %12s %10s %10s\n", "kernel", "evals/s", "ns/eval", "vs DP");
+        std::printf("%zu cells, best of %d, one core; vs DP: against DP through the same entry point\n", n, reps);
+        std::printf("%-52s %12s %10s %8s %8s\n", "kernel", "evals/s", "ns/eval", "vs DP", "vs mem");
         for (const auto& r : rows)
-            std::printf("%-28s %12.4g %10.3f %10.2f\n", r.name, n / r.seconds, 1e9 * r.seconds / n, r.seconds / t_dp);
+            std::printf("%-52s %12.4g %10.3f %8.2f %8.2f\n", r.name.c_str(), n / r.seconds, 1e9 * r.seconds / n,
+                        r.seconds / rows[r.dp].seconds, r.seconds / t_mem);
         std::printf("(checksum %.6g)\n", sink);
     }
     return 0;

@@ -4,6 +4,7 @@ add_executable(test_rheology
   test_viscosity.cpp
   test_friction.cpp
   test_barodesy.cpp
-  test_element.cpp)
+  test_element.cpp
+  test_batch.cpp)
 target_link_libraries(test_rheology PRIVATE granvisc::rheology granvisc::element granvisc_catch_main)
 catch_discover_tests(test_rheology TEST_PREFIX "rheology: ")

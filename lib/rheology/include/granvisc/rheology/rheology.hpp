@@ -2,6 +2,7 @@
 #ifndef GRANVISC_RHEOLOGY_HPP
 #define GRANVISC_RHEOLOGY_HPP
 #include "barodesy.hpp"
+#include "batch.hpp"
 #include "flow_rule.hpp"
 #include "friction.hpp"
 #include "lode.hpp"

@@ -66,6 +66,12 @@ public:
           constant_friction_(!needs_inertial_number(prm.friction)) {}
 
     const ViscosityParams& params() const { return prm_; }
+    /// sin(phi), the friction coefficient when it is constant [-].
+    double constant_mu() const { return mu_const_; }
+    /// Whether the friction coefficient is constant (no inertial number needed).
+    bool constant_friction() const { return constant_friction_; }
+    /// The Matsuoka-Nakai cubic for constant friction (mu limited to mu_limit).
+    const MatsuokaNakaiCubic& mn_cubic() const { return mn_const_; }
 
     /// eta(D, p) on the yield surface, uncapped, with what it was computed from (theta included).
     YieldViscosity yield_viscosity(const Sym3& d, double p) const {

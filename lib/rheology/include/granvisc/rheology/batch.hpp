@@ -1,0 +1,485 @@
+// granvisc rheology kernel: the capped kinematic viscosity of many cells at once (SIMD).
+//
+// ViscosityBatch evaluates exactly what ViscosityModel::kinematic_viscosity evaluates,
+//     nu = clamp(p y(theta, mu) / (2 rho ||D||), nu_min, nu_max),   ||D|| = sqrt(tr(dev D^2)/2) (eq. 8),
+// for arrays of cells, with the same formulas written so that every cell takes the same path:
+// no branch, no loop of data-dependent length, so that the compiler vectorises the loop (2, 4
+// or 8 cells per instruction). Cells that need another path - a magnitude outside the range
+// where the cubic invariants are safe, ||D|| = 0, NaN - are detected in the same pass and
+// re-evaluated by the scalar kernel, so the two entry points agree for every input (to a few
+// ulp; both satisfy the yield condition to round-off, which the tests check).
+//
+// Per cell, with S = dev(D) and r = ||S||:
+//   Drucker-Prager   nu = p mu / (2 rho r)                         one sqrt, one division
+//   von Mises        nu = tau_y / (2 rho r)
+//   Mohr-Coulomb     S^ = S / r (unit norm); sin(3 theta) = I3(S^) / j_max (eq. 12);
+//                    cos(3 theta) = sqrt(Delta(S^)) / 2, the discriminant as a sum of squares
+//                    of the 3x3 minors of [I, S^, S^2] (lode.hpp: accurate at theta = +-30 deg,
+//                    computed for every cell instead of only where |sin 3 theta| > 0.99);
+//                    cos(theta) = c from 4 c^3 - 3 c = cos(3 theta): the degree-8 start of
+//                    lode_cos_sin and one Newton step (fixed: the start's error, 1.8e-9, leaves
+//                    ~1e-17 after one step); sin(theta) = sin(3 theta) / (4 c^2 - 1), and
+//                    y = sqrt3 mu / (sqrt3 c + mu sin theta) (eq. 28) folded into one division.
+//                    Two sqrt and three divisions.
+//   Matsuoka-Nakai   j = I3(S^) (eq. 29 with 30-34, yield_surface.hpp), z = 1/y the root of
+//                    (k - 9) z^3 - (k - 3) z - k j = 0: a start that interpolates z(j) at the
+//                    Chebyshev nodes of [-j_max, j_max] (degree 5, built once per model) and a
+//                    fixed number of Halley steps, chosen once per model by checking the result
+//                    against the scalar root at 257 values of j (phi = 36.5 deg: 2 steps). A
+//                    friction coefficient for which 4 steps do not reach 1e-14 (mu -> 1) leaves
+//                    Matsuoka-Nakai to the scalar kernel. One sqrt and 2 + steps divisions.
+// Only a constant friction coefficient (mu = sin phi) is vectorised; mu(I) laws go through the
+// scalar kernel cell by cell (their inertial number needs the pressure and ||D|| per cell, and
+// the solvers that use them evaluate one face at a time).
+//
+// Instruction sets: on x86-64 with GCC, the loop is compiled three times (baseline SSE2, AVX2 +
+// FMA, AVX-512) and the widest one the running CPU supports is chosen at run time, so a binary
+// built for any x86-64 uses the machine it runs on. Vectorising sqrt needs -fno-math-errno (the
+// granvisc::rheology target sets it; without it the results are the same, only slower).
+// The array layout is granvisc's Sym3: 6 doubles per cell, xx yy zz xy xz yz.
+#ifndef GRANVISC_RHEOLOGY_BATCH_HPP
+#define GRANVISC_RHEOLOGY_BATCH_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include "lode.hpp"
+#include "viscosity.hpp"
+#include "yield_surface.hpp"
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define GRANVISC_BATCH_DISPATCH 1
+#include <immintrin.h>
+#define GRANVISC_BATCH_INLINE inline __attribute__((always_inline))
+#else
+#define GRANVISC_BATCH_DISPATCH 0
+#define GRANVISC_BATCH_INLINE inline
+#endif
+
+namespace granvisc {
+namespace rheology {
+
+/// Which instruction set the batch loop uses on this CPU (for reports and benchmarks).
+enum class BatchIsa { baseline, avx2, avx512 };
+
+inline const char* to_string(BatchIsa i) {
+    return i == BatchIsa::avx512 ? "avx512" : (i == BatchIsa::avx2 ? "avx2+fma" : "baseline");
+}
+
+namespace detail {
+
+/// Per-model constants of the vectorised loop.
+struct BatchConstants {
+    Surface surface = Surface::drucker_prager;
+    double mu = 0;          ///< mu (MC, MN: limited to mu_limit)
+    double c_eta = 0;       ///< DP: mu / (2 rho); von Mises: tau_y / (2 rho); MC, MN: 1 / (2 rho)
+    double nu_min = 0, nu_max = 0, p_min = 0, floor = 0;
+    double n2_lo = 1e-200, n2_hi = 1e200;  ///< ||D||^2 range of the vector path
+    MatsuokaNakaiCubic mn;  ///< MN cubic (a = k - 9, b = k - 3, k)
+    double mn_start[6] = {0, 0, 0, 0, 0, 0};  ///< MN: z(j) ~ sum c_i t^i, t = j / j_max
+    int mn_steps = 0;       ///< MN: Halley steps after the start
+};
+
+/// z = 1/y of the MN cubic for q = k j from z: `steps` Halley steps (yield_surface.hpp).
+GRANVISC_BATCH_INLINE double mn_halley(const MatsuokaNakaiCubic& m, double q, double z, int steps) {
+    for (int it = 0; it < steps; ++it) {
+        const double z2 = z * z;
+        const double g = m.a * z2 * z - m.b * z - q, g1 = 3.0 * m.a * z2 - m.b, g2 = 6.0 * m.a * z;
+        z -= 2.0 * g * g1 / (2.0 * g1 * g1 - g * g2);
+    }
+    return z;
+}
+
+/// ||dev D||^2 (eq. 8) of a cell.
+GRANVISC_BATCH_INLINE double batch_norm2(const double* d) {
+    const double t = (d[0] + d[1] + d[2]) * (1.0 / 3.0);
+    const double sx = d[0] - t, sy = d[1] - t, sz = d[2] - t;
+    return 0.5 * (sx * sx + sy * sy + sz * sz) + d[3] * d[3] + d[4] * d[4] + d[5] * d[5];
+}
+
+/// Does the cell lie outside the vector path's range (||D|| too small or too large, 0, NaN)?
+inline bool needs_scalar(const BatchConstants& k, const double* d) {
+    const double n2 = batch_norm2(d);
+    return !(n2 > k.n2_lo && n2 < k.n2_hi);
+}
+
+/// Cells per call of the vector loops (their buffers live on the stack, in L1).
+constexpr std::size_t batch_block = 256;
+
+/// The per-block buffers between the stages.
+struct BatchBuffers {
+    double c[6][batch_block];  ///< the cells' components (structure of arrays)
+    double scale[batch_block]; ///< nu / y: p / (2 rho ||D||) (DP, vM: nu itself); +inf at rest
+    double ir[batch_block];    ///< 1 / ||D||
+    double j[batch_block];     ///< I3(D^) of the unit-norm deviator, in [-j_max, j_max]
+    double c3[batch_block];    ///< cos(3 theta) (MC)
+};
+
+/// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
+/// cells that must take the scalar path (returns whether there are any).
+template <Surface S>
+GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& k, BatchBuffers& b, const double* __restrict p,
+                                      std::size_t n) {
+    unsigned any = 0;
+    const double inf = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = (b.c[0][i] + b.c[1][i] + b.c[2][i]) * (1.0 / 3.0);
+        const double sx = b.c[0][i] - t, sy = b.c[1][i] - t, sz = b.c[2][i] - t;
+        const double xy = b.c[3][i], xz = b.c[4][i], yz = b.c[5][i];
+        const double n2 = 0.5 * (sx * sx + sy * sy + sz * sz) + xy * xy + xz * xz + yz * yz;  // as batch_norm2
+        const bool ok = n2 > k.n2_lo && n2 < k.n2_hi;  // false for NaN too
+        any |= ok ? 0u : 1u;
+        const double r = std::sqrt(ok ? n2 : 1.0);
+        const double pp = p[i] > k.p_min ? p[i] : k.p_min;
+        const double ir = 1.0 / r;
+        double scale = (S == Surface::von_mises ? 1.0 : pp) * k.c_eta * ir;
+        scale = r <= k.floor ? inf : scale;  // at rest by the strain-rate floor: nu_max
+        b.scale[i] = scale;
+        if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) {
+            b.ir[i] = ir;
+            b.c[0][i] = sx;  // the deviator, for stage 2
+            b.c[1][i] = sy;
+            b.c[2][i] = sz;
+        }
+    }
+    return any != 0;
+}
+
+/// cos(3 theta) of the unit-norm deviator (a, b, c, x, y, z) from its discriminant as a sum
+/// of squares (lode.hpp, discriminant_root): P_ij = c1_i c2_j - c1_j c2_i over the columns
+/// c1 = S^, c2 = S^2 in the orthonormal component basis. Accurate to ~1e-16 absolute, also
+/// where cos(3 theta) -> 0 (theta -> +-30 deg), where sqrt(1 - sin^2) loses half the digits.
+GRANVISC_BATCH_INLINE double batch_cos3_discriminant(double a, double b, double c, double x, double y, double z) {
+    const double r2 = 1.4142135623730950488;
+    const double q0 = a * a + x * x + y * y, q1 = x * x + b * b + z * z, q2 = y * y + z * z + c * c;
+    const double q3 = r2 * (a * x + x * b + y * z), q4 = r2 * (a * y + x * z + y * c),
+                 q5 = r2 * (x * y + b * z + z * c);
+    const double u0 = a, u1 = b, u2 = c, u3 = r2 * x, u4 = r2 * y, u5 = r2 * z;
+    const double p01 = u0 * q1 - u1 * q0, p02 = u0 * q2 - u2 * q0, p12 = u1 * q2 - u2 * q1;
+    const double p03 = u0 * q3 - u3 * q0, p04 = u0 * q4 - u4 * q0, p05 = u0 * q5 - u5 * q0;
+    const double p13 = u1 * q3 - u3 * q1, p14 = u1 * q4 - u4 * q1, p15 = u1 * q5 - u5 * q1;
+    const double p23 = u2 * q3 - u3 * q2, p24 = u2 * q4 - u4 * q2, p25 = u2 * q5 - u5 * q2;
+    const double p34 = u3 * q4 - u4 * q3, p35 = u3 * q5 - u5 * q3, p45 = u4 * q5 - u5 * q4;
+    const double m012 = p12 - p02 + p01;
+    const double e013 = p13 - p03, e014 = p14 - p04, e015 = p15 - p05;
+    const double e023 = p23 - p03, e024 = p24 - p04, e025 = p25 - p05;
+    const double e123 = p23 - p13, e124 = p24 - p14, e125 = p25 - p15;
+    const double delta = m012 * m012 + e013 * e013 + e014 * e014 + e015 * e015 + e023 * e023 + e024 * e024 +
+                         e025 * e025 + e123 * e123 + e124 * e124 + e125 * e125 +
+                         3.0 * (p34 * p34 + p35 * p35 + p45 * p45);
+    const double c3 = 0.5 * std::sqrt(delta);
+    return c3 < 1.0 ? c3 : 1.0;
+}
+
+/// |sin(3 theta)| from which MC takes cos(3 theta) from the discriminant (as lode.hpp does).
+constexpr double batch_discriminant_from = 0.99;
+
+/// Cells per group of the discriminant loop: a group is recomputed when any of its cells needs it.
+constexpr std::size_t batch_group = 16;
+
+/// Stage 2, MC and MN: j = I3(S^) of the unit-norm deviator S^ = S / ||S|| (eq. 12); for MC
+/// also cos(3 theta): sqrt(1 - sin^2) (a few ulp) where |sin(3 theta)| < 0.99, and from the
+/// discriminant for the others, computed group by group (16 cells) for the groups that hold
+/// such a cell, so that the cells near +-30 deg pay for it, in vector loops.
+template <Surface S>
+GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double ir = bf.ir[i];
+        const double a = bf.c[0][i] * ir, b = bf.c[1][i] * ir, c = bf.c[2][i] * ir, x = bf.c[3][i] * ir,
+                     y = bf.c[4][i] * ir, z = bf.c[5][i] * ir;
+        double j = a * b * c + 2.0 * x * y * z - a * z * z - b * y * y - c * x * x;
+        j = j < -j_max ? -j_max : (j > j_max ? j_max : j);
+        bf.j[i] = j;
+        if (S == Surface::mohr_coulomb) {
+            const double s3 = j * (1.0 / j_max);
+            bf.c3[i] = std::sqrt((1.0 - s3) * (1.0 + s3));
+        }
+    }
+    if (S != Surface::mohr_coulomb) return;
+    const double from = batch_discriminant_from * j_max;
+    for (std::size_t i0 = 0; i0 < n; i0 += batch_group) {
+        const std::size_t m = n - i0 < batch_group ? n - i0 : batch_group;
+        unsigned any = 0;
+        for (std::size_t l = 0; l < m; ++l) any |= std::fabs(bf.j[i0 + l]) >= from ? 1u : 0u;
+        if (!any) continue;
+        for (std::size_t l = 0; l < m; ++l) {
+            const std::size_t i = i0 + l;
+            const double ir = bf.ir[i];
+            const double c3 = batch_cos3_discriminant(bf.c[0][i] * ir, bf.c[1][i] * ir, bf.c[2][i] * ir,
+                                                      bf.c[3][i] * ir, bf.c[4][i] * ir, bf.c[5][i] * ir);
+            bf.c3[i] = std::fabs(bf.j[i]) >= from ? c3 : bf.c3[i];
+        }
+    }
+}
+
+/// Stage 3: y(theta, mu) and the cap, nu = clamp(scale y, nu_min, nu_max).
+template <Surface S, int MnSteps>
+GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, const BatchBuffers& b, double* __restrict nu,
+                                        std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        double v;
+        if (S == Surface::drucker_prager || S == Surface::von_mises) {
+            v = b.scale[i];
+        } else if (S == Surface::matsuoka_nakai) {
+            const double j = b.j[i], tt = j * (1.0 / j_max);
+            const double* s = k.mn_start;
+            double zz = s[0] + tt * (s[1] + tt * (s[2] + tt * (s[3] + tt * (s[4] + tt * s[5]))));
+            // MnSteps - 1 Halley steps, then the last one, z = Nz / Dz, folded into nu = scale / z.
+            const double q = k.mn.k * j;
+            zz = mn_halley(k.mn, q, zz, MnSteps - 1);
+            const double z2 = zz * zz;
+            const double g = k.mn.a * z2 * zz - k.mn.b * zz - q, g1 = 3.0 * k.mn.a * z2 - k.mn.b,
+                         g2 = 6.0 * k.mn.a * zz;
+            const double Dz = 2.0 * g1 * g1 - g * g2, Nz = zz * Dz - 2.0 * g * g1;
+            v = b.scale[i] * Dz / Nz;
+        } else {  // Mohr-Coulomb
+            const double s3 = b.j[i] * (1.0 / j_max), c3 = b.c3[i];
+            const double u = 1.0 - c3;  // lode_cos_sin's start ...
+            const double ct = 0.99999999899218406 +
+                              u * (-0.11111094828991275 +
+                              u * (-0.016465187227794865 +
+                              u * (-0.0042248336837972045 +
+                              u * (-0.0015657934365856214 +
+                              u * (9.2657409621790769e-05 +
+                              u * (-0.0010556107010254549 +
+                              u * (0.00065797673821528545 +
+                              u * -0.00030285420134007826)))))));
+            // ... and one Newton step, c = N / F with F = 12 c0^2 - 3 in [6, 9], N = c0 F - f(c0);
+            // then sin(theta) = s3 / (4 c^2 - 1) and y = sqrt3 mu / (sqrt3 c + mu sin(theta))
+            // (eq. 28) multiplied out, so that the step and y share one division (no
+            // cancellation: 4 N^2 - F^2 = F^2 (4 c^2 - 1) >= 2 F^2, the denominator is >= 2 F^3):
+            //     y = sqrt3 mu W F / (sqrt3 N W + mu s3 F^3),   W = 4 N^2 - F^2.
+            const double ct2 = ct * ct;
+            const double F = 12.0 * ct2 - 3.0, N = ct * F - ((4.0 * ct2 - 3.0) * ct - c3);
+            const double W = 4.0 * N * N - F * F;
+            v = b.scale[i] * (sqrt3 * k.mu * W * F) / (sqrt3 * N * W + k.mu * s3 * (F * F * F));
+        }
+        nu[i] = v < k.nu_min ? k.nu_min : (v > k.nu_max ? k.nu_max : v);
+    }
+}
+
+/// Cells (6 doubles each) to components (structure of arrays): the loads of the vector loops.
+/// GCC 12 does not vectorise a stride-6 access; with AVX2 four cells are transposed in
+/// registers (two 128-bit lane exchanges and two unpacks per pair of components).
+inline void batch_transpose(const double* __restrict d, BatchBuffers& b, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+        for (int m = 0; m < 6; ++m) b.c[m][i] = d[6 * i + m];
+}
+#if GRANVISC_BATCH_DISPATCH
+__attribute__((target("avx2"))) inline void batch_transpose_avx2(const double* __restrict d, BatchBuffers& b,
+                                                                  std::size_t n) {
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        const double* q = d + 6 * i;  // cells i .. i+3: 24 doubles
+        const __m256d v0 = _mm256_loadu_pd(q), v1 = _mm256_loadu_pd(q + 4), v2 = _mm256_loadu_pd(q + 8);
+        const __m256d v3 = _mm256_loadu_pd(q + 12), v4 = _mm256_loadu_pd(q + 16), v5 = _mm256_loadu_pd(q + 20);
+        const __m256d a = _mm256_permute2f128_pd(v0, v3, 0x20), bb = _mm256_permute2f128_pd(v0, v3, 0x31);
+        const __m256d c = _mm256_permute2f128_pd(v1, v4, 0x20), e = _mm256_permute2f128_pd(v1, v4, 0x31);
+        const __m256d f = _mm256_permute2f128_pd(v2, v5, 0x20), g = _mm256_permute2f128_pd(v2, v5, 0x31);
+        _mm256_storeu_pd(&b.c[0][i], _mm256_unpacklo_pd(a, e));   // xx of cells i, i+1, i+2, i+3
+        _mm256_storeu_pd(&b.c[1][i], _mm256_unpackhi_pd(a, e));   // yy
+        _mm256_storeu_pd(&b.c[2][i], _mm256_unpacklo_pd(bb, f));  // zz
+        _mm256_storeu_pd(&b.c[3][i], _mm256_unpackhi_pd(bb, f));  // xy
+        _mm256_storeu_pd(&b.c[4][i], _mm256_unpacklo_pd(c, g));   // xz
+        _mm256_storeu_pd(&b.c[5][i], _mm256_unpackhi_pd(c, g));   // yz
+    }
+    for (; i < n; ++i)
+        for (int m = 0; m < 6; ++m) b.c[m][i] = d[6 * i + m];
+}
+#endif
+
+/// One block of at most batch_block cells through the stages; returns whether any cell needs
+/// the scalar path. Separate loops, each short, let the processor overlap many cells' long
+/// chains of square roots and divisions (one fused loop was latency-bound: measured).
+template <Surface S, int MnSteps, bool Avx2>
+GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& k_in, const double* __restrict d,
+                                      const double* __restrict p, double* __restrict nu, std::size_t n) {
+    const BatchConstants k = k_in;  // a local copy: the stores cannot alias the constants
+    BatchBuffers b;
+#if GRANVISC_BATCH_DISPATCH
+    if (Avx2) batch_transpose_avx2(d, b, n);
+    else batch_transpose(d, b, n);
+#else
+    batch_transpose(d, b, n);
+#endif
+    const bool any = stage_norm<S>(k, b, p, n);
+    if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) stage_invariants<S>(b, n);
+    stage_radius<S, MnSteps>(k, b, nu, n);
+    return any;
+}
+
+template <bool Avx2>
+GRANVISC_BATCH_INLINE bool batch_any_surface(const BatchConstants& k, const double* d, const double* p, double* nu,
+                                             std::size_t n) {
+    switch (k.surface) {
+        case Surface::drucker_prager: return batch_loop<Surface::drucker_prager, 0, Avx2>(k, d, p, nu, n);
+        case Surface::mohr_coulomb: return batch_loop<Surface::mohr_coulomb, 0, Avx2>(k, d, p, nu, n);
+        case Surface::matsuoka_nakai:  // the Halley steps as a constant: no inner loop
+            switch (k.mn_steps) {
+                case 1: return batch_loop<Surface::matsuoka_nakai, 1, Avx2>(k, d, p, nu, n);
+                case 2: return batch_loop<Surface::matsuoka_nakai, 2, Avx2>(k, d, p, nu, n);
+                case 3: return batch_loop<Surface::matsuoka_nakai, 3, Avx2>(k, d, p, nu, n);
+                default: return batch_loop<Surface::matsuoka_nakai, 4, Avx2>(k, d, p, nu, n);
+            }
+        case Surface::von_mises: return batch_loop<Surface::von_mises, 0, Avx2>(k, d, p, nu, n);
+    }
+    return true;
+}
+
+inline bool batch_baseline(const BatchConstants& k, const double* d, const double* p, double* nu, std::size_t n) {
+    return batch_any_surface<false>(k, d, p, nu, n);
+}
+#if GRANVISC_BATCH_DISPATCH
+__attribute__((target("avx2,fma"))) inline bool batch_avx2(const BatchConstants& k, const double* d, const double* p,
+                                                             double* nu, std::size_t n) {
+    return batch_any_surface<true>(k, d, p, nu, n);
+}
+__attribute__((target("avx512f,avx512dq,avx512vl,fma"))) inline bool batch_avx512(const BatchConstants& k,
+                                                                                   const double* d, const double* p,
+                                                                                   double* nu, std::size_t n) {
+    return batch_any_surface<true>(k, d, p, nu, n);
+}
+#endif
+
+inline BatchIsa best_batch_isa() {
+#if GRANVISC_BATCH_DISPATCH
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+        __builtin_cpu_supports("avx512vl"))
+        return BatchIsa::avx512;
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return BatchIsa::avx2;
+#endif
+    return BatchIsa::baseline;
+}
+
+}  // namespace detail
+
+/// Evaluates a ViscosityModel over arrays of cells. Construct once per field update (it builds
+/// the MN start polynomial and picks the instruction set), then call it on blocks of cells.
+class ViscosityBatch {
+public:
+    explicit ViscosityBatch(const ViscosityModel& model) : ViscosityBatch(model, detail::best_batch_isa()) {}
+
+    /// The same with a chosen instruction set (benchmarks, tests); an unsupported one is lowered.
+    ViscosityBatch(const ViscosityModel& model, BatchIsa isa) : model_(model) {
+        const BatchIsa best = detail::best_batch_isa();
+        isa_ = static_cast<int>(isa) <= static_cast<int>(best) ? isa : best;
+        const ViscosityParams& prm = model.params();
+        detail::BatchConstants& k = k_;
+        k.surface = prm.surface;
+        k.nu_min = prm.nu_min;
+        k.nu_max = prm.nu_max;
+        k.p_min = prm.p_min;
+        k.floor = prm.strain_rate_floor;
+        const double mu = model.constant_mu();
+        switch (prm.surface) {
+            case Surface::drucker_prager:
+                k.mu = mu;
+                k.c_eta = mu / (2.0 * prm.rho);
+                k.n2_lo = 1e-290;  // no cubic invariant: the scalar kernel's own range
+                k.n2_hi = 1e290;
+                break;
+            case Surface::von_mises:
+                k.c_eta = prm.tau_y / (2.0 * prm.rho);
+                k.n2_lo = 1e-290;
+                k.n2_hi = 1e290;
+                break;
+            case Surface::mohr_coulomb:
+            case Surface::matsuoka_nakai:
+                k.mu = std::fmin(mu, mu_limit);
+                k.c_eta = 1.0 / (2.0 * prm.rho);
+                break;
+        }
+        vector_ = model.constant_friction() && k.mu >= 0.0;
+        if (prm.surface == Surface::von_mises) vector_ = true;
+        if (prm.surface == Surface::matsuoka_nakai && vector_) vector_ = build_mn_start();
+    }
+
+    /// nu[i] = model.kinematic_viscosity(d[i], p[i]) for i < n [m^2/s]; d[i] in 1/s, p[i] in Pa.
+    void operator()(const Sym3* d, const double* p, double* nu, std::size_t n) const {
+        const double* dd = &d[0].xx;
+        static_assert(sizeof(Sym3) == 6 * sizeof(double), "Sym3 is 6 contiguous doubles");
+        if (!vector_) {
+            for (std::size_t i = 0; i < n; ++i) nu[i] = model_.kinematic_viscosity(d[i], p[i]);
+            return;
+        }
+        const std::size_t block = detail::batch_block;
+        for (std::size_t i0 = 0; i0 < n; i0 += block) {
+            const std::size_t m = n - i0 < block ? n - i0 : block;
+            if (run(dd + 6 * i0, p + i0, nu + i0, m)) {
+                for (std::size_t i = i0; i < i0 + m; ++i)
+                    if (detail::needs_scalar(k_, dd + 6 * i)) nu[i] = model_.kinematic_viscosity(d[i], p[i]);
+            }
+        }
+    }
+
+    /// The instruction set the loop runs on.
+    BatchIsa isa() const { return isa_; }
+    /// Whether the cells go through the vectorised loop (false: mu(I) laws, or MN with mu -> 1).
+    bool vectorised() const { return vector_; }
+    /// MN: the Halley steps after the start (0 for the other surfaces).
+    int mn_steps() const { return k_.mn_steps; }
+
+private:
+    bool run(const double* d, const double* p, double* nu, std::size_t n) const {
+#if GRANVISC_BATCH_DISPATCH
+        if (isa_ == BatchIsa::avx512) return detail::batch_avx512(k_, d, p, nu, n);
+        if (isa_ == BatchIsa::avx2) return detail::batch_avx2(k_, d, p, nu, n);
+#endif
+        return detail::batch_baseline(k_, d, p, nu, n);
+    }
+
+    /// The MN start: the degree-5 polynomial in t = j / j_max through z(j) at the 6 Chebyshev
+    /// nodes, and the fewest Halley steps (1-4) that reach 1e-14 of the scalar root at 257 values
+    /// of t in [-1, 1]. Returns false when 4 steps are not enough.
+    bool build_mn_start() {
+        detail::BatchConstants& k = k_;
+        k.mn = model_.mn_cubic();
+        const int n = 6;
+        double tn[n], zn[n];
+        for (int i = 0; i < n; ++i) {
+            tn[i] = std::cos(pi * (i + 0.5) / n);
+            zn[i] = 1.0 / matsuoka_nakai_radius(k.mn, tn[i] * j_max);
+        }
+        // Newton's divided differences, then expanded to monomials in t.
+        double dd[n];
+        for (int i = 0; i < n; ++i) dd[i] = zn[i];
+        for (int l = 1; l < n; ++l)
+            for (int i = n - 1; i >= l; --i) dd[i] = (dd[i] - dd[i - 1]) / (tn[i] - tn[i - l]);
+        double c[n] = {0, 0, 0, 0, 0, 0};
+        c[0] = dd[n - 1];
+        for (int i = n - 2; i >= 0; --i) {  // c(t) <- c(t) (t - tn[i]) + dd[i]
+            for (int l = n - 1; l >= 1; --l) c[l] = c[l - 1] - tn[i] * c[l];
+            c[0] = -tn[i] * c[0] + dd[i];
+        }
+        for (int i = 0; i < n; ++i) k.mn_start[i] = c[i];
+        for (int steps = 1; steps <= 4; ++steps) {
+            double worst = 0;
+            for (int i = 0; i <= 256; ++i) {
+                const double t = -1.0 + i / 128.0, j = t * j_max;
+                const double z0 = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+                const double z = detail::mn_halley(k.mn, k.mn.k * j, z0, steps);
+                const double ref = 1.0 / matsuoka_nakai_radius(k.mn, j);
+                const double e = std::fabs(z - ref) / ref;
+                worst = e > worst ? e : worst;
+                if (!(worst <= 1e-14)) break;
+            }
+            if (worst <= 1e-14) {
+                k.mn_steps = steps;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    ViscosityModel model_;
+    detail::BatchConstants k_;
+    BatchIsa isa_ = BatchIsa::baseline;
+    bool vector_ = false;
+};
+
+}  // namespace rheology
+}  // namespace granvisc
+
+#endif
