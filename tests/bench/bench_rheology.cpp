@@ -1,6 +1,8 @@
 // Benchmark (not a test): viscosity evaluations per second for each yield surface over 10^6
 // random strain-rate tensors on one core, against a memory-bound loop that reads the same 6
-// doubles (plus p) and writes 1 per cell. Best of several repetitions; prints JSON with --json.
+// doubles (plus p) and writes 1 per cell (and its vectorised twin), through both entry points:
+// ViscosityModel::kinematic_viscosity per cell, and ViscosityBatch (batch.hpp) on each
+// instruction set the CPU has. Best of several repetitions; prints JSON with --json.
 //
 //   build/tests/bench/bench_rheology [--cells N] [--reps R] [--json]
 #include <algorithm>
@@ -76,6 +78,20 @@ int main(int argc, char** argv) {
         }
         sink += c.nu[n / 2];
     });
+    // The same traffic without the scalar chain of additions: 8 cells (48 doubles) at a time
+    // into 8 independent sums, which the compiler vectorises - the floor of any kernel.
+    const double t_stream = best_seconds(reps, [&] {
+        const double* d = c.d.data();
+        std::size_t i = 0;
+        for (; i + 8 <= n; i += 8) {
+            double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+            for (int m = 0; m < 6; ++m)
+                for (int l = 0; l < 8; ++l) acc[l] += d[6 * i + 8 * m + l];
+            for (int l = 0; l < 8; ++l) c.nu[i + l] = acc[l] + c.p[i + l];
+        }
+        for (; i < n; ++i) c.nu[i] = d[6 * i] + c.p[i];
+        sink += c.nu[n / 2];
+    });
 
     // Rows: a name, the seconds, and the DP row of the same entry point it is compared with.
     struct Row {
@@ -83,7 +99,8 @@ int main(int argc, char** argv) {
         double seconds;
         std::size_t dp;
     };
-    std::vector<Row> rows = {{"memory-bound loop (read 6+1, write 1)", t_mem, 1}};
+    std::vector<Row> rows = {{"memory-bound loop (read 6+1, write 1)", t_mem, 2},
+                             {"memory-bound loop, vectorised", t_stream, 2}};
     // The kernels: each surface with sin(phi), and DP with mu(I) (the inertial number per cell).
     std::vector<std::pair<std::string, ViscosityParams>> kernels;
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {

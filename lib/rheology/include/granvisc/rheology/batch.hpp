@@ -105,7 +105,7 @@ inline bool needs_scalar(const BatchConstants& k, const double* d) {
 }
 
 /// Cells per call of the vector loops (their buffers live on the stack, in L1).
-constexpr std::size_t batch_block = 256;
+constexpr std::size_t batch_block = 128;
 
 /// The per-block buffers between the stages.
 struct BatchBuffers {
@@ -175,12 +175,13 @@ GRANVISC_BATCH_INLINE double batch_cos3_discriminant(double a, double b, double 
 /// |sin(3 theta)| from which MC takes cos(3 theta) from the discriminant (as lode.hpp does).
 constexpr double batch_discriminant_from = 0.99;
 
-/// Cells per group of the discriminant loop: a group is recomputed when any of its cells needs it.
-constexpr std::size_t batch_group = 16;
+/// Cells per group of the discriminant loop: a group is recomputed when any of its cells needs it
+/// (8: measured faster than 16; and blocks of 128 cells faster than 32, 256 or 1024).
+constexpr std::size_t batch_group = 8;
 
 /// Stage 2, MC and MN: j = I3(S^) of the unit-norm deviator S^ = S / ||S|| (eq. 12); for MC
 /// also cos(3 theta): sqrt(1 - sin^2) (a few ulp) where |sin(3 theta)| < 0.99, and from the
-/// discriminant for the others, computed group by group (16 cells) for the groups that hold
+/// discriminant for the others, computed group by group (8 cells) for the groups that hold
 /// such a cell, so that the cells near +-30 deg pay for it, in vector loops.
 template <Surface S>
 GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
