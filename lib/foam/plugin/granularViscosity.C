@@ -1,7 +1,8 @@
 /*---------------------------------------------------------------------------*\
   granvisc OpenFOAM plug-in: the shared base of the granular viscosity models.
   See granularViscosity.H for the equations, the coefficients and the handling
-  of the pressure.  All rheology is granvisc::rheology::kinematic_viscosity.
+  of the pressure.  All rheology is granvisc::rheology::kinematic_viscosity
+  (for the cells through its vector loop, ViscosityBatch).
 \*---------------------------------------------------------------------------*/
 
 #include "granularViscosity.H"
@@ -9,6 +10,7 @@
 #include "fvcGrad.H"
 
 #include <stdexcept>
+#include <vector>
 
 namespace
 {
@@ -231,14 +233,19 @@ void Foam::viscosityModels::granularViscosity::correct()
     // One model per update: sin(phi) and the MN cubic once, not per cell
     const granvisc::rheology::ViscosityModel model(prm_);
 
-    // Cells
+    // Cells: the kernel's vector loop (batch.hpp: the same values as
+    // model.kinematic_viscosity, several cells per instruction) on the cells'
+    // strain rates in granvisc's component order
     scalarField& nuI = nu_.primitiveFieldRef();
     const symmTensorField& DI = D.primitiveField();
     const scalarField& pI = p.primitiveField();
-    forAll(nuI, celli)
+    std::vector<granvisc::rheology::Sym3> Dcells(DI.size());
+    forAll(DI, celli)
     {
-        nuI[celli] = model.kinematic_viscosity(toSym3(DI[celli]), pI[celli]);
+        Dcells[celli] = toSym3(DI[celli]);
     }
+    const granvisc::rheology::ViscosityBatch batch(model);
+    batch(Dcells.data(), pI.cdata(), nuI.data(), Dcells.size());
 
     // Boundary faces of non-constraint patches, from the boundary values of
     // D and p; constraint (wedge, empty, symmetry) and coupled (processor)

@@ -67,6 +67,7 @@ SourceFiles
 
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/viscosity.hpp"
+#include "granvisc/rheology/batch.hpp"
 
 namespace Foam
 {
