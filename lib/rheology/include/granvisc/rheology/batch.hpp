@@ -236,16 +236,7 @@ GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, const BatchBuff
             v = b.scale[i] * Dz / Nz;
         } else {  // Mohr-Coulomb
             const double s3 = b.j[i] * (1.0 / j_max), c3 = b.c3[i];
-            const double u = 1.0 - c3;  // lode_cos_sin's start ...
-            const double ct = 0.99999999899218406 +
-                              u * (-0.11111094828991275 +
-                              u * (-0.016465187227794865 +
-                              u * (-0.0042248336837972045 +
-                              u * (-0.0015657934365856214 +
-                              u * (9.2657409621790769e-05 +
-                              u * (-0.0010556107010254549 +
-                              u * (0.00065797673821528545 +
-                              u * -0.00030285420134007826)))))));
+            const double ct = lode_cos_start(1.0 - c3);  // lode_cos_sin's start ...
             // ... and one Newton step, c = N / F with F = 12 c0^2 - 3 in [6, 9], N = c0 F - f(c0);
             // then sin(theta) = s3 / (4 c^2 - 1) and y = sqrt3 mu / (sqrt3 c + mu sin(theta))
             // (eq. 28) multiplied out, so that the step and y share one division (no

@@ -113,17 +113,22 @@ inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle
 /// degree-8 polynomial in u = 1 - cos(3 theta) interpolating cos(acos(1 - u)/3) at Chebyshev
 /// nodes of [0, 1] (max error 1.8e-9), so one Newton step reaches round-off (the loop checks).
 /// Then sin(3 theta) = sin(theta) (4 c^2 - 1) with 4 c^2 - 1 >= 2 gives sin(theta).
+/// The start of that Newton iteration: cos(acos(1 - u)/3), u = 1 - cos(3 theta) in [0, 1], to 1.8e-9.
+inline double lode_cos_start(double u) {
+    return 0.99999999899218406 +
+           u * (-0.11111094828991275 +
+           u * (-0.016465187227794865 +
+           u * (-0.0042248336837972045 +
+           u * (-0.0015657934365856214 +
+           u * (9.2657409621790769e-05 +
+           u * (-0.0010556107010254549 +
+           u * (0.00065797673821528545 +
+           u * -0.00030285420134007826)))))));
+}
+
 inline void lode_cos_sin(const DeviatoricInvariants& inv, double& c, double& s) {
-    const double c3 = inv.cos3, u = 1.0 - c3;
-    c = 0.99999999899218406 +
-        u * (-0.11111094828991275 +
-        u * (-0.016465187227794865 +
-        u * (-0.0042248336837972045 +
-        u * (-0.0015657934365856214 +
-        u * (9.2657409621790769e-05 +
-        u * (-0.0010556107010254549 +
-        u * (0.00065797673821528545 +
-        u * -0.00030285420134007826)))))));
+    const double c3 = inv.cos3;
+    c = lode_cos_start(1.0 - c3);
     for (int it = 0; it < 8; ++it) {  // quadratic convergence: a step below 1e-8 leaves ~1e-16
         const double c2 = c * c;
         const double dc = ((4.0 * c2 - 3.0) * c - c3) / (12.0 * c2 - 3.0);
