@@ -38,6 +38,8 @@ struct ShallowOptions {
     std::vector<double> eps = {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5};
     std::vector<std::string> models = {"dp", "mc", "mn"};  // "auto": the simplest accurate enough
     std::string width_shape = "exponential";
+    std::string formulation = "transient";
+    std::string linear_solver = "spgmr";
     std::string mn_calibration = "isochoric";
     double slope_deg = 25.0;
     s1::LayerParams layer;
@@ -61,6 +63,7 @@ json stats_json(const s1::IdaStats& st) {
     return {{"steps", st.steps},
             {"residual_evals", st.residual_evals},
             {"jacobian_evals", st.jacobian_evals},
+            {"linear_iters", st.linear_iters},
             {"nonlinear_iters", st.nonlinear_iters},
             {"nonlinear_conv_fails", st.nonlinear_conv_fails},
             {"error_test_fails", st.error_test_fails},
@@ -265,6 +268,10 @@ void run_quasi2d(ShallowOptions& o) {
                         {"mean_velocity_out", out.mean_velocity},
                         {"basal_shear_stress_out", out.basal_shear_stress},
                         {"froude_inlet", m.froude_inlet},
+                        {"froude_outlet", m.froude_outlet},
+                        {"steady", m.steady},
+                        {"t_steady", m.t_steady},
+                        {"steady_rate", m.steady_rate},
                         {"capped_faces", m.capped_faces},
                         {"shallow", r.eps <= o.spread.shallow_eps_max},
                         {"warnings", m.warnings},
@@ -283,7 +290,10 @@ void run_quasi2d(ShallowOptions& o) {
                     {"fit_eps_max", o.sweep.fit_eps_max},
                     {"wall_s", res.wall_s},
                     {"threads", o.sweep.threads},
-                    {"options", {{"nz", o.march.nz}, {"rtol", o.march.ida.rtol}, {"atol", o.march.ida.atol},
+                    {"options", {{"formulation", s1::to_string(o.march.formulation)}, {"nz", o.march.nz},
+                                 {"nx", o.march.nx}, {"transient_steady_tol", o.march.steady_tol},
+                                 {"linear_solver", s1::to_string(o.march.linear_solver)},
+                                 {"rtol", o.march.ida.rtol}, {"atol", o.march.ida.atol},
                                  {"max_steps", o.march.ida.max_steps}, {"stations", o.march.stations},
                                  {"flow_floor", o.march.flow_floor}, {"lode_bin_deg", o.march.lode_bin_deg}}},
                     {"params", params_json(o)},
@@ -327,6 +337,8 @@ void run_quasi2d(ShallowOptions& o) {
 void run_shallow(ShallowOptions& o) {
     o.layer.slope = o.slope_deg * deg;
     o.spread.width_shape = s1::width_shape_from_string(o.width_shape);
+    o.march.formulation = s1::formulation_from_string(o.formulation);
+    o.march.linear_solver = s1::transient_solver_from_string(o.linear_solver);
     if (o.mn_calibration == "isochoric") o.layer.viscosity.mn_calibration = rh::MnCalibration::isochoric;
     else if (o.mn_calibration == "meridian") o.layer.viscosity.mn_calibration = rh::MnCalibration::meridian;
     else throw UsageError("--mn-calibration '" + o.mn_calibration + "': expected isochoric or meridian");
@@ -380,7 +392,15 @@ void setup_shallow(CLI::App& app) {
     b.bind(number_key("numerics.rtol", {}, "", "IDA relative tolerance", "--rtol", 0, 1, true, true), &o->march.ida.rtol);
     b.bind(number_key("numerics.atol", {}, "", "IDA absolute tolerance (scaled unknowns)", "--atol", 0, 1, true, true), &o->march.ida.atol);
     b.bind(integer_key("numerics.max_steps", {}, "IDA step limit", "--max-steps", 1, 1e9), &o->march.ida.max_steps);
-    b.bind(integer_key("numerics.stations", {}, "quasi2d: output stations along x", "--stations", 2, 1e6), &o->march.stations);
+    b.bind(string_key("numerics.formulation", {}, "quasi2d: transient (time-dependent on N_x stations, full tensor, hydrostatic gradient) "
+                      "or march (fast reduced model: viscosity without D_xx, no hydrostatic gradient)", "--formulation",
+                      {"transient", "march"}), &o->formulation);
+    b.bind(integer_key("numerics.nx", {}, "quasi2d transient: stations N_x downstream of the inlet", "--nx", 2, 4096), &o->march.nx);
+    b.bind(number_key("numerics.transient_steady_tol", {}, "", "quasi2d transient: steady when max|dU/dt|, |dh/dt| (scaled by U0, H per L/U0) < this",
+                      "--transient-steady-tol", 0, 1, true, true), &o->march.steady_tol);
+    b.bind(string_key("numerics.linear_solver", {}, "quasi2d transient: spgmr (Krylov, exact block lower-triangular preconditioner) or band (direct)",
+                      "--linear-solver", {"spgmr", "band"}), &o->linear_solver);
+    b.bind(integer_key("numerics.stations", {}, "quasi2d march: output stations along x", "--stations", 2, 1e6), &o->march.stations);
     b.bind(number_key("numerics.flow_floor", {}, "", "quasi2d: flowing region ||D|| >= this x max ||D|| at the station",
                       "--flow-floor", 0, 1, false, true), &o->march.flow_floor);
     b.bind(number_key("numerics.lode_bin_deg", {}, "deg", "quasi2d: Lode-angle bin of the dissipation histogram",

@@ -6,6 +6,8 @@ add_library(granvisc_solver1d STATIC
   src/layer.cpp
   src/layer1d.cpp
   src/march.cpp
+  src/quasi2d_stats.cpp
+  src/transient.cpp
   src/sweep.cpp
 )
 target_include_directories(granvisc_solver1d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -13,5 +15,6 @@ target_link_libraries(granvisc_solver1d
   PUBLIC granvisc::rheology SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
          SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-  PRIVATE granvisc::warnings Threads::Threads)
+         SUNDIALS::sunlinsolspgmr_shared
+  PRIVATE granvisc::warnings Threads::Threads Eigen3::Eigen)
 add_library(granvisc::solver1d ALIAS granvisc_solver1d)

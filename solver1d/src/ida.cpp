@@ -40,15 +40,21 @@ Vector::Vector(const Context& ctx, long n) : n_(n) {
 }
 Vector::~Vector() { if (v_) N_VDestroy(v_); }
 
-LinearSystem::LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth) {
+LinearSystem::LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth,
+                           long lower_bandwidth) {
     const auto n = static_cast<sunindextype>(y.size());
     if (kind == Kind::band) {
         const auto b = static_cast<sunindextype>(half_bandwidth);
-        a_ = SUNBandMatrix(n, b, b, ctx.get());
+        const auto l = static_cast<sunindextype>(lower_bandwidth < 0 ? half_bandwidth : lower_bandwidth);
+        a_ = SUNBandMatrix(n, b, l, ctx.get());
         if (a_) ls_ = SUNLinSol_Band(y.get(), a_, ctx.get());
-    } else {
+    } else if (kind == Kind::dense) {
         a_ = SUNDenseMatrix(n, n, ctx.get());
         if (a_) ls_ = SUNLinSol_Dense(y.get(), a_, ctx.get());
+    } else {
+        ls_ = SUNLinSol_SPGMR(y.get(), SUN_PREC_LEFT, static_cast<int>(half_bandwidth), ctx.get());
+        if (!ls_) throw std::runtime_error("creating the SUNDIALS SPGMR linear solver failed");
+        return;
     }
     if (!a_ || !ls_) {
         if (a_) SUNMatDestroy(a_);
@@ -94,6 +100,9 @@ IdaStats Ida::stats() const {
     IDAGetNumLinResEvals(mem_, &nre_ls);
     st.residual_evals += nre_ls;
     IDAGetNumJacEvals(mem_, &st.jacobian_evals);
+    long npe = 0;
+    if (IDAGetNumPrecEvals(mem_, &npe) == IDA_SUCCESS) st.jacobian_evals += npe;
+    IDAGetNumLinIters(mem_, &st.linear_iters);
     IDAGetNumNonlinSolvIters(mem_, &st.nonlinear_iters);
     IDAGetNumNonlinSolvConvFails(mem_, &st.nonlinear_conv_fails);
     IDAGetNumErrTestFails(mem_, &st.error_test_fails);

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "granvisc/solver1d/scaling.hpp"
+#include "granvisc/solver1d/quasi2d_stats.hpp"
 
 namespace granvisc::solver1d {
 
@@ -19,6 +19,22 @@ WidthShape width_shape_from_string(const std::string& s) {
     if (s == "exponential" || s == "exp") return WidthShape::exponential;
     if (s == "linear") return WidthShape::linear;
     throw std::invalid_argument("width_shape = '" + s + "': expected one of exponential, linear");
+}
+
+const char* to_string(Formulation f) { return f == Formulation::transient ? "transient" : "march"; }
+
+Formulation formulation_from_string(const std::string& s) {
+    if (s == "transient") return Formulation::transient;
+    if (s == "march") return Formulation::march;
+    throw std::invalid_argument("formulation = '" + s + "': expected one of transient, march");
+}
+
+const char* to_string(TransientSolver s) { return s == TransientSolver::spgmr ? "spgmr" : "band"; }
+
+TransientSolver transient_solver_from_string(const std::string& s) {
+    if (s == "spgmr") return TransientSolver::spgmr;
+    if (s == "band") return TransientSolver::band;
+    throw std::invalid_argument("linear_solver = '" + s + "': expected one of spgmr, band");
 }
 
 namespace {
@@ -40,6 +56,9 @@ void validate(const SpreadingParams& s) {
 void validate(const MarchOptions& o) {
     if (!(o.nz >= 4 && o.nz <= 4096)) bad("nz", o.nz, "an integer in [4, 4096]");
     if (!(o.stations >= 2 && o.stations <= 100000)) bad("stations", o.stations, "an integer in [2, 100000]");
+    if (!(o.nx >= 2 && o.nx <= 4096)) bad("nx", o.nx, "an integer in [2, 4096]");
+    if (!(o.steady_tol > 0 && o.steady_tol < 1)) bad("steady_tol", o.steady_tol, "a scaled rate in (0, 1)");
+    if (!(o.t_max > 0 && std::isfinite(o.t_max))) bad("t_max", o.t_max, "> 0 (units of L/U0)");
     validate(o.ida);
     if (!(o.flow_floor >= 0 && o.flow_floor < 1)) bad("flow_floor", o.flow_floor, "a fraction of max ||D|| in [0, 1)");
     if (!(o.lode_bin_deg > 0 && o.lode_bin_deg <= 30)) bad("lode_bin_deg", o.lode_bin_deg, "a bin width in (0, 30] deg");
@@ -265,6 +284,7 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
 
     MarchResult res;
     res.froude_inlet = pb.U0 / std::sqrt(prm.gravity * std::cos(prm.slope) * prm.depth);
+    res.formulation = Formulation::march;
     if (spread.eps > spread.shallow_eps_max) {
         std::ostringstream s;
         s << "eps = " << spread.eps << " > " << spread.shallow_eps_max
@@ -272,27 +292,9 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
              "is violated; the quasi-2D result is indicative only";
         res.warnings.push_back(s.str());
     }
-    const double bin = opt.lode_bin_deg * rheology::pi / 180.0;
-    const int nbins = static_cast<int>(std::ceil(2.0 * (rheology::pi / 6.0) / bin - 1e-9));
-    for (int b = 0; b <= nbins; ++b)
-        res.lode_bin_edges.push_back(std::fmin(-rheology::pi / 6.0 + b * bin, rheology::pi / 6.0));
-    res.power.assign(nbins, 0.0);
-    double power_low = 0, power_total = 0;
+    Quasi2dStatistics statistics(prm, spread, opt, pb.L, res);
     const double dx = pb.x_end / opt.stations * pb.L;  // station spacing [m]
-
-    // A flowing-region point with Lode angle theta and eq. 45 estimate t45 at z/h = eta.
-    auto consider = [&](Station& st, double theta, double t45, double eta) {
-        st.lode_max = std::fmax(st.lode_max, std::fabs(theta));
-        if (st.x == 0.0) return;  // the inlet: an imposed profile (see march.hpp)
-        res.lode_eq45_max = std::fmax(res.lode_eq45_max, std::fabs(t45));
-        if (std::fabs(theta) > res.lode_max) {
-            res.lode_max = std::fabs(theta);
-            res.lode_at_max = theta;
-            res.lode_max_x = st.x;
-            res.lode_max_eta = eta;
-            res.lode_eq45_at_max = t45;
-        }
-    };
+    std::vector<FaceSample> faces(n + 1);
     auto sample = [&](double xs, int index) {
         evaluate(pb, xs, y.data(), yp.data(), ws, false);
         double w = 1, beta = 0;
@@ -304,46 +306,10 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
         st.mean_velocity = pb.q * pb.U0 / (w * y[n + 2]);
         st.surface_velocity = y[n + 1] * pb.U0;
         st.basal_shear_stress = prm.viscosity.rho * ws.face[0].nu * ws.face[0].dudz;
-        double dmax = 0;
-        std::vector<rheology::DeviatoricInvariants> inv(n + 1);
-        for (int f = 0; f <= n; ++f) {
-            inv[f] = rheology::deviatoric_invariants(ws.face[f].d);
-            dmax = std::fmax(dmax, inv[f].norm);
-        }
+        for (int f = 0; f <= n; ++f) faces[f] = FaceSample{ws.face[f].d, ws.face[f].p, ws.face[f].nu};
         // the inlet's du/dx is IDACalcIC's response to the imposed profile, not the march's:
         // it is left out of the statistics; stations 1..N carry dx each (right-endpoint rule)
-        const double xw = index == 0 ? 0.0 : dx;
-        for (int f = 0; f <= n; ++f) {
-            const FaceState& fs = ws.face[f];
-            const auto yv = rheology::yield_viscosity(prm.viscosity, fs.d, fs.p);
-            const double eor = yv.eta / prm.viscosity.rho;
-            if (!(eor >= prm.viscosity.nu_min && eor <= prm.viscosity.nu_max)) ++res.capped_faces;
-            const double r = inv[f].norm;
-            const double theta = inv[f].theta;
-            const double vol = w * st.depth * ((f == 0 || f == n) ? 0.5 : 1.0) * pb.deta * xw;  // b(0) = 1 m
-            const double pw = 4.0 * prm.viscosity.rho * fs.nu * r * r * vol;
-            int b = static_cast<int>(std::floor((theta + rheology::pi / 6.0) / bin));
-            b = std::clamp(b, 0, nbins - 1);
-            res.power[b] += pw;
-            power_total += pw;
-            if (std::fabs(theta) < 5.0 * rheology::pi / 180.0) power_low += pw;
-            if (!(r >= opt.flow_floor * dmax) || !(r > 0)) continue;  // not in the flowing region
-            consider(st, theta, lode_eq45(fs.d, spread.eps, pb.L, prm.gravity), f * pb.deta);
-        }
-        // The edge of the flowing region, ||D|| = flow_floor * max ||D||, lies between faces;
-        // theta there (linear interpolation in eta) makes max|theta| independent of where the
-        // faces happen to fall (it is largest at the edge, next to the free surface).
-        const double floor_d = opt.flow_floor * dmax;
-        for (int f = 1; f < n; ++f) {  // not into the surface face (du/dz = 0 there by the BC row)
-            const double r0 = inv[f - 1].norm, r1 = inv[f].norm;
-            if (!((r0 >= floor_d) != (r1 >= floor_d)) || !(floor_d > 0)) continue;
-            const double t = (r0 - floor_d) / (r0 - r1);
-            const double th = inv[f - 1].theta + t * (inv[f].theta - inv[f - 1].theta);
-            const double e0 = lode_eq45(ws.face[f - 1].d, spread.eps, pb.L, prm.gravity);
-            const double e1 = lode_eq45(ws.face[f].d, spread.eps, pb.L, prm.gravity);
-            consider(st, th, e0 + t * (e1 - e0), (f - 1 + t) * pb.deta);
-        }
-        res.stations.push_back(st);
+        statistics.add(st, faces, index == 0 ? 0.0 : dx);
     };
 
     sample(0.0, 0);
@@ -354,7 +320,11 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
         ida.check(flag, "IDASolve", xs * pb.L);  // xs: where IDA stopped
         sample(xs, s);
     }
-    res.power_fraction_5deg = power_total > 0 ? power_low / power_total : 0.0;
+    statistics.finish();
+    {
+        const Station& last = res.stations.back();
+        res.froude_outlet = last.mean_velocity / std::sqrt(prm.gravity * std::cos(prm.slope) * last.depth);
+    }
     res.stats = ida.stats();
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return res;

@@ -66,6 +66,11 @@ double extreme_rel_diff(const std::vector<Station>& a, const std::vector<Station
 
 }  // namespace
 
+MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
+    return opt.formulation == Formulation::transient ? solve_transient(prm, spread, opt)
+                                                     : solve_march(prm, spread, opt);
+}
+
 SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
                       const MarchOptions& opt, const SweepParams& sweep) {
     validate(prm);
@@ -100,7 +105,7 @@ SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
             SpreadingParams sp = spread;
             sp.eps = r.eps;
             try {
-                r.result = solve_march(p, sp, opt);
+                r.result = solve_quasi2d(p, sp, opt);
             } catch (const std::exception& e) {
                 r.error = e.what();
             }

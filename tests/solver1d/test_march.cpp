@@ -1,4 +1,5 @@
-// tests/solver1d: the quasi-2D march and the epsilon sweep.
+// tests/solver1d: the quasi-2D march (the reduced formulation, march.hpp) and the epsilon sweep
+// run with it (the transient formulation has its own tests, test_transient.cpp).
 // Checks: a plane layer (no spreading) keeps its discrete equilibrium, theta = 0 exactly and
 // DP = MC = MN; with spreading max|theta| ~ eps^1 (paper eq. 45) and the eq. 45 estimate
 // approaches theta as eps -> 0; the steady stress balance at the bed; eps = 1e-4 and 1 finish
@@ -76,6 +77,7 @@ TEST_CASE("quasi-2D: max|theta| ~ eps^1 for small eps, and the eq. 45 estimate a
     LayerParams prm;
     SpreadingParams sp;
     MarchOptions opt;
+    opt.formulation = Formulation::march;
     opt.stations = 20;
     SweepParams sw;
     sw.eps = {0.001, 0.002, 0.005, 0.01};
@@ -145,6 +147,7 @@ TEST_CASE("quasi-2D: the sweep does not depend on the thread count", "[solver1d]
     LayerParams prm;
     SpreadingParams sp;
     MarchOptions opt;
+    opt.formulation = Formulation::march;
     opt.stations = 10;
     SweepParams sw;
     sw.eps = {0.01, 0.05};

@@ -94,10 +94,14 @@ TEST_CASE("shallow CLI: bad input exits 2 with one line and nothing on stdout", 
     }
 }
 
-TEST_CASE("shallow CLI: an IDA failure exits 1 naming the flag and the station", "[solver1d][cli]") {
-    auto r = run_cli("shallow --eps 0.01 --models dp --max-steps 3 --json");
+TEST_CASE("shallow CLI: an IDA failure exits 1 naming the flag and the time or station", "[solver1d][cli]") {
+    auto r = run_cli("shallow --eps 0.01 --models dp --max-steps 3 --json");  // transient: the time reached
     CHECK(r.code == 1);
     CHECK(r.out.empty());
+    CHECK(r.err.find("IDA_TOO_MUCH_WORK") != std::string::npos);
+    CHECK(r.err.find("t [s] = ") != std::string::npos);
+    r = run_cli("shallow --eps 0.01 --models dp --formulation march --max-steps 3 --json");  // the march: the station
+    CHECK(r.code == 1);
     CHECK(r.err.find("IDA_TOO_MUCH_WORK") != std::string::npos);
     CHECK(r.err.find("x [m] = ") != std::string::npos);
     r = run_cli("shallow --mode 1d --max-steps 3");

@@ -20,6 +20,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -51,7 +52,8 @@ void validate(const IdaOptions& o);
 struct IdaStats {
     long steps = 0;             ///< IDAGetNumSteps
     long residual_evals = 0;    ///< IDAGetNumResEvals (+ those of the difference-quotient Jacobian)
-    long jacobian_evals = 0;    ///< IDAGetNumJacEvals
+    long jacobian_evals = 0;    ///< IDAGetNumJacEvals (direct solvers; with SPGMR the preconditioner setups, IDAGetNumPrecEvals)
+    long linear_iters = 0;      ///< IDAGetNumLinIters (Krylov iterations; 0 for direct solvers)
     long nonlinear_iters = 0;   ///< IDAGetNumNonlinSolvIters
     long nonlinear_conv_fails = 0;  ///< IDAGetNumNonlinSolvConvFails
     long error_test_fails = 0;  ///< IDAGetNumErrTestFails
@@ -87,11 +89,14 @@ private:
     long n_ = 0;
 };
 
-/// A band (mu = ml = half_bandwidth) or dense matrix with its direct linear solver.
+/// A band (upper bandwidth mu = half_bandwidth, lower ml = lower_bandwidth, or mu when that is
+/// negative) or dense matrix with its direct linear solver, or matrix-free SPGMR with left
+/// preconditioning (Krylov dimension half_bandwidth; matrix() is null).
 class LinearSystem {
 public:
-    enum class Kind { band, dense };
-    LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth = 0);
+    enum class Kind { band, dense, spgmr };
+    LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth = 0,
+                 long lower_bandwidth = -1);
     ~LinearSystem();
     LinearSystem(const LinearSystem&) = delete;
     LinearSystem& operator=(const LinearSystem&) = delete;

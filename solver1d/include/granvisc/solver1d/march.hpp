@@ -73,9 +73,30 @@ struct SpreadingParams {
 };
 void validate(const SpreadingParams& s);
 
+/// The quasi-2D formulation: the time-dependent one on N_x stations (transient.hpp, the default:
+/// full tensor in the viscosity, hydrostatic gradient) or this file's steady downslope march (a
+/// fast reduced model: viscosity without D_xx, no hydrostatic gradient).
+enum class Formulation { transient, march };
+const char* to_string(Formulation f);
+/// "transient" or "march"; throws std::invalid_argument listing the valid names.
+Formulation formulation_from_string(const std::string& s);
+
+/// The transient formulation's linear solver: SPGMR with the block lower-triangular
+/// preconditioner (exact up to difference quotients, transient.hpp) or IDA's banded direct solver.
+enum class TransientSolver { spgmr, band };
+const char* to_string(TransientSolver s);
+/// "spgmr" or "band"; throws std::invalid_argument listing the valid names.
+TransientSolver transient_solver_from_string(const std::string& s);
+
+/// Options of a quasi-2D run (both formulations; the fields marked transient/march apply to one).
 struct MarchOptions {
+    Formulation formulation = Formulation::transient;  ///< transient (default) or march
     int nz = 64;              ///< N_z, cells across the depth; in [4, 4096]
-    int stations = 100;       ///< output stations along x (uniform in (0, x_end]); in [2, 100000]
+    int stations = 100;       ///< march: output stations along x (uniform in (0, x_end]); in [2, 100000]
+    int nx = 16;              ///< transient: N_x grid stations downstream of the inlet (uniform in (0, x_end]); in [2, 4096] (16: measured, see the README)
+    double steady_tol = 1e-6; ///< transient: steady when max |dU/dt|, |dh/dt| < steady_tol (scaled: U0, H per L/U0); in (0, 1)
+    double t_max = 1e4;       ///< transient: give up after t_max L/U0 without steady state; > 0
+    TransientSolver linear_solver = TransientSolver::spgmr;  ///< transient: spgmr (block preconditioner, default) or band
     IdaOptions ida;           ///< tolerances on the scaled unknowns
     double flow_floor = 0.2;  ///< flowing where ||D|| >= flow_floor * max ||D|| at the station (0.2: all but the top ~4% of the depth); in [0, 1)
     double lode_bin_deg = 1.0;  ///< width of the Lode-angle bins of the dissipation histogram [deg]; in (0, 30]
@@ -105,6 +126,11 @@ struct MarchResult {
     std::vector<double> power;  ///< dissipated power per bin [W] (integral of 4 rho nu ||D||^2 dV, b(0) = 1 m)
     double power_fraction_5deg = 0;  ///< share of the power dissipated at |theta| < 5 deg [-]
     double froude_inlet = 0;    ///< mean velocity / sqrt(g H cos zeta) at the inlet [-]
+    double froude_outlet = 0;   ///< the same at the last station, with its depth [-]
+    Formulation formulation = Formulation::march;  ///< which solver produced it
+    bool steady = true;         ///< transient: the steady criterion held before t_max (march: steady by construction)
+    double t_steady = 0;        ///< transient: time at which it held [s]
+    double steady_rate = 0;     ///< transient: max |dU/dt|, |dh/dt| (scaled) at the end [-]
     int capped_faces = 0;       ///< face samples (all stations) where eta/rho was outside [nu_min, nu_max]
     std::vector<std::string> warnings;  ///< e.g. the shallowness assumption violated
     IdaStats stats;

@@ -1,7 +1,8 @@
 // granvisc solver1d: the epsilon sweep - does the yield surface matter for this flow?
 //
 // For each epsilon and each yield surface (DP, MC, MN, calibrated to agree at theta = 0) the
-// quasi-2D march (march.hpp) is run; the runs are independent and are spread over worker
+// quasi-2D mode is run in the formulation opt.formulation selects (transient.hpp, the default,
+// or the reduced march.hpp); the runs are independent and are spread over worker
 // threads, each with its own SUNDIALS context; results are stored by index, so they do not
 // depend on the thread count. Then:
 //   * relative differences against DP at the same epsilon, at every output station:
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "granvisc/solver1d/march.hpp"
+#include "granvisc/solver1d/transient.hpp"
 
 namespace granvisc::solver1d {
 
@@ -49,6 +51,9 @@ struct SweepResult {
     double eps_threshold = 0;         ///< see above; NaN when no epsilon exceeds tol
     double wall_s = 0;
 };
+
+/// One quasi-2D run in the formulation opt.formulation selects.
+MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
 
 /// Runs the sweep. prm.viscosity.surface is overridden per run. Throws std::invalid_argument
 /// for bad parameters (before any run); a failed run is reported in its `error`, not thrown.

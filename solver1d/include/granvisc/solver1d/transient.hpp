@@ -1,0 +1,94 @@
+// granvisc solver1d: the quasi-2D mode, time-dependent formulation (the default) - the laterally
+// spreading layer of march.hpp on N_x stations x N_z cells, integrated in time by IDA (method of
+// lines) from a local plane equilibrium to its steady state, with the FULL strain-rate tensor
+// in the viscosity and the hydrostatic pressure gradient.
+//
+// Geometry, width b(x), axis kinematics and lithostatic pressure as in march.hpp: x down the
+// slope, z normal to the bed, the channel axis y = 0 of a self-similar spreading v = u y b'/b.
+// Terrain-following coordinate eta = z / h(x, t) in [0, 1]; U(x, eta, t) = u(x, z, t).
+// Strain rate at the axis (face_strain_rates below; every component from the solution):
+//     D_xx = du/dx|_z = U_x - eta (h_x / h) U_eta,        D_yy = u b'/b,
+//     D_zz = dw/dz = -(D_xx + D_yy),                       D_xz = (du/dz)/2 = U_eta / (2 h),
+// D_xy = D_yz = 0 (axis), the w_x part of D_xz (O(eps^2) relative) neglected; the viscosity is
+// the kernel's nu = kinematic_viscosity(prm, D, p) with this full D, ||D|| = sqrt(tr(D^2)/2)
+// (eq. 8), p = rho g cos(zeta) (h - z).
+// Mass (sigma-coordinate continuity, integrated over the depth):
+//     h_t + (1/b) d(b h U)/dx + d omega/d eta = 0,    omega(0) = omega(1) = 0,
+//     =>  h_t + (1/b) d(b q)/dx = 0,  q = h int_0^1 U d eta,
+// omega = h D eta/Dt, so omega(eta) = int_0^eta [(1/b) d(b h Ubar)/dx - (1/b) d(b h U)/dx] deta'.
+// Momentum along x (boundary-layer form; d tau_xx/dx, O(eps^2), neglected), per unit mass:
+//     U_t + U U_x + (omega/h) U_eta = g sin(zeta) - g cos(zeta) h_x + (1/(rho h)) d tau_xz/d eta,
+//     tau_xz = rho nu du/dz.
+// Discretisation: stations x_i = i dx, dx = x_end / N_x, i = 0 the inlet (fixed: the plane
+// layer's discrete equilibrium, depth H, as in march.hpp), i = 1..N_x unknown. Every x
+// derivative is the backward (upwind) difference at fixed eta, second order
+// (3 f_i - 4 f_{i-1} + f_{i-2}) / (2 dx), first order at i = 1 (its truncation error enters
+// the solution at O(dx^2)); the same operator in D_xx, U_x, h_x and d(b q)/dx, and omega is
+// built from the cell fluxes whose sum is the mass row, so omega(1) = 0 exactly. Depth as in
+// the 1D mode: N_z cells, face fluxes, u_b = 0 (no slip) and u_s = u_N (du/dz = 0 at the
+// surface) as algebraic rows, central U_eta in the advection. Per station the unknowns are
+// (u_b, u_1..u_N, u_s, h), scaled by U0 (inlet mean velocity) and H; time by L / U0.
+// Outlet: none imposed. The flow is supercritical (Froude number U / sqrt(g h cos zeta) = 4.0 at
+// the inlet for the defaults and growing downslope as h falls; reported as froude_inlet and
+// froude_outlet): both long-wave characteristics leave through the outlet, and the upwind
+// stencil is the outflow condition (the last station is an ordinary one).
+// Initial state: at each station the local plane equilibrium of depth
+// h_i = H (b(0)/b(x_i))^(2/5) (Bagnold flux ~ h^(5/2): the inlet's flux in the wider channel),
+// the inlet profile scaled by (h_i/H)^(3/2); IDACalcIC (IDA_YA_YDP_INIT) makes it consistent
+// (u_b, u_s algebraic; U, h differential); u >= 0 and h > 0 are IDA constraints.
+// Steady state: output times t_k = 2^k / 4 (units L/U0); the run stops at the first with
+// max |dU/dt|, |dh/dt| < steady_tol (scaled by U0, H per L/U0), i.e. the state changes by less
+// than steady_tol of itself per flow-through time L/U0; it reports the time and the rate.
+// Linear solver: the residual of station i depends on stations i-2..i only (upwind) and,
+// through omega, densely on its own cells: IDA's banded direct solver with upper bandwidth
+// m - 1 and lower 3m - 1 (m = N_z + 3), difference-quotient Jacobian.
+// Limits: shallow (eps <~ 0.2, a warning above shallow_eps_max: the neglected d tau_xx/dx, w_x
+// and normal stresses are not small), supercritical, u >= 0 (no recirculation), steady state
+// reached (reported); the inlet is the plane equilibrium in a channel that already spreads at
+// x = 0, so the flow adjusts over the first stations: the inlet station is left out of the
+// statistics (as in the march).
+#pragma once
+
+#include <vector>
+
+#include "granvisc/solver1d/march.hpp"
+
+namespace granvisc::solver1d {
+
+/// The state of stations i, i-1 (and i-2) that the tensor at station i needs.
+struct StationKinematics {
+    int nz = 0;                 ///< N_z
+    double dx = 0;              ///< station spacing [m]; > 0
+    double spread = 0;          ///< b'/b at station i [1/m]
+    const double* u[3] = {nullptr, nullptr, nullptr};  ///< u at stations i, i-1, i-2: N_z + 2 values (u_b, cells, u_s) times u_scale; u[2] null: first-order difference
+    double h[3] = {0, 0, 0};    ///< depths of stations i, i-1, i-2, times h_scale
+    double u_scale = 1;         ///< [m/s] per unit of u[.]
+    double h_scale = 1;         ///< [m] per unit of h[.]
+};
+
+/// The full strain-rate tensors [1/s] at the N_z + 1 faces (eta_f = f / N_z) of station i, as
+/// written above; du/dx|_z from the backward difference at fixed eta (second order when u[2] is
+/// given). This is the tensor the transient residual hands to the viscosity kernel.
+void face_strain_rates(const StationKinematics& k, rheology::Sym3* out);
+
+/// Runs the transient quasi-2D formulation (opt.nx, opt.steady_tol, opt.t_max; opt.stations
+/// is not used: the output stations are the N_x + 1 grid stations). Throws
+/// std::invalid_argument for bad parameters (before any work) and IdaError when IDA fails
+/// (naming the time t [s] reached).
+MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
+
+/// The final state of a transient run, for checks: u (scaled by U0, station-major, N_z + 2
+/// values per station, inlet first) and h [m] per station, and the scales.
+struct TransientState {
+    int nz = 0;
+    double dx = 0;          ///< [m]
+    double u_scale = 0;     ///< U0 [m/s]
+    std::vector<double> u;  ///< (N_x + 1) (N_z + 2) values
+    std::vector<double> h;  ///< N_x + 1 depths [m]
+    std::vector<double> spread;  ///< b'/b per station [1/m]
+};
+/// As solve_transient, also returning the final state.
+MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                            TransientState* state);
+
+}  // namespace granvisc::solver1d

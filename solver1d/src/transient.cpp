@@ -1,0 +1,442 @@
+// granvisc solver1d: the transient quasi-2D formulation (equations, discretisation and limits in
+// transient.hpp).
+#include "granvisc/solver1d/transient.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "granvisc/solver1d/quasi2d_stats.hpp"
+
+namespace granvisc::solver1d {
+
+namespace {
+
+/// Backward-difference weights at fixed eta: df/dx ~ (c0 f_i + c1 f_{i-1} + c2 f_{i-2}) / dx.
+struct Upwind {
+    double c0 = 1, c1 = -1, c2 = 0;
+    static Upwind order(bool second) { return second ? Upwind{1.5, -2.0, 0.5} : Upwind{}; }
+};
+
+}  // namespace
+
+void face_strain_rates(const StationKinematics& k, rheology::Sym3* out) {
+    const int n = k.nz;
+    const bool second = k.u[2] != nullptr;
+    const Upwind c = Upwind::order(second);
+    const double* a = k.u[0];
+    const double* b = k.u[1];
+    const double* e = second ? k.u[2] : k.u[1];  // weight 0 when first order
+    const double h = k.h[0] * k.h_scale;
+    const double hx = (c.c0 * k.h[0] + c.c1 * k.h[1] + (second ? c.c2 * k.h[2] : 0.0)) * k.h_scale / k.dx;
+    const double us = k.u_scale;
+    for (int f = 0; f <= n; ++f) {
+        auto face_u = [&](const double* v) { return f == 0 ? v[0] : (f == n ? v[n + 1] : 0.5 * (v[f] + v[f + 1])); };
+        const double spacing = (f == 0 || f == n) ? 0.5 / n : 1.0 / n;
+        const double eta = static_cast<double>(f) / n;
+        const double ueta = us * (a[f + 1] - a[f]) / spacing;  // dU/deta [m/s]
+        const double ux = us * (c.c0 * face_u(a) + c.c1 * face_u(b) + c.c2 * face_u(e)) / k.dx;  // dU/dx|_eta
+        rheology::Sym3 d;
+        d.xx = ux - eta * (hx / h) * ueta;  // du/dx at fixed z
+        d.yy = us * face_u(a) * k.spread;
+        d.zz = -(d.xx + d.yy);
+        d.xz = 0.5 * ueta / h;
+        out[f] = d;
+    }
+}
+
+namespace {
+
+/// The const problem (scaled unknowns, see transient.hpp).
+struct Problem {
+    const LayerParams* prm = nullptr;
+    int n = 0, nx = 0, m = 0;   ///< N_z, N_x, unknowns per station (N_z + 3)
+    double deta = 0;            ///< 1 / N_z
+    double H = 0, L = 0, U0 = 0;  ///< inlet depth [m], L = H / eps [m], inlet mean velocity [m/s]
+    double dxs = 0;             ///< station spacing / L
+    double sin_z = 0, g_cos = 0, forcing = 0;  ///< forcing = L / U0^2 [s^2/m]
+    std::vector<double> inlet;  ///< the inlet station (m scaled values)
+    std::vector<double> w, beta;  ///< b(x_i)/b(0) and L b'/b at stations 0..N_x
+    const double* station(const double* y, int i) const { return i == 0 ? inlet.data() : y + (i - 1) * m; }
+};
+
+struct Workspace {
+    std::vector<rheology::Sym3> d;
+    std::vector<double> flux, grad, g, omega;
+};
+
+struct BlockPreconditioner;
+
+struct UserData {
+    const Problem* pb;
+    Workspace* ws;
+    BlockPreconditioner* pre = nullptr;
+};
+
+/// Face tensors, viscosities and fluxes of station i (1..N_x) into ws; returns the model used.
+void station_faces(const Problem& pb, const double* y, int i, Workspace& ws) {
+    const int n = pb.n;
+    const double* yi = pb.station(y, i);
+    const double* y1 = pb.station(y, i - 1);
+    const double* y2 = i >= 2 ? pb.station(y, i - 2) : nullptr;
+    StationKinematics k;
+    k.nz = n;
+    k.dx = pb.dxs * pb.L;
+    k.spread = pb.beta[i] / pb.L;
+    k.u[0] = yi;
+    k.u[1] = y1;
+    k.u[2] = y2;
+    k.h[0] = yi[n + 2];
+    k.h[1] = y1[n + 2];
+    k.h[2] = y2 ? y2[n + 2] : 0.0;
+    k.u_scale = pb.U0;
+    k.h_scale = pb.H;
+    face_strain_rates(k, ws.d.data());
+}
+
+int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
+    const auto& ud = *static_cast<const UserData*>(user);
+    const Problem& pb = *ud.pb;
+    Workspace& ws = *ud.ws;
+    const double* y = N_VGetArrayPointer(yy);
+    const double* dy = N_VGetArrayPointer(yp);
+    double* res = N_VGetArrayPointer(rr);
+    const int n = pb.n;
+    const auto& prm = *pb.prm;
+    const rheology::ViscosityModel model(prm.viscosity);  // constants once per residual
+    const double g = prm.gravity;
+    for (int i = 1; i <= pb.nx; ++i) {
+        const double* yi = pb.station(y, i);
+        const double* y1 = pb.station(y, i - 1);
+        const double* y2 = pb.station(y, i >= 2 ? i - 2 : 0);
+        const Upwind c = Upwind::order(i >= 2);
+        const double h = yi[n + 2], h1 = y1[n + 2], h2 = y2[n + 2];
+        if (!(h > 0.0) || !std::isfinite(h)) return 1;  // recoverable: IDA retries a smaller step
+        const double hx = (c.c0 * h + c.c1 * h1 + c.c2 * h2) / pb.dxs;
+        station_faces(pb, y, i, ws);
+        for (int f = 0; f <= n; ++f) {
+            const double eta = f * pb.deta;
+            const double p = std::fmax(prm.viscosity.rho * pb.g_cos * pb.H * h * (1.0 - eta), 0.0);
+            const double nu = model.kinematic_viscosity(ws.d[f], p);  // the full tensor
+            ws.flux[f] = nu * 2.0 * ws.d[f].xz;  // tau_xz / rho [m^2/s^2]
+            const double s = (f == 0 || f == n) ? 0.5 * pb.deta : pb.deta;
+            ws.grad[f] = (yi[f + 1] - yi[f]) / s;  // dU^/deta
+        }
+        // (1/b) d(b h U)/dx per cell, their depth integral (the mass row) and omega
+        const double wi = pb.w[i], w1 = pb.w[i - 1], w2 = pb.w[i >= 2 ? i - 2 : 0];
+        double gsum = 0;
+        for (int k = 1; k <= n; ++k) {
+            ws.g[k] = (c.c0 * wi * h * yi[k] + c.c1 * w1 * h1 * y1[k] + c.c2 * w2 * h2 * y2[k]) / (wi * pb.dxs);
+            gsum += ws.g[k] * pb.deta;
+        }
+        ws.omega[0] = 0.0;
+        for (int k = 1; k <= n; ++k) ws.omega[k] = ws.omega[k - 1] + (gsum - ws.g[k]) * pb.deta;
+        double* r = res + (i - 1) * pb.m;
+        for (int k = 1; k <= n; ++k) {
+            const double ux = (c.c0 * yi[k] + c.c1 * y1[k] + c.c2 * y2[k]) / pb.dxs;
+            const double gc = 0.5 * (ws.grad[k - 1] + ws.grad[k]);
+            const double oc = 0.5 * (ws.omega[k - 1] + ws.omega[k]);
+            const double accel = g * pb.sin_z - pb.g_cos * (pb.H / pb.L) * hx +
+                                 (ws.flux[k] - ws.flux[k - 1]) / (pb.H * h * pb.deta);
+            r[k] = dy[(i - 1) * pb.m + k] + yi[k] * ux + oc * gc / h - pb.forcing * accel;
+        }
+        r[0] = yi[0];                  // no slip at the bed
+        r[n + 1] = yi[n + 1] - yi[n];  // stress-free surface
+        r[n + 2] = dy[(i - 1) * pb.m + n + 2] + gsum;  // mass: h_t + (1/b) d(b q)/dx = 0
+        for (int j = 0; j < pb.m; ++j)
+            if (!std::isfinite(r[j])) return 1;  // recoverable: IDA retries a smaller step
+    }
+    return 0;
+}
+
+/// The iteration matrix J = dF/dy + c_j dF/dy' of the residual is block lower triangular: the
+/// upwind stencil couples station i to i-1 and i-2 only, and dF/dy' = diag(id). Its blocks
+/// J_ii, J_i,i-1, J_i,i-2 (m x m) come from 3 m grouped difference quotients (columns c of the
+/// stations j = s mod 3 perturbed together: a row of station i sees only one of them), and
+/// J z = r is solved exactly by block forward substitution (LU of each J_ii). As SPGMR's left
+/// preconditioner it makes the Krylov iteration converge in about one step.
+struct BlockPreconditioner {
+    int nx = 0, m = 0;
+    std::vector<Eigen::MatrixXd> diag, sub1, sub2;   ///< J_ii (then LU'd), J_i,i-1, J_i,i-2
+    std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu;
+    std::vector<double> inc;
+    const double* id = nullptr;  ///< IDASetId's vector (1 differential, 0 algebraic)
+    long residual_evals = 0;     ///< residual evaluations of the difference quotients (IDA does not count them)
+
+    BlockPreconditioner(int nx_, int m_) : nx(nx_), m(m_), diag(nx_, Eigen::MatrixXd::Zero(m_, m_)),
+        sub1(nx_, Eigen::MatrixXd::Zero(m_, m_)), sub2(nx_, Eigen::MatrixXd::Zero(m_, m_)), lu(nx_), inc(nx_) {}
+};
+
+int precond_setup(double tt, N_Vector yy, N_Vector yp, N_Vector rr, double cj, void* user) {
+    auto& ud = *static_cast<UserData*>(user);
+    BlockPreconditioner& P = *ud.pre;
+    const int m = P.m, nx = P.nx;
+    double* y = N_VGetArrayPointer(yy);  // perturbed in place and restored exactly
+    const double* r0 = N_VGetArrayPointer(rr);
+    N_Vector rt = N_VClone(rr);
+    if (!rt) return -1;
+    const double* r1 = N_VGetArrayPointer(rt);
+    const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
+    int flag = 0;
+    for (int s = 0; s < 3 && flag == 0; ++s) {
+        for (int c = 0; c < m && flag == 0; ++c) {
+            for (int j = s; j < nx; j += 3) {
+                double& v = y[static_cast<long>(j) * m + c];
+                P.inc[j] = srur * std::fmax(std::fabs(v), 1e-3);
+                v += P.inc[j];
+            }
+            flag = residual(tt, yy, yp, rt, user);
+            ++P.residual_evals;
+            for (int j = s; j < nx; j += 3) {
+                y[static_cast<long>(j) * m + c] -= P.inc[j];
+                if (flag != 0) continue;
+                for (int b = 0; b < 3 && j + b < nx; ++b) {
+                    Eigen::MatrixXd& A = b == 0 ? P.diag[j] : (b == 1 ? P.sub1[j + 1] : P.sub2[j + 2]);
+                    const long row0 = static_cast<long>(j + b) * m;
+                    for (int a = 0; a < m; ++a) A(a, c) = (r1[row0 + a] - r0[row0 + a]) / P.inc[j];
+                }
+            }
+        }
+    }
+    N_VDestroy(rt);
+    if (flag != 0) return 1;  // recoverable: IDA retries
+    for (int j = 0; j < nx; ++j) {
+        for (int a = 0; a < m; ++a) P.diag[j](a, a) += cj * P.id[static_cast<long>(j) * m + a];
+        P.lu[j].compute(P.diag[j]);
+    }
+    return 0;
+}
+
+int precond_solve(double, N_Vector, N_Vector, N_Vector, N_Vector rvec, N_Vector zvec, double, double, void* user) {
+    const BlockPreconditioner& P = *static_cast<UserData*>(user)->pre;
+    const int m = P.m;
+    const double* r = N_VGetArrayPointer(rvec);
+    double* z = N_VGetArrayPointer(zvec);
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < P.nx; ++i) {
+        b = Eigen::Map<const Eigen::VectorXd>(r + static_cast<long>(i) * m, m);
+        if (i >= 1) b.noalias() -= P.sub1[i] * Eigen::Map<const Eigen::VectorXd>(z + static_cast<long>(i - 1) * m, m);
+        if (i >= 2) b.noalias() -= P.sub2[i] * Eigen::Map<const Eigen::VectorXd>(z + static_cast<long>(i - 2) * m, m);
+        Eigen::Map<Eigen::VectorXd>(z + static_cast<long>(i) * m, m) = P.lu[i].solve(b);
+    }
+    for (long j = 0; j < static_cast<long>(P.nx) * m; ++j)
+        if (!std::isfinite(z[j])) return 1;
+    return 0;
+}
+
+/// b(x)/b(0) and L b'/b at x / L = xs (as in march.cpp).
+void width(const SpreadingParams& sp, double xs, double& w, double& beta) {
+    const double r = sp.width_ratio, lf = sp.length_factor;
+    if (sp.width_shape == WidthShape::exponential) {
+        const double a = std::log(r) / lf;
+        w = std::exp(a * xs);
+        beta = a;
+    } else {
+        w = 1.0 + (r - 1.0) * xs / lf;
+        beta = (r - 1.0) / lf / w;
+    }
+}
+
+}  // namespace
+
+MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
+    return solve_transient(prm, spread, opt, nullptr);
+}
+
+MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                            TransientState* state) {
+    validate(prm);
+    validate(spread);
+    validate(opt);
+    if (!std::isfinite(bagnold_inertial_number(prm)))
+        throw std::invalid_argument(
+            "slope: the quasi-2D inlet is the Bagnold profile, which needs the mu_i friction law "
+            "and mu_s < tan(slope) < mu_2");
+    const auto start = std::chrono::steady_clock::now();
+    const int n = opt.nz;
+    Problem pb;
+    pb.prm = &prm;
+    pb.n = n;
+    pb.nx = opt.nx;
+    pb.m = n + 3;
+    pb.deta = 1.0 / n;
+    pb.H = prm.depth;
+    pb.L = prm.depth / spread.eps;
+    pb.U0 = 0.6 * bagnold_velocity(prm, prm.depth, prm.depth);
+    pb.sin_z = std::sin(prm.slope);
+    pb.g_cos = prm.gravity * std::cos(prm.slope);
+    pb.forcing = pb.L / (pb.U0 * pb.U0);
+    pb.dxs = spread.length_factor / opt.nx;
+    pb.w.resize(opt.nx + 1);
+    pb.beta.resize(opt.nx + 1);
+    for (int i = 0; i <= opt.nx; ++i) width(spread, i * pb.dxs, pb.w[i], pb.beta[i]);
+    // The inlet: the plane layer's discrete equilibrium (face gradients = the exact Bagnold
+    // du/dz, as in march.cpp), scaled by U0 and H.
+    pb.inlet.assign(pb.m, 0.0);
+    {
+        const double i_num = bagnold_inertial_number(prm);
+        const double phi_s = prm.viscosity.rho / prm.viscosity.friction.rho_s;
+        for (int k = 1; k <= n; ++k) {
+            const double zf = (k - 1) * pb.deta * prm.depth;
+            const double spacing = (k == 1 ? 0.5 : 1.0) * pb.deta * prm.depth;
+            const double dudz = (i_num / prm.viscosity.friction.grain_diameter) *
+                                std::sqrt(phi_s * pb.g_cos * std::fmax(prm.depth - zf, 0.0));
+            pb.inlet[k] = pb.inlet[k - 1] + dudz * spacing / pb.U0;
+        }
+        pb.inlet[n + 1] = pb.inlet[n];
+        pb.inlet[n + 2] = 1.0;
+    }
+    Workspace ws;
+    ws.d.assign(n + 1, rheology::Sym3{});
+    ws.flux.assign(n + 1, 0.0);
+    ws.grad.assign(n + 1, 0.0);
+    ws.g.assign(n + 1, 0.0);
+    ws.omega.assign(n + 1, 0.0);
+    UserData ud{&pb, &ws};
+
+    const long size = static_cast<long>(opt.nx) * pb.m;
+    Context ctx;
+    Vector y(ctx, size), yp(ctx, size), id(ctx, size), constraints(ctx, size), r0(ctx, size);
+    // Initial state: the local plane equilibrium carrying the inlet's flux (transient.hpp).
+    for (int i = 1; i <= opt.nx; ++i) {
+        const double hi = std::pow(1.0 / pb.w[i], 0.4);
+        const double su = std::pow(hi, 1.5);
+        double* s = y.data() + (i - 1) * pb.m;
+        double* is = id.data() + (i - 1) * pb.m;
+        double* cs = constraints.data() + (i - 1) * pb.m;
+        for (int k = 0; k <= n + 1; ++k) {
+            s[k] = pb.inlet[k] * su;
+            is[k] = (k == 0 || k == n + 1) ? 0.0 : 1.0;
+            cs[k] = k == 0 ? 0.0 : 1.0;  // u >= 0
+        }
+        s[n + 2] = hi;
+        is[n + 2] = 1.0;
+        cs[n + 2] = 2.0;  // h > 0
+    }
+    // y' from the residual at y' = 0 (it is linear in y' with unit coefficients), then IDACalcIC
+    if (residual(0.0, y.get(), yp.get(), r0.get(), &ud) != 0)
+        throw std::runtime_error("transient quasi-2D: the initial state gives a non-finite residual");
+    for (long j = 0; j < size; ++j) yp[j] = id[j] > 0 ? -r0[j] : 0.0;
+
+    Ida ida(ctx, "t [s]");
+    void* mem = ida.get();
+    const double t_ref = pb.L / pb.U0;  // [s] per unit of scaled time
+    ida.check(IDAInit(mem, residual, 0.0, y.get(), yp.get()), "IDAInit", 0.0);
+    ida.check(IDASStolerances(mem, opt.ida.rtol, opt.ida.atol), "IDASStolerances", 0.0);
+    ida.check(IDASetUserData(mem, &ud), "IDASetUserData", 0.0);
+    const bool krylov = opt.linear_solver == TransientSolver::spgmr;
+    LinearSystem ls = krylov ? LinearSystem(ctx, y, LinearSystem::Kind::spgmr, 5)
+                             : LinearSystem(ctx, y, LinearSystem::Kind::band, pb.m - 1, 3 * pb.m - 1);
+    BlockPreconditioner pre(krylov ? opt.nx : 0, pb.m);
+    pre.id = id.data();
+    ud.pre = &pre;
+    ida.check(IDASetLinearSolver(mem, ls.solver(), ls.matrix()), "IDASetLinearSolver", 0.0);
+    if (krylov) ida.check(IDASetPreconditioner(mem, precond_setup, precond_solve), "IDASetPreconditioner", 0.0);
+    // a new preconditioner only when c_j moved by more than 50% (IDA default 25%): measured at
+    // N_x = 16, eps = 0.01, 13 setups instead of 21-23 for 30% more Krylov iterations
+    if (krylov) ida.check(IDASetDeltaCjLSetup(mem, 0.5), "IDASetDeltaCjLSetup", 0.0);
+    ida.check(IDASetId(mem, id.get()), "IDASetId", 0.0);
+    ida.check(IDASetConstraints(mem, constraints.get()), "IDASetConstraints", 0.0);
+    ida.check(IDASetMaxNumSteps(mem, opt.ida.max_steps), "IDASetMaxNumSteps", 0.0);
+    ida.check(IDASetMaxOrd(mem, opt.ida.max_order), "IDASetMaxOrd", 0.0);
+    ida.check(IDACalcIC(mem, IDA_YA_YDP_INIT, 1e-3), "IDACalcIC", 0.0);
+    ida.check(IDAGetConsistentIC(mem, y.get(), yp.get()), "IDAGetConsistentIC", 0.0);
+
+    MarchResult res;
+    res.formulation = Formulation::transient;
+    double t = 0, tout = 0.25;
+    while (true) {
+        const int flag = IDASolve(mem, tout, &t, y.get(), yp.get(), IDA_NORMAL);
+        ida.check(flag, "IDASolve", t * t_ref);  // t: where IDA stopped
+        double rate = 0;
+        for (long j = 0; j < size; ++j)
+            if (id[j] > 0) rate = std::fmax(rate, std::fabs(yp[j]));
+        res.steady_rate = rate;
+        if (rate < opt.steady_tol) { res.steady = true; break; }
+        if (tout >= opt.t_max) { res.steady = false; break; }
+        tout = std::fmin(2.0 * tout, opt.t_max);
+    }
+    res.t_steady = t * t_ref;
+    res.froude_inlet = pb.U0 / std::sqrt(pb.g_cos * prm.depth);
+    if (spread.eps > spread.shallow_eps_max) {
+        std::ostringstream s;
+        s << "eps = " << spread.eps << " > " << spread.shallow_eps_max
+          << ": the shallowness assumption (lithostatic pressure, neglected d tau_xx/dx and dw/dx) "
+             "is violated; the quasi-2D result is indicative only";
+        res.warnings.push_back(s.str());
+    }
+    if (!res.steady) {
+        std::ostringstream s;
+        s << "no steady state within t_max = " << opt.t_max << " L/U0 (rate " << res.steady_rate
+          << " > steady_tol " << opt.steady_tol << "): the statistics are those of the last state";
+        res.warnings.push_back(s.str());
+    }
+
+    // Statistics of the final state, with the very tensors the residual hands to the kernel.
+    Quasi2dStatistics statistics(prm, spread, opt, pb.L, res);
+    const rheology::ViscosityModel model(prm.viscosity);
+    std::vector<FaceSample> faces(n + 1);
+    const double dx = pb.dxs * pb.L;
+    for (int i = 0; i <= opt.nx; ++i) {
+        const double* yi = pb.station(y.data(), i);
+        if (i == 0) {  // the inlet: uniform upstream, D_xx = 0
+            StationKinematics k;
+            k.nz = n;
+            k.dx = dx;
+            k.spread = pb.beta[0] / pb.L;
+            k.u[0] = k.u[1] = yi;
+            k.h[0] = k.h[1] = yi[n + 2];
+            k.u_scale = pb.U0;
+            k.h_scale = pb.H;
+            face_strain_rates(k, ws.d.data());
+        } else {
+            station_faces(pb, y.data(), i, ws);
+        }
+        const double h = yi[n + 2];
+        double su = 0;
+        for (int k = 1; k <= n; ++k) su += yi[k];
+        Station st;
+        st.x = i * dx;
+        st.depth = h * pb.H;
+        st.width_ratio = pb.w[i];
+        st.mean_velocity = pb.U0 * su * pb.deta;
+        st.surface_velocity = pb.U0 * yi[n + 1];
+        for (int f = 0; f <= n; ++f) {
+            const double p = std::fmax(prm.viscosity.rho * pb.g_cos * pb.H * h * (1.0 - f * pb.deta), 0.0);
+            faces[f] = FaceSample{ws.d[f], p, model.kinematic_viscosity(ws.d[f], p)};
+        }
+        st.basal_shear_stress = prm.viscosity.rho * faces[0].nu * 2.0 * faces[0].d.xz;
+        statistics.add(st, faces, i == 0 ? 0.0 : dx);
+    }
+    statistics.finish();
+    {
+        const Station& last = res.stations.back();
+        res.froude_outlet = last.mean_velocity / std::sqrt(pb.g_cos * last.depth);
+    }
+    if (state) {
+        state->nz = n;
+        state->dx = dx;
+        state->u_scale = pb.U0;
+        state->u.clear();
+        state->h.clear();
+        state->spread.clear();
+        for (int i = 0; i <= opt.nx; ++i) {
+            const double* yi = pb.station(y.data(), i);
+            state->u.insert(state->u.end(), yi, yi + n + 2);
+            state->h.push_back(yi[n + 2] * pb.H);
+            state->spread.push_back(pb.beta[i] / pb.L);
+        }
+    }
+    res.stats = ida.stats();
+    res.stats.residual_evals += pre.residual_evals;
+    res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return res;
+}
+
+}  // namespace granvisc::solver1d
