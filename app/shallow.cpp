@@ -252,6 +252,11 @@ void run_quasi2d(ShallowOptions& o) {
                             {"theta_hi_deg", m.lode_bin_edges[b + 1] / deg},
                             {"power_W", m.power[b]}});
         const auto& out = m.stations.back();
+        json stations = json::array();
+        for (const auto& st : m.stations)
+            stations.push_back({{"x", st.x}, {"depth", st.depth}, {"width_ratio", st.width_ratio},
+                                {"mean_velocity", st.mean_velocity}, {"surface_velocity", st.surface_velocity},
+                                {"basal_shear_stress", st.basal_shear_stress}, {"lode_max_deg", st.lode_max / deg}});
         runs.push_back({{"eps", r.eps},
                         {"model", rh::short_name(r.model)},
                         {"lode_max_deg", m.lode_max / deg},
@@ -265,6 +270,7 @@ void run_quasi2d(ShallowOptions& o) {
                         {"dissipation_fraction_lode_5deg", m.power_fraction_5deg},
                         {"dissipation_histogram", hist},
                         {"depth_out", out.depth},
+                        {"stations", stations},
                         {"mean_velocity_out", out.mean_velocity},
                         {"basal_shear_stress_out", out.basal_shear_stress},
                         {"froude_inlet", m.froude_inlet},
@@ -291,7 +297,7 @@ void run_quasi2d(ShallowOptions& o) {
                     {"wall_s", res.wall_s},
                     {"threads", o.sweep.threads},
                     {"options", {{"formulation", s1::to_string(o.march.formulation)}, {"nz", o.march.nz},
-                                 {"nx", o.march.nx}, {"transient_steady_tol", o.march.steady_tol},
+                                 {"nx", o.march.nx}, {"x_stretch", o.march.x_stretch}, {"transient_steady_tol", o.march.steady_tol},
                                  {"linear_solver", s1::to_string(o.march.linear_solver)},
                                  {"rtol", o.march.ida.rtol}, {"atol", o.march.ida.atol},
                                  {"max_steps", o.march.ida.max_steps}, {"stations", o.march.stations},
@@ -396,6 +402,8 @@ void setup_shallow(CLI::App& app) {
                       "or march (fast reduced model: viscosity without D_xx, no hydrostatic gradient)", "--formulation",
                       {"transient", "march"}), &o->formulation);
     b.bind(integer_key("numerics.nx", {}, "quasi2d transient: stations N_x downstream of the inlet", "--nx", 2, 4096), &o->march.nx);
+    b.bind(number_key("numerics.x_stretch", {}, "", "quasi2d transient: last / first station spacing (geometric; 1 = uniform)",
+                      "--x-stretch", 1, 1000), &o->march.x_stretch);
     b.bind(number_key("numerics.transient_steady_tol", {}, "", "quasi2d transient: steady when max|dU/dt|, |dh/dt| (scaled by U0, H per L/U0) < this",
                       "--transient-steady-tol", 0, 1, true, true), &o->march.steady_tol);
     b.bind(string_key("numerics.linear_solver", {}, "quasi2d transient: spgmr (Krylov, exact block lower-triangular preconditioner) or band (direct)",

@@ -57,6 +57,7 @@ void validate(const MarchOptions& o) {
     if (!(o.nz >= 4 && o.nz <= 4096)) bad("nz", o.nz, "an integer in [4, 4096]");
     if (!(o.stations >= 2 && o.stations <= 100000)) bad("stations", o.stations, "an integer in [2, 100000]");
     if (!(o.nx >= 2 && o.nx <= 4096)) bad("nx", o.nx, "an integer in [2, 4096]");
+    if (!(o.x_stretch >= 1 && o.x_stretch <= 1000)) bad("x_stretch", o.x_stretch, "a spacing ratio dx_last/dx_first in [1, 1000]");
     if (!(o.steady_tol > 0 && o.steady_tol < 1)) bad("steady_tol", o.steady_tol, "a scaled rate in (0, 1)");
     if (!(o.t_max > 0 && std::isfinite(o.t_max))) bad("t_max", o.t_max, "> 0 (units of L/U0)");
     validate(o.ida);

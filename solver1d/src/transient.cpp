@@ -3,6 +3,7 @@
 #include "granvisc/solver1d/transient.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -18,30 +19,41 @@ namespace granvisc::solver1d {
 
 namespace {
 
-/// Backward-difference weights at fixed eta: df/dx ~ (c0 f_i + c1 f_{i-1} + c2 f_{i-2}) / dx.
-struct Upwind {
-    double c0 = 1, c1 = -1, c2 = 0;
-    static Upwind order(bool second) { return second ? Upwind{1.5, -2.0, 0.5} : Upwind{}; }
-};
-
 }  // namespace
+
+std::vector<double> station_positions(double x_end, int nx, double stretch) {
+    std::vector<double> x(nx + 1, 0.0);
+    const double q = std::pow(stretch, 1.0 / std::max(nx - 1, 1));  // spacing ratio of neighbours
+    double sum = 0, dx = 1;
+    for (int i = 1; i <= nx; ++i) { sum += dx; x[i] = sum; dx *= q; }
+    for (int i = 1; i <= nx; ++i) x[i] *= x_end / sum;
+    x[nx] = x_end;
+    return x;
+}
+
+std::array<double, 3> upwind_weights(double x0, double x1, double x2, bool second) {
+    const double h1 = x0 - x1;
+    if (!second) return {1.0 / h1, -1.0 / h1, 0.0};
+    const double h2 = x1 - x2;
+    return {(2.0 * h1 + h2) / (h1 * (h1 + h2)), -(h1 + h2) / (h1 * h2), h1 / (h2 * (h1 + h2))};
+}
 
 void face_strain_rates(const StationKinematics& k, rheology::Sym3* out) {
     const int n = k.nz;
     const bool second = k.u[2] != nullptr;
-    const Upwind c = Upwind::order(second);
+    const double c0 = k.weight[0], c1 = k.weight[1], c2 = second ? k.weight[2] : 0.0;
     const double* a = k.u[0];
     const double* b = k.u[1];
     const double* e = second ? k.u[2] : k.u[1];  // weight 0 when first order
     const double h = k.h[0] * k.h_scale;
-    const double hx = (c.c0 * k.h[0] + c.c1 * k.h[1] + (second ? c.c2 * k.h[2] : 0.0)) * k.h_scale / k.dx;
+    const double hx = (c0 * k.h[0] + c1 * k.h[1] + (second ? c2 * k.h[2] : 0.0)) * k.h_scale;
     const double us = k.u_scale;
     for (int f = 0; f <= n; ++f) {
         auto face_u = [&](const double* v) { return f == 0 ? v[0] : (f == n ? v[n + 1] : 0.5 * (v[f] + v[f + 1])); };
         const double spacing = (f == 0 || f == n) ? 0.5 / n : 1.0 / n;
         const double eta = static_cast<double>(f) / n;
         const double ueta = us * (a[f + 1] - a[f]) / spacing;  // dU/deta [m/s]
-        const double ux = us * (c.c0 * face_u(a) + c.c1 * face_u(b) + c.c2 * face_u(e)) / k.dx;  // dU/dx|_eta
+        const double ux = us * (c0 * face_u(a) + c1 * face_u(b) + c2 * face_u(e));  // dU/dx|_eta
         rheology::Sym3 d;
         d.xx = ux - eta * (hx / h) * ueta;  // du/dx at fixed z
         d.yy = us * face_u(a) * k.spread;
@@ -59,7 +71,8 @@ struct Problem {
     int n = 0, nx = 0, m = 0;   ///< N_z, N_x, unknowns per station (N_z + 3)
     double deta = 0;            ///< 1 / N_z
     double H = 0, L = 0, U0 = 0;  ///< inlet depth [m], L = H / eps [m], inlet mean velocity [m/s]
-    double dxs = 0;             ///< station spacing / L
+    std::vector<double> xs;     ///< station positions x_i / L, i = 0..N_x
+    std::vector<std::array<double, 3>> c;  ///< upwind weights per station (times L), second order from i = 2
     double sin_z = 0, g_cos = 0, forcing = 0;  ///< forcing = L / U0^2 [s^2/m]
     std::vector<double> inlet;  ///< the inlet station (m scaled values)
     std::vector<double> w, beta;  ///< b(x_i)/b(0) and L b'/b at stations 0..N_x
@@ -87,7 +100,7 @@ void station_faces(const Problem& pb, const double* y, int i, Workspace& ws) {
     const double* y2 = i >= 2 ? pb.station(y, i - 2) : nullptr;
     StationKinematics k;
     k.nz = n;
-    k.dx = pb.dxs * pb.L;
+    for (int j = 0; j < 3; ++j) k.weight[j] = pb.c[i][j] / pb.L;
     k.spread = pb.beta[i] / pb.L;
     k.u[0] = yi;
     k.u[1] = y1;
@@ -115,10 +128,10 @@ int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
         const double* yi = pb.station(y, i);
         const double* y1 = pb.station(y, i - 1);
         const double* y2 = pb.station(y, i >= 2 ? i - 2 : 0);
-        const Upwind c = Upwind::order(i >= 2);
+        const double c0 = pb.c[i][0], c1 = pb.c[i][1], c2 = pb.c[i][2];
         const double h = yi[n + 2], h1 = y1[n + 2], h2 = y2[n + 2];
         if (!(h > 0.0) || !std::isfinite(h)) return 1;  // recoverable: IDA retries a smaller step
-        const double hx = (c.c0 * h + c.c1 * h1 + c.c2 * h2) / pb.dxs;
+        const double hx = c0 * h + c1 * h1 + c2 * h2;
         station_faces(pb, y, i, ws);
         for (int f = 0; f <= n; ++f) {
             const double eta = f * pb.deta;
@@ -132,14 +145,14 @@ int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
         const double wi = pb.w[i], w1 = pb.w[i - 1], w2 = pb.w[i >= 2 ? i - 2 : 0];
         double gsum = 0;
         for (int k = 1; k <= n; ++k) {
-            ws.g[k] = (c.c0 * wi * h * yi[k] + c.c1 * w1 * h1 * y1[k] + c.c2 * w2 * h2 * y2[k]) / (wi * pb.dxs);
+            ws.g[k] = (c0 * wi * h * yi[k] + c1 * w1 * h1 * y1[k] + c2 * w2 * h2 * y2[k]) / wi;
             gsum += ws.g[k] * pb.deta;
         }
         ws.omega[0] = 0.0;
         for (int k = 1; k <= n; ++k) ws.omega[k] = ws.omega[k - 1] + (gsum - ws.g[k]) * pb.deta;
         double* r = res + (i - 1) * pb.m;
         for (int k = 1; k <= n; ++k) {
-            const double ux = (c.c0 * yi[k] + c.c1 * y1[k] + c.c2 * y2[k]) / pb.dxs;
+            const double ux = c0 * yi[k] + c1 * y1[k] + c2 * y2[k];
             const double gc = 0.5 * (ws.grad[k - 1] + ws.grad[k]);
             const double oc = 0.5 * (ws.omega[k - 1] + ws.omega[k]);
             const double accel = g * pb.sin_z - pb.g_cos * (pb.H / pb.L) * hx +
@@ -272,10 +285,13 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     pb.sin_z = std::sin(prm.slope);
     pb.g_cos = prm.gravity * std::cos(prm.slope);
     pb.forcing = pb.L / (pb.U0 * pb.U0);
-    pb.dxs = spread.length_factor / opt.nx;
+    pb.xs = station_positions(spread.length_factor, opt.nx, opt.x_stretch);
+    pb.c.assign(opt.nx + 1, {0.0, 0.0, 0.0});
+    for (int i = 1; i <= opt.nx; ++i)
+        pb.c[i] = upwind_weights(pb.xs[i], pb.xs[i - 1], i >= 2 ? pb.xs[i - 2] : 0.0, i >= 2);
     pb.w.resize(opt.nx + 1);
     pb.beta.resize(opt.nx + 1);
-    for (int i = 0; i <= opt.nx; ++i) width(spread, i * pb.dxs, pb.w[i], pb.beta[i]);
+    for (int i = 0; i <= opt.nx; ++i) width(spread, pb.xs[i], pb.w[i], pb.beta[i]);
     // The inlet: the plane layer's discrete equilibrium (face gradients = the exact Bagnold
     // du/dz, as in march.cpp), scaled by U0 and H.
     pb.inlet.assign(pb.m, 0.0);
@@ -382,13 +398,13 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     Quasi2dStatistics statistics(prm, spread, opt, pb.L, res);
     const rheology::ViscosityModel model(prm.viscosity);
     std::vector<FaceSample> faces(n + 1);
-    const double dx = pb.dxs * pb.L;
     for (int i = 0; i <= opt.nx; ++i) {
         const double* yi = pb.station(y.data(), i);
         if (i == 0) {  // the inlet: uniform upstream, D_xx = 0
             StationKinematics k;
             k.nz = n;
-            k.dx = dx;
+            k.weight[0] = 1.0;  // u[0] == u[1]: D_xx = 0 whatever the weights
+            k.weight[1] = -1.0;
             k.spread = pb.beta[0] / pb.L;
             k.u[0] = k.u[1] = yi;
             k.h[0] = k.h[1] = yi[n + 2];
@@ -402,7 +418,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
         double su = 0;
         for (int k = 1; k <= n; ++k) su += yi[k];
         Station st;
-        st.x = i * dx;
+        st.x = pb.xs[i] * pb.L;
         st.depth = h * pb.H;
         st.width_ratio = pb.w[i];
         st.mean_velocity = pb.U0 * su * pb.deta;
@@ -412,7 +428,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
             faces[f] = FaceSample{ws.d[f], p, model.kinematic_viscosity(ws.d[f], p)};
         }
         st.basal_shear_stress = prm.viscosity.rho * faces[0].nu * 2.0 * faces[0].d.xz;
-        statistics.add(st, faces, i == 0 ? 0.0 : dx);
+        statistics.add(st, faces, i == 0 ? 0.0 : (pb.xs[i] - pb.xs[i - 1]) * pb.L);
     }
     statistics.finish();
     {
@@ -421,7 +437,8 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     }
     if (state) {
         state->nz = n;
-        state->dx = dx;
+        state->x.clear();
+        for (double x : pb.xs) state->x.push_back(x * pb.L);
         state->u_scale = pb.U0;
         state->u.clear();
         state->h.clear();

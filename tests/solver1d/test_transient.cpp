@@ -62,7 +62,8 @@ TEST_CASE("transient: the face tensor has D_xx = du/dx at fixed z (terrain-follo
     for (bool second : {false, true}) {
         StationKinematics k;
         k.nz = n;
-        k.dx = dx;
+        const auto w = upwind_weights(x0, x0 - dx, x0 - 2 * dx, second);
+        for (int j = 0; j < 3; ++j) k.weight[j] = w[j];
         k.spread = spread;
         k.u[0] = u[0].data();
         k.u[1] = u[1].data();
@@ -85,6 +86,25 @@ TEST_CASE("transient: the face tensor has D_xx = du/dx at fixed z (terrain-follo
     }
 }
 
+TEST_CASE("transient: the non-uniform upwind weights are exact for quadratics, the stations stretch as asked", "[solver1d]") {
+    const double x0 = 1.0, x1 = 0.7, x2 = 0.55;  // h1 = 0.3, h2 = 0.15
+    const auto w = upwind_weights(x0, x1, x2, true);
+    auto f = [](double x) { return 2.0 - 3.0 * x + 5.0 * x * x; };
+    CHECK(w[0] * f(x0) + w[1] * f(x1) + w[2] * f(x2) == Approx(-3.0 + 10.0 * x0).epsilon(1e-13));
+    CHECK(w[0] + w[1] + w[2] == Approx(0.0).margin(1e-12));
+    const auto u = upwind_weights(1.0, 0.5, 0.0, true);  // uniform: (3, -4, 1) / (2 dx)
+    CHECK(u[0] == Approx(3.0));
+    CHECK(u[1] == Approx(-4.0));
+    CHECK(u[2] == Approx(1.0));
+    const auto x = station_positions(2.0, 8, 10.0);
+    REQUIRE(x.size() == 9);
+    CHECK(x.front() == 0.0);
+    CHECK(x.back() == 2.0);
+    CHECK((x[8] - x[7]) / (x[1] - x[0]) == Approx(10.0).epsilon(1e-12));
+    const auto e = station_positions(2.0, 8, 1.0);
+    CHECK(e[3] == Approx(0.75).epsilon(1e-14));
+}
+
 TEST_CASE("transient: the reported statistics are those of face_strain_rates on the solution", "[solver1d]") {
     LayerParams prm;
     SpreadingParams sp;
@@ -98,7 +118,8 @@ TEST_CASE("transient: the reported statistics are those of face_strain_rates on 
     for (std::size_t i = 1; i < state.h.size(); ++i) {
         StationKinematics k;
         k.nz = n;
-        k.dx = state.dx;
+        const auto w = upwind_weights(state.x[i], state.x[i - 1], i >= 2 ? state.x[i - 2] : 0.0, i >= 2);
+        for (int j = 0; j < 3; ++j) k.weight[j] = w[j];
         k.spread = state.spread[i];
         k.u[0] = state.u.data() + i * m;
         k.u[1] = state.u.data() + (i - 1) * m;
@@ -110,8 +131,9 @@ TEST_CASE("transient: the reported statistics are those of face_strain_rates on 
         // first order at station 1: D_xx at the surface face is the difference quotient of u_s
         // along eta = 1, minus the terrain-following term (du/deta there vanishes up to rtol)
         if (i == 1) {
-            const double hx = (state.h[1] - state.h[0]) / state.dx;
-            const double dudx = state.u_scale * (state.u[m + n + 1] - state.u[n + 1]) / state.dx;
+            const double dx = state.x[1] - state.x[0];
+            const double hx = (state.h[1] - state.h[0]) / dx;
+            const double dudx = state.u_scale * (state.u[m + n + 1] - state.u[n + 1]) / dx;
             const double ueta = state.u_scale * (state.u[m + n + 1] - state.u[m + n]) / (0.5 / n);
             CHECK(d[n].xx == Approx(dudx - hx / state.h[1] * ueta).epsilon(1e-12));
             CHECK(d[n].xx == Approx(dudx).epsilon(1e-4));
@@ -125,7 +147,7 @@ TEST_CASE("transient: the reported statistics are those of face_strain_rates on 
         }
         MarchResult scratch;
         Quasi2dStatistics st(prm, sp, small(), prm.depth / sp.eps, scratch);
-        st.add(r.stations[i], faces, state.dx);
+        st.add(r.stations[i], faces, state.x[i] - state.x[i - 1]);
         // the statistics, recomputed from this very tensor, give the reported station value
         CHECK(scratch.stations.back().lode_max == Approx(r.stations[i].lode_max).epsilon(1e-12));
     }

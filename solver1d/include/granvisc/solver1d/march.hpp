@@ -94,6 +94,7 @@ struct MarchOptions {
     int nz = 64;              ///< N_z, cells across the depth; in [4, 4096]
     int stations = 100;       ///< march: output stations along x (uniform in (0, x_end]); in [2, 100000]
     int nx = 16;              ///< transient: N_x grid stations downstream of the inlet (uniform in (0, x_end]); in [2, 4096] (16: measured, see the README)
+    double x_stretch = 10.0;  ///< transient: dx_last / dx_first of the geometrically growing station spacing (1: uniform; 10: resolves the inlet layer, measured, see the README); in [1, 1000]
     double steady_tol = 1e-6; ///< transient: steady when max |dU/dt|, |dh/dt| < steady_tol (scaled: U0, H per L/U0); in (0, 1)
     double t_max = 1e4;       ///< transient: give up after t_max L/U0 without steady state; > 0
     TransientSolver linear_solver = TransientSolver::spgmr;  ///< transient: spgmr (block preconditioner, default) or band

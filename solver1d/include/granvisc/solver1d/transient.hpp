@@ -49,6 +49,7 @@
 // statistics (as in the march).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "granvisc/solver1d/march.hpp"
@@ -58,7 +59,7 @@ namespace granvisc::solver1d {
 /// The state of stations i, i-1 (and i-2) that the tensor at station i needs.
 struct StationKinematics {
     int nz = 0;                 ///< N_z
-    double dx = 0;              ///< station spacing [m]; > 0
+    double weight[3] = {0, 0, 0};  ///< upwind weights [1/m]: df/dx = w0 f_i + w1 f_{i-1} + w2 f_{i-2} (upwind_weights)
     double spread = 0;          ///< b'/b at station i [1/m]
     const double* u[3] = {nullptr, nullptr, nullptr};  ///< u at stations i, i-1, i-2: N_z + 2 values (u_b, cells, u_s) times u_scale; u[2] null: first-order difference
     double h[3] = {0, 0, 0};    ///< depths of stations i, i-1, i-2, times h_scale
@@ -66,9 +67,19 @@ struct StationKinematics {
     double h_scale = 1;         ///< [m] per unit of h[.]
 };
 
+/// The station positions x_0 = 0 < ... < x_N = x_end, spacing growing geometrically with
+/// dx_last / dx_first = stretch (1: uniform).
+std::vector<double> station_positions(double x_end, int nx, double stretch);
+
+/// Backward-difference weights at x0 from x0 > x1 (> x2): first order (1/h1, -1/h1, 0), or the
+/// second-order three-point weights on the non-uniform grid (h1 = x0 - x1, h2 = x1 - x2):
+///     ((2 h1 + h2) / (h1 (h1 + h2)), -(h1 + h2) / (h1 h2), h1 / (h2 (h1 + h2))).
+std::array<double, 3> upwind_weights(double x0, double x1, double x2, bool second);
+
 /// The full strain-rate tensors [1/s] at the N_z + 1 faces (eta_f = f / N_z) of station i, as
-/// written above; du/dx|_z from the backward difference at fixed eta (second order when u[2] is
-/// given). This is the tensor the transient residual hands to the viscosity kernel.
+/// written above; du/dx|_z from the backward difference at fixed eta with k.weight (u[2] null:
+/// first order, weight[2] unused). This is the tensor the transient residual hands to the
+/// viscosity kernel.
 void face_strain_rates(const StationKinematics& k, rheology::Sym3* out);
 
 /// Runs the transient quasi-2D formulation (opt.nx, opt.steady_tol, opt.t_max; opt.stations
@@ -81,7 +92,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
 /// values per station, inlet first) and h [m] per station, and the scales.
 struct TransientState {
     int nz = 0;
-    double dx = 0;          ///< [m]
+    std::vector<double> x;  ///< station positions [m]
     double u_scale = 0;     ///< U0 [m/s]
     std::vector<double> u;  ///< (N_x + 1) (N_z + 2) values
     std::vector<double> h;  ///< N_x + 1 depths [m]
