@@ -6,7 +6,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -92,7 +91,7 @@ struct UserData {
     BlockPreconditioner* pre = nullptr;
 };
 
-/// Face tensors, viscosities and fluxes of station i (1..N_x) into ws; returns the model used.
+/// The face tensors of station i (1..N_x) into ws.d.
 void station_faces(const Problem& pb, const double* y, int i, Workspace& ws) {
     const int n = pb.n;
     const double* yi = pb.station(y, i);
@@ -113,13 +112,12 @@ void station_faces(const Problem& pb, const double* y, int i, Workspace& ws) {
     face_strain_rates(k, ws.d.data());
 }
 
-int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
-    const auto& ud = *static_cast<const UserData*>(user);
-    const Problem& pb = *ud.pb;
-    Workspace& ws = *ud.ws;
-    const double* y = N_VGetArrayPointer(yy);
-    const double* dy = N_VGetArrayPointer(yp);
-    double* res = N_VGetArrayPointer(rr);
+/// F(t, y, y') into res. With frozen_omega (N_x (N_z + 1) values) the "local" part used by the
+/// preconditioner's coloured difference quotients: omega held at those values and the mass
+/// rows set to 0 (both are added analytically, see precond_setup). omega_out / gc_out, when
+/// given, receive omega at the faces and the cell du^/deta (N_x (N_z + 1) values each).
+int residual_core(const Problem& pb, Workspace& ws, const double* y, const double* dy, double* res,
+                  const double* frozen_omega, double* omega_out, double* gc_out) {
     const int n = pb.n;
     const auto& prm = *pb.prm;
     const rheology::ViscosityModel model(prm.viscosity);  // constants once per residual
@@ -148,12 +146,19 @@ int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
             ws.g[k] = (c0 * wi * h * yi[k] + c1 * w1 * h1 * y1[k] + c2 * w2 * h2 * y2[k]) / wi;
             gsum += ws.g[k] * pb.deta;
         }
-        ws.omega[0] = 0.0;
-        for (int k = 1; k <= n; ++k) ws.omega[k] = ws.omega[k - 1] + (gsum - ws.g[k]) * pb.deta;
+        const long off = static_cast<long>(i - 1) * (n + 1);
+        if (frozen_omega) {
+            std::copy(frozen_omega + off, frozen_omega + off + n + 1, ws.omega.begin());
+        } else {
+            ws.omega[0] = 0.0;
+            for (int k = 1; k <= n; ++k) ws.omega[k] = ws.omega[k - 1] + (gsum - ws.g[k]) * pb.deta;
+        }
+        if (omega_out) std::copy(ws.omega.begin(), ws.omega.end(), omega_out + off);
         double* r = res + (i - 1) * pb.m;
         for (int k = 1; k <= n; ++k) {
             const double ux = c0 * yi[k] + c1 * y1[k] + c2 * y2[k];
             const double gc = 0.5 * (ws.grad[k - 1] + ws.grad[k]);
+            if (gc_out) gc_out[off + k] = gc;
             const double oc = 0.5 * (ws.omega[k - 1] + ws.omega[k]);
             const double accel = g * pb.sin_z - pb.g_cos * (pb.H / pb.L) * hx +
                                  (ws.flux[k] - ws.flux[k - 1]) / (pb.H * h * pb.deta);
@@ -161,64 +166,128 @@ int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
         }
         r[0] = yi[0];                  // no slip at the bed
         r[n + 1] = yi[n + 1] - yi[n];  // stress-free surface
-        r[n + 2] = dy[(i - 1) * pb.m + n + 2] + gsum;  // mass: h_t + (1/b) d(b q)/dx = 0
+        r[n + 2] = frozen_omega ? 0.0 : dy[(i - 1) * pb.m + n + 2] + gsum;  // mass: h_t + (1/b) d(b q)/dx = 0
         for (int j = 0; j < pb.m; ++j)
             if (!std::isfinite(r[j])) return 1;  // recoverable: IDA retries a smaller step
     }
     return 0;
 }
 
+int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
+    const auto& ud = *static_cast<const UserData*>(user);
+    return residual_core(*ud.pb, *ud.ws, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), N_VGetArrayPointer(rr),
+                         nullptr, nullptr, nullptr);
+}
+
 /// The iteration matrix J = dF/dy + c_j dF/dy' of the residual is block lower triangular: the
 /// upwind stencil couples station i to i-1 and i-2 only, and dF/dy' = diag(id). Its blocks
-/// J_ii, J_i,i-1, J_i,i-2 (m x m) come from 3 m grouped difference quotients (columns c of the
-/// stations j = s mod 3 perturbed together: a row of station i sees only one of them), and
-/// J z = r is solved exactly by block forward substitution (LU of each J_ii). As SPGMR's left
-/// preconditioner it makes the Krylov iteration converge in about one step.
+/// J_ii, J_i,i-1, J_i,i-2 (m x m) are assembled in two parts:
+///   * the local part (everything but omega's dependence on the state and the mass rows), whose
+///     row k depends on the columns k-1..k+1 and h only: 12 coloured difference quotients
+///     (stations j = s mod 3, columns c = colour mod 3, and the h column, perturbed together);
+///   * analytically, the mass rows (linear in the cell values: d(gsum)/dU_j = deta dG_j/dU_j) and
+///     omega's part of the advection, (gc_k / h) d omega_c,k / dG_j dG_j/dy, with
+///     d omega_c,k / dG_j = deta^2 (k - 1/2) - (deta/2) ([j <= k-1] + [j <= k]).
+/// J z = r is then solved exactly by block forward substitution (LU of each J_ii): as SPGMR's
+/// left preconditioner it makes the Krylov iteration converge in about one step.
 struct BlockPreconditioner {
     int nx = 0, m = 0;
     std::vector<Eigen::MatrixXd> diag, sub1, sub2;   ///< J_ii (then LU'd), J_i,i-1, J_i,i-2
     std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu;
-    std::vector<double> inc;
+    std::vector<double> inc, omega, gc, r0, r1;
     const double* id = nullptr;  ///< IDASetId's vector (1 differential, 0 algebraic)
     long residual_evals = 0;     ///< residual evaluations of the difference quotients (IDA does not count them)
 
     BlockPreconditioner(int nx_, int m_) : nx(nx_), m(m_), diag(nx_, Eigen::MatrixXd::Zero(m_, m_)),
-        sub1(nx_, Eigen::MatrixXd::Zero(m_, m_)), sub2(nx_, Eigen::MatrixXd::Zero(m_, m_)), lu(nx_), inc(nx_) {}
+        sub1(nx_, Eigen::MatrixXd::Zero(m_, m_)), sub2(nx_, Eigen::MatrixXd::Zero(m_, m_)), lu(nx_), inc(nx_),
+        omega(static_cast<std::size_t>(nx_) * (m_ - 2)), gc(omega.size()),
+        r0(static_cast<std::size_t>(nx_) * m_), r1(r0.size()) {}
 };
 
-int precond_setup(double tt, N_Vector yy, N_Vector yp, N_Vector rr, double cj, void* user) {
+int precond_setup(double, N_Vector yy, N_Vector yp, N_Vector, double cj, void* user) {
     auto& ud = *static_cast<UserData*>(user);
+    const Problem& pb = *ud.pb;
     BlockPreconditioner& P = *ud.pre;
-    const int m = P.m, nx = P.nx;
+    const int m = P.m, nx = P.nx, n = pb.n;
     double* y = N_VGetArrayPointer(yy);  // perturbed in place and restored exactly
-    const double* r0 = N_VGetArrayPointer(rr);
-    N_Vector rt = N_VClone(rr);
-    if (!rt) return -1;
-    const double* r1 = N_VGetArrayPointer(rt);
+    const double* dy = N_VGetArrayPointer(yp);
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
-    int flag = 0;
-    for (int s = 0; s < 3 && flag == 0; ++s) {
-        for (int c = 0; c < m && flag == 0; ++c) {
-            for (int j = s; j < nx; j += 3) {
-                double& v = y[static_cast<long>(j) * m + c];
-                P.inc[j] = srur * std::fmax(std::fabs(v), 1e-3);
-                v += P.inc[j];
-            }
-            flag = residual(tt, yy, yp, rt, user);
+    // omega and gc of the state, then the local residual with omega frozen there
+    if (residual_core(pb, *ud.ws, y, dy, P.r1.data(), nullptr, P.omega.data(), P.gc.data()) != 0) return 1;
+    if (residual_core(pb, *ud.ws, y, dy, P.r0.data(), P.omega.data(), nullptr, nullptr) != 0) return 1;
+    P.residual_evals += 2;
+    for (int j = 0; j < nx; ++j) {
+        P.diag[j].setZero();
+        P.sub1[j].setZero();
+        P.sub2[j].setZero();
+    }
+    for (int s = 0; s < 3; ++s) {
+        for (int colour = 0; colour < 4; ++colour) {
+            auto in_colour = [&](int c) { return colour == 3 ? c == n + 2 : (c <= n + 1 && c % 3 == colour); };
+            for (int j = s; j < nx; j += 3)
+                for (int c = 0; c < m; ++c)
+                    if (in_colour(c)) {
+                        double& v = y[static_cast<long>(j) * m + c];
+                        v += srur * std::fmax(std::fabs(v), 1e-3);
+                    }
+            const int flag = residual_core(pb, *ud.ws, y, dy, P.r1.data(), P.omega.data(), nullptr, nullptr);
             ++P.residual_evals;
-            for (int j = s; j < nx; j += 3) {
-                y[static_cast<long>(j) * m + c] -= P.inc[j];
-                if (flag != 0) continue;
-                for (int b = 0; b < 3 && j + b < nx; ++b) {
-                    Eigen::MatrixXd& A = b == 0 ? P.diag[j] : (b == 1 ? P.sub1[j + 1] : P.sub2[j + 2]);
-                    const long row0 = static_cast<long>(j + b) * m;
-                    for (int a = 0; a < m; ++a) A(a, c) = (r1[row0 + a] - r0[row0 + a]) / P.inc[j];
+            for (int j = s; j < nx; j += 3)
+                for (int c = 0; c < m; ++c) {
+                    if (!in_colour(c)) continue;
+                    double& v = y[static_cast<long>(j) * m + c];
+                    // the same increment, recomputed from the unperturbed value's magnitude
+                    const double base = v - srur * std::fmax(std::fabs(v), 1e-3);
+                    const double dinc = v - base;
+                    v = base;
+                    if (flag != 0) continue;
+                    const int lo = c == n + 2 ? 0 : std::max(c - 1, 0);
+                    const int hi = c == n + 2 ? n + 1 : std::min(c + 1, n + 1);
+                    for (int b = 0; b < 3 && j + b < nx; ++b) {
+                        Eigen::MatrixXd& A = b == 0 ? P.diag[j] : (b == 1 ? P.sub1[j + 1] : P.sub2[j + 2]);
+                        const long row0 = static_cast<long>(j + b) * m;
+                        for (int a = lo; a <= hi; ++a) A(a, c) = (P.r1[row0 + a] - P.r0[row0 + a]) / dinc;
+                    }
                 }
+            if (flag != 0) return 1;  // recoverable: IDA retries
+        }
+    }
+    // the analytic part: mass rows and omega's dependence (through the cell fluxes G_j)
+    for (int i = 1; i <= nx; ++i) {
+        const int I = i - 1;
+        const double* yi = pb.station(y, i);
+        const double* y1 = pb.station(y, i - 1);
+        const double* y2 = pb.station(y, i >= 2 ? i - 2 : 0);
+        const double h = yi[n + 2], h1 = y1[n + 2], h2 = y2[n + 2];
+        const double wi = pb.w[i], w1 = pb.w[i - 1], w2 = pb.w[i >= 2 ? i - 2 : 0];
+        const double c0 = pb.c[i][0], c1 = pb.c[i][1] * w1 / wi, c2 = pb.c[i][2] * w2 / wi;
+        const bool up1 = i - 1 >= 1, up2 = i - 2 >= 1;  // the upstream station is an unknown
+        const double de = pb.deta;
+        double s0 = 0, s1 = 0, s2 = 0;
+        for (int j = 1; j <= n; ++j) { s0 += yi[j]; s1 += y1[j]; s2 += y2[j]; }
+        Eigen::MatrixXd& D = P.diag[I];
+        for (int j = 1; j <= n; ++j) D(n + 2, j) = de * c0 * h;
+        D(n + 2, n + 2) = de * c0 * s0;
+        if (up1) {
+            for (int j = 1; j <= n; ++j) P.sub1[I](n + 2, j) = de * c1 * h1;
+            P.sub1[I](n + 2, n + 2) = de * c1 * s1;
+        }
+        if (up2) {
+            for (int j = 1; j <= n; ++j) P.sub2[I](n + 2, j) = de * c2 * h2;
+            P.sub2[I](n + 2, n + 2) = de * c2 * s2;
+        }
+        const long off = static_cast<long>(I) * (n + 1);
+        for (int k = 1; k <= n; ++k) {
+            const double q = P.gc[off + k] / h;
+            for (int j = 1; j <= n; ++j) {
+                const double a = q * (de * de * (k - 0.5) - 0.5 * de * ((j <= k - 1 ? 1.0 : 0.0) + (j <= k ? 1.0 : 0.0)));
+                D(k, j) += a * c0 * h;
+                D(k, n + 2) += a * c0 * yi[j];
+                if (up1) { P.sub1[I](k, j) += a * c1 * h1; P.sub1[I](k, n + 2) += a * c1 * y1[j]; }
+                if (up2) { P.sub2[I](k, j) += a * c2 * h2; P.sub2[I](k, n + 2) += a * c2 * y2[j]; }
             }
         }
     }
-    N_VDestroy(rt);
-    if (flag != 0) return 1;  // recoverable: IDA retries
     for (int j = 0; j < nx; ++j) {
         for (int a = 0; a < m; ++a) P.diag[j](a, a) += cj * P.id[static_cast<long>(j) * m + a];
         P.lu[j].compute(P.diag[j]);
@@ -354,9 +423,6 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     ud.pre = &pre;
     ida.check(IDASetLinearSolver(mem, ls.solver(), ls.matrix()), "IDASetLinearSolver", 0.0);
     if (krylov) ida.check(IDASetPreconditioner(mem, precond_setup, precond_solve), "IDASetPreconditioner", 0.0);
-    // a new preconditioner only when c_j moved by more than 50% (IDA default 25%): measured at
-    // N_x = 16, eps = 0.01, 13 setups instead of 21-23 for 30% more Krylov iterations
-    if (krylov) ida.check(IDASetDeltaCjLSetup(mem, 0.5), "IDASetDeltaCjLSetup", 0.0);
     ida.check(IDASetId(mem, id.get()), "IDASetId", 0.0);
     ida.check(IDASetConstraints(mem, constraints.get()), "IDASetConstraints", 0.0);
     ida.check(IDASetMaxNumSteps(mem, opt.ida.max_steps), "IDASetMaxNumSteps", 0.0);

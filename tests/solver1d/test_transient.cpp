@@ -264,6 +264,8 @@ TEST_CASE("transient: the Krylov (block preconditioner) and banded solvers give 
     CHECK(ra.stations.back().basal_shear_stress == Approx(rb.stations.back().basal_shear_stress).epsilon(1e-6));
     CHECK(ra.lode_max == Approx(rb.lode_max).epsilon(1e-5));
     CHECK(ra.stats.linear_iters > 0);
+    // the block preconditioner is the Newton matrix itself: about one Krylov step per Newton step
+    CHECK(ra.stats.linear_iters < 2 * ra.stats.nonlinear_iters);
     CHECK(rb.stats.linear_iters == 0);
 }
 

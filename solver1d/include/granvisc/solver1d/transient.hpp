@@ -19,13 +19,15 @@
 // Momentum along x (boundary-layer form; d tau_xx/dx, O(eps^2), neglected), per unit mass:
 //     U_t + U U_x + (omega/h) U_eta = g sin(zeta) - g cos(zeta) h_x + (1/(rho h)) d tau_xz/d eta,
 //     tau_xz = rho nu du/dz.
-// Discretisation: stations x_i = i dx, dx = x_end / N_x, i = 0 the inlet (fixed: the plane
-// layer's discrete equilibrium, depth H, as in march.hpp), i = 1..N_x unknown. Every x
-// derivative is the backward (upwind) difference at fixed eta, second order
-// (3 f_i - 4 f_{i-1} + f_{i-2}) / (2 dx), first order at i = 1 (its truncation error enters
-// the solution at O(dx^2)); the same operator in D_xx, U_x, h_x and d(b q)/dx, and omega is
-// built from the cell fluxes whose sum is the mass row, so omega(1) = 0 exactly. Depth as in
-// the 1D mode: N_z cells, face fluxes, u_b = 0 (no slip) and u_s = u_N (du/dz = 0 at the
+// Discretisation: stations 0 = x_0 < x_1 < ... < x_N = x_end (x_end = length_factor L), the
+// spacing growing geometrically, dx_last / dx_first = x_stretch (default 10: the flow adjusts
+// from the imposed plane inlet profile in a thin layer at x = 0, where theta(x) varies fastest);
+// i = 0 the inlet (fixed: the plane layer's discrete equilibrium, depth H, as in march.hpp),
+// i = 1..N_x unknown. Every x derivative is the backward (upwind) difference at fixed eta,
+// second order on the non-uniform grid (upwind_weights), first order at i = 1 (its truncation
+// error enters the solution at O(dx^2)); the same operator in D_xx, U_x, h_x and d(b q)/dx, and
+// omega is built from the cell fluxes whose sum is the mass row, so omega(1) = 0 exactly. Depth
+// as in the 1D mode: N_z cells, face fluxes, u_b = 0 (no slip) and u_s = u_N (du/dz = 0 at the
 // surface) as algebraic rows, central U_eta in the advection. Per station the unknowns are
 // (u_b, u_1..u_N, u_s, h), scaled by U0 (inlet mean velocity) and H; time by L / U0.
 // Outlet: none imposed. The flow is supercritical (Froude number U / sqrt(g h cos zeta) = 4.0 at
@@ -40,8 +42,13 @@
 // max |dU/dt|, |dh/dt| < steady_tol (scaled by U0, H per L/U0), i.e. the state changes by less
 // than steady_tol of itself per flow-through time L/U0; it reports the time and the rate.
 // Linear solver: the residual of station i depends on stations i-2..i only (upwind) and,
-// through omega, densely on its own cells: IDA's banded direct solver with upper bandwidth
-// m - 1 and lower 3m - 1 (m = N_z + 3), difference-quotient Jacobian.
+// through omega, densely on its own cells, so the Newton matrix is block lower triangular.
+// Default: SPGMR, left-preconditioned by that matrix itself (blocks from 12 coloured difference
+// quotients plus the analytic mass and omega parts, solved by block forward substitution,
+// transient.cpp), about 1.2 Krylov iterations per Newton iteration. Alternative: IDA's banded
+// direct solver (upper bandwidth m - 1, lower 3m - 1, m = N_z + 3, difference-quotient Jacobian:
+// 4m residuals per Jacobian and a wide band LU); measured at N_z = 64, N_x = 16, eps = 0.01:
+// 0.11-0.19 s against 0.8-1.8 s per run, the same state to 1e-7.
 // Limits: shallow (eps <~ 0.2, a warning above shallow_eps_max: the neglected d tau_xx/dx, w_x
 // and normal stresses are not small), supercritical, u >= 0 (no recirculation), steady state
 // reached (reported); the inlet is the plane equilibrium in a channel that already spreads at
