@@ -246,6 +246,7 @@ void run_quasi2d(ShallowOptions& o) {
         const auto& m = r.result;
         for (const auto& w : m.warnings)
             if (r.model == rh::Surface::drucker_prager) warn(w);
+            else if (w.rfind("no steady state", 0) == 0) warn(std::string(rh::short_name(r.model)) + ": " + w);
         json hist = json::array();
         for (std::size_t b = 0; b < m.power.size(); ++b)
             hist.push_back({{"theta_lo_deg", m.lode_bin_edges[b] / deg},
@@ -310,11 +311,21 @@ void run_quasi2d(ShallowOptions& o) {
                     {"scene", o.scene}});
         return;
     }
-    std::cout << "granvisc shallow: quasi-2D laterally spreading layer, marched downslope with SUNDIALS IDA\n"
+    const bool transient = o.march.formulation == s1::Formulation::transient;
+    std::cout << "granvisc shallow: quasi-2D laterally spreading layer, "
+              << (transient ? "time-dependent on N_x stations to steady state (full tensor, hydrostatic gradient)"
+                            : "marched downslope (reduced: viscosity without D_xx, no hydrostatic gradient)")
+              << ", SUNDIALS IDA\n"
               << "  slope " << fmt(o.slope_deg) << " deg, inlet depth " << fmt(o.layer.depth) << " m, width "
               << s1::to_string(o.spread.width_shape) << " x" << fmt(o.spread.width_ratio) << " over "
               << fmt(o.spread.length_factor) << " L, N_z " << o.march.nz << ", rtol " << fmt(o.march.ida.rtol)
-              << ", atol " << fmt(o.march.ida.atol) << ", " << o.march.stations << " stations\n"
+              << ", atol " << fmt(o.march.ida.atol) << ", ";
+    if (transient)
+        std::cout << "N_x " << o.march.nx << " (x-stretch " << fmt(o.march.x_stretch) << "), steady tol "
+                  << fmt(o.march.steady_tol) << ", " << s1::to_string(o.march.linear_solver) << "\n";
+    else
+        std::cout << o.march.stations << " stations\n";
+    std::cout
               << "  eps      model  max|theta|  (z/h, x/L)      eq.45   dissip.|theta|<5  du_mean vs dp  dtau_b vs dp  steps  wall [s]\n";
     for (const auto& j : runs) {
         std::cout << "  " << fmt(j["eps"].get<double>(), 3) << std::string(9 - std::min<std::size_t>(8, fmt(j["eps"].get<double>(), 3).size()), ' ')

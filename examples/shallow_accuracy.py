@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""What accuracy costs in `granvisc shallow` (issue 3): --nz and --rtol sweeps.
+"""What accuracy costs in `granvisc shallow` (issue 3): --nz, --nx, --x-stretch, --rtol and
+--transient-steady-tol sweeps.
 
 Runs the built binary with --json (python3 standard library only) and prints Markdown tables:
   1D mode       error against the exact Bagnold profile, wall time, IDA steps;
-  quasi-2D mode error against the finest run (outlet depth, basal shear stress, max|theta|,
-                MN - DP difference), wall time, IDA steps;
+  quasi-2D mode (transient formulation, the default) error against the finest run (outlet
+                depth, basal shear stress, max|theta|, MN - DP difference), wall time, IDA steps,
+                for N_z, N_x (uniform and stretched stations), rtol and the steady tolerance;
+                the reduced march formulation for comparison;
   the 7-epsilon x 3-model sweep at N_z = 64 on 1 and 2 threads.
 
 Usage: python3 examples/shallow_accuracy.py [--exe build/app/granvisc] [--quick]
@@ -60,33 +63,50 @@ def q2d_quantities(d):
             "wall": sum(r["wall_s"] for r in d["runs"])}
 
 
-def quasi2d(exe, nzs, rtols, eps):
-    base = ["--eps", str(eps), "--models", "dp,mn", "--threads", "1"]
-    print(f"### quasi-2D mode (eps = {eps}, DP and MN): error against the finest run\n")
+def q2d_table(exe, base, label, values, extra, fine_index=-1):
+    """One table: a knob over `values`, errors against the run at values[fine_index]."""
     res = []
-    for nz in nzs:
-        d, _ = run(exe, base + ["--nz", str(nz)])
-        res.append((nz, q2d_quantities(d)))
-    fine = res[-1][1]
-    print(f"| N_z | rel. error h_out | rel. error tau_b,out | max abs(theta) [deg] | MN-DP tau_b | IDA steps | solver wall [s] |")
+    for v in values:
+        d, _ = run(exe, base + extra(v))
+        res.append((v, q2d_quantities(d)))
+    fine = res[fine_index][1]
+    print(f"| {label} | rel. error h_out | rel. error tau_b,out | max abs(theta) [deg] | MN-DP tau_b | IDA steps | solver wall [s] |")
     print("|---:|---:|---:|---:|---:|---:|---:|")
-    for nz, q in res:
+    prev = None
+    for v, q in res:
         eh = abs(q["h_out"] / fine["h_out"] - 1)
         et = abs(q["tau_out"] / fine["tau_out"] - 1)
-        print(f"| {nz} | {eh:.2e} | {et:.2e} | {q['lode']:.4f} | {q['mn_diff']:.3e} | {q['steps']} | {q['wall']:.3f} |")
+        ref = q is fine
+        print(f"| {v} | {'(reference)' if ref else f'{eh:.2e}'} | {'' if ref else f'{et:.2e}'} | {q['lode']:.4f} | "
+              f"{q['mn_diff']:.4e} | {q['steps']} | {q['wall']:.3f} |")
     print()
-    res = []
-    for rt in rtols:
-        d, _ = run(exe, base + ["--nz", "64", "--rtol", str(rt)])
-        res.append((rt, q2d_quantities(d)))
-    fine = res[-1][1]
-    print("| rtol (N_z = 64) | rel. error h_out | rel. error tau_b,out | MN-DP tau_b | IDA steps | solver wall [s] |")
-    print("|---:|---:|---:|---:|---:|---:|")
-    for rt, q in res:
-        eh = abs(q["h_out"] / fine["h_out"] - 1)
-        et = abs(q["tau_out"] / fine["tau_out"] - 1)
-        print(f"| {rt:g} | {eh:.2e} | {et:.2e} | {q['mn_diff']:.3e} | {q['steps']} | {q['wall']:.3f} |")
-    print()
+    return res
+
+
+def orders(res, key):
+    """Observed orders of the successive changes of `key` (ratio 2 refinements)."""
+    import math
+    vals = [q[key] for _, q in res]
+    d = [abs(b - a) for a, b in zip(vals, vals[1:])]
+    return ", ".join(f"{math.log(a / b, 2):.2f}" for a, b in zip(d, d[1:]) if a > 0 and b > 0)
+
+
+def quasi2d(exe, nzs, nxs, rtols, stols, eps):
+    base = ["--eps", str(eps), "--models", "dp,mn", "--threads", "1"]
+    print(f"### quasi-2D, transient formulation (eps = {eps}, DP and MN): error against the finest run\n")
+    print("N_z (N_x = 16, x-stretch 10):\n")
+    q2d_table(exe, base, "N_z", nzs, lambda v: ["--nz", str(v)])
+    for stretch in (1, 10):
+        print(f"N_x (N_z = 64, x-stretch {stretch}):\n")
+        res = q2d_table(exe, base + ["--x-stretch", str(stretch)], "N_x", nxs, lambda v: ["--nx", str(v)])
+        print(f"observed orders of the successive changes (N_x doubling): h_out {orders(res, 'h_out')}; "
+              f"max abs(theta) {orders(res, 'lode')}\n")
+    print("rtol (N_z = 64, N_x = 16):\n")
+    q2d_table(exe, base, "rtol", rtols, lambda v: ["--nz", "64", "--rtol", str(v)])
+    print("steady tolerance (N_z = 64, N_x = 16):\n")
+    q2d_table(exe, base, "transient-steady-tol", stols, lambda v: ["--nz", "64", "--transient-steady-tol", str(v)])
+    print(f"### quasi-2D, the reduced march (viscosity without D_xx, no hydrostatic gradient; eps = {eps})\n")
+    q2d_table(exe, base + ["--formulation", "march"], "N_z", [16, 64, 256], lambda v: ["--nz", str(v)])
 
 
 def sweep_timing(exe):
@@ -108,10 +128,11 @@ def main():
     a = ap.parse_args()
     if a.quick:
         one_d(a.exe, [16, 32, 64], [1e-4, 1e-6])
-        quasi2d(a.exe, [16, 32, 64], [1e-4, 1e-6], 0.01)
+        quasi2d(a.exe, [16, 32, 64], [4, 8, 16], [1e-4, 1e-6], [1e-4, 1e-6], 0.01)
     else:
         one_d(a.exe, [16, 32, 64, 128, 256, 512, 1024], [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8])
-        quasi2d(a.exe, [16, 32, 64, 128, 256, 512], [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8], 0.01)
+        quasi2d(a.exe, [16, 32, 64, 128, 256, 512], [4, 8, 16, 32, 64, 128], [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8],
+                [1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8], 0.01)
     sweep_timing(a.exe)
 
 

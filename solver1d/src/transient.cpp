@@ -455,7 +455,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     }
     if (!res.steady) {
         std::ostringstream s;
-        s << "no steady state within t_max = " << opt.t_max << " L/U0 (rate " << res.steady_rate
+        s << "no steady state within t_max = " << opt.t_max << " L/U0 at eps = " << spread.eps << " (rate " << res.steady_rate
           << " > steady_tol " << opt.steady_tol << "): the statistics are those of the last state";
         res.warnings.push_back(s.str());
     }

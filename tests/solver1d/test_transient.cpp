@@ -269,6 +269,19 @@ TEST_CASE("transient: the Krylov (block preconditioner) and banded solvers give 
     CHECK(rb.stats.linear_iters == 0);
 }
 
+TEST_CASE("transient: a run that does not reach the steady state says so", "[solver1d]") {
+    LayerParams prm;
+    SpreadingParams sp;
+    MarchOptions opt = small();
+    opt.t_max = 0.5;  // half a flow-through time from the initial state
+    const auto r = solve_transient(prm, sp, opt);
+    require_finite(r);
+    CHECK_FALSE(r.steady);
+    CHECK(r.steady_rate >= opt.steady_tol);
+    REQUIRE(r.warnings.size() == 1);
+    CHECK(r.warnings[0].find("no steady state within t_max") != std::string::npos);
+}
+
 TEST_CASE("transient: an IDA failure names the flag and the time reached", "[solver1d]") {
     LayerParams prm;
     SpreadingParams sp;
