@@ -194,12 +194,13 @@ struct BlockPreconditioner {
     int nx = 0, m = 0;
     std::vector<Eigen::MatrixXd> diag, sub1, sub2;   ///< J_ii (then LU'd), J_i,i-1, J_i,i-2
     std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu;
-    std::vector<double> inc, omega, gc, r0, r1;
+    std::vector<double> y0, omega, gc, r0, r1;
     const double* id = nullptr;  ///< IDASetId's vector (1 differential, 0 algebraic)
     long residual_evals = 0;     ///< residual evaluations of the difference quotients (IDA does not count them)
 
     BlockPreconditioner(int nx_, int m_) : nx(nx_), m(m_), diag(nx_, Eigen::MatrixXd::Zero(m_, m_)),
-        sub1(nx_, Eigen::MatrixXd::Zero(m_, m_)), sub2(nx_, Eigen::MatrixXd::Zero(m_, m_)), lu(nx_), inc(nx_),
+        sub1(nx_, Eigen::MatrixXd::Zero(m_, m_)), sub2(nx_, Eigen::MatrixXd::Zero(m_, m_)), lu(nx_),
+        y0(static_cast<std::size_t>(nx_) * m_),
         omega(static_cast<std::size_t>(nx_) * (m_ - 2)), gc(omega.size()),
         r0(static_cast<std::size_t>(nx_) * m_), r1(r0.size()) {}
 };
@@ -209,9 +210,10 @@ int precond_setup(double, N_Vector yy, N_Vector yp, N_Vector, double cj, void* u
     const Problem& pb = *ud.pb;
     BlockPreconditioner& P = *ud.pre;
     const int m = P.m, nx = P.nx, n = pb.n;
-    double* y = N_VGetArrayPointer(yy);  // perturbed in place and restored exactly
+    double* y = N_VGetArrayPointer(yy);  // perturbed in place, restored from the copy y0
     const double* dy = N_VGetArrayPointer(yp);
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
+    std::copy(y, y + static_cast<long>(nx) * m, P.y0.begin());
     // omega and gc of the state, then the local residual with omega frozen there
     if (residual_core(pb, *ud.ws, y, dy, P.r1.data(), nullptr, P.omega.data(), P.gc.data()) != 0) return 1;
     if (residual_core(pb, *ud.ws, y, dy, P.r0.data(), P.omega.data(), nullptr, nullptr) != 0) return 1;
@@ -235,11 +237,9 @@ int precond_setup(double, N_Vector yy, N_Vector yp, N_Vector, double cj, void* u
             for (int j = s; j < nx; j += 3)
                 for (int c = 0; c < m; ++c) {
                     if (!in_colour(c)) continue;
-                    double& v = y[static_cast<long>(j) * m + c];
-                    // the same increment, recomputed from the unperturbed value's magnitude
-                    const double base = v - srur * std::fmax(std::fabs(v), 1e-3);
-                    const double dinc = v - base;
-                    v = base;
+                    const long idx = static_cast<long>(j) * m + c;
+                    const double dinc = y[idx] - P.y0[idx];  // the increment as represented
+                    y[idx] = P.y0[idx];
                     if (flag != 0) continue;
                     const int lo = c == n + 2 ? 0 : std::max(c - 1, 0);
                     const int hi = c == n + 2 ? n + 1 : std::min(c + 1, n + 1);

@@ -2,7 +2,8 @@
 // Checks: the face tensor is the full D of the solution (D_xx = du/dx at fixed z recovered
 // exactly, terrain-following correction included; trace 0) and the reported statistics use
 // it; a plane layer (b' = 0) stays at its equilibrium with theta = 0 exactly, DP = MC = MN and
-// h constant; max|theta| ~ eps^1 and eq. 45 approaches it as eps -> 0; eps = 1e-4 and 1 finish
+// h constant; max|theta| ~ eps^1 and eq. 45 approaches it as eps -> 0, the steady flux is the
+// inlet's at every station; eps = 1e-4 and 1 finish
 // without NaN (1 with the shallowness warning); N_x convergence; the Krylov and banded solvers
 // agree; IDA failures and bad parameters as errors. Small grids: every case runs in < 1 s.
 #include <catch2/catch.hpp>
@@ -195,6 +196,12 @@ TEST_CASE("transient: max|theta| ~ eps^1 for eps <= 0.02, and eq. 45 approaches 
         require_finite(r.result);
         CHECK(r.result.steady);
         CHECK(r.result.froude_outlet > 1.0);  // supercritical: the outflow needs no condition
+        // steady mass balance: the flux b h U_mean is the inlet's at every station (to the steady
+        // criterion: h_t < 1e-6 per L/U0 leaves an imbalance of that order times the relaxation time)
+        const auto& st = r.result.stations;
+        for (const auto& s : st)
+            CHECK(s.width_ratio * s.depth * s.mean_velocity ==
+                  Approx(st[0].width_ratio * st[0].depth * st[0].mean_velocity).epsilon(1e-5));
         CHECK(r.result.lode_at_max < 0.0);  // lateral extension: two positive rates, theta < 0
         rel[static_cast<int>(r.model)].push_back(std::fabs(r.result.lode_eq45_at_max / r.result.lode_at_max - 1.0));
         CHECK(std::fabs(r.flux_rel_diff_vs_dp) < 0.01);  // MC and MN approach DP as theta -> 0

@@ -1,5 +1,7 @@
-// granvisc solver1d: the quasi-2D mode - a steady layer that spreads laterally as it flows down
-// the slope, marched downslope with x as IDA's independent variable.
+// granvisc solver1d: the quasi-2D mode, reduced formulation (`--formulation march`; the default
+// is the time-dependent transient.hpp) - a steady layer that spreads laterally as it flows down
+// the slope, marched downslope with x as IDA's independent variable. A fast reduced model:
+// the viscosity without D_xx and no hydrostatic gradient (why: below).
 //
 // Geometry and assumptions. A layer of depth h(x) on a plane inclined at zeta, in a channel
 // whose width b(x) is prescribed and varies over the length L = H / eps (H the inlet depth):
