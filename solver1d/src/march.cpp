@@ -53,6 +53,18 @@ void validate(const SpreadingParams& s) {
     if (!(s.shallow_eps_max > 0 && std::isfinite(s.shallow_eps_max))) bad("shallow_eps_max", s.shallow_eps_max, "> 0");
 }
 
+void width_profile(const SpreadingParams& s, double xs, double& w, double& beta) {
+    const double r = s.width_ratio, lf = s.length_factor;
+    if (s.width_shape == WidthShape::exponential) {
+        const double a = std::log(r) / lf;
+        w = std::exp(a * xs);
+        beta = a;
+    } else {
+        w = 1.0 + (r - 1.0) * xs / lf;
+        beta = (r - 1.0) / lf / w;
+    }
+}
+
 void validate(const MarchOptions& o) {
     if (!(o.nz >= 4 && o.nz <= 4096)) bad("nz", o.nz, "an integer in [4, 4096]");
     if (!(o.stations >= 2 && o.stations <= 100000)) bad("stations", o.stations, "an integer in [2, 100000]");
@@ -79,17 +91,7 @@ struct Problem {
     double x_end = 0;          ///< x_end / L
 
     /// b(x)/b(0) and beta^ = L b'/b at scaled station xs = x / L.
-    void width(double xs, double& w, double& beta) const {
-        const double r = spread->width_ratio, lf = spread->length_factor;
-        if (spread->width_shape == WidthShape::exponential) {
-            const double a = std::log(r) / lf;
-            w = std::exp(a * xs);
-            beta = a;
-        } else {
-            w = 1.0 + (r - 1.0) * xs / lf;
-            beta = (r - 1.0) / lf / w;
-        }
-    }
+    void width(double xs, double& w, double& beta) const { width_profile(*spread, xs, w, beta); }
 };
 
 /// Per-face state computed from (y, y') at a station.

@@ -16,10 +16,6 @@
 
 namespace granvisc::solver1d {
 
-namespace {
-
-}  // namespace
-
 std::vector<double> station_positions(double x_end, int nx, double stretch) {
     std::vector<double> x(nx + 1, 0.0);
     const double q = std::pow(stretch, 1.0 / std::max(nx - 1, 1));  // spacing ratio of neighbours
@@ -312,19 +308,6 @@ int precond_solve(double, N_Vector, N_Vector, N_Vector, N_Vector rvec, N_Vector 
     return 0;
 }
 
-/// b(x)/b(0) and L b'/b at x / L = xs (as in march.cpp).
-void width(const SpreadingParams& sp, double xs, double& w, double& beta) {
-    const double r = sp.width_ratio, lf = sp.length_factor;
-    if (sp.width_shape == WidthShape::exponential) {
-        const double a = std::log(r) / lf;
-        w = std::exp(a * xs);
-        beta = a;
-    } else {
-        w = 1.0 + (r - 1.0) * xs / lf;
-        beta = (r - 1.0) / lf / w;
-    }
-}
-
 }  // namespace
 
 MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
@@ -360,7 +343,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
         pb.c[i] = upwind_weights(pb.xs[i], pb.xs[i - 1], i >= 2 ? pb.xs[i - 2] : 0.0, i >= 2);
     pb.w.resize(opt.nx + 1);
     pb.beta.resize(opt.nx + 1);
-    for (int i = 0; i <= opt.nx; ++i) width(spread, pb.xs[i], pb.w[i], pb.beta[i]);
+    for (int i = 0; i <= opt.nx; ++i) width_profile(spread, pb.xs[i], pb.w[i], pb.beta[i]);
     // The inlet: the plane layer's discrete equilibrium (face gradients = the exact Bagnold
     // du/dz, as in march.cpp), scaled by U0 and H.
     pb.inlet.assign(pb.m, 0.0);

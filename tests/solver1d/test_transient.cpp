@@ -5,7 +5,8 @@
 // h constant; max|theta| ~ eps^1 and eq. 45 approaches it as eps -> 0, the steady flux is the
 // inlet's at every station; eps = 1e-4 and 1 finish
 // without NaN (1 with the shallowness warning); N_x convergence; the Krylov and banded solvers
-// agree; IDA failures and bad parameters as errors. Small grids: every case runs in < 1 s.
+// agree; N_z = 1024 ([slow], ~3 s); IDA failures and bad parameters as errors. Small grids: the
+// other cases run in < 1 s together.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -274,6 +275,16 @@ TEST_CASE("transient: the Krylov (block preconditioner) and banded solvers give 
     // the block preconditioner is the Newton matrix itself: about one Krylov step per Newton step
     CHECK(ra.stats.linear_iters < 2 * ra.stats.nonlinear_iters);
     CHECK(rb.stats.linear_iters == 0);
+}
+
+TEST_CASE("transient: N_z = 1024", "[solver1d][slow]") {
+    LayerParams prm;
+    SpreadingParams sp;
+    sp.length_factor = 0.2;
+    const auto r = solve_transient(prm, sp, small(1024, 2));  // ~3 s: 13 block LUs of 1027 x 1027 per station
+    require_finite(r);
+    CHECK(r.steady);
+    CHECK(r.lode_max > 0.0);
 }
 
 TEST_CASE("transient: a run that does not reach the steady state says so", "[solver1d]") {

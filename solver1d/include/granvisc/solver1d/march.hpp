@@ -75,6 +75,9 @@ struct SpreadingParams {
 };
 void validate(const SpreadingParams& s);
 
+/// The width at x = xs L: w = b(x)/b(0) [-] and beta = L b'(x)/b(x) [-] (both formulations).
+void width_profile(const SpreadingParams& s, double xs, double& w, double& beta);
+
 /// The quasi-2D formulation: the time-dependent one on N_x stations (transient.hpp, the default:
 /// full tensor in the viscosity, hydrostatic gradient) or this file's steady downslope march (a
 /// fast reduced model: viscosity without D_xx, no hydrostatic gradient).
