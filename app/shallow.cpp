@@ -246,7 +246,8 @@ void run_quasi2d(ShallowOptions& o) {
         const auto& m = r.result;
         for (const auto& w : m.warnings)
             if (r.model == rh::Surface::drucker_prager) warn(w);
-            else if (w.rfind("no steady state", 0) == 0) warn(std::string(rh::short_name(r.model)) + ": " + w);
+            else if (w.rfind("no steady state", 0) == 0 || w.rfind("the flow turned subcritical", 0) == 0)
+                warn(std::string(rh::short_name(r.model)) + ": " + w);
         json hist = json::array();
         for (std::size_t b = 0; b < m.power.size(); ++b)
             hist.push_back({{"theta_lo_deg", m.lode_bin_edges[b] / deg},

@@ -83,6 +83,7 @@ SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
             throw std::invalid_argument(
                 "slope: the quasi-2D inlet is the Bagnold profile, which needs the mu_i friction "
                 "law and mu_s < tan(slope) < mu_2");
+        if (opt.formulation == Formulation::transient) require_supercritical_inlet(probe);
     }
     const auto start = std::chrono::steady_clock::now();
     SweepResult out;

@@ -310,6 +310,23 @@ int precond_solve(double, N_Vector, N_Vector, N_Vector, N_Vector rvec, N_Vector 
 
 }  // namespace
 
+double inlet_froude(const LayerParams& prm) {
+    const double u0 = 0.6 * bagnold_velocity(prm, prm.depth, prm.depth);  // the depth average 3 u_s / 5
+    return u0 / std::sqrt(prm.gravity * std::cos(prm.slope) * prm.depth);
+}
+
+void require_supercritical_inlet(const LayerParams& prm) {
+    const double fr = inlet_froude(prm);
+    if (fr > 1.0) return;
+    std::ostringstream s;
+    s.precision(3);
+    s << "slope = " << prm.slope * 180.0 / rheology::pi << " deg: the inlet Froude number is " << fr
+      << ", expected > 1 (a supercritical inlet) for the transient quasi-2D formulation, whose "
+         "upwind outflow cannot take an upstream-running wave; use a steeper slope, or "
+         "--formulation march (no hydrostatic gradient)";
+    throw std::invalid_argument(s.str());
+}
+
 MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
     return solve_transient(prm, spread, opt, nullptr);
 }
@@ -323,6 +340,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
         throw std::invalid_argument(
             "slope: the quasi-2D inlet is the Bagnold profile, which needs the mu_i friction law "
             "and mu_s < tan(slope) < mu_2");
+    require_supercritical_inlet(prm);
     const auto start = std::chrono::steady_clock::now();
     const int n = opt.nz;
     Problem pb;
@@ -483,6 +501,12 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     {
         const Station& last = res.stations.back();
         res.froude_outlet = last.mean_velocity / std::sqrt(pb.g_cos * last.depth);
+    }
+    if (!(res.froude_outlet > 1.0)) {
+        std::ostringstream s;
+        s << "the flow turned subcritical downstream at eps = " << spread.eps << " (outlet Froude number " << res.froude_outlet
+          << " <= 1): the upwind outflow is no valid outlet condition, the steady state is not valid";
+        res.warnings.push_back(s.str());
     }
     if (state) {
         state->nz = n;

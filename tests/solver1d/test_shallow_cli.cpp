@@ -83,6 +83,7 @@ TEST_CASE("shallow CLI: bad input exits 2 with one line and nothing on stdout", 
         {"shallow --mode 3d", "geometry.mode: \"3d\" is not one of 1d, quasi2d"},
         {"shallow --mode 1d --depth -1", "geometry.depth: -1 m is out of range"},
         {"shallow --mu-2 0.1", "mu_2 = 0.1: expected"},
+        {"shallow --slope-deg 22", "expected > 1 (a supercritical inlet)"},
     };
     for (const auto& c : cases) {
         INFO(c.args);

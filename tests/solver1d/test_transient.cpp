@@ -325,6 +325,11 @@ TEST_CASE("transient: bad parameters are rejected before any work, naming the fi
     opt = small();
     opt.steady_tol = 0;
     CHECK_THROWS_WITH(solve_transient(prm, sp, opt), Catch::StartsWith("steady_tol = 0: expected"));
+    LayerParams slow;
+    slow.slope = 22.0 * rheology::pi / 180.0;  // a Bagnold inlet, but subcritical: Fr = 0.78
+    CHECK(inlet_froude(slow) < 1.0);
+    CHECK(inlet_froude(prm) > 1.0);
+    CHECK_THROWS_WITH(solve_transient(slow, sp, small()), Catch::Contains("expected > 1 (a supercritical inlet)"));
     CHECK_THROWS_WITH(formulation_from_string("implicit"), Catch::Contains("expected one of transient, march"));
     CHECK_THROWS_WITH(transient_solver_from_string("lu"), Catch::Contains("expected one of spgmr, band"));
 }

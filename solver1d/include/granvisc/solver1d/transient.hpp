@@ -49,6 +49,9 @@
 // direct solver (upper bandwidth m - 1, lower 3m - 1, m = N_z + 3, difference-quotient Jacobian:
 // 4m residuals per Jacobian and a wide band LU); measured at N_z = 64, N_x = 16, eps = 0.01:
 // 0.11-0.19 s against 0.8-1.8 s per run, the same state to 1e-7.
+// A subcritical inlet (Froude number <= 1, e.g. slope 22 deg: 0.78) is refused before any
+// work; a flow that turns subcritical downstream (a converging channel, width_ratio < 1) is
+// reported with a warning (froude_outlet <= 1), its steady state is not valid.
 // Limits: shallow (eps <~ 0.2, a warning above shallow_eps_max: the neglected d tau_xx/dx, w_x
 // and normal stresses are not small), supercritical, u >= 0 (no recirculation), steady state
 // reached (reported); the inlet is the plane equilibrium in a channel that already spreads at
@@ -89,10 +92,19 @@ std::array<double, 3> upwind_weights(double x0, double x1, double x2, bool secon
 /// viscosity kernel.
 void face_strain_rates(const StationKinematics& k, rheology::Sym3* out);
 
+/// The inlet Froude number U0 / sqrt(g H cos(zeta)) of the plane Bagnold inlet (U0 its mean
+/// velocity); NaN when there is no Bagnold solution.
+double inlet_froude(const LayerParams& prm);
+
+/// Throws std::invalid_argument unless the inlet is supercritical (inlet_froude > 1): with an
+/// upstream-running long wave the upwind stencil is no outflow condition (the message says so
+/// and names the alternatives).
+void require_supercritical_inlet(const LayerParams& prm);
+
 /// Runs the transient quasi-2D formulation (opt.nx, opt.steady_tol, opt.t_max; opt.stations
 /// is not used: the output stations are the N_x + 1 grid stations). Throws
-/// std::invalid_argument for bad parameters (before any work) and IdaError when IDA fails
-/// (naming the time t [s] reached).
+/// std::invalid_argument for bad parameters and a subcritical inlet (before any work) and
+/// IdaError when IDA fails (naming the time t [s] reached).
 MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
 
 /// The final state of a transient run, for checks: u (scaled by U0, station-major, N_z + 2
