@@ -38,6 +38,8 @@ struct ShallowOptions {
     std::vector<double> eps = {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5};
     std::vector<std::string> models = {"dp", "mc", "mn"};  // "auto": the simplest accurate enough
     std::string width_shape = "exponential";
+    std::string formulation = "transient";
+    std::string linear_solver = "spgmr";
     std::string mn_calibration = "isochoric";
     double slope_deg = 25.0;
     s1::LayerParams layer;
@@ -61,6 +63,7 @@ json stats_json(const s1::IdaStats& st) {
     return {{"steps", st.steps},
             {"residual_evals", st.residual_evals},
             {"jacobian_evals", st.jacobian_evals},
+            {"linear_iters", st.linear_iters},
             {"nonlinear_iters", st.nonlinear_iters},
             {"nonlinear_conv_fails", st.nonlinear_conv_fails},
             {"error_test_fails", st.error_test_fails},
@@ -243,12 +246,19 @@ void run_quasi2d(ShallowOptions& o) {
         const auto& m = r.result;
         for (const auto& w : m.warnings)
             if (r.model == rh::Surface::drucker_prager) warn(w);
+            else if (w.rfind("no steady state", 0) == 0 || w.rfind("the flow turned subcritical", 0) == 0)
+                warn(std::string(rh::short_name(r.model)) + ": " + w);
         json hist = json::array();
         for (std::size_t b = 0; b < m.power.size(); ++b)
             hist.push_back({{"theta_lo_deg", m.lode_bin_edges[b] / deg},
                             {"theta_hi_deg", m.lode_bin_edges[b + 1] / deg},
                             {"power_W", m.power[b]}});
         const auto& out = m.stations.back();
+        json stations = json::array();
+        for (const auto& st : m.stations)
+            stations.push_back({{"x", st.x}, {"depth", st.depth}, {"width_ratio", st.width_ratio},
+                                {"mean_velocity", st.mean_velocity}, {"surface_velocity", st.surface_velocity},
+                                {"basal_shear_stress", st.basal_shear_stress}, {"lode_max_deg", st.lode_max / deg}});
         runs.push_back({{"eps", r.eps},
                         {"model", rh::short_name(r.model)},
                         {"lode_max_deg", m.lode_max / deg},
@@ -262,9 +272,14 @@ void run_quasi2d(ShallowOptions& o) {
                         {"dissipation_fraction_lode_5deg", m.power_fraction_5deg},
                         {"dissipation_histogram", hist},
                         {"depth_out", out.depth},
+                        {"stations", stations},
                         {"mean_velocity_out", out.mean_velocity},
                         {"basal_shear_stress_out", out.basal_shear_stress},
                         {"froude_inlet", m.froude_inlet},
+                        {"froude_outlet", m.froude_outlet},
+                        {"steady", m.steady},
+                        {"t_steady", m.t_steady},
+                        {"steady_rate", m.steady_rate},
                         {"capped_faces", m.capped_faces},
                         {"shallow", r.eps <= o.spread.shallow_eps_max},
                         {"warnings", m.warnings},
@@ -283,7 +298,10 @@ void run_quasi2d(ShallowOptions& o) {
                     {"fit_eps_max", o.sweep.fit_eps_max},
                     {"wall_s", res.wall_s},
                     {"threads", o.sweep.threads},
-                    {"options", {{"nz", o.march.nz}, {"rtol", o.march.ida.rtol}, {"atol", o.march.ida.atol},
+                    {"options", {{"formulation", s1::to_string(o.march.formulation)}, {"nz", o.march.nz},
+                                 {"nx", o.march.nx}, {"x_stretch", o.march.x_stretch}, {"transient_steady_tol", o.march.steady_tol},
+                                 {"linear_solver", s1::to_string(o.march.linear_solver)},
+                                 {"rtol", o.march.ida.rtol}, {"atol", o.march.ida.atol},
                                  {"max_steps", o.march.ida.max_steps}, {"stations", o.march.stations},
                                  {"flow_floor", o.march.flow_floor}, {"lode_bin_deg", o.march.lode_bin_deg}}},
                     {"params", params_json(o)},
@@ -294,11 +312,21 @@ void run_quasi2d(ShallowOptions& o) {
                     {"scene", o.scene}});
         return;
     }
-    std::cout << "granvisc shallow: quasi-2D laterally spreading layer, marched downslope with SUNDIALS IDA\n"
+    const bool transient = o.march.formulation == s1::Formulation::transient;
+    std::cout << "granvisc shallow: quasi-2D laterally spreading layer, "
+              << (transient ? "time-dependent on N_x stations to steady state (full tensor, hydrostatic gradient)"
+                            : "marched downslope (reduced: viscosity without D_xx, no hydrostatic gradient)")
+              << ", SUNDIALS IDA\n"
               << "  slope " << fmt(o.slope_deg) << " deg, inlet depth " << fmt(o.layer.depth) << " m, width "
               << s1::to_string(o.spread.width_shape) << " x" << fmt(o.spread.width_ratio) << " over "
               << fmt(o.spread.length_factor) << " L, N_z " << o.march.nz << ", rtol " << fmt(o.march.ida.rtol)
-              << ", atol " << fmt(o.march.ida.atol) << ", " << o.march.stations << " stations\n"
+              << ", atol " << fmt(o.march.ida.atol) << ", ";
+    if (transient)
+        std::cout << "N_x " << o.march.nx << " (x-stretch " << fmt(o.march.x_stretch) << "), steady tol "
+                  << fmt(o.march.steady_tol) << ", " << s1::to_string(o.march.linear_solver) << "\n";
+    else
+        std::cout << o.march.stations << " stations\n";
+    std::cout
               << "  eps      model  max|theta|  (z/h, x/L)      eq.45   dissip.|theta|<5  du_mean vs dp  dtau_b vs dp  steps  wall [s]\n";
     for (const auto& j : runs) {
         std::cout << "  " << fmt(j["eps"].get<double>(), 3) << std::string(9 - std::min<std::size_t>(8, fmt(j["eps"].get<double>(), 3).size()), ' ')
@@ -327,6 +355,8 @@ void run_quasi2d(ShallowOptions& o) {
 void run_shallow(ShallowOptions& o) {
     o.layer.slope = o.slope_deg * deg;
     o.spread.width_shape = s1::width_shape_from_string(o.width_shape);
+    o.march.formulation = s1::formulation_from_string(o.formulation);
+    o.march.linear_solver = s1::transient_solver_from_string(o.linear_solver);
     if (o.mn_calibration == "isochoric") o.layer.viscosity.mn_calibration = rh::MnCalibration::isochoric;
     else if (o.mn_calibration == "meridian") o.layer.viscosity.mn_calibration = rh::MnCalibration::meridian;
     else throw UsageError("--mn-calibration '" + o.mn_calibration + "': expected isochoric or meridian");
@@ -380,7 +410,17 @@ void setup_shallow(CLI::App& app) {
     b.bind(number_key("numerics.rtol", {}, "", "IDA relative tolerance", "--rtol", 0, 1, true, true), &o->march.ida.rtol);
     b.bind(number_key("numerics.atol", {}, "", "IDA absolute tolerance (scaled unknowns)", "--atol", 0, 1, true, true), &o->march.ida.atol);
     b.bind(integer_key("numerics.max_steps", {}, "IDA step limit", "--max-steps", 1, 1e9), &o->march.ida.max_steps);
-    b.bind(integer_key("numerics.stations", {}, "quasi2d: output stations along x", "--stations", 2, 1e6), &o->march.stations);
+    b.bind(string_key("numerics.formulation", {}, "quasi2d: transient (time-dependent on N_x stations, full tensor, hydrostatic gradient) "
+                      "or march (fast reduced model: viscosity without D_xx, no hydrostatic gradient)", "--formulation",
+                      {"transient", "march"}), &o->formulation);
+    b.bind(integer_key("numerics.nx", {}, "quasi2d transient: stations N_x downstream of the inlet", "--nx", 2, 4096), &o->march.nx);
+    b.bind(number_key("numerics.x_stretch", {}, "", "quasi2d transient: last / first station spacing (geometric; 1 = uniform)",
+                      "--x-stretch", 1, 1000), &o->march.x_stretch);
+    b.bind(number_key("numerics.transient_steady_tol", {}, "", "quasi2d transient: steady when max|dU/dt|, |dh/dt| (scaled by U0, H per L/U0) < this",
+                      "--transient-steady-tol", 0, 1, true, true), &o->march.steady_tol);
+    b.bind(string_key("numerics.linear_solver", {}, "quasi2d transient: spgmr (Krylov, exact block lower-triangular preconditioner) or band (direct)",
+                      "--linear-solver", {"spgmr", "band"}), &o->linear_solver);
+    b.bind(integer_key("numerics.stations", {}, "quasi2d march: output stations along x", "--stations", 2, 1e6), &o->march.stations);
     b.bind(number_key("numerics.flow_floor", {}, "", "quasi2d: flowing region ||D|| >= this x max ||D|| at the station",
                       "--flow-floor", 0, 1, false, true), &o->march.flow_floor);
     b.bind(number_key("numerics.lode_bin_deg", {}, "deg", "quasi2d: Lode-angle bin of the dissipation histogram",
