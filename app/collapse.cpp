@@ -70,6 +70,7 @@ struct CollapseOptions {
     std::vector<double> write_times = {0.1, 0.2, 0.5};
     double runout_threshold = 1e-3;
     std::string linear_solver = "multigrid";
+    std::string advection = "tvd";
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;
@@ -156,6 +157,11 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
         throw UsageError(std::string("--linear-solver: ") + e.what());
     }
     s.solver.pressure_solver.preconditioner = s.solver.momentum_solver.preconditioner;
+    try {
+        s.solver.advection = ax::advection_scheme_from_string(o.advection);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--advection: ") + e.what());
+    }
     s.solver.momentum_solver.rel_tol = o.rel_tol_momentum;
     s.solver.pressure_solver.rel_tol = o.rel_tol_pressure;
     s.lode_field_time = o.lode_field_time;
@@ -228,7 +234,8 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     if (std::isfinite(lube)) std::cout << "Lube et al. (2004) runout: " << fmt(lube, 4) << " m\n";
     else std::cout << "Lube et al. (2004): a law for cylinders, not compared for a ring (runout = outer front)\n";
     std::cout << "effects: implicit viscous term (complete, hoop term), air viscous stress "
-              << (s.air_viscous_stress ? "on" : "off (inviscid air)") << ", momentum advection on\n";
+              << (s.air_viscous_stress ? "on" : "off (inviscid air)") << ", momentum advection on ("
+              << ax::to_string(s.solver.advection) << ")\n";
     std::string dn;
     for (const auto& n : s.diagnostics.names()) dn += (dn.empty() ? "" : ", ") + n;
     std::cout << "diagnostics: " << (dn.empty() ? "none" : dn) << "\n\n";
@@ -376,6 +383,7 @@ void run_collapse_command(const CollapseOptions& o) {
     summary["case_parameters"] = case_json(c);
     summary["effects"] = {{"implicit_viscous_term", true}, {"hoop_term", true}, {"cross_terms", true},
                           {"air_viscous_stress", settings.air_viscous_stress}, {"momentum_advection", true},
+                          {"momentum_advection_scheme", ax::to_string(settings.solver.advection)},
                           {"friction_law", rh::to_string(c.sand.friction.law)}};
     summary["diagnostics"] = settings.diagnostics.names();
     summary["linear_solver"] = ax::to_string(settings.solver.momentum_solver.preconditioner);
@@ -479,6 +487,8 @@ void setup_collapse(CLI::App& app) {
                        0, inf, true), &o.write_times);
     b.bind(string_key("numerics.linear_solver", {}, "CG preconditioner: multigrid, jacobi, or ldlt (direct)", "--linear-solver",
                       {"multigrid", "jacobi", "ldlt"}), &o.linear_solver);
+    b.bind(string_key("numerics.advection", {}, "momentum advection: tvd (van Leer, second order) or upwind (first order)",
+                      "--advection", {"tvd", "upwind"}), &o.advection);
     b.bind(number_key("numerics.rel_tol_momentum", {}, "", "relative residual of the momentum solve", "--rel-tol-momentum",
                       0, 1, true, true), &o.rel_tol_momentum);
     b.bind(number_key("numerics.rel_tol_pressure", {}, "", "relative residual of the pressure solve", "--rel-tol-pressure",

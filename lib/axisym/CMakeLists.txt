@@ -8,6 +8,7 @@ add_library(granvisc_axisym STATIC
   src/linear_solver.cpp
   src/vof.cpp
   src/properties.cpp
+  src/advection.cpp
   src/momentum.cpp
   src/projection.cpp
   src/solver.cpp

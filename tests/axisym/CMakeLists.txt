@@ -3,7 +3,8 @@
 add_executable(test_axisym
   test_verification.cpp
   test_parts.cpp
-  test_collapse.cpp)
+  test_collapse.cpp
+  test_advection.cpp)
 target_link_libraries(test_axisym PRIVATE granvisc::axisym granvisc_catch_main)
 catch_discover_tests(test_axisym TEST_PREFIX "axisym: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 

@@ -8,42 +8,6 @@
 
 namespace granvisc::axisym {
 
-void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w,
-                        std::vector<double>& a_u, std::vector<double>& a_w) {
-    const int nr = g.nr, nz = g.nz;
-    const double ih = 1.0 / g.h;
-    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
-        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
-        if (i == 0 || i == nr) { a_u[k] = 0; return; }
-        const double uc = u[k];
-        const double wv = 0.25 * (w[g.w(i - 1, j)] + w[g.w(i, j)] + w[g.w(i - 1, j + 1)] + w[g.w(i, j + 1)]);
-        const double dudr = uc > 0 ? (uc - u[g.u(i - 1, j)]) * ih : (u[g.u(i + 1, j)] - uc) * ih;
-        double dudz;
-        if (wv > 0) {
-            const double below = j > 0 ? u[g.u(i, j - 1)] : -uc;  // u = 0 on the base
-            dudz = (uc - below) * ih;
-        } else {
-            const double above = j < nz - 1 ? u[g.u(i, j + 1)] : -uc;  // u = 0 on the open top
-            dudz = (above - uc) * ih;
-        }
-        a_u[k] = uc * dudr + wv * dudz;
-    });
-    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
-        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
-        if (!g.w_free(j)) { a_w[k] = 0; return; }
-        const double wc = w[k];
-        const int jb = j > 0 ? j - 1 : 0, jt = j < nz ? j : nz - 1;
-        const double uv = 0.25 * (u[g.u(i, jb)] + u[g.u(i + 1, jb)] + u[g.u(i, jt)] + u[g.u(i + 1, jt)]);
-        double dwdr;
-        if (uv > 0) dwdr = i > 0 ? (wc - w[g.w(i - 1, j)]) * ih : 0.0;
-        else dwdr = ((i < nr - 1 ? w[g.w(i + 1, j)] : -wc) - wc) * ih;
-        double dwdz;
-        if (wc > 0) dwdz = (wc - (j > 0 ? w[g.w(i, j - 1)] : wc)) * ih;
-        else dwdz = ((j < nz ? w[g.w(i, j + 1)] : wc) - wc) * ih;
-        a_w[k] = uv * dwdr + wc * dwdz;
-    });
-}
-
 Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
     const int nr = g.nr, nz = g.nz;
     uid_.assign(g.u_size(), -1);
@@ -157,12 +121,13 @@ const Csr& Momentum::assemble(const Properties& pr, double dt, bool with_mass) {
 }
 
 SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
-                           bool with_advection, std::vector<double>& u, std::vector<double>& w) {
+                           bool with_advection, AdvectionScheme scheme, std::vector<double>& u,
+                           std::vector<double>& w) {
     const Grid& g = g_;
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, ih = 1.0 / h;
     assemble(pr, dt, true);
-    if (with_advection) momentum_advection(g, u, w, adv_u_, adv_w_);
+    if (with_advection) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_);
     else { std::fill(adv_u_.begin(), adv_u_.end(), 0.0); std::fill(adv_w_.begin(), adv_w_.end(), 0.0); }
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int id = uid_[k];

@@ -60,7 +60,7 @@ void Simulation::update_properties() {
 }
 
 SolveStats Simulation::momentum(double dt) {
-    return mom_.solve(pr_, p_, o_.gravity, dt, o_.momentum_advection, u_, w_);
+    return mom_.solve(pr_, p_, o_.gravity, dt, o_.momentum_advection, o_.advection, u_, w_);
 }
 
 SolveStats Simulation::projection(double dt) { return proj_.project(pr_, dt, u_, w_, p_); }

@@ -9,8 +9,8 @@
 // (f: the corner's share of its control area, properties.hpp corner_shear); the viscous matrix is
 // the Hessian of Q/2, a sum of rank-one terms w_e a_e a_e^T, hence symmetric positive semi-
 // definite by construction, and with the mass term rho V/dt positive definite. Conjugate
-// gradients (linear_solver.hpp) solve the coupled (u, w) system at once. The explicit
-// advection is first-order upwind in advective form (stable for sum of Courant numbers <= 1).
+// gradients (linear_solver.hpp) solve the coupled (u, w) system at once. The advection term is
+// explicit, with u^n and w^n (advection.hpp: TVD by default, or first-order upwind).
 // Gravity and grad p^n enter at the faces exactly as in the projection (balanced force), so a
 // fluid at rest in hydrostatic balance gets no force. Boundaries: see grid.hpp/properties.hpp.
 #pragma once
@@ -19,6 +19,7 @@
 #include <memory>
 #include <vector>
 
+#include "granvisc/axisym/advection.hpp"
 #include "granvisc/axisym/grid.hpp"
 #include "granvisc/axisym/linear_solver.hpp"
 #include "granvisc/axisym/properties.hpp"
@@ -26,16 +27,12 @@
 
 namespace granvisc::axisym {
 
-/// (v . grad) v at the faces, first-order upwind (a_u on u-faces, a_w on w-faces) [m/s^2].
-void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w,
-                        std::vector<double>& a_u, std::vector<double>& a_w);
-
 class Momentum {
 public:
     Momentum(const Grid& g, const LinearSolverOptions& options);
-    /// u, w: in u^n, out u*. p: p^n in cells. with_advection: include (u.grad)u.
+    /// u, w: in u^n, out u*. p: p^n in cells. with_advection: include (u.grad)u, by `scheme`.
     SolveStats solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
-                     bool with_advection, std::vector<double>& u, std::vector<double>& w);
+                     bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w);
     /// The viscous matrix alone (Hessian of Q/2) for the eta in pr: for tests.
     const Csr& assemble(const Properties& pr, double dt, bool with_mass);
     int unknowns() const { return a_.n; }

@@ -35,6 +35,7 @@ struct SolverOptions {
     double blowup_courant = 10;  ///< a step whose Courant number exceeds this is a blow-up; > max_courant
     double gravity = 9.81;       ///< |g| [m/s^2] in -z; >= 0
     bool momentum_advection = true;  ///< include (u . grad) u (false: Stokes flow)
+    AdvectionScheme advection = AdvectionScheme::tvd;  ///< its discretisation (advection.hpp): tvd | upwind
     /// the coupled viscous system (1e-6 is not enough: the Bingham plug test then misses the plug
     /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast)
     LinearSolverOptions momentum_solver{.rel_tol = 1e-8};

@@ -1,0 +1,42 @@
+// granvisc axisym: the explicit momentum advection (v . grad) v on the staggered faces.
+//
+// Advective form written from face fluxes over each face's own control volume (CV): for a
+// velocity component phi (u on u-faces, w on w-faces)
+//   (v . grad) phi = [div(v phi) - phi div v]_CV = (1/V) sum_{CV faces f} F_f (phi_f - phi_c),
+// F_f = the outward volume flux through the CV face (per radian: area r h times the face-normal
+// velocity averaged from the two staggered neighbours), V = the CV volume (r h^2; half of it for
+// the w-faces on an open top or base). In axisymmetry this is exactly u dphi/dr + w dphi/dz
+// (the flux divergence minus phi times the discrete divergence of the same fluxes), so a uniform
+// phi is never accelerated, whatever the fluxes. phi_f, the value carried through f:
+//   upwind: phi_f = phi_U (the upstream neighbour): first order, numerical viscosity |v| h (1 - c)/2;
+//   tvd:    phi_f = phi_U + (1/2) psi(r) (1 - c) (phi_D - phi_U), r = (phi_U - phi_UU) / (phi_D - phi_U),
+//           psi = van Leer's limiter (r + |r|) / (1 + |r|), c = |v_f| dt / h the face's Courant
+//           number. This is Sweby's (1984) flux-limited Lax-Wendroff scheme: second order in space
+//           and time where the profile is smooth and monotone, TVD in 1D for c <= 1 (van Leer's psi
+//           lies in Sweby's region psi <= min(2r, 2)), first order at extrema. psi (phi_D - phi_U)
+//           is the harmonic mean of the two slopes, 2 d_up d / (d_up + d), 0 when they differ in sign.
+// Boundaries: a CV face on the domain boundary carries phi_c out (outflow) or the boundary value in
+// (inflow: u = 0 on an open top or base, zero gradient of w); walls and the axis carry no flux.
+// Where phi_UU would lie outside the domain the face falls back to upwind (psi = 0).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/grid.hpp"
+
+namespace granvisc::axisym {
+
+enum class AdvectionScheme { upwind, tvd };
+
+/// "upwind" / "tvd".
+std::string to_string(AdvectionScheme s);
+/// Parses "upwind" or "tvd"; throws std::invalid_argument naming the value otherwise.
+AdvectionScheme advection_scheme_from_string(const std::string& s);
+
+/// (v . grad) v at the faces [m/s^2] (a_u on u-faces, a_w on w-faces; 0 on Dirichlet faces).
+/// dt [s] enters the tvd scheme's (1 - c) factor only.
+void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, double dt,
+                        AdvectionScheme scheme, std::vector<double>& a_u, std::vector<double>& a_w);
+
+}  // namespace granvisc::axisym
