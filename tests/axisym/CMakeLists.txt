@@ -20,6 +20,7 @@ foreach(entry
     "--run --h0 0.25|geometry.h0 = 0.25: expected < geometry.domain_z = 0.2 m"
     "--run --t-end -1|numerics.t_end: -1 s is out of range"
     "--run --linear-solver gmres|numerics.linear_solver: \"gmres\""
+    "--run --advection central|numerics.advection: \"central\""
     "--run --max-courant 0|numerics.max_courant: 0 is out of range")
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 bad)
