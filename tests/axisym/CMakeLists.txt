@@ -3,7 +3,8 @@
 add_executable(test_axisym
   test_verification.cpp
   test_parts.cpp
-  test_collapse.cpp)
+  test_collapse.cpp
+  test_advection.cpp)
 target_link_libraries(test_axisym PRIVATE granvisc::axisym granvisc_catch_main)
 catch_discover_tests(test_axisym TEST_PREFIX "axisym: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
@@ -19,6 +20,7 @@ foreach(entry
     "--run --h0 0.25|geometry.h0 = 0.25: expected < geometry.domain_z = 0.2 m"
     "--run --t-end -1|numerics.t_end: -1 s is out of range"
     "--run --linear-solver gmres|numerics.linear_solver: \"gmres\""
+    "--run --advection central|numerics.advection: \"central\""
     "--run --max-courant 0|numerics.max_courant: 0 is out of range")
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 bad)
