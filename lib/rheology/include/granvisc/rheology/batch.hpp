@@ -114,6 +114,7 @@ struct BatchBuffers {
     double ir[batch_block];    ///< 1 / ||D||
     double j[batch_block];     ///< I3(D^) of the unit-norm deviator, in [-j_max, j_max]
     double c3[batch_block];    ///< cos(3 theta) (MC)
+    double ct[batch_block];    ///< MC: the start of cos(theta); MN: z before its last Halley step
 };
 
 /// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
@@ -214,21 +215,28 @@ GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
     }
 }
 
-/// Stage 3: y(theta, mu) and the cap, nu = clamp(scale y, nu_min, nu_max).
+/// Stage 3: y(theta, mu) and the cap, nu = clamp(scale y, nu_min, nu_max). For MC and MN the
+/// start of the iteration is a loop of its own (shorter loops overlap more cells: MC 2.84 ->
+/// 2.64 ns, MN 2.60 -> 2.24 ns per cell, measured); the last step and y share one division.
 template <Surface S, int MnSteps>
-GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, const BatchBuffers& b, double* __restrict nu,
+GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, BatchBuffers& b, double* __restrict nu,
                                         std::size_t n) {
+    if (S == Surface::mohr_coulomb)
+        for (std::size_t i = 0; i < n; ++i) b.ct[i] = lode_cos_start(1.0 - b.c3[i]);
+    if (S == Surface::matsuoka_nakai)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double j = b.j[i], tt = j * (1.0 / j_max);
+            const double* s = k.mn_start;
+            const double zz = s[0] + tt * (s[1] + tt * (s[2] + tt * (s[3] + tt * (s[4] + tt * s[5]))));
+            b.ct[i] = mn_halley(k.mn, k.mn.k * j, zz, MnSteps - 1);
+        }
     for (std::size_t i = 0; i < n; ++i) {
         double v;
         if (S == Surface::drucker_prager || S == Surface::von_mises) {
             v = b.scale[i];
         } else if (S == Surface::matsuoka_nakai) {
-            const double j = b.j[i], tt = j * (1.0 / j_max);
-            const double* s = k.mn_start;
-            double zz = s[0] + tt * (s[1] + tt * (s[2] + tt * (s[3] + tt * (s[4] + tt * s[5]))));
-            // MnSteps - 1 Halley steps, then the last one, z = Nz / Dz, folded into nu = scale / z.
-            const double q = k.mn.k * j;
-            zz = mn_halley(k.mn, q, zz, MnSteps - 1);
+            const double j = b.j[i], q = k.mn.k * j;
+            const double zz = b.ct[i];
             const double z2 = zz * zz;
             const double g = k.mn.a * z2 * zz - k.mn.b * zz - q, g1 = 3.0 * k.mn.a * z2 - k.mn.b,
                          g2 = 6.0 * k.mn.a * zz;
@@ -236,7 +244,7 @@ GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, const BatchBuff
             v = b.scale[i] * Dz / Nz;
         } else {  // Mohr-Coulomb
             const double s3 = b.j[i] * (1.0 / j_max), c3 = b.c3[i];
-            const double ct = lode_cos_start(1.0 - c3);  // lode_cos_sin's start ...
+            const double ct = b.ct[i];  // lode_cos_sin's start ...
             // ... and one Newton step, c = N / F with F = 12 c0^2 - 3 in [6, 9], N = c0 F - f(c0);
             // then sin(theta) = s3 / (4 c^2 - 1) and y = sqrt3 mu / (sqrt3 c + mu sin(theta))
             // (eq. 28) multiplied out, so that the step and y share one division (no
