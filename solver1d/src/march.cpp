@@ -193,7 +193,7 @@ int residual(double xs, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
 
 }  // namespace
 
-MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
+void validate_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
     validate(prm);
     validate(spread);
     validate(opt);
@@ -201,6 +201,10 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
         throw std::invalid_argument(
             "slope: the quasi-2D inlet is the Bagnold profile, which needs the mu_i friction law "
             "and mu_s < tan(slope) < mu_2");
+}
+
+MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
+    validate_quasi2d(prm, spread, opt);
     const auto start = std::chrono::steady_clock::now();
     const int n = opt.nz;
     Problem pb;

@@ -333,13 +333,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
 
 MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
                             TransientState* state) {
-    validate(prm);
-    validate(spread);
-    validate(opt);
-    if (!std::isfinite(bagnold_inertial_number(prm)))
-        throw std::invalid_argument(
-            "slope: the quasi-2D inlet is the Bagnold profile, which needs the mu_i friction law "
-            "and mu_s < tan(slope) < mu_2");
+    validate_quasi2d(prm, spread, opt);
     require_supercritical_inlet(prm);
     const auto start = std::chrono::steady_clock::now();
     const int n = opt.nz;

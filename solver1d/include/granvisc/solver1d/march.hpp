@@ -108,6 +108,10 @@ struct MarchOptions {
     double lode_bin_deg = 1.0;  ///< width of the Lode-angle bins of the dissipation histogram [deg]; in (0, 30]
 };
 void validate(const MarchOptions& o);
+/// Everything both quasi-2D formulations check before any work: the three parameter sets, and
+/// an inlet that has a Bagnold profile (mu(I) with mu_s < tan(zeta) < mu_2). Throws
+/// std::invalid_argument naming the field.
+void validate_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
 
 /// One output station.
 struct Station {
