@@ -80,14 +80,12 @@ void validate(const MarchOptions& o) {
 namespace {
 
 /// The const problem: scales, geometry and material (scaled unknowns, see march.hpp).
-struct Problem {
+struct Problem : Quasi2dScales {  // H, L, U0, sin(zeta), g cos(zeta), forcing
     const LayerParams* prm = nullptr;
     const SpreadingParams* spread = nullptr;
     int n = 0;
     double deta = 0;           ///< 1 / N_z
-    double H = 0, L = 0, U0 = 0;  ///< inlet depth [m], length L = H / eps [m], inlet mean velocity [m/s]
     double q = 0;              ///< scaled flux, w(0) h^(0) deta sum u^_k(0)
-    double sin_z = 0, g_cos = 0, forcing = 0;  ///< forcing = L / U0^2 [s^2/m]
     double x_end = 0;          ///< x_end / L
 
     /// b(x)/b(0) and beta^ = L b'/b at scaled station xs = x / L.
@@ -203,6 +201,17 @@ void validate_quasi2d(const LayerParams& prm, const SpreadingParams& spread, con
             "and mu_s < tan(slope) < mu_2");
 }
 
+Quasi2dScales quasi2d_scales(const LayerParams& prm, const SpreadingParams& spread) {
+    Quasi2dScales s;
+    s.H = prm.depth;
+    s.L = prm.depth / spread.eps;
+    s.U0 = 0.6 * bagnold_velocity(prm, prm.depth, prm.depth);
+    s.sin_z = std::sin(prm.slope);
+    s.g_cos = prm.gravity * std::cos(prm.slope);
+    s.forcing = s.L / (s.U0 * s.U0);
+    return s;
+}
+
 MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
     validate_quasi2d(prm, spread, opt);
     const auto start = std::chrono::steady_clock::now();
@@ -212,12 +221,7 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
     pb.spread = &spread;
     pb.n = n;
     pb.deta = 1.0 / n;
-    pb.H = prm.depth;
-    pb.L = prm.depth / spread.eps;
-    pb.U0 = 0.6 * bagnold_velocity(prm, prm.depth, prm.depth);
-    pb.sin_z = std::sin(prm.slope);
-    pb.g_cos = prm.gravity * std::cos(prm.slope);
-    pb.forcing = pb.L / (pb.U0 * pb.U0);
+    static_cast<Quasi2dScales&>(pb) = quasi2d_scales(prm, spread);
     pb.x_end = spread.length_factor;
     Workspace ws;
     ws.grad.assign(n + 1, 0.0);

@@ -61,14 +61,12 @@ void face_strain_rates(const StationKinematics& k, rheology::Sym3* out) {
 namespace {
 
 /// The const problem (scaled unknowns, see transient.hpp).
-struct Problem {
+struct Problem : Quasi2dScales {  // H, L, U0, sin(zeta), g cos(zeta), forcing
     const LayerParams* prm = nullptr;
     int n = 0, nx = 0, m = 0;   ///< N_z, N_x, unknowns per station (N_z + 3)
     double deta = 0;            ///< 1 / N_z
-    double H = 0, L = 0, U0 = 0;  ///< inlet depth [m], L = H / eps [m], inlet mean velocity [m/s]
     std::vector<double> xs;     ///< station positions x_i / L, i = 0..N_x
     std::vector<std::array<double, 3>> c;  ///< upwind weights per station (times L), second order from i = 2
-    double sin_z = 0, g_cos = 0, forcing = 0;  ///< forcing = L / U0^2 [s^2/m]
     std::vector<double> inlet;  ///< the inlet station (m scaled values)
     std::vector<double> w, beta;  ///< b(x_i)/b(0) and L b'/b at stations 0..N_x
     const double* station(const double* y, int i) const { return i == 0 ? inlet.data() : y + (i - 1) * m; }
@@ -343,12 +341,7 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     pb.nx = opt.nx;
     pb.m = n + 3;
     pb.deta = 1.0 / n;
-    pb.H = prm.depth;
-    pb.L = prm.depth / spread.eps;
-    pb.U0 = 0.6 * bagnold_velocity(prm, prm.depth, prm.depth);
-    pb.sin_z = std::sin(prm.slope);
-    pb.g_cos = prm.gravity * std::cos(prm.slope);
-    pb.forcing = pb.L / (pb.U0 * pb.U0);
+    static_cast<Quasi2dScales&>(pb) = quasi2d_scales(prm, spread);
     pb.xs = station_positions(spread.length_factor, opt.nx, opt.x_stretch);
     pb.c.assign(opt.nx + 1, {0.0, 0.0, 0.0});
     for (int i = 1; i <= opt.nx; ++i)

@@ -108,6 +108,17 @@ struct MarchOptions {
     double lode_bin_deg = 1.0;  ///< width of the Lode-angle bins of the dissipation histogram [deg]; in (0, 30]
 };
 void validate(const MarchOptions& o);
+/// The scales of both quasi-2D formulations' scaled unknowns (u by U0, depth by H, x by L).
+struct Quasi2dScales {
+    double H = 0;        ///< inlet depth [m]
+    double L = 0;        ///< L = H / eps [m]
+    double U0 = 0;       ///< inlet mean velocity of the plane layer, 0.6 x Bagnold's surface velocity [m/s]
+    double sin_z = 0;    ///< sin(zeta) [-]
+    double g_cos = 0;    ///< g cos(zeta) [m/s^2]
+    double forcing = 0;  ///< L / U0^2 [s^2/m]
+};
+Quasi2dScales quasi2d_scales(const LayerParams& prm, const SpreadingParams& spread);
+
 /// Everything both quasi-2D formulations check before any work: the three parameter sets, and
 /// an inlet that has a Bagnold profile (mu(I) with mu_s < tan(zeta) < mu_2). Throws
 /// std::invalid_argument naming the field.
