@@ -15,23 +15,15 @@
 #include <granvisc/solver1d/scaling.hpp>
 #include <granvisc/solver1d/sweep.hpp>
 
+#include "quasi2d_checks.hpp"
+
 using namespace granvisc;
 using namespace granvisc::solver1d;
 
 namespace {
 constexpr double deg = rheology::pi / 180.0;
 
-void require_finite(const MarchResult& r) {
-    for (const auto& s : r.stations) {
-        REQUIRE(std::isfinite(s.depth));
-        REQUIRE(std::isfinite(s.mean_velocity));
-        REQUIRE(std::isfinite(s.basal_shear_stress));
-        REQUIRE(s.depth > 0);
-    }
-    REQUIRE(std::isfinite(r.lode_max));
-    REQUIRE(std::isfinite(r.lode_eq45_at_max));
-    REQUIRE(std::isfinite(r.power_fraction_5deg));
-}
+using test::require_finite;
 }  // namespace
 
 TEST_CASE("quasi-2D: eq. 45 estimate of a plane-strain tensor with lateral spreading", "[solver1d]") {
@@ -118,15 +110,7 @@ TEST_CASE("quasi-2D: eps = 1e-4 and eps = 1 finish without NaN, eps = 1 with a w
             MarchOptions opt;
             opt.stations = 20;
             const auto r = solve_march(prm, sp, opt);
-            require_finite(r);
-            CHECK(r.lode_max <= rheology::pi / 6 + 1e-12);
-            if (eps > sp.shallow_eps_max) {
-                REQUIRE(r.warnings.size() == 1);
-                CHECK(r.warnings[0].find("shallowness assumption") != std::string::npos);
-            } else {
-                CHECK(r.warnings.empty());
-                CHECK(r.lode_max < 0.001);
-            }
+            test::check_extreme_eps(r, sp);
         }
     }
 }

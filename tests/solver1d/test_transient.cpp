@@ -17,6 +17,8 @@
 #include <granvisc/solver1d/sweep.hpp>
 #include <granvisc/solver1d/transient.hpp>
 
+#include "quasi2d_checks.hpp"
+
 using namespace granvisc;
 using namespace granvisc::solver1d;
 
@@ -30,18 +32,7 @@ MarchOptions small(int nz = 16, int nx = 8) {
     return o;
 }
 
-void require_finite(const MarchResult& r) {
-    REQUIRE(!r.stations.empty());
-    for (const auto& s : r.stations) {
-        REQUIRE(std::isfinite(s.depth));
-        REQUIRE(std::isfinite(s.mean_velocity));
-        REQUIRE(std::isfinite(s.basal_shear_stress));
-        REQUIRE(s.depth > 0);
-    }
-    REQUIRE(std::isfinite(r.lode_max));
-    REQUIRE(std::isfinite(r.lode_eq45_at_max));
-    REQUIRE(std::isfinite(r.power_fraction_5deg));
-}
+using test::require_finite;
 
 double trace_of(const rheology::Sym3& d) { return d.xx + d.yy + d.zz; }
 
@@ -226,16 +217,8 @@ TEST_CASE("transient: eps = 1e-4 and eps = 1 finish without NaN, eps = 1 with a 
             SpreadingParams sp;
             sp.eps = eps;
             const auto r = solve_transient(prm, sp, small());
-            require_finite(r);
             CHECK(r.steady);
-            CHECK(r.lode_max <= rheology::pi / 6 + 1e-12);
-            if (eps > sp.shallow_eps_max) {
-                REQUIRE(r.warnings.size() == 1);
-                CHECK(r.warnings[0].find("shallowness assumption") != std::string::npos);
-            } else {
-                CHECK(r.warnings.empty());
-                CHECK(r.lode_max < 0.001);
-            }
+            test::check_extreme_eps(r, sp);
         }
     }
 }

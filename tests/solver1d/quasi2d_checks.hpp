@@ -1,0 +1,42 @@
+// tests/solver1d: checks both quasi-2D formulations' results share (march and transient).
+#pragma once
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include <granvisc/rheology/lode.hpp>
+#include <granvisc/solver1d/march.hpp>
+
+namespace granvisc::test {
+
+/// Every station's depth, velocity and basal stress finite (depth > 0), and the statistics too.
+inline void require_finite(const solver1d::MarchResult& r) {
+    REQUIRE(!r.stations.empty());
+    for (const auto& s : r.stations) {
+        REQUIRE(std::isfinite(s.depth));
+        REQUIRE(std::isfinite(s.mean_velocity));
+        REQUIRE(std::isfinite(s.basal_shear_stress));
+        REQUIRE(s.depth > 0);
+    }
+    REQUIRE(std::isfinite(r.lode_max));
+    REQUIRE(std::isfinite(r.lode_eq45_at_max));
+    REQUIRE(std::isfinite(r.power_fraction_5deg));
+}
+
+/// An extreme eps (1e-4 or 1): finite, |theta| <= 30 deg, and the shallowness warning exactly
+/// when eps is above the limit (otherwise no warning and a tiny Lode angle).
+inline void check_extreme_eps(const solver1d::MarchResult& r, const solver1d::SpreadingParams& sp) {
+    require_finite(r);
+    CHECK(r.lode_max <= rheology::pi / 6 + 1e-12);
+    if (sp.eps > sp.shallow_eps_max) {
+        REQUIRE(r.warnings.size() == 1);
+        CHECK(r.warnings[0].find("shallowness assumption") != std::string::npos);
+    } else {
+        CHECK(r.warnings.empty());
+        CHECK(r.lode_max < 0.001);
+    }
+}
+
+}  // namespace granvisc::test
