@@ -212,6 +212,17 @@ Quasi2dScales quasi2d_scales(const LayerParams& prm, const SpreadingParams& spre
     return s;
 }
 
+double Quasi2dScales::froude_inlet() const { return U0 / std::sqrt(g_cos * H); }
+
+void add_shallowness_warning(const SpreadingParams& spread, std::vector<std::string>& warnings) {
+    if (!(spread.eps > spread.shallow_eps_max)) return;
+    std::ostringstream s;
+    s << "eps = " << spread.eps << " > " << spread.shallow_eps_max
+      << ": the shallowness assumption (lithostatic pressure, neglected d tau_xx/dx and dw/dx) "
+         "is violated; the quasi-2D result is indicative only";
+    warnings.push_back(s.str());
+}
+
 MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
     validate_quasi2d(prm, spread, opt);
     const auto start = std::chrono::steady_clock::now();
@@ -294,15 +305,9 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
     ida.check(IDAGetConsistentIC(mem, y.get(), yp.get()), "IDAGetConsistentIC", 0.0);
 
     MarchResult res;
-    res.froude_inlet = pb.U0 / std::sqrt(prm.gravity * std::cos(prm.slope) * prm.depth);
+    res.froude_inlet = pb.froude_inlet();
     res.formulation = Formulation::march;
-    if (spread.eps > spread.shallow_eps_max) {
-        std::ostringstream s;
-        s << "eps = " << spread.eps << " > " << spread.shallow_eps_max
-          << ": the shallowness assumption (lithostatic pressure, neglected d tau_xx/dx and dw/dx) "
-             "is violated; the quasi-2D result is indicative only";
-        res.warnings.push_back(s.str());
-    }
+    add_shallowness_warning(spread, res.warnings);
     Quasi2dStatistics statistics(prm, spread, opt, pb.L, res);
     const double dx = pb.x_end / opt.stations * pb.L;  // station spacing [m]
     std::vector<FaceSample> faces(n + 1);

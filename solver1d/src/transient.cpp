@@ -309,8 +309,7 @@ int precond_solve(double, N_Vector, N_Vector, N_Vector, N_Vector rvec, N_Vector 
 }  // namespace
 
 double inlet_froude(const LayerParams& prm) {
-    const double u0 = 0.6 * bagnold_velocity(prm, prm.depth, prm.depth);  // the depth average 3 u_s / 5
-    return u0 / std::sqrt(prm.gravity * std::cos(prm.slope) * prm.depth);
+    return quasi2d_scales(prm, SpreadingParams{}).froude_inlet();  // independent of eps and the width
 }
 
 void require_supercritical_inlet(const LayerParams& prm) {
@@ -433,14 +432,8 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
         tout = std::fmin(2.0 * tout, opt.t_max);
     }
     res.t_steady = t * t_ref;
-    res.froude_inlet = pb.U0 / std::sqrt(pb.g_cos * prm.depth);
-    if (spread.eps > spread.shallow_eps_max) {
-        std::ostringstream s;
-        s << "eps = " << spread.eps << " > " << spread.shallow_eps_max
-          << ": the shallowness assumption (lithostatic pressure, neglected d tau_xx/dx and dw/dx) "
-             "is violated; the quasi-2D result is indicative only";
-        res.warnings.push_back(s.str());
-    }
+    res.froude_inlet = pb.froude_inlet();
+    add_shallowness_warning(spread, res.warnings);
     if (!res.steady) {
         std::ostringstream s;
         s << "no steady state within t_max = " << opt.t_max << " L/U0 at eps = " << spread.eps << " (rate " << res.steady_rate

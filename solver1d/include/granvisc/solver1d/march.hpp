@@ -112,12 +112,17 @@ void validate(const MarchOptions& o);
 struct Quasi2dScales {
     double H = 0;        ///< inlet depth [m]
     double L = 0;        ///< L = H / eps [m]
-    double U0 = 0;       ///< inlet mean velocity of the plane layer, 0.6 x Bagnold's surface velocity [m/s]
+    double U0 = 0;       ///< inlet mean velocity of the plane layer, the depth average 3/5 of Bagnold's surface velocity [m/s]
     double sin_z = 0;    ///< sin(zeta) [-]
     double g_cos = 0;    ///< g cos(zeta) [m/s^2]
     double forcing = 0;  ///< L / U0^2 [s^2/m]
+    /// The inlet Froude number U0 / sqrt(g cos(zeta) H) [-].
+    double froude_inlet() const;
 };
 Quasi2dScales quasi2d_scales(const LayerParams& prm, const SpreadingParams& spread);
+
+/// Appends the warning that the shallowness assumption is violated when eps > shallow_eps_max.
+void add_shallowness_warning(const SpreadingParams& spread, std::vector<std::string>& warnings);
 
 /// Everything both quasi-2D formulations check before any work: the three parameter sets, and
 /// an inlet that has a Bagnold profile (mu(I) with mu_s < tan(zeta) < mu_2). Throws
