@@ -72,7 +72,7 @@ namespace detail {
 /// Per-model constants of the vectorised loop.
 struct BatchConstants {
     Surface surface = Surface::drucker_prager;
-    double mu = 0;          ///< mu (MC, MN: limited to mu_limit)
+    double mu = 0;          ///< MC, MN: mu limited to mu_limit (DP's is in c_eta)
     double c_eta = 0;       ///< DP: mu / (2 rho); von Mises: tau_y / (2 rho); MC, MN: 1 / (2 rho)
     double nu_min = 0, nu_max = 0, p_min = 0, floor = 0;
     double n2_lo = 1e-200, n2_hi = 1e200;  ///< ||D||^2 range of the vector path
@@ -375,7 +375,6 @@ public:
         const double mu = model.constant_mu();
         switch (prm.surface) {
             case Surface::drucker_prager:
-                k.mu = mu;
                 k.c_eta = mu / (2.0 * prm.rho);
                 k.n2_lo = 1e-290;  // no cubic invariant: the scalar kernel's own range
                 k.n2_hi = 1e290;
@@ -391,14 +390,13 @@ public:
                 k.c_eta = 1.0 / (2.0 * prm.rho);
                 break;
         }
-        vector_ = model.constant_friction() && k.mu >= 0.0;
-        if (prm.surface == Surface::von_mises) vector_ = true;
+        vector_ = prm.surface == Surface::von_mises || model.constant_friction();  // vM has no friction law
         if (prm.surface == Surface::matsuoka_nakai && vector_) vector_ = build_mn_start();
     }
 
     /// nu[i] = model.kinematic_viscosity(d[i], p[i]) for i < n [m^2/s]; d[i] in 1/s, p[i] in Pa.
     void operator()(const Sym3* d, const double* p, double* nu, std::size_t n) const {
-        const double* dd = &d[0].xx;
+        const double* dd = reinterpret_cast<const double*>(d);  // no d[0] for n = 0
         static_assert(sizeof(Sym3) == 6 * sizeof(double), "Sym3 is 6 contiguous doubles");
         if (!vector_) {
             for (std::size_t i = 0; i < n; ++i) nu[i] = model_.kinematic_viscosity(d[i], p[i]);
