@@ -196,8 +196,6 @@ Foam::viscosityModels::granularViscosity::pressure() const
 
 void Foam::viscosityModels::granularViscosity::correct()
 {
-    using granvisc::rheology::kinematic_viscosity;
-
     const volScalarField* pPtr = pressure();
     if (!pPtr)
     {
