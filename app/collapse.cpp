@@ -71,6 +71,7 @@ struct CollapseOptions {
     double runout_threshold = 1e-3;
     std::string linear_solver = "multigrid";
     std::string advection = "tvd";
+    std::string momentum_transport = "advective";
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;
@@ -162,6 +163,11 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--advection: ") + e.what());
     }
+    try {
+        s.solver.momentum_transport = ax::momentum_transport_from_string(o.momentum_transport);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--momentum-transport: ") + e.what());
+    }
     s.solver.momentum_solver.rel_tol = o.rel_tol_momentum;
     s.solver.pressure_solver.rel_tol = o.rel_tol_pressure;
     s.lode_field_time = o.lode_field_time;
@@ -195,6 +201,7 @@ json run_json(const ax::RunResult& r, double r0) {
               {"volume_error", r.volume_error},
               {"steps", r.steps},
               {"rejected_steps", r.rejected_steps},
+              {"transport_limited", r.transport_limited},
               {"dt_mean", r.dt_mean},
               {"wall_s", r.wall_s},
               {"dissipation_fraction_lode_5deg", number_or_null(r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg)},
@@ -235,7 +242,7 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     else std::cout << "Lube et al. (2004): a law for cylinders, not compared for a ring (runout = outer front)\n";
     std::cout << "effects: implicit viscous term (complete, hoop term), air viscous stress "
               << (s.air_viscous_stress ? "on" : "off (inviscid air)") << ", momentum advection on ("
-              << ax::to_string(s.solver.advection) << ")\n";
+              << ax::to_string(s.solver.advection) << ", " << ax::to_string(s.solver.momentum_transport) << " form)\n";
     std::string dn;
     for (const auto& n : s.diagnostics.names()) dn += (dn.empty() ? "" : ", ") + n;
     std::cout << "diagnostics: " << (dn.empty() ? "none" : dn) << "\n\n";
@@ -384,6 +391,7 @@ void run_collapse_command(const CollapseOptions& o) {
     summary["effects"] = {{"implicit_viscous_term", true}, {"hoop_term", true}, {"cross_terms", true},
                           {"air_viscous_stress", settings.air_viscous_stress}, {"momentum_advection", true},
                           {"momentum_advection_scheme", ax::to_string(settings.solver.advection)},
+                          {"momentum_transport", ax::to_string(settings.solver.momentum_transport)},
                           {"friction_law", rh::to_string(c.sand.friction.law)}};
     summary["diagnostics"] = settings.diagnostics.names();
     summary["linear_solver"] = ax::to_string(settings.solver.momentum_solver.preconditioner);
@@ -489,6 +497,10 @@ void setup_collapse(CLI::App& app) {
                       {"multigrid", "jacobi", "ldlt"}), &o.linear_solver);
     b.bind(string_key("numerics.advection", {}, "momentum advection: tvd (van Leer, second order) or upwind (first order)",
                       "--advection", {"tvd", "upwind"}), &o.advection);
+    b.bind(string_key("numerics.momentum_transport", {},
+                      "momentum transport form: advective (rho (v . grad) v from u^n) or conservative (rho v moved with the "
+                      "VOF's mass fluxes, in its sweeps)",
+                      "--momentum-transport", {"advective", "conservative"}), &o.momentum_transport);
     b.bind(number_key("numerics.rel_tol_momentum", {}, "", "relative residual of the momentum solve", "--rel-tol-momentum",
                       0, 1, true, true), &o.rel_tol_momentum);
     b.bind(number_key("numerics.rel_tol_pressure", {}, "", "relative residual of the pressure solve", "--rel-tol-pressure",

@@ -9,6 +9,7 @@ add_library(granvisc_axisym STATIC
   src/vof.cpp
   src/properties.cpp
   src/advection.cpp
+  src/momentum_transport.cpp
   src/momentum.cpp
   src/projection.cpp
   src/solver.cpp

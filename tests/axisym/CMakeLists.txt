@@ -4,7 +4,8 @@ add_executable(test_axisym
   test_verification.cpp
   test_parts.cpp
   test_collapse.cpp
-  test_advection.cpp)
+  test_advection.cpp
+  test_momentum_transport.cpp)
 target_link_libraries(test_axisym PRIVATE granvisc::axisym granvisc_catch_main)
 catch_discover_tests(test_axisym TEST_PREFIX "axisym: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
@@ -21,6 +22,7 @@ foreach(entry
     "--run --t-end -1|numerics.t_end: -1 s is out of range"
     "--run --linear-solver gmres|numerics.linear_solver: \"gmres\""
     "--run --advection central|numerics.advection: \"central\""
+    "--run --momentum-transport lagrangian|numerics.momentum_transport: \"lagrangian\""
     "--run --max-courant 0|numerics.max_courant: 0 is out of range")
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 bad)

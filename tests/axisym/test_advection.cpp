@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "granvisc/axisym/advection.hpp"
+#include "granvisc/axisym/momentum_transport.hpp"
+#include "granvisc/axisym/vof.hpp"
 
 using namespace granvisc::axisym;
 
@@ -28,14 +30,25 @@ struct Errors {
     double l1 = 0, max = 0;
 };
 
-Errors advect(int nz, AdvectionScheme scheme) {
+/// conservative: the same profile moved by momentum_transport.hpp in the VOF's sweeps (one fluid).
+Errors advect(int nz, AdvectionScheme scheme, bool conservative = false) {
     const Grid g{4, nz, 1.0 / nz, BaseBoundary::open};
     std::vector<double> u(g.u_size(), 0.0), w(g.w_size(), kW), a_u(g.u_size()), a_w(g.w_size());
     for (int j = 0; j < nz; ++j)
         for (int i = 1; i < g.nr; ++i) u[g.u(i, j)] = profile(g.z_centre(j));
     const double dt = kCourant * g.h / kW;
     const int steps = static_cast<int>(std::lround(kT / dt));
+    std::vector<double> alpha(g.cells(), 0.0);
+    MomentumTransport t;
     for (int n = 0; n < steps; ++n) {
+        if (conservative) {
+            t.begin(g, alpha, u, w, 1430.0, 1.0, scheme);
+            VofStats st;
+            advect_volume_fraction(g, alpha, u, w, dt, n % 2 == 0, 0.5, st, [&](const SweepFluxes& s) { t.sweep(s); });
+            u = t.u();
+            w = t.w();
+            continue;
+        }
         momentum_advection(g, u, w, dt, scheme, a_u, a_w);
         for (std::size_t k = 0; k < u.size(); ++k) u[k] -= dt * a_u[k];
     }
@@ -75,6 +88,26 @@ TEST_CASE("momentum advection: upwind is first order, tvd second order (advected
         CHECK(order_tvd_max > 1.7);
     }
     // and far smaller errors at the same resolution
+    CHECK(tvd.back().l1 < 0.1 * up.back().l1);
+}
+
+TEST_CASE("conservative momentum transport: upwind first order, tvd second order (same profile)",
+          "[axisym][advection][transport]") {
+    std::vector<Errors> up, tvd;
+    for (int nz : {64, 128, 256}) {
+        up.push_back(advect(nz, AdvectionScheme::upwind, true));
+        tvd.push_back(advect(nz, AdvectionScheme::tvd, true));
+    }
+    for (int k = 0; k + 1 < 3; ++k) {
+        const double order_up = std::log2(up[k].l1 / up[k + 1].l1);
+        const double order_tvd = std::log2(tvd[k].l1 / tvd[k + 1].l1);
+        INFO("cells " << (64 << k) << " -> " << (128 << k) << ": upwind L1 " << up[k].l1 << " -> " << up[k + 1].l1
+                      << " (order " << order_up << "), tvd L1 " << tvd[k].l1 << " -> " << tvd[k + 1].l1 << " (order "
+                      << order_tvd << ")");
+        CHECK(order_up > 0.8);
+        CHECK(order_up < 1.2);
+        CHECK(order_tvd > 1.8);
+    }
     CHECK(tvd.back().l1 < 0.1 * up.back().l1);
 }
 

@@ -4,6 +4,8 @@
 //     within 1% of each other (the paper's finding), sand volume conserved to 1e-6 and alpha
 //     in [0, 1] to 1e-6;
 //   - the tall cylinder and the ring run to the end at 10 mm;
+//   - with the conservative momentum transport: the low cylinder at 5 mm within 10% of Lube, DP and
+//     MN within 1%, the tall cylinder at 10 mm to the end, volume and alpha as above;
 //   - a blow-up restores and hands over the last good state; a stop request ends the run.
 #include <catch2/catch.hpp>
 
@@ -71,6 +73,34 @@ TEST_CASE("low cylinder at 5 mm, runout near Lube's law, yield surfaces within 1
     }
     CHECK(std::fabs(runout[1] - runout[0]) < 0.01 * runout[0]);
     CHECK(std::fabs(runout[2] - runout[0]) < 0.01 * runout[0]);
+}
+
+TEST_CASE("conservative momentum transport: low cylinder at 5 mm, tall cylinder at 10 mm",
+          "[axisym][collapse][transport]") {
+    set_threads(1);
+    RunSettings set = quiet();
+    set.solver.momentum_transport = MomentumTransportForm::conservative;
+    const co::CollapseCase low = coarse("cylinder-low", 5e-3);
+    const double lube = co::lube_runout(low.geometry.h0, low.geometry.r0);
+    double runout[2];
+    int k = 0;
+    for (Surface s : {Surface::drucker_prager, Surface::matsuoka_nakai}) {
+        const RunResult r = run_collapse(low, s, set);
+        INFO(r.model << ": runout " << r.runout << " (Lube " << lube << "), steps " << r.steps << ", limited "
+                     << r.transport_limited);
+        REQUIRE(r.status == "completed");
+        CHECK(std::fabs(r.runout - lube) < 0.10 * lube);
+        CHECK(r.volume_error < 1e-6);
+        CHECK(r.max_alpha_excess < 1e-6);
+        runout[k++] = r.runout;
+    }
+    CHECK(std::fabs(runout[1] - runout[0]) < 0.01 * runout[0]);
+    const co::CollapseCase tall = coarse("cylinder-tall", 0.01);
+    const RunResult r = run_collapse(tall, Surface::drucker_prager, set);
+    INFO("tall: " << r.status << ", runout " << r.runout);
+    REQUIRE(r.status == "completed");
+    CHECK(r.volume_error < 1e-6);
+    CHECK(r.runout > tall.geometry.outer_radius());
 }
 
 TEST_CASE("tall cylinder and ring run to the end at 10 mm", "[axisym][collapse][tall]") {

@@ -17,13 +17,16 @@ using namespace granvisc::axisym;
 
 TEST_CASE("hydrostatic column: sand under air at rest stays at rest", "[axisym][hydrostatic]") {
     Grid g{16, 16, 0.01, BaseBoundary::wall};
+    for (auto form : {MomentumTransportForm::conservative, MomentumTransportForm::advective})
     for (double interface : {0.08, 0.085}) {  // on a cell face, and through a row of cells
+        INFO(to_string(form) << " momentum transport, interface at z = " << interface);
         std::vector<double> alpha(g.cells(), 0.0);
         for (int j = 0; j < g.nz; ++j)
             for (int i = 0; i < g.nr; ++i)
                 alpha[g.c(i, j)] = std::clamp((interface - g.z_face(j)) / g.h, 0.0, 1.0);
         SolverOptions o;
         o.max_dt = 1e-3;
+        o.momentum_transport = form;
         Simulation s(g, test::paper_materials(), o, alpha);
         s.initialise();
         // the pressure at the base is the weight of the column above it

@@ -17,36 +17,14 @@ AdvectionScheme advection_scheme_from_string(const std::string& s) {
     throw std::invalid_argument("advection: '" + s + "' is not a scheme (expected upwind or tvd)");
 }
 
-namespace {
-
-/// The values of phi along the face's normal, in increasing coordinate: l2, l | face | r, r2.
-/// has_l2 / has_r2: whether the outer neighbour exists (else the face falls back to upwind).
-struct Line {
-    double l2 = 0, l = 0, r = 0, r2 = 0;
-    bool has_l2 = false, has_r2 = false;
-};
-
-/// phi carried through a face with normal velocity v (positive in increasing coordinate).
-inline double face_value(const Line& s, double v, double dt_over_h, bool tvd) {
-    const bool pos = v > 0;
-    const double up = pos ? s.l : s.r, dn = pos ? s.r : s.l;
-    if (!tvd || !(pos ? s.has_l2 : s.has_r2)) return up;
-    const double uu = pos ? s.l2 : s.r2;
-    const double d = dn - up, d_up = up - uu;
-    if (!(d * d_up > 0)) return up;  // extremum or flat: first order (psi = 0)
-    const double c = std::min(1.0, std::fabs(v) * dt_over_h);
-    // van Leer: (1/2) psi(r) d = d_up d / (d_up + d) with psi = 2 r / (1 + r), r = d_up / d > 0
-    return up + (1.0 - c) * d * d_up / (d + d_up);
-}
-
-}  // namespace
-
 void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, double dt,
                         AdvectionScheme scheme, std::vector<double>& a_u, std::vector<double>& a_w) {
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, k_dt = dt / h;
     const bool tvd = scheme == AdvectionScheme::tvd;
     const bool open_base = g.base == BaseBoundary::open;
+    using detail::Line;
+    auto face_value = detail::face_value;
     auto U = [&](int i, int j) { return u[g.u(i, j)]; };
     auto W = [&](int i, int j) { return w[g.w(i, j)]; };
 

@@ -187,6 +187,7 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         res.max_alpha_excess = std::max(res.max_alpha_excess, rep.vof.clipped);
         res.momentum_iterations += rep.momentum.iterations;
         res.pressure_iterations += rep.pressure.iterations;
+        res.transport_limited += rep.transport_limited;
         if (want.dissipation) res.dissipation.accumulate(sim, dt, dpar);
         if (lands) {
             snapshot(next + 1 == times.size() ? "end" : time_label(target));

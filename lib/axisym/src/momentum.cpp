@@ -122,12 +122,13 @@ const Csr& Momentum::assemble(const Properties& pr, double dt, bool with_mass) {
 
 SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
                            bool with_advection, AdvectionScheme scheme, std::vector<double>& u,
-                           std::vector<double>& w) {
+                           std::vector<double>& w, const std::vector<double>* u_tr, const std::vector<double>* w_tr) {
     const Grid& g = g_;
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, ih = 1.0 / h;
     assemble(pr, dt, true);
-    if (with_advection) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_);
+    if (u_tr) { std::fill(adv_u_.begin(), adv_u_.end(), 0.0); std::fill(adv_w_.begin(), adv_w_.end(), 0.0); }
+    else if (with_advection) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_);
     else { std::fill(adv_u_.begin(), adv_u_.end(), 0.0); std::fill(adv_w_.begin(), adv_w_.end(), 0.0); }
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int id = uid_[k];
@@ -135,7 +136,7 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
         const double vol = g.r_face(i) * h * h;
         const double dpdr = (p[g.c(i, j)] - p[g.c(i - 1, j)]) * ih;
-        rhs_[id] = vol * (pr.rho_u[k] * (u[k] / dt - adv_u_[k]) - dpdr);
+        rhs_[id] = vol * (pr.rho_u[k] * ((u_tr ? (*u_tr)[k] : u[k]) / dt - adv_u_[k]) - dpdr);
         x_[id] = u[k];
     });
     parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
@@ -147,7 +148,7 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
         else if (j == 0) { dpdz = (p[g.c(i, 0)] - 0.0) * 2.0 * ih; half = 0.5; }
         else dpdz = (p[g.c(i, j)] - p[g.c(i, j - 1)]) * ih;
         const double vol = g.cell_volume(i) * half;
-        rhs_[id] = vol * (pr.rho_w[k] * (w[k] / dt - adv_w_[k] - gravity) - dpdz);
+        rhs_[id] = vol * (pr.rho_w[k] * ((w_tr ? (*w_tr)[k] : w[k]) / dt - adv_w_[k] - gravity) - dpdz);
         x_[id] = w[k];
     });
     // initial guess: u^n + (dt / dt_prev) (u*_prev - u^{n-1}) (the acceleration changes slowly)

@@ -80,14 +80,17 @@ void compute_strain_rate(const Grid& g, const std::vector<double>& u, const std:
     });
 }
 
-void compute_density(const Grid& g, const std::vector<double>& alpha, const Materials& m, Properties& pr) {
+void compute_density(const Grid& g, const std::vector<double>& alpha, const Materials& m, Properties& pr,
+                     bool mass_weighted) {
     const int nr = g.nr, nz = g.nz;
     const double rs = m.sand.rho, ra = m.rho_air;
     auto rho = [&](double a) { return a * rs + (1.0 - a) * ra; };
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
-        const double al = alpha[g.c(i > 0 ? i - 1 : 0, j)], ar = alpha[g.c(i < nr ? i : nr - 1, j)];
-        pr.rho_u[k] = rho(0.5 * (al + ar));
+        const int il = i > 0 ? i - 1 : 0, ir = i < nr ? i : nr - 1;
+        const double al = alpha[g.c(il, j)], ar = alpha[g.c(ir, j)];
+        const double vl = mass_weighted ? g.r_centre(il) : 1.0, vr = mass_weighted ? g.r_centre(ir) : 1.0;
+        pr.rho_u[k] = rho((vl * al + vr * ar) / (vl + vr));
     });
     parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);

@@ -39,7 +39,7 @@ Simulation::Simulation(const Grid& g, const Materials& m, const SolverOptions& o
 }
 
 void Simulation::initialise() {
-    compute_density(g_, alpha_, m_, pr_);
+    compute_density(g_, alpha_, m_, pr_, conservative());
     proj_.hydrostatic(pr_, o_.gravity, p_);
     refresh_properties();
 }
@@ -49,18 +49,31 @@ void Simulation::refresh_properties() {
     compute_viscosity(g_, alpha_, p_, m_, pr_);
 }
 
-void Simulation::advect_interface(double dt, VofStats& stats) {
-    advect_volume_fraction(g_, alpha_, u_, w_, dt, steps_ % 2 == 0, o_.max_sweep_courant, stats);
+bool Simulation::conservative() const {
+    return o_.momentum_advection && o_.momentum_transport == MomentumTransportForm::conservative;
+}
+
+void Simulation::advect_interface(double dt, StepReport& rep) {
+    if (!conservative()) {
+        advect_volume_fraction(g_, alpha_, u_, w_, dt, steps_ % 2 == 0, o_.max_sweep_courant, rep.vof);
+        return;
+    }
+    transport_.begin(g_, alpha_, u_, w_, m_.sand.rho, m_.rho_air, o_.advection);
+    advect_volume_fraction(g_, alpha_, u_, w_, dt, steps_ % 2 == 0, o_.max_sweep_courant, rep.vof,
+                           [&](const SweepFluxes& s) { transport_.sweep(s); });
+    rep.transport_limited = transport_.limited();
 }
 
 void Simulation::update_properties() {
-    compute_density(g_, alpha_, m_, pr_);
+    compute_density(g_, alpha_, m_, pr_, conservative());
     compute_strain_rate(g_, u_, w_, pr_);
     compute_viscosity(g_, alpha_, p_, m_, pr_);
 }
 
 SolveStats Simulation::momentum(double dt) {
-    return mom_.solve(pr_, p_, o_.gravity, dt, o_.momentum_advection, o_.advection, u_, w_);
+    const bool tr = conservative();
+    return mom_.solve(pr_, p_, o_.gravity, dt, o_.momentum_advection, o_.advection, u_, w_,
+                      tr ? &transport_.u() : nullptr, tr ? &transport_.w() : nullptr);
 }
 
 SolveStats Simulation::projection(double dt) { return proj_.project(pr_, dt, u_, w_, p_); }
@@ -87,7 +100,7 @@ StepReport Simulation::step(double dt) {
     StepReport rep;
     rep.dt = dt;
     double t0 = now();
-    advect_interface(dt, rep.vof);
+    advect_interface(dt, rep);
     double t1 = now();
     times_.interface += t1 - t0;
     update_properties();
@@ -140,7 +153,7 @@ void Simulation::set_state(std::vector<double> alpha, std::vector<double> u, std
     p_ = std::move(p);
     t_ = t;
     if (steps >= 0) steps_ = steps;
-    compute_density(g_, alpha_, m_, pr_);
+    compute_density(g_, alpha_, m_, pr_, conservative());
     refresh_properties();
 }
 

@@ -201,7 +201,7 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
 
 void advect_volume_fraction(const Grid& g, std::vector<double>& alpha, const std::vector<double>& u,
                             const std::vector<double>& w, double dt, bool r_first, double max_sweep_courant,
-                            VofStats& stats) {
+                            VofStats& stats, const SweepObserver& observer) {
     const double umax = parallel_max(static_cast<std::ptrdiff_t>(u.size()), [&](std::ptrdiff_t k) { return std::fabs(u[k]); });
     const double wmax = parallel_max(static_cast<std::ptrdiff_t>(w.size()), [&](std::ptrdiff_t k) { return std::fabs(w[k]); });
     const double co = std::max(umax, wmax) * dt / g.h;
@@ -219,6 +219,7 @@ void advect_volume_fraction(const Grid& g, std::vector<double>& alpha, const std
             const int dir = (pass == 0) == rf ? 0 : 1;
             if (dir == 0) sweep(g, alpha, u, sdt, 0, alpha_c, nr_, nz_, line, fu);
             else sweep(g, alpha, w, sdt, 1, alpha_c, nr_, nz_, line, fw);
+            if (observer) observer(SweepFluxes{dir, sdt, dir == 0 ? &u : &w, dir == 0 ? &fu : &fw, &alpha_c});
         }
         for (double& a : alpha) {
             const double c = std::clamp(a, 0.0, 1.0);

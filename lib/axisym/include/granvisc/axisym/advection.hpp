@@ -20,6 +20,8 @@
 // Where phi_UU would lie outside the domain the face falls back to upwind (psi = 0).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,29 @@ enum class AdvectionScheme { upwind, tvd };
 std::string to_string(AdvectionScheme s);
 /// Parses "upwind" or "tvd"; throws std::invalid_argument naming the value otherwise.
 AdvectionScheme advection_scheme_from_string(const std::string& s);
+
+namespace detail {
+/// The values of phi along a CV face's normal, in increasing coordinate: l2, l | face | r, r2.
+/// has_l2 / has_r2: whether the outer neighbour exists (else the face falls back to upwind).
+struct Line {
+    double l2 = 0, l = 0, r = 0, r2 = 0;
+    bool has_l2 = false, has_r2 = false;
+};
+
+/// phi carried through a face with normal velocity v (positive in increasing coordinate):
+/// upwind, or van Leer's limiter in Sweby's flux-limited Lax-Wendroff form (tvd).
+inline double face_value(const Line& s, double v, double dt_over_h, bool tvd) {
+    const bool pos = v > 0;
+    const double up = pos ? s.l : s.r, dn = pos ? s.r : s.l;
+    if (!tvd || !(pos ? s.has_l2 : s.has_r2)) return up;
+    const double uu = pos ? s.l2 : s.r2;
+    const double d = dn - up, d_up = up - uu;
+    if (!(d * d_up > 0)) return up;  // extremum or flat: first order (psi = 0)
+    const double c = std::min(1.0, std::fabs(v) * dt_over_h);
+    // van Leer: (1/2) psi(r) d = d_up d / (d_up + d) with psi = 2 r / (1 + r), r = d_up / d > 0
+    return up + (1.0 - c) * d * d_up / (d + d_up);
+}
+}  // namespace detail
 
 /// (v . grad) v at the faces [m/s^2] (a_u on u-faces, a_w on w-faces; 0 on Dirichlet faces).
 /// dt [s] enters the tvd scheme's (1 - c) factor only.

@@ -72,6 +72,7 @@ struct RunResult {
     double max_alpha_excess = 0;  ///< largest clip of alpha outside [0, 1] in any step
     long steps = 0;
     long rejected_steps = 0;    ///< steps redone with a smaller dt
+    long transport_limited = 0; ///< conservative momentum transport: CV velocities limited (all steps)
     double dt_mean = 0, dt_min = 0, dt_max = 0;
     std::string dt_limit_mostly;  ///< the limit that set most steps: courant, max_dt, growth
     double max_courant = 0;

@@ -1,7 +1,10 @@
 // granvisc axisym: the momentum stage, with the complete viscous term implicit.
 //
 // Predictor of an incremental pressure-correction scheme, on the staggered faces:
-//   rho^{n+1} (u* - u^n)/dt + rho^{n+1} (u^n . grad) u^n = -grad p^n - rho^{n+1} g e_z + div(2 eta D(u*)).
+//   rho^{n+1} (u* - u~)/dt = -grad p^n - rho^{n+1} g e_z + div(2 eta D(u*)),
+// where u~ is the transported velocity: by default (conservative form) the velocity that the
+// VOF's mass fluxes left in each control volume, (rho u)~ / rho^{n+1} (momentum_transport.hpp,
+// handed in as u_transported); in the advective form u~ = u^n - dt (u^n . grad) u^n.
 // The viscous term is the whole of div(2 eta D), including the cross terms du/dz + dw/dr and the
 // hoop term -2 eta u / r^2. It is discretised from the dissipation (per radian)
 //   Q(u) = sum_cells 2 eta (D_rr^2 + D_zz^2) V + sum_u-faces 2 eta (u/r)^2 V
@@ -9,8 +12,8 @@
 // (f: the corner's share of its control area, properties.hpp corner_shear); the viscous matrix is
 // the Hessian of Q/2, a sum of rank-one terms w_e a_e a_e^T, hence symmetric positive semi-
 // definite by construction, and with the mass term rho V/dt positive definite. Conjugate
-// gradients (linear_solver.hpp) solve the coupled (u, w) system at once. The advection term is
-// explicit, with u^n and w^n (advection.hpp: TVD by default, or first-order upwind).
+// gradients (linear_solver.hpp) solve the coupled (u, w) system at once. The advection is
+// explicit, from u^n and w^n, with TVD face values by default or first-order upwind (advection.hpp).
 // Gravity and grad p^n enter at the faces exactly as in the projection (balanced force), so a
 // fluid at rest in hydrostatic balance gets no force. Boundaries: see grid.hpp/properties.hpp.
 #pragma once
@@ -30,9 +33,11 @@ namespace granvisc::axisym {
 class Momentum {
 public:
     Momentum(const Grid& g, const LinearSolverOptions& options);
-    /// u, w: in u^n, out u*. p: p^n in cells. with_advection: include (u.grad)u, by `scheme`.
+    /// u, w: in u^n, out u*. p: p^n in cells. with_advection: include (u.grad)u, by `scheme`, in
+    /// advective form; or, given u_transported and w_transported, take them as u~ (conservative form).
     SolveStats solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
-                     bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w);
+                     bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
+                     const std::vector<double>* u_transported = nullptr, const std::vector<double>* w_transported = nullptr);
     /// The viscous matrix alone (Hessian of Q/2) for the eta in pr: for tests.
     const Csr& assemble(const Properties& pr, double dt, bool with_mass);
     int unknowns() const { return a_.n; }

@@ -11,7 +11,7 @@
 //   eta = alpha rho_s nu_s(D, p) + (1 - alpha) rho_a nu_a,
 // with nu_s = rheology::kinematic_viscosity (capped to [nu_min, nu_max]) evaluated at the
 // mechanical pressure p of the last projection, floored at p_min = 0 by the kernel. Densities on
-// faces use the face-averaged alpha; viscosities on faces and corners are the arithmetic mean
+// faces use the face-averaged alpha (or the CV's mass, see compute_density); viscosities on faces and corners are the arithmetic mean
 // of the adjacent cells. With air_viscous_stress = false the air is inviscid (eta_a = 0: the
 // air's momentum is only advected and projected; its viscous stress, ~1e-5 of the sand's at
 // the cap, is neglected).
@@ -64,8 +64,11 @@ struct Properties {
 
 /// Strain rate in cells from the velocities.
 void compute_strain_rate(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, Properties& pr);
-/// Face densities from alpha.
-void compute_density(const Grid& g, const std::vector<double>& alpha, const Materials& m, Properties& pr);
+/// Face densities from alpha: rho of the face-averaged alpha; with mass_weighted the u-faces take
+/// the mass of their control volume (half of each adjacent cell) over its volume, i.e. alpha
+/// weighted by the cells' volumes r_i h^2 (the density momentum_transport.hpp moves).
+void compute_density(const Grid& g, const std::vector<double>& alpha, const Materials& m, Properties& pr,
+                     bool mass_weighted = false);
 /// Cell, face and corner viscosities from alpha, the strain rate in pr and the pressure p.
 void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const std::vector<double>& p,
                        const Materials& m, Properties& pr);

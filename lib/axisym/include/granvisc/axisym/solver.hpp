@@ -5,7 +5,9 @@
 //   rho (du/dt + u . grad u) = -grad p + div(2 eta D) - rho g e_z,
 // rho and eta from eqs. 36, 37 (properties.hpp). A time step n -> n+1 is the sequence of named
 // stages (each a member function):
-//   1. advect_interface   alpha^n -> alpha^{n+1} with u^n            (vof.hpp)
+//   1. advect_interface   alpha^n -> alpha^{n+1} with u^n            (vof.hpp); with the
+//                         conservative momentum transport also rho v, in the same sweeps
+//                         (momentum_transport.hpp)
 //   2. update_properties  rho^{n+1}; D(u^n), eta(D(u^n), p^n, alpha^{n+1})  (properties.hpp)
 //   3. momentum           u* with implicit viscous term               (momentum.hpp)
 //   4. projection         u^{n+1}, p^{n+1}                             (projection.hpp)
@@ -21,6 +23,7 @@
 #include "granvisc/axisym/grid.hpp"
 #include "granvisc/axisym/linear_solver.hpp"
 #include "granvisc/axisym/momentum.hpp"
+#include "granvisc/axisym/momentum_transport.hpp"
 #include "granvisc/axisym/projection.hpp"
 #include "granvisc/axisym/properties.hpp"
 #include "granvisc/axisym/vof.hpp"
@@ -36,8 +39,13 @@ struct SolverOptions {
     double gravity = 9.81;       ///< |g| [m/s^2] in -z; >= 0
     bool momentum_advection = true;  ///< include (u . grad) u (false: Stokes flow)
     AdvectionScheme advection = AdvectionScheme::tvd;  ///< its discretisation (advection.hpp): tvd | upwind
+    /// its form: advective, rho^{n+1} (v . grad) v from u^n (advection.hpp), or conservative,
+    /// rho v moved by the VOF's mass fluxes in its sweeps (momentum_transport.hpp)
+    MomentumTransportForm momentum_transport = MomentumTransportForm::advective;
     /// the coupled viscous system (1e-6 is not enough: the Bingham plug test then misses the plug
-    /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast)
+    /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast). An over-
+    /// scaled coarse correction (1.3) saves 7% of the CG iterations per step but, the steps
+    /// changing, only ~1% of a whole 2.5 mm run: not used.
     LinearSolverOptions momentum_solver{.rel_tol = 1e-8};
     /// the pressure equation: 1e-8 keeps div u (and the sand volume) at round-off; the coarse
     /// correction over-scaled by 1.6 halves the iterations of plain aggregation on the Laplacian
@@ -55,6 +63,7 @@ struct StepReport {
     double courant = 0;            ///< dt max(|u| + |w|) / h after the step
     SolveStats momentum, pressure;
     VofStats vof;
+    long transport_limited = 0;    ///< conservative transport: CV velocities limited to their stencil
     double max_divergence = 0;     ///< |div u| after the projection [1/s]
     bool finite = true;            ///< no NaN or inf in u, p, alpha
 };
@@ -74,7 +83,7 @@ public:
     std::string dt_limit(double dt_prev) const;
 
     // the stages
-    void advect_interface(double dt, VofStats& stats);
+    void advect_interface(double dt, StepReport& rep);
     void update_properties();
     SolveStats momentum(double dt);
     SolveStats projection(double dt);
@@ -104,12 +113,14 @@ public:
                    long steps = -1);
 
 private:
+    bool conservative() const;  ///< the conservative momentum transport is on
     Grid g_;
     Materials m_;
     SolverOptions o_;
     std::vector<double> alpha_, u_, w_, p_;
     Properties pr_;
     Momentum mom_;
+    MomentumTransport transport_;
     Projection proj_;
     double t_ = 0;
     long steps_ = 0;

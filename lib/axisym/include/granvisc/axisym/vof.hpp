@@ -21,6 +21,7 @@
 // at an open top/base.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "granvisc/axisym/grid.hpp"
@@ -38,10 +39,21 @@ double line_area(double nx, double ny, double a);
 /// The a with line_area(nx, ny, a) = c, for c in [0, 1].
 double line_constant(double nx, double ny, double c);
 
+/// What one direction-split sweep moved, handed to an observer (momentum_transport.hpp).
+/// Fluxes in the VOF's units: volumes per radian divided by h^3 (a cell holds r_i / h).
+struct SweepFluxes {
+    int dir = 0;                                    ///< 0: r (u-faces), 1: z (w-faces)
+    double dt = 0;                                  ///< the sub-step [s]
+    const std::vector<double>* velocity = nullptr;  ///< the face velocities of the sweep [m/s]
+    const std::vector<double>* sand_flux = nullptr; ///< sand volume through each face
+    const std::vector<double>* alpha_c = nullptr;   ///< Weymouth & Yue's cell indicator [alpha > 1/2]
+};
+using SweepObserver = std::function<void(const SweepFluxes&)>;
+
 /// Advance alpha by dt with the face velocities u (r-faces) and w (z-faces).
 /// `r_first` picks the sweep order. Writes the Courant and clipping statistics to stats.
 void advect_volume_fraction(const Grid& g, std::vector<double>& alpha, const std::vector<double>& u,
                             const std::vector<double>& w, double dt, bool r_first, double max_sweep_courant,
-                            VofStats& stats);
+                            VofStats& stats, const SweepObserver& observer = {});
 
 }  // namespace granvisc::axisym
