@@ -72,6 +72,7 @@ struct CollapseOptions {
     std::string linear_solver = "multigrid";
     std::string advection = "tvd";
     std::string momentum_transport = "advective";
+    std::string wall_viscosity = "cell-mean";
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;
@@ -168,6 +169,11 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--momentum-transport: ") + e.what());
     }
+    try {
+        s.solver.wall_viscosity = ax::wall_viscosity_from_string(o.wall_viscosity);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--wall-viscosity: ") + e.what());
+    }
     s.solver.momentum_solver.rel_tol = o.rel_tol_momentum;
     s.solver.pressure_solver.rel_tol = o.rel_tol_pressure;
     s.lode_field_time = o.lode_field_time;
@@ -242,7 +248,8 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     else std::cout << "Lube et al. (2004): a law for cylinders, not compared for a ring (runout = outer front)\n";
     std::cout << "effects: implicit viscous term (complete, hoop term), air viscous stress "
               << (s.air_viscous_stress ? "on" : "off (inviscid air)") << ", momentum advection on ("
-              << ax::to_string(s.solver.advection) << ", " << ax::to_string(s.solver.momentum_transport) << " form)\n";
+              << ax::to_string(s.solver.advection) << ", " << ax::to_string(s.solver.momentum_transport)
+              << " form), wall viscosity " << ax::to_string(s.solver.wall_viscosity) << "\n";
     std::string dn;
     for (const auto& n : s.diagnostics.names()) dn += (dn.empty() ? "" : ", ") + n;
     std::cout << "diagnostics: " << (dn.empty() ? "none" : dn) << "\n\n";
@@ -392,6 +399,7 @@ void run_collapse_command(const CollapseOptions& o) {
                           {"air_viscous_stress", settings.air_viscous_stress}, {"momentum_advection", true},
                           {"momentum_advection_scheme", ax::to_string(settings.solver.advection)},
                           {"momentum_transport", ax::to_string(settings.solver.momentum_transport)},
+                          {"wall_viscosity", ax::to_string(settings.solver.wall_viscosity)},
                           {"friction_law", rh::to_string(c.sand.friction.law)}};
     summary["diagnostics"] = settings.diagnostics.names();
     summary["linear_solver"] = ax::to_string(settings.solver.momentum_solver.preconditioner);
@@ -501,6 +509,10 @@ void setup_collapse(CLI::App& app) {
                       "momentum transport form: advective (rho (v . grad) v from u^n) or conservative (rho v moved with the "
                       "VOF's mass fluxes, in its sweeps)",
                       "--momentum-transport", {"advective", "conservative"}), &o.momentum_transport);
+    b.bind(string_key("numerics.wall_viscosity", {},
+                      "viscosity at the corners on the no-slip walls (their friction): cell-mean (the adjacent cells') or "
+                      "wall (the kernel at the wall's own shear rate and pressure: Coulomb-consistent)",
+                      "--wall-viscosity", {"cell-mean", "wall"}), &o.wall_viscosity);
     b.bind(number_key("numerics.rel_tol_momentum", {}, "", "relative residual of the momentum solve", "--rel-tol-momentum",
                       0, 1, true, true), &o.rel_tol_momentum);
     b.bind(number_key("numerics.rel_tol_pressure", {}, "", "relative residual of the pressure solve", "--rel-tol-pressure",

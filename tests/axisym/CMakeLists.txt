@@ -23,6 +23,7 @@ foreach(entry
     "--run --linear-solver gmres|numerics.linear_solver: \"gmres\""
     "--run --advection central|numerics.advection: \"central\""
     "--run --momentum-transport lagrangian|numerics.momentum_transport: \"lagrangian\""
+    "--run --wall-viscosity slip|numerics.wall_viscosity: \"slip\""
     "--run --max-courant 0|numerics.max_courant: 0 is out of range")
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 bad)

@@ -2,7 +2,9 @@
 //   - PLIC: line_constant inverts line_area;
 //   - the viscous matrix is symmetric, and zero for rigid vertical translation away from walls;
 //   - multigrid-CG, Jacobi-CG and the direct LDLT solve give the same pressure;
-//   - runout of a synthetic profile; dissipation of simple shear lies at theta = 0.
+//   - runout of a synthetic profile; dissipation of simple shear lies at theta = 0;
+//   - the base's shear stress of sliding sand: Coulomb's mu p_wall with the "wall" rule, up to
+//     2x that with "cell-mean".
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -121,4 +123,48 @@ TEST_CASE("runout of a profile and dissipation of simple shear", "[axisym][diagn
     d.accumulate(sim, 1e-3, DiagnosticParams{});
     CHECK(d.total() > 0);
     CHECK(d.fraction_within(5.0) == Approx(1.0));
+}
+
+TEST_CASE("the wall rule gives sliding sand the base's Coulomb friction, the cell mean up to twice it",
+          "[axisym][properties][wall]") {
+    // sand 8 cm deep sliding over the base at 0.5 m/s (a plug on a shear zone of one cell), at
+    // hydrostatic pressure: the base's shear stress eta_corner (2 u / h) against mu p_wall,
+    // p_wall = rho_s g H the weight above the base
+    const Grid g{30, 12, 0.01, BaseBoundary::wall};
+    const Materials m = test::paper_materials();
+    const double H = 0.08, rho = m.sand.rho, grav = 9.81, U = 0.5;
+    std::vector<double> alpha(g.cells(), 0.0), p(g.cells(), 0.0), u(g.u_size(), 0.0), w(g.w_size(), 0.0);
+    for (int j = 0; j < g.nz; ++j)
+        for (int i = 0; i < g.nr; ++i)
+            if (g.z_centre(j) < H) {
+                alpha[g.c(i, j)] = 1.0;
+                p[g.c(i, j)] = rho * grav * (H - g.z_centre(j));
+                if (i > 0) u[g.u(i, j)] = U;
+            }
+    for (int j = 0; j < g.nz; ++j) u[g.u(g.nr, j)] = 0.0;  // the outer wall
+    const double mu = granvisc::rheology::ViscosityModel(m.sand).constant_mu();
+    const double coulomb = mu * rho * grav * H;
+    for (WallViscosity rule : {WallViscosity::wall, WallViscosity::cell_mean}) {
+        Properties pr;
+        pr.resize(g);
+        compute_strain_rate(g, u, w, pr);
+        compute_viscosity(g, alpha, p, m, pr, rule);
+        double lo = 1e300, hi = 0;
+        for (int i = 10; i < g.nr - 2; ++i) {  // r > 0.1 m: the hoop rate u / r is < 5% of 2 u / h
+            const std::size_t k = corner_index(g, i, 0);
+            const double tau = pr.eta_corner[k] * pr.gamma_corner[k];
+            lo = std::min(lo, tau / coulomb);
+            hi = std::max(hi, tau / coulomb);
+        }
+        INFO(to_string(rule) << ": base stress / (mu p_wall) in [" << lo << ", " << hi << "]");
+        if (rule == WallViscosity::wall) {
+            CHECK(hi <= 1.0 + 1e-12);  // never above the yield stress of the wall's own tensor
+            CHECK(lo > 0.99);          // and at it, the hoop rate aside
+        } else {
+            // the cells' mean shear rate is about half the wall's (less the hoop rate), their
+            // pressure a half cell lower: measured 1.86-1.87
+            CHECK(lo > 1.8);
+            CHECK(hi < 2.0);
+        }
+    }
 }

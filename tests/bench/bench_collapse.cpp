@@ -3,7 +3,7 @@
 // CPU time (user + system, all threads), stage times, peak memory, runout, for a list of cell sizes (the mesh-refinement study) and
 // thread counts. Not part of ctest (numbers go in the README with the machine).
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
-//                  [--momentum-transport advective|conservative]
+//                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
 // Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
 // 0.2 GB, runout 0.335 m.
 #include <sys/resource.h>
@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     int threads = 0;
     double t_end = 0.5;
     bool diagnostics = false;
-    axisym::MomentumTransportForm form = axisym::MomentumTransportForm::advective;
+    axisym::MomentumTransportForm form = axisym::SolverOptions{}.momentum_transport;
+    axisym::WallViscosity wall = axisym::SolverOptions{}.wall_viscosity;
     rheology::Surface surface = rheology::Surface::drucker_prager;
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
         else if (s == "--t-end" && a + 1 < argc) t_end = std::atof(argv[++a]);
         else if (s == "--diagnostics") diagnostics = true;
         else if (s == "--momentum-transport" && a + 1 < argc) form = axisym::momentum_transport_from_string(argv[++a]);
+        else if (s == "--wall-viscosity" && a + 1 < argc) wall = axisym::wall_viscosity_from_string(argv[++a]);
         else if (s == "--model" && a + 1 < argc) {
             const std::string m = argv[++a];
             surface = m == "mc" ? rheology::Surface::mohr_coulomb
@@ -39,8 +41,9 @@ int main(int argc, char** argv) {
     }
     if (cells.empty()) cells.push_back(1.0 / 600.0);
     const int nt = axisym::set_threads(threads);
-    std::printf("# low cylinder, %s, t_end %.3g s, %d thread(s), diagnostics %s, %s momentum transport\n",
-                rheology::short_name(surface), t_end, nt, diagnostics ? "all" : "none", axisym::to_string(form).c_str());
+    std::printf("# low cylinder, %s, t_end %.3g s, %d thread(s), diagnostics %s, %s momentum transport, %s wall viscosity\n",
+                rheology::short_name(surface), t_end, nt, diagnostics ? "all" : "none", axisym::to_string(form).c_str(),
+                axisym::to_string(wall).c_str());
     std::printf("%-9s %-9s %-6s %-8s %-8s %-10s %-10s %-8s %-7s %-7s %-30s %-8s\n", "cell_mm", "cells", "steps", "wall_s", "cpu_s",
                 "runout_m", "h_inf_m", "vol_err", "mom_it", "p_it", "stages vof/prop/mom/proj [s]", "maxrss_MB");
     double cpu_before = 0;
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
         axisym::RunSettings s;
         if (!diagnostics) s.diagnostics = axisym::DiagnosticSet::from_names({"none"});
         s.solver.momentum_transport = form;
+        s.solver.wall_viscosity = wall;
         const axisym::RunResult r = axisym::run_collapse(c, surface, s);
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);

@@ -1,7 +1,9 @@
 // granvisc axisym: strain rate, density and viscosity of the mixture (see properties.hpp).
 #include "granvisc/axisym/properties.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "granvisc/axisym/parallel.hpp"
 
@@ -99,8 +101,16 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
     });
 }
 
+std::string to_string(WallViscosity w) { return w == WallViscosity::cell_mean ? "cell-mean" : "wall"; }
+
+WallViscosity wall_viscosity_from_string(const std::string& s) {
+    if (s == "cell-mean") return WallViscosity::cell_mean;
+    if (s == "wall") return WallViscosity::wall;
+    throw std::invalid_argument("wall viscosity: '" + s + "' is not a rule (expected cell-mean or wall)");
+}
+
 void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const std::vector<double>& p,
-                       const Materials& m, Properties& pr) {
+                       const Materials& m, Properties& pr, WallViscosity wall) {
     const int nr = g.nr, nz = g.nz;
     const double eta_air = m.air_viscous_stress ? m.rho_air * m.nu_air : 0.0;
     const double rs = m.sand.rho;
@@ -125,6 +135,38 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
             }
         pr.eta_corner[k] = s / n;
     });
+    if (wall == WallViscosity::wall) {
+        // the corners on the no-slip walls: the kernel at the wall's own strain rate and pressure
+        const bool wall_base = !g.w_free(0);
+        parallel_for(static_cast<std::ptrdiff_t>(pr.eta_corner.size()), [&](std::ptrdiff_t k) {
+            const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
+            const bool base = wall_base && j == 0 && i > 0;
+            const bool outer = i == nr && j > 0 && j < nz;
+            if (!base && !outer) return;
+            double a = 0, pw = 0, drr = 0, dzz = 0, dtt = 0;
+            int n = 0;
+            auto add = [&](int ci, int cj, int ni, int nj) {  // (ni, nj): the next cell from the wall
+                const std::size_t c = g.c(ci, cj);
+                a += alpha[c];
+                drr += pr.d_rr[c];
+                dzz += pr.d_zz[c];
+                dtt += pr.d_tt[c];
+                pw += (ni >= 0 && ni < nr && nj >= 0 && nj < nz) ? 1.5 * p[c] - 0.5 * p[g.c(ni, nj)] : p[c];
+                ++n;
+            };
+            if (base) {
+                for (int ci = i - 1; ci <= i; ++ci)
+                    if (ci < nr) add(ci, 0, ci, 1);
+            } else {
+                for (int cj = j - 1; cj <= j; ++cj) add(nr - 1, cj, nr - 2, cj);
+            }
+            a /= n;
+            pw = std::max(0.0, pw / n);
+            const rheology::Sym3 d{drr / n, dtt / n, dzz / n, 0.0, 0.5 * pr.gamma_corner[k], 0.0};
+            const double es = a > 0 ? rs * sand.kinematic_viscosity(d, pw) : 0.0;
+            pr.eta_corner[k] = a * es + (1.0 - a) * eta_air;
+        });
+    }
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
         if (i == 0 || i == nr) { pr.eta_u[k] = 0; return; }

@@ -46,7 +46,7 @@ void Simulation::initialise() {
 
 void Simulation::refresh_properties() {
     compute_strain_rate(g_, u_, w_, pr_);
-    compute_viscosity(g_, alpha_, p_, m_, pr_);
+    compute_viscosity(g_, alpha_, p_, m_, pr_, o_.wall_viscosity);
 }
 
 bool Simulation::conservative() const {
@@ -67,7 +67,7 @@ void Simulation::advect_interface(double dt, StepReport& rep) {
 void Simulation::update_properties() {
     compute_density(g_, alpha_, m_, pr_, conservative());
     compute_strain_rate(g_, u_, w_, pr_);
-    compute_viscosity(g_, alpha_, p_, m_, pr_);
+    compute_viscosity(g_, alpha_, p_, m_, pr_, o_.wall_viscosity);
 }
 
 SolveStats Simulation::momentum(double dt) {

@@ -17,6 +17,7 @@
 // the cap, is neglected).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "granvisc/axisym/grid.hpp"
@@ -69,9 +70,27 @@ void compute_strain_rate(const Grid& g, const std::vector<double>& u, const std:
 /// weighted by the cells' volumes r_i h^2 (the density momentum_transport.hpp moves).
 void compute_density(const Grid& g, const std::vector<double>& alpha, const Materials& m, Properties& pr,
                      bool mass_weighted = false);
+/// The viscosity at the corners on a no-slip wall (the base and the outer wall), which sets the
+/// wall's shear stress eta (du/dz or dw/dr, from the ghost velocity -v: 2 v / h):
+///   cell_mean  the mean of the adjacent cells' viscosities, as at every other corner. Their shear
+///              rate is the cell-centre mean of the wall's and the next corner's, their pressure
+///              half a cell from the wall: for sand sliding on a shear zone one cell thick the
+///              wall's stress exceeds its Coulomb value mu p by up to 2x.
+///   wall       the kernel evaluated at the corner itself: the wall's shear rate (D_rz = half the
+///              corner's du/dz + dw/dr), D_rr, D_zz, D_tt and alpha of the adjacent cells, and the
+///              pressure extrapolated linearly to the wall (3/2 p_1 - 1/2 p_2, floored at 0).
+///              Then the wall's stress obeys the yield condition of the wall's own strain rate
+///              and pressure (Coulomb friction |tau| <= mu p_wall for DP), as OpenFOAM's boundary
+///              viscosity does (nu on the wall face from the wall-normal gradient).
+enum class WallViscosity { cell_mean, wall };
+/// "cell-mean" / "wall".
+std::string to_string(WallViscosity w);
+/// Parses "cell-mean" or "wall"; throws std::invalid_argument naming the value otherwise.
+WallViscosity wall_viscosity_from_string(const std::string& s);
+
 /// Cell, face and corner viscosities from alpha, the strain rate in pr and the pressure p.
 void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const std::vector<double>& p,
-                       const Materials& m, Properties& pr);
+                       const Materials& m, Properties& pr, WallViscosity wall = WallViscosity::cell_mean);
 
 /// The strain-rate tensor of cell k as the kernel's Sym3.
 inline rheology::Sym3 cell_strain_rate(const Properties& pr, std::size_t k) {
