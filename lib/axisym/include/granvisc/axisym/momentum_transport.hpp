@@ -13,9 +13,10 @@
 // M' is exactly the mean of the two half cells' masses after the sweep, i.e. the density of the
 // CV that the momentum equation uses, and v' = (M v)' / M' leaves a uniform v unchanged. v_f is
 // the face value of the TVD scheme (advection.hpp: van Leer, Sweby's form) or upwind. With one
-// density this is the TVD update, whose v' lies in the range of v over the three CVs of the
-// sweep's stencil; where the density varies it need not (a CV of air that sand enters and leaves
-// within one sub-step), so v' is limited to that range, and counted (StepReport::transport_limited).
+// density (D = sum_f m_f, M' = M) this is the advective update of advection.hpp, sweep by sweep;
+// where the density varies v' can leave the range of v over the sweep's three-CV stencil (a CV of
+// air that sand enters and leaves within one sub-step), so v' is limited to that range, and
+// counted (StepReport::transport_limited).
 #pragma once
 
 #include <string>
