@@ -6,7 +6,8 @@
 //   - the tall cylinder and the ring run to the end at 10 mm;
 //   - with the conservative momentum transport: the low cylinder at 5 mm within 10% of Lube, DP and
 //     MN within 1%, the tall cylinder at 10 mm to the end, volume and alpha as above;
-//   - a blow-up restores and hands over the last good state; a stop request ends the run.
+//   - a blow-up restores and hands over the last good state; a stop request ends the run;
+//   - 1 and 2 threads give bitwise the same run (every form and wall rule).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -161,5 +162,35 @@ TEST_CASE("a blow-up hands over the last good state, a stop request ends the run
         CHECK(r.status == "interrupted");
         CHECK(r.steps == 5);
         CHECK(label == "interrupted");
+    }
+}
+
+TEST_CASE("1 and 2 threads give bitwise the same run", "[axisym][collapse][threads]") {
+    // 2.5 mm: every loop is above the parallel threshold; to t = 0.05 s (the column starts to yield)
+    co::CollapseCase c = coarse("cylinder-low", 2.5e-3);
+    c.numerics.t_end = 0.05;
+    c.numerics.write_times = {0.05};
+    for (int variant = 0; variant < 3; ++variant) {
+        RunSettings set;
+        set.diagnostics = DiagnosticSet::from_names({"profiles"});
+        if (variant == 1) set.solver.momentum_transport = MomentumTransportForm::conservative;
+        if (variant == 2) set.solver.wall_viscosity = WallViscosity::wall;
+        set_threads(1);
+        const RunResult one = run_collapse(c, Surface::mohr_coulomb, set);
+        set_threads(2);
+        const RunResult two = run_collapse(c, Surface::mohr_coulomb, set);
+        set_threads(1);
+        INFO("variant " << variant << ": runout " << one.runout << " / " << two.runout << ", steps " << one.steps
+                        << " / " << two.steps);
+        REQUIRE(one.status == "completed");
+        CHECK(one.steps > 5);
+        CHECK(two.steps == one.steps);
+        CHECK(two.momentum_iterations == one.momentum_iterations);
+        CHECK(two.pressure_iterations == one.pressure_iterations);
+        CHECK(two.runout == one.runout);
+        CHECK(two.volume_error == one.volume_error);
+        CHECK(two.transport_limited == one.transport_limited);
+        REQUIRE(two.snapshots.size() == one.snapshots.size());
+        for (std::size_t s = 0; s < one.snapshots.size(); ++s) CHECK(two.snapshots[s].h == one.snapshots[s].h);
     }
 }
