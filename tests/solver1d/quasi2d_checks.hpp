@@ -7,6 +7,7 @@
 #include <string>
 
 #include <granvisc/rheology/lode.hpp>
+#include <granvisc/solver1d/ida.hpp>
 #include <granvisc/solver1d/march.hpp>
 
 namespace granvisc::test {
@@ -36,6 +37,36 @@ inline void check_extreme_eps(const solver1d::MarchResult& r, const solver1d::Sp
     } else {
         CHECK(r.warnings.empty());
         CHECK(r.lode_max < 0.001);
+    }
+}
+
+/// check_extreme_eps for eps = 1e-4 and 1, DP and MN: `solve(prm, sp)` returns the MarchResult.
+template <class Solve>
+void check_extreme_eps_cases(Solve&& solve) {
+    for (double eps : {1e-4, 1.0}) {
+        for (auto s : {rheology::Surface::drucker_prager, rheology::Surface::matsuoka_nakai}) {
+            solver1d::LayerParams prm;
+            prm.viscosity.surface = s;
+            solver1d::SpreadingParams sp;
+            sp.eps = eps;
+            INFO("eps = " << eps << ", " << rheology::short_name(s));
+            check_extreme_eps(solve(prm, sp), sp);
+        }
+    }
+}
+
+/// `solve` (with too few IDA steps allowed) must fail with an IdaError that names the flag,
+/// IDA_TOO_MUCH_WORK, and where it got to: `where` ("x [m] = ", "t [s] = ") and reached > 0.
+template <class Solve>
+void check_ida_failure(Solve&& solve, const std::string& where) {
+    try {
+        solve();
+        FAIL("expected an IdaError");
+    } catch (const solver1d::IdaError& e) {
+        const std::string m = e.what();
+        CHECK(m.find("IDASolve failed with IDA_TOO_MUCH_WORK") != std::string::npos);
+        CHECK(m.find(where) != std::string::npos);
+        CHECK(e.reached > 0.0);
     }
 }
 

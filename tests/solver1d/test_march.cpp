@@ -101,18 +101,11 @@ TEST_CASE("quasi-2D: max|theta| ~ eps^1 for small eps, and the eq. 45 estimate a
 }
 
 TEST_CASE("quasi-2D: eps = 1e-4 and eps = 1 finish without NaN, eps = 1 with a warning", "[solver1d]") {
-    for (double eps : {1e-4, 1.0}) {
-        for (auto s : {rheology::Surface::drucker_prager, rheology::Surface::matsuoka_nakai}) {
-            LayerParams prm;
-            prm.viscosity.surface = s;
-            SpreadingParams sp;
-            sp.eps = eps;
-            MarchOptions opt;
-            opt.stations = 20;
-            const auto r = solve_march(prm, sp, opt);
-            test::check_extreme_eps(r, sp);
-        }
-    }
+    test::check_extreme_eps_cases([](const LayerParams& prm, const SpreadingParams& sp) {
+        MarchOptions opt;
+        opt.stations = 20;
+        return solve_march(prm, sp, opt);
+    });
 }
 
 TEST_CASE("quasi-2D: N_z = 1024", "[solver1d][slow]") {
@@ -152,15 +145,7 @@ TEST_CASE("quasi-2D: an IDA failure names the flag and the station reached", "[s
     SpreadingParams sp;
     MarchOptions opt;
     opt.ida.max_steps = 3;
-    try {
-        solve_march(prm, sp, opt);
-        FAIL("expected an IdaError");
-    } catch (const IdaError& e) {
-        const std::string m = e.what();
-        CHECK(m.find("IDASolve failed with IDA_TOO_MUCH_WORK") != std::string::npos);
-        CHECK(m.find("x [m] = ") != std::string::npos);
-        CHECK(e.reached > 0.0);
-    }
+    granvisc::test::check_ida_failure([&] { solve_march(prm, sp, opt); }, "x [m] = ");
 }
 
 TEST_CASE("quasi-2D: bad parameters are rejected before any work, naming the field", "[solver1d]") {

@@ -210,17 +210,11 @@ TEST_CASE("transient: max|theta| ~ eps^1 for eps <= 0.02, and eq. 45 approaches 
 }
 
 TEST_CASE("transient: eps = 1e-4 and eps = 1 finish without NaN, eps = 1 with a warning", "[solver1d]") {
-    for (double eps : {1e-4, 1.0}) {
-        for (auto s : {rheology::Surface::drucker_prager, rheology::Surface::matsuoka_nakai}) {
-            LayerParams prm;
-            prm.viscosity.surface = s;
-            SpreadingParams sp;
-            sp.eps = eps;
-            const auto r = solve_transient(prm, sp, small());
-            CHECK(r.steady);
-            test::check_extreme_eps(r, sp);
-        }
-    }
+    test::check_extreme_eps_cases([](const LayerParams& prm, const SpreadingParams& sp) {
+        const auto r = solve_transient(prm, sp, small());
+        CHECK(r.steady);
+        return r;
+    });
 }
 
 TEST_CASE("transient: N_x convergence of the outlet depth and of max|theta|", "[solver1d]") {
@@ -288,15 +282,7 @@ TEST_CASE("transient: an IDA failure names the flag and the time reached", "[sol
     SpreadingParams sp;
     MarchOptions opt = small();
     opt.ida.max_steps = 3;
-    try {
-        solve_transient(prm, sp, opt);
-        FAIL("expected an IdaError");
-    } catch (const IdaError& e) {
-        const std::string m = e.what();
-        CHECK(m.find("IDASolve failed with IDA_TOO_MUCH_WORK") != std::string::npos);
-        CHECK(m.find("t [s] = ") != std::string::npos);
-        CHECK(e.reached > 0.0);
-    }
+    granvisc::test::check_ida_failure([&] { solve_transient(prm, sp, opt); }, "t [s] = ");
 }
 
 TEST_CASE("transient: bad parameters are rejected before any work, naming the field", "[solver1d]") {

@@ -127,8 +127,7 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, ih = 1.0 / h;
     assemble(pr, dt, true);
-    if (u_tr) { std::fill(adv_u_.begin(), adv_u_.end(), 0.0); std::fill(adv_w_.begin(), adv_w_.end(), 0.0); }
-    else if (with_advection) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_);
+    if (with_advection && !u_tr) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_);
     else { std::fill(adv_u_.begin(), adv_u_.end(), 0.0); std::fill(adv_w_.begin(), adv_w_.end(), 0.0); }
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int id = uid_[k];

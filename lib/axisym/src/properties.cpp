@@ -136,35 +136,37 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
         pr.eta_corner[k] = s / n;
     });
     if (wall == WallViscosity::wall) {
-        // the corners on the no-slip walls: the kernel at the wall's own strain rate and pressure
-        const bool wall_base = !g.w_free(0);
-        parallel_for(static_cast<std::ptrdiff_t>(pr.eta_corner.size()), [&](std::ptrdiff_t k) {
-            const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
-            const bool base = wall_base && j == 0 && i > 0;
-            const bool outer = i == nr && j > 0 && j < nz;
-            if (!base && !outer) return;
+        // the corners on the no-slip walls: the kernel at the wall's own strain rate and pressure.
+        // cells: the two cells beside corner k (one in a boundary corner); next: the cell beyond
+        // each, away from the wall, for the pressure's extrapolation (none: the cell's own)
+        auto wall_corner = [&](std::size_t k, int ncells, const int (*cells)[2], const int (*next)[2]) {
             double a = 0, pw = 0, drr = 0, dzz = 0, dtt = 0;
-            int n = 0;
-            auto add = [&](int ci, int cj, int ni, int nj) {  // (ni, nj): the next cell from the wall
-                const std::size_t c = g.c(ci, cj);
+            for (int e = 0; e < ncells; ++e) {
+                const std::size_t c = g.c(cells[e][0], cells[e][1]);
+                const int ni = next[e][0], nj = next[e][1];
                 a += alpha[c];
                 drr += pr.d_rr[c];
                 dzz += pr.d_zz[c];
                 dtt += pr.d_tt[c];
                 pw += (ni >= 0 && ni < nr && nj >= 0 && nj < nz) ? 1.5 * p[c] - 0.5 * p[g.c(ni, nj)] : p[c];
-                ++n;
-            };
-            if (base) {
-                for (int ci = i - 1; ci <= i; ++ci)
-                    if (ci < nr) add(ci, 0, ci, 1);
-            } else {
-                for (int cj = j - 1; cj <= j; ++cj) add(nr - 1, cj, nr - 2, cj);
             }
+            const int n = ncells;
             a /= n;
             pw = std::max(0.0, pw / n);
             const rheology::Sym3 d{drr / n, dtt / n, dzz / n, 0.0, 0.5 * pr.gamma_corner[k], 0.0};
             const double es = a > 0 ? rs * sand.kinematic_viscosity(d, pw) : 0.0;
             pr.eta_corner[k] = a * es + (1.0 - a) * eta_air;
+        };
+        if (!g.w_free(0))  // the base: corners (i, 0), i = 1..nr
+            parallel_for(nr, [&](std::ptrdiff_t q) {
+                const int i = static_cast<int>(q) + 1;
+                const int cells[2][2] = {{i - 1, 0}, {i, 0}}, next[2][2] = {{i - 1, 1}, {i, 1}};
+                wall_corner(corner_index(g, i, 0), i < nr ? 2 : 1, cells, next);
+            });
+        parallel_for(nz - 1, [&](std::ptrdiff_t q) {  // the outer wall: corners (nr, j), j = 1..nz-1
+            const int j = static_cast<int>(q) + 1;
+            const int cells[2][2] = {{nr - 1, j - 1}, {nr - 1, j}}, next[2][2] = {{nr - 2, j - 1}, {nr - 2, j}};
+            wall_corner(corner_index(g, nr, j), 2, cells, next);
         });
     }
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {

@@ -2,9 +2,9 @@
 //
 // Predictor of an incremental pressure-correction scheme, on the staggered faces:
 //   rho^{n+1} (u* - u~)/dt = -grad p^n - rho^{n+1} g e_z + div(2 eta D(u*)),
-// where u~ is the transported velocity: by default (conservative form) the velocity that the
-// VOF's mass fluxes left in each control volume, (rho u)~ / rho^{n+1} (momentum_transport.hpp,
-// handed in as u_transported); in the advective form u~ = u^n - dt (u^n . grad) u^n.
+// where u~ is the transported velocity: by default (advective form) u~ = u^n - dt (u^n . grad) u^n;
+// in the conservative form the velocity that the VOF's mass fluxes left in each control volume,
+// (rho u)~ / rho^{n+1} (momentum_transport.hpp, handed in as u_transported).
 // The viscous term is the whole of div(2 eta D), including the cross terms du/dz + dw/dr and the
 // hoop term -2 eta u / r^2. It is discretised from the dissipation (per radian)
 //   Q(u) = sum_cells 2 eta (D_rr^2 + D_zz^2) V + sum_u-faces 2 eta (u/r)^2 V

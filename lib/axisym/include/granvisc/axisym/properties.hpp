@@ -11,7 +11,8 @@
 //   eta = alpha rho_s nu_s(D, p) + (1 - alpha) rho_a nu_a,
 // with nu_s = rheology::kinematic_viscosity (capped to [nu_min, nu_max]) evaluated at the
 // mechanical pressure p of the last projection, floored at p_min = 0 by the kernel. Densities on
-// faces use the face-averaged alpha (or the CV's mass, see compute_density); viscosities on faces and corners are the arithmetic mean
+// faces use the face-averaged alpha (or the CV's mass, see compute_density); viscosities on
+// faces and corners are the arithmetic mean
 // of the adjacent cells. With air_viscous_stress = false the air is inviscid (eta_a = 0: the
 // air's momentum is only advected and projected; its viscous stress, ~1e-5 of the sand's at
 // the cap, is neglected).
