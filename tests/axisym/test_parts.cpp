@@ -1,6 +1,7 @@
 // granvisc axisym: the parts of the solver against exact properties.
 //   - PLIC: line_constant inverts line_area;
 //   - the viscous matrix is symmetric, and zero for rigid vertical translation away from walls;
+//   - the fixed-width (ELL) copy of a matrix gives the CSR's products bit for bit;
 //   - multigrid-CG, Jacobi-CG and the direct LDLT solve give the same pressure;
 //   - runout of a synthetic profile; dissipation of simple shear lies at theta = 0;
 //   - the base's shear stress of sliding sand: Coulomb's mu p_wall with the "wall" rule, up to
@@ -12,6 +13,7 @@
 
 #include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/axisym/momentum.hpp"
+#include "granvisc/axisym/parallel.hpp"
 #include "granvisc/axisym/projection.hpp"
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/axisym/vof.hpp"
@@ -64,6 +66,48 @@ TEST_CASE("viscous matrix is symmetric positive semi-definite and annihilates ri
         for (int i = 0; i < a.n; ++i) q += x[i] * y[i];
         CHECK(q >= 0);
     }
+}
+
+TEST_CASE("fixed-width rows give the CSR's products bit for bit", "[axisym][linear]") {
+    // the momentum matrix: rows of 4 to 9 entries (walls and axis drop neighbours), so the
+    // ELL copy pads; padding must change no sum
+    Grid g{7, 6, 0.1, BaseBoundary::wall};
+    Materials m = test::paper_materials();
+    Properties pr;
+    pr.resize(g);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> a01(0, 1);
+    std::vector<double> alpha(g.cells()), p(g.cells(), 800.0);
+    for (double& a : alpha) a = a01(rng);
+    std::vector<double> u(g.u_size(), 0.0), w(g.w_size(), 0.0);
+    for (double& v : w) v = a01(rng) - 0.5;
+    compute_density(g, alpha, m, pr);
+    compute_strain_rate(g, u, w, pr);
+    compute_viscosity(g, alpha, p, m, pr);
+    Momentum mom(g, LinearSolverOptions{});
+    const Csr& a = mom.assemble(pr, 1e-3, true);
+    const Ell e = Ell::from(a);
+    int shortest = e.width;
+    for (int i = 0; i < a.n; ++i) shortest = std::min(shortest, static_cast<int>(a.ptr[i + 1] - a.ptr[i]));
+    CHECK(e.width == 9);
+    CHECK(shortest < e.width);  // padding is exercised
+    std::vector<double> x(a.n), b(a.n), y1(a.n), y2(a.n), r(a.n);
+    for (double& v : x) v = a01(rng) - 0.5;
+    for (double& v : b) v = a01(rng) - 0.5;
+    multiply(a, x.data(), y1.data());
+    multiply(e, x.data(), y2.data());
+    for (int i = 0; i < a.n; ++i) REQUIRE(y1[i] == y2[i]);
+    residual(e, b.data(), x.data(), r.data());
+    for (int i = 0; i < a.n; ++i) REQUIRE(r[i] == b[i] - y1[i]);
+    const double xy = multiply_dot(e, x.data(), y2.data());
+    CHECK(xy == parallel_sum(a.n, [&](std::ptrdiff_t k) { return x[k] * y1[k]; }));
+    // new values on the same pattern
+    const Csr& a2 = mom.assemble(pr, 1e-4, true);
+    Ell e2 = e;
+    e2.assign_values(a2);
+    multiply(a2, x.data(), y1.data());
+    multiply(e2, x.data(), y2.data());
+    for (int i = 0; i < a.n; ++i) REQUIRE(y1[i] == y2[i]);
 }
 
 TEST_CASE("multigrid-CG, Jacobi-CG and LDLT give the same pressure", "[axisym][linear]") {

@@ -10,6 +10,7 @@
 #include <map>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 
 #include "granvisc/axisym/parallel.hpp"
 #include "granvisc/rheology/params.hpp"
@@ -67,9 +68,45 @@ struct Level {
     std::vector<std::int64_t> galerkin;  // fine entry -> coarse entry
     std::vector<std::int64_t> child_ptr; // coarse unknown -> its fine unknowns (on the next level)
     std::vector<int> child;
+    Ell ell;                     // the same matrix in fixed-width rows, for the sweeps and products
     std::vector<double> r, b, x, b2, x2, inv_diag;
     int blocks = 1;
 };
+
+/// One Gauss-Seidel pass over G blocks of rows [beg[g], end[g]) of a fixed-width matrix (W = 0:
+/// width at run time) that do not couple (blocks of one colour): the blocks advance in
+/// lockstep, a row of each in turn. A row waits for the row before it (its sum needs that row's
+/// new value), so one block alone is a chain of dependent floating-point operations; G
+/// independent chains keep the core busy. Every row does the same arithmetic in the same order
+/// as a block done alone, so the result does not depend on G.
+template <int W, int G>
+void gauss_seidel_rows(const Ell& a, const double* inv, const double* b, double* x, const std::ptrdiff_t* beg,
+                       const std::ptrdiff_t* end, bool forward) {
+    const int w = W > 0 ? W : a.width;
+    auto row = [&](std::ptrdiff_t i) {
+        const int* c = a.col.data() + i * w;
+        const double* v = a.val.data() + i * w;
+        double s = b[i];
+        for (int k = 0; k < w; ++k) s -= v[k] * x[c[k]];
+        x[i] += s * inv[i];
+    };
+    std::ptrdiff_t m = end[0] - beg[0];
+    for (int g = 1; g < G; ++g) m = std::min(m, end[g] - beg[g]);
+    if (forward) {
+        for (std::ptrdiff_t t = 0; t < m; ++t)
+            for (int g = 0; g < G; ++g) row(beg[g] + t);
+        for (int g = 0; g < G; ++g)
+            for (std::ptrdiff_t i = beg[g] + m; i < end[g]; ++i) row(i);
+    } else {
+        for (std::ptrdiff_t t = 1; t <= m; ++t)
+            for (int g = 0; g < G; ++g) row(end[g] - t);
+        for (int g = 0; g < G; ++g)
+            for (std::ptrdiff_t i = end[g] - m - 1; i >= beg[g]; --i) row(i);
+    }
+}
+
+/// Blocks of one colour advanced in lockstep by one thread (see gauss_seidel_rows).
+constexpr int kLockstep = 2;
 
 }  // namespace
 
@@ -103,6 +140,7 @@ void LinearSolver::Impl::build(const Csr& pattern, std::vector<UnknownKey> keys,
         f.b2.assign(n, 0.0);
         f.x2.assign(n, 0.0);
         f.blocks = gs_blocks(*f.a);
+        f.ell = Ell::from(*f.a);
         if (n <= o.coarse_size) break;
         std::map<std::tuple<int, int, int>, int> index;
         for (const auto& k : keys) index.emplace(std::make_tuple(k.j / 2, k.i / 2, k.component), 0);
@@ -149,8 +187,10 @@ void LinearSolver::Impl::update(const Csr& a) {
         const auto& g = lv[l].galerkin;
         for (std::int64_t k = 0; k < fa.nnz(); ++k) ca.val[g[k]] += fa.val[k];
     }
-    for (auto& L : lv)
+    for (auto& L : lv) {
         for (int i = 0; i < L.a->n; ++i) L.inv_diag[i] = 1.0 / L.a->val[L.a->diag[i]];
+        L.ell.assign_values(*L.a);
+    }
     const Csr& c = *lv.back().a;
     Eigen::MatrixXd d = Eigen::MatrixXd::Zero(c.n, c.n);
     for (int i = 0; i < c.n; ++i)
@@ -164,29 +204,43 @@ void LinearSolver::Impl::smooth(Level& L, const double* b, double* x, bool forwa
     // multiplicative block Gauss-Seidel in two colours: the even blocks (in parallel), then the
     // odd ones; backward = the adjoint (odd blocks first, rows in reverse), so that forward
     // before and backward after the coarse correction make a symmetric preconditioner.
-    const Csr& a = *L.a;
-    const int n = a.n, nb = L.blocks;
+    const int n = L.ell.n, nb = L.blocks;
     const double* inv = L.inv_diag.data();
-    auto block = [&](int blk) {
-        const std::ptrdiff_t beg = static_cast<std::ptrdiff_t>(n) * blk / nb, end = static_cast<std::ptrdiff_t>(n) * (blk + 1) / nb;
-        auto row = [&](std::ptrdiff_t i) {
-            double s = b[i];
-            for (std::int64_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) s -= a.val[k] * x[a.col[k]];
-            x[i] += s * inv[i];
+    const Ell& e = L.ell;
+    auto bound = [&](int blk) { return static_cast<std::ptrdiff_t>(n) * blk / nb; };
+    // blocks first, first + 2, ... first + 2 (count - 1)
+    auto blocks = [&](int first, int count) {
+        std::ptrdiff_t beg[kLockstep], end[kLockstep];
+        for (int g = 0; g < count; ++g) {
+            beg[g] = bound(first + 2 * g);
+            end[g] = bound(first + 2 * g + 1);
+        }
+        auto run = [&](auto width, auto group) {
+            gauss_seidel_rows<decltype(width)::value, decltype(group)::value>(e, inv, b, x, beg, end, forward);
         };
-        if (forward)
-            for (std::ptrdiff_t i = beg; i < end; ++i) row(i);
-        else
-            for (std::ptrdiff_t i = end - 1; i >= beg; --i) row(i);
+        auto with_group = [&](auto width) {
+            if (count == kLockstep) return run(width, std::integral_constant<int, kLockstep>{});
+            for (int g = 0; g < count; ++g)
+                gauss_seidel_rows<decltype(width)::value, 1>(e, inv, b, x, beg + g, end + g, forward);
+        };
+        switch (e.width) {
+            case 5: with_group(std::integral_constant<int, 5>{}); break;
+            case 9: with_group(std::integral_constant<int, 9>{}); break;
+            default: with_group(std::integral_constant<int, 0>{}); break;
+        }
     };
     if (nb == 1) {
-        block(0);
+        blocks(0, 1);
         return;
     }
+    const int per_colour = nb / 2, groups = (per_colour + kLockstep - 1) / kLockstep;
     for (int pass = 0; pass < 2; ++pass) {
         const int colour = forward ? pass : 1 - pass;
 #pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
-        for (int blk = colour; blk < nb; blk += 2) block(blk);
+        for (int grp = 0; grp < groups; ++grp) {
+            const int first = grp * kLockstep, count = std::min(kLockstep, per_colour - first);
+            blocks(colour + 2 * first, count);
+        }
     }
 }
 
@@ -201,8 +255,7 @@ void LinearSolver::Impl::cycle(std::size_t l, const double* b, double* x, const 
     }
     std::fill(x, x + n, 0.0);
     for (int s = 0; s < o.smoothing_sweeps; ++s) smooth(L, b, x, true);
-    multiply(*L.a, x, L.r.data());
-    parallel_for(n, [&](std::ptrdiff_t i) { L.r[i] = b[i] - L.r[i]; });
+    residual(L.ell, b, x, L.r.data());
     Level& C = lv[l + 1];
     const int nc = C.a->n;
     parallel_for(nc, [&](std::ptrdiff_t k) {
@@ -212,7 +265,7 @@ void LinearSolver::Impl::cycle(std::size_t l, const double* b, double* x, const 
     });
     cycle(l + 1, C.b.data(), C.x.data(), o);
     if (o.w_cycle && l + 2 < lv.size()) {
-        multiply(*C.a, C.x.data(), C.b2.data());
+        multiply(C.ell, C.x.data(), C.b2.data());
         parallel_for(nc, [&](std::ptrdiff_t k) { C.b2[k] = C.b[k] - C.b2[k]; });
         cycle(l + 1, C.b2.data(), C.x2.data(), o);
         parallel_for(nc, [&](std::ptrdiff_t k) { C.x[k] += C.x2[k]; });
@@ -277,8 +330,13 @@ SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b, std::
         else
             parallel_for(n, [&](std::ptrdiff_t i) { z[i] = r[i] / a.val[a.diag[i]]; });
     };
-    multiply(a, x.data(), m.r.data());
-    parallel_for(n, [&](std::ptrdiff_t i) { m.r[i] = b[i] - m.r[i]; });
+    // products in the multigrid's fixed-width copy of A when there is one (bitwise the same)
+    const bool ell = o.preconditioner == Preconditioner::multigrid;
+    if (ell) residual(m.lv[0].ell, b.data(), x.data(), m.r.data());
+    else {
+        multiply(a, x.data(), m.r.data());
+        parallel_for(n, [&](std::ptrdiff_t i) { m.r[i] = b[i] - m.r[i]; });
+    }
     double rn = std::sqrt(dot(m.r, m.r));
     st.residual = rn / bn;
     if (rn <= o.rel_tol * bn || rn <= o.abs_tol) {
@@ -289,15 +347,16 @@ SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b, std::
     m.p = m.z;
     double rz = dot(m.r, m.z);
     for (int it = 1; it <= o.max_iterations; ++it) {
-        multiply(a, m.p.data(), m.q.data());
-        const double pq = dot(m.p, m.q);
+        const double pq = ell ? multiply_dot(m.lv[0].ell, m.p.data(), m.q.data())
+                              : (multiply(a, m.p.data(), m.q.data()), dot(m.p, m.q));
         if (!(pq > 0) || !std::isfinite(pq)) break;  // not SPD or broken down
         const double alpha = rz / pq;
-        parallel_for(n, [&](std::ptrdiff_t i) {
+        // x += alpha p, r -= alpha q and ||r||^2 in one pass (the same sum as dot(r, r))
+        rn = std::sqrt(parallel_sum(n, [&](std::ptrdiff_t i) {
             x[i] += alpha * m.p[i];
             m.r[i] -= alpha * m.q[i];
-        });
-        rn = std::sqrt(dot(m.r, m.r));
+            return m.r[i] * m.r[i];
+        }));
         st.iterations = it;
         st.residual = rn / bn;
         if (rn <= o.rel_tol * bn || rn <= o.abs_tol) {

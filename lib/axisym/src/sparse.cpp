@@ -24,6 +24,69 @@ void multiply(const Csr& a, const double* x, double* y) {
     });
 }
 
+Ell Ell::from(const Csr& a) {
+    Ell e;
+    e.n = a.n;
+    for (int i = 0; i < a.n; ++i) e.width = std::max(e.width, static_cast<int>(a.ptr[i + 1] - a.ptr[i]));
+    e.col.resize(static_cast<std::size_t>(a.n) * e.width);
+    e.val.assign(e.col.size(), 0.0);
+    for (int i = 0; i < a.n; ++i) {
+        const std::int64_t len = a.ptr[i + 1] - a.ptr[i];
+        for (int k = 0; k < e.width; ++k)
+            e.col[static_cast<std::size_t>(i) * e.width + k] = k < len ? a.col[a.ptr[i] + k] : i;
+    }
+    e.assign_values(a);
+    return e;
+}
+
+void Ell::assign_values(const Csr& a) {
+    parallel_for(a.n, [&](std::ptrdiff_t i) {
+        const std::int64_t b = a.ptr[i], len = a.ptr[i + 1] - b;
+        double* v = val.data() + i * width;
+        for (std::int64_t k = 0; k < len; ++k) v[k] = a.val[b + k];
+    });
+}
+
+namespace {
+template <int W>
+double row_product(const Ell& a, const double* x, std::ptrdiff_t i) {
+    const int w = W > 0 ? W : a.width;
+    const int* c = a.col.data() + i * w;
+    const double* v = a.val.data() + i * w;
+    double s = 0;
+    for (int k = 0; k < w; ++k) s += v[k] * x[c[k]];
+    return s;
+}
+
+/// f(row_product<W>) with W the width of `a` when it is one the grids use (5: pressure,
+/// 9: momentum), else the width at run time.
+template <class F>
+auto with_width(const Ell& a, F&& f) {
+    switch (a.width) {
+        case 5: return f([&](const double* x, std::ptrdiff_t i) { return row_product<5>(a, x, i); });
+        case 9: return f([&](const double* x, std::ptrdiff_t i) { return row_product<9>(a, x, i); });
+        default: return f([&](const double* x, std::ptrdiff_t i) { return row_product<0>(a, x, i); });
+    }
+}
+}  // namespace
+
+void multiply(const Ell& a, const double* x, double* y) {
+    with_width(a, [&](auto row) { parallel_for(a.n, [&](std::ptrdiff_t i) { y[i] = row(x, i); }); });
+}
+
+void residual(const Ell& a, const double* b, const double* x, double* r) {
+    with_width(a, [&](auto row) { parallel_for(a.n, [&](std::ptrdiff_t i) { r[i] = b[i] - row(x, i); }); });
+}
+
+double multiply_dot(const Ell& a, const double* x, double* y) {
+    return with_width(a, [&](auto row) {
+        return parallel_sum(a.n, [&](std::ptrdiff_t i) {
+            y[i] = row(x, i);
+            return x[i] * y[i];
+        });
+    });
+}
+
 Csr PatternBuilder::build() {
     for (int i = 0; i < n_; ++i) pairs_.emplace_back(i, i);
     std::sort(pairs_.begin(), pairs_.end());

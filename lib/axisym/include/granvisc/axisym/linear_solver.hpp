@@ -8,6 +8,10 @@
 //              backward after the coarse correction; unknowns numbered by grid position so the
 //              matrix is banded; the result does not depend on the thread count)
 //              and a dense Cholesky solve on the coarsest level. A V- or W-cycle.
+//              The sweeps and products run over a fixed-width (ELL) copy of each level's
+//              matrix, and each thread advances two blocks of one colour in lockstep (a sweep
+//              is a chain of dependent operations; two independent chains keep a core busy):
+//              both change no operation, so results equal the plain CSR loops' bit for bit.
 //   jacobi     the diagonal (for comparison).
 //   ldlt       Eigen's SimplicialLDLT direct solve (for comparison and tests).
 // Convergence: ||b - A x||_2 <= rel_tol ||b||_2 (or abs_tol). Both matrices of the collapse

@@ -27,6 +27,27 @@ struct Csr {
 /// y = A x (parallel, deterministic).
 void multiply(const Csr& a, const double* x, double* y);
 
+/// The same matrix with every row padded to one width (ELLPACK): row i's entries at
+/// [i * width, (i + 1) * width), in the CSR's order, padded with (col i, value 0). The sweeps of
+/// the multigrid smoother and the products run over fixed-length rows that the compiler
+/// unrolls; the padding changes no sum (s - 0 x = s), so results equal the CSR's bit for bit.
+struct Ell {
+    int n = 0, width = 0;
+    std::vector<int> col;
+    std::vector<double> val;
+    /// The pattern of `a` (values copied too).
+    static Ell from(const Csr& a);
+    /// Copy the values of `a`, which has the pattern this was built from.
+    void assign_values(const Csr& a);
+};
+
+/// y = A x (parallel, deterministic; bitwise equal to the CSR product).
+void multiply(const Ell& a, const double* x, double* y);
+/// r = b - A x (bitwise equal to the product followed by the difference).
+void residual(const Ell& a, const double* b, const double* x, double* r);
+/// y = A x and returns x . y, in one pass (the sum bitwise equal to parallel_sum's).
+double multiply_dot(const Ell& a, const double* x, double* y);
+
 class PatternBuilder {
 public:
     explicit PatternBuilder(int n) : n_(n) {}
