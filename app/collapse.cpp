@@ -237,8 +237,29 @@ json run_json(const ax::RunResult& r, double r0) {
     return j;
 }
 
+/// Contour levels of the deposit comparison: 5, 10 and 20% of h0 (5, 10, 20 mm for the low cylinder).
+std::vector<double> deposit_levels(const co::CollapseCase& c) {
+    return {0.05 * c.geometry.h0, 0.1 * c.geometry.h0, 0.2 * c.geometry.h0};
+}
+
+/// Each run's final deposit against the first run's (element 0 is empty).
+std::vector<ax::DepositDifference> deposit_differences(const std::vector<ax::RunResult>& runs, const ax::Grid& g,
+                                                       const co::CollapseCase& c) {
+    std::vector<ax::DepositDifference> d(runs.size());
+    for (std::size_t k = 1; k < runs.size(); ++k)
+        d[k] = ax::deposit_difference(g, runs[0].h_final, runs[k].h_final, c.runout_threshold, runs[0].r_start,
+                                      deposit_levels(c));
+    return d;
+}
+
+json deposit_json(const ax::DepositDifference& d, const std::string& reference) {
+    json contours = json::array();
+    for (std::size_t k = 0; k < d.levels.size(); ++k) contours.push_back({{"h", d.levels[k]}, {"change", d.contours[k]}});
+    return {{"reference", reference}, {"runout", d.runout}, {"volume", d.volume}, {"height", d.height}, {"contours", contours}};
+}
+
 void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& runs, const ax::RunSettings& s,
-                const std::string& out) {
+                const std::string& out, const std::vector<ax::DepositDifference>& diffs) {
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     std::cout << "collapse " << c.name << ": h0 = " << fmt(c.geometry.h0) << " m, r0 = " << fmt(c.geometry.r0)
               << " m, a = " << fmt(c.geometry.aspect_ratio(), 4) << ", cell " << fmt(c.numerics.cell * 1e3, 4)
@@ -260,6 +281,14 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
                     (r.runout - lube) / lube, r.final_height, r.volume_error, r.steps, r.dt_mean, r.wall_s,
                     r.dissipation.energy.empty() ? "-" : fmt(r.dissipation_fraction_lode_5deg, 3).c_str(),
                     r.status.c_str());
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+        const ax::DepositDifference& d = diffs[k];
+        std::printf("%s against %s: runout %+.2f%%; deposit: %.2f%% of the volume moved, height changed by up to %.2f%%;"
+                    " h falls below", runs[k].model.c_str(), runs[0].model.c_str(), 100 * d.runout, 100 * d.volume, 100 * d.height);
+        for (std::size_t l = 0; l < d.levels.size(); ++l)
+            std::printf("%s %.3g mm %+.2f%%", l ? "," : "", 1e3 * d.levels[l], 100 * d.contours[l]);
+        std::printf("\n");
+    }
     std::cout << std::flush;
     if (!out.empty()) std::cout << "\noutput: " << out << '\n';
 }
@@ -393,6 +422,8 @@ void run_collapse_command(const CollapseOptions& o) {
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     json summary = {{"case", c.name}, {"cell", c.numerics.cell}, {"runs", json::array()}};
     for (const auto& r : runs) summary["runs"].push_back(run_json(r, c.geometry.r0));
+    const std::vector<ax::DepositDifference> diffs = deposit_differences(runs, grid, c);
+    for (std::size_t k = 1; k < runs.size(); ++k) summary["runs"][k]["deposit_difference"] = deposit_json(diffs[k], runs[0].model);
     summary["lube_runout"] = number_or_null(lube);
     summary["case_parameters"] = case_json(c);
     summary["effects"] = {{"implicit_viscous_term", true}, {"hoop_term", true}, {"cross_terms", true},
@@ -426,7 +457,7 @@ void run_collapse_command(const CollapseOptions& o) {
         folder->commit();
     }
     if (o.json) print_json(summary);
-    else print_text(c, runs, settings, have_out ? o.out : "");
+    else print_text(c, runs, settings, have_out ? o.out : "", diffs);
     if (g_interrupted.load()) {
         std::cerr << "granvisc: interrupted: the state at t = " << fmt(runs.back().t_end_reached)
                   << " s was written" << (have_out ? " to " + o.out : std::string(" (no --out given)")) << '\n';

@@ -4,6 +4,7 @@
 //   - the fixed-width (ELL) copy of a matrix gives the CSR's products bit for bit;
 //   - multigrid-CG, Jacobi-CG and the direct LDLT solve give the same pressure;
 //   - runout of a synthetic profile; dissipation of simple shear lies at theta = 0;
+//   - deposit differences of cones whose radius differs by 2%, and of a local bump;
 //   - the base's shear stress of sliding sand: Coulomb's mu p_wall with the "wall" rule, up to
 //     2x that with "cell-mean".
 #include <catch2/catch.hpp>
@@ -138,6 +139,44 @@ TEST_CASE("multigrid-CG, Jacobi-CG and LDLT give the same pressure", "[axisym][l
         CHECK(std::fabs(p[0][k] - p[2][k]) < 1e-8 * pmax);
         CHECK(std::fabs(p[1][k] - p[2][k]) < 1e-8 * pmax);
     }
+}
+
+TEST_CASE("deposit difference: cones 2% apart, a bump, identical deposits", "[axisym][diagnostics]") {
+    Grid g{100, 4, 0.005, BaseBoundary::wall};
+    const double H = 0.1, R = 0.3;
+    std::vector<double> ref(g.nr), wide(g.nr), same(g.nr);
+    for (int i = 0; i < g.nr; ++i) {
+        const double r = g.r_centre(i);
+        ref[i] = std::max(0.0, H * (1 - r / R));
+        wide[i] = std::max(0.0, H * (1 - r / (1.02 * R)));
+    }
+    // linear profiles: the interpolated contours are exact, so every radius moves by 2% (levels
+    // whose crossing lies between two unclipped columns)
+    const DepositDifference d = deposit_difference(g, ref, wide, 3e-3, 0.0, {0.005, 0.01, 0.02});
+    CHECK(d.runout == Approx(0.02).epsilon(1e-9));
+    REQUIRE(d.contours.size() == 3);
+    for (double c : d.contours) CHECK(c == Approx(0.02).epsilon(1e-9));
+    // volume moved: int |h - h_ref| r dr over int h_ref r dr, by the midpoint sums the function uses
+    double num = 0, den = 0;
+    for (int i = 0; i < g.nr; ++i) {
+        num += std::fabs(wide[i] - ref[i]) * g.r_centre(i);
+        den += ref[i] * g.r_centre(i);
+    }
+    CHECK(d.volume == Approx(num / den).epsilon(1e-12));
+    CHECK(d.volume == Approx(1.02 * 1.02 - 1).epsilon(0.02));  // a cone 2% wider holds 1.02^2 - 1 more
+    // a bump of 1 mm on one column inside the body: no contour moves, the volume share is exact
+    std::vector<double> bump = ref;
+    bump[10] += 1e-3;
+    const DepositDifference b = deposit_difference(g, ref, bump, 1e-3, 0.0, {0.005});
+    CHECK(b.runout == 0.0);
+    CHECK(b.contours[0] == 0.0);
+    CHECK(b.volume == Approx(1e-3 * g.r_centre(10) / den).epsilon(1e-12));
+    CHECK(b.height == Approx(1e-3 / ref[0]).epsilon(1e-12));
+    const DepositDifference z = deposit_difference(g, ref, ref, 1e-3, 0.0, {0.005});
+    CHECK(z.runout == 0.0);
+    CHECK(z.volume == 0.0);
+    CHECK(z.height == 0.0);
+    CHECK_THROWS_AS(deposit_difference(g, ref, std::vector<double>(3, 0.0), 1e-3, 0.0, {}), std::invalid_argument);
 }
 
 TEST_CASE("runout of a profile and dissipation of simple shear", "[axisym][diagnostics]") {

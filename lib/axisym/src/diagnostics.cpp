@@ -75,6 +75,27 @@ double runout_radius(const Grid& g, const std::vector<double>& h, double thresho
     return g.nr * g.h;  // reaches the outer wall
 }
 
+DepositDifference deposit_difference(const Grid& g, const std::vector<double>& h_ref, const std::vector<double>& h,
+                                     double threshold, double r_start, const std::vector<double>& levels) {
+    if (h_ref.size() != static_cast<std::size_t>(g.nr) || h.size() != h_ref.size())
+        throw std::invalid_argument("deposit_difference: profiles need one value per column");
+    DepositDifference d;
+    d.runout = runout_radius(g, h, threshold, r_start) / runout_radius(g, h_ref, threshold, r_start) - 1.0;
+    double diff = 0, vol = 0, dmax = 0, hmax = 0;  // the columns' common factor 2 pi dr cancels
+    for (int i = 0; i < g.nr; ++i) {
+        diff += std::fabs(h[i] - h_ref[i]) * g.r_centre(i);
+        vol += h_ref[i] * g.r_centre(i);
+        dmax = std::max(dmax, std::fabs(h[i] - h_ref[i]));
+        hmax = std::max(hmax, h_ref[i]);
+    }
+    d.volume = diff / vol;
+    d.height = dmax / hmax;
+    d.levels = levels;
+    for (double level : levels)
+        d.contours.push_back(runout_radius(g, h, level, r_start) / runout_radius(g, h_ref, level, r_start) - 1.0);
+    return d;
+}
+
 void DissipationHistogram::reset(int bins) {
     edges_deg.resize(bins + 1);
     for (int b = 0; b <= bins; ++b) edges_deg[b] = -30.0 + 60.0 * b / bins;

@@ -85,6 +85,8 @@ struct RunResult {
     double dissipation_fraction_lode_5deg = 0;
     LodeField lode;
     std::vector<double> r;      ///< cell-centre radii of the profiles [m]
+    std::vector<double> h_final;  ///< h(r) at the end [m] (always, whatever the diagnostics)
+    double r_start = 0;         ///< where the runout is measured from: 0, or a ring's inner radius [m]
 };
 
 struct RunCallbacks {

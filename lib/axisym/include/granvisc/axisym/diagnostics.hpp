@@ -51,6 +51,21 @@ std::vector<double> deposit_profile(const Grid& g, const std::vector<double>& al
 /// its outer front (material that spread inward, possibly to the axis, is not counted).
 double runout_radius(const Grid& g, const std::vector<double>& h, double threshold, double r_start = 0.0);
 
+/// How a deposit h(r) differs from a reference deposit h_ref(r) (the paper's "the yield
+/// surfaces change the deposit by less than 1%"), each relative to the reference:
+///   runout    r_inf / r_inf,ref - 1 (runout_radius with `threshold`, from r_start);
+///   volume    int |h - h_ref| 2 pi r dr / int h_ref 2 pi r dr (the sand moved elsewhere);
+///   height    max |h - h_ref| / max h_ref (where the shape changes most, often the shoulder);
+///   contours  for each level, where h falls below it, over the reference's radius there, - 1
+///             (the front for small levels, the body for large ones).
+struct DepositDifference {
+    double runout = 0, volume = 0, height = 0;
+    std::vector<double> levels;    ///< contour levels [m]
+    std::vector<double> contours;  ///< relative change of each contour's radius
+};
+DepositDifference deposit_difference(const Grid& g, const std::vector<double>& h_ref, const std::vector<double>& h,
+                                     double threshold, double r_start, const std::vector<double>& levels);
+
 /// Dissipated energy binned by the Lode angle, accumulated step by step.
 struct DissipationHistogram {
     std::vector<double> edges_deg;  ///< bin edges [deg]

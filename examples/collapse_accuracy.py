@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""What accuracy costs in `granvisc collapse --run` (issue 4): --cell, --max-courant,
+--rel-tol-momentum/--rel-tol-pressure and --advection sweeps of the low cylinder (DP, t = 0.5 s).
+
+Runs the built binary with --json --diagnostics profiles (python3 standard library only) and
+prints Markdown tables. For every run: the runout r_inf (h < 1 mm), where the final h(r) falls
+below 5 mm (the body of the deposit, less sensitive to the one-cell-thick front than r_inf),
+their change against the previous row (cell sizes) or against the most accurate row (the other
+knobs), steps (redone), CG iterations per step, and the solver's wall time.
+
+Usage: python3 examples/collapse_accuracy.py [--exe build/app/granvisc] [--threads 2] [--quick]
+  --quick   cells 5 and 2.5 mm only, the other knobs at 5 mm (about 30 s; for a smoke run)
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def contour(r, h, level):
+    """First radius, going outward from the axis, where h falls below `level` (linear in between)."""
+    for k in range(1, len(h)):
+        if h[k] < level <= h[k - 1]:
+            return r[k - 1] + (h[k - 1] - level) / (h[k - 1] - h[k]) * (r[k] - r[k - 1])
+    return float("nan")
+
+
+def run(exe, args, threads):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "run")
+        cmd = [exe, "collapse", "--case", "cylinder-low", "--run", "--models", "dp", "--json",
+               "--diagnostics", "profiles", "--threads", str(threads), "--out", out] + args
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            sys.exit(f"granvisc collapse {' '.join(args)} failed ({p.returncode}): {p.stderr.strip()}")
+        r = json.loads(p.stdout)["runs"][0]
+        with open(os.path.join(out, "profiles.json")) as f:
+            prof = json.load(f)
+    h_end = prof["runs"][0]["profiles"][-1]["h"]
+    r["body_5mm"] = contour(prof["r"], h_end, 5e-3)
+    return r
+
+
+def rel(a, b):
+    return f"{(a / b - 1) * 100:+.2f}%"
+
+
+def table(exe, threads, label, values, extra, reference=None):
+    """One knob over `values`; changes against the previous row (reference None) or row `reference`."""
+    res = [(v, run(exe, extra(v), threads)) for v in values]
+    print(f"| {label} | runout [m] | change | h = 5 mm at [m] | change | h_inf [m] | steps (redone) "
+          f"| CG its/step mom., p | wall [s] |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for k, (v, r) in enumerate(res):
+        if reference is None:
+            base = res[k - 1][1] if k > 0 else None
+        else:
+            base = res[reference][1] if k != reference % len(res) else None
+        d1 = rel(r["runout"], base["runout"]) if base else ("(reference)" if reference is not None else "")
+        d2 = rel(r["body_5mm"], base["body_5mm"]) if base else ""
+        print(f"| {v} | {r['runout']:.4f} | {d1} | {r['body_5mm']:.4f} | {d2} | {r['final_height']:.4f} | "
+              f"{r['steps']} ({r['rejected_steps']}) | {r['momentum_iterations_per_step']:.1f}, "
+              f"{r['pressure_iterations_per_step']:.1f} | {r['wall_s']:.2f} |")
+    print()
+    return res
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--exe", default="build/app/granvisc")
+    ap.add_argument("--threads", type=int, default=2, help="passed to --threads (results do not depend on it)")
+    ap.add_argument("--quick", action="store_true", help="coarse sweeps only (a smoke run)")
+    a = ap.parse_args()
+    cells = ["1/200", "1/400"] if a.quick else ["1/200", "1/400", "1/600", "1/800"]
+    knob_cell = "1/200" if a.quick else "1/400"
+    mm = {"1/200": "5", "1/400": "2.5", "1/600": "1.67", "1/800": "1.25"}
+
+    print("### Cell size (Courant 1, tolerances 1e-8, TVD): change against the previous row\n")
+    table(a.exe, a.threads, "cell [mm]", cells, lambda v: ["--cell", v])
+    cell_args = ["--cell", knob_cell]
+    print(f"### Courant number (cell {mm[knob_cell]} mm): change against Courant 0.25\n")
+    table(a.exe, a.threads, "max Courant", [1.0, 0.5, 0.25], lambda v: cell_args + ["--max-courant", str(v)],
+          reference=-1)
+    print(f"### Linear-solver tolerance, both systems (cell {mm[knob_cell]} mm): change against 1e-10\n")
+    table(a.exe, a.threads, "rel. residual", [1e-6, 1e-7, 1e-8, 1e-10],
+          lambda v: cell_args + ["--rel-tol-momentum", str(v), "--rel-tol-pressure", str(v)], reference=-1)
+    print(f"### Momentum advection scheme (cell {mm[knob_cell]} mm): change against TVD\n")
+    table(a.exe, a.threads, "advection", ["upwind", "tvd"], lambda v: cell_args + ["--advection", v], reference=-1)
+
+
+if __name__ == "__main__":
+    main()
