@@ -276,11 +276,14 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     std::cout << "diagnostics: " << (dn.empty() ? "none" : dn) << "\n\n";
     std::printf("%-5s %-10s %-10s %-9s %-10s %-7s %-10s %-8s %-9s %s\n", "model", "runout_m", "vs_Lube", "h_inf_m",
                 "vol_err", "steps", "dt_mean_s", "wall_s", "E|th|<5", "status");
-    for (const auto& r : runs)
-        std::printf("%-5s %-10.4f %+-10.3f %-9.4f %-10.2e %-7ld %-10.3g %-8.2f %-9s %s\n", r.model.c_str(), r.runout,
-                    (r.runout - lube) / lube, r.final_height, r.volume_error, r.steps, r.dt_mean, r.wall_s,
+    for (const auto& r : runs) {
+        char vs_lube[32] = "-";  // a ring has no Lube et al. runout
+        if (std::isfinite(lube)) std::snprintf(vs_lube, sizeof vs_lube, "%+.3f", (r.runout - lube) / lube);
+        std::printf("%-5s %-10.4f %-10s %-9.4f %-10.2e %-7ld %-10.3g %-8.2f %-9s %s\n", r.model.c_str(), r.runout,
+                    vs_lube, r.final_height, r.volume_error, r.steps, r.dt_mean, r.wall_s,
                     r.dissipation.energy.empty() ? "-" : fmt(r.dissipation_fraction_lode_5deg, 3).c_str(),
                     r.status.c_str());
+    }
     for (std::size_t k = 1; k < runs.size(); ++k) {
         const ax::DepositDifference& d = diffs[k];
         std::printf("%s against %s: runout %+.2f%%; deposit: %.2f%% of the volume moved, height changed by up to %.2f%%;"
