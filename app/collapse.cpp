@@ -551,7 +551,7 @@ void setup_collapse(CLI::App& app) {
                       0, 1, true, true), &o.rel_tol_momentum);
     b.bind(number_key("numerics.rel_tol_pressure", {}, "", "relative residual of the pressure solve", "--rel-tol-pressure",
                       0, 1, true, true), &o.rel_tol_pressure);
-    b.bind(integer_key("numerics.threads", {}, "threads (0: the cores the load average leaves idle; results do not depend on it)",
+    b.bind(integer_key("numerics.threads", {}, "threads (0: the cores other processes leave idle; results do not depend on it)",
                        "--threads", 0, 256), &o.threads);
     b.bind(number_key("output.runout_threshold", {}, "m", "h(r) below which the deposit ends", "--runout-threshold", 0, inf, true),
            &o.runout_threshold);

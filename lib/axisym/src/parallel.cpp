@@ -3,13 +3,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include <unistd.h>
 
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
 namespace granvisc::axisym {
+
+namespace {
+
+/// Cores that other processes keep busy now: reads of /proc/stat's "cpu" line 70 ms apart, while
+/// this process sleeps, so all the busy time is someone else's; the least of six windows, so
+/// that a process starting next to this one (the other end of a pipe: python3 takes ~0.3 s of
+/// CPU to start here) counts less (NaN when /proc/stat can't be read).
+double busy_cores() {
+    auto read = [](unsigned long long& busy, unsigned long long& total) {
+        std::ifstream f("/proc/stat");
+        std::string name;
+        unsigned long long v[8] = {};  // user nice system idle iowait irq softirq steal
+        if (!(f >> name) || name != "cpu") return false;
+        for (auto& x : v)
+            if (!(f >> x)) return false;
+        total = 0;
+        for (auto x : v) total += x;
+        busy = total - v[3] - v[4];
+        return true;
+    };
+    const long cpus = std::max(1L, sysconf(_SC_NPROCESSORS_ONLN));
+    unsigned long long b0 = 0, t0 = 0;
+    if (!read(b0, t0)) return std::nan("");
+    double least = std::nan("");
+    for (int window = 0; window < 6; ++window) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(70));
+        unsigned long long b1 = 0, t1 = 0;
+        if (!read(b1, t1)) return std::nan("");
+        if (t1 > t0) {
+            const double busy = static_cast<double>(b1 - b0) / static_cast<double>(t1 - t0) * static_cast<double>(cpus);
+            if (!(busy >= least)) least = busy;
+        }
+        b0 = b1;
+        t0 = t1;
+    }
+    return least;
+}
+
+}  // namespace
 
 int set_threads(int n) {
 #ifdef _OPENMP
@@ -18,8 +63,14 @@ int set_threads(int n) {
         // are time-sliced against other work waits at every barrier (measured on this 2-core
         // machine at a load of 7: 2 threads 13x slower than 1). The result does not depend on it.
         n = omp_get_num_procs();
+        // the lesser of the busy cores now and the 1-minute load average: the load average
+        // remembers the run that ended a minute ago, the sample sees a process that is only
+        // starting; work that lasts shows in both
         double load[1] = {0.0};
-        if (getloadavg(load, 1) == 1 && load[0] > 0.5) n = std::max(1, n - static_cast<int>(std::lround(load[0])));
+        double busy = getloadavg(load, 1) == 1 ? load[0] : 0.0;
+        const double now = busy_cores();
+        if (std::isfinite(now)) busy = std::min(busy, now);
+        n = std::max(1, n - static_cast<int>(std::lround(busy)));
     }
     omp_set_num_threads(n);
     return n;
