@@ -37,7 +37,18 @@ int main(int argc, char** argv) {
             const std::string m = argv[++a];
             surface = m == "mc" ? rheology::Surface::mohr_coulomb
                       : m == "mn" ? rheology::Surface::matsuoka_nakai : rheology::Surface::drucker_prager;
-        } else cells.push_back(std::atof(s.c_str()));
+        } else {
+            char* end = nullptr;
+            const double cell = std::strtod(s.c_str(), &end);
+            if (end == s.c_str() || *end != '\0' || !(cell > 0)) {
+                std::fprintf(stderr,
+                             "bench_collapse: '%s': expected a cell size in m (> 0) or one of --threads N, --model dp|mc|mn, "
+                             "--t-end T, --diagnostics, --momentum-transport F, --wall-viscosity W\n",
+                             s.c_str());
+                return 2;
+            }
+            cells.push_back(cell);
+        }
     }
     if (cells.empty()) cells.push_back(1.0 / 600.0);
     const int nt = axisym::set_threads(threads);
