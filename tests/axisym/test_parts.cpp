@@ -32,14 +32,13 @@ TEST_CASE("PLIC line constant inverts the cut area", "[axisym][vof]") {
     }
 }
 
-TEST_CASE("viscous matrix is symmetric positive semi-definite and annihilates rigid motion", "[axisym][momentum]") {
-    Grid g{6, 5, 0.1, BaseBoundary::open};
-    Materials m = test::paper_materials();
-    Properties pr;
-    pr.resize(g);
-    std::mt19937 rng(3);
+namespace {
+/// Properties of a random mixture (alpha in [0, 1]) under a uniform pressure, sheared by random
+/// velocities (u inside the domain, w everywhere).
+Properties random_properties(const Grid& g, unsigned seed, double pressure, std::mt19937& rng) {
+    rng.seed(seed);
     std::uniform_real_distribution<double> a01(0, 1);
-    std::vector<double> alpha(g.cells()), p(g.cells(), 1000.0);
+    std::vector<double> alpha(g.cells()), p(g.cells(), pressure);
     for (double& a : alpha) a = a01(rng);
     std::vector<double> u(g.u_size(), 0.0), w(g.w_size(), 0.0);
     for (std::size_t k = 0; k < u.size(); ++k) {
@@ -47,9 +46,21 @@ TEST_CASE("viscous matrix is symmetric positive semi-definite and annihilates ri
         if (i > 0 && i < g.nr) u[k] = a01(rng) - 0.5;
     }
     for (double& v : w) v = a01(rng) - 0.5;
+    const Materials m = test::paper_materials();
+    Properties pr;
+    pr.resize(g);
     compute_density(g, alpha, m, pr);
     compute_strain_rate(g, u, w, pr);
     compute_viscosity(g, alpha, p, m, pr);
+    return pr;
+}
+}  // namespace
+
+TEST_CASE("viscous matrix is symmetric positive semi-definite and annihilates rigid motion", "[axisym][momentum]") {
+    Grid g{6, 5, 0.1, BaseBoundary::open};
+    std::mt19937 rng;
+    std::uniform_real_distribution<double> a01(0, 1);
+    const Properties pr = random_properties(g, 3, 1000.0, rng);
     Momentum mom(g, LinearSolverOptions{});
     const Csr& a = mom.assemble(pr, 1.0, false);
     for (int i = 0; i < a.n; ++i)
@@ -73,18 +84,9 @@ TEST_CASE("fixed-width rows give the CSR's products bit for bit", "[axisym][line
     // the momentum matrix: rows of 4 to 9 entries (walls and axis drop neighbours), so the
     // ELL copy pads; padding must change no sum
     Grid g{7, 6, 0.1, BaseBoundary::wall};
-    Materials m = test::paper_materials();
-    Properties pr;
-    pr.resize(g);
-    std::mt19937 rng(11);
+    std::mt19937 rng;
     std::uniform_real_distribution<double> a01(0, 1);
-    std::vector<double> alpha(g.cells()), p(g.cells(), 800.0);
-    for (double& a : alpha) a = a01(rng);
-    std::vector<double> u(g.u_size(), 0.0), w(g.w_size(), 0.0);
-    for (double& v : w) v = a01(rng) - 0.5;
-    compute_density(g, alpha, m, pr);
-    compute_strain_rate(g, u, w, pr);
-    compute_viscosity(g, alpha, p, m, pr);
+    const Properties pr = random_properties(g, 11, 800.0, rng);
     Momentum mom(g, LinearSolverOptions{});
     const Csr& a = mom.assemble(pr, 1e-3, true);
     const Ell e = Ell::from(a);
