@@ -77,16 +77,16 @@ def main():
     knob_cell = "1/200" if a.quick else "1/400"
     mm = {"1/200": "5", "1/400": "2.5", "1/600": "1.67", "1/800": "1.25"}
 
-    print("### Cell size (Courant 1, tolerances 1e-8, TVD): change against the previous row\n")
+    print("#### Cell size (Courant 1, tolerances 1e-8, TVD): change against the previous row\n")
     table(a.exe, a.threads, "cell [mm]", cells, lambda v: ["--cell", v])
     cell_args = ["--cell", knob_cell]
-    print(f"### Courant number (cell {mm[knob_cell]} mm): change against Courant 0.25\n")
+    print(f"#### Courant number (cell {mm[knob_cell]} mm): change against Courant 0.25\n")
     table(a.exe, a.threads, "max Courant", [1.0, 0.5, 0.25], lambda v: cell_args + ["--max-courant", str(v)],
           reference=-1)
-    print(f"### Linear-solver tolerance, both systems (cell {mm[knob_cell]} mm): change against 1e-10\n")
+    print(f"#### Linear-solver tolerance, both systems (cell {mm[knob_cell]} mm): change against 1e-10\n")
     table(a.exe, a.threads, "rel. residual", [1e-6, 1e-7, 1e-8, 1e-10],
           lambda v: cell_args + ["--rel-tol-momentum", str(v), "--rel-tol-pressure", str(v)], reference=-1)
-    print(f"### Momentum advection scheme (cell {mm[knob_cell]} mm): change against TVD\n")
+    print(f"#### Momentum advection scheme (cell {mm[knob_cell]} mm): change against TVD\n")
     table(a.exe, a.threads, "advection", ["upwind", "tvd"], lambda v: cell_args + ["--advection", v], reference=-1)
 
 
