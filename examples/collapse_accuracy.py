@@ -9,7 +9,7 @@ their change against the previous row (cell sizes) or against the most accurate 
 knobs), steps (redone), CG iterations per step, and the solver's wall time.
 
 Usage: python3 examples/collapse_accuracy.py [--exe build/app/granvisc] [--threads 2] [--quick]
-  --quick   cells 5 and 2.5 mm only, the other knobs at 5 mm (about 30 s; for a smoke run)
+  --quick   cells 10 and 5 mm only, the other knobs at 10 mm (a few seconds; the smoke test)
 """
 import argparse
 import json
@@ -73,9 +73,9 @@ def main():
     ap.add_argument("--threads", type=int, default=2, help="passed to --threads (results do not depend on it)")
     ap.add_argument("--quick", action="store_true", help="coarse sweeps only (a smoke run)")
     a = ap.parse_args()
-    cells = ["1/200", "1/400"] if a.quick else ["1/200", "1/400", "1/600", "1/800"]
-    knob_cell = "1/200" if a.quick else "1/400"
-    mm = {"1/200": "5", "1/400": "2.5", "1/600": "1.67", "1/800": "1.25"}
+    cells = ["1/100", "1/200"] if a.quick else ["1/200", "1/400", "1/600", "1/800"]
+    knob_cell = "1/100" if a.quick else "1/400"
+    mm = {"1/100": "10", "1/200": "5", "1/400": "2.5", "1/600": "1.67", "1/800": "1.25"}
 
     print("#### Cell size (Courant 1, tolerances 1e-8, TVD): change against the previous row\n")
     table(a.exe, a.threads, "cell [mm]", cells, lambda v: ["--cell", v])
