@@ -242,20 +242,33 @@ std::vector<double> deposit_levels(const co::CollapseCase& c) {
     return {0.05 * c.geometry.h0, 0.1 * c.geometry.h0, 0.2 * c.geometry.h0};
 }
 
-/// Each run's final deposit against the first run's (element 0 is empty).
+/// Each run's final deposit against the first run's (element 0, and a run that did not complete,
+/// have no levels: nothing to compare).
 std::vector<ax::DepositDifference> deposit_differences(const std::vector<ax::RunResult>& runs, const ax::Grid& g,
                                                        const co::CollapseCase& c) {
     std::vector<ax::DepositDifference> d(runs.size());
     for (std::size_t k = 1; k < runs.size(); ++k)
-        d[k] = ax::deposit_difference(g, runs[0].h_final, runs[k].h_final, c.runout_threshold, runs[0].r_start,
+        if (runs[0].status == "completed" && runs[k].status == "completed")
+            d[k] = ax::deposit_difference(g, runs[0].h_final, runs[k].h_final, c.runout_threshold, runs[0].r_start,
                                       deposit_levels(c));
     return d;
 }
 
 json deposit_json(const ax::DepositDifference& d, const std::string& reference) {
+    if (d.levels.empty()) return nullptr;  // a run that did not complete
     json contours = json::array();
-    for (std::size_t k = 0; k < d.levels.size(); ++k) contours.push_back({{"h", d.levels[k]}, {"change", d.contours[k]}});
-    return {{"reference", reference}, {"runout", d.runout}, {"volume", d.volume}, {"height", d.height}, {"contours", contours}};
+    for (std::size_t k = 0; k < d.levels.size(); ++k)
+        contours.push_back({{"h", d.levels[k]}, {"change", number_or_null(d.contours[k])}});
+    return {{"reference", reference}, {"runout", number_or_null(d.runout)}, {"volume", number_or_null(d.volume)},
+            {"height", number_or_null(d.height)}, {"contours", contours}};
+}
+
+/// "+1.23%" (signed) or "1.23%", or "-" for NaN.
+std::string percent(double x, bool sign = true) {
+    if (!std::isfinite(x)) return "-";
+    char b[32];
+    std::snprintf(b, sizeof b, sign ? "%+.2f%%" : "%.2f%%", 100 * x);
+    return b;
 }
 
 void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& runs, const ax::RunSettings& s,
@@ -286,10 +299,12 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     }
     for (std::size_t k = 1; k < runs.size(); ++k) {
         const ax::DepositDifference& d = diffs[k];
-        std::printf("%s against %s: runout %+.2f%%; deposit: %.2f%% of the volume moved, height changed by up to %.2f%%;"
-                    " h falls below", runs[k].model.c_str(), runs[0].model.c_str(), 100 * d.runout, 100 * d.volume, 100 * d.height);
+        if (d.levels.empty()) continue;
+        std::printf("%s against %s: runout %s; deposit: %s of the volume moved, height changed by up to %s;"
+                    " h falls below", runs[k].model.c_str(), runs[0].model.c_str(), percent(d.runout).c_str(),
+                    percent(d.volume, false).c_str(), percent(d.height, false).c_str());
         for (std::size_t l = 0; l < d.levels.size(); ++l)
-            std::printf("%s %.3g mm %+.2f%%", l ? "," : "", 1e3 * d.levels[l], 100 * d.contours[l]);
+            std::printf("%s %.3g mm %s", l ? "," : "", 1e3 * d.levels[l], percent(d.contours[l]).c_str());
         std::printf("\n");
     }
     std::cout << std::flush;

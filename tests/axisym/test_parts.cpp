@@ -179,6 +179,15 @@ TEST_CASE("deposit difference: cones 2% apart, a bump, identical deposits", "[ax
     CHECK(z.volume == 0.0);
     CHECK(z.height == 0.0);
     CHECK_THROWS_AS(deposit_difference(g, ref, std::vector<double>(3, 0.0), 1e-3, 0.0, {}), std::invalid_argument);
+    // nothing to compare with: a level no column reaches, an empty reference -> NaN, not inf
+    const DepositDifference high = deposit_difference(g, ref, wide, 3e-3, 0.0, {2 * H});
+    CHECK(std::isnan(high.contours[0]));
+    const std::vector<double> empty(g.nr, 0.0);
+    const DepositDifference e = deposit_difference(g, empty, ref, 3e-3, 0.0, {0.005});
+    CHECK(std::isnan(e.runout));
+    CHECK(std::isnan(e.volume));
+    CHECK(std::isnan(e.height));
+    CHECK(std::isnan(e.contours[0]));
 }
 
 TEST_CASE("runout of a profile and dissipation of simple shear", "[axisym][diagnostics]") {

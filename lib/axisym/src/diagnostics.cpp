@@ -80,7 +80,8 @@ DepositDifference deposit_difference(const Grid& g, const std::vector<double>& h
     if (h_ref.size() != static_cast<std::size_t>(g.nr) || h.size() != h_ref.size())
         throw std::invalid_argument("deposit_difference: profiles need one value per column");
     DepositDifference d;
-    d.runout = runout_radius(g, h, threshold, r_start) / runout_radius(g, h_ref, threshold, r_start) - 1.0;
+    auto change = [](double value, double reference) { return reference > 0 ? value / reference - 1.0 : std::nan(""); };
+    d.runout = change(runout_radius(g, h, threshold, r_start), runout_radius(g, h_ref, threshold, r_start));
     double diff = 0, vol = 0, dmax = 0, hmax = 0;  // the columns' common factor 2 pi dr cancels
     for (int i = 0; i < g.nr; ++i) {
         diff += std::fabs(h[i] - h_ref[i]) * g.r_centre(i);
@@ -88,11 +89,11 @@ DepositDifference deposit_difference(const Grid& g, const std::vector<double>& h
         dmax = std::max(dmax, std::fabs(h[i] - h_ref[i]));
         hmax = std::max(hmax, h_ref[i]);
     }
-    d.volume = diff / vol;
-    d.height = dmax / hmax;
+    d.volume = vol > 0 ? diff / vol : std::nan("");
+    d.height = hmax > 0 ? dmax / hmax : std::nan("");
     d.levels = levels;
     for (double level : levels)
-        d.contours.push_back(runout_radius(g, h, level, r_start) / runout_radius(g, h_ref, level, r_start) - 1.0);
+        d.contours.push_back(change(runout_radius(g, h, level, r_start), runout_radius(g, h_ref, level, r_start)));
     return d;
 }
 

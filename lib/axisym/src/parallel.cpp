@@ -44,8 +44,11 @@ double busy_cores() {
         std::this_thread::sleep_for(std::chrono::milliseconds(70));
         unsigned long long b1 = 0, t1 = 0;
         if (!read(b1, t1)) return std::nan("");
-        if (t1 > t0) {
-            const double busy = static_cast<double>(b1 - b0) / static_cast<double>(t1 - t0) * static_cast<double>(cpus);
+        // counters can step back (iowait, steal on some hypervisors): such a window is skipped
+        const double db = static_cast<double>(b1) - static_cast<double>(b0);
+        const double dt = static_cast<double>(t1) - static_cast<double>(t0);
+        if (db >= 0 && dt > 0) {
+            const double busy = std::min(1.0, db / dt) * static_cast<double>(cpus);
             if (!(busy >= least)) least = busy;
         }
         b0 = b1;
@@ -67,9 +70,12 @@ int set_threads(int n) {
         // remembers the run that ended a minute ago, the sample sees a process that is only
         // starting; work that lasts shows in both
         double load[1] = {0.0};
-        double busy = getloadavg(load, 1) == 1 ? load[0] : 0.0;
+        const bool have_load = getloadavg(load, 1) == 1 && std::isfinite(load[0]) && load[0] >= 0;
         const double now = busy_cores();
-        if (std::isfinite(now)) busy = std::min(busy, now);
+        double busy = 0;
+        if (have_load && std::isfinite(now)) busy = std::min(load[0], now);
+        else if (have_load) busy = load[0];
+        else if (std::isfinite(now)) busy = now;
         n = std::max(1, n - static_cast<int>(std::lround(busy)));
     }
     omp_set_num_threads(n);

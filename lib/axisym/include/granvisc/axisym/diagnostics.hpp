@@ -58,6 +58,7 @@ double runout_radius(const Grid& g, const std::vector<double>& h, double thresho
 ///   height    max |h - h_ref| / max h_ref (where the shape changes most, often the shoulder);
 ///   contours  for each level, where h falls below it, over the reference's radius there, - 1
 ///             (the front for small levels, the body for large ones).
+/// A ratio whose reference is 0 (no column reaches the level, an empty reference) is NaN.
 struct DepositDifference {
     double runout = 0, volume = 0, height = 0;
     std::vector<double> levels;    ///< contour levels [m]
