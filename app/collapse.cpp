@@ -199,7 +199,18 @@ json case_json(const co::CollapseCase& c) {
             {"lube_runout", number_or_null(g.shape == co::Shape::cylinder ? co::lube_runout(g.h0, g.r0) : NAN)}};
 }
 
-json run_json(const ax::RunResult& r, double r0) {
+/// Contour levels of the deposit comparison: 5, 10 and 20% of h0 (5, 10, 20 mm for the low cylinder).
+std::vector<double> deposit_levels(const co::CollapseCase& c) {
+    return {0.05 * c.geometry.h0, 0.1 * c.geometry.h0, 0.2 * c.geometry.h0};
+}
+
+json run_json(const ax::RunResult& r, const co::CollapseCase& c, const ax::Grid& g) {
+    const double r0 = c.geometry.r0;
+    // where the final deposit falls below each level (the body; the runout is the front)
+    json contours = json::array();
+    if (!r.h_final.empty())
+        for (double level : deposit_levels(c))
+            contours.push_back({{"h", level}, {"r", ax::runout_radius(g, r.h_final, level, r.r_start)}});
     json j = {{"model", r.model},
               {"status", r.status},
               {"runout", r.runout},
@@ -212,6 +223,7 @@ json run_json(const ax::RunResult& r, double r0) {
               {"wall_s", r.wall_s},
               {"dissipation_fraction_lode_5deg", number_or_null(r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg)},
               {"relative_runout", (r.runout - r0) / r0},
+              {"contours", contours},
               {"dt_min", r.dt_min}, {"dt_max", r.dt_max}, {"dt_limited_by", r.dt_limit_mostly},
               {"max_courant", r.max_courant}, {"max_alpha_excess", r.max_alpha_excess},
               {"t_reached", r.t_end_reached},
@@ -235,11 +247,6 @@ json run_json(const ax::RunResult& r, double r0) {
     if (!r.dissipation.energy.empty())
         j["dissipation"] = {{"edges_deg", r.dissipation.edges_deg}, {"energy_J", r.dissipation.energy}};
     return j;
-}
-
-/// Contour levels of the deposit comparison: 5, 10 and 20% of h0 (5, 10, 20 mm for the low cylinder).
-std::vector<double> deposit_levels(const co::CollapseCase& c) {
-    return {0.05 * c.geometry.h0, 0.1 * c.geometry.h0, 0.2 * c.geometry.h0};
 }
 
 /// Each run's final deposit against the first run's (element 0, and a run that did not complete,
@@ -439,7 +446,7 @@ void run_collapse_command(const CollapseOptions& o) {
     // Lube et al.'s law is for cylinders: NaN (null in JSON, not drawn) for a ring
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     json summary = {{"case", c.name}, {"cell", c.numerics.cell}, {"runs", json::array()}};
-    for (const auto& r : runs) summary["runs"].push_back(run_json(r, c.geometry.r0));
+    for (const auto& r : runs) summary["runs"].push_back(run_json(r, c, grid));
     const std::vector<ax::DepositDifference> diffs = deposit_differences(runs, grid, c);
     for (std::size_t k = 1; k < runs.size(); ++k) summary["runs"][k]["deposit_difference"] = deposit_json(diffs[k], runs[0].model);
     summary["lube_runout"] = number_or_null(lube);

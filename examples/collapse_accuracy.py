@@ -2,7 +2,7 @@
 """What accuracy costs in `granvisc collapse --run` (issue 4): --cell, --max-courant,
 --rel-tol-momentum/--rel-tol-pressure and --advection sweeps of the low cylinder (DP, t = 0.5 s).
 
-Runs the built binary with --json --diagnostics profiles (python3 standard library only) and
+Runs the built binary with --json --diagnostics none (python3 standard library only) and
 prints Markdown tables. For every run: the runout r_inf (h < 1 mm), where the final h(r) falls
 below 5 mm (the body of the deposit, less sensitive to the one-cell-thick front than r_inf),
 their change against the previous row (cell sizes) or against the most accurate row (the other
@@ -13,33 +13,19 @@ Usage: python3 examples/collapse_accuracy.py [--exe build/app/granvisc] [--threa
 """
 import argparse
 import json
-import os
 import subprocess
 import sys
-import tempfile
-
-
-def contour(r, h, level):
-    """First radius, going outward from the axis, where h falls below `level` (linear in between)."""
-    for k in range(1, len(h)):
-        if h[k] < level <= h[k - 1]:
-            return r[k - 1] + (h[k - 1] - level) / (h[k - 1] - h[k]) * (r[k] - r[k - 1])
-    return float("nan")
 
 
 def run(exe, args, threads):
-    with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "run")
-        cmd = [exe, "collapse", "--case", "cylinder-low", "--run", "--models", "dp", "--json",
-               "--diagnostics", "profiles", "--threads", str(threads), "--out", out] + args
-        p = subprocess.run(cmd, capture_output=True, text=True)
-        if p.returncode != 0:
-            sys.exit(f"granvisc collapse {' '.join(args)} failed ({p.returncode}): {p.stderr.strip()}")
-        r = json.loads(p.stdout)["runs"][0]
-        with open(os.path.join(out, "profiles.json")) as f:
-            prof = json.load(f)
-    h_end = prof["runs"][0]["profiles"][-1]["h"]
-    r["body_5mm"] = contour(prof["r"], h_end, 5e-3)
+    cmd = [exe, "collapse", "--case", "cylinder-low", "--run", "--models", "dp", "--json",
+           "--diagnostics", "none", "--threads", str(threads)] + args
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"granvisc collapse {' '.join(args)} failed ({p.returncode}): {p.stderr.strip()}")
+    r = json.loads(p.stdout)["runs"][0]
+    # the summary's contours: where the final h falls below 5, 10, 20% of h0 (5 mm first)
+    r["body_5mm"] = r["contours"][0]["r"]
     return r
 
 
