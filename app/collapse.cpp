@@ -69,6 +69,7 @@ struct CollapseOptions {
     double t_end = 0.5, max_courant = 1.0, max_dt = 5e-3, gravity = 9.81;
     std::vector<double> write_times = {0.1, 0.2, 0.5};
     double runout_threshold = 1e-3;
+    std::vector<double> contour_levels = {0.05, 0.1, 0.2};  // fractions of h0
     std::string linear_solver = "multigrid";
     std::string advection = "tvd";
     std::string momentum_transport = "advective";
@@ -199,17 +200,20 @@ json case_json(const co::CollapseCase& c) {
             {"lube_runout", number_or_null(g.shape == co::Shape::cylinder ? co::lube_runout(g.h0, g.r0) : NAN)}};
 }
 
-/// Contour levels of the deposit comparison: 5, 10 and 20% of h0 (5, 10, 20 mm for the low cylinder).
-std::vector<double> deposit_levels(const co::CollapseCase& c) {
-    return {0.05 * c.geometry.h0, 0.1 * c.geometry.h0, 0.2 * c.geometry.h0};
+/// The deposit's contour levels [m]: --contour-levels (fractions of h0; by default 5, 10 and 20%,
+/// i.e. 5, 10, 20 mm for the low cylinder).
+std::vector<double> deposit_levels(const co::CollapseCase& c, const std::vector<double>& fractions) {
+    std::vector<double> levels;
+    for (double f : fractions) levels.push_back(f * c.geometry.h0);
+    return levels;
 }
 
-json run_json(const ax::RunResult& r, const co::CollapseCase& c, const ax::Grid& g) {
+json run_json(const ax::RunResult& r, const co::CollapseCase& c, const ax::Grid& g, const std::vector<double>& levels) {
     const double r0 = c.geometry.r0;
     // where the final deposit falls below each level (the body; the runout is the front)
     json contours = json::array();
     if (!r.h_final.empty())
-        for (double level : deposit_levels(c))
+        for (double level : levels)
             contours.push_back({{"h", level}, {"r", ax::runout_radius(g, r.h_final, level, r.r_start)}});
     json j = {{"model", r.model},
               {"status", r.status},
@@ -252,12 +256,12 @@ json run_json(const ax::RunResult& r, const co::CollapseCase& c, const ax::Grid&
 /// Each run's final deposit against the first run's (element 0, and a run that did not complete,
 /// have no levels: nothing to compare).
 std::vector<ax::DepositDifference> deposit_differences(const std::vector<ax::RunResult>& runs, const ax::Grid& g,
-                                                       const co::CollapseCase& c) {
+                                                       const co::CollapseCase& c, const std::vector<double>& levels) {
     std::vector<ax::DepositDifference> d(runs.size());
     for (std::size_t k = 1; k < runs.size(); ++k)
         if (runs[0].status == "completed" && runs[k].status == "completed")
             d[k] = ax::deposit_difference(g, runs[0].h_final, runs[k].h_final, c.runout_threshold, runs[0].r_start,
-                                      deposit_levels(c));
+                                      levels);
     return d;
 }
 
@@ -446,8 +450,9 @@ void run_collapse_command(const CollapseOptions& o) {
     // Lube et al.'s law is for cylinders: NaN (null in JSON, not drawn) for a ring
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     json summary = {{"case", c.name}, {"cell", c.numerics.cell}, {"runs", json::array()}};
-    for (const auto& r : runs) summary["runs"].push_back(run_json(r, c, grid));
-    const std::vector<ax::DepositDifference> diffs = deposit_differences(runs, grid, c);
+    const std::vector<double> levels = deposit_levels(c, o.contour_levels);
+    for (const auto& r : runs) summary["runs"].push_back(run_json(r, c, grid, levels));
+    const std::vector<ax::DepositDifference> diffs = deposit_differences(runs, grid, c, levels);
     for (std::size_t k = 1; k < runs.size(); ++k) summary["runs"][k]["deposit_difference"] = deposit_json(diffs[k], runs[0].model);
     summary["lube_runout"] = number_or_null(lube);
     summary["case_parameters"] = case_json(c);
@@ -577,6 +582,9 @@ void setup_collapse(CLI::App& app) {
                        "--threads", 0, 256), &o.threads);
     b.bind(number_key("output.runout_threshold", {}, "m", "h(r) below which the deposit ends", "--runout-threshold", 0, inf, true),
            &o.runout_threshold);
+    b.bind(numbers_key("output.contour_levels", {}, "",
+                       "deposit contours reported per run and compared between models, as fractions of h0",
+                       "--contour-levels", 0, 1, true), &o.contour_levels);
     b.bind(number_key("output.lode_field_time", {}, "s", "time of the Lode-angle map (nearest output time)", "--lode-field-time",
                       0, inf), &o.lode_field_time);
     b.bind(boolean_key("output.run", false, "simulate the case with granvisc's axisymmetric solver", "--run"), &o.run);

@@ -24,7 +24,8 @@ foreach(entry
     "--run --advection central|numerics.advection: \"central\""
     "--run --momentum-transport lagrangian|numerics.momentum_transport: \"lagrangian\""
     "--run --wall-viscosity slip|numerics.wall_viscosity: \"slip\""
-    "--run --max-courant 0|numerics.max_courant: 0 is out of range")
+    "--run --max-courant 0|numerics.max_courant: 0 is out of range"
+    "--run --contour-levels 0.1,1.5|output.contour_levels[1]: 1.5 is out of range")
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 bad)
   list(GET parts 1 expect)
