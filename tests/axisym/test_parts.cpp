@@ -5,12 +5,15 @@
 //   - multigrid-CG, Jacobi-CG and the direct LDLT solve give the same pressure;
 //   - runout of a synthetic profile; dissipation of simple shear lies at theta = 0;
 //   - deposit differences of cones whose radius differs by 2%, and of a local bump;
+//   - the busy-core sample behind --threads 0 sees a thread that spins;
 //   - the base's shear stress of sliding sand: Coulomb's mu p_wall with the "wall" rule, up to
 //     2x that with "cell-mean".
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <atomic>
 #include <random>
+#include <thread>
 
 #include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/axisym/momentum.hpp"
@@ -261,4 +264,26 @@ TEST_CASE("the wall rule gives sliding sand the base's Coulomb friction, the cel
             CHECK(hi < 2.0);
         }
     }
+}
+
+TEST_CASE("the busy-core sample behind --threads 0 sees a spinning thread", "[axisym][threads]") {
+    const double cpus = static_cast<double>(std::max(1u, std::thread::hardware_concurrency()));
+    const double idle = busy_cores_sampled();
+    REQUIRE(std::isfinite(idle));  // Linux has /proc/stat
+    CHECK(idle >= 0.0);
+    CHECK(idle <= cpus);
+    std::atomic<bool> stop{false};
+    std::thread spin([&] {
+        volatile double x = 1;
+        while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+    });
+    const double busy = busy_cores_sampled();  // every window holds the whole spinning core
+    stop = true;
+    spin.join();
+    CHECK(busy >= 0.5);
+    CHECK(busy <= cpus);
+    const int n = set_threads(0);
+    CHECK(n >= 1);
+    CHECK(n == threads());
+    set_threads(1);
 }

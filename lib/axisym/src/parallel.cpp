@@ -17,13 +17,11 @@
 
 namespace granvisc::axisym {
 
-namespace {
-
 /// Cores that other processes keep busy now: reads of /proc/stat's "cpu" line 70 ms apart, while
 /// this process sleeps, so all the busy time is someone else's; the least of six windows, so
 /// that a process starting next to this one (the other end of a pipe: python3 takes ~0.3 s of
 /// CPU to start here) counts less (NaN when /proc/stat can't be read).
-double busy_cores() {
+double busy_cores_sampled() {
     auto read = [](unsigned long long& busy, unsigned long long& total) {
         std::ifstream f("/proc/stat");
         std::string name;
@@ -57,8 +55,6 @@ double busy_cores() {
     return least;
 }
 
-}  // namespace
-
 int set_threads(int n) {
 #ifdef _OPENMP
     if (n <= 0) {
@@ -71,7 +67,7 @@ int set_threads(int n) {
         // starting; work that lasts shows in both
         double load[1] = {0.0};
         const bool have_load = getloadavg(load, 1) == 1 && std::isfinite(load[0]) && load[0] >= 0;
-        const double now = busy_cores();
+        const double now = busy_cores_sampled();
         double busy = 0;
         if (have_load && std::isfinite(now)) busy = std::min(load[0], now);
         else if (have_load) busy = load[0];

@@ -9,5 +9,9 @@ namespace granvisc::axisym {
 int set_threads(int n);
 /// The number of threads a parallel loop uses now.
 int threads();
+/// Busy cores of the whole machine over the least busy of six 70 ms windows (/proc/stat; the
+/// calling thread sleeps meanwhile, other threads of this process count); NaN without /proc/stat.
+/// What set_threads(0) compares with the load average.
+double busy_cores_sampled();
 
 }  // namespace granvisc::axisym
