@@ -65,7 +65,9 @@ struct Level {
     Csr own;                     // coarse levels own their matrix; level 0 points to the caller's
     const Csr* a = nullptr;
     std::vector<int> agg;        // fine unknown -> coarse unknown (not on the coarsest level)
-    std::vector<std::int64_t> galerkin;  // fine entry -> coarse entry
+    // Galerkin product P^T A P with piecewise-constant P: coarse entry k sums the fine entries
+    // galerkin_src[galerkin_ptr[k] .. galerkin_ptr[k + 1]), ascending (a parallel gather)
+    std::vector<std::int64_t> galerkin_ptr, galerkin_src;
     std::vector<std::int64_t> child_ptr; // coarse unknown -> its fine unknowns (on the next level)
     std::vector<int> child;
     Ell ell;                     // the same matrix in fixed-width rows, for the sweeps and products
@@ -160,10 +162,16 @@ void LinearSolver::Impl::build(const Csr& pattern, std::vector<UnknownKey> keys,
             for (std::int64_t k = fa.ptr[i]; k < fa.ptr[i + 1]; ++k) pb.add(f.agg[i], f.agg[fa.col[k]]);
         Level c;
         c.own = pb.build();
-        f.galerkin.resize(fa.nnz());
+        std::vector<std::int64_t> coarse_entry(static_cast<std::size_t>(fa.nnz()));  // fine entry -> coarse entry
         for (int i = 0; i < n; ++i)
             for (std::int64_t k = fa.ptr[i]; k < fa.ptr[i + 1]; ++k)
-                f.galerkin[k] = c.own.position(f.agg[i], f.agg[fa.col[k]]);
+                coarse_entry[k] = c.own.position(f.agg[i], f.agg[fa.col[k]]);
+        f.galerkin_ptr.assign(static_cast<std::size_t>(c.own.nnz()) + 1, 0);
+        for (std::int64_t k = 0; k < fa.nnz(); ++k) ++f.galerkin_ptr[coarse_entry[k] + 1];
+        for (std::size_t k = 1; k < f.galerkin_ptr.size(); ++k) f.galerkin_ptr[k] += f.galerkin_ptr[k - 1];
+        f.galerkin_src.resize(static_cast<std::size_t>(fa.nnz()));
+        std::vector<std::int64_t> slot(f.galerkin_ptr.begin(), f.galerkin_ptr.end() - 1);
+        for (std::int64_t k = 0; k < fa.nnz(); ++k) f.galerkin_src[slot[coarse_entry[k]]++] = k;
         f.child_ptr.assign(nc + 1, 0);
         for (int i = 0; i < n; ++i) ++f.child_ptr[f.agg[i] + 1];
         for (int k = 0; k < nc; ++k) f.child_ptr[k + 1] += f.child_ptr[k];
@@ -183,13 +191,18 @@ void LinearSolver::Impl::update(const Csr& a) {
     for (std::size_t l = 0; l + 1 < lv.size(); ++l) {
         const Csr& fa = *lv[l].a;
         Csr& ca = lv[l + 1].own;
-        ca.set_zero();
-        const auto& g = lv[l].galerkin;
-        for (std::int64_t k = 0; k < fa.nnz(); ++k) ca.val[g[k]] += fa.val[k];
+        const auto& ptr = lv[l].galerkin_ptr;
+        const auto& src = lv[l].galerkin_src;
+        parallel_for(ca.nnz(), [&](std::ptrdiff_t k) {
+            double v = 0;
+            for (std::int64_t m = ptr[k]; m < ptr[k + 1]; ++m) v += fa.val[src[m]];
+            ca.val[k] = v;
+        });
     }
     for (auto& L : lv) {
-        for (int i = 0; i < L.a->n; ++i) L.inv_diag[i] = 1.0 / L.a->val[L.a->diag[i]];
-        L.ell.assign_values(*L.a);
+        const Csr& la = *L.a;
+        parallel_for(la.n, [&](std::ptrdiff_t i) { L.inv_diag[i] = 1.0 / la.val[la.diag[i]]; });
+        L.ell.assign_values(la);
     }
     const Csr& c = *lv.back().a;
     Eigen::MatrixXd d = Eigen::MatrixXd::Zero(c.n, c.n);
