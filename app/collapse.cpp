@@ -20,6 +20,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -253,11 +254,12 @@ json run_json(const ax::RunResult& r, const co::CollapseCase& c, const ax::Grid&
     return j;
 }
 
-/// Each run's final deposit against the first run's (element 0, and a run that did not complete,
-/// have no levels: nothing to compare).
-std::vector<ax::DepositDifference> deposit_differences(const std::vector<ax::RunResult>& runs, const ax::Grid& g,
-                                                       const co::CollapseCase& c, const std::vector<double>& levels) {
-    std::vector<ax::DepositDifference> d(runs.size());
+/// Each run's final deposit against the first run's (none for element 0, and none where either
+/// run did not complete: nothing to compare).
+std::vector<std::optional<ax::DepositDifference>> deposit_differences(const std::vector<ax::RunResult>& runs,
+                                                                      const ax::Grid& g, const co::CollapseCase& c,
+                                                                      const std::vector<double>& levels) {
+    std::vector<std::optional<ax::DepositDifference>> d(runs.size());
     for (std::size_t k = 1; k < runs.size(); ++k)
         if (runs[0].status == "completed" && runs[k].status == "completed")
             d[k] = ax::deposit_difference(g, runs[0].h_final, runs[k].h_final, c.runout_threshold, runs[0].r_start,
@@ -265,8 +267,9 @@ std::vector<ax::DepositDifference> deposit_differences(const std::vector<ax::Run
     return d;
 }
 
-json deposit_json(const ax::DepositDifference& d, const std::string& reference) {
-    if (d.levels.empty()) return nullptr;  // a run that did not complete
+json deposit_json(const std::optional<ax::DepositDifference>& diff, const std::string& reference) {
+    if (!diff) return nullptr;  // a run that did not complete
+    const ax::DepositDifference& d = *diff;
     json contours = json::array();
     for (std::size_t k = 0; k < d.levels.size(); ++k)
         contours.push_back({{"h", d.levels[k]}, {"change", number_or_null(d.contours[k])}});
@@ -283,7 +286,7 @@ std::string percent(double x, bool sign = true) {
 }
 
 void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& runs, const ax::RunSettings& s,
-                const std::string& out, const std::vector<ax::DepositDifference>& diffs) {
+                const std::string& out, const std::vector<std::optional<ax::DepositDifference>>& diffs) {
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     std::cout << "collapse " << c.name << ": h0 = " << fmt(c.geometry.h0) << " m, r0 = " << fmt(c.geometry.r0)
               << " m, a = " << fmt(c.geometry.aspect_ratio(), 4) << ", cell " << fmt(c.numerics.cell * 1e3, 4)
@@ -309,13 +312,13 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
                     r.status.c_str());
     }
     for (std::size_t k = 1; k < runs.size(); ++k) {
-        const ax::DepositDifference& d = diffs[k];
-        if (d.levels.empty()) continue;
-        std::printf("%s against %s: runout %s; deposit: %s of the volume moved, height changed by up to %s;"
-                    " h falls below", runs[k].model.c_str(), runs[0].model.c_str(), percent(d.runout).c_str(),
+        if (!diffs[k]) continue;
+        const ax::DepositDifference& d = *diffs[k];
+        std::printf("%s against %s: runout %s; deposit: %s of the volume moved, height changed by up to %s",
+                    runs[k].model.c_str(), runs[0].model.c_str(), percent(d.runout).c_str(),
                     percent(d.volume, false).c_str(), percent(d.height, false).c_str());
         for (std::size_t l = 0; l < d.levels.size(); ++l)
-            std::printf("%s %.3g mm %s", l ? "," : "", 1e3 * d.levels[l], percent(d.contours[l]).c_str());
+            std::printf("%s %.3g mm %s", l ? "," : "; h falls below", 1e3 * d.levels[l], percent(d.contours[l]).c_str());
         std::printf("\n");
     }
     std::cout << std::flush;
@@ -452,7 +455,7 @@ void run_collapse_command(const CollapseOptions& o) {
     json summary = {{"case", c.name}, {"cell", c.numerics.cell}, {"runs", json::array()}};
     const std::vector<double> levels = deposit_levels(c, o.contour_levels);
     for (const auto& r : runs) summary["runs"].push_back(run_json(r, c, grid, levels));
-    const std::vector<ax::DepositDifference> diffs = deposit_differences(runs, grid, c, levels);
+    const auto diffs = deposit_differences(runs, grid, c, levels);
     for (std::size_t k = 1; k < runs.size(); ++k) summary["runs"][k]["deposit_difference"] = deposit_json(diffs[k], runs[0].model);
     summary["lube_runout"] = number_or_null(lube);
     summary["case_parameters"] = case_json(c);

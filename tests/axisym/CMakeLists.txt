@@ -40,6 +40,10 @@ endforeach()
 add_test(NAME "axisym: collapse refuses an existing --out folder"
          COMMAND sh -c "rm -rf existing && mkdir -p existing && touch existing/x && \"$<TARGET_FILE:granvisc>\" collapse --run --cell 0.02 --case cylinder-tall --out existing >out_existing.txt 2>err_existing.txt; rc=$?; test $rc -eq 2 && test ! -s out_existing.txt && test $(wc -l < err_existing.txt) -eq 1 && grep -q -- --force err_existing.txt && test -f existing/x && test $(ls existing | wc -l) -eq 1"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# With no contour levels the deposits are still compared (runout, volume, height).
+add_test(NAME "axisym: collapse --contour-levels empty still compares the deposits"
+         COMMAND sh -c "\"$<TARGET_FILE:granvisc>\" collapse --run --cell 0.02 --t-end 0.02 --models dp,mn --threads 1 --diagnostics none --contour-levels '' --json > empty_levels.json && python3 -c 'import json; r = json.load(open(\"empty_levels.json\"))[\"runs\"]; d = r[1][\"deposit_difference\"]; assert d[\"contours\"] == [] and r[0][\"contours\"] == [] and d[\"volume\"] >= 0 and \"runout\" in d'"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # The text summary of a ring (no Lube et al. runout) prints no NaN: "-" in its place.
 add_test(NAME "axisym: collapse text summary of a ring has no nan"
          COMMAND sh -c "\"$<TARGET_FILE:granvisc>\" collapse --run --case ring --cell 0.02 --t-end 0.02 --models dp,mn --threads 1 --diagnostics none > ring.txt && grep -q 'mn against dp' ring.txt && ! grep -qi nan ring.txt"
