@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """What accuracy costs in `granvisc collapse --run` (issue 4): --cell, --max-courant,
---rel-tol-momentum/--rel-tol-pressure and --advection sweeps of the low cylinder (DP, t = 0.5 s).
+--rel-tol-momentum/--rel-tol-pressure and --advection sweeps of the low cylinder (DP, t = 0.5 s),
+and what the two modelling options (--wall-viscosity, --momentum-transport) change.
 
 Runs the built binary with --json --diagnostics none (python3 standard library only) and
 prints Markdown tables. For every run: the runout r_inf (h < 1 mm), where the final h(r) falls
@@ -74,6 +75,11 @@ def main():
           lambda v: cell_args + ["--rel-tol-momentum", str(v), "--rel-tol-pressure", str(v)], reference=-1)
     print(f"#### Momentum advection scheme (cell {mm[knob_cell]} mm): change against TVD\n")
     table(a.exe, a.threads, "advection", ["upwind", "tvd"], lambda v: cell_args + ["--advection", v], reference=-1)
+    print(f"#### Modelling options (cell {mm[knob_cell]} mm): change against the defaults (last row)\n")
+    options = {"--wall-viscosity wall": ["--wall-viscosity", "wall"],
+               "--momentum-transport conservative": ["--momentum-transport", "conservative"],
+               "(defaults)": []}
+    table(a.exe, a.threads, "option", list(options), lambda v: cell_args + options[v], reference=-1)
 
 
 if __name__ == "__main__":
