@@ -65,7 +65,7 @@ def main():
     mm = {"1/100": "10", "1/200": "5", "1/400": "2.5", "1/600": "1.67", "1/800": "1.25"}
 
     print("#### Cell size (Courant 1, tolerances 1e-8, TVD): change against the previous row\n")
-    table(a.exe, a.threads, "cell [mm]", cells, lambda v: ["--cell", v])
+    table(a.exe, a.threads, "cell [m]", cells, lambda v: ["--cell", v])
     cell_args = ["--cell", knob_cell]
     print(f"#### Courant number (cell {mm[knob_cell]} mm): change against Courant 0.25\n")
     table(a.exe, a.threads, "max Courant", [1.0, 0.5, 0.25], lambda v: cell_args + ["--max-courant", str(v)],
