@@ -19,8 +19,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -146,36 +146,28 @@ std::vector<rh::Surface> parse_models(const std::vector<std::string>& names) {
     return v;
 }
 
+/// parse(), with its std::invalid_argument turned into a UsageError that names the flag.
+template <class Parse>
+auto parse_flag(const char* flag, Parse&& parse) {
+    try {
+        return parse();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string(flag) + ": " + e.what());
+    }
+}
+
 ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
     ax::RunSettings s;
     s.air_viscous_stress = !o.inviscid_air;
-    try {
-        s.diagnostics = ax::DiagnosticSet::from_names(o.diagnostics);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--diagnostics: ") + e.what());
-    }
+    s.diagnostics = parse_flag("--diagnostics", [&] { return ax::DiagnosticSet::from_names(o.diagnostics); });
     if (!have_out) s.diagnostics.vtk = false;  // nowhere to write fields: do not compute them
-    try {
-        s.solver.momentum_solver.preconditioner = ax::preconditioner_from_string(o.linear_solver);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--linear-solver: ") + e.what());
-    }
+    s.solver.momentum_solver.preconditioner =
+        parse_flag("--linear-solver", [&] { return ax::preconditioner_from_string(o.linear_solver); });
     s.solver.pressure_solver.preconditioner = s.solver.momentum_solver.preconditioner;
-    try {
-        s.solver.advection = ax::advection_scheme_from_string(o.advection);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--advection: ") + e.what());
-    }
-    try {
-        s.solver.momentum_transport = ax::momentum_transport_from_string(o.momentum_transport);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--momentum-transport: ") + e.what());
-    }
-    try {
-        s.solver.wall_viscosity = ax::wall_viscosity_from_string(o.wall_viscosity);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--wall-viscosity: ") + e.what());
-    }
+    s.solver.advection = parse_flag("--advection", [&] { return ax::advection_scheme_from_string(o.advection); });
+    s.solver.momentum_transport =
+        parse_flag("--momentum-transport", [&] { return ax::momentum_transport_from_string(o.momentum_transport); });
+    s.solver.wall_viscosity = parse_flag("--wall-viscosity", [&] { return ax::wall_viscosity_from_string(o.wall_viscosity); });
     s.solver.momentum_solver.rel_tol = o.rel_tol_momentum;
     s.solver.pressure_solver.rel_tol = o.rel_tol_pressure;
     s.lode_field_time = o.lode_field_time;
@@ -277,13 +269,16 @@ json deposit_json(const std::optional<ax::DepositDifference>& diff, const std::s
             {"height", number_or_null(d.height)}, {"contours", contours}};
 }
 
-/// "+1.23%" (signed) or "1.23%", or "-" for NaN.
-std::string percent(double x, bool sign = true) {
+/// x in the printf format `format`, or "-" where x is not finite (nothing to compare with).
+std::string number_or_dash(double x, const char* format) {
     if (!std::isfinite(x)) return "-";
     char b[32];
-    std::snprintf(b, sizeof b, sign ? "%+.2f%%" : "%.2f%%", 100 * x);
+    std::snprintf(b, sizeof b, format, x);
     return b;
 }
+
+/// "+1.23%" (signed) or "1.23%", or "-" for NaN.
+std::string percent(double x, bool sign = true) { return number_or_dash(100 * x, sign ? "%+.2f%%" : "%.2f%%"); }
 
 void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& runs, const ax::RunSettings& s,
                 const std::string& out, const std::vector<std::optional<ax::DepositDifference>>& diffs) {
@@ -304,10 +299,9 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     std::printf("%-5s %-10s %-10s %-9s %-10s %-7s %-10s %-8s %-9s %s\n", "model", "runout_m", "vs_Lube", "h_inf_m",
                 "vol_err", "steps", "dt_mean_s", "wall_s", "E|th|<5", "status");
     for (const auto& r : runs) {
-        char vs_lube[32] = "-";  // a ring has no Lube et al. runout
-        if (std::isfinite(lube)) std::snprintf(vs_lube, sizeof vs_lube, "%+.3f", (r.runout - lube) / lube);
+        const std::string vs_lube = number_or_dash((r.runout - lube) / lube, "%+.3f");  // a ring has no Lube runout
         std::printf("%-5s %-10.4f %-10s %-9.4f %-10.2e %-7ld %-10.3g %-8.2f %-9s %s\n", r.model.c_str(), r.runout,
-                    vs_lube, r.final_height, r.volume_error, r.steps, r.dt_mean, r.wall_s,
+                    vs_lube.c_str(), r.final_height, r.volume_error, r.steps, r.dt_mean, r.wall_s,
                     r.dissipation.energy.empty() ? "-" : fmt(r.dissipation_fraction_lode_5deg, 3).c_str(),
                     r.status.c_str());
     }

@@ -21,6 +21,13 @@ MomentumTransportForm momentum_transport_from_string(const std::string& s) {
     throw std::invalid_argument("momentum transport: '" + s + "' is not a form (expected advective or conservative)");
 }
 
+namespace {
+/// [lo, hi] widened to contain x (a CV's stencil range, for the limiter of advance()).
+void widen(double& lo, double& hi, double x) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+}
+}  // namespace
 
 double MomentumTransport::advance(double& m, double v, double out_mass, double out_mom, double dil, double lo,
                                   double hi) {
@@ -134,9 +141,9 @@ void MomentumTransport::sweep_u(const SweepFluxes& s) {
             if (i == 0 || i == nr) { tmp_[q] = u_[q]; return; }
             const std::size_t n = static_cast<std::size_t>(j + 1) * (nr + 1) + i, sf = static_cast<std::size_t>(j) * (nr + 1) + i;
             double lo = U(i, j), hi = lo;
-            if (j >= 1) { lo = std::min(lo, U(i, j - 1)); hi = std::max(hi, U(i, j - 1)); }
-            if (j + 1 < nz) { lo = std::min(lo, U(i, j + 1)); hi = std::max(hi, U(i, j + 1)); }
-            if (j + 1 == nz || j == 0) { lo = std::min(lo, 0.0); hi = std::max(hi, 0.0); }  // the boundary value
+            if (j >= 1) widen(lo, hi, U(i, j - 1));
+            if (j + 1 < nz) widen(lo, hi, U(i, j + 1));
+            if (j + 1 == nz || j == 0) widen(lo, hi, 0.0);  // the boundary value
             const double d = 0.5 * (dil_[g.c(i - 1, j)] + dil_[g.c(i, j)]);
             tmp_[q] = advance(mu_[q], u_[q], fm[n] - fm[sf], fp[n] - fp[sf], d, lo, hi);
         });
@@ -178,8 +185,8 @@ void MomentumTransport::sweep_w(const SweepFluxes& s) {
             out_m = nm - sm;
             out_p = np - sp;
             double lo = W(i, j), hi = lo;
-            if (j >= 1) { lo = std::min(lo, W(i, j - 1)); hi = std::max(hi, W(i, j - 1)); }
-            if (j + 1 <= nz) { lo = std::min(lo, W(i, j + 1)); hi = std::max(hi, W(i, j + 1)); }
+            if (j >= 1) widen(lo, hi, W(i, j - 1));
+            if (j + 1 <= nz) widen(lo, hi, W(i, j + 1));
             const double d = dil(i, j);
             tmp_[q] = advance(mw_[q], w_[q], out_m, out_p, d, lo, hi);
         });
@@ -200,8 +207,8 @@ void MomentumTransport::sweep_w(const SweepFluxes& s) {
             if (!g.w_free(j)) { tmp_[q] = w_[q]; return; }
             const std::size_t e = static_cast<std::size_t>(j) * (nr + 1) + i + 1, wf = e - 1;
             double lo = W(i, j), hi = lo;
-            if (i >= 1) { lo = std::min(lo, W(i - 1, j)); hi = std::max(hi, W(i - 1, j)); }
-            if (i + 1 < nr) { lo = std::min(lo, W(i + 1, j)); hi = std::max(hi, W(i + 1, j)); }
+            if (i >= 1) widen(lo, hi, W(i - 1, j));
+            if (i + 1 < nr) widen(lo, hi, W(i + 1, j));
             const double d = dil(i, j);
             tmp_[q] = advance(mw_[q], w_[q], fm[e] - fm[wf], fp[e] - fp[wf], d, lo, hi);
         });

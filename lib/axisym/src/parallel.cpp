@@ -64,14 +64,14 @@ int set_threads(int n) {
         n = omp_get_num_procs();
         // the lesser of the busy cores now and the 1-minute load average: the load average
         // remembers the run that ended a minute ago, the sample sees a process that is only
-        // starting; work that lasts shows in both
+        // starting; work that lasts shows in both. Either may be missing (infinite: unknown).
         double load[1] = {0.0};
-        const bool have_load = getloadavg(load, 1) == 1 && std::isfinite(load[0]) && load[0] >= 0;
-        const double now = busy_cores_sampled();
-        double busy = 0;
-        if (have_load && std::isfinite(now)) busy = std::min(load[0], now);
-        else if (have_load) busy = load[0];
-        else if (std::isfinite(now)) busy = now;
+        double busy = getloadavg(load, 1) == 1 && load[0] >= 0 ? load[0] : HUGE_VAL;
+        if (!(busy < 0.5)) {  // below half a core the lesser rounds to 0 anyway: no 0.42 s sample
+            const double now = busy_cores_sampled();
+            if (std::isfinite(now)) busy = std::min(busy, now);
+        }
+        if (!std::isfinite(busy)) busy = 0;  // neither known: all cores
         n = std::max(1, n - static_cast<int>(std::lround(busy)));
     }
     omp_set_num_threads(n);

@@ -5,7 +5,8 @@ namespace granvisc::axisym {
 
 /// Set the number of threads used by the axisym module (<= 0: the cores that other processes
 /// leave idle: the number of cores less the lesser of the 1-minute load average and the busy
-/// cores sampled from /proc/stat over 0.42 s; at least 1). Returns it. Results do not depend on it.
+/// cores sampled from /proc/stat over 0.42 s, a sample skipped when the load average is below 0.5;
+/// at least 1). Returns it. Results do not depend on it.
 int set_threads(int n);
 /// The number of threads a parallel loop uses now.
 int threads();
