@@ -120,6 +120,8 @@ struct LinearSolver::Impl {
     // ldlt
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct;
     bool analysed = false;
+    // jacobi: A in fixed-width rows for CG's products (multigrid uses its level 0's copy)
+    Ell jacobi_a;
     std::vector<double> r, z, p, q;
 
     void build(const Csr& pattern, std::vector<UnknownKey> keys, const LinearSolverOptions& o);
@@ -293,6 +295,7 @@ LinearSolver::LinearSolver(const Csr& pattern, std::vector<UnknownKey> keys, Lin
     validate(options_);
     if (static_cast<int>(keys.size()) != pattern.n) throw std::logic_error("LinearSolver: one key per unknown");
     if (options_.preconditioner == Preconditioner::multigrid) impl_->build(pattern, std::move(keys), options_);
+    if (options_.preconditioner == Preconditioner::jacobi) impl_->jacobi_a = Ell::from(pattern);
     impl_->r.assign(pattern.n, 0.0);
     impl_->z.assign(pattern.n, 0.0);
     impl_->p.assign(pattern.n, 0.0);
@@ -337,19 +340,16 @@ SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b, std::
         return st;
     }
     if (o.preconditioner == Preconditioner::multigrid) m.update(a);
+    else m.jacobi_a.assign_values(a);
+    // CG's products over fixed-width rows (bitwise the CSR's)
+    const Ell& ea = o.preconditioner == Preconditioner::multigrid ? m.lv[0].ell : m.jacobi_a;
     auto precondition = [&](const std::vector<double>& r, std::vector<double>& z) {
         if (o.preconditioner == Preconditioner::multigrid)
             m.cycle(0, r.data(), z.data(), o);
         else
             parallel_for(n, [&](std::ptrdiff_t i) { z[i] = r[i] / a.val[a.diag[i]]; });
     };
-    // products in the multigrid's fixed-width copy of A when there is one (bitwise the same)
-    const bool ell = o.preconditioner == Preconditioner::multigrid;
-    if (ell) residual(m.lv[0].ell, b.data(), x.data(), m.r.data());
-    else {
-        multiply(a, x.data(), m.r.data());
-        parallel_for(n, [&](std::ptrdiff_t i) { m.r[i] = b[i] - m.r[i]; });
-    }
+    residual(ea, b.data(), x.data(), m.r.data());
     double rn = std::sqrt(dot(m.r, m.r));
     st.residual = rn / bn;
     if (rn <= o.rel_tol * bn || rn <= o.abs_tol) {
@@ -360,8 +360,7 @@ SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b, std::
     m.p = m.z;
     double rz = dot(m.r, m.z);
     for (int it = 1; it <= o.max_iterations; ++it) {
-        const double pq = ell ? multiply_dot(m.lv[0].ell, m.p.data(), m.q.data())
-                              : (multiply(a, m.p.data(), m.q.data()), dot(m.p, m.q));
+        const double pq = multiply_dot(ea, m.p.data(), m.q.data());
         if (!(pq > 0) || !std::isfinite(pq)) break;  // not SPD or broken down
         const double alpha = rz / pq;
         // x += alpha p, r -= alpha q and ||r||^2 in one pass (the same sum as dot(r, r))

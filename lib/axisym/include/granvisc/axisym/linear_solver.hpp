@@ -12,7 +12,7 @@
 //              matrix, and each thread advances two blocks of one colour in lockstep (a sweep
 //              is a chain of dependent operations; two independent chains keep a core busy):
 //              both change no operation, so results equal the plain CSR loops' bit for bit.
-//   jacobi     the diagonal (for comparison).
+//   jacobi     the diagonal (for comparison); its products run over the same fixed-width rows.
 //   ldlt       Eigen's SimplicialLDLT direct solve (for comparison and tests).
 // Convergence: ||b - A x||_2 <= rel_tol ||b||_2 (or abs_tol). Both matrices of the collapse
 // solver are symmetric positive definite (see momentum.hpp and projection.hpp).
