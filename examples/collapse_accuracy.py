@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """What accuracy costs in `granvisc collapse --run` (issue 4): --cell, --max-courant,
---rel-tol-momentum/--rel-tol-pressure and --advection sweeps of the low cylinder (DP, t = 0.5 s),
+--max-dt, --rel-tol-momentum/--rel-tol-pressure and --advection sweeps of the low cylinder (DP, t = 0.5 s),
 and what the two modelling options (--wall-viscosity, --momentum-transport) change.
 
 Runs the built binary with --json --diagnostics none (python3 standard library only) and
@@ -70,6 +70,12 @@ def main():
     print(f"#### Courant number (cell {mm[knob_cell]} mm): change against Courant 0.25\n")
     table(a.exe, a.threads, "max Courant", [1.0, 0.5, 0.25], lambda v: cell_args + ["--max-courant", str(v)],
           reference=-1)
+    # the Courant limit does not bound dt where the sand is slow (the release from rest, the
+    # stopping): there the largest step does, and the viscosity lagged by one step
+    max_dts = ["5e-3", "1e-3", "5e-4"] if a.quick else ["5e-3", "2e-3", "1e-3", "5e-4", "2.5e-4"]
+    print(f"#### Largest time step (cell {mm[knob_cell]} mm, Courant 1): change against {max_dts[-1]} s\n")
+    table(a.exe, a.threads, "max dt [s]", max_dts,
+          lambda v: cell_args + ["--max-dt", v], reference=-1)
     print(f"#### Linear-solver tolerance, both systems (cell {mm[knob_cell]} mm): change against 1e-10\n")
     table(a.exe, a.threads, "rel. residual", [1e-6, 1e-7, 1e-8, 1e-10],
           lambda v: cell_args + ["--rel-tol-momentum", str(v), "--rel-tol-pressure", str(v)], reference=-1)

@@ -56,5 +56,5 @@ add_test(NAME "axisym: collapse --json summary"
 # examples/collapse_accuracy.py (the README's accuracy-vs-time tables) still runs against this
 # binary: five tables (5 headers + 14 rows), no NaN.
 add_test(NAME "axisym: examples/collapse_accuracy.py --quick"
-         COMMAND sh -c "python3 \"${CMAKE_SOURCE_DIR}/examples/collapse_accuracy.py\" --quick --threads 1 --exe \"$<TARGET_FILE:granvisc>\" > accuracy.md && test $(grep -c '^#### ' accuracy.md) -eq 5 && test $(grep -c '^| ' accuracy.md) -eq 19 && ! grep -qi nan accuracy.md"
+         COMMAND sh -c "python3 \"${CMAKE_SOURCE_DIR}/examples/collapse_accuracy.py\" --quick --threads 1 --exe \"$<TARGET_FILE:granvisc>\" > accuracy.md && test $(grep -c '^#### ' accuracy.md) -eq 6 && test $(grep -c '^| ' accuracy.md) -eq 23 && ! grep -qi nan accuracy.md"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
