@@ -57,15 +57,22 @@ Properties random_properties(const Grid& g, unsigned seed, double pressure, std:
     compute_viscosity(g, alpha, p, m, pr);
     return pr;
 }
+
+/// The momentum matrix of random properties on g, with the generator that made them for more draws.
+struct RandomMomentum {
+    Grid g;
+    std::mt19937 rng;
+    Properties pr;
+    Momentum mom;
+    RandomMomentum(const Grid& grid, unsigned seed, double pressure)
+        : g(grid), pr(random_properties(g, seed, pressure, rng)), mom(g, LinearSolverOptions{}) {}
+    double centred() { return std::uniform_real_distribution<double>(-0.5, 0.5)(rng); }
+};
 }  // namespace
 
-TEST_CASE("viscous matrix is symmetric positive semi-definite and annihilates rigid motion", "[axisym][momentum]") {
-    Grid g{6, 5, 0.1, BaseBoundary::open};
-    std::mt19937 rng;
-    std::uniform_real_distribution<double> a01(0, 1);
-    const Properties pr = random_properties(g, 3, 1000.0, rng);
-    Momentum mom(g, LinearSolverOptions{});
-    const Csr& a = mom.assemble(pr, 1.0, false);
+TEST_CASE("viscous matrix is symmetric and positive semi-definite", "[axisym][momentum]") {
+    RandomMomentum rm(Grid{6, 5, 0.1, BaseBoundary::open}, 3, 1000.0);
+    const Csr& a = rm.mom.assemble(rm.pr, 1.0, false);
     for (int i = 0; i < a.n; ++i)
         for (std::int64_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) {
             const std::int64_t t = a.position(a.col[k], i);
@@ -75,7 +82,7 @@ TEST_CASE("viscous matrix is symmetric positive semi-definite and annihilates ri
     // x^T A x >= 0 for random x
     std::vector<double> x(a.n), y(a.n);
     for (int rep = 0; rep < 20; ++rep) {
-        for (double& v : x) v = a01(rng) - 0.5;
+        for (double& v : x) v = rm.centred();
         multiply(a, x.data(), y.data());
         double q = 0;
         for (int i = 0; i < a.n; ++i) q += x[i] * y[i];
@@ -86,20 +93,16 @@ TEST_CASE("viscous matrix is symmetric positive semi-definite and annihilates ri
 TEST_CASE("fixed-width rows give the CSR's products bit for bit", "[axisym][linear]") {
     // the momentum matrix: rows of 4 to 9 entries (walls and axis drop neighbours), so the
     // ELL copy pads; padding must change no sum
-    Grid g{7, 6, 0.1, BaseBoundary::wall};
-    std::mt19937 rng;
-    std::uniform_real_distribution<double> a01(0, 1);
-    const Properties pr = random_properties(g, 11, 800.0, rng);
-    Momentum mom(g, LinearSolverOptions{});
-    const Csr& a = mom.assemble(pr, 1e-3, true);
+    RandomMomentum rm(Grid{7, 6, 0.1, BaseBoundary::wall}, 11, 800.0);
+    const Csr& a = rm.mom.assemble(rm.pr, 1e-3, true);
     const Ell e = Ell::from(a);
     int shortest = e.width;
     for (int i = 0; i < a.n; ++i) shortest = std::min(shortest, static_cast<int>(a.ptr[i + 1] - a.ptr[i]));
     CHECK(e.width == 9);
     CHECK(shortest < e.width);  // padding is exercised
     std::vector<double> x(a.n), b(a.n), y1(a.n), y2(a.n), r(a.n);
-    for (double& v : x) v = a01(rng) - 0.5;
-    for (double& v : b) v = a01(rng) - 0.5;
+    for (double& v : x) v = rm.centred();
+    for (double& v : b) v = rm.centred();
     multiply(a, x.data(), y1.data());
     multiply(e, x.data(), y2.data());
     for (int i = 0; i < a.n; ++i) REQUIRE(y1[i] == y2[i]);
@@ -108,7 +111,7 @@ TEST_CASE("fixed-width rows give the CSR's products bit for bit", "[axisym][line
     const double xy = multiply_dot(e, x.data(), y2.data());
     CHECK(xy == parallel_sum(a.n, [&](std::ptrdiff_t k) { return x[k] * y1[k]; }));
     // new values on the same pattern
-    const Csr& a2 = mom.assemble(pr, 1e-4, true);
+    const Csr& a2 = rm.mom.assemble(rm.pr, 1e-4, true);
     Ell e2 = e;
     e2.assign_values(a2);
     multiply(a2, x.data(), y1.data());
