@@ -238,11 +238,7 @@ void LinearSolver::Impl::smooth(Level& L, const double* b, double* x, bool forwa
             for (int g = 0; g < count; ++g)
                 gauss_seidel_rows<decltype(width)::value, 1>(e, inv, b, x, beg + g, end + g, forward);
         };
-        switch (e.width) {
-            case 5: with_group(std::integral_constant<int, 5>{}); break;
-            case 9: with_group(std::integral_constant<int, 9>{}); break;
-            default: with_group(std::integral_constant<int, 0>{}); break;
-        }
+        with_fixed_width(e.width, with_group);
     };
     if (nb == 1) {
         blocks(0, 1);

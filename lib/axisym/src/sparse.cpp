@@ -58,15 +58,12 @@ double row_product(const Ell& a, const double* x, std::ptrdiff_t i) {
     return s;
 }
 
-/// f(row_product<W>) with W the width of `a` when it is one the grids use (5: pressure,
-/// 9: momentum), else the width at run time.
+/// f(row) with row the product of one row of `a`, its width fixed where with_fixed_width can.
 template <class F>
 auto with_width(const Ell& a, F&& f) {
-    switch (a.width) {
-        case 5: return f([&](const double* x, std::ptrdiff_t i) { return row_product<5>(a, x, i); });
-        case 9: return f([&](const double* x, std::ptrdiff_t i) { return row_product<9>(a, x, i); });
-        default: return f([&](const double* x, std::ptrdiff_t i) { return row_product<0>(a, x, i); });
-    }
+    return with_fixed_width(a.width, [&](auto width) {
+        return f([&](const double* x, std::ptrdiff_t i) { return row_product<decltype(width)::value>(a, x, i); });
+    });
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -42,6 +43,17 @@ struct Ell {
 };
 
 /// y = A x (parallel, deterministic; bitwise equal to the CSR product).
+/// f(std::integral_constant<int, W>{}) with W = width when it is one the grids use (5: pressure,
+/// 9: momentum), so that row loops over a.width unroll; else W = 0 (the width at run time).
+template <class F>
+decltype(auto) with_fixed_width(int width, F&& f) {
+    switch (width) {
+        case 5: return f(std::integral_constant<int, 5>{});
+        case 9: return f(std::integral_constant<int, 9>{});
+        default: return f(std::integral_constant<int, 0>{});
+    }
+}
+
 void multiply(const Ell& a, const double* x, double* y);
 /// r = b - A x (bitwise equal to the product followed by the difference).
 void residual(const Ell& a, const double* b, const double* x, double* r);
