@@ -90,6 +90,44 @@ TEST_CASE("viscous matrix is symmetric and positive semi-definite", "[axisym][mo
     }
 }
 
+TEST_CASE("viscous matrix: a rigid vertical translation dissipates only at the outer wall", "[axisym][momentum]") {
+    // u = 0, w = W everywhere: D = 0 in every cell and at every corner off the outer wall, whose
+    // no-slip ghost gives dw/dr = -2 W / h. So A x vanishes in every row but the w-rows of the
+    // last column, and x^T A x is the wall's dissipation sum_j eta_corner (2 W / h)^2 V_corner.
+    RandomMomentum rm(Grid{6, 5, 0.1, BaseBoundary::open}, 5, 700.0);
+    const Grid& g = rm.g;
+    const Csr& a = rm.mom.assemble(rm.pr, 1.0, false);
+    const double W = 0.37;
+    std::vector<double> x(a.n, 0.0), y(a.n);
+    for (std::size_t k = 0; k < g.w_size(); ++k)
+        if (rm.mom.w_id()[k] >= 0) x[rm.mom.w_id()[k]] = W;
+    multiply(a, x.data(), y.data());
+    double scale = 0;  // the size of a row's terms: |diagonal| W
+    for (int r = 0; r < a.n; ++r) scale = std::max(scale, std::fabs(a.val[a.diag[r]]) * W);
+    int wall_rows = 0;
+    for (std::size_t k = 0; k < g.u_size(); ++k)
+        if (rm.mom.u_id()[k] >= 0) CHECK(std::fabs(y[rm.mom.u_id()[k]]) <= 1e-12 * scale);
+    for (std::size_t k = 0; k < g.w_size(); ++k) {
+        const int id = rm.mom.w_id()[k];
+        if (id < 0) continue;
+        if (static_cast<int>(k % g.nr) < g.nr - 1) {
+            CHECK(std::fabs(y[id]) <= 1e-12 * scale);
+        } else {
+            CHECK(y[id] > 0);  // the wall drags against the motion
+            ++wall_rows;
+        }
+    }
+    CHECK(wall_rows == g.nz + 1);
+    double q = 0, wall = 0;
+    for (int r = 0; r < a.n; ++r) q += x[r] * y[r];
+    for (int j = 0; j <= g.nz; ++j) {
+        const CornerStencil s = corner_shear(g, g.nr, j);
+        const double v = g.r_face(g.nr) * g.h * g.h * s.fraction;
+        wall += rm.pr.eta_corner[corner_index(g, g.nr, j)] * std::pow(2.0 * W / g.h, 2) * v;
+    }
+    CHECK(q == Approx(wall).epsilon(1e-12));
+}
+
 TEST_CASE("fixed-width rows give the CSR's products bit for bit", "[axisym][linear]") {
     // the momentum matrix: rows of 4 to 9 entries (walls and axis drop neighbours), so the
     // ELL copy pads; padding must change no sum
