@@ -79,7 +79,7 @@ struct CollapseOptions {
     int threads = 0;
     double lode_field_time = 0.2;
     // --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam)
-    std::string openfoam, model = "dp", solver = "interFoam";
+    std::string openfoam, model = "dp", solver = "interFoam", openfoam_time_step = "viscous-limit";
     double wedge_deg = 5.0;
     int procs = 1;
     nlohmann::json scene;  // the resolved scene, recorded in every output
@@ -333,10 +333,12 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     fo.wedge_angle = o.wedge_deg * M_PI / 180.0;
     fo.procs = o.procs;
     fo.solver = granvisc::foam::parse_solver(o.solver);
+    fo.time_stepping = granvisc::foam::parse_time_stepping(o.openfoam_time_step);
     const granvisc::foam::WrittenCase w =
         granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
     const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"solver", w.solver},
-                    {"procs", fo.procs}, {"wedge_deg", o.wedge_deg}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
+                    {"procs", fo.procs}, {"wedge_deg", o.wedge_deg},
+                    {"time_step", granvisc::foam::time_stepping_name(fo.time_stepping)}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
                     {"max_delta_t", granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo)},
                     {"sand_volume_wedge", w.sand_volume_wedge}, {"files", w.files},
@@ -347,7 +349,9 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     }
     std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << ", " << w.solver << " on "
               << fo.procs << " process(es), wedge " << fmt(o.wedge_deg) << " deg, " << w.cells_r << " x " << w.cells_z
-              << " cells, " << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
+              << " cells, time step " << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT "
+              << fmt(granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo)) << " s), "
+              << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
 }
 
 /// auto: a coarse DP pilot run of the same case (cells of 10 mm where they divide the domain),
@@ -595,6 +599,11 @@ void setup_collapse(CLI::App& app) {
     b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle", "--wedge-deg", 0, 10, true), &o.wedge_deg);
     b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", 1, 4096), &o.procs);
     b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver", {"interFoam", "multiphaseInterFoam"}), &o.solver);
+    b.bind(string_key("output.openfoam_time_step", {},
+                      "OpenFOAM time step: viscous-limit (momentum predictor, dt <= 0.5 cell^2 / nu_max: robust, "
+                      "tiny steps) or courant (no momentum predictor, dt by the Courant number and max_dt: ~100x fewer steps)",
+                      "--openfoam-time-step", {"viscous-limit", "courant"}),
+           &o.openfoam_time_step);
     add_scene_options(sub, b.schema(), *cli);
     sub->callback([opt, binder, cli] {
         if (resolve_into(*binder, *cli, opt->scene)) run_collapse_command(*opt);

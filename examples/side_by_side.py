@@ -4,6 +4,7 @@ axisymmetric module and in the real OpenFOAM, from the same case description.
 
     python3 examples/side_by_side.py [--cell 0.01] [--model dp] [--t-end 0.5]
                                      [--granvisc build/app/granvisc] [--work DIR] [--procs 1]
+                                     [--openfoam-time-step viscous-limit|courant]
 
 1. granvisc collapse --case cylinder-low --run --models MODEL --cell C --json   (granvisc's module)
 2. granvisc collapse --case cylinder-low --model MODEL --cell C --openfoam DIR, then DIR/Allrun
@@ -95,6 +96,8 @@ def main():
     ap.add_argument("--model", default="dp", choices=["dp", "mc", "mn"])
     ap.add_argument("--t-end", type=float, default=0.5, help="end time [s]")
     ap.add_argument("--procs", type=int, default=1, help="MPI processes for OpenFOAM")
+    ap.add_argument("--openfoam-time-step", default="viscous-limit", choices=["viscous-limit", "courant"],
+                    help="OpenFOAM's time stepping (granvisc collapse --openfoam-time-step)")
     ap.add_argument("--granvisc", default=os.path.join(REPO, "build", "app", "granvisc"))
     ap.add_argument("--work", help="folder for the OpenFOAM case (default: a temporary one, removed)")
     a = ap.parse_args()
@@ -124,7 +127,7 @@ def main():
     case_dir = os.path.join(work, "openfoam-cylinder-low-" + a.model)
     log("granvisc collapse --openfoam %s" % case_dir)
     fo = run_granvisc(exe, common + ["--model", a.model, "--procs", str(a.procs), "--openfoam", case_dir,
-                                     "--force", "--json"])
+                                     "--openfoam-time-step", a.openfoam_time_step, "--force", "--json"])
     env = dict(os.environ)
     env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     log("./Allrun plugin (wmake, not timed)")
@@ -154,7 +157,7 @@ def main():
         "steps": steps, "wall_s": wall, "solver_clock_s": float(clock[-1]) if clock else None,
         "dt_mean": float(times[-1][0]) / steps if steps else None,
         "volume_error": volume / case["sand_volume"] - 1, "t_reached": float(times[-1][0]),
-        "solver": fo["solver"], "procs": a.procs, "max_delta_t": fo["max_delta_t"], "plugin_build_s": plugin_s,
+        "solver": fo["solver"], "procs": a.procs, "max_delta_t": fo["max_delta_t"], "time_step": fo["time_step"], "plugin_build_s": plugin_s,
     }
     result["machine"] = machine()
     if not a.work:

@@ -20,6 +20,8 @@ foreach(t test_foam_wmake test_foam_openfoam)
   target_link_libraries(${t} PRIVATE granvisc::foam granvisc_catch_main granvisc::warnings)
   target_compile_definitions(${t} PRIVATE GRANVISC_FOAM_TEST_DIR="${foam_test_dir}")
 endforeach()
+# the Courant-stepping run is compared with granvisc's own module
+target_link_libraries(test_foam_openfoam PRIVATE granvisc::axisym)
 catch_discover_tests(test_foam_wmake TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 300)
 catch_discover_tests(test_foam_openfoam TEST_PREFIX "foam: "

@@ -72,6 +72,7 @@ void expect_usage_error(const std::string& args, const std::string& mentions) {
 TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "[cli]") {
     expect_usage_error("--wedge-deg 0", "output.wedge_deg: 0 deg is out of range: expected (0, 10]");
     expect_usage_error("--wedge-deg 10.5", "output.wedge_deg: 10.5 deg is out of range: expected (0, 10]");
+    expect_usage_error("--openfoam-time-step fast", "output.openfoam_time_step: \"fast\" is not one of viscous-limit, courant");
     expect_usage_error("--cell 4.5e-3", "numerics.cell");
     expect_usage_error("--model vm", "output.openfoam_model: \"vm\"");
     expect_usage_error("--solver simpleFoam", "output.solver: \"simpleFoam\" is not one of interFoam, multiphaseInterFoam");
@@ -111,7 +112,21 @@ TEST_CASE("collapse --openfoam --json prints one JSON document describing the ca
     CHECK(j["cells_z"] == 60);  // 0.3 m / 5 mm
     CHECK(j["procs"] == 2);
     CHECK(j["wedge_deg"] == 4.0);
+    CHECK(j["time_step"] == "viscous-limit");
+    CHECK(j["max_delta_t"] == Approx(0.5 * 5e-3 * 5e-3 / 1.0));  // the viscous limit, below max_dt
     CHECK(fs::exists(cwd / "tall" / "0" / "alpha.air"));
     CHECK(slurp(cwd / "tall" / "system" / "decomposeParDict").find("numberOfSubdomains 2;") != std::string::npos);
     CHECK(r.err.empty());
+}
+
+TEST_CASE("collapse --openfoam --openfoam-time-step courant writes the Courant-limited case", "[cli]") {
+    const fs::path cwd = scratch("cli-courant");
+    const Result r = granvisc(cwd, "collapse --cell 1e-2 --max-dt 2e-4 --openfoam-time-step courant --openfoam low --json");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    CHECK(j["time_step"] == "courant");
+    CHECK(j["max_delta_t"] == 2e-4);
+    CHECK(slurp(cwd / "low" / "system" / "fvSolution").find("momentumPredictor no;") != std::string::npos);
+    CHECK(slurp(cwd / "low" / "system" / "controlDict").find("maxDeltaT       2e-04;") != std::string::npos);
 }

@@ -12,6 +12,10 @@
 // same Gauss linear gradient the plug-in takes). Fields are written with 17 digits (exact
 // doubles). The plug-in's own record of what it used (writeInputs: D_<nu>, p_<nu>) is checked
 // against the same D and p.
+//
+// The Courant time stepping (momentumPredictor no, no viscous limit) runs the low cylinder at
+// 10 mm cells to its end: in Courant-sized steps, conserving the sand, and with the deposit of
+// granvisc's own module at the same cell.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -19,6 +23,7 @@
 #include <cstdio>
 #include <string>
 
+#include "granvisc/axisym/collapse_run.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "granvisc/foam/dictionaries.hpp"
 #include "granvisc/foam/wedge.hpp"
@@ -330,5 +335,59 @@ TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, and a b
         CHECK(rc != 0);
         CHECK(log.find(b.message) != std::string::npos);
         CHECK(ft::time_dirs(dir).empty());  // nothing was written
+    }
+}
+
+TEST_CASE("cylinder-low dp, courant time stepping at 10 mm: to 0.5 s in Courant-sized steps, sand conserved, deposit as granvisc's",
+          "[openfoam][run]") {
+    require_openfoam();
+    collapse::CollapseCase c = test_case("cylinder-low", "dp");
+    c.numerics.cell = 0.01;
+    foam::OpenfoamOptions o;
+    o.time_stepping = foam::TimeStepping::courant;
+    const path dir = prepare(c, o, "courant-cylinder-low-dp");
+    REQUIRE(ft::run(dir, "postProcess -func writeCellVolumes -time 0", "log.writeCellVolumes") == 0);
+    const int rc = ft::run(dir, "interFoam", "log.interFoam");
+    const std::string log = ft::read_text(dir / "log.interFoam");
+    INFO(log.substr(log.size() > 3000 ? log.size() - 3000 : 0));
+    REQUIRE(rc == 0);
+    // steps: at least t_end / max_dt; the viscous limit 0.5 cell^2 / nu_max would need 10000
+    const std::size_t steps = count(log, "\nTime = ");
+    INFO("steps " << steps);
+    CHECK(steps >= static_cast<std::size_t>(c.numerics.t_end / c.numerics.max_dt));
+    CHECK(steps < 1000);
+    const std::vector<path> times = ft::time_dirs(dir);
+    REQUIRE(!times.empty());
+    CHECK(std::stod(times.back().filename().string()) == Approx(c.numerics.t_end));
+
+    const std::vector<double> v = ft::read_internal_field(dir / "0" / "V", 1);
+    const std::vector<double> a0 = ft::read_internal_field(dir / "0" / "alpha.sand", 1, v.size());
+    const std::vector<double> a1 = ft::read_internal_field(times.back() / "alpha.sand", 1, v.size());
+    REQUIRE(a0.size() == v.size());
+    REQUIRE(a1.size() == v.size());
+    double s0 = 0, s1 = 0;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        s0 += a0[k] * v[k];
+        s1 += a1[k] * v[k];
+    }
+    CHECK(std::fabs(s1 / s0 - 1) < 1e-6);
+
+    // the deposit h(r) = sum_j alpha dz (cells ordered r fastest, as blockMesh numbers the block)
+    // against granvisc's module: the 2, 5, 10 and 20 mm contours within 5%. (The 1 mm front is
+    // a tenth of a cell here: OpenFOAM's film of sand thinner than a cell puts it 8% further.)
+    const foam::WedgeMesh m = foam::wedge_mesh(c, o);
+    REQUIRE(v.size() == static_cast<std::size_t>(m.n_r * m.n_z));
+    std::vector<double> h_of(m.n_r, 0.0);
+    for (int j = 0; j < m.n_z; ++j)
+        for (int i = 0; i < m.n_r; ++i) h_of[i] += a1[static_cast<std::size_t>(i + m.n_r * j)] * c.numerics.cell;
+    axisym::RunSettings settings;
+    settings.diagnostics = axisym::DiagnosticSet::from_names({"profiles"});
+    const axisym::RunResult r = axisym::run_collapse(c, rheology::Surface::drucker_prager, settings);
+    REQUIRE(r.status == "completed");
+    const axisym::Grid g = axisym::case_grid(c);
+    for (double level : {0.002, 0.005, 0.01, 0.02}) {
+        const double r_of = axisym::runout_radius(g, h_of, level), r_gv = axisym::runout_radius(g, r.h_final, level);
+        INFO("contour " << level << " m: OpenFOAM " << r_of << " m, granvisc " << r_gv << " m");
+        CHECK(std::fabs(r_gv / r_of - 1) < 0.05);
     }
 }

@@ -24,6 +24,16 @@ Solver parse_solver(const std::string& name) {
     throw std::invalid_argument("solver = '" + name + "': expected interFoam or multiphaseInterFoam");
 }
 
+const char* time_stepping_name(TimeStepping t) {
+    return t == TimeStepping::viscous_limit ? "viscous-limit" : "courant";
+}
+
+TimeStepping parse_time_stepping(const std::string& name) {
+    if (name == "viscous-limit") return TimeStepping::viscous_limit;
+    if (name == "courant") return TimeStepping::courant;
+    throw std::invalid_argument("time stepping = '" + name + "': expected viscous-limit or courant");
+}
+
 void validate(const OpenfoamOptions& o) {
     if (!(std::isfinite(o.wedge_angle) && o.wedge_angle > 0 && o.wedge_angle <= max_wedge_angle * (1 + 1e-12)))
         throw std::invalid_argument("wedge_angle = " + num(o.wedge_angle * 180.0 / M_PI) +
@@ -40,6 +50,7 @@ void validate(const OpenfoamOptions& o) {
 }
 
 double max_delta_t(double cell, double nu_max, double max_dt, const OpenfoamOptions& o) {
+    if (o.time_stepping == TimeStepping::courant) return max_dt;
     return std::fmin(max_dt, o.viscous_number * cell * cell / nu_max);
 }
 

@@ -36,9 +36,13 @@ std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions&
     s += "adjustTimeStep  yes;\n";
     s += "maxCo           " + num(n.max_courant) + ";\n";
     s += "maxAlphaCo      " + num(n.max_courant) + ";\n";
-    s += "// min(max_dt, viscous_number cell^2 / nu_max) = min(" + num(n.max_dt) + ", " + num(o.viscous_number) +
-         " * " + num(n.cell) + "^2 / " + num(c.sand.nu_max) + "): the explicit part of the\n"
-         "// viscous term limits the step where nu = nu_max (the Courant number alone does not)\n";
+    if (o.time_stepping == TimeStepping::viscous_limit)
+        s += "// min(max_dt, viscous_number cell^2 / nu_max) = min(" + num(n.max_dt) + ", " + num(o.viscous_number) +
+             " * " + num(n.cell) + "^2 / " + num(c.sand.nu_max) + "): the explicit part of the\n"
+             "// viscous term limits the step where nu = nu_max (the Courant number alone does not)\n";
+    else
+        s += "// max_dt: the Courant number limits the step (momentumPredictor no, see fvSolution);\n"
+             "// no viscous limit (granvisc collapse --openfoam-time-step courant)\n";
     s += "maxDeltaT       " + num(dt_max) + ";\n\n";
     s += "// granvisc's viscosity plug-in, built by Allrun (wmake libso in plugin/)\n";
     s += std::string("libs            (\"$FOAM_CASE/") + plugin_library + "\");\n";
@@ -81,7 +85,11 @@ std::string fv_solution(const OpenfoamOptions& o) {
          "    p_rghFinal\n    {\n        $p_rgh;\n        relTol          0;\n    }\n\n"
          "    \"U.*\"\n    {\n        solver          PBiCGStab;\n        preconditioner  DILU;\n"
          "        tolerance       1e-08;\n        relTol          0;\n    }\n}\n\n";
-    s += "PIMPLE\n{\n    momentumPredictor yes;\n    nOuterCorrectors 1;\n    nCorrectors     3;\n"
+    if (o.time_stepping == TimeStepping::courant)
+        s += "// momentumPredictor no: the velocity comes from the pressure corrector alone, which is\n"
+             "// stable at the Courant limit where the predictor with nu up to nu_max is not\n";
+    s += std::string("PIMPLE\n{\n    momentumPredictor ") +
+         (o.time_stepping == TimeStepping::courant ? "no" : "yes") + ";\n    nOuterCorrectors 1;\n    nCorrectors     3;\n"
          "    nNonOrthogonalCorrectors 0;\n}\n\n"
          "relaxationFactors\n{\n    equations\n    {\n        \".*\"            1;\n    }\n}\n";
     s += detail::footer();

@@ -11,12 +11,15 @@
 //          pressure relative to the open top (p = 0 there and >= 0 in the initial guess: the
 //          granular pressure entering the rheology is not shifted by an arbitrary datum)
 //   time   endTime t_end, maxCo = maxAlphaCo = max_courant, maxDeltaT = min(max_dt,
-//          viscous_number cell^2 / nu_max) (see OpenfoamOptions::viscous_number), written every
-//          gcd(write_times) so that every requested time is among the written ones
+//          viscous_number cell^2 / nu_max) (see OpenfoamOptions::viscous_number; max_dt alone
+//          with TimeStepping::courant), written every gcd(write_times) so that every requested
+//          time is among the written ones
 //   walls  bottom and outer no slip (U), fixedFluxPressure (p_rgh), zeroGradient (alpha);
 //   top    open: totalPressure p0 = 0, pressureInletOutletVelocity, air flows in
-// The PIMPLE loop solves the momentum predictor: the solvers take the Laplacian part of the
-// viscous term implicitly; its remainder div(mu dev2(T(grad U))) is explicit, hence maxDeltaT.
+// The PIMPLE loop solves the momentum predictor (TimeStepping::viscous_limit): the solvers take
+// the Laplacian part of the viscous term implicitly; its remainder div(mu dev2(T(grad U))) is
+// explicit, hence maxDeltaT. With TimeStepping::courant there is no predictor (momentumPredictor
+// no): the pressure corrector alone gives the velocity, stable at the Courant limit.
 #pragma once
 
 #include <string>

@@ -27,6 +27,25 @@ const char* solver_name(Solver s);
 /// The inverse of solver_name; throws std::invalid_argument listing the valid names.
 Solver parse_solver(const std::string& name);
 
+/// How the OpenFOAM case limits its time step and treats the viscous term (measured at 1.67 mm
+/// cells on the low cylinder, serial v1912 interFoam; README "OpenFOAM"):
+///   viscous_limit  momentumPredictor yes, dt <= min(max_dt, viscous_number cell^2 / nu_max):
+///                  the momentum equation solved every step, stable at any viscosity, but the
+///                  step is tiny where nu = nu_max (1.4e-6 s at 1.67 mm: tens of hours).
+///   courant        momentumPredictor no, dt <= min(max_dt, max_courant cell / |U|): the
+///                  velocity comes from the pressure corrector alone (its implicit part, A, holds
+///                  the viscous diagonal), which stays stable at Courant 1 where the predictor
+///                  blows up. 306 steps and ~2 min at 1.67 mm; runout within 0.1% of the
+///                  time-resolved one there (1% at 5 mm cells), within 2.3% of viscous_limit at
+///                  5 mm. Give max_dt ~2e-4 s to resolve the release (the slow start), which
+///                  max_dt = 5 ms does not.
+enum class TimeStepping { viscous_limit, courant };
+
+/// "viscous-limit" or "courant".
+const char* time_stepping_name(TimeStepping t);
+/// The inverse of time_stepping_name; throws std::invalid_argument listing the valid names.
+TimeStepping parse_time_stepping(const std::string& name);
+
 constexpr double max_wedge_angle = 10.0 * M_PI / 180.0;  ///< largest wedge_angle accepted [rad]
 
 struct OpenfoamOptions {
@@ -42,13 +61,15 @@ struct OpenfoamOptions {
     /// sand leaves the domain by t = 0.1 s; C = 1 stays stable). The paper (section 4) takes the
     /// viscosity into the stability criterion likewise (time steps ~1e-6 s at 1.67 mm cells).
     double viscous_number = 0.5;
+    TimeStepping time_stepping = TimeStepping::viscous_limit;  ///< see TimeStepping
     bool write_inputs = false; ///< plug-in writes the D and p it used (D_nu1, p_nu1): for checks
 };
 
 /// Throws std::invalid_argument naming the field, its value and the range (degrees for angles).
 void validate(const OpenfoamOptions& o);
 
-/// The largest time step OpenFOAM may take [s]: min(max_dt, viscous_number cell^2 / nu_max).
+/// The largest time step OpenFOAM may take [s]: min(max_dt, viscous_number cell^2 / nu_max) with
+/// viscous_limit, max_dt with courant (the Courant number limits it further in both).
 double max_delta_t(double cell, double nu_max, double max_dt, const OpenfoamOptions& o);
 
 }  // namespace granvisc::foam
