@@ -35,10 +35,11 @@ Solver parse_solver(const std::string& name);
 ///   courant        momentumPredictor no, dt <= min(max_dt, max_courant cell / |U|): the
 ///                  velocity comes from the pressure corrector alone (its implicit part, A, holds
 ///                  the viscous diagonal), which stays stable at Courant 1 where the predictor
-///                  blows up. 306 steps and ~2 min at 1.67 mm; runout within 0.1% of the
-///                  time-resolved one there (1% at 5 mm cells), within 2.3% of viscous_limit at
-///                  5 mm. Give max_dt ~2e-4 s to resolve the release (the slow start), which
-///                  max_dt = 5 ms does not.
+///                  blows up. 306 steps and ~2 min at 1.67 mm; runout within 0.1% of the one
+///                  with max_dt 2e-4 s there (1% at 5 mm cells), within 2.3% of viscous_limit at
+///                  5 mm. Its error grows with the viscous number nu_max max_dt / cell^2: keep
+///                  that below ~3 (max_dt 2e-5 s at 2.5 mm) to resolve the release; the final
+///                  deposit is less sensitive (2.5 mm: runout +1.2% from 2e-4 to 2e-5 s).
 enum class TimeStepping { viscous_limit, courant };
 
 /// "viscous-limit" or "courant".
