@@ -7,7 +7,7 @@ add_executable(test_axisym
   test_advection.cpp
   test_momentum_transport.cpp)
 target_link_libraries(test_axisym PRIVATE granvisc::axisym granvisc_catch_main)
-catch_discover_tests(test_axisym TEST_PREFIX "axisym: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+catch_discover_tests(test_axisym EXTRA_ARGS --warn NoTests TEST_PREFIX "axisym: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # Bad flags: one line on stderr naming the value, nothing on stdout, exit code 2, before any
 # computation. Each entry: the flags | what the message must contain.

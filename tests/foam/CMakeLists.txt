@@ -8,7 +8,7 @@ add_executable(test_foam test_writer.cpp)
 target_link_libraries(test_foam PRIVATE granvisc::foam granvisc_catch_main granvisc::warnings)
 target_compile_definitions(test_foam PRIVATE GRANVISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GRANVISC_FOAM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/writer")
-catch_discover_tests(test_foam TEST_PREFIX "foam: ")
+catch_discover_tests(test_foam EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: ")
 
 # Against the real OpenFOAM v1912. Never skipped: without OpenFOAM these tests fail with a
 # message telling to run tests/foam/install-openfoam.sh. The wmake test builds the plug-in
@@ -22,9 +22,9 @@ foreach(t test_foam_wmake test_foam_openfoam)
 endforeach()
 # the Courant-stepping run is compared with granvisc's own module
 target_link_libraries(test_foam_openfoam PRIVATE granvisc::axisym)
-catch_discover_tests(test_foam_wmake TEST_PREFIX "foam: "
+catch_discover_tests(test_foam_wmake EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 300)
-catch_discover_tests(test_foam_openfoam TEST_PREFIX "foam: "
+catch_discover_tests(test_foam_openfoam EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 120)
 
 # The command line: granvisc collapse --openfoam (exit codes, nothing written on bad input).
@@ -33,4 +33,4 @@ target_link_libraries(test_foam_cli PRIVATE granvisc_catch_main nlohmann_json::n
 target_compile_definitions(test_foam_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>"
                            GRANVISC_FOAM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli")
 add_dependencies(test_foam_cli granvisc)
-catch_discover_tests(test_foam_cli TEST_PREFIX "foam: ")
+catch_discover_tests(test_foam_cli EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: ")

@@ -7,4 +7,4 @@ add_executable(test_rheology
   test_element.cpp
   test_batch.cpp)
 target_link_libraries(test_rheology PRIVATE granvisc::rheology granvisc::element granvisc_catch_main)
-catch_discover_tests(test_rheology TEST_PREFIX "rheology: ")
+catch_discover_tests(test_rheology EXTRA_ARGS --warn NoTests TEST_PREFIX "rheology: ")

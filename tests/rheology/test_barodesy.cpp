@@ -44,7 +44,7 @@ TEST_CASE("Barodesy is not aligned in shear (Fig. 2): a few degrees between T_de
     CHECK(a < 30.0);
 }
 
-TEST_CASE("associated flow rule: DP normal aligned; MN normal aligned only at the meridians", "[flow_rule]") {
+TEST_CASE("associated flow rule: DP normal aligned, MN normal aligned only at the meridians", "[flow_rule]") {
     ViscosityParams p;
     p.surface = Surface::matsuoka_nakai;
     const Sym3 shear = Sym3::diagonal(-1, 0.3, 0.7);

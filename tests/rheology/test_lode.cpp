@@ -78,7 +78,7 @@ TEST_CASE("rounded input (-1.155, 0.577, 0.577): the deviator gives -30 deg, eq.
     CHECK(std::fabs(theta_naive_eq12(d) / deg - (-29.2)) < 0.05);  // the pitfall the projection avoids
 }
 
-TEST_CASE("at rest the Lode angle is defined (0) and flagged; the angle is scale invariant", "[lode]") {
+TEST_CASE("at rest the Lode angle is defined (0) and flagged, and the angle is scale invariant", "[lode]") {
     const DeviatoricInvariants z = deviatoric_invariants(Sym3{});
     CHECK(z.at_rest);
     CHECK(z.theta == 0.0);

@@ -147,7 +147,7 @@ TEST_CASE("the meridian calibration puts MN on MC at theta = +-30 deg (and MN ca
     }
 }
 
-TEST_CASE("DP does not depend on the Lode angle; MC and MN are isotropic", "[viscosity]") {
+TEST_CASE("DP does not depend on the Lode angle, and MC and MN are isotropic", "[viscosity]") {
     std::mt19937_64 g(6);
     for (int n = 0; n < 2000; ++n) {
         const Sym3 d = granvisc::test::random_deviatoric(g, false);
@@ -201,7 +201,7 @@ TEST_CASE("scale invariance: eta ||D|| / p unchanged over 1e-200 ... 1e200", "[v
     }
 }
 
-TEST_CASE("at rest: no NaN, nu = nu_max, hydrostatic stress; p = 0 gives nu_min", "[viscosity][hard]") {
+TEST_CASE("at rest: no NaN, nu = nu_max, hydrostatic stress, and p = 0 gives nu_min", "[viscosity][hard]") {
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
         ViscosityParams p = params(s);
         const YieldViscosity yv = yield_viscosity(p, Sym3{}, 100.0);

@@ -6,11 +6,11 @@ add_executable(test_solver1d
   test_transient.cpp
 )
 target_link_libraries(test_solver1d PRIVATE granvisc_catch_main granvisc::solver1d granvisc::warnings)
-catch_discover_tests(test_solver1d TEST_PREFIX "solver1d: ")
+catch_discover_tests(test_solver1d EXTRA_ARGS --warn NoTests TEST_PREFIX "solver1d: ")
 
 # The command as a user runs it.
 add_executable(test_shallow_cli test_shallow_cli.cpp)
 target_link_libraries(test_shallow_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_shallow_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>")
 add_dependencies(test_shallow_cli granvisc)
-catch_discover_tests(test_shallow_cli TEST_PREFIX "solver1d: ")
+catch_discover_tests(test_shallow_cli EXTRA_ARGS --warn NoTests TEST_PREFIX "solver1d: ")
