@@ -338,7 +338,7 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
         granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
     const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"solver", w.solver},
                     {"procs", fo.procs}, {"wedge_deg", o.wedge_deg},
-                    {"time_step", granvisc::foam::time_stepping_name(fo.time_stepping)}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
+                    {"time_stepping", granvisc::foam::time_stepping_name(fo.time_stepping)}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
                     {"max_delta_t", granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo)},
                     {"sand_volume_wedge", w.sand_volume_wedge}, {"files", w.files},
@@ -600,8 +600,9 @@ void setup_collapse(CLI::App& app) {
     b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", 1, 4096), &o.procs);
     b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver", {"interFoam", "multiphaseInterFoam"}), &o.solver);
     b.bind(string_key("output.openfoam_time_step", {},
-                      "OpenFOAM time step: viscous-limit (momentum predictor, dt <= 0.5 cell^2 / nu_max: robust, "
-                      "tiny steps) or courant (no momentum predictor, dt by the Courant number and max_dt: ~100x fewer steps)",
+                      "OpenFOAM time stepping: viscous-limit (momentum predictor, dt <= min(max_dt, 0.5 cell^2 / nu_max): "
+                      "robust, tiny steps) or courant (no momentum predictor, dt by the Courant number and max_dt: "
+                      "70x fewer steps at 10 mm cells, ~1000x at 1.67 mm)",
                       "--openfoam-time-step", {"viscous-limit", "courant"}),
            &o.openfoam_time_step);
     add_scene_options(sub, b.schema(), *cli);

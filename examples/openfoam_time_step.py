@@ -18,6 +18,7 @@ same definition h(r_i) = sum_j alpha_ij dz. Markdown on stdout, progress on stde
 python3, a built granvisc and OpenFOAM (tests/foam/install-openfoam.sh).
 """
 import argparse
+import math
 import os
 import shutil
 import subprocess
@@ -35,13 +36,25 @@ def log(msg):
     print("openfoam_time_step: " + msg, file=sys.stderr, flush=True)
 
 
-def centre_height(h, cell):
+def centre_height(h):
+    """int h^2/2 dA / int h dA over columns i (dA ~ r_i = (i + 1/2) cell); NaN without sand."""
     area = sum(x * (i + 0.5) for i, x in enumerate(h))
-    return sum(x * x / 2 * (i + 0.5) for i, x in enumerate(h)) / area
+    return sum(x * x / 2 * (i + 0.5) for i, x in enumerate(h)) / area if area > 0 else float("nan")
+
+
+def time_dirs(case_dir):
+    """{time: folder name} of the case's numeric time folders (OpenFOAM writes 5e-05 too)."""
+    out = {}
+    for d in os.listdir(case_dir):
+        try:
+            out[float(d)] = d
+        except ValueError:
+            pass
+    return out
 
 
 def row(label, steps, wall, h, cell):
-    return "| %s | %s | %s | %.2f | %s |" % (label, steps, wall, 1e3 * centre_height(h, cell),
+    return "| %s | %s | %s | %.2f | %s |" % (label, steps, wall, 1e3 * centre_height(h),
                                             " | ".join("%.4f" % runout_radius(h, cell, l) for l in LEVELS))
 
 
@@ -56,11 +69,12 @@ def main():
     ap.add_argument("--work", help="folder for the cases (default: a temporary one, removed)")
     a = ap.parse_args()
     try:
-        dts = [float(x) for x in a.max_dt.split(",")]
+        dts = sorted(set(float(x) for x in a.max_dt.split(",")), reverse=True)
         times = sorted(set([float(x) for x in a.times.split(",")] + [a.t_end]))
     except ValueError as e:
         sys.exit("openfoam_time_step: --max-dt and --times take comma-separated numbers: %s" % e)
-    if any(d <= 0 for d in dts) or any(t <= 0 or t > a.t_end for t in times):
+    if not all(math.isfinite(v) for v in dts + times + [a.cell, a.t_end]) or any(d <= 0 for d in dts) or \
+            any(t <= 0 or t > a.t_end for t in times):
         sys.exit("openfoam_time_step: expected max-dt > 0 and output times in (0, t-end]")
     exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
     if not exe:
@@ -92,9 +106,10 @@ def main():
         plugin = plugin or lib
         with open(os.path.join(case_dir, "log." + fo["solver"])) as f:
             steps = sum(1 for line in f if line.startswith("Time = "))
-        nu_dt = 1.0 * dt / a.cell ** 2  # nu_max = 1 m^2/s
+        nu_dt = fo["scene"]["material"]["nu_max"] * dt / a.cell ** 2
+        written = time_dirs(case_dir)
         for t in times:
-            d = [x for x in os.listdir(case_dir) if x.replace(".", "", 1).isdigit() and abs(float(x) - t) < 1e-9]
+            d = [name for tw, name in written.items() if abs(tw - t) < 1e-9]
             if not d:
                 sys.exit("openfoam_time_step: OpenFOAM wrote no time %g in %s" % (t, case_dir))
             h = profile(read_internal_field(os.path.join(case_dir, d[0], "alpha.sand")), fo["cells_r"], fo["cells_z"],
@@ -111,7 +126,10 @@ def main():
         lines = [l.strip().split(",") for l in f if l.strip()]
     head = lines[0]
     for t in times:
-        col = head.index("h_m_dp_end") if abs(t - a.t_end) < 1e-12 else head.index("h_m_dp_t=%g" % t)
+        name = "h_m_dp_end" if abs(t - a.t_end) < 1e-12 else "h_m_dp_t=%g" % t
+        if name not in head:
+            sys.exit("openfoam_time_step: granvisc's %s/profiles.csv has no column %s" % (out, name))
+        col = head.index(name)
         h = [float(l[col]) for l in lines[1:]]
         results[t].append(row("granvisc, max-dt %g s" % min(dts), r["steps"], "%.1f" % r["wall_s"], h, a.cell))
 

@@ -157,7 +157,7 @@ def main():
         "steps": steps, "wall_s": wall, "solver_clock_s": float(clock[-1]) if clock else None,
         "dt_mean": float(times[-1][0]) / steps if steps else None,
         "volume_error": volume / case["sand_volume"] - 1, "t_reached": float(times[-1][0]),
-        "solver": fo["solver"], "procs": a.procs, "max_delta_t": fo["max_delta_t"], "time_step": fo["time_step"], "plugin_build_s": plugin_s,
+        "solver": fo["solver"], "procs": a.procs, "max_delta_t": fo["max_delta_t"], "time_stepping": fo["time_stepping"], "plugin_build_s": plugin_s,
     }
     result["machine"] = machine()
     if not a.work:

@@ -112,7 +112,7 @@ TEST_CASE("collapse --openfoam --json prints one JSON document describing the ca
     CHECK(j["cells_z"] == 60);  // 0.3 m / 5 mm
     CHECK(j["procs"] == 2);
     CHECK(j["wedge_deg"] == 4.0);
-    CHECK(j["time_step"] == "viscous-limit");
+    CHECK(j["time_stepping"] == "viscous-limit");
     CHECK(j["max_delta_t"] == Approx(0.5 * 5e-3 * 5e-3 / 1.0));  // the viscous limit, below max_dt
     CHECK(fs::exists(cwd / "tall" / "0" / "alpha.air"));
     CHECK(slurp(cwd / "tall" / "system" / "decomposeParDict").find("numberOfSubdomains 2;") != std::string::npos);
@@ -125,7 +125,7 @@ TEST_CASE("collapse --openfoam --openfoam-time-step courant writes the Courant-l
     INFO(r.err);
     REQUIRE(r.code == 0);
     const nlohmann::json j = nlohmann::json::parse(r.out);
-    CHECK(j["time_step"] == "courant");
+    CHECK(j["time_stepping"] == "courant");
     CHECK(j["max_delta_t"] == 2e-4);
     CHECK(slurp(cwd / "low" / "system" / "fvSolution").find("momentumPredictor no;") != std::string::npos);
     CHECK(slurp(cwd / "low" / "system" / "controlDict").find("maxDeltaT       2e-04;") != std::string::npos);

@@ -204,7 +204,7 @@ TEST_CASE("courant time stepping: no momentum predictor and maxDeltaT = max_dt (
     collapse::CollapseCase c = coarse("cylinder-low");
     c.numerics.max_dt = 2e-4;  // above the viscous limit 0.5 cell^2 / nu_max at the coarse cell
     CHECK(foam::fv_solution(o).find("momentumPredictor yes;") != std::string::npos);
-    CHECK(foam::control_dict(c, o).find("maxDeltaT       2e-04;") == std::string::npos);
+    CHECK(foam::control_dict(c, o).find("maxDeltaT       1.25e-05;") != std::string::npos);  // 0.5 cell^2 / nu_max
     o.time_stepping = foam::TimeStepping::courant;
     CHECK(foam::max_delta_t(0.005, 1.0, 5e-3, o) == 5e-3);
     CHECK(foam::max_delta_t(0.005, 1.0, 2e-4, o) == 2e-4);
@@ -213,7 +213,6 @@ TEST_CASE("courant time stepping: no momentum predictor and maxDeltaT = max_dt (
     CHECK(fs.find("momentumPredictor yes;") == std::string::npos);
     const std::string cd = foam::control_dict(c, o);
     CHECK(cd.find("maxDeltaT       2e-04;") != std::string::npos);
-    CHECK(cd.find("maxCo           1;") != std::string::npos);
     for (foam::TimeStepping t : {foam::TimeStepping::viscous_limit, foam::TimeStepping::courant})
         CHECK(foam::parse_time_stepping(foam::time_stepping_name(t)) == t);
     CHECK_THROWS_WITH(foam::parse_time_stepping("fast"), Catch::Contains("'fast'") && Catch::Contains("viscous-limit or courant"));

@@ -55,7 +55,8 @@ struct OpenfoamOptions {
     int procs = 1;             ///< MPI ranks (decomposePar + mpirun in Allrun); [1, 4096]
     int write_precision = 12;  ///< significant digits of written fields (17: exact doubles); [6, 17]
     double initial_dt = 1e-6;  ///< first time step [s], then adjusted (see max_delta_t); > 0
-    /// Viscous stability number C of the time-step limit dt <= C cell^2 / nu_max [-]; (0, 10].
+    /// Viscous stability number C of the time-step limit dt <= C cell^2 / nu_max [-]; (0, 10];
+    /// used with TimeStepping::viscous_limit only.
     /// interFoam and multiphaseInterFoam limit dt by the Courant number only, but treat part of
     /// the viscous term, div(mu dev2(T(grad U))), explicitly: with nu up to nu_max = 1 m^2/s
     /// steps above ~cell^2/nu_max blow up (at 5 mm cells, maxCo 1 alone gives dt ~ 2 ms and the
