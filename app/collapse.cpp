@@ -336,11 +336,12 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     fo.time_stepping = granvisc::foam::parse_time_stepping(o.openfoam_time_step);
     const granvisc::foam::WrittenCase w =
         granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
+    const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
     const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"solver", w.solver},
                     {"procs", fo.procs}, {"wedge_deg", o.wedge_deg},
                     {"time_stepping", granvisc::foam::time_stepping_name(fo.time_stepping)}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
-                    {"max_delta_t", granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo)},
+                    {"max_delta_t", max_delta_t},
                     {"sand_volume_wedge", w.sand_volume_wedge}, {"files", w.files},
                     {"run", "cd " + w.dir.string() + " && ./Allrun"}, {"scene", o.scene}};
     if (o.json) {
@@ -350,7 +351,7 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << ", " << w.solver << " on "
               << fo.procs << " process(es), wedge " << fmt(o.wedge_deg) << " deg, " << w.cells_r << " x " << w.cells_z
               << " cells, time step " << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT "
-              << fmt(granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo)) << " s), "
+              << fmt(max_delta_t) << " s), "
               << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
 }
 

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <string>
 
 #include "granvisc/axisym/collapse_run.hpp"
@@ -366,26 +367,21 @@ TEST_CASE("cylinder-low dp, courant time stepping at 10 mm: to 0.5 s in Courant-
     const std::vector<double> a1 = ft::read_internal_field(times.back() / "alpha.sand", 1, v.size());
     REQUIRE(a0.size() == v.size());
     REQUIRE(a1.size() == v.size());
-    double s0 = 0, s1 = 0;
-    for (std::size_t k = 0; k < v.size(); ++k) {
-        s0 += a0[k] * v[k];
-        s1 += a1[k] * v[k];
-    }
+    const double s0 = std::inner_product(a0.begin(), a0.end(), v.begin(), 0.0);
+    const double s1 = std::inner_product(a1.begin(), a1.end(), v.begin(), 0.0);
     CHECK(std::fabs(s1 / s0 - 1) < 1e-6);
 
-    // the deposit h(r) = sum_j alpha dz (cells ordered r fastest, as blockMesh numbers the block)
-    // against granvisc's module: the 2, 5, 10 and 20 mm contours within 5%. (The 1 mm front is
-    // a tenth of a cell here: OpenFOAM's film of sand thinner than a cell puts it 8% further.)
-    const foam::WedgeMesh m = foam::wedge_mesh(c, o);
-    REQUIRE(v.size() == static_cast<std::size_t>(m.n_r * m.n_z));
-    std::vector<double> h_of(m.n_r, 0.0);
-    for (int j = 0; j < m.n_z; ++j)
-        for (int i = 0; i < m.n_r; ++i) h_of[i] += a1[static_cast<std::size_t>(i + m.n_r * j)] * c.numerics.cell;
+    // the deposit h(r) against granvisc's module: the 2, 5, 10 and 20 mm contours within 5%.
+    // blockMesh numbers the one block's cells r fastest, as granvisc's grid does, so the
+    // module's own deposit_profile reads OpenFOAM's alpha. (The 1 mm front is a tenth of a cell
+    // here: OpenFOAM's film of sand thinner than a cell puts it 8% further.)
+    const axisym::Grid g = axisym::case_grid(c);
+    REQUIRE(a1.size() == g.cells());
+    const std::vector<double> h_of = axisym::deposit_profile(g, a1);
     axisym::RunSettings settings;
     settings.diagnostics = axisym::DiagnosticSet::from_names({"profiles"});
     const axisym::RunResult r = axisym::run_collapse(c, rheology::Surface::drucker_prager, settings);
     REQUIRE(r.status == "completed");
-    const axisym::Grid g = axisym::case_grid(c);
     for (double level : {0.002, 0.005, 0.01, 0.02}) {
         const double r_of = axisym::runout_radius(g, h_of, level), r_gv = axisym::runout_radius(g, r.h_final, level);
         INFO("contour " << level << " m: OpenFOAM " << r_of << " m, granvisc " << r_gv << " m");

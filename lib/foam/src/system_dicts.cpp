@@ -85,11 +85,12 @@ std::string fv_solution(const OpenfoamOptions& o) {
          "    p_rghFinal\n    {\n        $p_rgh;\n        relTol          0;\n    }\n\n"
          "    \"U.*\"\n    {\n        solver          PBiCGStab;\n        preconditioner  DILU;\n"
          "        tolerance       1e-08;\n        relTol          0;\n    }\n}\n\n";
-    if (o.time_stepping == TimeStepping::courant)
+    const bool predictor = o.time_stepping == TimeStepping::viscous_limit;
+    if (!predictor)
         s += "// momentumPredictor no: the velocity comes from the pressure corrector alone, which is\n"
              "// stable at the Courant limit where the predictor with nu up to nu_max is not\n";
-    s += std::string("PIMPLE\n{\n    momentumPredictor ") +
-         (o.time_stepping == TimeStepping::courant ? "no" : "yes") + ";\n    nOuterCorrectors 1;\n    nCorrectors     3;\n"
+    s += std::string("PIMPLE\n{\n    momentumPredictor ") + (predictor ? "yes" : "no") +
+         ";\n    nOuterCorrectors 1;\n    nCorrectors     3;\n"
          "    nNonOrthogonalCorrectors 0;\n}\n\n"
          "relaxationFactors\n{\n    equations\n    {\n        \".*\"            1;\n    }\n}\n";
     s += detail::footer();
