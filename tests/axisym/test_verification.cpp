@@ -4,12 +4,21 @@
 //     second order;
 //   - Bingham (yield-stress) flow in a pipe, from the kernel's von Mises surface mixed with a
 //     Newtonian phase (eq. 37), against the analytic plug-flow solution (Bird, Dai & Yarusso
-//     1983): plug radius r_p = 2 tau / G, w = -[G (R^2 - r^2) / (4 eta_p) - tau (R - r) / eta_p].
+//     1983): plug radius r_p = 2 tau / G, w = -[G (R^2 - r^2) / (4 eta_p) - tau (R - r) / eta_p];
+//   - a thin viscous film with a free surface on the no-slip base (Huppert 1982, "The propagation
+//     of two-dimensional and axisymmetric viscous gravity currents over a rigid horizontal
+//     surface", J. Fluid Mech. 121:43-58): lubrication theory gives, for a constant volume V of
+//     a fluid of viscosity nu, h_t = g / (3 nu r) (r h^3 h_r)_r with the similarity solution
+//       h = a (1 - (r / r_N)^2)^(1/3),  a = 4 V / (3 pi r_N^2),
+//       r_N = xi_N (g V^3 t / (3 nu))^(1/8),  xi_N = (1024 / (81 pi^3))^(1/8) = 0.894;
+//     its moment int h r^3 dr / int h r dr = 3/7 r_N^2 measures r_N without a threshold.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/axisym/solver.hpp"
 #include "helpers.hpp"
 
@@ -102,4 +111,121 @@ TEST_CASE("Bingham pipe flow from the von Mises surface matches the plug-flow so
     INFO("plug velocity " << s.w()[g.w(0, 2)] << " exact " << w_plug << ", max error " << err);
     CHECK(s.w()[g.w(0, 2)] == Approx(w_plug).epsilon(0.03));
     CHECK(err < 0.03 * std::fabs(w_plug));
+}
+
+namespace {
+/// A Newtonian fluid of kinematic viscosity nu in the sand phase: the kernel's von Mises surface
+/// with a negligible yield stress (1e-9 Pa), so the lower cap nu_min = nu decides everywhere.
+Materials viscous_fluid(double nu, double rho) {
+    Materials m;
+    m.sand.surface = granvisc::rheology::Surface::von_mises;
+    m.sand.tau_y = 1e-9;
+    m.sand.rho = rho;
+    m.sand.nu_min = nu;
+    m.sand.nu_max = nu * (1 + 1e-9);
+    return m;
+}
+constexpr double kXiN8 = 1024.0 / (81.0 * M_PI * M_PI * M_PI);  // xi_N^8 of Huppert's solution
+
+/// r_N from the moment of h(r): int h r^3 dr / int h r dr = 3/7 r_N^2 for the similarity profile.
+double moment_radius(const Grid& g, const std::vector<double>& h) {
+    double m0 = 0, m2 = 0;
+    for (int i = 0; i < g.nr; ++i) {
+        const double r = g.r_centre(i);
+        m0 += h[i] * r;
+        m2 += h[i] * r * r * r;
+    }
+    return std::sqrt(7.0 / 3.0 * m2 / m0);
+}
+
+/// The fluid flux of the similarity profile (a = 5 mm, r_N = 45 mm, frozen) in the quasi-steady
+/// Stokes flow granvisc computes on it, against lubrication theory's q = -g h^3 h_r / (3 nu):
+/// the ratio of d/dt int h r^3 dr = 2 int q r^2 dr of the two.
+double film_flux_ratio(double cell) {
+    const double a = 5e-3, rn = 45e-3, nu = 0.01, g0 = 9.81;
+    Grid g{static_cast<int>(std::lround(0.05 / cell)), static_cast<int>(std::lround(0.012 / cell)), cell, BaseBoundary::wall};
+    auto height = [&](double r) { return r < rn ? a * std::cbrt(1 - r * r / (rn * rn)) : 0.0; };
+    std::vector<double> alpha(g.cells(), 0.0);
+    const int sub = 64;  // the r-weighted share of each cell below the surface
+    for (int j = 0; j < g.nz; ++j)
+        for (int i = 0; i < g.nr; ++i) {
+            double in = 0, all = 0;
+            for (int q = 0; q < sub; ++q) {
+                const double r = g.r_face(i) + (q + 0.5) * cell / sub;
+                in += r * std::clamp((height(r) - g.z_face(j)) / cell, 0.0, 1.0);
+                all += r;
+            }
+            alpha[g.c(i, j)] = in / all;
+        }
+    SolverOptions o;
+    o.momentum_advection = false;  // Reynolds number ~1e-4: Stokes flow
+    Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
+    s.initialise();
+    for (int it = 0; it < 40; ++it) {  // pseudo-time steps with the interface frozen, to the steady flow
+        s.update_properties();
+        s.momentum(0.5);
+        s.projection(0.5);
+    }
+    double num = 0, lub = 0;
+    for (int i = 1; i < g.nr; ++i) {
+        const double r = g.r_face(i);
+        if (r >= rn) break;
+        double q = 0;
+        for (int j = 0; j < g.nz; ++j) q += s.u()[g.u(i, j)] * 0.5 * (alpha[g.c(i - 1, j)] + alpha[g.c(i, j)]) * cell;
+        const double h = height(r), eps = 1e-7, hr = (height(r + eps) - height(r - eps)) / (2 * eps);
+        num += q * r * r;
+        lub += -g0 / (3 * nu) * h * h * h * hr * r * r;
+    }
+    return num / lub;
+}
+}  // namespace
+
+TEST_CASE("thin viscous film: the flux of Huppert's profile converges at second order to lubrication theory",
+          "[axisym][huppert]") {
+    // 2.5, 5 and 10 cells across the 5 mm film. The Stokes flux differs from the lubrication flux
+    // by O(eps^2) (eps = a / r_N = 0.11) and more near the front, where the profile steepens: the
+    // limit is a few per cent above 1. Measured: 1.312, 1.090, 1.040, order 2.17, extrapolated
+    // 1.026 (and 1.029 with 20 cells across the film in a larger domain).
+    const double f2 = film_flux_ratio(2e-3), f1 = film_flux_ratio(1e-3), f05 = film_flux_ratio(5e-4);
+    const double order = std::log2((f2 - f1) / (f1 - f05));
+    const double limit = f05 - (f1 - f05) / (std::pow(2.0, order) - 1);
+    INFO("flux / lubrication flux " << f2 << " " << f1 << " " << f05 << ", order " << order << ", extrapolated " << limit);
+    CHECK(order > 1.5);
+    CHECK(order < 2.5);
+    CHECK(limit > 1.0);
+    CHECK(limit < 1.05);
+    CHECK(std::fabs(f05 - 1) < 0.06);
+}
+
+TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[axisym][huppert]") {
+    // A cylinder of fluid (r0 = h0 = 20 mm, nu = 0.01 m^2/s, Reynolds number < 1e-3) on the
+    // no-slip base slumps and spreads; r_N(t) -> xi_N (g V^3 t / (3 nu))^(1/8). 2 mm cells:
+    // measured 0.988, 1.004, 1.019 of it at t = 2, 4, 8 s (and OpenFOAM on the same mesh 0.988,
+    // 1.003, 1.017); at 1 mm 0.990, 1.004, 1.011 (OpenFOAM 0.976, 0.988, 0.995). The spreading
+    // rate d(r_N^8)/dt is 15-30% above Huppert's over 4-8 s at 1-2 mm (OpenFOAM at 1 mm: +1.3%),
+    // half of it from air the advancing front traps in the base row at 1 mm: see the README.
+    const double cell = 2e-3, nu = 0.01, r0 = 0.02, h0 = 0.02;
+    Grid g{30, 12, cell, BaseBoundary::wall};
+    std::vector<double> alpha(g.cells(), 0.0);
+    for (int j = 0; j < g.nz; ++j)
+        for (int i = 0; i < g.nr; ++i) alpha[g.c(i, j)] = g.r_centre(i) < r0 && g.z_centre(j) < h0 ? 1.0 : 0.0;
+    SolverOptions o;
+    o.max_courant = 0.5;
+    o.max_dt = 0.05;
+    Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
+    s.initialise();
+    const double volume = s.sand_volume();
+    const double k = kXiN8 * 9.81 * volume * volume * volume / (3 * nu);  // r_N^8 = k t
+    double dt = 1e-4;
+    for (double t_out : {2.0, 4.0, 8.0}) {
+        while (s.time() < t_out - 1e-12) {
+            dt = std::min(s.stable_dt(dt), t_out - s.time());
+            REQUIRE(s.step(dt).finite);
+        }
+        const double rn = moment_radius(g, deposit_profile(g, s.alpha()));
+        const double exact = std::pow(k * s.time(), 0.125);
+        INFO("t = " << s.time() << " s: r_N = " << rn << " m, Huppert " << exact << " m, " << s.steps() << " steps");
+        CHECK(rn == Approx(exact).epsilon(0.03));
+    }
+    CHECK(std::fabs(s.sand_volume() / volume - 1) < 1e-6);
 }
