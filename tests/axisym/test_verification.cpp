@@ -158,34 +158,49 @@ double film_flux_ratio(double cell) {
             alpha[g.c(i, j)] = in / all;
         }
     SolverOptions o;
-    o.momentum_advection = false;  // Reynolds number ~1e-4: Stokes flow
+    o.momentum_advection = false;  // Reynolds number ~2e-4 for this profile: Stokes flow
     Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
     s.initialise();
+    auto flux_moment = [&](bool lubrication) {  // sum over the u-faces of q r^2 (the faces' dr cancels)
+        double sum = 0;
+        for (int i = 1; i < g.nr; ++i) {
+            const double r = g.r_face(i);
+            if (lubrication) {
+                if (r >= rn) break;  // q = 0 beyond the front
+                const double h = height(r), hr = -2 * a * r / (3 * rn * rn) * std::pow(1 - r * r / (rn * rn), -2.0 / 3.0);
+                sum += -g0 / (3 * nu) * h * h * h * hr * r * r;
+            } else {  // every face, also those of the cells the front cuts
+                double q = 0;
+                for (int j = 0; j < g.nz; ++j) q += s.u()[g.u(i, j)] * 0.5 * (alpha[g.c(i - 1, j)] + alpha[g.c(i, j)]) * cell;
+                sum += q * r * r;
+            }
+        }
+        return sum;
+    };
+    double num = 0, last_change = 0;
     for (int it = 0; it < 40; ++it) {  // pseudo-time steps with the interface frozen, to the steady flow
         s.update_properties();
         s.momentum(0.5);
         s.projection(0.5);
+        const double now = flux_moment(false);
+        last_change = std::fabs(now / num - 1);
+        num = now;
     }
-    double num = 0, lub = 0;
-    for (int i = 1; i < g.nr; ++i) {
-        const double r = g.r_face(i);
-        if (r >= rn) break;
-        double q = 0;
-        for (int j = 0; j < g.nz; ++j) q += s.u()[g.u(i, j)] * 0.5 * (alpha[g.c(i - 1, j)] + alpha[g.c(i, j)]) * cell;
-        const double h = height(r), eps = 1e-7, hr = (height(r + eps) - height(r - eps)) / (2 * eps);
-        num += q * r * r;
-        lub += -g0 / (3 * nu) * h * h * h * hr * r * r;
-    }
+    INFO("cell " << cell << ": relative change of the flux in the last pseudo-step " << last_change);
+    CHECK(last_change < 1e-3);
+    const double lub = flux_moment(true);
     return num / lub;
 }
 }  // namespace
 
-TEST_CASE("thin viscous film: the flux of Huppert's profile converges at second order to lubrication theory",
+TEST_CASE("thin viscous film: the flux of Huppert's profile converges at second order, to within 5% of lubrication theory",
           "[axisym][huppert]") {
-    // 2.5, 5 and 10 cells across the 5 mm film. The Stokes flux differs from the lubrication flux
-    // by O(eps^2) (eps = a / r_N = 0.11) and more near the front, where the profile steepens: the
-    // limit is a few per cent above 1. Measured: 1.312, 1.090, 1.040, order 2.17, extrapolated
-    // 1.026 (and 1.029 with 20 cells across the film in a larger domain).
+    // 2.5, 5 and 10 cells across the 5 mm film. The Stokes flux is not the lubrication flux: in
+    // the bulk the O(eps^2) correction (eps = a / r_N = 0.11) is about -1%, and near the front,
+    // where h_r grows without bound, lubrication theory fails and the correction diverges
+    // logarithmically in this weighting; cut off where eps h_r ~ 1 it gives ~ +1.6%. So the
+    // limit is an empirical window around 1, not a bound. Measured: 1.351, 1.116, 1.049, order
+    // 1.83, extrapolated 1.023.
     const double f2 = film_flux_ratio(2e-3), f1 = film_flux_ratio(1e-3), f05 = film_flux_ratio(5e-4);
     const double order = std::log2((f2 - f1) / (f1 - f05));
     const double limit = f05 - (f1 - f05) / (std::pow(2.0, order) - 1);
@@ -198,12 +213,14 @@ TEST_CASE("thin viscous film: the flux of Huppert's profile converges at second 
 }
 
 TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[axisym][huppert]") {
-    // A cylinder of fluid (r0 = h0 = 20 mm, nu = 0.01 m^2/s, Reynolds number < 1e-3) on the
-    // no-slip base slumps and spreads; r_N(t) -> xi_N (g V^3 t / (3 nu))^(1/8). 2 mm cells:
-    // measured 0.988, 1.004, 1.019 of it at t = 2, 4, 8 s (and OpenFOAM on the same mesh 0.988,
-    // 1.003, 1.017); at 1 mm 0.990, 1.004, 1.011 (OpenFOAM 0.976, 0.988, 0.995). The spreading
-    // rate d(r_N^8)/dt is 15-30% above Huppert's over 4-8 s at 1-2 mm (OpenFOAM at 1 mm: +1.3%),
-    // half of it from air the advancing front traps in the base row at 1 mm: see the README.
+    // A cylinder of fluid (radius and height 20 mm, nu = 0.01 m^2/s; Reynolds number ~0.1 in the
+    // slump, < 2e-3 from t = 2 s) on the no-slip base slumps and spreads; r_N(t) -> xi_N (g V^3 t
+    // / (3 nu))^(1/8). 2 mm cells: measured 0.988, 1.004, 1.018 of it at t = 2, 4, 8 s (OpenFOAM
+    // on the same mesh 0.988, 1.003, 1.017); at 1 mm 0.990, 1.004, 1.011 (OpenFOAM 0.976, 0.988,
+    // 0.995). r_N hides errors behind its 1/8 power: the spreading rate d(r_N^8)/dt over 4-8 s is
+    // 1.285 of Huppert's here and 1.15-1.18 at 0.5-1 mm (OpenFOAM at 1 mm: 1.013); about half of
+    // the excess at 1 mm is air the advancing front traps in the base rows (README). The rate's
+    // bound below is a regression bound on that known defect, not agreement.
     const double cell = 2e-3, nu = 0.01, r0 = 0.02, h0 = 0.02;
     Grid g{30, 12, cell, BaseBoundary::wall};
     std::vector<double> alpha(g.cells(), 0.0);
@@ -216,7 +233,7 @@ TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[
     s.initialise();
     const double volume = s.sand_volume();
     const double k = kXiN8 * 9.81 * volume * volume * volume / (3 * nu);  // r_N^8 = k t
-    double dt = 1e-4;
+    double dt = 1e-4, rn8_4 = 0, rn8_8 = 0;  // r_N^8 at 4 and 8 s
     for (double t_out : {2.0, 4.0, 8.0}) {
         while (s.time() < t_out - 1e-12) {
             dt = std::min(s.stable_dt(dt), t_out - s.time());
@@ -225,7 +242,12 @@ TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[
         const double rn = moment_radius(g, deposit_profile(g, s.alpha()));
         const double exact = std::pow(k * s.time(), 0.125);
         INFO("t = " << s.time() << " s: r_N = " << rn << " m, Huppert " << exact << " m, " << s.steps() << " steps");
-        CHECK(rn == Approx(exact).epsilon(0.03));
+        CHECK(rn == Approx(exact).epsilon(0.025));
+        (t_out == 4.0 ? rn8_4 : rn8_8) = std::pow(rn, 8);
     }
+    const double rate = (rn8_8 - rn8_4) / (k * 4.0);
+    INFO("d(r_N^8)/dt over 4-8 s / Huppert's " << rate);
+    CHECK(rate > 0.9);
+    CHECK(rate < 1.4);
     CHECK(std::fabs(s.sand_volume() / volume - 1) < 1e-6);
 }
