@@ -161,34 +161,33 @@ double film_flux_ratio(double cell) {
     o.momentum_advection = false;  // Reynolds number ~2e-4 for this profile: Stokes flow
     Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
     s.initialise();
-    auto flux_moment = [&](bool lubrication) {  // sum over the u-faces of q r^2 (the faces' dr cancels)
+    // both fluxes as sums over the u-faces of q r^2 (the faces' dr cancels in the ratio)
+    double lub = 0;
+    for (int i = 1; i < g.nr && g.r_face(i) < rn; ++i) {  // q = 0 beyond the front
+        const double r = g.r_face(i), h = height(r);
+        const double hr = -2 * a * r / (3 * rn * rn) * std::pow(1 - r * r / (rn * rn), -2.0 / 3.0);
+        lub += -g0 / (3 * nu) * h * h * h * hr * r * r;
+    }
+    auto solver_flux = [&] {  // every face, also those of the cells the front cuts
         double sum = 0;
         for (int i = 1; i < g.nr; ++i) {
-            const double r = g.r_face(i);
-            if (lubrication) {
-                if (r >= rn) break;  // q = 0 beyond the front
-                const double h = height(r), hr = -2 * a * r / (3 * rn * rn) * std::pow(1 - r * r / (rn * rn), -2.0 / 3.0);
-                sum += -g0 / (3 * nu) * h * h * h * hr * r * r;
-            } else {  // every face, also those of the cells the front cuts
-                double q = 0;
-                for (int j = 0; j < g.nz; ++j) q += s.u()[g.u(i, j)] * 0.5 * (alpha[g.c(i - 1, j)] + alpha[g.c(i, j)]) * cell;
-                sum += q * r * r;
-            }
+            double q = 0;
+            for (int j = 0; j < g.nz; ++j) q += s.u()[g.u(i, j)] * 0.5 * (alpha[g.c(i - 1, j)] + alpha[g.c(i, j)]) * cell;
+            sum += q * g.r_face(i) * g.r_face(i);
         }
         return sum;
     };
-    double num = 0, last_change = 0;
+    double num = 0, before = 0;
     for (int it = 0; it < 40; ++it) {  // pseudo-time steps with the interface frozen, to the steady flow
         s.update_properties();
         s.momentum(0.5);
         s.projection(0.5);
-        const double now = flux_moment(false);
-        last_change = std::fabs(now / num - 1);
-        num = now;
+        before = num;
+        num = solver_flux();
     }
+    const double last_change = std::fabs(num / before - 1);
     INFO("cell " << cell << ": relative change of the flux in the last pseudo-step " << last_change);
     CHECK(last_change < 1e-3);
-    const double lub = flux_moment(true);
     return num / lub;
 }
 }  // namespace
@@ -233,7 +232,7 @@ TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[
     s.initialise();
     const double volume = s.sand_volume();
     const double k = kXiN8 * 9.81 * volume * volume * volume / (3 * nu);  // r_N^8 = k t
-    double dt = 1e-4, rn8_4 = 0, rn8_8 = 0;  // r_N^8 at 4 and 8 s
+    double dt = 1e-4, rn8_4 = 0, rn8_8 = 0;  // r_N^8 at t = 4 and 8 s
     for (double t_out : {2.0, 4.0, 8.0}) {
         while (s.time() < t_out - 1e-12) {
             dt = std::min(s.stable_dt(dt), t_out - s.time());
@@ -243,7 +242,8 @@ TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[
         const double exact = std::pow(k * s.time(), 0.125);
         INFO("t = " << s.time() << " s: r_N = " << rn << " m, Huppert " << exact << " m, " << s.steps() << " steps");
         CHECK(rn == Approx(exact).epsilon(0.025));
-        (t_out == 4.0 ? rn8_4 : rn8_8) = std::pow(rn, 8);
+        if (t_out == 4.0) rn8_4 = std::pow(rn, 8);
+        if (t_out == 8.0) rn8_8 = std::pow(rn, 8);
     }
     const double rate = (rn8_8 - rn8_4) / (k * 4.0);
     INFO("d(r_N^8)/dt over 4-8 s / Huppert's " << rate);
