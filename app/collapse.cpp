@@ -8,8 +8,9 @@
 //                    (granvisc::foam: wedge mesh, dictionaries, Allrun, the viscosity plug-in);
 //   neither          prints the case (text or --json).
 // Text by default, one JSON document with --json; progress on stderr only when it is a
-// terminal. Ctrl-C ends the run after the current step, writes the current state and exits with
-// code 130. A blow-up writes the last good state and exits with code 1. No physics here.
+// terminal. Ctrl-C (SIGINT) or a scheduler's SIGTERM ends the run after the current step, writes
+// the current state and exits with code 128 + the signal (130, 143). A blow-up writes the last
+// good state and exits with code 1. No physics here.
 #include <algorithm>
 #include <atomic>
 #include <limits>
@@ -46,9 +47,11 @@ namespace co = granvisc::collapse;
 namespace rh = granvisc::rheology;
 using nlohmann::json;
 
-/// Set by SIGINT; the run polls it after every step (a signal handler can do nothing else).
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+/// The signal (SIGINT or SIGTERM) that asked the run to stop, 0 if none; the run polls it after
+/// every step (a signal handler can do nothing else).
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set in a signal handler");
+extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 
 struct CollapseOptions {
     std::string case_name = "cylinder-low";
@@ -416,14 +419,15 @@ void run_collapse_command(const CollapseOptions& o) {
         if (!o.json) std::cerr << "granvisc: auto: " << rh::short_name(ch.surface) << ": " << ch.reason << '\n';
     }
 
-    g_interrupted.store(false);
-    auto old_handler = std::signal(SIGINT, on_sigint);
+    g_stop_signal.store(0);
+    auto old_int = std::signal(SIGINT, on_stop_signal);
+    auto old_term = std::signal(SIGTERM, on_stop_signal);
     const bool progress = stderr_is_terminal();
     std::vector<ax::RunResult> runs;
     std::string failure;
     for (const auto model : models) {
         ax::RunCallbacks cb;
-        cb.stop = [] { return g_interrupted.load(); };
+        cb.stop = [] { return g_stop_signal.load() != 0; };
         const std::string mname = rh::short_name(model);
         if (progress)
             cb.progress = [&](const ax::Progress& p) {
@@ -447,7 +451,8 @@ void run_collapse_command(const CollapseOptions& o) {
             break;
         }
     }
-    std::signal(SIGINT, old_handler);
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
 
     // Lube et al.'s law is for cylinders: NaN (null in JSON, not drawn) for a ring
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
@@ -490,11 +495,12 @@ void run_collapse_command(const CollapseOptions& o) {
     }
     if (o.json) print_json(summary);
     else print_text(c, runs, settings, have_out ? o.out : "", diffs);
-    if (g_interrupted.load()) {
-        std::cerr << "granvisc: interrupted: the state at t = " << fmt(runs.back().t_end_reached)
-                  << " s was written" << (have_out ? " to " + o.out : std::string(" (no --out given)")) << '\n';
+    if (const int sig = g_stop_signal.load(); sig != 0) {
+        std::cerr << "granvisc: interrupted (" << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "): the state at t = "
+                  << fmt(runs.back().t_end_reached) << " s was written"
+                  << (have_out ? " to " + o.out : std::string(" (no --out given)")) << '\n';
         std::cout.flush();
-        std::exit(130);
+        std::exit(128 + sig);
     }
     if (!failure.empty())
         throw ComputationError(failure + (have_out ? "; the last good state is in " + o.out + "/vtk" : std::string()));

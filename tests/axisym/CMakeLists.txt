@@ -40,6 +40,13 @@ endforeach()
 add_test(NAME "axisym: collapse refuses an existing --out folder"
          COMMAND sh -c "rm -rf existing && mkdir -p existing && touch existing/x && \"$<TARGET_FILE:granvisc>\" collapse --run --cell 0.02 --case cylinder-tall --out existing >out_existing.txt 2>err_existing.txt; rc=$?; test $rc -eq 2 && test ! -s out_existing.txt && test $(wc -l < err_existing.txt) -eq 1 && grep -q -- --force err_existing.txt && test -f existing/x && test $(ls existing | wc -l) -eq 1"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# Ctrl-C (SIGINT) and a scheduler's SIGTERM end a long run after the current step: exit code 128 +
+# the signal, one line on stderr naming it, the state written (the interrupted VTK, the profiles,
+# a summary whose run says "interrupted") into the --out folder, and no staging folder left.
+# The run is sent the signal 2 s after its start, long before its t_end of 100 s.
+add_test(NAME "axisym: collapse stops cleanly on SIGINT and SIGTERM"
+         COMMAND sh -c "for sig in INT TERM; do rm -rf stop_$sig .stop_$sig.tmp*; \"$<TARGET_FILE:granvisc>\" collapse --run --cell 0.01 --t-end 100 --models dp --threads 1 --diagnostics profiles --out stop_$sig >stop_$sig.out 2>stop_$sig.err & pid=$!; sleep 2; kill -$sig $pid; wait $pid; rc=$?; if [ $sig = INT ]; then want=130; else want=143; fi; test $rc -eq $want || { echo \"SIG$sig: exit $rc, expected $want\"; exit 1; }; test $(wc -l < stop_$sig.err) -eq 1 && grep -q \"interrupted (SIG$sig)\" stop_$sig.err && test -s stop_$sig/vtk/dp_interrupted.vtk && test -s stop_$sig/profiles.csv && python3 -c 'import json, sys; r = json.load(open(sys.argv[1]))[\"runs\"][0]; assert r[\"status\"] == \"interrupted\", r[\"status\"]' stop_$sig/summary.json && test -z \"$(ls -a | grep -F .stop_$sig.tmp)\" || exit 1; done"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # With no contour levels the deposits are still compared (runout, volume, height).
 add_test(NAME "axisym: collapse --contour-levels empty still compares the deposits"
          COMMAND sh -c "\"$<TARGET_FILE:granvisc>\" collapse --run --cell 0.02 --t-end 0.02 --models dp,mn --threads 1 --diagnostics none --contour-levels '' --json > empty_levels.json && python3 -c 'import json; r = json.load(open(\"empty_levels.json\"))[\"runs\"]; d = r[1][\"deposit_difference\"]; assert d[\"contours\"] == [] and r[0][\"contours\"] == [] and d[\"volume\"] >= 0 and \"runout\" in d'"
