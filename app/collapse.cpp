@@ -77,7 +77,7 @@ struct CollapseOptions {
     std::string linear_solver = "multigrid";
     std::string advection = "tvd";
     std::string momentum_transport = "advective";
-    std::string wall_viscosity = "cell-mean";
+    std::string wall_viscosity = "wall";
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;

@@ -82,7 +82,7 @@ def main():
     print(f"#### Momentum advection scheme (cell {mm[knob_cell]} mm): change against TVD\n")
     table(a.exe, a.threads, "advection", ["upwind", "tvd"], lambda v: cell_args + ["--advection", v], reference=-1)
     print(f"#### Modelling options (cell {mm[knob_cell]} mm): change against the defaults (last row)\n")
-    options = {"--wall-viscosity wall": ["--wall-viscosity", "wall"],
+    options = {"--wall-viscosity cell-mean": ["--wall-viscosity", "cell-mean"],
                "--momentum-transport conservative": ["--momentum-transport", "conservative"],
                "(defaults)": []}
     table(a.exe, a.threads, "option", list(options), lambda v: cell_args + options[v], reference=-1)

@@ -83,6 +83,9 @@ TEST_CASE("Poiseuille flow in a pipe converges at second order", "[axisym][poise
 }
 
 TEST_CASE("Bingham pipe flow from the von Mises surface matches the plug-flow solution", "[axisym][bingham]") {
+    // with both wall rules: the outer wall is a wall along its whole length, to the open ends of
+    // the pipe (a rule that left the ends' corners out broke the flow's uniformity along the pipe
+    // and the mixture separated into a false plug: plug velocity 0.027 instead of 0.0625)
     const int nr = 32;
     Grid g{nr, 4, 1.0 / nr, BaseBoundary::open};
     Materials m;
@@ -93,24 +96,30 @@ TEST_CASE("Bingham pipe flow from the von Mises surface matches the plug-flow so
     m.sand.nu_max = 1e3;     // regularisation: plug viscosity ~ 500 eta_p
     m.rho_air = 1.0;
     m.nu_air = 2.0;          // eta_p = 1 Pa s
-    SolverOptions o;
-    o.gravity = 1.0;         // G = rho g = 1 Pa/m
-    o.max_dt = 1.0;
-    o.max_courant = 5.0;
-    Simulation s(g, m, o, std::vector<double>(g.cells(), 0.5));
-    s.initialise();
-    for (int n = 0; n < 200; ++n) s.step(1.0);
-    const double tau = 0.25, eta_p = 1.0, G = 1.0, R = 1.0, rp = 2 * tau / G;
-    auto exact = [&](double r) {
-        r = std::max(r, rp);
-        return -(G * (R * R - r * r) / (4 * eta_p) - tau * (R - r) / eta_p);
-    };
-    double err = 0;
-    for (int i = 0; i < nr; ++i) err = std::max(err, std::fabs(s.w()[g.w(i, 2)] - exact(g.r_centre(i))));
-    const double w_plug = exact(0.0);
-    INFO("plug velocity " << s.w()[g.w(0, 2)] << " exact " << w_plug << ", max error " << err);
-    CHECK(s.w()[g.w(0, 2)] == Approx(w_plug).epsilon(0.03));
-    CHECK(err < 0.03 * std::fabs(w_plug));
+    for (const WallViscosity rule : {WallViscosity::wall, WallViscosity::cell_mean}) {
+        SolverOptions o;
+        o.gravity = 1.0;         // G = rho g = 1 Pa/m
+        o.max_dt = 1.0;
+        o.max_courant = 5.0;
+        o.wall_viscosity = rule;
+        Simulation s(g, m, o, std::vector<double>(g.cells(), 0.5));
+        s.initialise();
+        for (int n = 0; n < 200; ++n) s.step(1.0);
+        const double tau = 0.25, eta_p = 1.0, G = 1.0, R = 1.0, rp = 2 * tau / G;
+        auto exact = [&](double r) {
+            r = std::max(r, rp);
+            return -(G * (R * R - r * r) / (4 * eta_p) - tau * (R - r) / eta_p);
+        };
+        double err = 0, alpha_dev = 0;
+        for (int i = 0; i < nr; ++i) err = std::max(err, std::fabs(s.w()[g.w(i, 2)] - exact(g.r_centre(i))));
+        for (double a : s.alpha()) alpha_dev = std::max(alpha_dev, std::fabs(a - 0.5));
+        const double w_plug = exact(0.0);
+        INFO("wall rule " << to_string(rule) << ": plug velocity " << s.w()[g.w(0, 2)] << " exact " << w_plug
+                          << ", max error " << err << ", largest |alpha - 1/2| " << alpha_dev);
+        CHECK(s.w()[g.w(0, 2)] == Approx(w_plug).epsilon(0.03));
+        CHECK(err < 0.03 * std::fabs(w_plug));
+        CHECK(alpha_dev < 1e-9);  // the mixture stays uniform
+    }
 }
 
 namespace {

@@ -163,8 +163,19 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
                 const int cells[2][2] = {{i - 1, 0}, {i, 0}}, next[2][2] = {{i - 1, 1}, {i, 1}};
                 wall_corner(corner_index(g, i, 0), i < nr ? 2 : 1, cells, next);
             });
-        parallel_for(nz - 1, [&](std::ptrdiff_t q) {  // the outer wall: corners (nr, j), j = 1..nz-1
-            const int j = static_cast<int>(q) + 1;
+        // the outer wall: corners (nr, j), j = 1..nz-1 between two cells, and its ends where it meets
+        // an open boundary, (nr, nz) at the top and (nr, 0) at an open base, beside one cell (a
+        // wall base's corner (nr, 0) is done above). All of the wall, so that a flow that is
+        // uniform along it (a pipe) stays so.
+        const int j0 = g.w_free(0) ? 0 : 1;
+        parallel_for(nz + 1 - j0, [&](std::ptrdiff_t q) {
+            const int j = static_cast<int>(q) + j0;
+            if (j == 0 || j == nz) {
+                const int jc = j == 0 ? 0 : nz - 1;
+                const int cells[1][2] = {{nr - 1, jc}}, next[1][2] = {{nr - 2, jc}};
+                wall_corner(corner_index(g, nr, j), 1, cells, next);
+                return;
+            }
             const int cells[2][2] = {{nr - 1, j - 1}, {nr - 1, j}}, next[2][2] = {{nr - 2, j - 1}, {nr - 2, j}};
             wall_corner(corner_index(g, nr, j), 2, cells, next);
         });

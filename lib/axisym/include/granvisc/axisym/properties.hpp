@@ -73,6 +73,7 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
                      bool mass_weighted = false);
 /// The viscosity at the corners on a no-slip wall (the base and the outer wall), which sets the
 /// wall's shear stress eta (du/dz or dw/dr, from the ghost velocity -v: 2 v / h):
+/// The default is `wall`: the base of a collapse carries Coulomb friction by construction.
 ///   cell_mean  the mean of the adjacent cells' viscosities, as at every other corner. Their shear
 ///              rate is the cell-centre mean of the wall's and the next corner's, their pressure
 ///              half a cell from the wall: for sand sliding on a shear zone one cell thick the
@@ -91,7 +92,7 @@ WallViscosity wall_viscosity_from_string(const std::string& s);
 
 /// Cell, face and corner viscosities from alpha, the strain rate in pr and the pressure p.
 void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const std::vector<double>& p,
-                       const Materials& m, Properties& pr, WallViscosity wall = WallViscosity::cell_mean);
+                       const Materials& m, Properties& pr, WallViscosity wall = WallViscosity::wall);
 
 /// The strain-rate tensor of cell k as the kernel's Sym3.
 inline rheology::Sym3 cell_strain_rate(const Properties& pr, std::size_t k) {

@@ -42,8 +42,9 @@ struct SolverOptions {
     /// its form: advective, rho^{n+1} (v . grad) v from u^n (advection.hpp), or conservative,
     /// rho v moved by the VOF's mass fluxes in its sweeps (momentum_transport.hpp)
     MomentumTransportForm momentum_transport = MomentumTransportForm::advective;
-    /// the viscosity at the corners on the no-slip walls, i.e. the walls' friction (properties.hpp)
-    WallViscosity wall_viscosity = WallViscosity::cell_mean;
+    /// the viscosity at the corners on the no-slip walls, i.e. the walls' friction (properties.hpp):
+    /// by default the kernel at the wall's own strain rate and pressure (Coulomb-consistent)
+    WallViscosity wall_viscosity = WallViscosity::wall;
     /// the coupled viscous system (1e-6 is not enough: the Bingham plug test then misses the plug
     /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast). An over-
     /// scaled coarse correction (1.3) saves 7% of the CG iterations per step but, the steps
