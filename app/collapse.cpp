@@ -9,7 +9,7 @@
 //   neither          prints the case (text or --json).
 // Text by default, one JSON document with --json; progress on stderr only when it is a
 // terminal. Ctrl-C (SIGINT) or a scheduler's SIGTERM ends the run after the current step, writes
-// the current state and exits with code 128 + the signal (130, 143). A blow-up writes the last
+// the current state and ends by that signal (exit status 130, 143). A blow-up writes the last
 // good state and exits with code 1. No physics here.
 #include <algorithm>
 #include <atomic>
@@ -52,6 +52,27 @@ using nlohmann::json;
 std::atomic<int> g_stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set in a signal handler");
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
+
+/// SIGINT and SIGTERM ask the run to stop (g_stop_signal) from construction, before the output
+/// folder is staged, until destruction, after it is committed; then the previous handlers.
+class StopSignals {
+public:
+    StopSignals() {
+        g_stop_signal.store(0);
+        old_int_ = std::signal(SIGINT, on_stop_signal);
+        old_term_ = std::signal(SIGTERM, on_stop_signal);
+    }
+    ~StopSignals() {
+        std::signal(SIGINT, old_int_);
+        std::signal(SIGTERM, old_term_);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+    void (*old_int_)(int) = SIG_DFL;
+    void (*old_term_)(int) = SIG_DFL;
+};
 
 struct CollapseOptions {
     std::string case_name = "cylinder-low";
@@ -409,6 +430,7 @@ void run_collapse_command(const CollapseOptions& o) {
     }
     if (have_out) io::check_output_target(o.out, o.force);
     ax::set_threads(o.threads);
+    const StopSignals stop_signals;  // before the staged folder, so a signal never leaves it behind
     std::unique_ptr<io::StagedFolder> folder;
     if (have_out) folder = std::make_unique<io::StagedFolder>(o.out, o.force);
     const ax::Grid grid = ax::case_grid(c);
@@ -419,9 +441,6 @@ void run_collapse_command(const CollapseOptions& o) {
         if (!o.json) std::cerr << "granvisc: auto: " << rh::short_name(ch.surface) << ": " << ch.reason << '\n';
     }
 
-    g_stop_signal.store(0);
-    auto old_int = std::signal(SIGINT, on_stop_signal);
-    auto old_term = std::signal(SIGTERM, on_stop_signal);
     const bool progress = stderr_is_terminal();
     std::vector<ax::RunResult> runs;
     std::string failure;
@@ -451,8 +470,6 @@ void run_collapse_command(const CollapseOptions& o) {
             break;
         }
     }
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
 
     // Lube et al.'s law is for cylinders: NaN (null in JSON, not drawn) for a ring
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
@@ -495,12 +512,16 @@ void run_collapse_command(const CollapseOptions& o) {
     }
     if (o.json) print_json(summary);
     else print_text(c, runs, settings, have_out ? o.out : "", diffs);
-    if (const int sig = g_stop_signal.load(); sig != 0) {
+    const bool interrupted = !runs.empty() && runs.back().status == "interrupted";
+    if (const int sig = g_stop_signal.load(); sig != 0 && interrupted) {
         std::cerr << "granvisc: interrupted (" << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "): the state at t = "
                   << fmt(runs.back().t_end_reached) << " s was written"
                   << (have_out ? " to " + o.out : std::string(" (no --out given)")) << '\n';
         std::cout.flush();
-        std::exit(128 + sig);
+        // die of the signal itself (the shell sees 128 + sig, and a script's loop stops too)
+        std::signal(sig, SIG_DFL);
+        std::raise(sig);
+        std::exit(128 + sig);  // not reached
     }
     if (!failure.empty())
         throw ComputationError(failure + (have_out ? "; the last good state is in " + o.out + "/vtk" : std::string()));
