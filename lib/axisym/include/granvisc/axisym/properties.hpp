@@ -73,7 +73,6 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
                      bool mass_weighted = false);
 /// The viscosity at the corners on a no-slip wall (the base and the outer wall), which sets the
 /// wall's shear stress eta (du/dz or dw/dr, from the ghost velocity -v: 2 v / h):
-/// The default is `wall`: the base of a collapse carries Coulomb friction by construction.
 ///   cell_mean  the mean of the adjacent cells' viscosities, as at every other corner. Their shear
 ///              rate is the cell-centre mean of the wall's and the next corner's, their pressure
 ///              half a cell from the wall: for sand sliding on a shear zone one cell thick the
@@ -84,6 +83,7 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
 ///              Then the wall's stress obeys the yield condition of the wall's own strain rate
 ///              and pressure (Coulomb friction |tau| <= mu p_wall for DP), as OpenFOAM's boundary
 ///              viscosity does (nu on the wall face from the wall-normal gradient).
+/// The default is `wall` (SolverOptions): the base of a collapse carries Coulomb friction by construction.
 enum class WallViscosity { cell_mean, wall };
 /// "cell-mean" / "wall".
 std::string to_string(WallViscosity w);
