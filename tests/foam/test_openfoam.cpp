@@ -1,7 +1,7 @@
 // granvisc foam tests against the real OpenFOAM v1912: for each of the paper's cases (5 mm
 // cells) the written case meshes (blockMesh; checkMesh "Mesh OK.", two geometric directions,
 // equal front and back wedge angles), setFields places the sand volume of the geometry (to
-// 0.5 %), and 10 time steps run with each of DP, MC and MN with floating-point trapping on;
+// 0.5 %), and 10 time steps run with each of DP, MC and MN (and mu(I) with DP and MN) with floating-point trapping on;
 // after the last step, the nu OpenFOAM wrote equals granvisc's kernel evaluated on OpenFOAM's
 // own U and p to 1e-10 relative.
 //
@@ -47,9 +47,11 @@ rheology::Surface surface_of(const std::string& model) {
     return rheology::Surface::matsuoka_nakai;
 }
 
-collapse::CollapseCase test_case(const std::string& name, const std::string& model) {
+collapse::CollapseCase test_case(const std::string& name, const std::string& model,
+                                 rheology::FrictionLaw friction = rheology::FrictionLaw::constant) {
     collapse::CollapseCase c = collapse::preset(name);
     c.sand.surface = surface_of(model);
+    c.sand.friction.law = friction;  // mu_i: Jop et al.'s glass beads, the kernel's defaults
     c.numerics.cell = test_cell;
     return c;
 }
@@ -149,6 +151,7 @@ void check_sand_volume(const std::string& name) {
 struct NuComparison {
     std::size_t cells = 0, uncapped = 0, uncapped_sand = 0;
     double max_rel_error = 0, max_d_error = 0, max_p_error = 0, max_rel_vs_dp = 0;
+    double mu_min = 1e300, mu_max = -1e300;  ///< friction coefficient the kernel used, uncapped sand cells
 };
 
 NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const std::string& nu_name) {
@@ -184,7 +187,12 @@ NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const 
         const bool uncapped = expected > prm.nu_min * (1 + 1e-9) && expected < prm.nu_max * (1 - 1e-9);
         if (uncapped) {
             ++out.uncapped;
-            if (alpha[i] > 0.5) ++out.uncapped_sand;
+            if (alpha[i] > 0.5) {
+                ++out.uncapped_sand;
+                const double mu = rheology::ViscosityModel(prm).yield_viscosity(d, p[i]).mu;
+                out.mu_min = std::min(out.mu_min, mu);
+                out.mu_max = std::max(out.mu_max, mu);
+            }
             const double nu_dp = rheology::kinematic_viscosity(dp, d, p[i]);
             out.max_rel_vs_dp = std::max(out.max_rel_vs_dp, std::fabs(expected - nu_dp) / nu_dp);
         }
@@ -200,15 +208,16 @@ NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const 
     return out;
 }
 
-void check_run(const std::string& name, const std::string& model, foam::Solver solver) {
+void check_run(const std::string& name, const std::string& model, foam::Solver solver,
+               rheology::FrictionLaw friction = rheology::FrictionLaw::constant) {
     require_openfoam();
-    const collapse::CollapseCase c = test_case(name, model);
+    const collapse::CollapseCase c = test_case(name, model, friction);
     foam::OpenfoamOptions o;
     o.solver = solver;
     o.write_precision = 17;
     o.write_inputs = true;
     const std::string solver_name = foam::solver_name(solver);
-    const path dir = prepare(c, o, "run-" + name + "-" + model + "-" + solver_name);
+    const path dir = prepare(c, o, "run-" + name + "-" + model + "-" + rheology::to_string(friction) + "-" + solver_name);
 
     // 10 fixed steps, every one written
     const std::string set = "foamDictionary system/controlDict -entry ";
@@ -230,9 +239,9 @@ void check_run(const std::string& name, const std::string& model, foam::Solver s
     const std::string nu_name = solver == foam::Solver::inter_foam ? "nu1" : "nu.sand";
     const NuComparison r = compare_nu(dir, c, nu_name);
     std::printf("%s %s %s: %zu cells, %zu uncapped (%zu in sand); max |nu - kernel|/kernel = %.3g; D used vs symm(grad U) "
-                "%.3g; p used vs p %.3g; max |nu - nu_DP|/nu_DP (uncapped) = %.3g\n",
+                "%.3g; p used vs p %.3g; max |nu - nu_DP|/nu_DP (uncapped) = %.3g; mu in [%.4g, %.4g]\n",
                 name.c_str(), model.c_str(), solver_name.c_str(), r.cells, r.uncapped, r.uncapped_sand, r.max_rel_error,
-                r.max_d_error, r.max_p_error, r.max_rel_vs_dp);
+                r.max_d_error, r.max_p_error, r.max_rel_vs_dp, r.mu_min, r.mu_max);
     CHECK(r.max_rel_error <= 1e-10);
     CHECK(r.max_d_error <= 1e-12);
     CHECK(r.max_p_error == 0.0);
@@ -241,6 +250,13 @@ void check_run(const std::string& name, const std::string& model, foam::Solver s
         CHECK(r.max_rel_vs_dp == 0.0);
     else
         CHECK(r.max_rel_vs_dp > 1e-3);  // the Lode angle matters: the surface is really MC/MN
+    if (friction == rheology::FrictionLaw::constant) {
+        CHECK(r.mu_max - r.mu_min < 1e-15);
+    } else {  // mu(I) really depends on the inertial number, within (mu_s, mu_2)
+        CHECK(r.mu_min >= c.sand.friction.mu_s);
+        CHECK(r.mu_max <= c.sand.friction.mu_2);
+        CHECK(r.mu_max - r.mu_min > 0.05);
+    }
 }
 
 }  // namespace
@@ -280,6 +296,13 @@ GRANVISC_FOAM_RUN_TEST("ring", "dp")
 GRANVISC_FOAM_RUN_TEST("ring", "mc")
 GRANVISC_FOAM_RUN_TEST("ring", "mn")
 
+TEST_CASE("cylinder-low dp mu_i: 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", "[openfoam][run]") {
+    check_run("cylinder-low", "dp", foam::Solver::inter_foam, rheology::FrictionLaw::mu_i);
+}
+TEST_CASE("cylinder-tall mn mu_i: 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", "[openfoam][run]") {
+    check_run("cylinder-tall", "mn", foam::Solver::inter_foam, rheology::FrictionLaw::mu_i);
+}
+
 TEST_CASE("ring mn: 10 multiphaseInterFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", "[openfoam][run]") {
     check_run("ring", "mn", foam::Solver::multiphase_inter_foam);
 }
@@ -313,7 +336,7 @@ TEST_CASE("cylinder-low dp: Allrun in parallel (decomposePar, mpirun -np 2, reco
     CHECK(nu.size() == static_cast<std::size_t>(m.n_r * m.n_z));
 }
 
-TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, and a bad phi", "[openfoam][run]") {
+TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, a bad phi and an unknown friction law", "[openfoam][run]") {
     require_openfoam();
     const collapse::CollapseCase c = test_case("cylinder-low", "dp");
     const path dir = prepare(c, foam::OpenfoamOptions{}, "refuse-cylinder-low-dp");
@@ -325,7 +348,8 @@ TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, and a b
     };
     for (const Bad& b : {Bad{"pName", "pNotThere", "no pressure field 'pNotThere' registered"},
                          Bad{"pName", "alpha.sand", "a kinematic pressure p/rho cannot be used"},
-                         Bad{"phi", "95", "phi = 95 deg: expected a friction angle in (0, 90) deg"}}) {
+                         Bad{"phi", "95", "phi = 95 deg: expected a friction angle in (0, 90) deg"},
+                         Bad{"friction", "muX", "friction = muX: expected constant (mu = sin(phi)) or muI"}}) {
         REQUIRE(ft::run(dir, "cp constant/transportProperties.orig constant/transportProperties 2>/dev/null || "
                              "cp constant/transportProperties constant/transportProperties.orig",
                         "log.cp") == 0);

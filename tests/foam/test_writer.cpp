@@ -1,7 +1,8 @@
 // granvisc foam tests: the case writer without OpenFOAM. Bad input is refused before anything
 // is written (wedge angle outside (0, 10] deg, a cell that does not divide the domain, a model
-// the plug-in lacks, an existing non-empty folder without force); the case is complete; the
-// plug-in sources in the case are the repository's files byte for byte.
+// the plug-in lacks (von Mises, the regularised mu(I)), an existing non-empty folder without
+// force); the case is complete; the plug-in sources in the case are the repository's files byte
+// for byte.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -84,9 +85,10 @@ TEST_CASE("surfaces and friction laws the plug-in does not offer are refused", "
     vm.sand.surface = rheology::Surface::von_mises;
     vm.sand.tau_y = 100;
     expect_refused(vm, foam::OpenfoamOptions{}, "sand.surface");
-    collapse::CollapseCase mui = coarse("cylinder-low");
-    mui.sand.friction.law = rheology::FrictionLaw::mu_i;
-    expect_refused(mui, foam::OpenfoamOptions{}, "friction.law");
+    collapse::CollapseCase reg = coarse("cylinder-low");
+    reg.sand.friction.law = rheology::FrictionLaw::mu_i_regularised;
+    reg.sand.friction.i_1n = 1e-3;
+    expect_refused(reg, foam::OpenfoamOptions{}, "friction.law");
     foam::OpenfoamOptions procs;
     procs.procs = 0;
     expect_refused(coarse("ring"), procs, "procs");
@@ -184,6 +186,27 @@ TEST_CASE("transportProperties carries the sand's coefficients in kinematic unit
     CHECK(t.find("rho             [1 -3 0 0 0 0 0] 1430;") != std::string::npos);
     CHECK(t.find("calibration     isochoric;") != std::string::npos);
     CHECK(t.find("nu              [0 2 -1 0 0 0 0] 1.48e-05;") != std::string::npos);
+}
+
+TEST_CASE("transportProperties: mu(I) with its coefficients, the constant law without them", "[writer]") {
+    collapse::CollapseCase c = coarse("cylinder-low");
+    CHECK(foam::transport_properties(c, foam::OpenfoamOptions{}).find("muS") == std::string::npos);
+    c.sand.friction.law = rheology::FrictionLaw::mu_i;
+    c.sand.friction.mu_s = 0.4;
+    c.sand.friction.mu_2 = 0.65;
+    c.sand.friction.i_0 = 0.3;
+    c.sand.friction.grain_diameter = 7e-4;
+    c.sand.friction.rho_s = 2650;
+    const std::string t = foam::transport_properties(c, foam::OpenfoamOptions{});
+    CHECK(t.find("friction        muI;") != std::string::npos);
+    CHECK(t.find("muS             0.4;") != std::string::npos);
+    CHECK(t.find("mu2             0.65;") != std::string::npos);
+    CHECK(t.find("I0              0.3;") != std::string::npos);
+    CHECK(t.find("d               [0 1 0 0 0 0 0] 7e-04;") != std::string::npos);
+    CHECK(t.find("rhoS            [1 -3 0 0 0 0 0] 2650;") != std::string::npos);
+    const fs::path dir = scratch("mu-i") / "case";
+    CHECK_NOTHROW(foam::write_case(c, foam::OpenfoamOptions{}, dir, false));
+    CHECK(slurp(dir / "constant" / "transportProperties") == t);
 }
 
 TEST_CASE("maxDeltaT: the viscous limit viscous_number cell^2 / nu_max below max_dt", "[writer]") {

@@ -74,7 +74,15 @@ Foam::viscosityModels::granularViscosity::granularViscosity
     Info<< "    " << modelType_ << " (granvisc kernel, surface "
         << granvisc::rheology::long_name(surface_) << "): phi "
         << prm_.friction.phi*180.0/constant::mathematical::pi
-        << " deg, rho " << prm_.rho << " kg/m^3, nu in [" << prm_.nu_min
+        << " deg, friction " << granvisc::rheology::to_string(prm_.friction.law);
+    if (prm_.friction.law == granvisc::rheology::FrictionLaw::mu_i)
+    {
+        Info<< " (muS " << prm_.friction.mu_s << ", mu2 " << prm_.friction.mu_2
+            << ", I0 " << prm_.friction.i_0 << ", d "
+            << prm_.friction.grain_diameter << " m, rhoS "
+            << prm_.friction.rho_s << " kg/m^3)";
+    }
+    Info<< ", rho " << prm_.rho << " kg/m^3, nu in [" << prm_.nu_min
         << ", " << prm_.nu_max << "] m^2/s, pMin " << prm_.p_min
         << " Pa, pressure field " << pName_ << nl;
 }
@@ -118,6 +126,26 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
     prm.surface = surface_;
     prm.friction.law = granvisc::rheology::FrictionLaw::constant;
     prm.friction.phi = phiDeg*constant::mathematical::pi/180.0;
+    const word friction = coeffs_.getOrDefault<word>("friction", "constant");
+    if (friction == "muI")
+    {
+        // Jop, Forterre & Pouliquen 2006; I = 2||D|| d / sqrt(p/rhoS)
+        prm.friction.law = granvisc::rheology::FrictionLaw::mu_i;
+        prm.friction.mu_s = coeffs_.get<scalar>("muS");
+        prm.friction.mu_2 = coeffs_.get<scalar>("mu2");
+        prm.friction.i_0 = coeffs_.get<scalar>("I0");
+        prm.friction.grain_diameter =
+            dimensionedScalar("d", dimLength, coeffs_).value();
+        prm.friction.rho_s =
+            dimensionedScalar("rhoS", dimDensity, coeffs_).value();
+    }
+    else if (friction != "constant")
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << modelType_ << "Coeffs: friction = " << friction
+            << ": expected constant (mu = sin(phi)) or muI"
+            << exit(FatalIOError);
+    }
     prm.rho = rho.value();
     prm.nu_min = nuMin.value();
     prm.nu_max = nuMax.value();

@@ -12,7 +12,8 @@ Description
         nu = clamp(eta/rho, nuMin, nuMax),  eta = p y(theta, mu) / (2 ||D||)
                                                    (paper eqs. 24, 28, 30)
         D  = symm(fvc::grad(U)),  ||D|| = sqrt(tr(dev(D)^2)/2)   (paper eq. 8)
-        mu = sin(phi)
+        mu = sin(phi), or mu(I) = muS + (mu2 - muS) I/(I0 + I) with
+             I = 2||D|| d / sqrt(p/rhoS)          (Jop et al. 2006)
 
     The full tensor D goes to the kernel (MC and MN need its Lode angle), not
     OpenFOAM's strainRate() = sqrt(2)|D| = 2||D||.  The derived classes
@@ -21,6 +22,9 @@ Description
 
     Coefficients (<model>Coeffs sub-dictionary of the phase):
         phi        friction angle [deg], in (0, 90)
+        friction   (optional, default constant) constant: mu = sin(phi) |
+                   muI: mu(I), with the entries muS, mu2 (> muS), I0,
+                   d (grain diameter [m]) and rhoS (grain density [kg/m^3])
         rho        bulk density [kg/m^3]; must equal the phase's rho if given
         nuMin      lower viscosity cap [m^2/s], >= 0
         nuMax      upper viscosity cap [m^2/s], > nuMin

@@ -29,7 +29,18 @@ std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o
     std::string s = indent + "sand\n" + indent + "{\n";
     s += i2 + "transportModel  " + model + ";\n";
     s += i2 + model + "Coeffs\n" + i2 + "{\n";
-    s += i3 + "phi             " + num(v.friction.phi * 180.0 / M_PI) + ";  // friction angle [deg]\n";
+    const bool mu_i = v.friction.law == rheology::FrictionLaw::mu_i;
+    s += i3 + "phi             " + num(v.friction.phi * 180.0 / M_PI) + ";  // friction angle [deg]" +
+         (mu_i ? " (mu = sin(phi) of the constant law; mu(I) does not use it)\n" : "\n");
+    if (mu_i) {
+        const rheology::FrictionParams& f = v.friction;
+        s += i3 + "friction        muI;  // mu(I) = muS + (mu2 - muS) I/(I0 + I), I = 2||D|| d/sqrt(p/rhoS)\n";
+        s += i3 + "muS             " + num(f.mu_s) + ";\n";
+        s += i3 + "mu2             " + num(f.mu_2) + ";\n";
+        s += i3 + "I0              " + num(f.i_0) + ";\n";
+        s += i3 + "d               [0 1 0 0 0 0 0] " + num(f.grain_diameter) + ";  // grain diameter [m]\n";
+        s += i3 + "rhoS            [1 -3 0 0 0 0 0] " + num(f.rho_s) + ";  // grain density in I [kg/m^3]\n";
+    }
     s += i3 + "rho             [1 -3 0 0 0 0 0] " + num(v.rho) + ";  // [kg/m^3], nu = eta/rho\n";
     s += i3 + "nuMin           [0 2 -1 0 0 0 0] " + num(v.nu_min) + ";  // [m^2/s]\n";
     s += i3 + "nuMax           [0 2 -1 0 0 0 0] " + num(v.nu_max) + ";  // [m^2/s]\n";

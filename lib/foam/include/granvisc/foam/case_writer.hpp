@@ -11,7 +11,7 @@
 //   Allrun, Allclean
 // Everything is checked before anything is written: the case (collapse::validate, which refuses
 // a cell that does not divide the domain), the options (a wedge angle outside (0, 10] deg), the
-// sand model (dp, mc or mn with a constant friction coefficient: what the plug-in offers), and
+// sand model (dp, mc or mn with mu = sin(phi) or mu(I): what the plug-in offers), and
 // the target (an existing non-empty DIR without force). The case is assembled in a temporary
 // folder beside DIR and renamed at the end (io::StagedFolder), so an interrupted write leaves no
 // half case.
