@@ -5,11 +5,15 @@ axisymmetric module and in the real OpenFOAM, from the same case description.
     python3 examples/side_by_side.py [--cell 0.01] [--model dp] [--t-end 0.5]
                                      [--granvisc build/app/granvisc] [--work DIR] [--procs 1]
                                      [--openfoam-time-step viscous-limit|courant]
+                                     [--friction constant|mu_i] [--max-courant C] [--max-dt S]
 
 1. granvisc collapse --case cylinder-low --run --models MODEL --cell C --json   (granvisc's module)
 2. granvisc collapse --case cylinder-low --model MODEL --cell C --openfoam DIR, then DIR/Allrun
    (the plug-in is built first with './Allrun plugin' and not timed)
-3. prints one JSON document: runout, final height, steps and wall time of each.
+3. prints one JSON document: runout, final height, steps and wall time of each, and the radii
+   where the final h(r) falls below 1, 2, 5, 10 and 20 mm ("contours") in both.
+--friction, --max-courant and --max-dt go to both codes (the case they share): e.g. mu(I), or
+`--openfoam-time-step courant --max-courant 0.5 --max-dt 2e-4` for both with the same steps.
 
 Runout and final height of the OpenFOAM result are computed as granvisc's module does
 (lib/axisym diagnostics.hpp): h(r_i) = sum_j alpha_ij dz, the runout is where h first falls below
@@ -90,6 +94,10 @@ def run_granvisc(exe, args):
     return json.loads(out.stdout)
 
 
+H0 = 0.1                                    # the low cylinder's height [m]
+LEVELS = [0.001, 0.002, 0.005, 0.01, 0.02]  # deposit contours compared [m]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--cell", type=float, default=0.01, help="cell size [m] (divides 0.5 m and 0.2 m)")
@@ -100,25 +108,35 @@ def main():
                     help="OpenFOAM's time stepping (granvisc collapse --openfoam-time-step)")
     ap.add_argument("--granvisc", default=os.path.join(REPO, "build", "app", "granvisc"))
     ap.add_argument("--work", help="folder for the OpenFOAM case (default: a temporary one, removed)")
+    ap.add_argument("--friction", default="constant", choices=["constant", "mu_i"],
+                    help="friction law of both (mu = sin(phi), or Jop et al.'s mu(I) with granvisc's defaults)")
+    ap.add_argument("--max-courant", type=float, help="Courant number limiting dt, both codes (default: the case's)")
+    ap.add_argument("--max-dt", type=float, help="largest time step [s], both codes (default: the case's)")
     a = ap.parse_args()
 
     exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
     if not exe:
         sys.exit("side_by_side: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
     common = ["collapse", "--case", "cylinder-low", "--cell", repr(a.cell), "--t-end", repr(a.t_end),
-              "--write-times", repr(a.t_end)]
+              "--write-times", repr(a.t_end), "--friction", a.friction,
+              "--contour-levels", ",".join(repr(x / H0) for x in LEVELS)]
+    if a.max_courant is not None:
+        common += ["--max-courant", repr(a.max_courant)]
+    if a.max_dt is not None:
+        common += ["--max-dt", repr(a.max_dt)]
 
     # 1. granvisc's module
     log("granvisc collapse --run (%s, %g m cells)" % (a.model, a.cell))
-    gv = run_granvisc(exe, common + ["--run", "--models", a.model, "--diagnostics", "none", "--json"])
+    gv = run_granvisc(exe, common + ["--run", "--models", a.model, "--diagnostics", "profiles", "--json"])
     r = gv["runs"][0]
     case = gv["case_parameters"]
     result = {
-        "case": "cylinder-low", "model": a.model, "cell": a.cell, "t_end": a.t_end,
+        "case": "cylinder-low", "model": a.model, "friction": a.friction, "cell": a.cell, "t_end": a.t_end,
         "cells": [case["cells_r"], case["cells_z"]], "lube_runout": gv["lube_runout"],
         "granvisc": {"runout": r["runout"], "final_height": r["final_height"], "steps": r["steps"],
                      "wall_s": r["wall_s"], "dt_mean": r["dt_mean"], "volume_error": r["volume_error"],
-                     "status": r["status"], "threads": gv.get("threads")},
+                     "status": r["status"], "threads": gv.get("threads"),
+                     "contours": [{"h": c["h"], "r": c["r"]} for c in r["contours"]]},
     }
 
     # 2. OpenFOAM
@@ -154,6 +172,7 @@ def main():
     volume = sum(h[i] * math.pi * ((i + 1) ** 2 - i ** 2) * a.cell ** 2 for i in range(nr))
     result["openfoam"] = {
         "runout": runout_radius(h, a.cell, case["runout_threshold"]), "final_height": max(h),
+        "contours": [{"h": x, "r": runout_radius(h, a.cell, x)} for x in LEVELS],
         "steps": steps, "wall_s": wall, "solver_clock_s": float(clock[-1]) if clock else None,
         "dt_mean": float(times[-1][0]) / steps if steps else None,
         "volume_error": volume / case["sand_volume"] - 1, "t_reached": float(times[-1][0]),
