@@ -361,7 +361,9 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     const granvisc::foam::WrittenCase w =
         granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
     const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
-    const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"solver", w.solver},
+    const std::string friction = granvisc::rheology::to_string(c.sand.friction.law);
+    const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"friction", friction},
+                    {"solver", w.solver},
                     {"procs", fo.procs}, {"wedge_deg", o.wedge_deg},
                     {"time_stepping", granvisc::foam::time_stepping_name(fo.time_stepping)}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
@@ -372,7 +374,8 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
         print_json(j);
         return;
     }
-    std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << ", " << w.solver << " on "
+    std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << " (friction " << friction
+              << "), " << w.solver << " on "
               << fo.procs << " process(es), wedge " << fmt(o.wedge_deg) << " deg, " << w.cells_r << " x " << w.cells_z
               << " cells, time step " << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT "
               << fmt(max_delta_t) << " s), "

@@ -107,6 +107,7 @@ TEST_CASE("collapse --openfoam --json prints one JSON document describing the ca
     REQUIRE(r.code == 0);
     const nlohmann::json j = nlohmann::json::parse(r.out);  // throws unless exactly one document
     CHECK(j["model"] == "granularMohrCoulomb");
+    CHECK(j["friction"] == "constant");
     CHECK(j["solver"] == "multiphaseInterFoam");
     CHECK(j["cells_r"] == 80);  // 0.4 m / 5 mm
     CHECK(j["cells_z"] == 60);  // 0.3 m / 5 mm
@@ -119,6 +120,23 @@ TEST_CASE("collapse --openfoam --json prints one JSON document describing the ca
     CHECK(r.err.empty());
 }
 
+TEST_CASE("collapse --openfoam --friction mu_i writes mu(I) with the run's coefficients", "[cli]") {
+    const fs::path cwd = scratch("cli-mu-i");
+    const Result r = granvisc(cwd, "collapse --cell 1e-2 --friction mu_i --mu-s 0.4 --grain-diameter 1e-3 --openfoam low --json");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    CHECK(j["friction"] == "mu_i");
+    const std::string t = slurp(cwd / "low" / "constant" / "transportProperties");
+    CHECK(t.find("friction        muI;") != std::string::npos);
+    CHECK(t.find("muS             0.4;") != std::string::npos);
+    CHECK(t.find("mu2             0.643;") != std::string::npos);
+    CHECK(t.find("d               [0 1 0 0 0 0 0] 0.001;") != std::string::npos);
+    const Result text = granvisc(cwd, "collapse --cell 1e-2 --friction mu_i --openfoam low --force");
+    CHECK(text.code == 0);
+    CHECK(text.out.find("granularDruckerPrager (friction mu_i)") != std::string::npos);
+}
+
 TEST_CASE("collapse --openfoam --openfoam-time-step courant writes the Courant-limited case", "[cli]") {
     const fs::path cwd = scratch("cli-courant");
     const Result r = granvisc(cwd, "collapse --cell 1e-2 --max-dt 2e-4 --openfoam-time-step courant --openfoam low --json");
@@ -127,6 +145,7 @@ TEST_CASE("collapse --openfoam --openfoam-time-step courant writes the Courant-l
     const nlohmann::json j = nlohmann::json::parse(r.out);
     CHECK(j["time_stepping"] == "courant");
     CHECK(j["max_delta_t"] == 2e-4);
+    CHECK(j["friction"] == "constant");
     CHECK(slurp(cwd / "low" / "system" / "fvSolution").find("momentumPredictor no;") != std::string::npos);
     CHECK(slurp(cwd / "low" / "system" / "controlDict").find("maxDeltaT       2e-04;") != std::string::npos);
 }
