@@ -94,7 +94,7 @@ def run_granvisc(exe, args):
     return json.loads(out.stdout)
 
 
-H0 = 0.1                                    # the low cylinder's height [m]
+H0 = 0.1                                    # the low cylinder's height [m] (the case is fixed here)
 LEVELS = [0.001, 0.002, 0.005, 0.01, 0.02]  # deposit contours compared [m]
 
 
@@ -119,7 +119,7 @@ def main():
         sys.exit("side_by_side: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
     common = ["collapse", "--case", "cylinder-low", "--cell", repr(a.cell), "--t-end", repr(a.t_end),
               "--write-times", repr(a.t_end), "--friction", a.friction,
-              "--contour-levels", ",".join(repr(x / H0) for x in LEVELS)]
+              "--contour-levels", ",".join(repr(round(x / H0, 12)) for x in LEVELS)]
     if a.max_courant is not None:
         common += ["--max-courant", repr(a.max_courant)]
     if a.max_dt is not None:
@@ -127,7 +127,7 @@ def main():
 
     # 1. granvisc's module
     log("granvisc collapse --run (%s, %g m cells)" % (a.model, a.cell))
-    gv = run_granvisc(exe, common + ["--run", "--models", a.model, "--diagnostics", "profiles", "--json"])
+    gv = run_granvisc(exe, common + ["--run", "--models", a.model, "--diagnostics", "none", "--json"])
     r = gv["runs"][0]
     case = gv["case_parameters"]
     result = {

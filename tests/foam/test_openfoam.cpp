@@ -51,7 +51,19 @@ collapse::CollapseCase test_case(const std::string& name, const std::string& mod
                                  rheology::FrictionLaw friction = rheology::FrictionLaw::constant) {
     collapse::CollapseCase c = collapse::preset(name);
     c.sand.surface = surface_of(model);
-    c.sand.friction.law = friction;  // mu_i: Jop et al.'s glass beads, the kernel's defaults
+    c.sand.friction.law = friction;
+    if (friction == rheology::FrictionLaw::mu_i) {
+        // none of the kernel's defaults, so that a coefficient the plug-in failed to read (and
+        // left at its default) shows as a mismatch with the kernel; and a strain-rate floor
+        // (the plug-in's optional strainRateFloor) that puts some slow cells at rest
+        rheology::FrictionParams& f = c.sand.friction;
+        f.mu_s = 0.4;
+        f.mu_2 = 0.65;
+        f.i_0 = 0.3;
+        f.grain_diameter = 7e-4;
+        f.rho_s = 2650;
+        c.sand.strain_rate_floor = 0.05;
+    }
     c.numerics.cell = test_cell;
     return c;
 }
@@ -152,6 +164,8 @@ struct NuComparison {
     std::size_t cells = 0, uncapped = 0, uncapped_sand = 0;
     double max_rel_error = 0, max_d_error = 0, max_p_error = 0, max_rel_vs_dp = 0;
     double mu_min = 1e300, mu_max = -1e300;  ///< friction coefficient the kernel used, uncapped sand cells
+    double max_rel_vs_default = 0;  ///< against the kernel with the default mu(I) coefficients, uncapped
+    std::size_t floored = 0;        ///< cells at rest by the strain-rate floor (0 < ||D|| <= floor)
 };
 
 NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const std::string& nu_name) {
@@ -175,6 +189,12 @@ NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const 
     prm.friction.phi = (c.sand.friction.phi * 180.0 / M_PI) * M_PI / 180.0;
     rheology::ViscosityParams dp = prm;
     dp.surface = rheology::Surface::drucker_prager;
+    rheology::ViscosityParams defaults = prm;
+    defaults.friction = rheology::FrictionParams{};
+    defaults.friction.law = prm.friction.law;
+    defaults.friction.phi = prm.friction.phi;
+    defaults.strain_rate_floor = 0;
+    const rheology::ViscosityModel model(prm);
 
     NuComparison out;
     out.cells = n;
@@ -183,15 +203,18 @@ NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const 
         const double* t = &g[9 * i];  // xx xy xz yx yy yz zx zy zz
         const rheology::Sym3 d{t[0], t[4], t[8], 0.5 * (t[1] + t[3]), 0.5 * (t[2] + t[6]), 0.5 * (t[5] + t[7])};
         const double expected = rheology::kinematic_viscosity(prm, d, p[i]);
+        const rheology::YieldViscosity y = model.yield_viscosity(d, p[i]);
+        if (y.at_rest && y.inv.norm > 0) ++out.floored;
         out.max_rel_error = std::max(out.max_rel_error, std::fabs(nu[i] - expected) / expected);
         const bool uncapped = expected > prm.nu_min * (1 + 1e-9) && expected < prm.nu_max * (1 - 1e-9);
         if (uncapped) {
             ++out.uncapped;
             if (alpha[i] > 0.5) {
                 ++out.uncapped_sand;
-                const double mu = rheology::ViscosityModel(prm).yield_viscosity(d, p[i]).mu;
-                out.mu_min = std::min(out.mu_min, mu);
-                out.mu_max = std::max(out.mu_max, mu);
+                out.mu_min = std::min(out.mu_min, y.mu);
+                out.mu_max = std::max(out.mu_max, y.mu);
+                const double nu_default = rheology::kinematic_viscosity(defaults, d, p[i]);
+                out.max_rel_vs_default = std::max(out.max_rel_vs_default, std::fabs(expected - nu_default) / nu_default);
             }
             const double nu_dp = rheology::kinematic_viscosity(dp, d, p[i]);
             out.max_rel_vs_dp = std::max(out.max_rel_vs_dp, std::fabs(expected - nu_dp) / nu_dp);
@@ -239,9 +262,10 @@ void check_run(const std::string& name, const std::string& model, foam::Solver s
     const std::string nu_name = solver == foam::Solver::inter_foam ? "nu1" : "nu.sand";
     const NuComparison r = compare_nu(dir, c, nu_name);
     std::printf("%s %s %s: %zu cells, %zu uncapped (%zu in sand); max |nu - kernel|/kernel = %.3g; D used vs symm(grad U) "
-                "%.3g; p used vs p %.3g; max |nu - nu_DP|/nu_DP (uncapped) = %.3g; mu in [%.4g, %.4g]\n",
+                "%.3g; p used vs p %.3g; max |nu - nu_DP|/nu_DP (uncapped) = %.3g; mu in [%.4g, %.4g]; vs default coefficients "
+                "%.3g; %zu cells at rest by the strain-rate floor\n",
                 name.c_str(), model.c_str(), solver_name.c_str(), r.cells, r.uncapped, r.uncapped_sand, r.max_rel_error,
-                r.max_d_error, r.max_p_error, r.max_rel_vs_dp, r.mu_min, r.mu_max);
+                r.max_d_error, r.max_p_error, r.max_rel_vs_dp, r.mu_min, r.mu_max, r.max_rel_vs_default, r.floored);
     CHECK(r.max_rel_error <= 1e-10);
     CHECK(r.max_d_error <= 1e-12);
     CHECK(r.max_p_error == 0.0);
@@ -252,11 +276,11 @@ void check_run(const std::string& name, const std::string& model, foam::Solver s
         CHECK(r.max_rel_vs_dp > 1e-3);  // the Lode angle matters: the surface is really MC/MN
     if (friction == rheology::FrictionLaw::constant) {
         CHECK(r.mu_max - r.mu_min < 1e-15);
-    } else {  // mu(I) really depends on the inertial number, within (mu_s, mu_2)
-        CHECK(r.mu_min >= c.sand.friction.mu_s);
-        CHECK(r.mu_max <= c.sand.friction.mu_2);
-        CHECK(r.mu_max - r.mu_min > 0.05);
+    } else {
+        CHECK(r.mu_max - r.mu_min > 0.05);       // mu(I) really depends on the inertial number
+        CHECK(r.max_rel_vs_default > 1e-2);      // the case's coefficients, not the defaults, were used
     }
+    if (c.sand.strain_rate_floor > 0) CHECK(r.floored > 0);  // the floor was read and is exercised
 }
 
 }  // namespace
@@ -349,7 +373,8 @@ TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, a bad p
     for (const Bad& b : {Bad{"pName", "pNotThere", "no pressure field 'pNotThere' registered"},
                          Bad{"pName", "alpha.sand", "a kinematic pressure p/rho cannot be used"},
                          Bad{"phi", "95", "phi = 95 deg: expected a friction angle in (0, 90) deg"},
-                         Bad{"friction", "muX", "friction = muX: expected constant (mu = sin(phi)) or muI"}}) {
+                         Bad{"friction", "muX", "friction = muX: expected constant (mu = sin(phi)) or muI"},
+                         Bad{"friction", "muI", "'muS'"}}) {  // muI without its coefficients
         REQUIRE(ft::run(dir, "cp constant/transportProperties.orig constant/transportProperties 2>/dev/null || "
                              "cp constant/transportProperties constant/transportProperties.orig",
                         "log.cp") == 0);

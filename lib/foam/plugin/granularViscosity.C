@@ -72,19 +72,24 @@ Foam::viscosityModels::granularViscosity::granularViscosity
     nu_ = dimensionedScalar("nuMax", dimViscosity, prm_.nu_max);
 
     Info<< "    " << modelType_ << " (granvisc kernel, surface "
-        << granvisc::rheology::long_name(surface_) << "): phi "
-        << prm_.friction.phi*180.0/constant::mathematical::pi
-        << " deg, friction " << granvisc::rheology::to_string(prm_.friction.law);
+        << granvisc::rheology::long_name(surface_) << "): ";
     if (prm_.friction.law == granvisc::rheology::FrictionLaw::mu_i)
     {
-        Info<< " (muS " << prm_.friction.mu_s << ", mu2 " << prm_.friction.mu_2
-            << ", I0 " << prm_.friction.i_0 << ", d "
+        Info<< "friction muI (muS " << prm_.friction.mu_s << ", mu2 "
+            << prm_.friction.mu_2 << ", I0 " << prm_.friction.i_0 << ", d "
             << prm_.friction.grain_diameter << " m, rhoS "
-            << prm_.friction.rho_s << " kg/m^3)";
+            << prm_.friction.rho_s << " kg/m^3; phi unused)";
+    }
+    else
+    {
+        Info<< "friction constant, phi "
+            << prm_.friction.phi*180.0/constant::mathematical::pi
+            << " deg (mu = sin(phi))";
     }
     Info<< ", rho " << prm_.rho << " kg/m^3, nu in [" << prm_.nu_min
         << ", " << prm_.nu_max << "] m^2/s, pMin " << prm_.p_min
-        << " Pa, pressure field " << pName_ << nl;
+        << " Pa, strainRateFloor " << prm_.strain_rate_floor
+        << " 1/s, pressure field " << pName_ << nl;
 }
 
 
@@ -102,6 +107,13 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
     const dimensionedScalar nuMin("nuMin", dimViscosity, coeffs_);
     const dimensionedScalar nuMax("nuMax", dimViscosity, coeffs_);
     const dimensionedScalar pMin("pMin", dimPressure, coeffs_);
+    const dimensionedScalar strainRateFloor
+    (
+        dimensionedScalar::getOrDefault
+        (
+            "strainRateFloor", coeffs_, dimless/dimTime, 0.0
+        )
+    );
     pName_ = coeffs_.getOrDefault<word>("pName", "p");
     writeInputs_ = coeffs_.getOrDefault<bool>("writeInputs", false);
 
@@ -150,6 +162,7 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
     prm.nu_min = nuMin.value();
     prm.nu_max = nuMax.value();
     prm.p_min = pMin.value();
+    prm.strain_rate_floor = strainRateFloor.value();
     if (surface_ == granvisc::rheology::Surface::matsuoka_nakai)
     {
         const word cal =

@@ -23,12 +23,15 @@ Description
     Coefficients (<model>Coeffs sub-dictionary of the phase):
         phi        friction angle [deg], in (0, 90)
         friction   (optional, default constant) constant: mu = sin(phi) |
-                   muI: mu(I), with the entries muS, mu2 (> muS), I0,
-                   d (grain diameter [m]) and rhoS (grain density [kg/m^3])
+                   muI: mu(I), with the entries muS in (0, 1), mu2 in
+                   (muS, 1), I0 > 0, d > 0 (grain diameter [m]) and
+                   rhoS > 0 (grain density in I [kg/m^3]); phi is then unused
         rho        bulk density [kg/m^3]; must equal the phase's rho if given
         nuMin      lower viscosity cap [m^2/s], >= 0
         nuMax      upper viscosity cap [m^2/s], > nuMin
         pMin       pressure floor [Pa], >= 0
+        strainRateFloor (optional, default 0) ||D|| [1/s] at or below which
+                   the sand is at rest (nu = nuMax), >= 0
         pName      pressure field (optional, default p): static pressure [Pa]
         calibration (MN only, optional) isochoric (eq. 34, default) | meridian
         writeInputs (optional, default false) also write the D and p used,

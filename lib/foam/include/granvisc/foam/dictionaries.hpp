@@ -5,7 +5,8 @@
 // OpenFOAM-only options. The mapping, so that OpenFOAM runs the physics of granvisc's module:
 //   sand   transportModel granular<Surface> (the plug-in: granvisc's kernel), coefficients
 //          phi [deg], rho [kg/m^3], nuMin, nuMax [m^2/s] (kinematic), pMin [Pa],
-//          strainRateFloor [1/s], calibration (MN); rho also as the phase's density
+//          strainRateFloor [1/s], calibration (MN); with mu(I) also friction muI, muS, mu2,
+//          I0, d [m], rhoS [kg/m^3]; rho also as the phase's density
 //   air    Newtonian, nu [m^2/s], rho [kg/m^3]; no surface tension (sigma 0)
 //   g      (0 0 -gravity);  hRef = domain_z, so p = p_rgh + rho g (hRef - z) is the static
 //          pressure relative to the open top (p = 0 there and >= 0 in the initial guess: the
