@@ -438,3 +438,42 @@ TEST_CASE("cylinder-low dp, courant time stepping at 10 mm: to 0.5 s in Courant-
         CHECK(std::fabs(r_gv / r_of - 1) < 0.05);
     }
 }
+
+TEST_CASE("cylinder-low made Newtonian at 5 mm: OpenFOAM's viscous-limit run and granvisc's module give the same current",
+          "[openfoam][run]") {
+    // nu_min = nu_max = 0.01 m^2/s (up to 1e-7): a viscous gravity current, no yield surface, no
+    // pressure dependence. OpenFOAM in its accurate configuration (momentum predictor, dt <= 0.5
+    // cell^2 / nu = 1.25 ms, ~430 steps) against granvisc at its defaults: the h = 1, 2, 5, 10 and
+    // 20 mm contours within 2% at t = 0.1 and 0.2 s (measured 1.2%: granvisc's 5 ms steps in the
+    // release) and within 1% at 0.5 s (measured 0.03-0.32%). The granular DP case on the same
+    // mesh differs by up to 2.6% at the body (README, "Not the friction law").
+    require_openfoam();
+    collapse::CollapseCase c = test_case("cylinder-low", "dp");
+    c.sand.nu_min = 0.01;
+    c.sand.nu_max = 0.0100001;
+    const path dir = prepare(c, foam::OpenfoamOptions{}, "newtonian-cylinder-low");
+    const int rc = ft::run(dir, "interFoam", "log.interFoam");
+    const std::string log = ft::read_text(dir / "log.interFoam");
+    INFO(log.substr(log.size() > 3000 ? log.size() - 3000 : 0));
+    REQUIRE(rc == 0);
+    INFO("steps " << count(log, "\nTime = "));
+
+    const axisym::Grid g = axisym::case_grid(c);
+    axisym::RunSettings settings;
+    settings.diagnostics = axisym::DiagnosticSet::from_names({"profiles"});
+    const axisym::RunResult r = axisym::run_collapse(c, rheology::Surface::drucker_prager, settings);
+    REQUIRE(r.status == "completed");
+    for (const axisym::ProfileSnapshot& s : r.snapshots) {
+        const std::string time = s.label == "end" ? "0.5" : s.label.substr(2);
+        const std::vector<double> a = ft::read_internal_field(dir / time / "alpha.sand", 1, g.cells());
+        REQUIRE(a.size() == g.cells());
+        const std::vector<double> h_of = axisym::deposit_profile(g, a);
+        const double bound = s.label == "end" ? 0.01 : 0.02;
+        for (double level : {0.001, 0.002, 0.005, 0.01, 0.02}) {
+            const double r_of = axisym::runout_radius(g, h_of, level), r_gv = axisym::runout_radius(g, s.h, level);
+            INFO(s.label << ", contour " << level << " m: OpenFOAM " << r_of << " m, granvisc " << r_gv << " m");
+            CHECK(std::fabs(r_gv / r_of - 1) < bound);
+        }
+    }
+    CHECK(r.snapshots.size() == 3);  // t = 0.1, 0.2 and the end
+}
