@@ -135,10 +135,11 @@ co::CollapseCase make_case(const CollapseOptions& o) {
     c.sand.nu_max = o.nu_max;
     c.sand.p_min = o.p_min;
     c.sand.strain_rate_floor = o.strain_rate_floor;
-    if (o.friction == "constant") c.sand.friction.law = rh::FrictionLaw::constant;
-    else if (o.friction == "mu_i") c.sand.friction.law = rh::FrictionLaw::mu_i;
-    else if (o.friction == "mu_i_regularised") c.sand.friction.law = rh::FrictionLaw::mu_i_regularised;
-    else throw UsageError("--friction '" + o.friction + "': expected constant, mu_i or mu_i_regularised");
+    try {
+        c.sand.friction.law = rh::friction_law_from_name(o.friction);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--friction: ") + e.what());
+    }
     c.sand.friction.grain_diameter = o.grain_diameter;
     c.sand.friction.rho_s = o.rho_grain;
     c.sand.friction.mu_s = o.mu_s;
@@ -177,10 +178,11 @@ std::vector<rh::Surface> parse_models(const std::vector<std::string>& names) {
     std::vector<rh::Surface> v;
     for (const auto& m : names) {
         if (m == "auto") continue;  // resolved by the pilot run
-        if (m == "dp") v.push_back(rh::Surface::drucker_prager);
-        else if (m == "mc") v.push_back(rh::Surface::mohr_coulomb);
-        else if (m == "mn") v.push_back(rh::Surface::matsuoka_nakai);
-        else throw UsageError("--models: '" + m + "' is not one of dp, mc, mn");
+        try {
+            v.push_back(rh::surface_from_name(m, true));
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--models: ") + e.what());
+        }
     }
     return v;
 }
@@ -611,12 +613,12 @@ void setup_collapse(CLI::App& app) {
     b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", 0, inf, true), &o.rho_air);
     b.bind(number_key("material.air_nu", {}, "m^2/s", "air kinematic viscosity", "--nu-air", 0, inf, true), &o.nu_air);
     b.bind(names_key("effects.yield_surface", {}, "yield surfaces to run; auto: chosen from a coarse DP pilot run", "--models",
-                     {"dp", "mc", "mn", "auto"}), &o.models);
+                     rh::surface_names(true, {"auto"})), &o.models);
     b.bind(number_key("effects.auto_tolerance", {}, "", "relative ||T_dev|| error that auto accepts from DP", "--auto-tol",
                       0, 1, true, true), &o.auto_tolerance);
     b.bind(string_key("effects.friction", {},
                       "friction law: constant (mu = sin phi), mu_i (Jop et al. 2006) or mu_i_regularised (Barker & Gray 2017)",
-                      "--friction", {"constant", "mu_i", "mu_i_regularised"}), &o.friction);
+                      "--friction", rh::friction_law_names()), &o.friction);
     b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)",
                       "--mn-calibration", {"isochoric", "meridian"}), &o.mn_calibration);
     b.bind(boolean_key("effects.inviscid_air", false, "neglect the air's viscous stress (eta_air = 0)", "--inviscid-air"),
@@ -663,7 +665,7 @@ void setup_collapse(CLI::App& app) {
     b.bind(boolean_key("output.json", false, "print one JSON summary on stdout instead of text", "--json"), &o.json);
     b.bind(string_key("output.openfoam", nullptr, "write an OpenFOAM v1912 case of this description into DIR (run DIR/Allrun)",
                       "--openfoam"), &o.openfoam, true);
-    b.bind(string_key("output.openfoam_model", {}, "yield surface of the OpenFOAM case", "--model", {"dp", "mc", "mn"}), &o.model);
+    b.bind(string_key("output.openfoam_model", {}, "yield surface of the OpenFOAM case", "--model", rh::openfoam_surface_names()), &o.model);
     b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle", "--wedge-deg", 0, 10, true), &o.wedge_deg);
     b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", 1, 4096), &o.procs);
     b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver", {"interFoam", "multiphaseInterFoam"}), &o.solver);

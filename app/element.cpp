@@ -46,9 +46,7 @@ scene::SurfaceChoice choose_for(const el::Report& r, const el::Request& rq) {
                                  rq.setup.viscosity.mn_calibration);
 }
 
-el::Model model_of(rh::Surface s) {
-    return s == rh::Surface::drucker_prager ? el::Model::dp : (s == rh::Surface::mohr_coulomb ? el::Model::mc : el::Model::mn);
-}
+el::Model model_of(rh::Surface s) { return el::model_from_name(rh::short_name(s)); }
 
 json sym_json(const rh::Sym3& a) {
     json rows = json::array();

@@ -53,10 +53,11 @@ struct ShallowOptions {
 };
 
 rh::Surface surface_from(const std::string& s) {
-    if (s == "dp") return rh::Surface::drucker_prager;
-    if (s == "mc") return rh::Surface::mohr_coulomb;
-    if (s == "mn") return rh::Surface::matsuoka_nakai;
-    throw UsageError("--models: '" + s + "' is not a model; expected a list of dp, mc, mn");
+    try {
+        return rh::surface_from_name(s, true);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--models: ") + e.what());
+    }
 }
 
 json stats_json(const s1::IdaStats& st) {
@@ -401,7 +402,7 @@ void setup_shallow(CLI::App& app) {
     b.bind(number_key("material.nu_min", {}, "m^2/s", "viscosity cap, lower", "--nu-min", 0, inf), &v.nu_min);
     b.bind(number_key("material.nu_max", {}, "m^2/s", "viscosity cap, upper", "--nu-max", 0, inf, true), &v.nu_max);
     b.bind(names_key("effects.yield_surface", {}, "yield surfaces (dp is the reference); auto: the simplest accurate enough",
-                     "--models", {"dp", "mc", "mn", "auto"}), &o->models);
+                     "--models", rh::surface_names(true, {"auto"})), &o->models);
     b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian", "--mn-calibration",
                       {"isochoric", "meridian"}), &o->mn_calibration);
     b.bind(number_key("effects.tol", {}, "", "relative difference vs DP that matters (threshold, and auto's tolerance)", "--tol",

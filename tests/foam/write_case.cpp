@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "granvisc/rheology/registry.hpp"
 #include "granvisc/foam/case_writer.hpp"
 
 int main(int argc, char** argv) {
@@ -18,10 +19,7 @@ int main(int argc, char** argv) {
     try {
         collapse::CollapseCase c = collapse::preset(argc > 2 ? argv[2] : "cylinder-low");
         const std::string model = argc > 3 ? argv[3] : "dp";
-        if (model == "dp") c.sand.surface = rheology::Surface::drucker_prager;
-        else if (model == "mc") c.sand.surface = rheology::Surface::mohr_coulomb;
-        else if (model == "mn") c.sand.surface = rheology::Surface::matsuoka_nakai;
-        else throw std::invalid_argument("model = '" + model + "': expected dp, mc or mn");
+        c.sand.surface = rheology::surface_from_name(model, true);
         c.numerics.cell = argc > 4 ? std::stod(argv[4]) : 0.005;
         foam::OpenfoamOptions o;
         if (argc > 5) o.solver = foam::parse_solver(argv[5]);

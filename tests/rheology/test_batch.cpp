@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -217,3 +219,31 @@ TEST_CASE("batch: any length, and laws it does not vectorise go through the scal
     // phi = 36.5 deg: two Halley steps after the start
     CHECK(ViscosityBatch(ViscosityModel(params(Surface::matsuoka_nakai, 36.5))).mn_steps() == 2);
 }
+
+#if GRANVISC_BATCH_DISPATCH
+namespace {
+__attribute__((target("fma"))) double third_with_fma(double x) { return detail::batch_third<true>(x); }
+}  // namespace
+
+TEST_CASE("batch: the FMA form of x / 3 in the deviator is x / 3.0 bit for bit", "[rheology][batch]") {
+    if (!__builtin_cpu_supports("fma")) return;  // the FMA path is never taken on this CPU
+    std::mt19937_64 g(7);
+    long differ = 0, n = 0;
+    for (int i = 0; i < 2000000; ++i) {
+        const std::uint64_t bits = g();
+        double x;
+        std::memcpy(&x, &bits, sizeof x);  // every exponent, subnormals included
+        if (!std::isfinite(x)) continue;
+        ++n;
+        const double a = x / 3.0, b = third_with_fma(x);
+        differ += std::memcmp(&a, &b, sizeof a) != 0;
+    }
+    for (int i = 0; i < 1000000; ++i) {  // consecutive mantissas of [1, 2)
+        const double x = 1.0 + i * 0x1p-52, a = x / 3.0, b = third_with_fma(x);
+        differ += std::memcmp(&a, &b, sizeof a) != 0;
+        ++n;
+    }
+    CHECK(n > 2000000);
+    CHECK(differ == 0);
+}
+#endif

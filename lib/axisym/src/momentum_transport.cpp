@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "granvisc/axisym/mixture.hpp"
 #include "granvisc/axisym/parallel.hpp"
 
 namespace granvisc::axisym {
@@ -55,7 +56,7 @@ void MomentumTransport::begin(const Grid& g, const std::vector<double>& alpha, c
     u_ = u;
     w_ = w;
     const int nr = g.nr, nz = g.nz;
-    auto mc = [&](int i, int j) { return (rho_a_ + (rho_s_ - rho_a_) * alpha[g.c(i, j)]) * g.r_centre(i) / g.h; };
+    auto mc = [&](int i, int j) { return mixture(alpha[g.c(i, j)], rho_s_, rho_a_) * g.r_centre(i) / g.h; };
     mu_.assign(g.u_size(), 0.0);
     mw_.assign(g.w_size(), 0.0);
     for (int j = 0; j < nz; ++j)
@@ -81,14 +82,14 @@ void MomentumTransport::sweep(const SweepFluxes& s) {
     // mass flux of the mixture through each cell face, and each cell's dilation term
     parallel_for(static_cast<std::ptrdiff_t>(vel.size()), [&](std::ptrdiff_t q) {
         const double area = s.dir == 0 ? g.r_face(static_cast<int>(q % (nr + 1))) / h : g.r_centre(static_cast<int>(q % nr)) / h;
-        mf_[q] = rho_a_ * area * vel[q] * k + (rho_s_ - rho_a_) * f[q];
+        mf_[q] = mixture_of(f[q], area * vel[q] * k, rho_s_, rho_a_);  // f: the sand's part of the volume flux
     });
     parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t c) {
         const int i = static_cast<int>(c % nr), j = static_cast<int>(c / nr);
         double div;
         if (s.dir == 0) div = (g.r_face(i + 1) * vel[g.u(i + 1, j)] - g.r_face(i) * vel[g.u(i, j)]) / h * k;
         else div = g.r_centre(i) * (vel[g.w(i, j + 1)] - vel[g.w(i, j)]) / h * k;
-        dil_[c] = (rho_a_ + (rho_s_ - rho_a_) * (*s.alpha_c)[c]) * div;
+        dil_[c] = mixture((*s.alpha_c)[c], rho_s_, rho_a_) * div;
     });
     sweep_u(s);
     sweep_w(s);

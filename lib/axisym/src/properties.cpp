@@ -86,7 +86,7 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
                      bool mass_weighted) {
     const int nr = g.nr, nz = g.nz;
     const double rs = m.sand.rho, ra = m.rho_air;
-    auto rho = [&](double a) { return a * rs + (1.0 - a) * ra; };
+    auto rho = [&](double a) { return mixture(a, rs, ra); };
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
         const int il = i > 0 ? i - 1 : 0, ir = i < nr ? i : nr - 1;
@@ -120,7 +120,7 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
         double es = 0;
         if (a > 0) es = rs * sand.kinematic_viscosity(cell_strain_rate(pr, k), p[k]);
         pr.eta_sand[k] = es;
-        pr.eta[k] = a * es + (1.0 - a) * eta_air;
+        pr.eta[k] = mixture(a, es, eta_air);
     });
     parallel_for(static_cast<std::ptrdiff_t>(pr.eta_corner.size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
@@ -155,7 +155,7 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
             pw = std::max(0.0, pw / n);
             const rheology::Sym3 d{drr / n, dtt / n, dzz / n, 0.0, 0.5 * pr.gamma_corner[k], 0.0};
             const double es = a > 0 ? rs * sand.kinematic_viscosity(d, pw) : 0.0;
-            pr.eta_corner[k] = a * es + (1.0 - a) * eta_air;
+            pr.eta_corner[k] = mixture(a, es, eta_air);
         };
         if (!g.w_free(0))  // the base: corners (i, 0), i = 1..nr
             parallel_for(nr, [&](std::ptrdiff_t q) {

@@ -42,7 +42,8 @@ Model model_from_name(const std::string& s) {
     if (s == "mc") return Model::mc;
     if (s == "mn") return Model::mn;
     if (s == "barodesy") return Model::barodesy;
-    throw std::invalid_argument("model '" + s + "': expected one of vm, dp, mc, mn, barodesy");
+    const std::vector<std::string> known = rheology::surface_names(false, {"barodesy"});
+    throw std::invalid_argument(rheology::unknown_name_message("model", s, known));
 }
 
 const char* name(Model m) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "granvisc/rheology/registry.hpp"
 #include "granvisc/rheology/well_posedness.hpp"
 
 namespace granvisc::element {
@@ -29,7 +30,7 @@ void add_material_keys(scene::Schema& s) {
     s.add(scene::number_key("material.alpha_reg", 1.9, "", "alpha of the regularised mu(I)", "--alpha-reg", 0, inf, true, false));
     s.add(scene::number_key("material.i_1n", nullptr, "", "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))", "--i1n", 0, inf, true, false));
     s.add(scene::string_key("effects.friction", "constant", "friction law", "--friction",
-                            {"constant", "mu_i", "mu_i_regularised"}));
+                            rheology::friction_law_names()));
     s.add(scene::string_key("effects.mn_calibration", "isochoric",
                             "k_MN: eq. 34 (MN = DP at theta = 0) or the meridians (MN = MC at +-30 deg)", "--mn-calibration",
                             {"isochoric", "meridian"}));
@@ -56,8 +57,7 @@ rheology::ViscosityParams viscosity_from_scene(const json& sc) {
     const json& i1n = scene::at(sc, "material.i_1n");
     v.friction.i_1n = i1n.is_null() ? 0.0 : i1n.get<double>();
     const std::string f = scene::at(sc, "effects.friction").get<std::string>();
-    v.friction.law = f == "mu_i" ? rh::FrictionLaw::mu_i
-                   : f == "mu_i_regularised" ? rh::FrictionLaw::mu_i_regularised : rh::FrictionLaw::constant;
+    v.friction.law = rh::friction_law_from_name(f);
     v.mn_calibration = scene::at(sc, "effects.mn_calibration").get<std::string>() == "meridian" ? rh::MnCalibration::meridian
                                                                                            : rh::MnCalibration::isochoric;
     if (v.nu_max <= v.nu_min)
@@ -92,7 +92,7 @@ const scene::Schema& scene_schema() {
                                  "--lode-sweep", 0, 1000000));
         s.add(scene::names_key("effects.yield_surface", json::array({"dp", "mc", "mn"}),
                                "yield surfaces to evaluate; auto: the simplest accurate enough for this tensor", "--models",
-                               {"vm", "dp", "mc", "mn", "barodesy", "auto"}));
+                               rheology::surface_names(false, {"barodesy", "auto"})));
         s.add(scene::number_key("effects.auto_tolerance", 0.01, "", "relative ||T_dev|| error that auto accepts from DP",
                "--auto-tol", 0, 1, true, true));
         s.add(scene::string_key("output.svg", nullptr, "draw Fig. 3 (the surfaces in the deviatoric plane) into this SVG file", "--svg"));

@@ -1,23 +1,23 @@
 // granvisc foam: constant/ dictionaries (transportProperties with the plug-in's coefficients in
 // kinematic units, g, hRef, turbulenceProperties); see dictionaries.hpp for the mapping.
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "format.hpp"
 #include "granvisc/foam/dictionaries.hpp"
+#include "granvisc/rheology/registry.hpp"
 
 namespace granvisc::foam {
 
 using detail::num;
 
 std::string plugin_model_name(rheology::Surface s) {
-    switch (s) {
-        case rheology::Surface::drucker_prager: return "granularDruckerPrager";
-        case rheology::Surface::mohr_coulomb: return "granularMohrCoulomb";
-        case rheology::Surface::matsuoka_nakai: return "granularMatsuokaNakai";
-        case rheology::Surface::von_mises: break;
-    }
-    throw std::invalid_argument(std::string("sand.surface = ") + rheology::short_name(s) +
-                                ": expected dp, mc or mn (the OpenFOAM plug-in's surfaces)");
+    const rheology::SurfaceInfo& e = rheology::info(s);
+    if (e.openfoam_model[0] == '\0')
+        throw std::invalid_argument(rheology::unknown_name_message("yield surface of the OpenFOAM plug-in", e.name,
+                                                                   rheology::openfoam_surface_names()));
+    return e.openfoam_model;
 }
 
 namespace {

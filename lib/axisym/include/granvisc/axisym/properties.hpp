@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "granvisc/axisym/grid.hpp"
+#include "granvisc/axisym/mixture.hpp"
 #include "granvisc/rheology/rheology.hpp"
 
 namespace granvisc::axisym {

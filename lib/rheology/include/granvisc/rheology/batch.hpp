@@ -2,24 +2,26 @@
 //
 // ViscosityBatch evaluates exactly what ViscosityModel::kinematic_viscosity evaluates,
 //     nu = clamp(p y(theta, mu) / (2 rho ||D||), nu_min, nu_max),   ||D|| = sqrt(tr(dev D^2)/2) (eq. 8),
-// for arrays of cells, with the same formulas written so that every cell takes the same path:
-// no branch, no loop of data-dependent length, so that the compiler vectorises the loop (2, 4
-// or 8 cells per instruction). Cells that need another path - a magnitude outside the range
-// where the cubic invariants are safe, ||D|| = 0, NaN - are detected in the same pass and
-// re-evaluated by the scalar kernel, so the two entry points agree for every input (to a few
-// ulp; both satisfy the yield condition to round-off, which the tests check).
+// for arrays of cells. It is built from the per-cell kernel's own inline primitives (deviator and
+// norm, I3 and the discriminant, the Lode-cosine cubic, eq. 28, the Matsuoka-Nakai Halley step,
+// the cap: tensor.hpp, lode.hpp, yield_surface.hpp, viscosity.hpp), composed so that every cell
+// takes the same path: no branch, no loop of data-dependent length, so that the compiler
+// vectorises the loop (2, 4 or 8 cells per instruction). Cells that need another path - a
+// magnitude outside the range where the cubic invariants are safe, ||D|| = 0, NaN - are detected
+// in the same pass and re-evaluated by the scalar kernel, so the two entry points agree for every
+// input (to a few ulp; both satisfy the yield condition to round-off, which the tests check).
 //
 // Per cell, with S = dev(D) and r = ||S||:
 //   Drucker-Prager   nu = p mu / (2 rho r)                         one sqrt, one division
 //   von Mises        nu = tau_y / (2 rho r)
 //   Mohr-Coulomb     S^ = S / r (unit norm); sin(3 theta) = I3(S^) / j_max (eq. 12);
-//                    cos(3 theta) = sqrt(Delta(S^)) / 2, the discriminant as a sum of squares
-//                    of the 3x3 minors of [I, S^, S^2] (lode.hpp: accurate at theta = +-30 deg,
-//                    computed for every cell instead of only where |sin 3 theta| > 0.99);
+//                    cos(3 theta) = sqrt(1 - sin^2(3 theta)), or sqrt(Delta(S^)) / 2 from the
+//                    discriminant (lode.hpp) for the groups of cells that hold one with
+//                    |sin 3 theta| >= 0.99 (accurate at theta = +-30 deg);
 //                    cos(theta) = c from 4 c^3 - 3 c = cos(3 theta): the degree-8 start of
 //                    lode_cos_sin and one Newton step (fixed: the start's error, 1.8e-9, leaves
 //                    ~1e-17 after one step); sin(theta) = sin(3 theta) / (4 c^2 - 1), and
-//                    y = sqrt3 mu / (sqrt3 c + mu sin theta) (eq. 28) folded into one division.
+//                    eq. 28 on the two fractions, so the step and y share one division.
 //                    Two sqrt and three divisions.
 //   Matsuoka-Nakai   j = I3(S^) (eq. 29 with 30-34, yield_surface.hpp), z = 1/y the root of
 //                    (k - 9) z^3 - (k - 3) z - k j = 0: a start that interpolates z(j) at the
@@ -44,6 +46,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "constants.hpp"
 #include "lode.hpp"
 #include "viscosity.hpp"
 #include "yield_surface.hpp"
@@ -75,32 +78,37 @@ struct BatchConstants {
     double mu = 0;          ///< MC, MN: mu limited to mu_limit (DP's is in c_eta)
     double c_eta = 0;       ///< DP: mu / (2 rho); von Mises: tau_y / (2 rho); MC, MN: 1 / (2 rho)
     double nu_min = 0, nu_max = 0, p_min = 0, floor = 0;
-    double n2_lo = 1e-200, n2_hi = 1e200;  ///< ||D||^2 range of the vector path
+    double n2_lo = cubic_safe_norm2_lo, n2_hi = cubic_safe_norm2_hi;  ///< ||D||^2 range of the vector path
     MatsuokaNakaiCubic mn;  ///< MN cubic (a = k - 9, b = k - 3, k)
     double mn_start[6] = {0, 0, 0, 0, 0, 0};  ///< MN: z(j) ~ sum c_i t^i, t = j / j_max
     int mn_steps = 0;       ///< MN: Halley steps after the start
 };
 
-/// z = 1/y of the MN cubic for q = k j from z: `steps` Halley steps (yield_surface.hpp).
-GRANVISC_BATCH_INLINE double mn_halley(const MatsuokaNakaiCubic& m, double q, double z, int steps) {
-    for (int it = 0; it < steps; ++it) {
-        const double z2 = z * z;
-        const double g = m.a * z2 * z - m.b * z - q, g1 = 3.0 * m.a * z2 - m.b, g2 = 6.0 * m.a * z;
-        z -= 2.0 * g * g1 / (2.0 * g1 * g1 - g * g2);
-    }
-    return z;
+/// x / 3 without a division where FMA is available: q = x (1/3) is within one ulp of x / 3, and
+/// one correction with the exact remainder fma(-q, 3, x) rounds it correctly (Markstein's
+/// theorem, with 1/3 correctly rounded), so the result is x / 3.0 bit for bit (the tests check).
+template <bool Fma>
+GRANVISC_BATCH_INLINE double batch_third(double x) {
+    if (!Fma) return x / 3.0;
+    const double q = x * (1.0 / 3.0);
+    return std::fma(std::fma(-q, 3.0, x), 1.0 / 3.0, q);
 }
 
-/// ||dev D||^2 (eq. 8) of a cell.
-GRANVISC_BATCH_INLINE double batch_norm2(const double* d) {
-    const double t = (d[0] + d[1] + d[2]) * (1.0 / 3.0);
-    const double sx = d[0] - t, sy = d[1] - t, sz = d[2] - t;
-    return 0.5 * (sx * sx + sy * sy + sz * sz) + d[3] * d[3] + d[4] * d[4] + d[5] * d[5];
+/// dev(D) of a cell and ||dev D||^2 (eq. 8): the per-cell kernel's deviator() and
+/// norm_squared() on the cell's components.
+template <bool Fma>
+GRANVISC_BATCH_INLINE Sym3 batch_deviator(double xx, double yy, double zz, double xy, double xz, double yz,
+                                          double& n2) {
+    const Sym3 d{xx, yy, zz, xy, xz, yz};
+    const Sym3 s = deviator(d, batch_third<Fma>(trace(d)));
+    n2 = norm_squared(s);
+    return s;
 }
 
 /// Does the cell lie outside the vector path's range (||D|| too small or too large, 0, NaN)?
 inline bool needs_scalar(const BatchConstants& k, const double* d) {
-    const double n2 = batch_norm2(d);
+    double n2;
+    batch_deviator<false>(d[0], d[1], d[2], d[3], d[4], d[5], n2);
     return !(n2 > k.n2_lo && n2 < k.n2_hi);
 }
 
@@ -119,16 +127,14 @@ struct BatchBuffers {
 
 /// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
 /// cells that must take the scalar path (returns whether there are any).
-template <Surface S>
+template <Surface S, bool Fma>
 GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& k, BatchBuffers& b, const double* __restrict p,
                                       std::size_t n) {
     unsigned any = 0;
     const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
-        const double t = (b.c[0][i] + b.c[1][i] + b.c[2][i]) * (1.0 / 3.0);
-        const double sx = b.c[0][i] - t, sy = b.c[1][i] - t, sz = b.c[2][i] - t;
-        const double xy = b.c[3][i], xz = b.c[4][i], yz = b.c[5][i];
-        const double n2 = 0.5 * (sx * sx + sy * sy + sz * sz) + xy * xy + xz * xz + yz * yz;  // as batch_norm2
+        double n2;
+        const Sym3 sd = batch_deviator<Fma>(b.c[0][i], b.c[1][i], b.c[2][i], b.c[3][i], b.c[4][i], b.c[5][i], n2);
         const bool ok = n2 > k.n2_lo && n2 < k.n2_hi;  // false for NaN too
         any |= ok ? 0u : 1u;
         const double r = std::sqrt(ok ? n2 : 1.0);
@@ -139,45 +145,20 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& k, BatchBuffers& b, 
         b.scale[i] = scale;
         if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) {
             b.ir[i] = ir;
-            b.c[0][i] = sx;  // the deviator, for stage 2
-            b.c[1][i] = sy;
-            b.c[2][i] = sz;
+            b.c[0][i] = sd.xx;  // the deviator, for stage 2
+            b.c[1][i] = sd.yy;
+            b.c[2][i] = sd.zz;
         }
     }
     return any != 0;
 }
 
-/// cos(3 theta) of the unit-norm deviator (a, b, c, x, y, z) from its discriminant as a sum
-/// of squares (lode.hpp, discriminant_root): P_ij = c1_i c2_j - c1_j c2_i over the columns
-/// c1 = S^, c2 = S^2 in the orthonormal component basis. Accurate to ~1e-16 absolute, also
-/// where cos(3 theta) -> 0 (theta -> +-30 deg), where sqrt(1 - sin^2) loses half the digits.
-GRANVISC_BATCH_INLINE double batch_cos3_discriminant(double a, double b, double c, double x, double y, double z) {
-    const double r2 = 1.4142135623730950488;
-    const double q0 = a * a + x * x + y * y, q1 = x * x + b * b + z * z, q2 = y * y + z * z + c * c;
-    const double q3 = r2 * (a * x + x * b + y * z), q4 = r2 * (a * y + x * z + y * c),
-                 q5 = r2 * (x * y + b * z + z * c);
-    const double u0 = a, u1 = b, u2 = c, u3 = r2 * x, u4 = r2 * y, u5 = r2 * z;
-    const double p01 = u0 * q1 - u1 * q0, p02 = u0 * q2 - u2 * q0, p12 = u1 * q2 - u2 * q1;
-    const double p03 = u0 * q3 - u3 * q0, p04 = u0 * q4 - u4 * q0, p05 = u0 * q5 - u5 * q0;
-    const double p13 = u1 * q3 - u3 * q1, p14 = u1 * q4 - u4 * q1, p15 = u1 * q5 - u5 * q1;
-    const double p23 = u2 * q3 - u3 * q2, p24 = u2 * q4 - u4 * q2, p25 = u2 * q5 - u5 * q2;
-    const double p34 = u3 * q4 - u4 * q3, p35 = u3 * q5 - u5 * q3, p45 = u4 * q5 - u5 * q4;
-    const double m012 = p12 - p02 + p01;
-    const double e013 = p13 - p03, e014 = p14 - p04, e015 = p15 - p05;
-    const double e023 = p23 - p03, e024 = p24 - p04, e025 = p25 - p05;
-    const double e123 = p23 - p13, e124 = p24 - p14, e125 = p25 - p15;
-    const double delta = m012 * m012 + e013 * e013 + e014 * e014 + e015 * e015 + e023 * e023 + e024 * e024 +
-                         e025 * e025 + e123 * e123 + e124 * e124 + e125 * e125 +
-                         3.0 * (p34 * p34 + p35 * p35 + p45 * p45);
-    const double c3 = 0.5 * std::sqrt(delta);
-    return c3 < 1.0 ? c3 : 1.0;
+/// The unit-norm deviator S^ = S / ||S|| of cell i of the block.
+GRANVISC_BATCH_INLINE Sym3 batch_unit_deviator(const BatchBuffers& bf, std::size_t i) {
+    return bf.ir[i] * Sym3{bf.c[0][i], bf.c[1][i], bf.c[2][i], bf.c[3][i], bf.c[4][i], bf.c[5][i]};
 }
 
-/// |sin(3 theta)| from which MC takes cos(3 theta) from the discriminant (as lode.hpp does).
-constexpr double batch_discriminant_from = 0.99;
-
-/// Cells per group of the discriminant loop: a group is recomputed when any of its cells needs it
-/// (8: measured faster than 16; and blocks of 128 cells faster than 32, 256 or 1024).
+/// Cells per group of the discriminant loop: a group is recomputed when any of its cells needs it.
 constexpr std::size_t batch_group = 8;
 
 /// Stage 2, MC and MN: j = I3(S^) of the unit-norm deviator S^ = S / ||S|| (eq. 12); for MC
@@ -187,19 +168,12 @@ constexpr std::size_t batch_group = 8;
 template <Surface S>
 GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
-        const double ir = bf.ir[i];
-        const double a = bf.c[0][i] * ir, b = bf.c[1][i] * ir, c = bf.c[2][i] * ir, x = bf.c[3][i] * ir,
-                     y = bf.c[4][i] * ir, z = bf.c[5][i] * ir;
-        double j = a * b * c + 2.0 * x * y * z - a * z * z - b * y * y - c * x * x;
-        j = j < -j_max ? -j_max : (j > j_max ? j_max : j);
+        const double j = lode_j(batch_unit_deviator(bf, i), 1.0, 1.0);
         bf.j[i] = j;
-        if (S == Surface::mohr_coulomb) {
-            const double s3 = j * (1.0 / j_max);
-            bf.c3[i] = std::sqrt((1.0 - s3) * (1.0 + s3));
-        }
+        if (S == Surface::mohr_coulomb) bf.c3[i] = lode_cos3_from_sin3(j * (1.0 / j_max));
     }
     if (S != Surface::mohr_coulomb) return;
-    const double from = batch_discriminant_from * j_max;
+    const double from = discriminant_from * j_max;
     for (std::size_t i0 = 0; i0 < n; i0 += batch_group) {
         const std::size_t m = n - i0 < batch_group ? n - i0 : batch_group;
         unsigned any = 0;
@@ -207,17 +181,15 @@ GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
         if (!any) continue;
         for (std::size_t l = 0; l < m; ++l) {
             const std::size_t i = i0 + l;
-            const double ir = bf.ir[i];
-            const double c3 = batch_cos3_discriminant(bf.c[0][i] * ir, bf.c[1][i] * ir, bf.c[2][i] * ir,
-                                                      bf.c[3][i] * ir, bf.c[4][i] * ir, bf.c[5][i] * ir);
+            const double c3 = lode_cos3_from_discriminant(discriminant(batch_unit_deviator(bf, i)), 1.0);
             bf.c3[i] = std::fabs(bf.j[i]) >= from ? c3 : bf.c3[i];
         }
     }
 }
 
 /// Stage 3: y(theta, mu) and the cap, nu = clamp(scale y, nu_min, nu_max). For MC and MN the
-/// start of the iteration is a loop of its own (shorter loops overlap more cells: MC 2.84 ->
-/// 2.64 ns, MN 2.60 -> 2.24 ns per cell, measured); the last step and y share one division.
+/// start of the iteration is a loop of its own (shorter loops overlap more cells); the last step
+/// and y share one division.
 template <Surface S, int MnSteps>
 GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, BatchBuffers& b, double* __restrict nu,
                                         std::size_t n) {
@@ -228,34 +200,26 @@ GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, BatchBuffers& b
             const double j = b.j[i], tt = j * (1.0 / j_max);
             const double* s = k.mn_start;
             const double zz = s[0] + tt * (s[1] + tt * (s[2] + tt * (s[3] + tt * (s[4] + tt * s[5]))));
-            b.ct[i] = mn_halley(k.mn, k.mn.k * j, zz, MnSteps - 1);
+            b.ct[i] = mn_halley(k.mn, k.mn.k * j, zz, MnSteps - 1);  // the last step is below
         }
     for (std::size_t i = 0; i < n; ++i) {
         double v;
         if (S == Surface::drucker_prager || S == Surface::von_mises) {
             v = b.scale[i];
         } else if (S == Surface::matsuoka_nakai) {
-            const double j = b.j[i], q = k.mn.k * j;
-            const double zz = b.ct[i];
-            const double z2 = zz * zz;
-            const double g = k.mn.a * z2 * zz - k.mn.b * zz - q, g1 = 3.0 * k.mn.a * z2 - k.mn.b,
-                         g2 = 6.0 * k.mn.a * zz;
-            const double Dz = 2.0 * g1 * g1 - g * g2, Nz = zz * Dz - 2.0 * g * g1;
-            v = b.scale[i] * Dz / Nz;
+            // the last Halley step and y = 1 / z share one division: y = den / (z den - num)
+            const double z = b.ct[i];
+            const HalleyStep h = mn_halley_step(k.mn, k.mn.k * b.j[i], z);
+            v = b.scale[i] * h.den / (z * h.den - h.num);
         } else {  // Mohr-Coulomb
-            const double s3 = b.j[i] * (1.0 / j_max), c3 = b.c3[i];
-            const double ct = b.ct[i];  // lode_cos_sin's start ...
-            // ... and one Newton step, c = N / F with F = 12 c0^2 - 3 in [6, 9], N = c0 F - f(c0);
-            // then sin(theta) = s3 / (4 c^2 - 1) and y = sqrt3 mu / (sqrt3 c + mu sin(theta))
-            // (eq. 28) multiplied out, so that the step and y share one division (no
-            // cancellation: 4 N^2 - F^2 = F^2 (4 c^2 - 1) >= 2 F^2, the denominator is >= 2 F^3):
-            //     y = sqrt3 mu W F / (sqrt3 N W + mu s3 F^3),   W = 4 N^2 - F^2.
-            const double ct2 = ct * ct;
-            const double F = 12.0 * ct2 - 3.0, N = ct * F - ((4.0 * ct2 - 3.0) * ct - c3);
-            const double W = 4.0 * N * N - F * F;
-            v = b.scale[i] * (sqrt3 * k.mu * W * F) / (sqrt3 * N * W + k.mu * s3 * (F * F * F));
+            // lode_cos_sin's start and one Newton step, c = N / F with F = 12 c0^2 - 3 in [6, 9],
+            // N = c0 F - f(c0); then sin(theta) = s3 F^2 / W, W = 4 N^2 - F^2 >= 2 F^2, and eq. 28
+            // on the two fractions: the step and y share one division.
+            const double s3 = b.j[i] * (1.0 / j_max), c0 = b.ct[i];
+            const double F = lode_cos_cubic_slope(c0), N = c0 * F - lode_cos_cubic(c0, b.c3[i]);
+            v = b.scale[i] * mohr_coulomb_radius(k.mu, s3 * (F * F), lode_sin_den(N, F), N, F);
         }
-        nu[i] = v < k.nu_min ? k.nu_min : (v > k.nu_max ? k.nu_max : v);
+        nu[i] = viscosity_cap(v, k.nu_min, k.nu_max);
     }
 }
 
@@ -291,7 +255,7 @@ __attribute__((target("avx2"))) inline void batch_transpose_avx2(const double* _
 
 /// One block of at most batch_block cells through the stages; returns whether any cell needs
 /// the scalar path. Separate loops, each short, let the processor overlap many cells' long
-/// chains of square roots and divisions (one fused loop was latency-bound: measured).
+/// chains of square roots and divisions (one fused loop is latency-bound).
 template <Surface S, int MnSteps, bool Avx2>
 GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& k_in, const double* __restrict d,
                                       const double* __restrict p, double* __restrict nu, std::size_t n) {
@@ -303,7 +267,7 @@ GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& k_in, const double* 
 #else
     batch_transpose(d, b, n);
 #endif
-    const bool any = stage_norm<S>(k, b, p, n);
+    const bool any = stage_norm<S, Avx2>(k, b, p, n);  // AVX2 and AVX-512 come with FMA
     if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) stage_invariants<S>(b, n);
     stage_radius<S, MnSteps>(k, b, nu, n);
     return any;
@@ -376,17 +340,17 @@ public:
         switch (prm.surface) {
             case Surface::drucker_prager:
                 k.c_eta = mu / (2.0 * prm.rho);
-                k.n2_lo = 1e-290;  // no cubic invariant: the scalar kernel's own range
-                k.n2_hi = 1e290;
+                k.n2_lo = quadratic_safe_norm2_lo;  // no cubic invariant: the scalar kernel's own range
+                k.n2_hi = quadratic_safe_norm2_hi;
                 break;
             case Surface::von_mises:
                 k.c_eta = prm.tau_y / (2.0 * prm.rho);
-                k.n2_lo = 1e-290;
-                k.n2_hi = 1e290;
+                k.n2_lo = quadratic_safe_norm2_lo;
+                k.n2_hi = quadratic_safe_norm2_hi;
                 break;
             case Surface::mohr_coulomb:
             case Surface::matsuoka_nakai:
-                k.mu = std::fmin(mu, mu_limit);
+                k.mu = lode_surface_mu(mu);
                 k.c_eta = 1.0 / (2.0 * prm.rho);
                 break;
         }
@@ -457,7 +421,7 @@ private:
             for (int i = 0; i <= 256; ++i) {
                 const double t = -1.0 + i / 128.0, j = t * j_max;
                 const double z0 = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
-                const double z = detail::mn_halley(k.mn, k.mn.k * j, z0, steps);
+                const double z = mn_halley(k.mn, k.mn.k * j, z0, steps);
                 const double ref = 1.0 / matsuoka_nakai_radius(k.mn, j);
                 const double e = std::fabs(z - ref) / ref;
                 worst = e > worst ? e : worst;

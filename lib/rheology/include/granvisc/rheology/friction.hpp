@@ -20,24 +20,19 @@
 #include <cmath>
 #include <limits>
 
+#include "constants.hpp"
+
 namespace granvisc {
 namespace rheology {
 
 enum class FrictionLaw { constant, mu_i, mu_i_regularised };
 
-inline const char* to_string(FrictionLaw f) {
-    switch (f) {
-        case FrictionLaw::constant: return "constant";
-        case FrictionLaw::mu_i: return "mu_i";
-        case FrictionLaw::mu_i_regularised: return "mu_i_regularised";
-    }
-    return "unknown";
-}
+// The names of the laws (to_string) are registered in registry.hpp.
 
 /// Parameters of the friction law. Validation lives in params.hpp (it needs exceptions).
 struct FrictionParams {
     FrictionLaw law = FrictionLaw::constant;
-    double phi = 36.5 * 3.14159265358979323846 / 180.0;  ///< friction angle [rad], (0, pi/2); constant law: mu = sin(phi)
+    double phi = 36.5 * pi / 180.0;  ///< friction angle [rad], (0, pi/2); constant law: mu = sin(phi)
     // mu(I), Jop, Forterre & Pouliquen (2006), glass beads:
     double mu_s = 0.382;   ///< static friction coefficient [-], tan(20.9 deg); > 0
     double mu_2 = 0.643;   ///< limiting friction coefficient [-], tan(32.76 deg); > mu_s

@@ -25,15 +25,11 @@
 
 #include <cmath>
 
+#include "constants.hpp"
 #include "tensor.hpp"
 
 namespace granvisc {
 namespace rheology {
-
-constexpr double pi = 3.14159265358979323846;
-constexpr double sqrt3 = 1.73205080756887729353;
-/// Largest |I3(D)| / ||D||^3 of a deviatoric tensor: 2 / (3 sqrt(3)), reached at theta = +-30 deg.
-constexpr double j_max = 0.38490017945975050967;
 
 /// The deviatoric invariants of a tensor, the only information an isotropic rheology needs.
 struct DeviatoricInvariants {
@@ -45,31 +41,68 @@ struct DeviatoricInvariants {
     bool at_rest = true;   ///< ||dev A|| == 0: theta defined as 0
 };
 
-namespace detail {
+/// |sin(3 theta)| from which cos(3 theta) is taken from the discriminant instead of
+/// sqrt(1 - sin^2(3 theta)), which loses half the digits as |sin(3 theta)| -> 1.
+constexpr double discriminant_from = 0.99;
 
-/// sqrt(Delta) / ||S||^3 for a deviatoric S whose largest component is O(1), Delta the
-/// discriminant prod_{i<j}(s_i - s_j)^2, summed as squares of the 3x3 minors of the 6x3 matrix
-/// whose columns are I, S, S^2 in the orthonormal component basis (xx, yy, zz, sqrt2 xy, ...).
-inline double discriminant_root(const Sym3& s, double norm_s) {
+/// The discriminant Delta = prod_{i<j} (s_i - s_j)^2 of a deviatoric S (for a unit-norm S,
+/// Delta = 4 cos^2(3 theta)), summed as the squares of the 3x3 minors of the 6x3 matrix whose
+/// columns are I, S, S^2 in the orthonormal component basis (xx, yy, zz, sqrt2 xy, sqrt2 xz,
+/// sqrt2 yz) (Cauchy-Binet on the Gram matrix of I, S, S^2). The minors with two or three of
+/// the off-diagonal rows have a zero first column or are p_bc alone; each square keeps the
+/// absolute accuracy eps ||S||^6. S should be O(1) (scaled) so that nothing over- or underflows.
+inline double discriminant(const Sym3& s) {
     const Sym3 q = square(s);
-    const double r2 = 1.4142135623730950488;
-    const double c0[6] = {1, 1, 1, 0, 0, 0};
-    const double c1[6] = {s.xx, s.yy, s.zz, r2 * s.xy, r2 * s.xz, r2 * s.yz};
-    const double c2[6] = {q.xx, q.yy, q.zz, r2 * q.xy, r2 * q.xz, r2 * q.yz};
-    double sum = 0;
-    for (int a = 0; a < 6; ++a)
-        for (int b = a + 1; b < 6; ++b)
-            for (int c = b + 1; c < 6; ++c) {
-                if (a >= 3) continue;  // three off-diagonal rows: first column is zero
-                const double m = c0[a] * (c1[b] * c2[c] - c1[c] * c2[b]) -
-                                 c0[b] * (c1[a] * c2[c] - c1[c] * c2[a]) +
-                                 c0[c] * (c1[a] * c2[b] - c1[b] * c2[a]);
-                sum += m * m;
-            }
-    return std::sqrt(sum) / (norm_s * norm_s * norm_s);
+    const double u0 = s.xx, u1 = s.yy, u2 = s.zz, u3 = sqrt2 * s.xy, u4 = sqrt2 * s.xz, u5 = sqrt2 * s.yz;
+    const double q0 = q.xx, q1 = q.yy, q2 = q.zz, q3 = sqrt2 * q.xy, q4 = sqrt2 * q.xz, q5 = sqrt2 * q.yz;
+    // p_ab = c1_a c2_b - c1_b c2_a: the 2x2 minors of the columns S and S^2
+    const double p01 = u0 * q1 - u1 * q0, p02 = u0 * q2 - u2 * q0, p12 = u1 * q2 - u2 * q1;
+    const double p03 = u0 * q3 - u3 * q0, p04 = u0 * q4 - u4 * q0, p05 = u0 * q5 - u5 * q0;
+    const double p13 = u1 * q3 - u3 * q1, p14 = u1 * q4 - u4 * q1, p15 = u1 * q5 - u5 * q1;
+    const double p23 = u2 * q3 - u3 * q2, p24 = u2 * q4 - u4 * q2, p25 = u2 * q5 - u5 * q2;
+    const double p34 = u3 * q4 - u4 * q3, p35 = u3 * q5 - u5 * q3, p45 = u4 * q5 - u5 * q4;
+    // the 3x3 minors (rows a < b < c) with the identity column: p_bc - p_ac + p_ab, the terms of
+    // the off-diagonal rows (first column 0) left out; summed in lexicographic order of (a, b, c)
+    const double m012 = p12 - p02 + p01;
+    const double e013 = p13 - p03, e014 = p14 - p04, e015 = p15 - p05;
+    const double e023 = p23 - p03, e024 = p24 - p04, e025 = p25 - p05;
+    const double e123 = p23 - p13, e124 = p24 - p14, e125 = p25 - p15;
+    double sum = m012 * m012;
+    sum += e013 * e013;
+    sum += e014 * e014;
+    sum += e015 * e015;
+    sum += e023 * e023;
+    sum += e024 * e024;
+    sum += e025 * e025;
+    sum += p34 * p34;
+    sum += p35 * p35;
+    sum += p45 * p45;
+    sum += e123 * e123;
+    sum += e124 * e124;
+    sum += e125 * e125;
+    sum += p34 * p34;
+    sum += p35 * p35;
+    sum += p45 * p45;
+    sum += p34 * p34;
+    sum += p35 * p35;
+    sum += p45 * p45;
+    return sum;
 }
 
-}  // namespace detail
+/// cos(3 theta) = sqrt(Delta) / (2 ||S||^3) (at most 1) from the discriminant of S and ||S||^3.
+inline double lode_cos3_from_discriminant(double delta, double norm3) {
+    const double c3 = 0.5 * (std::sqrt(delta) / norm3);
+    return c3 < 1.0 ? c3 : 1.0;
+}
+
+/// cos(3 theta) >= 0 from sin(3 theta) where |sin(3 theta)| < discriminant_from (a few ulp there).
+inline double lode_cos3_from_sin3(double s3) { return std::sqrt((1.0 - s3) * (1.0 + s3)); }
+
+/// j = I3(S) / ||S||^3 for n2 = ||S||^2, ns = ||S||, limited to [-j_max, j_max] (eq. 12).
+inline double lode_j(const Sym3& s, double n2, double ns) {
+    const double j = invariant3(s) / (n2 * ns);
+    return j < -j_max ? -j_max : (j > j_max ? j_max : j);
+}
 
 /// Deviatoric invariants and the Lode angle (eq. 12) of A. Uses dev(A): a trace in A (a
 /// rounded or compressible input) is removed, never silently folded into the angle.
@@ -81,7 +114,7 @@ inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle
     Sym3 s = deviator(a);
     double n2 = norm_squared(s), m = 1.0;
     // Rescale only where the cubic invariant could over- or underflow (|A| outside ~1e+-100).
-    if (!(n2 > 1e-200 && n2 < 1e200)) {
+    if (!(n2 > cubic_safe_norm2_lo && n2 < cubic_safe_norm2_hi)) {
         m = max_abs(s);
         if (!(m > 0.0)) return out;  // at rest (or NaN input: callers validate finiteness)
         s = (1.0 / m) * s;           // largest component exactly 1 in magnitude
@@ -90,18 +123,18 @@ inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle
     const double ns = std::sqrt(n2);
     out.norm = m * ns;
     out.at_rest = false;
-    double j = invariant3(s) / (n2 * ns);
-    j = j < -j_max ? -j_max : (j > j_max ? j_max : j);
+    const double j = lode_j(s, n2, ns);
     out.j = j;
     out.sin3 = j / j_max;
     if (!with_cos3 && !with_angle) return out;
-    if (std::fabs(out.sin3) < 0.99) {
-        out.cos3 = std::sqrt((1.0 - out.sin3) * (1.0 + out.sin3));
+    if (std::fabs(out.sin3) < discriminant_from) {
+        out.cos3 = lode_cos3_from_sin3(out.sin3);
     } else {
         // sqrt(Delta)/||S||^3 = 2 cos(3 theta) (Delta = 4 J2^3 - 27 J3^2 for deviatoric S).
         // Delta is homogeneous: evaluate it on S scaled to unit largest component.
         const double ms = max_abs(s);
-        out.cos3 = std::fmin(1.0, 0.5 * detail::discriminant_root((1.0 / ms) * s, ns / ms));
+        const double nm = ns / ms;
+        out.cos3 = lode_cos3_from_discriminant(discriminant((1.0 / ms) * s), nm * nm * nm);
     }
     if (with_angle) out.theta = std::atan2(out.sin3, out.cos3) / 3.0;
     return out;
@@ -126,16 +159,24 @@ inline double lode_cos_start(double u) {
            u * -0.00030285420134007826)))))));
 }
 
+/// The cubic whose root is cos(theta): f(c) = 4 c^3 - 3 c - cos(3 theta), and its slope
+/// f'(c) = 12 c^2 - 3 (>= 6 for c in [sqrt3/2, 1]). A Newton step is c - f / f'.
+inline double lode_cos_cubic(double c, double c3) { return (4.0 * (c * c) - 3.0) * c - c3; }
+inline double lode_cos_cubic_slope(double c) { return 12.0 * (c * c) - 3.0; }
+
+/// sin(theta) = sin(3 theta) / (4 c^2 - 1) as a fraction num / den, for c = c_num / c_den:
+/// num = sin(3 theta) c_den^2, den = 4 c_num^2 - c_den^2 (>= 2 c_den^2: no cancellation).
+inline double lode_sin_den(double c_num, double c_den) { return 4.0 * c_num * c_num - c_den * c_den; }
+
 inline void lode_cos_sin(const DeviatoricInvariants& inv, double& c, double& s) {
     const double c3 = inv.cos3;
     c = lode_cos_start(1.0 - c3);
     for (int it = 0; it < 8; ++it) {  // quadratic convergence: a step below 1e-8 leaves ~1e-16
-        const double c2 = c * c;
-        const double dc = ((4.0 * c2 - 3.0) * c - c3) / (12.0 * c2 - 3.0);
+        const double dc = lode_cos_cubic(c, c3) / lode_cos_cubic_slope(c);
         c -= dc;
         if (std::fabs(dc) <= 1e-8) break;
     }
-    s = inv.sin3 / (4.0 * c * c - 1.0);
+    s = inv.sin3 / lode_sin_den(c, 1.0);
 }
 
 /// The Lode angle [rad] of A (eq. 12, accurate everywhere); 0 for a tensor at rest.

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "constants.hpp"
 #include "friction.hpp"
 #include "viscosity.hpp"
 
@@ -31,8 +32,8 @@ inline void require(bool ok, const std::string& field, double value, const std::
 
 inline void validate(const FrictionParams& f) {
     using detail::require;
-    const double phi_deg = f.phi * 180.0 / 3.14159265358979323846;
-    if (!(std::isfinite(f.phi) && f.phi > 0 && f.phi < 3.14159265358979323846 / 2))
+    const double phi_deg = f.phi * 180.0 / pi;
+    if (!(std::isfinite(f.phi) && f.phi > 0 && f.phi < pi / 2))
         throw std::invalid_argument("phi = " + detail::num(phi_deg) +
                                     " deg: expected a friction angle in (0, 90) deg");
     if (f.law == FrictionLaw::constant) return;

@@ -3,11 +3,13 @@
 #define GRANVISC_RHEOLOGY_HPP
 #include "barodesy.hpp"
 #include "batch.hpp"
+#include "constants.hpp"
 #include "flow_rule.hpp"
 #include "friction.hpp"
 #include "lode.hpp"
 #include "params.hpp"
 #include "principal.hpp"
+#include "registry.hpp"
 #include "stress.hpp"
 #include "tensor.hpp"
 #include "viscosity.hpp"

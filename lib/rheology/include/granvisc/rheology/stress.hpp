@@ -40,14 +40,14 @@ inline double yield_residual(Surface s, const Sym3& t, double mu, double tau_y,
         case Surface::von_mises: return (scaled_norm(deviator(t)) - tau_y) / tau_y;
         case Surface::drucker_prager: return (scaled_norm(deviator(t)) - mu * p) / (mu * p);
         case Surface::mohr_coulomb: {
-            const double m = std::fmin(mu, mu_limit);
+            const double m = lode_surface_mu(mu);
             const double sc = std::fmax(std::fabs(p), max_abs(t));
             const Principal pr = principal((1.0 / sc) * t);
             const double t1 = pr.value[0] * sc, t3 = pr.value[2] * sc;
             return ((t1 - t3) + m * (t1 + t3)) / (2.0 * m * p);
         }
         case Surface::matsuoka_nakai: {
-            const double m = std::fmin(mu, mu_limit);
+            const double m = lode_surface_mu(mu);
             const double k = matsuoka_nakai_k(m, c);
             const Sym3 ts = (1.0 / p) * t;  // scale: I1 I2 / I3 is homogeneous of degree 0
             return (trace(ts) * invariant2(ts) / invariant3(ts) - k) / k;

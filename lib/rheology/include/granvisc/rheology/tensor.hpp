@@ -15,6 +15,8 @@
 
 #include <cmath>
 
+#include "constants.hpp"
+
 namespace granvisc {
 namespace rheology {
 
@@ -39,11 +41,11 @@ constexpr Sym3 operator*(double s, const Sym3& a) {
 /// I1(A) = tr(A), eq. 5.
 constexpr double trace(const Sym3& a) { return a.xx + a.yy + a.zz; }
 
+/// A - m I for the mean normal component m = tr(A)/3.
+constexpr Sym3 deviator(const Sym3& a, double m) { return {a.xx - m, a.yy - m, a.zz - m, a.xy, a.xz, a.yz}; }
+
 /// A - tr(A)/3 I.
-constexpr Sym3 deviator(const Sym3& a) {
-    const double m = trace(a) / 3.0;
-    return {a.xx - m, a.yy - m, a.zz - m, a.xy, a.xz, a.yz};
-}
+constexpr Sym3 deviator(const Sym3& a) { return deviator(a, trace(a) / 3.0); }
 
 /// A : B = sum_ij A_ij B_ij.
 constexpr double double_dot(const Sym3& a, const Sym3& b) {

@@ -22,13 +22,20 @@
 #include <cmath>
 #include <limits>
 
+#include "constants.hpp"
 #include "friction.hpp"
 #include "lode.hpp"
+#include "registry.hpp"
 #include "tensor.hpp"
 #include "yield_surface.hpp"
 
 namespace granvisc {
 namespace rheology {
+
+/// The viscosity cap (section 2.4): nu limited to [nu_min, nu_max]; +inf gives nu_max, NaN passes.
+inline double viscosity_cap(double nu, double nu_min, double nu_max) {
+    return nu < nu_min ? nu_min : (nu > nu_max ? nu_max : nu);
+}
 
 /// Everything that defines a granular viscosity. Ranges are checked by validate() (params.hpp).
 struct ViscosityParams {
@@ -62,7 +69,7 @@ class ViscosityModel {
 public:
     explicit ViscosityModel(const ViscosityParams& prm)
         : prm_(prm), mu_const_(std::sin(prm.friction.phi)),
-          mn_const_(std::fmin(mu_const_, mu_limit), prm.mn_calibration),
+          mn_const_(lode_surface_mu(mu_const_), prm.mn_calibration),
           constant_friction_(!needs_inertial_number(prm.friction)) {}
 
     const ViscosityParams& params() const { return prm_; }
@@ -88,10 +95,7 @@ public:
     double dynamic_viscosity(const Sym3& d, double p) const { return prm_.rho * kinematic_viscosity(d, p); }
 
     /// The cap: nu = clamp(eta / rho, nu_min, nu_max) [m^2/s]; eta = +inf gives nu_max.
-    double capped(double eta) const {
-        const double nu = eta / prm_.rho;
-        return nu < prm_.nu_min ? prm_.nu_min : (nu > prm_.nu_max ? prm_.nu_max : nu);
-    }
+    double capped(double eta) const { return viscosity_cap(eta / prm_.rho, prm_.nu_min, prm_.nu_max); }
 
 private:
     /// The one implementation: eta on the yield surface; with Report, `out` receives the
@@ -105,7 +109,7 @@ private:
         } else {
             const Sym3 dev = deviator(d);
             const double n2 = norm_squared(dev);
-            inv.norm = (n2 > 1e-290 && n2 < 1e290) ? std::sqrt(n2) : scaled_norm(dev);
+            inv.norm = (n2 > quadratic_safe_norm2_lo && n2 < quadratic_safe_norm2_hi) ? std::sqrt(n2) : scaled_norm(dev);
             inv.at_rest = !(inv.norm > 0.0);
         }
         const double r = inv.norm;
@@ -152,8 +156,7 @@ inline YieldViscosity yield_viscosity(const ViscosityParams& prm, const Sym3& d,
 
 /// The cap: nu = clamp(eta / rho, nu_min, nu_max) [m^2/s]; eta = +inf gives nu_max.
 inline double capped_kinematic_viscosity(const ViscosityParams& prm, double eta) {
-    const double nu = eta / prm.rho;
-    return nu < prm.nu_min ? prm.nu_min : (nu > prm.nu_max ? prm.nu_max : nu);
+    return viscosity_cap(eta / prm.rho, prm.nu_min, prm.nu_max);
 }
 
 /// Capped kinematic viscosity nu [m^2/s] (convenience; hot loops hold a ViscosityModel).

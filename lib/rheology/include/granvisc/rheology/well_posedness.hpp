@@ -24,6 +24,7 @@
 #include <string>
 
 #include "granvisc/rheology/friction.hpp"
+#include "granvisc/rheology/registry.hpp"
 
 namespace granvisc {
 namespace rheology {

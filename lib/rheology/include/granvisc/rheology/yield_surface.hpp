@@ -20,12 +20,13 @@
 //           k = (9 - mu^2) / (1 - mu^2).
 //   von Mises (eq. 22): ||T_dev|| = tau_y, pressure independent: eta = tau_y / (2 ||D||).
 // Sign convention: theta < 0 in compression (paper's), where MC and MN exceed DP.
-// MC and MN require mu < 1 (mu = sin(phi)); mu is limited to mu_limit (below) for them.
+// MC and MN require mu < 1 (mu = sin(phi)); mu is limited to mu_limit (constants.hpp) for them.
 #ifndef GRANVISC_RHEOLOGY_YIELD_SURFACE_HPP
 #define GRANVISC_RHEOLOGY_YIELD_SURFACE_HPP
 
 #include <cmath>
 
+#include "constants.hpp"
 #include "lode.hpp"
 
 namespace granvisc {
@@ -33,25 +34,8 @@ namespace rheology {
 
 enum class Surface { von_mises, drucker_prager, mohr_coulomb, matsuoka_nakai };
 
-/// Short names used on the command line, in JSON and in OpenFOAM dictionaries.
-inline const char* short_name(Surface s) {
-    switch (s) {
-        case Surface::von_mises: return "vm";
-        case Surface::drucker_prager: return "dp";
-        case Surface::mohr_coulomb: return "mc";
-        case Surface::matsuoka_nakai: return "mn";
-    }
-    return "?";
-}
-inline const char* long_name(Surface s) {
-    switch (s) {
-        case Surface::von_mises: return "von Mises";
-        case Surface::drucker_prager: return "Drucker-Prager";
-        case Surface::mohr_coulomb: return "Mohr-Coulomb";
-        case Surface::matsuoka_nakai: return "Matsuoka-Nakai";
-    }
-    return "?";
-}
+// The names of the surfaces (short_name, long_name) and whether each needs the Lode angle are
+// registered in registry.hpp.
 
 /// Does the surface depend on the Lode angle (so a caller must compute it)?
 constexpr bool depends_on_lode_angle(Surface s) {
@@ -62,10 +46,6 @@ enum class MnCalibration {
     isochoric,  ///< eq. 34: MN = DP = MC at theta = 0 (the paper's choice, the default)
     meridian    ///< MN = MC at theta = +-30 deg (common in soil mechanics)
 };
-
-/// Largest friction coefficient MC and MN accept: mu = sin(phi) < 1. Larger mu (only reachable
-/// by a mu(I) law at extreme I) is limited to this value for these two surfaces.
-constexpr double mu_limit = 0.999;
 
 /// k_MN of eq. 29 for friction coefficient mu (= sin(phi)) and the chosen calibration.
 inline double matsuoka_nakai_k(double mu, MnCalibration c) {
@@ -83,17 +63,37 @@ struct MatsuokaNakaiCubic {
           z0(std::sqrt(b / a)) {}
 };
 
-/// y = ||T_dev||/p of Matsuoka-Nakai for j = I3(D)/||D||^3, by Newton on the convex cubic in
-/// z = 1/y (see the file header), from the theta = 0 root.
+/// One Halley step on the MN cubic g(z) = a z^3 - b z - q (q = k j) at z: the step is
+/// dz = num / den, num = 2 g g', den = 2 g'^2 - g g''. Returned as the fraction so that a caller
+/// that wants 1 / (z - dz) = den / (z den - num) spends one division.
+struct HalleyStep {
+    double num, den;
+};
+inline HalleyStep mn_halley_step(const MatsuokaNakaiCubic& m, double q, double z) {
+    const double z2 = z * z;
+    const double g = m.a * z2 * z - m.b * z - q, g1 = 3.0 * m.a * z2 - m.b, g2 = 6.0 * m.a * z;
+    return {2.0 * g * g1, 2.0 * g1 * g1 - g * g2};
+}
+
+/// z after a fixed number of Halley steps from z (the batch loop's form: no data-dependent exit).
+inline double mn_halley(const MatsuokaNakaiCubic& m, double q, double z, int steps) {
+    for (int it = 0; it < steps; ++it) {
+        const HalleyStep h = mn_halley_step(m, q, z);
+        z -= h.num / h.den;
+    }
+    return z;
+}
+
+/// y = ||T_dev||/p of Matsuoka-Nakai for j = I3(D)/||D||^3, by Halley's method on the convex
+/// cubic in z = 1/y (see the file header), from the theta = 0 root.
 inline double matsuoka_nakai_radius(const MatsuokaNakaiCubic& m, double j) {
     const double q = m.k * j;
     double z = m.z0;
-    // Halley's method (cubic convergence): 2-4 steps. Stop once a step is below 1e-6 z: the
-    // error left after it is of order (1e-6)^3, far below round-off.
+    // Cubic convergence: 2-4 steps. Stop once a step is below 1e-6 z: the error left after it
+    // is of order (1e-6)^3, far below round-off.
     for (int it = 0; it < 60; ++it) {
-        const double z2 = z * z;
-        const double g = m.a * z2 * z - m.b * z - q, g1 = 3.0 * m.a * z2 - m.b, g2 = 6.0 * m.a * z;
-        const double dz = 2.0 * g * g1 / (2.0 * g1 * g1 - g * g2);
+        const HalleyStep h = mn_halley_step(m, q, z);
+        const double dz = h.num / h.den;
         z -= dz;
         if (std::fabs(dz) <= 1e-6 * z) break;
     }
@@ -105,9 +105,16 @@ inline double matsuoka_nakai_radius(double mu, double j, MnCalibration c) {
     return matsuoka_nakai_radius(MatsuokaNakaiCubic(mu, c), j);
 }
 
+/// y = ||T_dev||/p of Mohr-Coulomb (eq. 28 times 2||D||/p) for cos(theta) = c_num / c_den and
+/// sin(theta) = s_num / s_den, multiplied out so that the whole needs one division:
+///     y = sqrt3 mu / (sqrt3 cos + mu sin) = sqrt3 mu c_den s_den / (sqrt3 c_num s_den + mu s_num c_den).
+inline double mohr_coulomb_radius(double mu, double s_num, double s_den, double c_num, double c_den) {
+    return sqrt3 * mu * c_den * s_den / (sqrt3 * c_num * s_den + mu * s_num * c_den);
+}
+
 /// y = ||T_dev||/p of Mohr-Coulomb at Lode angle theta (eq. 28 times 2||D||/p).
 inline double mohr_coulomb_radius(double mu, double sin_theta, double cos_theta) {
-    return sqrt3 * mu / (sqrt3 * cos_theta + mu * sin_theta);
+    return mohr_coulomb_radius(mu, sin_theta, 1.0, cos_theta, 1.0);
 }
 
 /// y = ||T_dev|| / p for a pressure-dependent surface, given mu and the deviatoric invariants
@@ -123,12 +130,12 @@ inline double deviatoric_radius(Surface s, double mu, const DeviatoricInvariants
             if (!(mu > 0.0)) return 0.0;
             double ct, st;
             lode_cos_sin(inv, ct, st);
-            return mohr_coulomb_radius(std::fmin(mu, mu_limit), st, ct);
+            return mohr_coulomb_radius(lode_surface_mu(mu), st, ct);
         }
         case Surface::matsuoka_nakai: {
             if (!(mu > 0.0)) return 0.0;
             if (mn) return matsuoka_nakai_radius(*mn, inv.j);
-            return matsuoka_nakai_radius(std::fmin(mu, mu_limit), inv.j, c);
+            return matsuoka_nakai_radius(lode_surface_mu(mu), inv.j, c);
         }
         case Surface::von_mises: return mu;
     }
