@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(granvisc VERSION 0.1.0
+project(granvisc VERSION 0.2.0
         DESCRIPTION "Granular viscosities from plastic yield surfaces (Rauter, Barker & Fellin 2020)"
         LANGUAGES CXX)
 
@@ -10,9 +10,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(GRANVISC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(GRANVISC_BUILD_BENCHMARKS "Build the benchmark targets (not part of 'all')" ON)
+option(GRANVISC_KERNEL_ONLY
+       "Build and install only the header-only rheology kernel (no SUNDIALS, CLI11, OpenMP, ...)" OFF)
 
 # Warnings for granvisc's own targets (not for third-party headers, found as SYSTEM).
 add_library(granvisc_warnings INTERFACE)
@@ -20,17 +23,23 @@ target_compile_options(granvisc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
                        -Wno-sign-conversion)
 add_library(granvisc::warnings ALIAS granvisc_warnings)
 
-# Dependencies: Debian 12 packages libeigen3-dev libcli11-dev nlohmann-json3-dev
-# libsundials-dev catch2.
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(CLI11 2 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(SUNDIALS 6 REQUIRED)
-find_package(Threads REQUIRED)
+if(GRANVISC_KERNEL_ONLY)
+  # The kernel, its C++14 check, its tests (Catch2 only) and its benchmark.
+  add_subdirectory(lib/rheology)
+else()
+  # Dependencies: Debian 12 packages libeigen3-dev libcli11-dev nlohmann-json3-dev
+  # libsundials-dev catch2.
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(CLI11 2 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(SUNDIALS 6 REQUIRED)
+  find_package(Threads REQUIRED)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-add_subdirectory(lib)
-add_subdirectory(solver1d)
-add_subdirectory(app)
+  add_subdirectory(lib)
+  add_subdirectory(solver1d)
+  add_subdirectory(app)
+endif()
 
 if(GRANVISC_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
@@ -41,3 +50,20 @@ if(GRANVISC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The CMake package: find_package(granvisc) in another project gives granvisc::rheology (the
+# header-only kernel; it needs no other package, so the config finds no dependencies).
+include(CMakePackageConfigHelpers)
+set(GRANVISC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/granvisc)
+install(EXPORT granvisc-targets NAMESPACE granvisc:: FILE granvisc-targets.cmake
+        DESTINATION ${GRANVISC_CMAKE_DIR})
+configure_package_config_file(lib/granvisc-config.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/granvisc-config.cmake
+                              INSTALL_DESTINATION ${GRANVISC_CMAKE_DIR})
+# 0.x: a minor version may change the API, so only the same major.minor is compatible.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/granvisc-config-version.cmake
+                                 COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/granvisc-config.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/granvisc-config-version.cmake
+        DESTINATION ${GRANVISC_CMAKE_DIR})
+install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -4,12 +4,13 @@
 # with "No tests ran" (CTest splits a test name at ';', which once left four tests unrun).
 include(Catch)
 add_library(granvisc_catch_main STATIC catch_main.cpp)
-target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2 PRIVATE granvisc::warnings)
 
 add_subdirectory(rheology)
-add_subdirectory(cli)
-add_subdirectory(axisym)
-add_subdirectory(solver1d)
-
-
-add_subdirectory(foam)
+if(NOT GRANVISC_KERNEL_ONLY)
+  add_subdirectory(cli)
+  add_subdirectory(axisym)
+  add_subdirectory(solver1d)
+  add_subdirectory(foam)
+  add_subdirectory(install)
+endif()
