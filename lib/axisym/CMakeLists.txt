@@ -1,7 +1,6 @@
 # granvisc::axisym - the bundled axisymmetric two-phase finite-volume module (paper section 4):
 # grid, volume fraction, properties, implicit momentum, projection, multigrid-preconditioned CG,
 # diagnostics and writers, and the collapse run driver. OpenMP for the hot loops (parallel.hpp).
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(granvisc_axisym STATIC
   src/parallel.cpp
   src/sparse.cpp

@@ -6,7 +6,8 @@ add_executable(test_axisym
   test_collapse.cpp
   test_advection.cpp
   test_momentum_transport.cpp)
-target_link_libraries(test_axisym PRIVATE granvisc::axisym granvisc_catch_main)
+# OpenMP: test_parts.cpp runs the OpenMP loops of parallel.hpp itself.
+target_link_libraries(test_axisym PRIVATE granvisc::axisym granvisc_catch_main granvisc::warnings OpenMP::OpenMP_CXX)
 catch_discover_tests(test_axisym EXTRA_ARGS --warn NoTests TEST_PREFIX "axisym: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # Bad flags: one line on stderr naming the value, nothing on stdout, exit code 2, before any
@@ -61,7 +62,7 @@ add_test(NAME "axisym: collapse text summary of a ring has no nan"
 add_test(NAME "axisym: collapse --json summary"
          COMMAND sh -c "\"$<TARGET_FILE:granvisc>\" collapse --run --case cylinder-tall --cell 0.02 --t-end 0.2 --models dp,mn --threads 1 --json > summary.json && python3 -c 'import json; d = json.load(open(\"summary.json\")); r = d[\"runs\"]; assert d[\"case\"] == \"cylinder-tall\" and len(r) == 2 and all(k in r[0] for k in (\"model\", \"runout\", \"final_height\", \"volume_error\", \"steps\", \"dt_mean\", \"wall_s\", \"dissipation_fraction_lode_5deg\")) and \"scene\" in d and \"deposit_difference\" not in r[0] and r[1][\"deposit_difference\"][\"reference\"] == \"dp\" and abs(r[1][\"deposit_difference\"][\"runout\"] - (r[1][\"runout\"] / r[0][\"runout\"] - 1)) < 1e-12 and len(r[1][\"deposit_difference\"][\"contours\"]) == 3 and 0 <= r[1][\"deposit_difference\"][\"volume\"] < 1 and [c[\"h\"] for c in r[0][\"contours\"]] == [0.05 * 0.2, 0.1 * 0.2, 0.2 * 0.2] and r[0][\"runout\"] >= r[0][\"contours\"][0][\"r\"] >= r[0][\"contours\"][1][\"r\"] >= r[0][\"contours\"][2][\"r\"] > 0'"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# examples/collapse_accuracy.py (the README's accuracy-vs-time tables) still runs against this
+# examples/collapse_accuracy.py (the tables of examples/README.md) still runs against this
 # binary: six tables (6 '#### ' headers, 23 lines starting '| '), no NaN.
 add_test(NAME "axisym: examples/collapse_accuracy.py --quick"
          COMMAND sh -c "python3 \"${CMAKE_SOURCE_DIR}/examples/collapse_accuracy.py\" --quick --threads 1 --exe \"$<TARGET_FILE:granvisc>\" > accuracy.md && test $(grep -c '^#### ' accuracy.md) -eq 6 && test $(grep -c '^| ' accuracy.md) -eq 23 && ! grep -qi nan accuracy.md"

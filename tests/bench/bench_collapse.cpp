@@ -1,7 +1,7 @@
 // bench_collapse: the low cylinder (paper section 4, h0 = 0.1 m, r0 = 0.2 m, 0.5 x 0.2 m) to
 // t = 0.5 s with granvisc's axisymmetric solver: wall time, steps, linear-solver iterations,
 // CPU time (user + system, all threads), stage times, peak memory, runout, for a list of cell sizes (the mesh-refinement study) and
-// thread counts. Not part of ctest (numbers go in the README with the machine).
+// thread counts. Not part of ctest (numbers go in tests/bench/README.md with the machine).
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
 //                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
 // Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
                     cpu - cpu_before, r.runout,
                     r.final_height, r.volume_error, double(r.momentum_iterations) / double(r.steps),
                     double(r.pressure_iterations) / double(r.steps), st.interface, st.properties, st.momentum,
-                    st.projection, ru.ru_maxrss / 1024.0, r.status.c_str());
+                    st.projection, static_cast<double>(ru.ru_maxrss) / 1024.0, r.status.c_str());
         std::fflush(stdout);
         cpu_before = cpu;
     }

@@ -151,19 +151,20 @@ int main(int argc, char** argv) {
             return cc.nu[n / 2];
         });
     }
+    const double cells = static_cast<double>(n);
     if (json) {
         std::printf("{\"cells\": %zu, \"reps\": %d, \"results\": [", n, reps);
         for (std::size_t k = 0; k < rows.size(); ++k)
             std::printf("%s{\"name\": \"%s\", \"seconds\": %.6g, \"evals_per_s\": %.6g, \"ns_per_eval\": %.4g, "
                         "\"relative_to_dp\": %.4g, \"relative_to_memory_bound\": %.4g}",
-                        k ? ", " : "", rows[k].name.c_str(), rows[k].seconds, n / rows[k].seconds,
-                        1e9 * rows[k].seconds / n, rows[k].seconds / rows[rows[k].dp].seconds, rows[k].seconds / t_mem);
+                        k ? ", " : "", rows[k].name.c_str(), rows[k].seconds, cells / rows[k].seconds,
+                        1e9 * rows[k].seconds / cells, rows[k].seconds / rows[rows[k].dp].seconds, rows[k].seconds / t_mem);
         std::printf("], \"checksum\": %.17g}\n", sink);
     } else {
         std::printf("%zu cells, best of %d, one core; vs DP: against DP through the same entry point\n", n, reps);
         std::printf("%-52s %12s %10s %8s %8s\n", "kernel", "evals/s", "ns/eval", "vs DP", "vs mem");
         for (const auto& r : rows)
-            std::printf("%-52s %12.4g %10.3f %8.2f %8.2f\n", r.name.c_str(), n / r.seconds, 1e9 * r.seconds / n,
+            std::printf("%-52s %12.4g %10.3f %8.2f %8.2f\n", r.name.c_str(), cells / r.seconds, 1e9 * r.seconds / cells,
                         r.seconds / rows[r.dp].seconds, r.seconds / t_mem);
         std::printf("(checksum %.6g)\n", sink);
     }

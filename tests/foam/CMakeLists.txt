@@ -29,7 +29,7 @@ catch_discover_tests(test_foam_openfoam EXTRA_ARGS --warn NoTests TEST_PREFIX "f
 
 # The command line: granvisc collapse --openfoam (exit codes, nothing written on bad input).
 add_executable(test_foam_cli test_cli_openfoam.cpp)
-target_link_libraries(test_foam_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json)
+target_link_libraries(test_foam_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json granvisc::warnings)
 target_compile_definitions(test_foam_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>"
                            GRANVISC_FOAM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli")
 add_dependencies(test_foam_cli granvisc)
