@@ -2,7 +2,7 @@
 //
 // A subcommand declares each knob once: its scene key (path, unit, range, flag, help) and the
 // field it fills. The default is the field's own initial value, so the schema, --print-scene and
-// the README table can never disagree with the code. After the scene is resolved (defaults <
+// the table in lib/scene/README.md can never disagree with the code. After the scene is resolved (defaults <
 // --scene FILE < flags), apply() writes every non-null value into its field; a key whose
 // default is null ("take it from elsewhere", e.g. the preset of a collapse case) leaves its
 // field alone unless the scene or a flag sets it, and is_set() tells which.

@@ -228,7 +228,7 @@ TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[
     // on the same mesh 0.988, 1.003, 1.017); at 1 mm 0.990, 1.004, 1.011 (OpenFOAM 0.976, 0.988,
     // 0.995). r_N hides errors behind its 1/8 power: the spreading rate d(r_N^8)/dt over 4-8 s is
     // 1.285 of Huppert's here and 1.15-1.18 at 0.5-1 mm (OpenFOAM at 1 mm: 1.013); about half of
-    // the excess at 1 mm is air the advancing front traps in the base rows (README). The rate's
+    // the excess at 1 mm is air the advancing front traps in the base rows (tests/README.md). The rate's
     // bound below is a regression bound on that known defect, not agreement.
     const double cell = 2e-3, nu = 0.01, r0 = 0.02, h0 = 0.02;
     Grid g{30, 12, cell, BaseBoundary::wall};
@@ -276,8 +276,8 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
     // 0.5, dt <= 2e-4 s: the middle (r in [0.85, 0.90]) measured within 4.4e-4, 4.1e-4 and
     // 4.7e-4 m/s of it (0.1% of U0) at t = 0.01-0.06 s with DP, MC and MN (DP in a 0.05 m tall
     // domain, not a test: 2.5e-4, 1.3e-3, 8e-4 and 4e-4 m/s at 5, 2.5, 1.67 and 1.25 mm, not
-    // shrinking steadily with the cell). With the cell-mean base corners (the
-    // default until December 2026, 1.87 times Coulomb's friction in the collapse) it is up to
+    // shrinking steadily with the cell). With the cell-mean base corners
+    // (--wall-viscosity cell-mean, 1.87 times Coulomb's friction in the collapse) it is up to
     // 0.042 m/s slower: the bound 2e-3 m/s fails it.
     const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.01;
     Grid g{200, 6, cell, BaseBoundary::wall};

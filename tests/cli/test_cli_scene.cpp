@@ -95,7 +95,7 @@ TEST_CASE("collapse scene: auto gives the tall cylinder a Lode-dependent surface
 }
 
 TEST_CASE("every example scene resolves, and the README documents every scene key", "[cli][scene]") {
-    const std::string readme = granvisc::test::slurp(std::string(GRANVISC_SOURCE_DIR) + "/README.md");
+    const std::string readme = granvisc::test::slurp(std::string(GRANVISC_SOURCE_DIR) + "/lib/scene/README.md");
     for (const char* sub : {"element", "shallow", "collapse"}) {
         const auto r = run_cli(std::string(sub) + " --scene-keys");
         REQUIRE(r.code == 0);

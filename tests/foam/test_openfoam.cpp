@@ -424,7 +424,7 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     // dt <= 2e-4 s (momentumPredictor no): measured within 2.5e-3 m/s (0.5% of U0) at t =
     // 0.01-0.06 s; with the momentum predictor and the viscous limit 2.7e-4 m/s (granvisc 2.5e-4).
     // (At 1.67 mm the same Courant configuration lags by up to 0.022 m/s, and the reference's
-    // maxCo 1 by 0.15 m/s: its relaxed viscous term; README, "Not the ill-posedness".)
+    // maxCo 1 by 0.15 m/s: its relaxed viscous term; lib/axisym/README.md, "granvisc and OpenFOAM".)
     require_openfoam();
     collapse::CollapseCase c = collapse::preset("ring");
     c.sand.surface = rheology::Surface::drucker_prager;
@@ -559,7 +559,7 @@ TEST_CASE("cylinder-low made Newtonian at 5 mm: OpenFOAM's viscous-limit run and
     // cell^2 / nu = 1.25 ms, ~430 steps) against granvisc at its defaults: the h = 1, 2, 5, 10 and
     // 20 mm contours within 2% at t = 0.1 and 0.2 s (measured 1.2%: granvisc's 5 ms steps in the
     // release) and within 1% at 0.5 s (measured 0.03-0.32%). The granular DP case on the same
-    // mesh differs by up to 2.6% at the body (README, "Not the friction law").
+    // mesh differs by up to 2.6% at the body (lib/axisym/README.md, "granvisc and OpenFOAM").
     require_openfoam();
     collapse::CollapseCase c = test_case("cylinder-low", "dp");
     c.sand.nu_min = 0.01;

@@ -21,7 +21,7 @@
 // flux        b(x) int_0^h u dz = Q (the inlet's flux): an algebraic row that fixes h(x).
 // Boundary rows as in the 1D mode: u = 0 at the bed, du/dz = 0 at the surface.
 // Two terms of the full shallow-flow balance are left out, deliberately, because each makes the
-// downslope march ill-posed (measured, see the README):
+// downslope march ill-posed (measured, solver1d/README.md):
 //   * the hydrostatic pressure gradient -g cos(zeta) dh/dx (O(eps cot zeta) relative to the
 //     driving force): coupled implicitly, with the flux row, it lets the slow fluid near the bed
 //     carry upstream influence, and even a plane uniform layer departs from its equilibrium
@@ -98,8 +98,8 @@ struct MarchOptions {
     Formulation formulation = Formulation::transient;  ///< transient (default) or march
     int nz = 64;              ///< N_z, cells across the depth; in [4, 4096]
     int stations = 100;       ///< march: output stations along x (uniform in (0, x_end]); in [2, 100000]
-    int nx = 16;              ///< transient: N_x grid stations downstream of the inlet (uniform in (0, x_end]); in [2, 4096] (16: measured, see the README)
-    double x_stretch = 10.0;  ///< transient: dx_last / dx_first of the geometrically growing station spacing (1: uniform; 10: resolves the inlet layer, measured, see the README); in [1, 1000]
+    int nx = 16;              ///< transient: N_x grid stations downstream of the inlet (uniform in (0, x_end]); in [2, 4096] (16: measured, solver1d/README.md)
+    double x_stretch = 10.0;  ///< transient: dx_last / dx_first of the geometrically growing station spacing (1: uniform; 10: resolves the inlet layer, measured, solver1d/README.md); in [1, 1000]
     double steady_tol = 1e-6; ///< transient: steady when max |dU/dt|, |dh/dt| < steady_tol (scaled: U0, H per L/U0); in (0, 1)
     double t_max = 1e4;       ///< transient: give up after t_max L/U0 without steady state; > 0
     TransientSolver linear_solver = TransientSolver::spgmr;  ///< transient: spgmr (block preconditioner, default) or band

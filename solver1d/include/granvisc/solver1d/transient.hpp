@@ -47,8 +47,8 @@
 // quotients plus the analytic mass and omega parts, solved by block forward substitution,
 // transient.cpp), about 1.2 Krylov iterations per Newton iteration. Alternative: IDA's banded
 // direct solver (upper bandwidth m - 1, lower 3m - 1, m = N_z + 3, difference-quotient Jacobian:
-// 4m residuals per Jacobian and a wide band LU); measured at N_z = 64, N_x = 16, eps = 0.01:
-// 0.11-0.19 s against 0.8-1.8 s per run, the same state to 1e-7.
+// 4m residuals per Jacobian and a wide band LU): the same state to 1e-7, several times slower
+// (solver1d/README.md).
 // A subcritical inlet (Froude number <= 1, e.g. slope 22 deg: 0.78) is refused before any
 // work; a flow that turns subcritical downstream (a converging channel, width_ratio < 1) is
 // reported with a warning (froude_outlet <= 1), its steady state is not valid.

@@ -1,5 +1,5 @@
 // granvisc axisym: conjugate gradients for the SPD systems of a time step, with a choice of
-// preconditioner (swappable, measured in the README):
+// preconditioner (swappable: --linear-solver):
 //   multigrid  aggregation multigrid on the structured grid: unknowns are grouped 2 x 2 by
 //              their (component, i, j) grid index, the coarse operators are Galerkin
 //              products P^T A P with piecewise-constant P (so coefficient jumps of 1e8 between

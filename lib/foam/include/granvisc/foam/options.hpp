@@ -28,7 +28,7 @@ const char* solver_name(Solver s);
 Solver parse_solver(const std::string& name);
 
 /// How the OpenFOAM case limits its time step and treats the viscous term (measured at 1.67 mm
-/// cells on the low cylinder, serial v1912 interFoam; README "OpenFOAM"):
+/// cells on the low cylinder, serial v1912 interFoam; lib/foam/README.md):
 ///   viscous_limit  momentumPredictor yes, dt <= min(max_dt, viscous_number cell^2 / nu_max):
 ///                  the momentum equation solved every step, stable at any viscosity, but the
 ///                  step is tiny where nu = nu_max (1.4e-6 s at 1.67 mm: tens of hours).

@@ -11,7 +11,7 @@
 // command-line flag that overrides it, and a description. From the schema come the command-line
 // options, the validation (unknown keys, wrong types, out-of-range values are refused with the
 // key's path), the fully resolved scene (every default filled in, printed by --print-scene and
-// recorded in every output) and the README's table of keys.
+// recorded in every output) and the table of keys in lib/scene/README.md.
 //
 // Resolution order: schema defaults < scene file (--scene FILE) < flags given on the command line.
 #pragma once
