@@ -1,18 +1,24 @@
 # The granvisc command: one file per subcommand (options struct, setup_x, run_x), no physics.
-add_executable(granvisc
-  main.cpp
+# Everything but main() is the library granvisc_cli, so that tests can run the command in-process
+# (entry.hpp: granvisc::app::run).
+add_library(granvisc_cli STATIC
+  entry.cpp
   cli_common.cpp
   element.cpp
   element_figure.cpp
   scene_cli.cpp
   scene_binder.cpp
 )
-target_link_libraries(granvisc PRIVATE
+target_include_directories(granvisc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granvisc_cli PUBLIC
   granvisc::rheology granvisc::element granvisc::plot granvisc::io
-  CLI11::CLI11 nlohmann_json::nlohmann_json granvisc::warnings)
-target_compile_definitions(granvisc PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")
-target_sources(granvisc PRIVATE collapse.cpp collapse_figures.cpp)
-target_link_libraries(granvisc PRIVATE granvisc::axisym)
-target_link_libraries(granvisc PRIVATE granvisc::foam)
-target_sources(granvisc PRIVATE shallow.cpp)
-target_link_libraries(granvisc PRIVATE granvisc::solver1d)
+  CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE granvisc::warnings)
+target_compile_definitions(granvisc_cli PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")
+target_sources(granvisc_cli PRIVATE collapse.cpp collapse_figures.cpp)
+target_link_libraries(granvisc_cli PUBLIC granvisc::axisym)
+target_link_libraries(granvisc_cli PUBLIC granvisc::foam)
+target_sources(granvisc_cli PRIVATE shallow.cpp)
+target_link_libraries(granvisc_cli PUBLIC granvisc::solver1d)
+
+add_executable(granvisc main.cpp)
+target_link_libraries(granvisc PRIVATE granvisc_cli granvisc::warnings)

@@ -8,9 +8,10 @@
 //                    (granvisc::foam: wedge mesh, dictionaries, Allrun, the viscosity plug-in);
 //   neither          prints the case (text or --json).
 // Text by default, one JSON document with --json; progress on stderr only when it is a
-// terminal. Ctrl-C (SIGINT) or a scheduler's SIGTERM ends the run after the current step, writes
-// the current state and ends by that signal (exit status 130, 143). A blow-up writes the last
-// good state and exits with code 1. No physics here.
+// terminal. Ctrl-C (SIGINT), a scheduler's SIGTERM or a closed terminal's SIGHUP ends the run
+// (the auto pilot run included) after the current step, writes the current state and ends by
+// that signal (exit status 130, 143, 129). A blow-up, or the step or wall-time limit, writes the
+// last good state and exits with code 1. No physics here.
 #include <algorithm>
 #include <atomic>
 #include <limits>
@@ -33,6 +34,7 @@
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "granvisc/io/files.hpp"
+#include "granvisc/io/quote.hpp"
 #include "granvisc/scene/auto_surface.hpp"
 #include "scene_binder.hpp"
 #include "scene_cli.hpp"
@@ -47,24 +49,26 @@ namespace co = granvisc::collapse;
 namespace rh = granvisc::rheology;
 using nlohmann::json;
 
-/// The signal (SIGINT or SIGTERM) that asked the run to stop, 0 if none; the run polls it after
+/// The signal (SIGINT, SIGTERM or SIGHUP) that asked the run to stop, 0 if none; the run polls it after
 /// every step (a signal handler can do nothing else).
 std::atomic<int> g_stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set in a signal handler");
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 
-/// SIGINT and SIGTERM ask the run to stop (g_stop_signal) from construction, before the output
-/// folder is staged, until destruction, after it is committed; then the previous handlers.
+/// SIGINT, SIGTERM and SIGHUP ask the run to stop (g_stop_signal) from construction, before the
+/// output folder is staged, until destruction, after it is committed; then the previous handlers.
 class StopSignals {
 public:
     StopSignals() {
         g_stop_signal.store(0);
         old_int_ = std::signal(SIGINT, on_stop_signal);
         old_term_ = std::signal(SIGTERM, on_stop_signal);
+        old_hup_ = std::signal(SIGHUP, on_stop_signal);
     }
     ~StopSignals() {
         std::signal(SIGINT, old_int_);
         std::signal(SIGTERM, old_term_);
+        std::signal(SIGHUP, old_hup_);
     }
     StopSignals(const StopSignals&) = delete;
     StopSignals& operator=(const StopSignals&) = delete;
@@ -72,14 +76,29 @@ public:
 private:
     void (*old_int_)(int) = SIG_DFL;
     void (*old_term_)(int) = SIG_DFL;
+    void (*old_hup_)(int) = SIG_DFL;
 };
+
+const char* signal_name(int sig) { return sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT"; }
+
+/// Say what was kept, then die of the signal itself (the shell sees 128 + sig, and a script's
+/// loop stops too).
+[[noreturn]] void die_of_signal(int sig, const std::string& kept) {
+    std::cerr << "granvisc: interrupted (" << signal_name(sig) << "): " << kept << '\n';
+    std::cout.flush();
+    std::fflush(stdout);
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    std::exit(128 + sig);  // not reached
+}
 
 struct CollapseOptions {
     std::string case_name = "cylinder-low";
     bool run = false;
     std::vector<std::string> models = {"dp", "mc", "mn"};  // "auto": chosen from a coarse DP pilot run
     std::string out;
-    bool force = false, json = false;
+    bool force = false, json = false, clean_staging = false;
+    bool dry_run = false;  // --dry-run: stop after every check
     std::vector<std::string> diagnostics = {"all"};
     double auto_tolerance = 0.01;
     // geometry / material / numerics: applied over the preset only when given
@@ -103,6 +122,8 @@ struct CollapseOptions {
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;
+    long max_steps = 1000000;  // per model run; exit 1 naming the time reached
+    double max_wall_s = 0;     // per model run [s]; 0: no limit
     // --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam)
     std::string openfoam, model = "dp", solver = "interFoam", openfoam_time_step = "viscous-limit";
     double wedge_deg = 5.0;
@@ -120,7 +141,7 @@ co::CollapseCase make_case(const CollapseOptions& o) {
         if (o.shape == "cylinder") g.shape = co::Shape::cylinder;
         else if (o.shape == "ring") g.shape = co::Shape::ring;
         else throw UsageError("--shape '" + o.shape + "': expected cylinder or ring");
-        if (g.shape == co::Shape::cylinder) g.r_inner = 0.0;
+        if (g.shape == co::Shape::cylinder) g.r_inner = 0.0;  // a ring preset's r_inner is a ring's
     }
     if (given("geometry.h0")) g.h0 = o.h0;
     if (given("geometry.r0")) g.r0 = o.r0;
@@ -210,6 +231,8 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
     s.solver.momentum_solver.rel_tol = o.rel_tol_momentum;
     s.solver.pressure_solver.rel_tol = o.rel_tol_pressure;
     s.lode_field_time = o.lode_field_time;
+    s.max_steps = o.max_steps;
+    s.max_wall_s = o.max_wall_s;
     ax::validate(s.solver.momentum_solver);
     ax::validate(s.solver.pressure_solver);
     ax::validate(s);
@@ -386,6 +409,11 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     fo.procs = o.procs;
     fo.solver = granvisc::foam::parse_solver(o.solver);
     fo.time_stepping = granvisc::foam::parse_time_stepping(o.openfoam_time_step);
+    if (o.dry_run) {
+        granvisc::foam::validate_for_openfoam(c, fo);
+        dry_run_stop(true);
+        return;
+    }
     const granvisc::foam::WrittenCase w =
         granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
     const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
@@ -413,7 +441,9 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
 /// auto: a coarse DP pilot run of the same case (cells of 10 mm where they divide the domain),
 /// and the Lode angle below which 95% of its energy is dissipated bounds the stress error DP
 /// makes where the work is done (granvisc::scene::choose_surface).
-scene::SurfaceChoice choose_by_pilot(const co::CollapseCase& c, const ax::RunSettings& settings, double tolerance, json& record) {
+/// Interruptible like every run (SIGINT, SIGTERM, SIGHUP): nullopt when it was interrupted.
+std::optional<scene::SurfaceChoice> choose_by_pilot(const co::CollapseCase& c, const ax::RunSettings& settings,
+                                                    double tolerance, json& record) {
     co::CollapseCase pilot = c;
     pilot.numerics.cell = std::fmax(c.numerics.cell, 0.01);
     try {
@@ -423,7 +453,10 @@ scene::SurfaceChoice choose_by_pilot(const co::CollapseCase& c, const ax::RunSet
     }
     ax::RunSettings ps = settings;
     ps.diagnostics = ax::DiagnosticSet::from_names({"dissipation"});
-    const ax::RunResult r = ax::run_collapse(pilot, rh::Surface::drucker_prager, ps, {});
+    ax::RunCallbacks cb;
+    cb.stop = [] { return g_stop_signal.load() != 0; };
+    const ax::RunResult r = ax::run_collapse(pilot, rh::Surface::drucker_prager, ps, cb);
+    if (r.status == "interrupted") return std::nullopt;
     if (r.status != "completed" || r.dissipation.energy.empty())
         throw ComputationError("yield_surface auto: the DP pilot run did not complete (" + r.status + ")");
     std::vector<double> edges;
@@ -440,27 +473,63 @@ scene::SurfaceChoice choose_by_pilot(const co::CollapseCase& c, const ax::RunSet
     return ch;
 }
 
-void run_collapse_command(const CollapseOptions& o) {
+/// Keys that only one way of running uses, refused where they would be ignored.
+void refuse_ignored_keys(const CollapseOptions& o, const SceneBinder& b) {
+    const bool foam = SceneBinder::is_set(o.scene, "output.openfoam");
+    if (foam) {
+        for (const char* path : {"effects.yield_surface", "output.folder", "output.clean_staging"})
+            if (SceneBinder::is_set(o.scene, path) && b.changed(o.scene, path))
+                throw UsageError(std::string(b.schema().find(path)->flag) + " " +
+                                 io::shown(scene::at(o.scene, path).dump()) +
+                                 ": not used by --openfoam (it writes one case: its surface is --model, its folder --openfoam)");
+        return;
+    }
+    for (const char* path : {"output.openfoam_model", "output.wedge_deg", "output.procs", "output.solver", "output.openfoam_time_step"})
+        if (b.changed(o.scene, path))
+            throw UsageError(std::string(b.schema().find(path)->flag) + " " + io::shown(scene::at(o.scene, path).dump()) +
+                             ": an OpenFOAM setting, used only with --openfoam DIR");
+}
+
+void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
     // everything is checked before any computation
+    refuse_ignored_keys(o, binder);
     const co::CollapseCase c = make_case(o);
     warn_if_low_branch_ill_posed(c.sand.friction);
     std::vector<rh::Surface> models = parse_models(o.models);
     const bool want_auto = std::find(o.models.begin(), o.models.end(), "auto") != o.models.end();
     if (models.empty() && !want_auto) throw UsageError("--models: expected at least one of dp, mc, mn, auto");
-    const bool have_out = !o.out.empty();
+    const bool have_out = SceneBinder::is_set(o.scene, "output.folder");
     const ax::RunSettings settings = make_settings(o, have_out);
 
-    if (!o.openfoam.empty()) {
+    if (SceneBinder::is_set(o.scene, "output.openfoam")) {
+        if (o.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
+        o.openfoam = io::check_output_target("--openfoam", o.openfoam, io::TargetKind::folder, o.force).string();
         write_openfoam_case(c, o);
         return;
     }
 
     if (!o.run) {
+        if (have_out) throw UsageError("--out " + io::quote(o.out) + ": the output of a run: expected --run as well");
+        if (dry_run_stop(o.dry_run)) return;
         if (o.json) print_json(case_json(c));
         else std::cout << case_json(c).dump(2) << "\n(add --run to simulate it)\n";
         return;
     }
-    if (have_out) io::check_output_target(o.out, o.force);
+    if (have_out) {
+        o.out = io::check_output_target("--out", o.out, io::TargetKind::folder, o.force).string();
+        for (const auto& stale : io::stale_staging_folders(o.out)) {
+            if (!o.clean_staging) {
+                warn("a staging folder of a run that was killed is left: " + io::quote(stale.string(), 4096) +
+                     " (its partial output; remove it, or add --clean-staging)");
+                continue;
+            }
+            std::error_code ec;
+            std::filesystem::remove_all(stale, ec);
+            if (ec) throw ComputationError("--clean-staging: cannot remove " + io::quote(stale.string(), 4096) + ": " + ec.message());
+            warn("removed the staging folder of a run that was killed: " + io::quote(stale.string(), 4096));
+        }
+    }
+    if (dry_run_stop(o.dry_run)) return;
     ax::set_threads(o.threads);
     const StopSignals stop_signals;  // before the staged folder, so a signal never leaves it behind
     std::unique_ptr<io::StagedFolder> folder;
@@ -468,9 +537,13 @@ void run_collapse_command(const CollapseOptions& o) {
     const ax::Grid grid = ax::case_grid(c);
     json auto_record;
     if (want_auto) {
-        const scene::SurfaceChoice ch = choose_by_pilot(c, settings, o.auto_tolerance, auto_record);
-        if (std::find(models.begin(), models.end(), ch.surface) == models.end()) models.push_back(ch.surface);
-        if (!o.json) std::cerr << "granvisc: auto: " << rh::short_name(ch.surface) << ": " << ch.reason << '\n';
+        const std::optional<scene::SurfaceChoice> ch = choose_by_pilot(c, settings, o.auto_tolerance, auto_record);
+        if (!ch) {
+            folder.reset();  // nothing was computed but the pilot: no output
+            die_of_signal(g_stop_signal.load(), "during the auto pilot run, before any output was written");
+        }
+        if (std::find(models.begin(), models.end(), ch->surface) == models.end()) models.push_back(ch->surface);
+        if (!o.json) std::cerr << "granvisc: auto: " << rh::short_name(ch->surface) << ": " << ch->reason << '\n';
     }
 
     const bool progress = stderr_is_terminal();
@@ -545,18 +618,11 @@ void run_collapse_command(const CollapseOptions& o) {
     if (o.json) print_json(summary);
     else print_text(c, runs, settings, have_out ? o.out : "", diffs);
     const bool interrupted = !runs.empty() && runs.back().status == "interrupted";
-    if (const int sig = g_stop_signal.load(); sig != 0 && interrupted) {
-        std::cerr << "granvisc: interrupted (" << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << "): the state at t = "
-                  << fmt(runs.back().t_end_reached) << " s was written"
-                  << (have_out ? " to " + o.out : std::string(" (no --out given)")) << '\n';
-        std::cout.flush();
-        // die of the signal itself (the shell sees 128 + sig, and a script's loop stops too)
-        std::signal(sig, SIG_DFL);
-        std::raise(sig);
-        std::exit(128 + sig);  // not reached
-    }
+    if (const int sig = g_stop_signal.load(); sig != 0 && interrupted)
+        die_of_signal(sig, "the state at t = " + fmt(runs.back().t_end_reached) + " s was written" +
+                               (have_out ? " to " + io::quote(o.out, 4096) : std::string(" (no --out given)")));
     if (!failure.empty())
-        throw ComputationError(failure + (have_out ? "; the last good state is in " + o.out + "/vtk" : std::string()));
+        throw ComputationError(failure + (have_out ? "; the last good state is in " + io::quote(o.out + "/vtk", 4096) : std::string()));
 }
 
 }  // namespace
@@ -578,6 +644,7 @@ void setup_collapse(CLI::App& app) {
     auto cli = std::make_shared<SceneCli>();
     using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
     const double inf = std::numeric_limits<double>::infinity();
+    namespace ph = rheology::physical;
     SceneBinder& b = *binder;
     CollapseOptions& o = *opt;
     b.bind(string_key("geometry.case", {}, "preset: the paper's low cylinder, tall cylinder or ring", "--case",
@@ -588,16 +655,16 @@ void setup_collapse(CLI::App& app) {
     b.bind(number_key("geometry.r_inner", {}, "m", "inner radius of a ring (null: the preset's)", "--r-inner", 0, inf), &o.r_inner, true);
     b.bind(number_key("geometry.domain_r", {}, "m", "domain radius (null: the preset's)", "--domain-r", 0, inf, true), &o.domain_r, true);
     b.bind(number_key("geometry.domain_z", {}, "m", "domain height (null: the preset's)", "--domain-z", 0, inf, true), &o.domain_z, true);
-    b.bind(number_key("geometry.gravity", {}, "m/s^2", "|g|, acting in -z", "--gravity", 0, inf, true), &o.gravity);
+    b.bind(number_key("geometry.gravity", {}, "m/s^2", "|g|, acting in -z", "--gravity", 0, ph::gravity_max, true), &o.gravity);
     b.bind(number_key("material.phi_deg", {}, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true), &o.phi_deg);
-    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density of the sand", "--rho", 0, inf, true), &o.rho_sand);
+    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density of the sand", "--rho", ph::density_min, ph::density_max), &o.rho_sand);
     b.bind(number_key("material.nu_min", {}, "m^2/s", "lower cap of the sand's kinematic viscosity", "--nu-min", 0, inf), &o.nu_min);
     b.bind(number_key("material.nu_max", {}, "m^2/s", "upper cap (static zones sit at it)", "--nu-max", 0, inf, true), &o.nu_max);
     b.bind(number_key("material.p_min", {}, "Pa", "pressure floor before the rheology", "--p-min", 0, inf), &o.p_min);
     b.bind(number_key("material.strain_rate_floor", {}, "1/s", "||D|| at or below which the sand is at rest",
                       "--strain-rate-floor", 0, inf), &o.strain_rate_floor);
     b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d (mu_i)", "--grain-diameter", 0, inf, true), &o.grain_diameter);
-    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s in I (mu_i)", "--rho-s", 0, inf, true), &o.rho_grain);
+    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s in I (mu_i)", "--rho-s", ph::density_min, ph::density_max), &o.rho_grain);
     b.bind(number_key("material.mu_s", {}, "", "mu_s of mu(I)", "--mu-s", 0, 1, true, true), &o.mu_s);
     b.bind(number_key("material.mu_2", {}, "", "mu_2 of mu(I)", "--mu-2", 0, 1, true, true), &o.mu_2);
     b.bind(number_key("material.i_0", {}, "", "I_0 of mu(I)", "--i0", 0, inf, true), &o.i_0);
@@ -608,7 +675,7 @@ void setup_collapse(CLI::App& app) {
            &o.alpha_reg);
     b.bind(number_key("material.i_1n", {}, "", "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))",
                       "--i1n", 0, inf, true), &o.i_1n, true);
-    b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", 0, inf, true), &o.rho_air);
+    b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", ph::density_min, ph::density_max), &o.rho_air);
     b.bind(number_key("material.air_nu", {}, "m^2/s", "air kinematic viscosity", "--nu-air", 0, inf, true), &o.nu_air);
     b.bind(names_key("effects.yield_surface", {}, "yield surfaces to run; auto: chosen from a coarse DP pilot run", "--models",
                      {"dp", "mc", "mn", "auto"}), &o.models);
@@ -649,6 +716,10 @@ void setup_collapse(CLI::App& app) {
                       0, 1, true, true), &o.rel_tol_pressure);
     b.bind(integer_key("numerics.threads", {}, "threads (0: the cores other processes leave idle; results do not depend on it)",
                        "--threads", 0, 256), &o.threads);
+    b.bind(integer_key("numerics.max_steps", {}, "time steps per model run at most; a run that reaches it stops (exit 1) with its last good state",
+                       "--max-steps", 1, 1e9), &o.max_steps);
+    b.bind(number_key("numerics.max_wall_s", {}, "s", "wall time per model run at most (0: no limit); a run that reaches it stops (exit 1) with its last good state",
+                      "--max-wall", 0, inf), &o.max_wall_s);
     b.bind(number_key("output.runout_threshold", {}, "m", "h(r) below which the deposit ends", "--runout-threshold", 0, inf, true),
            &o.runout_threshold);
     b.bind(numbers_key("output.contour_levels", {}, "",
@@ -660,6 +731,9 @@ void setup_collapse(CLI::App& app) {
     b.bind(string_key("output.folder", nullptr, "output folder (created fresh; refused if it exists, unless --force)", "--out"),
            &o.out, true);
     b.bind(boolean_key("output.force", false, "replace an existing output folder", "--force"), &o.force);
+    b.bind(boolean_key("output.clean_staging", false,
+                       "remove the staging folders (.NAME.tmp-PID-N beside --out) of runs that were killed; without it they are named in a warning",
+                       "--clean-staging"), &o.clean_staging);
     b.bind(boolean_key("output.json", false, "print one JSON summary on stdout instead of text", "--json"), &o.json);
     b.bind(string_key("output.openfoam", nullptr, "write an OpenFOAM v1912 case of this description into DIR (run DIR/Allrun)",
                       "--openfoam"), &o.openfoam, true);
@@ -675,7 +749,9 @@ void setup_collapse(CLI::App& app) {
            &o.openfoam_time_step);
     add_scene_options(sub, b.schema(), *cli);
     sub->callback([opt, binder, cli] {
-        if (resolve_into(*binder, *cli, opt->scene)) run_collapse_command(*opt);
+        if (!resolve_into(*binder, *cli, opt->scene)) return;
+        opt->dry_run = cli->dry_run;
+        run_collapse_command(*opt, *binder);
     });
 }
 

@@ -198,7 +198,8 @@ el::Report evaluate_with_auto(const el::Request& rq, const std::function<el::Rep
     return r;
 }
 
-void run_element(const SceneCli& cli) {
+void run_element(SceneCli& cli) {
+    read_actions(cli);
     if (cli.keys) {  // the schema alone: no scene needed
         scene_info_requested(el::scene_schema(), cli, nullptr);
         return;
@@ -214,8 +215,10 @@ void run_element(const SceneCli& cli) {
     }
     const bool as_json = scene::at(sc, "output.json").get<bool>();
     const bool force = scene::at(sc, "output.force").get<bool>();
-    const std::string svg = scene::at(sc, "output.svg").is_null() ? "" : scene::at(sc, "output.svg").get<std::string>();
-    if (!svg.empty()) io::check_output_target(svg, force);
+    const json& svg_key = scene::at(sc, "output.svg");
+    const std::string svg =
+        svg_key.is_null() ? "" : io::check_output_target("--svg", svg_key.get<std::string>(), io::TargetKind::file, force).string();
+    if (dry_run_stop(cli.dry_run)) return;
 
     json doc;
     std::vector<el::Report> reports;

@@ -22,7 +22,8 @@ void SceneBinder::apply(const json& resolved) const {
     }
 }
 
-bool resolve_into(const SceneBinder& binder, const SceneCli& cli, json& scene) {
+bool resolve_into(const SceneBinder& binder, SceneCli& cli, json& scene) {
+    read_actions(cli);
     if (cli.keys) {  // the schema alone: no scene needed
         scene_info_requested(binder.schema(), cli, nullptr);
         return false;
@@ -35,5 +36,14 @@ bool resolve_into(const SceneBinder& binder, const SceneCli& cli, json& scene) {
 }
 
 bool SceneBinder::is_set(const json& resolved, const std::string& path) { return !scene::at(resolved, path).is_null(); }
+
+}  // namespace granvisc::app
+
+namespace granvisc::app {
+
+bool SceneBinder::changed(const json& resolved, const std::string& path) const {
+    const scene::Key* k = schema_.find(path);
+    return k && scene::at(resolved, path) != k->value;
+}
 
 }  // namespace granvisc::app

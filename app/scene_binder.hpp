@@ -36,6 +36,9 @@ public:
     /// Was this key given a non-null value by the scene or a flag?
     static bool is_set(const nlohmann::json& resolved, const std::string& path);
 
+    /// Does the resolved value differ from the key's default (a setting that matters)?
+    bool changed(const nlohmann::json& resolved, const std::string& path) const;
+
 private:
     scene::Schema schema_;
     std::vector<std::pair<std::string, Target>> targets_;
@@ -44,6 +47,6 @@ private:
 /// The callback's first half for a bound subcommand: handle --scene-keys and --print-scene
 /// (printing, returning false), or resolve the scene, write it into the bound fields and into
 /// `scene` (recorded in the outputs) and return true: the subcommand then runs.
-bool resolve_into(const SceneBinder& binder, const SceneCli& cli, nlohmann::json& scene);
+bool resolve_into(const SceneBinder& binder, SceneCli& cli, nlohmann::json& scene);
 
 }  // namespace granvisc::app

@@ -16,7 +16,9 @@
 
 #include "cli_common.hpp"
 #include "granvisc/io/files.hpp"
+#include "granvisc/io/quote.hpp"
 #include "granvisc/plot/svg.hpp"
+#include "granvisc/rheology/params.hpp"
 #include "granvisc/solver1d/layer1d.hpp"
 #include "granvisc/solver1d/sweep.hpp"
 #include "granvisc/scene/auto_surface.hpp"
@@ -49,6 +51,7 @@ struct ShallowOptions {
     s1::SweepParams sweep;
     std::string svg;
     bool json = false, force = false;
+    bool dry_run = false;  // --dry-run: stop after every check
     nlohmann::json scene;  // the resolved scene, recorded in the JSON output
 };
 
@@ -109,6 +112,9 @@ void run_1d(ShallowOptions& o) {
         s1::validate(p);
     }
     s1::validate(o.one_d);
+    if (SceneBinder::is_set(o.scene, "output.svg"))
+        throw UsageError("--svg " + io::quote(o.svg) + ": the figure is of the quasi2d sweep: expected --mode quasi2d");
+    if (dry_run_stop(o.dry_run)) return;
     const double us_exact = s1::bagnold_velocity(o.layer, o.layer.depth, o.layer.depth);
     json runs = json::array();
     if (!o.json) {
@@ -212,7 +218,9 @@ void run_quasi2d(ShallowOptions& o) {
     if (!std::isfinite(s1::bagnold_inertial_number(o.layer)))
         throw UsageError("--slope-deg " + fmt(o.slope_deg) +
                          ": the quasi-2D inlet is the Bagnold profile, which needs mu_s < tan(slope) < mu_2");
-    if (!o.svg.empty()) io::check_output_target(o.svg, o.force);
+    if (SceneBinder::is_set(o.scene, "output.svg"))
+        o.svg = io::check_output_target("--svg", o.svg, io::TargetKind::file, o.force).string();
+    if (dry_run_stop(o.dry_run)) return;
 
     s1::SweepResult res = s1::run_sweep(o.layer, o.spread, o.march, o.sweep);
     // auto: per epsilon, the Lode angle below which 95% of the DP run's power is dissipated
@@ -381,19 +389,20 @@ void setup_shallow(CLI::App& app) {
     auto cli = std::make_shared<SceneCli>();
     using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
     const double inf = std::numeric_limits<double>::infinity();
+    namespace ph = rheology::physical;
     SceneBinder& b = *binder;
     b.bind(string_key("geometry.mode", {}, "1d: uniform layer, error against Bagnold; quasi2d: laterally spreading layer, epsilon sweep",
                       "--mode", {"1d", "quasi2d"}), &o->mode);
     b.bind(numbers_key("geometry.eps", {}, "", "aspect ratios eps = H/L of the sweep", "--eps", 1e-6, 10), &o->eps);
     b.bind(number_key("geometry.slope_deg", {}, "deg", "bed inclination zeta", "--slope-deg", 0, 90, true, true), &o->slope_deg);
     b.bind(number_key("geometry.depth", {}, "m", "layer (inlet) depth H", "--depth", 0, inf, true), &o->layer.depth);
-    b.bind(number_key("geometry.gravity", {}, "m/s^2", "gravitational acceleration g", "--gravity", 0, inf, true), &o->layer.gravity);
+    b.bind(number_key("geometry.gravity", {}, "m/s^2", "gravitational acceleration g", "--gravity", 0, ph::gravity_max, true), &o->layer.gravity);
     b.bind(string_key("geometry.width_shape", {}, "quasi2d: shape of the channel width b(x)/b(0)", "--width-shape",
                       {"exponential", "linear"}), &o->width_shape);
     b.bind(number_key("geometry.width_ratio", {}, "", "quasi2d: b(x_end)/b(0)", "--width-ratio", 0, inf, true), &o->spread.width_ratio);
     b.bind(number_key("geometry.length_factor", {}, "", "quasi2d: x_end / L", "--length-factor", 0, inf, true), &o->spread.length_factor);
-    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density rho", "--rho", 0, inf, true), &v.rho);
-    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s (solid fraction rho/rho_s)", "--rho-s", 0, inf, true), &f.rho_s);
+    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density rho", "--rho", ph::density_min, ph::density_max), &v.rho);
+    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s (solid fraction rho/rho_s)", "--rho-s", ph::density_min, ph::density_max), &f.rho_s);
     b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d", "--grain-diameter", 0, inf, true), &f.grain_diameter);
     b.bind(number_key("material.mu_s", {}, "", "mu(I): static friction coefficient mu_s", "--mu-s", 0, 1, true, true), &f.mu_s);
     b.bind(number_key("material.mu_2", {}, "", "mu(I): limiting friction coefficient mu_2", "--mu-2", 0, 1, true, true), &f.mu_2);
@@ -444,7 +453,9 @@ void setup_shallow(CLI::App& app) {
         "Norm ||A|| = sqrt(tr(A^2)/2) (eq. 8); simple shear has ||D|| = |du/dz|/2. Lode angle < 0 in\n"
         "compression (one negative, two positive principal rates).");
     sub->callback([o, binder, cli] {
-        if (resolve_into(*binder, *cli, o->scene)) run_shallow(*o);
+        if (!resolve_into(*binder, *cli, o->scene)) return;
+        o->dry_run = cli->dry_run;
+        run_shallow(*o);
     });
 }
 

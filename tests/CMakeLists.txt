@@ -8,6 +8,9 @@ target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(rheology)
 add_subdirectory(cli)
+add_subdirectory(io)
+add_subdirectory(scene)
+add_subdirectory(fuzz)
 add_subdirectory(axisym)
 add_subdirectory(solver1d)
 

@@ -1,6 +1,8 @@
 // granvisc solver1d: layer parameters and the Bagnold solution (equations in layer.hpp).
 #include "granvisc/solver1d/layer.hpp"
 
+#include "granvisc/rheology/params.hpp"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -29,7 +31,7 @@ void validate(const LayerParams& p) {
     if (!(std::isfinite(p.slope) && p.slope > 0 && p.slope < rheology::pi / 2))
         bad("slope", p.slope * 180.0 / rheology::pi, "deg: a bed inclination in (0, 90) deg");
     if (!(std::isfinite(p.depth) && p.depth > 0)) bad("depth", p.depth, "> 0 m");
-    if (!(std::isfinite(p.gravity) && p.gravity > 0)) bad("gravity", p.gravity, "> 0 m/s^2");
+    if (!rheology::physical::gravity_ok(p.gravity)) bad("gravity", p.gravity, rheology::physical::gravity_range());
     if (p.viscosity.surface == rheology::Surface::von_mises)
         throw std::invalid_argument(
             "surface = vm: expected a pressure-dependent yield surface (dp, mc, mn) for a "

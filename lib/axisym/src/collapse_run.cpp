@@ -34,6 +34,8 @@ void validate(const RunSettings& s) {
     require(s.failed_residual > 0 && s.failed_residual < 1, "failed_residual", s.failed_residual, "in (0, 1)");
     require(s.reject_courant > 1 && std::isfinite(s.reject_courant), "reject_courant", s.reject_courant, "> 1");
     require(s.max_retries >= 0, "max_retries", s.max_retries, ">= 0");
+    require(s.max_steps >= 1, "max_steps", static_cast<double>(s.max_steps), ">= 1");
+    require(s.max_wall_s >= 0 && std::isfinite(s.max_wall_s), "max_wall_s", s.max_wall_s, ">= 0 s (0: no limit)");
 }
 
 Grid case_grid(const collapse::CollapseCase& c) {
@@ -137,6 +139,17 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
             res.status = "interrupted";
             sim.refresh_properties();
             if (cb.on_state) cb.on_state(sim, "interrupted", nullptr, nullptr);
+            break;
+        }
+        // a run that cannot reach t_end in its budget stops with its last good state
+        const bool step_limit = sim.steps() >= settings.max_steps;
+        if (step_limit || (settings.max_wall_s > 0 && now() - wall0 >= settings.max_wall_s)) {
+            res.status = (step_limit ? "step limit (" + std::to_string(settings.max_steps) + " steps)"
+                                     : "wall-time limit (" + rheology::detail::num(settings.max_wall_s) + " s)") +
+                         " reached at t = " + rheology::detail::num(sim.time()) + " s of t_end = " +
+                         rheology::detail::num(t_end) + " s";
+            sim.refresh_properties();
+            if (cb.on_state) cb.on_state(sim, "last_good", nullptr, nullptr);
             break;
         }
         const double target = times[next];

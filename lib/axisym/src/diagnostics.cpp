@@ -15,6 +15,10 @@ constexpr double kDeg = 180.0 / M_PI;
 
 DiagnosticSet DiagnosticSet::from_names(const std::vector<std::string>& names) {
     DiagnosticSet s{false, false, false, false, false, false};
+    for (const auto& n : names)
+        if ((n == "all" || n == "none") && names.size() > 1)
+            throw std::invalid_argument("diagnostic '" + n + "' with others: expected all or none alone, or a list of "
+                                        "profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios");
     for (const auto& n : names) {
         if (n == "all") s = DiagnosticSet{};
         else if (n == "none") s = DiagnosticSet{false, false, false, false, false, false};

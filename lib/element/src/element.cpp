@@ -116,8 +116,12 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
     const DeviatoricInvariants inv = deviatoric_invariants(d);
     ti.norm = inv.norm;
     ti.i1 = trace(d);
-    ti.i2 = invariant2(d);
-    ti.i3 = invariant3(d);
+    {  // scaled, so that they overflow to +-inf (reported, see below) instead of inf - inf = NaN
+        const double sc = max_abs(d);
+        const Sym3 u = sc > 0 ? (1.0 / sc) * d : d;
+        ti.i2 = sc > 0 ? invariant2(u) * sc * sc : 0.0;
+        ti.i3 = sc > 0 ? invariant3(u) * sc * sc * sc : 0.0;
+    }
     ti.theta = inv.theta;
     ti.type = deformation_type(inv);
     rep.at_rest = inv.at_rest || inv.norm <= setup.viscosity.strain_rate_floor;
@@ -181,7 +185,44 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
         }
         rep.results.push_back(r);
     }
+    warn_non_finite(rep, setup);
     return rep;
+}
+
+void warn_non_finite(Report& rep, const Setup& setup) {
+    const TensorInfo& t = rep.tensor;
+    const std::string scale = "||D|| = " + num(t.norm) + " 1/s, p = " + num(setup.p) + " Pa";
+    if (!std::isfinite(t.i2) || !std::isfinite(t.i3))
+        rep.warnings.push_back(std::string(!std::isfinite(t.i2) ? "I2" : "I3") +
+                               " of D exceeds the double range (" + scale +
+                               "): reported as null; the Lode angle and the results are computed on the rescaled tensor");
+    if (rep.at_rest || !(setup.p > 0)) return;  // undefined there by definition (and said so)
+    for (const auto& r : rep.results) {
+        std::vector<std::string> bad;
+        auto check = [&](const char* name, double v) {
+            if (!std::isfinite(v)) bad.emplace_back(name);
+        };
+        if (r.model != Model::barodesy) {
+            check("eta", r.eta);
+            check("yield_residual", r.yield_residual);
+            check("nu", r.nu);
+        }
+        check("mu", r.mu);
+        check("tdev_norm_over_p", r.tdev_norm_over_p);
+        check("t_norm_over_p", r.t_norm_over_p);
+        if (bad.empty() && r.model != Model::barodesy && std::fabs(r.yield_residual) > 1e-8) {
+            rep.warnings.push_back(std::string(name(r.model)) + ": the stress misses its own yield surface (residual " +
+                                   num(r.yield_residual) + "): its numbers under- or overflow the double range at " + scale +
+                                   "; the result is meaningless at these magnitudes");
+            continue;
+        }
+        if (bad.empty()) continue;
+        std::string names;
+        for (const auto& b : bad) names += (names.empty() ? "" : ", ") + b;
+        rep.warnings.push_back(std::string(name(r.model)) + ": " + names + " not finite (reported as null): mu = " + num(r.mu) +
+                               " and the stress overflow the double range at " + scale +
+                               "; the result is meaningless at these magnitudes");
+    }
 }
 
 std::vector<SweepPoint> lode_sweep(int n, const Setup& setup) {

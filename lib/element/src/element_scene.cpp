@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/well_posedness.hpp"
 
 namespace granvisc::element {
@@ -13,14 +14,15 @@ using nlohmann::json;
 void add_material_keys(scene::Schema& s) {
     const double inf = std::numeric_limits<double>::infinity();
     s.add(scene::number_key("material.phi_deg", 36.5, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true));
-    s.add(scene::number_key("material.rho", 1430.0, "kg/m^3", "bulk density rho (nu = eta / rho)", "--rho", 0, inf, true, false));
+    namespace ph = rheology::physical;
+    s.add(scene::number_key("material.rho", 1430.0, "kg/m^3", "bulk density rho (nu = eta / rho)", "--rho", ph::density_min, ph::density_max));
     s.add(scene::number_key("material.nu_min", 1e-5, "m^2/s", "lower viscosity cap", "--nu-min", 0, inf, false, false));
     s.add(scene::number_key("material.nu_max", 1.0, "m^2/s", "upper viscosity cap", "--nu-max", 0, inf, true, false));
     s.add(scene::number_key("material.strain_rate_floor", 0.0, "1/s", "||D|| at or below which the material is at rest",
            "--strain-rate-floor", 0, inf, false, false));
     s.add(scene::number_key("material.p_min", 0.0, "Pa", "pressure floor applied before the rheology", "--p-min", 0, inf, false, false));
     s.add(scene::number_key("material.grain_diameter", 0.5e-3, "m", "grain diameter d in I (mu(I) laws)", "--grain-diameter", 0, inf, true, false));
-    s.add(scene::number_key("material.rho_s", 2500.0, "kg/m^3", "grain density rho_s in I = 2||D|| d / sqrt(p/rho_s)", "--rho-s", 0, inf, true, false));
+    s.add(scene::number_key("material.rho_s", 2500.0, "kg/m^3", "grain density rho_s in I = 2||D|| d / sqrt(p/rho_s)", "--rho-s", ph::density_min, ph::density_max));
     s.add(scene::number_key("material.mu_s", 0.382, "", "mu_s of mu(I) (Jop et al. 2006: tan 20.9 deg)", "--mu-s", 0, 1, true, true));
     s.add(scene::number_key("material.mu_2", 0.643, "", "mu_2 of mu(I) (tan 32.76 deg)", "--mu-2", 0, 1, true, true));
     s.add(scene::number_key("material.i_0", 0.279, "", "I_0 of mu(I)", "--i0", 0, inf, true, false));

@@ -1,8 +1,17 @@
 #include "granvisc/scene/scene.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
+#include <set>
 #include <sstream>
+
+#include "granvisc/io/quote.hpp"
+#include "granvisc/scene/number_text.hpp"
 
 namespace granvisc::scene {
 
@@ -17,11 +26,9 @@ std::string split_section(const std::string& path, std::string& name) {
     return path.substr(0, dot);
 }
 
-std::string show(const json& v) {
-    std::string s = v.dump();
-    if (s.size() > 60) s = s.substr(0, 57) + "...";
-    return s;
-}
+/// A scene value in a message: its JSON text, escaped and cut (io::quote, without the quotes
+/// for numbers and literals). Values are depth-limited when read, so dump() cannot recurse deep.
+std::string show(const json& v) { return io::shown(v.dump(-1, ' ', false, json::error_handler_t::replace)); }
 
 const char* type_name(Type t) {
     switch (t) {
@@ -50,12 +57,16 @@ std::string range_text(const Key& k) {
     return o.str();
 }
 
-void check_number(const Key& k, double v, const std::string& where) {
+/// `typed`: the value as the user typed it (a flag's text), shown instead of v when given.
+void check_number(const Key& k, double v, const std::string& where, const std::string& typed = "") {
     const bool ok = std::isfinite(v) && (k.min_open ? v > k.min : v >= k.min) && (k.max_open ? v < k.max : v <= k.max);
     if (!ok) {
         std::ostringstream o;
         o.precision(12);
-        o << where << ": " << v << (k.unit.empty() ? "" : " " + k.unit) << " is out of range: expected " << range_text(k);
+        o << where << ": ";
+        if (typed.empty()) o << v;
+        else o << io::shown(typed);
+        o << (k.unit.empty() ? "" : " " + k.unit) << " is out of range: expected " << range_text(k);
         throw SceneError(o.str());
     }
 }
@@ -63,21 +74,21 @@ void check_number(const Key& k, double v, const std::string& where) {
 void check_choice(const Key& k, const std::string& s, const std::string& where) {
     if (k.choices.empty()) return;
     for (const auto& c : k.choices) if (c == s) return;
-    throw SceneError(where + ": \"" + s + "\" is not one of " + range_text(k));
+    throw SceneError(where + ": " + show(json(s)) + " is not one of " + range_text(k));
 }
 
 /// Validate one value against its key (type, range, choices); returns it normalised.
-json check(const Key& k, const json& v) {
+json check(const Key& k, const json& v, const std::string& typed = "") {
     const std::string& where = k.path;
     switch (k.type) {
         case Type::number:
             if (!v.is_number()) throw SceneError(where + ": " + show(v) + " is not a number");
-            check_number(k, v.get<double>(), where);
+            check_number(k, v.get<double>(), where, typed);
             return v.get<double>();
         case Type::integer: {
             if (!v.is_number_integer() && !(v.is_number() && std::floor(v.get<double>()) == v.get<double>()))
                 throw SceneError(where + ": " + show(v) + " is not a whole number");
-            check_number(k, v.get<double>(), where);
+            check_number(k, v.get<double>(), where, typed);  // the range first: then the conversion is exact
             return static_cast<long long>(v.get<double>());
         }
         case Type::boolean:
@@ -122,17 +133,128 @@ const Key* Schema::find(const std::string& path) const {
     return nullptr;
 }
 
+namespace {
+
+/// The path of the value being read (for messages), duplicate keys and the nesting depth,
+/// followed through the parser's events.
+class ReadGuard {
+public:
+    explicit ReadGuard(std::string file) : file_(std::move(file)) {}
+
+    bool event(int depth, json::parse_event_t ev, json& parsed) {
+        using E = json::parse_event_t;
+        switch (ev) {
+            case E::object_start:
+            case E::array_start:
+                element_starts();
+                if (depth >= max_scene_depth)
+                    throw SceneError(file_ + ": " + where() + " is nested deeper than " + std::to_string(max_scene_depth) +
+                                     " levels: expected a scene of sections, keys and lists");
+                frames_.push_back(Frame{ev == E::object_start, {}, {}, 0});
+                break;
+            case E::object_end:
+            case E::array_end:
+                if (!frames_.empty()) frames_.pop_back();
+                break;
+            case E::key: {
+                Frame& f = frames_.back();
+                f.key = parsed.get<std::string>();
+                if (!f.keys.insert(f.key).second)
+                    throw SceneError(file_ + ": " + where() + " is given twice: expected each key once");
+                break;
+            }
+            case E::value:
+                element_starts();
+                break;
+        }
+        return true;
+    }
+
+    /// "material.rho", "geometry.tensor[2]"; `pending`: the array element not yet started.
+    std::string where(bool pending = false) const {
+        std::string w;
+        for (std::size_t i = 0; i < frames_.size(); ++i) {
+            const Frame& f = frames_[i];
+            if (f.object) {
+                if (f.key.empty()) continue;
+                w += (w.empty() ? "" : ".") + f.key;
+            } else {
+                const std::size_t idx = pending && i + 1 == frames_.size() ? f.count : (f.count ? f.count - 1 : 0);
+                w += "[" + std::to_string(idx) + "]";
+            }
+        }
+        return w.empty() ? "the scene" : io::shown(w, 120);
+    }
+
+private:
+    struct Frame {
+        bool object;
+        std::set<std::string> keys;
+        std::string key;
+        std::size_t count;  ///< arrays: elements started
+    };
+    void element_starts() {
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().count;
+    }
+    std::string file_;
+    std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 json read_scene_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw SceneError("--scene " + path + ": cannot be read (expected a JSON scene file)");
+    const std::string named = "--scene " + io::quote(path, 200);
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
+        throw SceneError(named + ": " + std::strerror(errno) + " (expected a JSON scene file)");
+    if (S_ISDIR(st.st_mode)) throw SceneError(named + ": is a folder: expected a JSON scene file");
+    if (!S_ISREG(st.st_mode))
+        throw SceneError(named + ": is not a regular file (a FIFO, device or socket): expected a JSON scene file");
+    if (st.st_size > max_scene_bytes)
+        throw SceneError(named + ": " + std::to_string(st.st_size) + " bytes: expected a scene file of at most " +
+                         std::to_string(max_scene_bytes) + " bytes");
+    std::string text;
+    {
+        const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0) throw SceneError(named + ": cannot be read (" + std::strerror(errno) + ")");
+        char buf[65536];
+        for (;;) {
+            const ssize_t n = ::read(fd, buf, sizeof buf);
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) {
+                const int e = errno;
+                ::close(fd);
+                throw SceneError(named + ": cannot be read (" + std::strerror(e) + ")");
+            }
+            if (n == 0) break;
+            text.append(buf, static_cast<std::size_t>(n));
+            if (text.size() > static_cast<std::size_t>(max_scene_bytes)) {
+                ::close(fd);
+                throw SceneError(named + ": more than " + std::to_string(max_scene_bytes) +
+                                 " bytes: expected a scene file of at most that size");
+            }
+        }
+        ::close(fd);
+    }
+    ReadGuard guard(named);
     try {
-        return json::parse(in, nullptr, true, /*ignore_comments=*/true);
+        return json::parse(
+            text, [&guard](int depth, json::parse_event_t ev, json& parsed) { return guard.event(depth, ev, parsed); }, true,
+            /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
-        throw SceneError("--scene " + path + ": not valid JSON (" + std::string(e.what()) + ")");
+        std::string what = e.what();
+        if (const auto k = what.find("] "); k != std::string::npos) what = what.substr(k + 2);
+        throw SceneError(named + ": not valid JSON (" + io::shown(what, 160) + ")");
+    } catch (const json::out_of_range& e) {  // 406: a number beyond the double range, such as 1e400
+        std::string what = e.what(), number;
+        if (const auto a = what.find('\''), b = what.rfind('\''); a != std::string::npos && b > a)
+            number = what.substr(a + 1, b - a - 1);
+        throw SceneError(named + ": " + guard.where(true) + ": " + io::shown(number) +
+                         " is out of range: expected a finite number (magnitude below 1.8e308)");
     }
 }
 
-json resolve(const Schema& schema, const json& file, const json& overrides) {
+json resolve(const Schema& schema, const json& file, const json& overrides, const json& typed) {
     json out = json::object();
     out["command"] = schema.command;
     for (const auto& k : schema.keys) {
@@ -168,7 +290,8 @@ json resolve(const Schema& schema, const json& file, const json& overrides) {
         if (!k) throw SceneError(it.key() + ": unknown key for " + schema.command);
         std::string name;
         const std::string sec = split_section(it.key(), name);
-        out[sec][name] = check(*k, it.value());
+        const bool has_text = typed.is_object() && typed.contains(it.key()) && typed[it.key()].is_string();
+        out[sec][name] = check(*k, it.value(), has_text ? typed[it.key()].get<std::string>() : std::string());
     }
     // Defaults are validated too (a schema bug would otherwise slip through).
     for (const auto& k : schema.keys) {
@@ -187,19 +310,9 @@ const json& at(const json& scene, const std::string& path) {
 
 json parse_flag_value(const Key& k, const std::string& text) {
     auto number = [&](const std::string& s) {
-        std::size_t used = 0;
-        double v = 0;
-        try { v = std::stod(s, &used); } catch (const std::exception&) { used = 0; }
-        if (used < s.size() && used > 0 && s[used] == '/') {  // a fraction such as 1/600
-            std::size_t used2 = 0;
-            const std::string den = s.substr(used + 1);
-            double d = 0;
-            try { d = std::stod(den, &used2); } catch (const std::exception&) { used2 = 0; }
-            if (used2 == den.size() && !den.empty() && d != 0) { v /= d; used = s.size(); }
-        }
-        if (used != s.size() || s.empty()) throw SceneError(k.flag + " '" + s + "' is not a number");
-        if (!std::isfinite(v)) throw SceneError(k.flag + " '" + s + "' is not a finite number");
-        return v;
+        const NumberText n = parse_number_text(s);
+        if (!n.ok) throw SceneError(k.flag + " " + io::quote(s) + " " + n.why);
+        return n.value;
     };
     auto items = [](const std::string& s) {
         std::vector<std::string> out;
@@ -211,18 +324,26 @@ json parse_flag_value(const Key& k, const std::string& text) {
         if (!cur.empty()) out.push_back(cur);
         return out;
     };
+    auto text_of = [&](const std::string& s) {  // JSON strings are UTF-8: the scene is recorded as JSON
+        try {
+            (void)json(s).dump();
+        } catch (const json::type_error&) {
+            throw SceneError(k.flag + " " + io::quote(s) + ": expected UTF-8 text");
+        }
+        return s;
+    };
     switch (k.type) {
         case Type::number: return number(text);
         case Type::integer: {
             const double v = number(text);
-            if (std::floor(v) != v) throw SceneError(k.flag + " '" + text + "' is not a whole number");
-            return static_cast<long long>(v);
+            if (std::floor(v) != v) throw SceneError(k.flag + " " + io::quote(text) + " is not a whole number");
+            return v;  // converted by check() after its range check
         }
         case Type::boolean:
             if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
             if (text == "false" || text == "0" || text == "no" || text == "off") return false;
-            throw SceneError(k.flag + " '" + text + "': expected true or false");
-        case Type::string: return text;
+            throw SceneError(k.flag + " " + io::quote(text) + ": expected true or false");
+        case Type::string: return text_of(text);
         case Type::number_list: {
             json a = json::array();
             for (const auto& s : items(text)) a.push_back(number(s));
@@ -230,7 +351,7 @@ json parse_flag_value(const Key& k, const std::string& text) {
         }
         case Type::string_list: {
             json a = json::array();
-            for (const auto& s : items(text)) a.push_back(s);
+            for (const auto& s : items(text)) a.push_back(text_of(s));
             return a;
         }
     }

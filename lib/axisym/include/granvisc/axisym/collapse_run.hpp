@@ -40,6 +40,10 @@ struct RunSettings {
     /// from its start with a smaller dt, at most max_retries times; > 1
     double reject_courant = 2.0;
     int max_retries = 6;            ///< >= 0
+    /// a run stops (status "step limit ..." / "wall-time limit ...", the last good state kept)
+    /// after this many time steps, or this wall time [s] (0: none); >= 1, >= 0
+    long max_steps = 1000000;
+    double max_wall_s = 0;
 };
 void validate(const RunSettings& s);
 

@@ -109,6 +109,8 @@ inline void validate(const CollapseCase& c) {
     require(g.r0 > 0 && std::isfinite(g.r0), "geometry.r0", g.r0, "> 0 m");
     if (g.shape == Shape::ring)
         require(g.r_inner > 0 && std::isfinite(g.r_inner), "geometry.r_inner", g.r_inner, "> 0 m for a ring");
+    else
+        require(g.r_inner == 0, "geometry.r_inner", g.r_inner, "0 for a cylinder (r_inner is a ring's inner radius)");
     require(std::isfinite(g.domain_z), "geometry.domain_z", g.domain_z, "a finite height in m");
     require(g.domain_z > g.h0, "geometry.h0", g.h0, "< geometry.domain_z = " + rheology::detail::num(g.domain_z) + " m");
     require(g.domain_r > g.outer_radius() && std::isfinite(g.domain_r), "geometry.domain_r", g.domain_r,
@@ -126,9 +128,11 @@ inline void validate(const CollapseCase& c) {
     require(n.max_courant > 0 && n.max_courant <= 5, "numerics.max_courant", n.max_courant, "in (0, 5]");
     require(n.max_dt > 0 && std::isfinite(n.max_dt), "numerics.max_dt", n.max_dt, "> 0 s");
     for (double t : n.write_times) require(t > 0 && std::isfinite(t), "numerics.write_times", t, "> 0 s");
-    require(c.air.rho > 0 && std::isfinite(c.air.rho), "air.rho", c.air.rho, "> 0 kg/m^3");
+    require(rheology::physical::density_ok(c.air.rho), "air.rho", c.air.rho, rheology::physical::density_range());
+    require(c.sand.rho > c.air.rho, "material.rho", c.sand.rho,
+            "> air.rho = " + rheology::detail::num(c.air.rho) + " kg/m^3 (the sand must be denser than the air)");
     require(c.air.nu > 0 && std::isfinite(c.air.nu), "air.nu", c.air.nu, "> 0 m^2/s");
-    require(c.gravity > 0 && std::isfinite(c.gravity), "gravity", c.gravity, "> 0 m/s^2");
+    require(rheology::physical::gravity_ok(c.gravity), "gravity", c.gravity, rheology::physical::gravity_range());
     require(c.runout_threshold > 0 && std::isfinite(c.runout_threshold), "runout_threshold", c.runout_threshold, "> 0 m");
 }
 

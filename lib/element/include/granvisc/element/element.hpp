@@ -81,6 +81,11 @@ struct Report {
 Report evaluate(const double l[3][3], const Setup& setup);
 Report evaluate(const rheology::Sym3& d, const Setup& setup);
 
+/// Append a warning for every quantity of `rep` that should be finite but is not (an invariant of
+/// a huge tensor, a result whose numbers overflow): no null is reported without saying why.
+/// Called by evaluate().
+void warn_non_finite(Report& rep, const Setup& setup);
+
 /// Table 1's three strain-rate tensors, exact: (-2, 1, 1)/sqrt3, (-1, 0, 1), (2, -1, -1)/sqrt3.
 std::vector<rheology::Sym3> table1_tensors();
 

@@ -2,25 +2,51 @@
 //
 // Every file a subcommand writes goes to a temporary name beside its target and is renamed
 // into place when complete; an output folder is assembled under a temporary name beside it
-// and renamed at the end. An existing folder is never overwritten unless the caller passes
-// force = true (the CLI's --force). Errors throw std::runtime_error with the path.
+// (the staging folder, ".NAME.tmp-PID-N") and renamed at the end. An existing folder is never
+// overwritten unless the caller passes force = true (the CLI's --force).
+//
+// Output targets are checked before any work (check_output_target): the name is not empty, not
+// '.', '..' or '/'; its folder exists and is writable (probed by creating a file there, so a
+// read-only or virtual file system is caught too); the name fits the file system's limits; an existing target is refused without force,
+// and never replaced by the other kind (a file by a folder or the reverse). A folder's trailing
+// slashes are dropped ("out/" is "out"); a file's are refused. Messages name the path as the
+// user typed it. Bad targets throw std::invalid_argument (exit code 2); failed writes
+// std::runtime_error with the path (exit code 1).
+//
+// A staging folder that a message names still exists afterwards. Staging folders of runs that
+// were killed (SIGKILL, a power cut) are found by stale_staging_folders(): their process is gone.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace granvisc::io {
 
 /// Write `content` to `path` atomically (temporary file in the same folder, then rename).
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
-/// Refuse (std::invalid_argument: bad input, exit code 2) when `path` exists and is a non-empty
-/// folder or a file, unless force. Call before any computation.
+enum class TargetKind { file, folder };
+
+/// Longest file or folder name accepted (Linux's 255, less room for the temporary suffix), and
+/// longest path.
+constexpr std::size_t max_name_length = 220, max_path_length = 4000;
+
+/// Check an output target before any work; returns the path to write (a folder's trailing
+/// slashes removed). `what` names it in messages ("--svg", "--out"). Throws std::invalid_argument.
+std::filesystem::path check_output_target(const std::string& what, const std::string& path, TargetKind kind, bool force);
+
+/// check_output_target("output folder", path, TargetKind::folder, force).
 void check_output_target(const std::filesystem::path& path, bool force);
+
+/// Staging folders (and folders moved aside by a replacement) of `target` left by processes that
+/// no longer exist: "PARENT/.NAME.tmp-PID-N[.old]".
+std::vector<std::filesystem::path> stale_staging_folders(const std::filesystem::path& target);
 
 /// An output folder under construction: files go into staging(); commit() renames it to the
 /// target (replacing an existing one only when force was given). If never committed, the
-/// destructor removes the staging folder, so an interrupted run leaves no half output.
+/// destructor removes the staging folder, so an interrupted run leaves no half output - unless
+/// a commit failed with a message naming the staging folder: then it is kept.
 class StagedFolder {
 public:
     StagedFolder(std::filesystem::path target, bool force);
@@ -37,7 +63,7 @@ public:
 
 private:
     std::filesystem::path target_, staging_;
-    bool force_ = false, committed_ = false;
+    bool force_ = false, committed_ = false, kept_ = false;
 };
 
 }  // namespace granvisc::io

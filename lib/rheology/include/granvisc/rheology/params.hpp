@@ -29,6 +29,20 @@ inline void require(bool ok, const std::string& field, double value, const std::
 }
 }  // namespace detail
 
+/// Physical ranges: outside them the model is meaningless (and its numbers overflow), so every
+/// validate() and scene key refuses such values.
+namespace physical {
+/// Densities (sand, grains, air) [kg/m^3]: from a rarefied gas to above the densest solid
+/// (osmium, 22,590 kg/m^3).
+constexpr double density_min = 1e-2, density_max = 3e4;
+/// |g| [m/s^2]: up to about 1000 g, the largest geotechnical centrifuges.
+constexpr double gravity_max = 1e4;
+inline std::string density_range() { return "in [0.01, 30000] kg/m^3 (a rarefied gas ... above the densest solid)"; }
+inline bool density_ok(double rho) { return std::isfinite(rho) && rho >= density_min && rho <= density_max; }
+inline bool gravity_ok(double g) { return std::isfinite(g) && g > 0 && g <= gravity_max; }
+inline std::string gravity_range() { return "in (0, 10000] m/s^2 (up to about 1000 g)"; }
+}  // namespace physical
+
 inline void validate(const FrictionParams& f) {
     using detail::require;
     const double phi_deg = f.phi * 180.0 / 3.14159265358979323846;
@@ -37,7 +51,7 @@ inline void validate(const FrictionParams& f) {
                                     " deg: expected a friction angle in (0, 90) deg");
     if (f.law == FrictionLaw::constant) return;
     require(std::isfinite(f.grain_diameter) && f.grain_diameter > 0, "grain_diameter", f.grain_diameter, "> 0 m");
-    require(std::isfinite(f.rho_s) && f.rho_s > 0, "rho_s", f.rho_s, "> 0 kg/m^3");
+    require(physical::density_ok(f.rho_s), "rho_s", f.rho_s, physical::density_range());
     require(std::isfinite(f.i_0) && f.i_0 > 0, "i_0", f.i_0, "> 0");
     require(std::isfinite(f.mu_s) && f.mu_s > 0 && f.mu_s < 1, "mu_s", f.mu_s, "in (0, 1)");
     if (f.law == FrictionLaw::mu_i) {
@@ -54,7 +68,7 @@ inline void validate(const FrictionParams& f) {
 inline void validate(const ViscosityParams& p) {
     using detail::require;
     validate(p.friction);
-    require(std::isfinite(p.rho) && p.rho > 0, "rho", p.rho, "> 0 kg/m^3");
+    require(physical::density_ok(p.rho), "rho", p.rho, physical::density_range());
     require(std::isfinite(p.nu_min) && p.nu_min >= 0, "nu_min", p.nu_min, ">= 0 m^2/s");
     require(std::isfinite(p.nu_max) && p.nu_max > p.nu_min, "nu_max", p.nu_max, "> nu_min m^2/s");
     require(std::isfinite(p.strain_rate_floor) && p.strain_rate_floor >= 0, "strain_rate_floor",

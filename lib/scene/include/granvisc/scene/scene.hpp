@@ -90,18 +90,28 @@ struct Schema {
     const Key* find(const std::string& path) const;
 };
 
-/// Read a scene file (JSON). Throws SceneError naming the file on a syntax error.
+/// Limits of a scene file: a scene is sections of keys with values and lists, a few kilobytes.
+constexpr long max_scene_bytes = 16L << 20;  ///< 16 MiB
+constexpr int max_scene_depth = 32;          ///< nesting of objects and lists
+
+/// Read a scene file (JSON, // comments allowed). Refused before reading (SceneError naming the
+/// file): a folder, a FIFO, a device or socket, a file above max_scene_bytes. Refused while
+/// reading, with the key's path: nesting deeper than max_scene_depth, a key given twice in one
+/// object, a number beyond the double range (1e400); and a read error or a syntax error.
 nlohmann::json read_scene_file(const std::string& path);
 
 /// Defaults < file < overrides, validated against the schema. `file` may be null (no scene);
-/// `overrides` maps paths to values (from command-line flags). Throws SceneError with the path.
-nlohmann::json resolve(const Schema& schema, const nlohmann::json& file, const nlohmann::json& overrides);
+/// `overrides` maps paths to values (from command-line flags), `typed` paths to the flags' text
+/// (named in a range error as typed). Throws SceneError with the path.
+nlohmann::json resolve(const Schema& schema, const nlohmann::json& file, const nlohmann::json& overrides,
+                       const nlohmann::json& typed = nlohmann::json::object());
 
 /// The value at "section.name" of a resolved scene.
 const nlohmann::json& at(const nlohmann::json& scene, const std::string& path);
 
-/// Convert a command-line string to the key's type (lists: comma or space separated).
-/// Throws SceneError naming the flag on a bad value.
+/// Convert a command-line string to the key's type (lists: comma or space separated); numbers
+/// by parse_number_text (number_text.hpp), integers as whole numbers range-checked by resolve()
+/// before they are converted. Throws SceneError naming the flag on a bad value.
 nlohmann::json parse_flag_value(const Key& key, const std::string& text);
 
 /// The schema as a Markdown table (key, type, unit, default, range, flag, meaning).
