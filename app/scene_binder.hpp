@@ -2,7 +2,7 @@
 //
 // A subcommand declares each knob once: its scene key (path, unit, range, flag, help) and the
 // field it fills. The default is the field's own initial value, so the schema, --print-scene and
-// the README table can never disagree with the code. After the scene is resolved (defaults <
+// the table in lib/scene/README.md can never disagree with the code. After the scene is resolved (defaults <
 // --scene FILE < flags), apply() writes every non-null value into its field; a key whose
 // default is null ("take it from elsewhere", e.g. the preset of a collapse case) leaves its
 // field alone unless the scene or a flag sets it, and is_set() tells which.
@@ -36,6 +36,9 @@ public:
     /// Was this key given a non-null value by the scene or a flag?
     static bool is_set(const nlohmann::json& resolved, const std::string& path);
 
+    /// Does the resolved value differ from the key's default (a setting that matters)?
+    bool changed(const nlohmann::json& resolved, const std::string& path) const;
+
 private:
     scene::Schema schema_;
     std::vector<std::pair<std::string, Target>> targets_;
@@ -44,6 +47,6 @@ private:
 /// The callback's first half for a bound subcommand: handle --scene-keys and --print-scene
 /// (printing, returning false), or resolve the scene, write it into the bound fields and into
 /// `scene` (recorded in the outputs) and return true: the subcommand then runs.
-bool resolve_into(const SceneBinder& binder, const SceneCli& cli, nlohmann::json& scene);
+bool resolve_into(const SceneBinder& binder, SceneCli& cli, nlohmann::json& scene);
 
 }  // namespace granvisc::app
