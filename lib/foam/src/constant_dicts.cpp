@@ -15,7 +15,7 @@ using detail::num;
 std::string plugin_model_name(rheology::Surface s) {
     const rheology::SurfaceInfo& e = rheology::info(s);
     if (e.openfoam_model[0] == '\0')
-        throw std::invalid_argument(rheology::unknown_name_message("yield surface of the OpenFOAM plug-in", e.name,
+        throw std::invalid_argument("sand.surface: " + rheology::unknown_name_message("yield surface of the OpenFOAM plug-in", e.name,
                                                                    rheology::openfoam_surface_names()));
     return e.openfoam_model;
 }
