@@ -14,6 +14,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GRANVISC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(GRANVISC_BUILD_BENCHMARKS "Build the benchmark targets (not part of 'all')" ON)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer (float-to-integer overflow included) for every
+# target; any finding aborts the test that made it. .ci/run builds it in build-asan.
+option(GRANVISC_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow (findings abort)" OFF)
+if(GRANVISC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for granvisc's own targets (not for third-party headers, found as SYSTEM).
 add_library(granvisc_warnings INTERFACE)
 target_compile_options(granvisc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

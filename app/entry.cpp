@@ -91,10 +91,11 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     const Redirect redirect(out, err);
     const int code = dispatch(argc, argv);
     // stdout is checked once, here: a full disk or a closed pipe is a failed run
+    const int earlier = errno;  // a failed write that already happened leaves its reason here
     errno = 0;
     std::cout.flush();
     const bool failed_flush = std::fflush(stdout) != 0;
-    const int e = errno;
+    const int e = errno ? errno : earlier;
     if (!std::cout || failed_flush || std::ferror(stdout)) {
         std::cout.clear();
         std::clearerr(stdout);

@@ -1,5 +1,9 @@
-add_executable(test_cli test_cli_main.cpp test_cli_element.cpp test_cli_scene.cpp)
+add_executable(test_cli test_cli_main.cpp test_cli_element.cpp test_cli_scene.cpp test_cli_reliability.cpp)
 target_link_libraries(test_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>" GRANVISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli granvisc)
 catch_discover_tests(test_cli EXTRA_ARGS --warn NoTests TEST_PREFIX "cli: ")
+
+# What only a process shows (stdout on a full disk, a FIFO, signals, limits, staging folders).
+add_test(NAME "cli: reliability of the process (/dev/full, FIFO, SIGHUP, auto pilot, limits, staging)"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability.sh $<TARGET_FILE:granvisc> ${CMAKE_CURRENT_BINARY_DIR}/reliability)

@@ -318,7 +318,7 @@ json parse_flag_value(const Key& k, const std::string& text) {
         std::vector<std::string> out;
         std::string cur;
         for (char c : s) {
-            if (c == ',' || c == ' ' || c == '\t') { if (!cur.empty()) out.push_back(cur); cur.clear(); }
+            if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') { if (!cur.empty()) out.push_back(cur); cur.clear(); }
             else cur += c;
         }
         if (!cur.empty()) out.push_back(cur);

@@ -30,9 +30,11 @@ struct FaceSample {
 
 class Quasi2dStatistics {
 public:
-    /// `length`: L = H / eps [m] (for eq. 45). Sets the bins of res.
+    /// `length`: L = H / eps [m] (for eq. 45). Sets the bins of res. The parameters are copied
+    /// (a temporary may be passed); `res` is written to and must outlive the statistics.
     Quasi2dStatistics(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
                       double length, MarchResult& res);
+    Quasi2dStatistics(const LayerParams&, const SpreadingParams&, const MarchOptions&, double, MarchResult&&) = delete;
     /// Adds station st (x, depth, width_ratio set) with its N_z + 1 faces; dx [m] is the length it
     /// stands for (0: the inlet). Sets st.lode_max and appends st to the result's stations.
     void add(Station st, const std::vector<FaceSample>& faces, double dx);
@@ -40,9 +42,9 @@ public:
     void finish();
 
 private:
-    const LayerParams& prm_;
-    const SpreadingParams& spread_;
-    const MarchOptions& opt_;
+    LayerParams prm_;
+    SpreadingParams spread_;
+    MarchOptions opt_;
     double length_;
     MarchResult& res_;
     double bin_ = 0;

@@ -109,7 +109,7 @@ nlohmann::json resolve(const Schema& schema, const nlohmann::json& file, const n
 /// The value at "section.name" of a resolved scene.
 const nlohmann::json& at(const nlohmann::json& scene, const std::string& path);
 
-/// Convert a command-line string to the key's type (lists: comma or space separated); numbers
+/// Convert a command-line string to the key's type (lists: separated by commas or white space); numbers
 /// by parse_number_text (number_text.hpp), integers as whole numbers range-checked by resolve()
 /// before they are converted. Throws SceneError naming the flag on a bad value.
 nlohmann::json parse_flag_value(const Key& key, const std::string& text);
