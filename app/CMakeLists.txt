@@ -22,3 +22,4 @@ target_link_libraries(granvisc_cli PUBLIC granvisc::solver1d)
 
 add_executable(granvisc main.cpp)
 target_link_libraries(granvisc PRIVATE granvisc_cli granvisc::warnings)
+install(TARGETS granvisc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
