@@ -107,6 +107,9 @@ struct CollapseOptions {
     std::string openfoam, model = "dp", solver = "interFoam", openfoam_time_step = "viscous-limit";
     double wedge_deg = 5.0;
     int procs = 1;
+    // 3D domains (granvisc::foam::Domain); the slope scene's lengths 0: their defaults
+    std::string domain = "wedge", decomposition = "simple", column = "cylinder";
+    double slope_deg = 15.0, column_width = 0, column_x = 0, domain_x = 0, domain_y = 0;
     nlohmann::json scene;  // the resolved scene, recorded in every output
 };
 
@@ -371,6 +374,32 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     if (!out.empty()) std::cout << "\noutput: " << out << '\n';
 }
 
+/// The OpenFOAM domain and its keys; refuses keys that the chosen domain does not use.
+granvisc::foam::OpenfoamOptions domain_options(const CollapseOptions& o) {
+    namespace gf = granvisc::foam;
+    auto given = [&](const char* path) { return SceneBinder::is_set(o.scene, path); };
+    gf::OpenfoamOptions fo;
+    fo.domain = parse_flag("--openfoam-domain", [&] { return gf::parse_domain(o.domain); });
+    if (given("output.wedge_deg") && fo.domain != gf::Domain::wedge)
+        throw UsageError("--wedge-deg " + fmt(o.wedge_deg) + ": the " + gf::domain_name(fo.domain) +
+                         " domain is 3D, it has no wedge (expected --openfoam-domain wedge)");
+    for (const char* key : {"geometry.slope_deg", "geometry.column", "geometry.column_width", "geometry.column_x",
+                            "geometry.domain_x", "geometry.domain_y"})
+        if (given(key) && fo.domain != gf::Domain::slope)
+            throw UsageError(std::string(key) + ": a key of the slope domain, expected --openfoam-domain slope (not " +
+                             gf::domain_name(fo.domain) + ")");
+    fo.slope.column = parse_flag("--column", [&] { return gf::parse_column_shape(o.column); });
+    if (given("geometry.column_width") && fo.slope.column != gf::ColumnShape::box)
+        throw UsageError("--column-width " + fmt(o.column_width) + " m: the width of a box column, expected --column box");
+    if (given("geometry.slope_deg")) fo.slope.slope = o.slope_deg * M_PI / 180.0;
+    if (given("geometry.column_width")) fo.slope.column_width = o.column_width;
+    if (given("geometry.column_x")) fo.slope.column_x = o.column_x;
+    if (given("geometry.domain_x")) fo.slope.length = o.domain_x;
+    if (given("geometry.domain_y")) fo.slope.half_width = o.domain_y;
+    fo.decomposition = parse_flag("--decomposition", [&] { return gf::parse_decomposition(o.decomposition); });
+    return fo;
+}
+
 /// --openfoam DIR: one model's OpenFOAM case; every check happens before anything is written.
 void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     if (o.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
@@ -381,31 +410,44 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     }
     if (model.size() != 1) throw UsageError("--model '" + o.model + "': expected one of dp, mc, mn");
     c.sand.surface = model.front();
-    granvisc::foam::OpenfoamOptions fo;
-    fo.wedge_angle = o.wedge_deg * M_PI / 180.0;
+    granvisc::foam::OpenfoamOptions fo = domain_options(o);
+    if (SceneBinder::is_set(o.scene, "output.wedge_deg")) fo.wedge_angle = o.wedge_deg * M_PI / 180.0;
     fo.procs = o.procs;
     fo.solver = granvisc::foam::parse_solver(o.solver);
     fo.time_stepping = granvisc::foam::parse_time_stepping(o.openfoam_time_step);
     const granvisc::foam::WrittenCase w =
         granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
+    fo = granvisc::foam::with_defaults(fo, c);
+    const bool wedge = fo.domain == granvisc::foam::Domain::wedge;
     const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
     const std::string friction = granvisc::rheology::to_string(c.sand.friction.law);
     const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"friction", friction},
                     {"solver", w.solver},
-                    {"procs", fo.procs}, {"wedge_deg", o.wedge_deg},
+                    {"procs", fo.procs}, {"decomposition", granvisc::foam::decomposition_name(fo.decomposition)},
+                    {"domain", w.domain}, {"cells", w.cells},
+                    {"wedge_deg", wedge ? json(fo.wedge_angle * 180.0 / M_PI) : json(nullptr)},
                     {"time_stepping", granvisc::foam::time_stepping_name(fo.time_stepping)}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
                     {"max_delta_t", max_delta_t},
-                    {"sand_volume_wedge", w.sand_volume_wedge}, {"files", w.files},
+                    {"sand_volume_wedge", w.sand_volume_wedge}, {"sand_volume", w.sand_volume}, {"files", w.files},
                     {"run", "cd " + w.dir.string() + " && ./Allrun"}, {"scene", o.scene}};
+    json jj = j;
+    if (fo.domain == granvisc::foam::Domain::slope)
+        jj["slope"] = {{"slope_deg", fo.slope.slope * 180.0 / M_PI}, {"column", granvisc::foam::column_shape_name(fo.slope.column)},
+                       {"column_width", fo.slope.column_width}, {"column_x", fo.slope.column_x},
+                       {"domain_x", fo.slope.length}, {"domain_y", fo.slope.half_width}};
+    if (!wedge) jj["cells_xyz"] = {w.cells_x, w.cells_y, w.cells_z};
     if (o.json) {
-        print_json(j);
+        print_json(jj);
         return;
     }
+    const std::string mesh = wedge ? "wedge " + fmt(fo.wedge_angle * 180.0 / M_PI) + " deg, " + std::to_string(w.cells_r) +
+                                         " x " + std::to_string(w.cells_z) + " cells"
+                                   : w.domain + " domain, " + std::to_string(w.cells_x) + " x " + std::to_string(w.cells_y) +
+                                         " x " + std::to_string(w.cells_z) + " cells";
     std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << " (friction " << friction
               << "), " << w.solver << " on "
-              << fo.procs << " process(es), wedge " << fmt(o.wedge_deg) << " deg, " << w.cells_r << " x " << w.cells_z
-              << " cells, time step " << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT "
+              << fo.procs << " process(es), " << mesh << ", time step " << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT "
               << fmt(max_delta_t) << " s), "
               << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
 }
@@ -454,6 +496,9 @@ void run_collapse_command(const CollapseOptions& o) {
         write_openfoam_case(c, o);
         return;
     }
+    if (o.run && o.domain != "wedge")
+        throw UsageError("--run with --openfoam-domain " + o.domain +
+                         ": granvisc's own solver is axisymmetric; write the 3D case with --openfoam DIR and run its Allrun");
 
     if (!o.run) {
         if (o.json) print_json(case_json(c));
@@ -664,7 +709,27 @@ void setup_collapse(CLI::App& app) {
     b.bind(string_key("output.openfoam", nullptr, "write an OpenFOAM v1912 case of this description into DIR (run DIR/Allrun)",
                       "--openfoam"), &o.openfoam, true);
     b.bind(string_key("output.openfoam_model", {}, "yield surface of the OpenFOAM case", "--model", {"dp", "mc", "mn"}), &o.model);
-    b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle", "--wedge-deg", 0, 10, true), &o.wedge_deg);
+    b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle (null: 5 deg; wedge domain only)",
+                      "--wedge-deg", 0, 10, true), &o.wedge_deg, true);
+    b.bind(string_key("output.openfoam_domain", {},
+                      "OpenFOAM domain: wedge (axisymmetric), quarter (3D quarter of the column, two symmetry planes) "
+                      "or slope (3D column on an inclined plane, half domain)",
+                      "--openfoam-domain", {"wedge", "quarter", "slope"}), &o.domain);
+    b.bind(string_key("output.decomposition", {}, "decomposePar method for --procs: simple (fewest cut faces) or scotch",
+                      "--decomposition", {"simple", "scotch"}), &o.decomposition);
+    b.bind(number_key("geometry.slope_deg", {}, "deg", "slope domain: inclination of the base plane (null: 15 deg)",
+                      "--slope-deg", 0, 45, false, true), &o.slope_deg, true);
+    b.bind(string_key("geometry.column", {}, "slope domain: the column, a cylinder of radius r0 or a box 2 r0 long "
+                      "(null: cylinder)", "--column", {"cylinder", "box"}), &o.column, true);
+    b.bind(number_key("geometry.column_width", {}, "m", "slope domain: width of a box column across the slope (null: 2 r0)",
+                      "--column-width", 0, inf, true), &o.column_width, true);
+    b.bind(number_key("geometry.column_x", {}, "m", "slope domain: the column's centre from the upslope wall (null: 1.5 r0)",
+                      "--column-x", 0, inf, true), &o.column_x, true);
+    b.bind(number_key("geometry.domain_x", {}, "m", "slope domain: length along the slope (null: column_x + 4.5 r0)",
+                      "--domain-x", 0, inf, true), &o.domain_x, true);
+    b.bind(number_key("geometry.domain_y", {}, "m",
+                      "slope domain: half width across the slope, symmetry plane y = 0 (null: 2 r0, a box's column_width)",
+                      "--domain-y", 0, inf, true), &o.domain_y, true);
     b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", 1, 4096), &o.procs);
     b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver", {"interFoam", "multiphaseInterFoam"}), &o.solver);
     b.bind(string_key("output.openfoam_time_step", {},

@@ -5,7 +5,8 @@ set(GRANVISC_FOAM_PLUGIN_FILES
   granularViscosity.H granularViscosity.C
   granularDruckerPrager.H granularDruckerPrager.C
   granularMohrCoulomb.H granularMohrCoulomb.C
-  granularMatsuokaNakai.H granularMatsuokaNakai.C)
+  granularMatsuokaNakai.H granularMatsuokaNakai.C
+  granularDiagnostics.H granularDiagnostics.C)
 set(kernel_dir ${PROJECT_SOURCE_DIR}/lib/rheology/include/granvisc/rheology)
 file(GLOB kernel_headers CONFIGURE_DEPENDS RELATIVE ${kernel_dir} ${kernel_dir}/*.hpp)
 
@@ -31,7 +32,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(granvisc_foam STATIC
-  src/options.cpp src/wedge.cpp src/system_dicts.cpp src/constant_dicts.cpp src/fields.cpp
+  src/options.cpp src/domain.cpp src/wedge.cpp src/box.cpp src/system_dicts.cpp src/constant_dicts.cpp src/fields.cpp
   src/scripts.cpp src/case_writer.cpp ${CMAKE_CURRENT_BINARY_DIR}/plugin_sources.cpp)
 target_include_directories(granvisc_foam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

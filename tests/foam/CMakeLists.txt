@@ -27,6 +27,13 @@ catch_discover_tests(test_foam_wmake EXTRA_ARGS --warn NoTests TEST_PREFIX "foam
 catch_discover_tests(test_foam_openfoam EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 120)
 
+# The 3D domains and the diagnostics function object, serial and under mpirun -np 2.
+add_executable(test_foam_openfoam_3d test_openfoam_3d.cpp openfoam_helpers.cpp)
+target_link_libraries(test_foam_openfoam_3d PRIVATE granvisc::foam granvisc::axisym granvisc_catch_main granvisc::warnings)
+target_compile_definitions(test_foam_openfoam_3d PRIVATE GRANVISC_FOAM_TEST_DIR="${foam_test_dir}")
+catch_discover_tests(test_foam_openfoam_3d EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
+                     PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 600)
+
 # The command line: granvisc collapse --openfoam (exit codes, nothing written on bad input).
 add_executable(test_foam_cli test_cli_openfoam.cpp)
 target_link_libraries(test_foam_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json)

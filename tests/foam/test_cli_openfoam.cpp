@@ -78,6 +78,47 @@ TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "
     expect_usage_error("--solver simpleFoam", "output.solver: \"simpleFoam\" is not one of interFoam, multiphaseInterFoam");
     expect_usage_error("--procs 0", "output.procs: 0 is out of range");
     expect_usage_error("--run", "--openfoam and --run");
+    expect_usage_error("--openfoam-domain cube", "output.openfoam_domain: \"cube\" is not one of wedge, quarter, slope");
+    expect_usage_error("--openfoam-domain quarter --wedge-deg 5", "--wedge-deg 5: the quarter domain is 3D");
+    expect_usage_error("--slope-deg 20", "geometry.slope_deg: a key of the slope domain");
+    expect_usage_error("--openfoam-domain quarter --column box", "geometry.column: a key of the slope domain");
+    expect_usage_error("--openfoam-domain slope --slope-deg 45", "geometry.slope_deg: 45 deg is out of range");
+    expect_usage_error("--openfoam-domain slope --column-width 0.1", "--column-width 0.1 m: the width of a box column");
+    expect_usage_error("--openfoam-domain slope --case ring", "geometry.shape = ring");
+    expect_usage_error("--openfoam-domain slope --cell 0.01 --column-x 0.1", "geometry.column_x");
+    expect_usage_error("--decomposition metis", "output.decomposition: \"metis\" is not one of simple, scotch");
+}
+
+TEST_CASE("collapse --run with a 3D domain exits 2: granvisc's own solver is axisymmetric", "[cli]") {
+    const fs::path cwd = scratch("cli-run-3d");
+    for (const char* d : {"quarter", "slope"}) {
+        const Result r = granvisc(cwd, std::string("collapse --run --cell 0.01 --openfoam-domain ") + d);
+        INFO(r.err);
+        CHECK(r.code == 2);
+        CHECK(r.out.empty());
+        CHECK(r.err.find("granvisc's own solver is axisymmetric") != std::string::npos);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+    CHECK(entries(cwd).empty());
+}
+
+TEST_CASE("collapse --openfoam --openfoam-domain slope --json: the resolved slope scene and the 3D mesh", "[cli]") {
+    const fs::path cwd = scratch("cli-slope");
+    const Result r = granvisc(cwd, "collapse --openfoam case --openfoam-domain slope --cell 0.01 --slope-deg 20 --column box "
+                                   "--procs 4 --decomposition scotch --json");
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    CHECK(j["domain"] == "slope");
+    CHECK(j["slope"]["slope_deg"].get<double>() == Approx(20));
+    CHECK(j["slope"]["column"] == "box");
+    CHECK(j["slope"]["column_width"].get<double>() == Approx(0.4));
+    CHECK(j["cells_xyz"] == nlohmann::json::array({120, 40, 20}));
+    CHECK(j["cells"] == 96000);
+    CHECK(j["decomposition"] == "scotch");
+    CHECK(j["wedge_deg"].is_null());
+    CHECK(j["sand_volume"].get<double>() == Approx(0.4 * 0.2 * 0.1));
+    CHECK(slurp(cwd / "case" / "system" / "decomposeParDict").find("method          scotch;") != std::string::npos);
 }
 
 TEST_CASE("collapse --openfoam: an existing non-empty DIR without --force exits 2, untouched", "[cli]") {

@@ -5,11 +5,14 @@
 // for byte.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <sys/wait.h>
 
 #include "granvisc/foam/case_writer.hpp"
 #include "granvisc/foam/dictionaries.hpp"
@@ -266,4 +269,131 @@ TEST_CASE("courant time stepping: no momentum predictor and maxDeltaT = max_dt (
     for (foam::TimeStepping t : {foam::TimeStepping::viscous_limit, foam::TimeStepping::courant})
         CHECK(foam::parse_time_stepping(foam::time_stepping_name(t)) == t);
     CHECK_THROWS_WITH(foam::parse_time_stepping("fast"), Catch::Contains("'fast'") && Catch::Contains("viscous-limit or courant"));
+}
+
+TEST_CASE("3D domains: the quarter and slope boxes, their patches, sand volumes and tilted gravity", "[writer][3d]") {
+    const fs::path parent = scratch("domains");
+    collapse::CollapseCase c = coarse("cylinder-low");
+    c.numerics.cell = 0.01;
+    foam::OpenfoamOptions q;
+    q.domain = foam::Domain::quarter;
+    const foam::WrittenCase wq = foam::write_case(c, q, parent / "quarter", false);
+    CHECK(wq.domain == "quarter");
+    CHECK(wq.cells_x == 50);
+    CHECK(wq.cells_y == 50);
+    CHECK(wq.cells_z == 20);
+    CHECK(wq.cells == 50000);
+    CHECK(wq.sand_volume == Approx(M_PI * 0.2 * 0.2 * 0.1 / 4).epsilon(1e-14));
+    const std::string bq = slurp(parent / "quarter" / "system" / "blockMeshDict");
+    CHECK(bq.find("(50 50 20)") != std::string::npos);
+    CHECK(bq.find("symmetryX { type symmetryPlane; faces ((0 4 7 3)); }") != std::string::npos);
+    CHECK(bq.find("symmetryY { type symmetryPlane; faces ((0 1 5 4)); }") != std::string::npos);
+    CHECK(bq.find("wedge") == std::string::npos);
+    CHECK(slurp(parent / "quarter" / "constant" / "g").find("(0 0 -9.81)") != std::string::npos);
+
+    foam::OpenfoamOptions s;
+    s.domain = foam::Domain::slope;
+    s.slope.slope = 30.0 * M_PI / 180.0;
+    s.slope.column = foam::ColumnShape::box;
+    const foam::WrittenCase ws = foam::write_case(c, s, parent / "slope", false);
+    // defaults from r0 = 0.2: width 0.4, centre 0.3, length 1.2, half width 0.4
+    CHECK(ws.cells_x == 120);
+    CHECK(ws.cells_y == 40);
+    CHECK(ws.sand_volume == Approx(0.4 * 0.2 * 0.1).epsilon(1e-14));
+    const std::string g = slurp(parent / "slope" / "constant" / "g");
+    INFO(g);
+    CHECK(g.find("value           (4.90") != std::string::npos);  // |g| sin 30 deg down the slope
+    // hRef = H cos b / cos 2b: gh = 0 at the top's highest point
+    const double h_ref = foam::h_ref_value(c, foam::with_defaults(s, c));
+    const double gx = 9.81 * std::sin(s.slope.slope), gz = -9.81 * std::cos(s.slope.slope);
+    const double gh_ref = gx * (std::fabs(gx) / 9.81) * h_ref + gz * (std::fabs(gz) / 9.81) * h_ref;  // g . (|g_i|/|g|) hRef
+    CHECK(std::fabs(gz * c.geometry.domain_z - gh_ref) < 1e-12);
+    CHECK(gx * 1.0 + gz * c.geometry.domain_z - gh_ref > 0);  // p >= 0 further along the top
+    const std::string sf = slurp(parent / "slope" / "system" / "setFieldsDict");
+    CHECK(sf.find("boxToCell") != std::string::npos);
+    CHECK(sf.find(" -0.2 -0.2) (0.5 0.2 0.1);") != std::string::npos);  // x from column_x -+ r0, y -+ width/2
+
+    // a ring on the slope, a slope of 45 deg, a column through the wall: refused
+    collapse::CollapseCase ring = coarse("ring");
+    ring.numerics.cell = 0.01;
+    expect_refused(ring, s, "geometry.shape");
+    foam::OpenfoamOptions steep = s;
+    steep.slope.slope = M_PI / 4;
+    expect_refused(c, steep, "geometry.slope_deg");
+    foam::OpenfoamOptions tight = s;
+    tight.slope.column_x = 0.15;
+    expect_refused(c, tight, "geometry.column_x");
+    foam::OpenfoamOptions odd = s;
+    odd.slope.half_width = 0.405;
+    expect_refused(c, odd, "numerics.cell");
+}
+
+TEST_CASE("decomposition: simple cuts the fewest faces, scotch by name, 0.orig, case.foam and the function object", "[writer][3d]") {
+    collapse::CollapseCase c = coarse("cylinder-low");
+    c.numerics.cell = 0.01;  // quarter 50 x 50 x 20
+    foam::OpenfoamOptions o;
+    o.domain = foam::Domain::quarter;
+    o.procs = 4;  // cut faces: (2 2 1) 2 x 1000, (1 2 2) 1000 + 2500, (4 1 1) 3000
+    CHECK(foam::decompose_par_dict(c, o).find("n               (2 2 1);") != std::string::npos);
+    foam::OpenfoamOptions w;  // the wedge, 50 x 20 in one layer: (3 1 2) cuts 2 x 20 + 50, never y
+    w.procs = 6;
+    CHECK(foam::decompose_par_dict(c, w).find("n               (3 1 2);") != std::string::npos);
+    o.procs = 6;
+    o.decomposition = foam::Decomposition::scotch;
+    const std::string ds = foam::decompose_par_dict(c, o);
+    CHECK(ds.find("method          scotch;") != std::string::npos);
+    CHECK(ds.find("numberOfSubdomains 6;") != std::string::npos);
+    CHECK_THROWS_WITH(foam::parse_decomposition("metis"), Catch::Contains("simple or scotch"));
+
+    const fs::path dir = scratch("orig") / "case";
+    foam::write_case(c, o, dir, false);
+    for (const char* f : {"U", "p_rgh", "alpha.sand"}) CHECK(slurp(dir / "0" / f) == slurp(dir / "0.orig" / f));
+    CHECK(fs::is_regular_file(dir / "case.foam"));
+    const std::string cd = slurp(dir / "system" / "controlDict");
+    CHECK(cd.find("type            granularDiagnostics;") != std::string::npos);
+    CHECK(cd.find("writeControl    writeTime;") != std::string::npos);
+    foam::OpenfoamOptions off = o;
+    off.diagnostics = false;
+    CHECK(foam::control_dict(c, off).find("granularDiagnostics") == std::string::npos);
+}
+
+TEST_CASE("Allrun refuses a number of processes other than the case's, Allclean restores 0 from 0.orig", "[writer][3d]") {
+    collapse::CollapseCase c = coarse("cylinder-low");
+    c.numerics.cell = 0.01;
+    foam::OpenfoamOptions o;
+    o.domain = foam::Domain::quarter;
+    o.procs = 2;
+    const fs::path dir = scratch("allrun-np") / "case";
+    foam::write_case(c, o, dir, false);
+    auto run = [&](const std::string& args) {
+        const std::string cmd = "cd '" + dir.string() + "' && ./Allrun " + args + " > out.txt 2> err.txt";
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    };
+    for (const char* bad : {"-np 4", "-np 1", "-np x", "-np", "--fast"}) {
+        INFO(bad);
+        CHECK(run(bad) == 2);
+        const std::string err = slurp(dir / "err.txt");
+        INFO(err);
+        CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+        CHECK(err.rfind("Allrun: ", 0) == 0);
+    }
+    run("-np 4");
+    CHECK(slurp(dir / "err.txt").find("-np 4: the case is decomposed for 2 process(es) (numberOfSubdomains in "
+                                      "system/decomposeParDict); run ./Allrun -np 2, or write the case again with "
+                                      "granvisc collapse --procs 4") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "log.wmake"));  // refused before anything ran
+    CHECK_FALSE(fs::exists(dir / "constant" / "polyMesh"));
+
+    // Allclean: results removed, 0 restored
+    fs::create_directories(dir / "0.01");
+    fs::create_directories(dir / "1e-05");
+    { std::ofstream(dir / "0" / "alpha.sand") << "modified"; }
+    fs::create_directories(dir / "processor0");
+    REQUIRE(std::system(("'" + (dir / "Allclean").string() + "'").c_str()) == 0);
+    CHECK_FALSE(fs::exists(dir / "0.01"));
+    CHECK_FALSE(fs::exists(dir / "1e-05"));
+    CHECK(fs::exists(dir / "0.orig" / "U"));
+    CHECK_FALSE(fs::exists(dir / "processor0"));
+    CHECK(slurp(dir / "0" / "alpha.sand") == slurp(dir / "0.orig" / "alpha.sand"));
 }

@@ -1,5 +1,6 @@
 // granvisc foam: constant/ dictionaries (transportProperties with the plug-in's coefficients in
 // kinematic units, g, hRef, turbulenceProperties); see dictionaries.hpp for the mapping.
+#include <cmath>
 #include <stdexcept>
 
 #include "format.hpp"
@@ -101,17 +102,37 @@ std::string transport_properties(const collapse::CollapseCase& c, const Openfoam
     return s;
 }
 
-std::string gravity(const collapse::CollapseCase& c) {
+std::string gravity(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
     std::string s = detail::header("uniformDimensionedVectorField", "constant", "g");
-    s += "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 0 " + num(-c.gravity) + ");\n";
+    if (o.domain == Domain::slope) {
+        const double b = o.slope.slope;
+        s += "// Tilted by the slope " + num(b * 180.0 / M_PI) + " deg: x runs down the plane, z is normal to it.\n";
+        s += "dimensions      [0 1 -2 0 0 0 0];\nvalue           " +
+             detail::vec(c.gravity * std::sin(b), 0, -c.gravity * std::cos(b)) + ";\n";
+    } else {
+        s += "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 0 " + num(-c.gravity) + ");\n";
+    }
     s += detail::footer();
     return s;
 }
 
-std::string h_ref(const collapse::CollapseCase& c) {
+double h_ref_value(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
+    if (o.domain != Domain::slope) return c.geometry.domain_z;
+    // OpenFOAM: gh = g.x - (g . |g_i|/|g|) hRef; with g = |g| (sin b, 0, -cos b) this is
+    // |g| (sin b x - cos b z) - |g| (sin^2 b - cos^2 b) hRef, zero at the top's highest point
+    // (x = 0, z = H) for hRef = H cos b / cos 2b; along the top gh = |g| sin b x >= 0
+    const double b = o.slope.slope;
+    return c.geometry.domain_z * std::cos(b) / std::cos(2.0 * b);
+}
+
+std::string h_ref(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
     std::string s = detail::header("uniformDimensionedScalarField", "constant", "hRef");
-    s += "// Reference height of p_rgh = p - rho g (z - hRef): the open top, where p = 0.\n";
-    s += "dimensions      [0 1 0 0 0 0 0];\nvalue           " + num(c.geometry.domain_z) + ";\n";
+    if (o.domain == Domain::slope)
+        s += "// Reference of p_rgh = p - rho gh: hRef = H cos(b)/cos(2b), so that gh = 0 at the open top's\n"
+             "// highest point (x = 0) and >= 0 along the top; p >= 0 in the initial guess.\n";
+    else
+        s += "// Reference height of p_rgh = p - rho g (z - hRef): the open top, where p = 0.\n";
+    s += "dimensions      [0 1 0 0 0 0 0];\nvalue           " + num(h_ref_value(c, o)) + ";\n";
     s += detail::footer();
     return s;
 }

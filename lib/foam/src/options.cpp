@@ -34,6 +34,14 @@ TimeStepping parse_time_stepping(const std::string& name) {
     throw std::invalid_argument("time stepping = '" + name + "': expected viscous-limit or courant");
 }
 
+const char* decomposition_name(Decomposition d) { return d == Decomposition::simple ? "simple" : "scotch"; }
+
+Decomposition parse_decomposition(const std::string& name) {
+    if (name == "simple") return Decomposition::simple;
+    if (name == "scotch") return Decomposition::scotch;
+    throw std::invalid_argument("decomposition = '" + name + "': expected simple or scotch");
+}
+
 void validate(const OpenfoamOptions& o) {
     if (!(std::isfinite(o.wedge_angle) && o.wedge_angle > 0 && o.wedge_angle <= max_wedge_angle * (1 + 1e-12)))
         throw std::invalid_argument("wedge_angle = " + num(o.wedge_angle * 180.0 / M_PI) +

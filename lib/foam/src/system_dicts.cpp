@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "format.hpp"
+#include "granvisc/foam/box.hpp"
 #include "granvisc/foam/dictionaries.hpp"
 
 namespace granvisc::foam {
@@ -46,6 +47,15 @@ std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions&
     s += "maxDeltaT       " + num(dt_max) + ";\n\n";
     s += "// granvisc's viscosity plug-in, built by Allrun (wmake libso in plugin/)\n";
     s += std::string("libs            (\"$FOAM_CASE/") + plugin_library + "\");\n";
+    if (o.diagnostics)
+        s += "\n// The paper's diagnostics from granvisc's kernel at every write time: fields lodeAngle [deg],\n"
+             "// stressRatioMC, stressRatioMN; tables postProcessing/granularDiagnostics/<time>/\n"
+             "// (dissipation.dat, summary.dat). See plugin/granularDiagnostics.H.\n"
+             "functions\n{\n    granularDiagnostics\n    {\n"
+             "        type            granularDiagnostics;\n"
+             "        libs            (\"$FOAM_CASE/" + std::string(plugin_library) + "\");\n"
+             "        writeControl    writeTime;\n"
+             "        phase           sand;\n    }\n}\n";
     s += detail::footer();
     return s;
 }
@@ -101,12 +111,18 @@ std::string set_fields_dict(const collapse::CollapseCase& c, const OpenfoamOptio
     const collapse::Geometry& g = c.geometry;
     const bool multi = o.solver == Solver::multiphase_inter_foam;
     std::string s = detail::header("dictionary", "system", "setFieldsDict");
-    s += "// The initial sand: cells whose centre lies in the column (cylinder) or annulus (ring).\n";
+    s += "// The initial sand: cells whose centre lies in the column (cylinder, box) or annulus (ring).\n";
     s += "defaultFieldValues\n(\n    volScalarFieldValue alpha.sand 0\n";
     if (multi) s += "    volScalarFieldValue alpha.air 1\n";
     s += ");\n\nregions\n(\n";
-    const std::string p1 = vec(0, 0, -g.domain_z), p2 = vec(0, 0, g.h0);
-    if (g.shape == collapse::Shape::cylinder) {
+    // the column's axis: the z axis (wedge, quarter) or the normal through (column_x, 0) (slope)
+    const double x0 = o.domain == Domain::slope ? o.slope.column_x : 0.0;
+    const std::string p1 = vec(x0, 0, -g.domain_z), p2 = vec(x0, 0, g.h0);
+    if (o.domain == Domain::slope && o.slope.column == ColumnShape::box) {
+        const double w = 0.5 * o.slope.column_width;
+        s += "    boxToCell\n    {\n        box         " + vec(x0 - g.r0, -w, -g.domain_z) + " " +
+             vec(x0 + g.r0, w, g.h0) + ";\n";
+    } else if (g.shape == collapse::Shape::cylinder) {
         s += "    cylinderToCell\n    {\n        p1          " + p1 + ";\n        p2          " + p2 +
              ";\n        radius      " + num(g.r0) + ";\n";
     } else {
@@ -121,17 +137,41 @@ std::string set_fields_dict(const collapse::CollapseCase& c, const OpenfoamOptio
     return s;
 }
 
-std::string decompose_par_dict(const OpenfoamOptions& o) {
-    // n_x * n_z = procs with n_z the largest divisor not above sqrt(procs); the wedge's single
-    // layer of cells (y) is never split.
-    int nz = 1;
-    for (int d = 1; d * d <= o.procs; ++d)
-        if (o.procs % d == 0) nz = d;
-    const int nx = o.procs / nz;
+std::string decompose_par_dict(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
     std::string s = detail::header("dictionary", "system", "decomposeParDict");
-    s += "numberOfSubdomains " + std::to_string(o.procs) + ";\n\nmethod          simple;\n\n";
-    s += "simpleCoeffs\n{\n    n               (" + std::to_string(nx) + " 1 " + std::to_string(nz) +
-         ");\n    delta           0.001;\n}\n";
+    s += "numberOfSubdomains " + std::to_string(o.procs) + ";\n\n";
+    if (o.decomposition == Decomposition::scotch) {
+        s += "// scotch: graph partitioning, balanced cells and few cut faces, for any mesh\nmethod          scotch;\n";
+        s += detail::footer();
+        return s;
+    }
+    // simple: n_x * n_y * n_z = procs cutting the fewest faces; the wedge's single layer of cells
+    // (y) is never split
+    long nx = 0, ny = 0, nz = 0;
+    if (o.domain == Domain::wedge) {
+        nx = c.numerics.cells_r(c.geometry), ny = 1, nz = c.numerics.cells_z(c.geometry);
+    } else {
+        const BoxMesh m = box_mesh(c, o);
+        nx = m.nx, ny = m.ny, nz = m.nz;
+    }
+    int best[3] = {o.procs, 1, 1};
+    long best_cut = -1;
+    for (int a = 1; a <= o.procs; ++a) {
+        if (o.procs % a) continue;
+        for (int b = 1; b <= o.procs / a; ++b) {
+            if ((o.procs / a) % b) continue;
+            const int k = o.procs / a / b;
+            if (ny == 1 && b != 1) continue;
+            const long cut = (a - 1) * ny * nz + (b - 1) * nx * nz + (k - 1) * nx * ny;
+            if (best_cut < 0 || cut < best_cut) {
+                best_cut = cut;
+                best[0] = a, best[1] = b, best[2] = k;
+            }
+        }
+    }
+    s += "method          simple;\n\n";
+    s += "simpleCoeffs\n{\n    n               (" + std::to_string(best[0]) + " " + std::to_string(best[1]) + " " +
+         std::to_string(best[2]) + ");\n    delta           0.001;\n}\n";
     s += detail::footer();
     return s;
 }

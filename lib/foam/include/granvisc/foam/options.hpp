@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "granvisc/foam/domain.hpp"
+
 namespace granvisc::foam {
 
 enum class Solver {
@@ -47,6 +49,16 @@ const char* time_stepping_name(TimeStepping t);
 /// The inverse of time_stepping_name; throws std::invalid_argument listing the valid names.
 TimeStepping parse_time_stepping(const std::string& name);
 
+/// How decomposePar splits the mesh for --procs N: simple (a regular n_x x n_y x n_z split of
+/// the box, the one that cuts the fewest faces; the wedge's single layer is never split) or
+/// scotch (graph partitioning, balanced cells, any shape).
+enum class Decomposition { simple, scotch };
+
+/// "simple" or "scotch".
+const char* decomposition_name(Decomposition d);
+/// The inverse of decomposition_name; throws std::invalid_argument listing the valid names.
+Decomposition parse_decomposition(const std::string& name);
+
 constexpr double max_wedge_angle = 10.0 * M_PI / 180.0;  ///< largest wedge_angle accepted [rad]
 
 struct OpenfoamOptions {
@@ -65,6 +77,12 @@ struct OpenfoamOptions {
     double viscous_number = 0.5;
     TimeStepping time_stepping = TimeStepping::viscous_limit;  ///< see TimeStepping
     bool write_inputs = false; ///< plug-in writes the D and p it used (D_nu1, p_nu1): for checks
+    Domain domain = Domain::wedge;  ///< the mesh: the wedge, the 3D quarter or the slope (domain.hpp)
+    SlopeScene slope;               ///< Domain::slope only
+    Decomposition decomposition = Decomposition::simple;  ///< decomposePar's method
+    /// controlDict runs the plug-in's granularDiagnostics function object (Lode angle, stress
+    /// ratios, dissipation by Lode angle, shear bands; lib/foam/plugin/granularDiagnostics.H).
+    bool diagnostics = true;
 };
 
 /// Throws std::invalid_argument naming the field, its value and the range (degrees for angles).
