@@ -23,7 +23,7 @@ endforeach()
 # the Courant-stepping run is compared with granvisc's own module
 target_link_libraries(test_foam_openfoam PRIVATE granvisc::axisym)
 catch_discover_tests(test_foam_wmake EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
-                     PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 300)
+                     PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 600)
 catch_discover_tests(test_foam_openfoam EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 120)
 

@@ -321,3 +321,94 @@ TEST_CASE("3D slope (box column, 25 deg, mc mu(I), 10 mm): mesh, sand volume, se
           "[openfoam][3d]") {
     check_3d_case(slope_case());
 }
+
+namespace {
+
+/// First radius where h falls below `level` going outward (linear between the points), as
+/// axisym::runout_radius; the last radius when it never does.
+double contour(const std::vector<double>& r, const std::vector<double>& h, double level) {
+    std::size_t i0 = 0;
+    while (i0 < h.size() && h[i0] < level) ++i0;
+    for (std::size_t i = i0 + 1; i < h.size(); ++i)
+        if (h[i] < level) return r[i - 1] + (h[i - 1] - level) / (h[i - 1] - h[i]) * (r[i] - r[i - 1]);
+    return r.back();
+}
+
+}  // namespace
+
+TEST_CASE("3D quarter against the wedge, low cylinder dp at 20 mm to the end: runout and contours within 2%",
+          "[openfoam][3d]") {
+    // Courant time stepping (the 10 mm wedge test's configuration), the same cell in both. The
+    // contours are measured along the quarter's two symmetry planes (the rows of cells next to
+    // them, at the radius of their centres), where the quarter and the wedge see the same
+    // section; the area-equivalent radius sqrt(4 A / pi) of h >= level and the diagonal are
+    // printed too (the Cartesian mesh carries the thin front further along its diagonal).
+    require_openfoam();
+    collapse::CollapseCase c = collapse::preset("cylinder-low");
+    c.sand.surface = rheology::Surface::drucker_prager;
+    c.numerics.cell = 0.02;
+    c.numerics.write_times = {0.5};
+    foam::OpenfoamOptions ow, oq;
+    ow.time_stepping = oq.time_stepping = foam::TimeStepping::courant;
+    oq.domain = foam::Domain::quarter;
+    oq.procs = 2;
+    ft::fs::create_directories(ft::work_dir());
+    std::vector<double> h_w, h_x, h_y, h_d, r_w, r_x, r_d;
+    const int n = 25, nz = 10;
+    const double h = c.numerics.cell;
+    for (const auto& [tag, o] : {std::pair<std::string, foam::OpenfoamOptions>{"wedge", ow}, {"quarter", oq}}) {
+        const path dir = ft::work_dir() / ("3d-versus-" + tag);
+        foam::write_case(c, o, dir, true);
+        ft::fs::copy_file(ft::plugin_library_path(), dir / "plugin" / "lib" / "libgranularViscosity.so",
+                          ft::fs::copy_options::overwrite_existing);
+        const int rc = ft::run(dir, "./Allrun", "log.Allrun");
+        INFO(ft::read_text(dir / "log.Allrun"));
+        REQUIRE(rc == 0);
+        const std::vector<path> times = ft::time_dirs(dir);
+        REQUIRE(!times.empty());
+        REQUIRE(std::stod(times.back().filename().string()) == Approx(c.numerics.t_end));
+        const std::vector<double> a = ft::read_internal_field(times.back() / "alpha.sand", 1);
+        if (tag == "wedge") {
+            REQUIRE(a.size() == static_cast<std::size_t>(n * nz));
+            for (int i = 0; i < n; ++i) {
+                double s = 0;
+                for (int l = 0; l < nz; ++l) s += a[static_cast<std::size_t>(l * n + i)];
+                h_w.push_back(s * h);
+                r_w.push_back((i + 0.5) * h);
+            }
+            continue;
+        }
+        REQUIRE(a.size() == static_cast<std::size_t>(n * n * nz));
+        auto column = [&](int i, int j) {  // blockMesh: x fastest, then y, then z
+            double s = 0;
+            for (int l = 0; l < nz; ++l) s += a[static_cast<std::size_t>(i + n * (j + n * l))];
+            return s * h;
+        };
+        std::vector<double> hq(static_cast<std::size_t>(n * n));
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) hq[static_cast<std::size_t>(i + n * j)] = column(i, j);
+        for (int i = 0; i < n; ++i) {
+            h_x.push_back(hq[static_cast<std::size_t>(i)]);
+            h_y.push_back(hq[static_cast<std::size_t>(n * i)]);
+            h_d.push_back(hq[static_cast<std::size_t>(i + n * i)]);
+            r_x.push_back(std::hypot((i + 0.5) * h, 0.5 * h));
+            r_d.push_back(std::sqrt(2.0) * (i + 0.5) * h);
+        }
+        r_x.resize(static_cast<std::size_t>(n));
+        auto area_radius = [&](double level) {
+            std::size_t k = 0;
+            for (double v : hq) k += v >= level;
+            return std::sqrt(4.0 * static_cast<double>(k) * h * h / M_PI);
+        };
+        for (double level : {c.runout_threshold, 0.002, 0.005, 0.01, 0.02, 0.05}) {
+            const double rw = contour(r_w, h_w, level), rx = contour(r_x, h_x, level), ry = contour(r_x, h_y, level);
+            const double rd = contour(r_d, h_d, level), ra = area_radius(level);
+            std::printf("quarter vs wedge, %g mm cells, h = %g mm: wedge %.4f m; quarter x-plane %.4f (%+.2f%%), y-plane "
+                        "%.4f (%+.2f%%), diagonal %.4f (%+.2f%%), area-equivalent %.4f (%+.2f%%)\n",
+                        h * 1e3, level * 1e3, rw, rx, 100 * (rx / rw - 1), ry, 100 * (ry / rw - 1), rd, 100 * (rd / rw - 1),
+                        ra, 100 * (ra / rw - 1));
+            CHECK(std::fabs(rx / rw - 1) < 0.02);
+            CHECK(std::fabs(ry / rw - 1) < 0.02);
+        }
+    }
+}
