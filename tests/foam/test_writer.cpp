@@ -390,7 +390,8 @@ TEST_CASE("Allrun refuses a number of processes other than the case's, Allclean 
     fs::create_directories(dir / "1e-05");
     { std::ofstream(dir / "0" / "alpha.sand") << "modified"; }
     fs::create_directories(dir / "processor0");
-    REQUIRE(std::system(("'" + (dir / "Allclean").string() + "'").c_str()) == 0);
+    const std::string allclean = "cd '" + dir.string() + "' && ./Allclean";
+    REQUIRE(std::system(allclean.c_str()) == 0);
     CHECK_FALSE(fs::exists(dir / "0.01"));
     CHECK_FALSE(fs::exists(dir / "1e-05"));
     CHECK(fs::exists(dir / "0.orig" / "U"));

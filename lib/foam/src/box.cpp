@@ -53,7 +53,7 @@ std::string box_block_mesh_dict(const BoxMesh& m) {
              "    outer     { type wall;  faces ((1 2 6 5) (3 7 6 2)); }\n"
              "    top       { type patch; faces ((4 5 6 7)); }\n";
     else
-        s += "    symmetry  { type symmetryPlane; faces ((0 1 5 4)); }\n"
+        s += "    symmetryY { type symmetryPlane; faces ((0 1 5 4)); }\n"
              "    bottom    { type wall;  faces ((0 3 2 1)); }\n"
              "    outer     { type wall;  faces ((0 4 7 3) (1 2 6 5) (3 7 6 2)); }\n"
              "    top       { type patch; faces ((4 5 6 7)); }\n";

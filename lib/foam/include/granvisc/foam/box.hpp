@@ -5,7 +5,7 @@
 //     0 (0, 0)   1 (lx, 0)   2 (lx, ly)   3 (0, ly)
 // Patches: bottom (z = 0, wall), top (z = lz, open), outer (walls), and symmetry planes
 // (OpenFOAM type symmetryPlane): quarter  symmetryX (x = 0) and symmetryY (y = 0), outer at
-// x = lx and y = ly;  slope  symmetry (y = 0), outer at x = 0, x = lx and y = ly. The fields'
+// x = lx and y = ly;  slope  symmetryY (y = 0), outer at x = 0, x = lx and y = ly. The fields'
 // bottom/outer/top entries are those of the wedge; the symmetry planes take their constraint
 // types from OpenFOAM's caseDicts/setConstraintTypes.
 #pragma once
