@@ -526,7 +526,12 @@ void refuse_ignored_keys(const CollapseOptions& o, const SceneBinder& b) {
                                  ": not used by --openfoam (it writes one case: its surface is --model, its folder --openfoam)");
         return;
     }
-    for (const char* path : {"output.openfoam_model", "output.wedge_deg", "output.procs", "output.solver", "output.openfoam_time_step"})
+    if (b.changed(o.scene, "output.openfoam_domain") && o.domain != "wedge")
+        throw UsageError("--openfoam-domain " + o.domain + (o.run ? " with --run" : "") +
+                         ": granvisc's own solver is axisymmetric; write the 3D case with --openfoam DIR and run its Allrun");
+    for (const char* path : {"output.openfoam_model", "output.wedge_deg", "output.procs", "output.solver", "output.openfoam_time_step",
+                             "output.openfoam_domain", "output.decomposition", "geometry.slope_deg", "geometry.column",
+                             "geometry.column_width", "geometry.column_x", "geometry.domain_x", "geometry.domain_y"})
         if (b.changed(o.scene, path))
             throw UsageError(std::string(b.schema().find(path)->flag) + " " + io::shown(scene::at(o.scene, path).dump()) +
                              ": an OpenFOAM setting, used only with --openfoam DIR");
@@ -549,9 +554,6 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
         write_openfoam_case(c, o);
         return;
     }
-    if (o.run && o.domain != "wedge")
-        throw UsageError("--run with --openfoam-domain " + o.domain +
-                         ": granvisc's own solver is axisymmetric; write the 3D case with --openfoam DIR and run its Allrun");
 
     if (!o.run) {
         if (have_out) throw UsageError("--out " + io::quote(o.out) + ": the output of a run: expected --run as well");
