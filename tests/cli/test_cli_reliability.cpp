@@ -41,7 +41,7 @@ struct Scratch {
 };
 }  // namespace
 
-TEST_CASE("numbers: one strict parser; integers range-checked before the conversion", "[cli]") {
+TEST_CASE("numbers: one strict parser, integers range-checked before the conversion", "[cli]") {
     CHECK_THAT(refused("element --lode-sweep 1e300"), Catch::Contains("geometry.lode_sweep: 1e300 is out of range: expected [0, 1e+06]"));
     CHECK_THAT(refused("shallow --nz 1e300"), Catch::Contains("numerics.nz: 1e300 is out of range"));
     CHECK_THAT(refused("shallow --nx -1e300"), Catch::Contains("numerics.nx: -1e300 is out of range"));
@@ -148,7 +148,7 @@ TEST_CASE("no null reported as a result without a warning that says why", "[cli]
     CHECK(run_cli("element --tensor '-2 1 1 0 0 0' --friction mu_i_regularised").err.find("meaningless") == std::string::npos);
 }
 
-TEST_CASE("--dry-run checks everything, prints nothing on stdout and writes nothing", "[cli]") {
+TEST_CASE("dry run: every check, nothing on stdout, nothing written", "[cli]") {
     const Scratch s;
     const std::string cd = "cd '" + s.dir.string() + "' && '" GRANVISC_EXE "' ";
     for (const std::string args : {"element --table1 --svg f.svg --dry-run", "shallow --svg f.svg --dry-run",
