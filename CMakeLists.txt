@@ -17,6 +17,15 @@ option(GRANVISC_BUILD_BENCHMARKS "Build the benchmark targets (not part of 'all'
 option(GRANVISC_KERNEL_ONLY
        "Build and install only the header-only rheology kernel (no SUNDIALS, CLI11, OpenMP, ...)" OFF)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer (float-to-integer overflow included) for every
+# target; any finding aborts the test that made it. .ci/run builds it in build-asan.
+option(GRANVISC_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow (findings abort)" OFF)
+if(GRANVISC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for granvisc's own targets (not for third-party headers, found as SYSTEM).
 add_library(granvisc_warnings INTERFACE)
 target_compile_options(granvisc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
