@@ -3,6 +3,7 @@ add_executable(granvisc
   main.cpp
   cli_common.cpp
   element.cpp
+  element_batch.cpp
   element_figure.cpp
   scene_cli.cpp
   scene_binder.cpp

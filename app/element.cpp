@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "element_batch.hpp"
 #include "element_figure.hpp"
 #include "granvisc/element/element_scene.hpp"
 #include "scene_cli.hpp"
@@ -212,6 +213,10 @@ void run_element(const SceneCli& cli) {
         if (check.models.empty()) check.models = {el::Model::dp};
         check.validate();
     }
+    if (!rq.batch.empty()) {
+        run_element_batch(rq, sc);
+        return;
+    }
     const bool as_json = scene::at(sc, "output.json").get<bool>();
     const bool force = scene::at(sc, "output.force").get<bool>();
     const std::string svg = scene::at(sc, "output.svg").is_null() ? "" : scene::at(sc, "output.svg").get<std::string>();
@@ -300,6 +305,7 @@ void setup_element(CLI::App& app) {
         "  granvisc element --tensor \"0 0 0 0 0.5 0\" --p 1000 --json      (simple shear du/dz = 1 1/s)\n"
         "  granvisc element --tensor \"-1.155,0.577,0.577,0,0,0\"            (rounded input: trace removed, warned)\n"
         "  granvisc element --lode-sweep 61 --svg fig3.svg\n"
+        "  granvisc element --batch tensors.npy --out results.npy   (rows Dxx Dyy Dzz Dxy Dxz Dyz [p])\n"
         "Sign convention: strain rate positive in extension, stress positive in tension, p positive in\n"
         "compression; Lode angle -30 deg in triaxial compression (one negative, two positive rates).");
     sub->callback([cli] { run_element(*cli); });

@@ -24,13 +24,14 @@ inline std::string slurp(const std::filesystem::path& p) {
     return s.str();
 }
 
-/// Run `GRANVISC_EXE <args>` through the shell (args are shell words, quote as needed).
-inline CliResult run_cli(const std::string& args) {
+/// Run `GRANVISC_EXE <args>` through the shell (args are shell words, quote as needed), with
+/// stdin from the file `input` (default /dev/null).
+inline CliResult run_cli(const std::string& args, const std::string& input = "/dev/null") {
     static int counter = 0;
     const auto dir = std::filesystem::temp_directory_path();
     const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
     const auto out = dir / ("granvisc-cli-" + tag + ".out"), err = dir / ("granvisc-cli-" + tag + ".err");
-    const std::string cmd = std::string("'") + GRANVISC_EXE + "' " + args + " </dev/null >'" + out.string() + "' 2>'" + err.string() + "'";
+    const std::string cmd = std::string("'") + GRANVISC_EXE + "' " + args + " <'" + input + "' >'" + out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(cmd.c_str());
     CliResult r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

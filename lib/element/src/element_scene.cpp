@@ -86,6 +86,9 @@ const scene::Schema& scene_schema() {
                "--tau-y", 0, inf, true, false));
         s.add(scene::numbers_key("geometry.tensor", nullptr, "1/s",
                                  "strain rate D: Dxx Dyy Dzz Dxy Dxz Dyz, or 9 components row-major", "--tensor", -inf, inf));
+        s.add(scene::string_key("geometry.batch", nullptr,
+                                "many tensors from this file ('-': stdin): CSV, JSON lines or .npy, rows Dxx Dyy Dzz Dxy Dxz Dyz [p]",
+                                "--batch"));
         s.add(scene::number_key("geometry.p", 1.0, "Pa", "pressure p", "--p", 0, inf, false, false));
         s.add(scene::boolean_key("geometry.table1", false, "the paper's Table 1 (three tensors)", "--table1"));
         s.add(scene::integer_key("geometry.lode_sweep", 0, "N Lode angles from -30 to 30 deg (Fig. 3 data); 0: none",
@@ -96,6 +99,8 @@ const scene::Schema& scene_schema() {
         s.add(scene::number_key("effects.auto_tolerance", 0.01, "", "relative ||T_dev|| error that auto accepts from DP",
                "--auto-tol", 0, 1, true, true));
         s.add(scene::string_key("output.svg", nullptr, "draw Fig. 3 (the surfaces in the deviatoric plane) into this SVG file", "--svg"));
+        s.add(scene::string_key("output.out", nullptr, "--batch: write the results into this file (default stdout), same format", "--out"));
+        s.add(scene::boolean_key("output.strict", false, "--batch: stop at the first bad row (default: report it, go on)", "--strict"));
         s.add(scene::boolean_key("output.json", false, "one JSON document on stdout instead of text", "--json"));
         s.add(scene::boolean_key("output.force", false, "overwrite an existing output file", "--force"));
         return s;
@@ -116,6 +121,10 @@ Request request_from_scene(const json& sc) {
             throw scene::SceneError("geometry.tensor: " + std::to_string(r.tensor.size()) +
                                     " numbers: expected 6 (Dxx Dyy Dzz Dxy Dxz Dyz) or 9 (row-major)");
     }
+    const json& b = scene::at(sc, "geometry.batch");
+    if (!b.is_null()) r.batch = b.get<std::string>();
+    if (!scene::at(sc, "output.out").is_null()) r.batch_out = scene::at(sc, "output.out").get<std::string>();
+    r.strict = scene::at(sc, "output.strict").get<bool>();
     r.table1 = scene::at(sc, "geometry.table1").get<bool>();
     r.lode_sweep = scene::at(sc, "geometry.lode_sweep").get<int>();
     if (r.lode_sweep == 1) throw scene::SceneError("geometry.lode_sweep: 1 is out of range: expected 0 (none) or 2 ... 1000000");
@@ -128,10 +137,12 @@ Request request_from_scene(const json& sc) {
     }
     if (r.setup.models.empty() && !r.auto_surface)
         throw scene::SceneError("effects.yield_surface: expected at least one of vm, dp, mc, mn, barodesy, auto");
-    const int modes = (r.tensor.empty() ? 0 : 1) + (r.table1 ? 1 : 0) + (r.lode_sweep > 0 ? 1 : 0);
-    if (modes > 1) throw scene::SceneError("geometry: tensor, table1 and lode_sweep are exclusive: give one");
+    const int modes = (r.tensor.empty() ? 0 : 1) + (r.table1 ? 1 : 0) + (r.lode_sweep > 0 ? 1 : 0) + (r.batch.empty() ? 0 : 1);
+    if (modes > 1) throw scene::SceneError("geometry: tensor, batch, table1 and lode_sweep are exclusive: give one");
     if (modes == 0 && scene::at(sc, "output.svg").is_null())
-        throw scene::SceneError("geometry: expected one of tensor (--tensor), table1 (--table1), lode_sweep (--lode-sweep N), or output.svg (--svg FILE)");
+        throw scene::SceneError("geometry: expected one of tensor (--tensor), batch (--batch FILE), table1 (--table1), lode_sweep (--lode-sweep N), or output.svg (--svg FILE)");
+    if (r.batch.empty() && !r.batch_out.empty()) throw scene::SceneError("output.out: only with geometry.batch (--batch FILE)");
+    if (!r.batch.empty() && !scene::at(sc, "output.svg").is_null()) throw scene::SceneError("output.svg: not with geometry.batch");
     return r;
 }
 

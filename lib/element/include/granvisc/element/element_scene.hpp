@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "granvisc/element/element.hpp"
@@ -22,6 +23,9 @@ rheology::ViscosityParams viscosity_from_scene(const nlohmann::json& scene);
 struct Request {
     Setup setup;
     std::vector<double> tensor;   ///< 6 or 9 components, empty when not given
+    std::string batch;            ///< file of many tensors ("-": stdin), empty when not given
+    std::string batch_out;        ///< where the batch results go; empty: stdout
+    bool strict = false;          ///< batch: a bad row stops the run
     bool table1 = false;
     int lode_sweep = 0;
     bool auto_surface = false;    ///< "auto" was among the models
