@@ -8,12 +8,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <memory>
 #include <iostream>
-#include <iterator>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -21,6 +20,7 @@
 #include "cli_common.hpp"
 #include "granvisc/element/batch_eval.hpp"
 #include "granvisc/io/files.hpp"
+#include "granvisc/io/stream_file.hpp"
 #include "granvisc/io/table.hpp"
 
 namespace granvisc::app {
@@ -32,28 +32,6 @@ namespace el = granvisc::element;
 using nlohmann::json;
 
 const std::vector<std::string> component_names = {"Dxx", "Dyy", "Dzz", "Dxy", "Dxz", "Dyz"};
-
-std::string read_input(const std::string& path) {
-    if (path == "-") {
-        std::ostringstream s;
-        s << std::cin.rdbuf();
-        return s.str();
-    }
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw UsageError("geometry.batch: cannot read '" + path + "'");
-    std::string bytes;
-    f.seekg(0, std::ios::end);
-    const auto size = f.tellg();
-    f.seekg(0, std::ios::beg);
-    if (size > 0) {
-        bytes.resize(static_cast<std::size_t>(size));
-        f.read(bytes.data(), size);
-    } else {
-        bytes.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-    }
-    if (!f && !f.eof()) throw UsageError("geometry.batch: cannot read '" + path + "'");
-    return bytes;
-}
 
 rh::Surface surface_of(el::Model m) {
     switch (m) {
@@ -79,10 +57,21 @@ void check_header(const io::Table& t, const std::string& what) {
     }
 }
 
-std::string where(const io::Table& t, std::size_t i) {
-    std::string s = "row " + std::to_string(i + 1);
-    if (t.line[i] > 0) s += " (line " + std::to_string(t.line[i]) + ")";
+std::string where(const io::BadRow& b) {
+    std::string s = "row " + std::to_string(b.row + 1);
+    if (b.line > 0) s += " (line " + std::to_string(b.line) + ")";
     return s;
+}
+
+/// The checks on a row that was read: finite components, a pressure >= 0, a yield stress for
+/// von Mises. Returns what is wrong, or an empty string.
+std::string row_problem(const double* v, std::size_t w, double p_default, bool vm_needs_p) {
+    for (std::size_t k = 0; k < 6; ++k)
+        if (!std::isfinite(v[k])) return component_names[k] + " = " + fmt(v[k]) + ": expected a finite strain rate [1/s]";
+    const double p = w == 7 ? v[6] : p_default;
+    if (w == 7 && !(std::isfinite(p) && p >= 0)) return "p = " + fmt(p) + ": expected a finite pressure >= 0 Pa";
+    if (vm_needs_p && !(p > 0)) return "von Mises needs a yield stress > 0: p > 0 or --tau-y";
+    return {};
 }
 
 }  // namespace
@@ -98,46 +87,38 @@ void run_element_batch(const el::Request& rq, const json& sc) {
     if (!rq.batch_out.empty()) io::check_output_target(rq.batch_out, force);
 
     const std::string what = rq.batch == "-" ? std::string("stdin") : rq.batch;
+    std::unique_ptr<io::InputBytes> input;
     io::Table t;
     try {
-        t = io::read_table(read_input(rq.batch), what, {6, 7}, {"D", "p"});
+        input = std::make_unique<io::InputBytes>(rq.batch);
+        t = io::read_table(input->view(), what, {6, 7}, {"D", "p"});
     } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
+        throw UsageError("geometry.batch: " + std::string(e.what()));
     }
     check_header(t, what);
-    const bool write_npy_to_terminal = t.format == io::TableFormat::npy && rq.batch_out.empty() && ::isatty(1) == 1;
-    if (write_npy_to_terminal) throw UsageError("output.out: a .npy result is binary: give --out FILE or redirect stdout");
-    const std::size_t n = t.rows(), w = t.width;
+    if (t.format == io::TableFormat::npy && rq.batch_out.empty() && ::isatty(1) == 1)
+        throw UsageError("output.out: a .npy result is binary: give --out FILE or redirect stdout");
+    const std::size_t n = t.rows, w = t.width;
 
-    // The rows as tensors and pressures; a bad row is evaluated as D = 0, p = 1 and written as NaN.
-    std::vector<rh::Sym3> d(n);
-    std::vector<double> p(n, rq.setup.p);
-    const bool vm_from_p = rq.setup.tau_y < 0;
+    // Every row checked before anything is written (--strict leaves no output); the bad ones in order.
     bool has_vm = false;
     for (auto s : surfaces) has_vm |= s == rh::Surface::von_mises;
-    std::size_t bad = 0, traced = 0, first_traced = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        std::string& err = t.row_error[i];
-        const double* v = t.values.data() + i * w;
-        if (err.empty())
-            for (std::size_t k = 0; k < 6 && err.empty(); ++k)
-                if (!std::isfinite(v[k])) err = component_names[k] + " = " + fmt(v[k]) + ": expected a finite strain rate [1/s]";
-        if (err.empty() && w == 7 && !(std::isfinite(v[6]) && v[6] >= 0)) err = "p = " + fmt(v[6]) + ": expected a finite pressure >= 0 Pa";
-        if (err.empty() && has_vm && vm_from_p && !((w == 7 ? v[6] : rq.setup.p) > 0))
-            err = "von Mises needs a yield stress > 0: p > 0 or --tau-y";
-        if (!err.empty()) {
-            ++bad;
-            if (rq.strict) throw UsageError(what + ": " + where(t, i) + ": " + err + " (--strict)");
-            d[i] = rh::Sym3{};
-            p[i] = 1.0;
-            continue;
+    const bool vm_needs_p = has_vm && rq.setup.tau_y < 0;
+    std::vector<io::BadRow> bad;
+    {
+        std::size_t next = 0;  // t.bad is in row order
+        for (std::size_t i = 0; i < n; ++i) {
+            if (next < t.bad.size() && t.bad[next].row == i) {
+                bad.push_back(t.bad[next++]);
+                continue;
+            }
+            std::string e = row_problem(t.values + i * w, w, rq.setup.p, vm_needs_p);
+            if (!e.empty()) bad.push_back({i, t.line.empty() ? 0 : t.line[i], std::move(e)});
         }
-        d[i] = rh::Sym3{v[0], v[1], v[2], v[3], v[4], v[5]};
-        if (w == 7) p[i] = v[6];
-        if (rh::trace(d[i]) != 0.0 && traced++ == 0) first_traced = i;
     }
+    if (rq.strict && !bad.empty()) throw UsageError(what + ": " + where(bad.front()) + ": " + bad.front().error + " (--strict)");
 
-    // The results, row after row: theta_deg, then eta, nu, ||T_dev||/p, relative to DP per surface.
+    // The columns: theta_deg, then eta, nu, ||T_dev||/p, relative to DP per surface.
     std::vector<std::string> names = {"theta_deg"};
     json columns = json::array({{{"name", "theta_deg"}, {"unit", "deg"}, {"meaning", "Lode angle of D (eq. 12)"}}});
     for (el::Model m : rq.setup.models) {
@@ -151,43 +132,58 @@ void run_element_batch(const el::Request& rq, const json& sc) {
             columns.push_back({{"name", col + s}, {"unit", unit}, {"meaning", meaning}});
         }
     }
-    const std::size_t cols = names.size();
-    std::vector<double> out(n * cols);
+
+    // Chunk by chunk: the rows as tensors and pressures (a bad row evaluated as D = 0, p = 1 and
+    // written as NaN), the evaluator, the rows of results appended to the output.
+    const std::size_t cols = names.size(), chunk = 4096;
+    const el::BatchEvaluator eval(surfaces, rq.setup.viscosity, rq.setup.tau_y);
+    std::vector<rh::Sym3> d(chunk);
+    std::vector<double> p(chunk), out(chunk * cols);
     std::vector<el::BatchSurfaceOut> so(surfaces.size());
     for (std::size_t k = 0; k < surfaces.size(); ++k) {
         double* base = out.data() + 1 + 4 * k;
         so[k] = {base, base + 1, base + 2, base + 3, cols};
     }
-    const el::BatchEvaluator eval(surfaces, rq.setup.viscosity, rq.setup.tau_y);
-    eval(d.data(), p.data(), 1, n, so.data(), out.data(), cols);
+    io::OutputStream sink(rq.batch_out);
+    std::string text = io::table_header_bytes(t.format, names, n);
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t i = 0; i < n; ++i) {
-        out[i * cols] *= 180.0 / rh::pi;
-        if (!t.row_error[i].empty())
-            for (std::size_t c = 0; c < cols; ++c) out[i * cols + c] = nan;
+    std::size_t next_bad = 0, traced = 0, first_traced = 0;
+    for (std::size_t i0 = 0; i0 < n; i0 += chunk) {
+        const std::size_t m = std::min(chunk, n - i0);
+        const std::size_t bad_from = next_bad;
+        for (std::size_t i = 0; i < m; ++i) {
+            const double* v = t.values + (i0 + i) * w;
+            if (next_bad < bad.size() && bad[next_bad].row == i0 + i) {
+                ++next_bad;
+                d[i] = rh::Sym3{};
+                p[i] = 1.0;
+                continue;
+            }
+            d[i] = rh::Sym3{v[0], v[1], v[2], v[3], v[4], v[5]};
+            p[i] = w == 7 ? v[6] : rq.setup.p;
+            if (rh::trace(d[i]) != 0.0 && traced++ == 0) first_traced = i0 + i;
+        }
+        eval(d.data(), p.data(), 1, m, so.data(), out.data(), cols);
+        for (std::size_t i = 0; i < m; ++i) out[i * cols] *= 180.0 / rh::pi;
+        for (std::size_t b = bad_from; b < next_bad; ++b)
+            std::fill_n(out.data() + (bad[b].row - i0) * cols, cols, nan);
+        io::append_table_rows(t.format, names, m, out.data(), text);
+        sink.write(text);
+        text.clear();
     }
+    if (n == 0) sink.write(text);
 
     // Reports on stderr: the bad rows by number (the first 20), the rows that had a trace.
     json bad_rows = json::array();
-    std::size_t shown = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (t.row_error[i].empty()) continue;
-        bad_rows.push_back({{"row", i + 1}, {"line", t.line[i]}, {"error", t.row_error[i]}});
-        if (shown++ < 20) warn(what + ": " + where(t, i) + ": " + t.row_error[i] + ": its results are NaN");
+    for (std::size_t b = 0; b < bad.size(); ++b) {
+        bad_rows.push_back({{"row", bad[b].row + 1}, {"line", bad[b].line}, {"error", bad[b].error}});
+        if (b < 20) warn(what + ": " + where(bad[b]) + ": " + bad[b].error + ": its results are NaN");
     }
-    if (shown > 20) warn(what + ": " + std::to_string(shown - 20) + " more bad rows (" + std::to_string(bad) + " in all)");
+    if (bad.size() > 20) warn(what + ": " + std::to_string(bad.size() - 20) + " more bad rows (" + std::to_string(bad.size()) + " in all)");
     if (traced > 0)
-        warn(what + ": " + std::to_string(traced) + " of " + std::to_string(n) + " tensors have a trace (the first: " +
-             where(t, first_traced) + "): their deviator is used (incompressible flow, tr D = 0)");
-
-    const std::string bytes = io::table_bytes(t.format, names, n, out.data());
-    if (rq.batch_out.empty()) {
-        std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        std::cout.flush();
-        if (!std::cout) throw ComputationError("cannot write the results to stdout");
-    } else {
-        io::write_file_atomic(rq.batch_out, bytes);
-    }
+        warn(what + ": " + std::to_string(traced) + " of " + std::to_string(n) + " tensors have a trace (the first: row " +
+             std::to_string(first_traced + 1) + "): their deviator is used (incompressible flow, tr D = 0)");
+    sink.commit();
     if (as_json) {
         json doc = {{"input", rq.batch == "-" ? "-" : rq.batch},
                     {"output", rq.batch_out},

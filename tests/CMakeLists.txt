@@ -13,3 +13,4 @@ add_subdirectory(solver1d)
 
 
 add_subdirectory(foam)
+add_subdirectory(capi)

@@ -1,5 +1,5 @@
 # granvisc::io - atomic files, staged output folders, .npy and tables of numbers (CSV, JSON lines).
-add_library(granvisc_io STATIC src/files.cpp src/npy.cpp src/table.cpp)
+add_library(granvisc_io STATIC src/files.cpp src/npy.cpp src/table.cpp src/stream_file.cpp)
 target_include_directories(granvisc_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granvisc_io PRIVATE granvisc::warnings)
 add_library(granvisc::io ALIAS granvisc_io)

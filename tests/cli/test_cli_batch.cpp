@@ -88,14 +88,14 @@ TEST_CASE("element --batch: every row as element --tensor gives it, to 1e-13", "
     INFO(r.err);
     REQUIRE(r.code == 0);
     const io::Table out = io::read_table(r.out, "stdout", {1 + 4 * 4}, {});
-    REQUIRE(out.rows() == rows.size());
+    REQUIRE(out.rows == rows.size());
     REQUIRE(out.header.front() == "theta_deg");
     for (std::size_t i = 0; i < rows.size(); ++i) {
         std::string tensor;
         for (int k = 0; k < 6; ++k) tensor += (k ? " " : "") + io::shortest(rows[i][static_cast<std::size_t>(k)]);
         const auto e = run_cli("element --tensor \"" + tensor + "\" --p " + io::shortest(rows[i][6]) +
                                " --models dp,mc,mn,vm --json");
-        const double* got = out.values.data() + i * out.width;
+        const double* got = out.values + i * out.width;
         INFO("row " << i + 1 << ": " << tensor << " p = " << rows[i][6]);
         if (rows[i][6] == 0) {  // von Mises with tau_y = sin(phi) p = 0: refused by both
             CHECK(e.code == 2);
@@ -149,17 +149,17 @@ TEST_CASE("element --batch: CSV, JSON lines and .npy give the same numbers, in t
     const io::Table tb = io::read_table(b.out, "jsonl", {13}, ta.header), tc = io::read_table(slurp(res), "npy", {13}, {});
     REQUIRE(tc.format == io::TableFormat::npy);
     REQUIRE(tc.header == ta.header);
-    REQUIRE(tb.rows() == rows.size());
+    REQUIRE(tb.rows == rows.size());
     REQUIRE(tb.width == 13);
-    REQUIRE(tc.rows() == rows.size());
-    for (std::size_t i = 0; i < ta.values.size(); ++i) {
+    REQUIRE(tc.rows == rows.size());
+    for (std::size_t i = 0; i < ta.rows * ta.width; ++i) {
         CHECK((std::isnan(tc.values[i]) ? std::isnan(ta.values[i]) : ta.values[i] == tc.values[i]));  // exact: shortest round trip
         const double j = tb.values[i];        // JSON lines: null for the non-finite ones
         CHECK((std::isfinite(tc.values[i]) ? j == tc.values[i] : std::isnan(j)));
     }
 }
 
-TEST_CASE("element --batch: bad rows reported by number, the others computed; --strict stops", "[cli][batch]") {
+TEST_CASE("element --batch: bad rows reported by number, the others computed, --strict stops", "[cli][batch]") {
     const fs::path in = scratch("bad.csv"), out = scratch("bad-out.csv");
     write(in, "# strain rates\nDxx,Dyy,Dzz,Dxy,Dxz,Dyz\n-1,0,1,0,0,0\n1,2,nan,0,0,0\n1,2\n\n-1,0,1,0,x,0\n-2,1,1,0,0,0\n");
     auto r = run_cli("element --batch '" + in.string() + "' --models mn");
@@ -169,7 +169,7 @@ TEST_CASE("element --batch: bad rows reported by number, the others computed; --
     CHECK_THAT(r.err, Catch::Contains("row 3 (line 5): 2 values: expected 6"));
     CHECK_THAT(r.err, Catch::Contains("row 4 (line 7): 'x' is not a number"));
     const io::Table t = io::read_table(r.out, "stdout", {5}, {});
-    REQUIRE(t.rows() == 5);
+    REQUIRE(t.rows == 5);
     CHECK(std::isfinite(t.values[0 * 5 + 1]));
     for (std::size_t i : {1u, 2u, 3u})
         for (std::size_t c = 0; c < 5; ++c) CHECK(std::isnan(t.values[i * 5 + c]));
@@ -210,7 +210,7 @@ TEST_CASE("element --batch: input errors are one line and exit 2", "[cli][batch]
     }
 }
 
-TEST_CASE(".npy: plain and structured arrays round-trip; Fortran order is read as C order", "[io][npy]") {
+TEST_CASE(".npy: plain and structured arrays round-trip, Fortran order is read as C order", "[io][npy]") {
     const std::vector<double> v = {1, 2, 3, 4, 5, 6};
     io::NpyArray a = io::parse_npy(io::npy_bytes({2, 3}, v.data()), "t");
     CHECK(a.shape == std::vector<std::size_t>{2, 3});

@@ -72,7 +72,7 @@ std::string data_bytes(const double* data, std::size_t n) {
 
 }  // namespace
 
-NpyArray parse_npy(const std::string& b, const std::string& what) {
+NpyHeader parse_npy_header(std::string_view b, const std::string& what) {
     if (b.size() < 10 || b.compare(0, 6, magic, 6) != 0)
         throw std::invalid_argument(what + ": not a NumPy .npy file (no \\x93NUMPY magic)");
     const unsigned major = static_cast<unsigned char>(b[6]);
@@ -88,8 +88,8 @@ NpyArray parse_npy(const std::string& b, const std::string& what) {
         throw std::invalid_argument(what + ": .npy format version " + std::to_string(major) + ": expected 1, 2 or 3");
     }
     if (b.size() < start + len) throw std::invalid_argument(what + ": truncated .npy header");
-    const std::string h = b.substr(start, len);
-    NpyArray a;
+    const std::string h(b.substr(start, len));
+    NpyHeader a;
     const std::string descr = header_value(h, "descr", what);
     if (descr.front() == '[') {  // structured: [('name', '<f8'), ...]
         std::size_t i = 1;
@@ -114,7 +114,7 @@ NpyArray parse_npy(const std::string& b, const std::string& what) {
         throw std::invalid_argument(what + ": .npy dtype " + descr + ": expected float64 ('<f8'); convert with "
                                            "numpy.asarray(a, dtype='<f8')");
     }
-    const bool fortran = header_value(h, "fortran_order", what) == "True";
+    a.fortran_order = header_value(h, "fortran_order", what) == "True";
     const std::string shape = header_value(h, "shape", what);
     std::size_t count = 1;
     for (std::size_t i = 1; i < shape.size();) {
@@ -128,17 +128,27 @@ NpyArray parse_npy(const std::string& b, const std::string& what) {
             ++i;
         }
     }
-    if (!a.fields.empty()) {
-        a.shape.push_back(a.fields.size());
-        count *= a.fields.size();
-    }
+    if (!a.fields.empty()) count *= a.fields.size();
     const std::size_t bytes = count * sizeof(double);
     if (b.size() - start - len < bytes)
         throw std::invalid_argument(what + ": .npy data truncated: " + std::to_string(b.size() - start - len) + " bytes for " +
                                     std::to_string(count) + " float64 values");
+    a.data_offset = start + len;
+    a.values = count;
+    return a;
+}
+
+NpyArray parse_npy(std::string_view b, const std::string& what) {
+    const NpyHeader hd = parse_npy_header(b, what);
+    NpyArray a;
+    a.shape = hd.shape;
+    a.fields = hd.fields;
+    if (!a.fields.empty()) a.shape.push_back(a.fields.size());
+    const std::size_t count = hd.values, start = hd.data_offset, len = 0;
+    const bool fortran = hd.fortran_order;
     if (!little_endian_host()) throw std::runtime_error(".npy reader: big-endian hosts are not supported");
     a.data.resize(count);
-    if (count) std::memcpy(a.data.data(), b.data() + start + len, bytes);
+    if (count) std::memcpy(a.data.data(), b.data() + start + len, count * sizeof(double));
     if (fortran && a.shape.size() > 1 && a.fields.empty()) {  // to C order
         std::vector<double> c(count);
         const std::size_t nd = a.shape.size();
@@ -165,13 +175,16 @@ std::string npy_bytes(const std::vector<std::size_t>& shape, const double* data)
     return header_block("{'descr': '<f8', 'fortran_order': False, 'shape': " + s + ", }") + data_bytes(data, n);
 }
 
-std::string npy_structured_bytes(std::size_t rows, const std::vector<std::string>& fields, const double* data) {
+std::string npy_structured_header(std::size_t rows, const std::vector<std::string>& fields) {
     std::string d = "[";
     for (const auto& f : fields) d += "('" + f + "', '<f8'), ";
     if (!fields.empty()) d.resize(d.size() - 2);
     d += "]";
-    return header_block("{'descr': " + d + ", 'fortran_order': False, 'shape': (" + std::to_string(rows) + ",), }") +
-           data_bytes(data, rows * fields.size());
+    return header_block("{'descr': " + d + ", 'fortran_order': False, 'shape': (" + std::to_string(rows) + ",), }");
+}
+
+std::string npy_structured_bytes(std::size_t rows, const std::vector<std::string>& fields, const double* data) {
+    return npy_structured_header(rows, fields) + data_bytes(data, rows * fields.size());
 }
 
 }  // namespace granvisc::io

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -71,19 +72,21 @@ void finish(Table& t, TextRows& r, const std::vector<std::size_t>& widths) {
                 break;
             }
     const std::size_t n = r.values.size();
-    t.values.assign(n * t.width, nan);
-    t.row_error = std::move(r.error);
-    t.line = std::move(r.line);
+    t.rows = n;
+    t.storage.assign(n * t.width, nan);
     for (std::size_t i = 0; i < n; ++i) {
         const auto& row = r.values[i];
-        if (t.row_error[i].empty() && row.size() != t.width)
-            t.row_error[i] = std::to_string(row.size()) + " values: expected " +
-                             (t.width ? std::to_string(t.width) : widths_text(widths));
-        if (t.row_error[i].empty()) std::copy(row.begin(), row.end(), t.values.begin() + static_cast<std::ptrdiff_t>(i * t.width));
+        std::string& e = r.error[i];
+        if (e.empty() && row.size() != t.width)
+            e = std::to_string(row.size()) + " values: expected " + (t.width ? std::to_string(t.width) : widths_text(widths));
+        if (e.empty()) std::copy(row.begin(), row.end(), t.storage.begin() + static_cast<std::ptrdiff_t>(i * t.width));
+        else t.bad.push_back({i, r.line[i], e});
     }
+    t.values = t.storage.data();
+    t.line = std::move(r.line);
 }
 
-Table read_csv(const std::string& b, const std::vector<std::size_t>& widths) {
+Table read_csv(std::string_view b, const std::vector<std::size_t>& widths) {
     Table t;
     t.format = TableFormat::csv;
     TextRows rows;
@@ -129,7 +132,7 @@ Table read_csv(const std::string& b, const std::vector<std::size_t>& widths) {
     return t;
 }
 
-Table read_jsonl(const std::string& b, const std::string& what, const std::vector<std::size_t>& widths,
+Table read_jsonl(std::string_view b, const std::vector<std::size_t>& widths,
                  const std::vector<std::string>& keys) {
     Table t;
     t.format = TableFormat::jsonl;
@@ -180,30 +183,42 @@ Table read_jsonl(const std::string& b, const std::string& what, const std::vecto
         if (!error.empty()) row.clear();
         rows.push(row, error, line);
     }
-    (void)what;
     finish(t, rows, widths);
     return t;
 }
 
-Table read_npy(const std::string& b, const std::string& what, const std::vector<std::size_t>& widths) {
-    NpyArray a = parse_npy(b, what);
+Table read_npy(std::string_view b, const std::string& what, const std::vector<std::size_t>& widths) {
+    const NpyHeader a = parse_npy_header(b, what);
     Table t;
     t.format = TableFormat::npy;
     t.header = a.fields;
     std::size_t rows = 0, w = 0;
-    if (a.shape.size() == 1) { rows = 1; w = a.shape[0]; }
-    else if (a.shape.size() == 2) { rows = a.shape[0]; w = a.shape[1]; }
+    std::vector<std::size_t> shape = a.shape;
+    if (!a.fields.empty()) shape.push_back(a.fields.size());
+    if (shape.size() == 1) { rows = 1; w = shape[0]; }
+    else if (shape.size() == 2) { rows = shape[0]; w = shape[1]; }
     else {
         std::string s;
-        for (std::size_t d : a.shape) s += (s.empty() ? "" : ", ") + std::to_string(d);
+        for (std::size_t d : shape) s += (s.empty() ? "" : ", ") + std::to_string(d);
         throw std::invalid_argument(what + ": .npy shape (" + s + "): expected (n, " + widths_text(widths) + ")");
     }
     if (!allowed(widths, w))
         throw std::invalid_argument(what + ": .npy rows of " + std::to_string(w) + " values: expected " + widths_text(widths));
     t.width = w;
-    t.values = std::move(a.data);
-    t.row_error.assign(rows, std::string());
-    t.line.assign(rows, 0);
+    t.rows = rows;
+    if (a.fortran_order && a.shape.size() == 2) {
+        NpyArray c = parse_npy(b, what);  // transposed to C order
+        t.storage = std::move(c.data);
+        t.values = t.storage.data();
+    } else {
+        if (a.data_offset % alignof(double) != 0) {  // not aligned for direct reading: copy
+            t.storage.resize(a.values);
+            std::memcpy(t.storage.data(), b.data() + a.data_offset, a.values * sizeof(double));
+            t.values = t.storage.data();
+        } else {
+            t.values = reinterpret_cast<const double*>(b.data() + a.data_offset);
+        }
+    }
     return t;
 }
 
@@ -213,31 +228,39 @@ const char* to_string(TableFormat f) {
     return f == TableFormat::npy ? "npy" : (f == TableFormat::jsonl ? "jsonl" : "csv");
 }
 
-TableFormat sniff_table_format(const std::string& b) {
-    if (b.size() >= 6 && b.compare(0, 6, "\x93NUMPY", 6) == 0) return TableFormat::npy;
+TableFormat sniff_table_format(std::string_view b) {
+    if (b.size() >= 6 && b.substr(0, 6) == std::string_view("\x93NUMPY", 6)) return TableFormat::npy;
     const std::size_t i = b.find_first_not_of(" \t\r\n");
     if (i != std::string::npos && (b[i] == '[' || b[i] == '{')) return TableFormat::jsonl;
     return TableFormat::csv;
 }
 
-Table read_table(const std::string& bytes, const std::string& what, const std::vector<std::size_t>& widths,
+Table read_table(std::string_view bytes, const std::string& what, const std::vector<std::size_t>& widths,
                  const std::vector<std::string>& object_keys) {
     switch (sniff_table_format(bytes)) {
         case TableFormat::npy: return read_npy(bytes, what, widths);
-        case TableFormat::jsonl: return read_jsonl(bytes, what, widths, object_keys);
+        case TableFormat::jsonl: return read_jsonl(bytes, widths, object_keys);
         case TableFormat::csv: break;
     }
     return read_csv(bytes, widths);
 }
 
-std::string table_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows, const double* v) {
-    const std::size_t w = names.size();
-    if (format == TableFormat::npy) return npy_structured_bytes(rows, names, v);
+std::string table_header_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows) {
+    if (format == TableFormat::npy) return npy_structured_header(rows, names);
+    if (format == TableFormat::jsonl) return std::string();
     std::string s;
-    s.reserve(rows * w * 20 + 256);
+    for (std::size_t k = 0; k < names.size(); ++k) s += (k ? "," : "") + names[k];
+    return s + '\n';
+}
+
+void append_table_rows(TableFormat format, const std::vector<std::string>& names, std::size_t rows, const double* v,
+                       std::string& s) {
+    const std::size_t w = names.size();
+    if (format == TableFormat::npy) {
+        s.append(reinterpret_cast<const char*>(v), rows * w * sizeof(double));
+        return;
+    }
     if (format == TableFormat::csv) {
-        for (std::size_t k = 0; k < w; ++k) s += (k ? "," : "") + names[k];
-        s += '\n';
         for (std::size_t i = 0; i < rows; ++i) {
             for (std::size_t k = 0; k < w; ++k) {
                 if (k) s += ',';
@@ -245,21 +268,26 @@ std::string table_bytes(TableFormat format, const std::vector<std::string>& name
             }
             s += '\n';
         }
-        return s;
+        return;
     }
-    std::vector<std::string> keys;
-    for (const auto& n : names) keys.push_back("\"" + n + "\":");
     for (std::size_t i = 0; i < rows; ++i) {
         s += '{';
         for (std::size_t k = 0; k < w; ++k) {
             if (k) s += ',';
-            s += keys[k];
+            s += '"';
+            s += names[k];
+            s += "\":";
             const double x = v[i * w + k];
             if (std::isfinite(x)) append_shortest(s, x);
             else s += "null";
         }
         s += "}\n";
     }
+}
+
+std::string table_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows, const double* v) {
+    std::string s = table_header_bytes(format, names, rows);
+    append_table_rows(format, names, rows, v, s);
     return s;
 }
 

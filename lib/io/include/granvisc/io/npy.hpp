@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace granvisc::io {
@@ -23,9 +24,26 @@ struct NpyArray {
     std::vector<double> data;         ///< prod(shape) values
 };
 
+/// What the header of a .npy file says, and where its data start.
+struct NpyHeader {
+    std::vector<std::size_t> shape;   ///< as written (without the axis of fields)
+    std::vector<std::string> fields;  ///< structured: the field names; empty for a plain array
+    bool fortran_order = false;
+    std::size_t data_offset = 0;      ///< bytes before the data
+    std::size_t values = 0;           ///< float64 values in the data block (records * fields)
+};
+
+/// Parse the header of .npy bytes and check that the data block holds every value. Throws as
+/// parse_npy does.
+NpyHeader parse_npy_header(std::string_view bytes, const std::string& what);
+
+/// The header (version 1.0) of a one-dimensional structured array of `rows` float64 records;
+/// the caller writes rows * fields.size() doubles after it.
+std::string npy_structured_header(std::size_t rows, const std::vector<std::string>& fields);
+
 /// Parse .npy bytes. Throws std::invalid_argument naming `what` and the problem (not a .npy file,
 /// a dtype other than float64, big endian, a truncated data block).
-NpyArray parse_npy(const std::string& bytes, const std::string& what);
+NpyArray parse_npy(std::string_view bytes, const std::string& what);
 
 /// .npy bytes (version 1.0) of a plain float64 array of `shape` (C order); data.size() must be
 /// the product of shape.

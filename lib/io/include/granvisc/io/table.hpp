@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace granvisc::io {
@@ -25,28 +26,44 @@ enum class TableFormat { csv, jsonl, npy };
 const char* to_string(TableFormat f);
 
 /// The format of `bytes` by their start (see above).
-TableFormat sniff_table_format(const std::string& bytes);
+TableFormat sniff_table_format(std::string_view bytes);
+
+/// A row that could not be read, by its number.
+struct BadRow {
+    std::size_t row = 0;   ///< 0-based
+    std::size_t line = 0;  ///< its line in the text (1-based); 0 for .npy
+    std::string error;     ///< what is wrong with it
+};
 
 struct Table {
     TableFormat format = TableFormat::csv;
-    std::vector<std::string> header;     ///< CSV header names, .npy field names; empty when none
-    std::size_t width = 0;               ///< values per row (the first good row's count, or the header's)
-    std::vector<double> values;          ///< rows() * width values; a bad row's are NaN
-    std::vector<std::string> row_error;  ///< per row: empty, or what is wrong with it
-    std::vector<std::size_t> line;       ///< per row: its line in the text (1-based); 0 for .npy
-
-    std::size_t rows() const { return row_error.size(); }
+    std::vector<std::string> header;  ///< CSV header names, .npy field names; empty when none
+    std::size_t width = 0;            ///< values per row (the header's count, or the first good row's)
+    std::size_t rows = 0;
+    const double* values = nullptr;   ///< rows * width values, row after row; a bad row's are NaN
+    std::vector<BadRow> bad;          ///< the rows that could not be read, in order
+    std::vector<std::size_t> line;    ///< text formats: each row's line (1-based); empty for .npy
+    std::vector<double> storage;      ///< what `values` points into, unless into the input (.npy)
 };
 
 /// Read a table whose rows must have one of `widths` values (a row with another count is a bad
 /// row; the table's width is that of the header or of the first row). JSON-lines objects are
 /// read through `object_keys` (each key's value: a number, or an array of numbers; a missing
-/// key contributes nothing). Throws std::invalid_argument naming `what` when the input as a whole
-/// cannot be read (a malformed .npy, an unknown header name is left to the caller).
-Table read_table(const std::string& bytes, const std::string& what, const std::vector<std::size_t>& widths,
+/// key contributes nothing; another key makes a bad row). A C-order .npy is not copied: `values`
+/// points into `bytes`, which must outlive the table. Throws std::invalid_argument naming `what`
+/// when the input as a whole cannot be read (a malformed .npy).
+Table read_table(std::string_view bytes, const std::string& what, const std::vector<std::size_t>& widths,
                  const std::vector<std::string>& object_keys);
 
-/// The bytes of a table in `format` with named columns: rows * names.size() values, row after row.
+/// What comes before the rows: the CSV header line, the .npy header (for `rows` records);
+/// nothing for JSON lines.
+std::string table_header_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows);
+
+/// Append `rows` rows (rows * names.size() values, row after row) in `format` to `out`.
+void append_table_rows(TableFormat format, const std::vector<std::string>& names, std::size_t rows, const double* values,
+                       std::string& out);
+
+/// Header and rows together.
 std::string table_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows, const double* values);
 
 }  // namespace granvisc::io
