@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -29,6 +30,7 @@
 #include "collapse_figures.hpp"
 #include "granvisc/axisym/collapse_run.hpp"
 #include "granvisc/axisym/threads.hpp"
+#include "granvisc/axisym/vti.hpp"
 #include "granvisc/axisym/vtk.hpp"
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/foam/case_writer.hpp"
@@ -103,6 +105,7 @@ struct CollapseOptions {
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;
+    std::string vtk_format = "xml";  // xml: .vti + .pvd per model; legacy: ASCII .vtk
     // --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam)
     std::string openfoam, model = "dp", solver = "interFoam", openfoam_time_step = "viscous-limit";
     double wedge_deg = 5.0;
@@ -476,6 +479,8 @@ void run_collapse_command(const CollapseOptions& o) {
     const bool progress = stderr_is_terminal();
     std::vector<ax::RunResult> runs;
     std::string failure;
+    std::map<std::string, std::vector<ax::PvdEntry>> pvd;  // per model: the .vti files written
+    json nonfinite = json::array();                       // fields with non-finite values, per file
     for (const auto model : models) {
         ax::RunCallbacks cb;
         cb.stop = [] { return g_stop_signal.load() != 0; };
@@ -492,8 +497,26 @@ void run_collapse_command(const CollapseOptions& o) {
                 std::string name = label;
                 for (char& ch : name)
                     if (ch == '=') ch = '_';
-                io::write_file_atomic(folder->file("vtk/" + mname + "_" + name + ".vtk"),
-                                      ax::vtk_legacy(sim, "granvisc collapse " + c.name + " " + mname + " " + label, mc, mn));
+                if (o.vtk_format == "legacy") {
+                    io::write_file_atomic(folder->file("vtk/" + mname + "_" + name + ".vtk"),
+                                          ax::vtk_legacy(sim, "granvisc collapse " + c.name + " " + mname + " " + label, mc, mn));
+                    return;
+                }
+                // numbered so that the files sort in time order; the .pvd (rewritten with each
+                // file, so that a stopped run has one) gives ParaView each file's time in seconds
+                auto& series = pvd[mname];
+                char seq[16];
+                std::snprintf(seq, sizeof seq, "%03zu", series.size());
+                const std::string file = mname + "_" + seq + "_" + name + ".vti";
+                std::map<std::string, std::size_t> bad;
+                io::write_file_atomic(folder->file("vtk/" + file), ax::vtk_image_xml(sim, sim.time(), mc, mn, &bad));
+                series.push_back({sim.time(), file});
+                io::write_file_atomic(folder->file("vtk/" + mname + ".pvd"), ax::pvd_collection(series));
+                for (const auto& [field, count] : bad) {
+                    warn(mname + " at t = " + fmt(sim.time()) + " s: field " + field + " holds " + std::to_string(count) +
+                         " non-finite values (written as they are, in vtk/" + file + ")");
+                    nonfinite.push_back({{"model", mname}, {"t", sim.time()}, {"field", field}, {"cells", count}, {"file", "vtk/" + file}});
+                }
             };
         runs.push_back(ax::run_collapse(c, model, settings, cb));
         if (progress) std::fprintf(stderr, "\n");
@@ -522,6 +545,9 @@ void run_collapse_command(const CollapseOptions& o) {
     summary["linear_solver"] = ax::to_string(settings.solver.momentum_solver.preconditioner);
     summary["threads"] = ax::threads();
     summary["output"] = have_out ? json(o.out) : json(nullptr);
+    summary["vtk"] = {{"format", o.vtk_format}, {"nonfinite", nonfinite}};
+    if (o.vtk_format == "xml")
+        for (const auto& [m, series] : pvd) summary["vtk"]["collections"][m] = "vtk/" + m + ".pvd";
     if (want_auto) summary["auto"] = auto_record;
     summary["scene"] = o.scene;
 
@@ -573,7 +599,8 @@ void setup_collapse(CLI::App& app) {
         "  granvisc collapse --case cylinder-tall --run --models dp,mn --cell 2.5e-3 --json\n"
         "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
         "  granvisc collapse --case ring --model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
-        "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/*.vtk.");
+        "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/<model>.pvd\n"
+        "(open it in ParaView: the time slider in seconds) with vtk/<model>_NNN_<time>.vti (--vtk-format legacy: vtk/*.vtk).");
     auto binder = std::make_shared<SceneBinder>("collapse");
     auto cli = std::make_shared<SceneCli>();
     using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
@@ -656,6 +683,9 @@ void setup_collapse(CLI::App& app) {
                        "--contour-levels", 0, 1, true), &o.contour_levels);
     b.bind(number_key("output.lode_field_time", {}, "s", "time of the Lode-angle map (nearest output time)", "--lode-field-time",
                       0, inf), &o.lode_field_time);
+    b.bind(string_key("output.vtk_format", {},
+                      "fields as VTK XML image data (.vti, one .pvd time series per model) or legacy ASCII .vtk",
+                      "--vtk-format", {"xml", "legacy"}), &o.vtk_format);
     b.bind(boolean_key("output.run", false, "simulate the case with granvisc's axisymmetric solver", "--run"), &o.run);
     b.bind(string_key("output.folder", nullptr, "output folder (created fresh; refused if it exists, unless --force)", "--out"),
            &o.out, true);

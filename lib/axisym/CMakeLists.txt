@@ -15,6 +15,7 @@ add_library(granvisc_axisym STATIC
   src/solver.cpp
   src/diagnostics.cpp
   src/vtk.cpp
+  src/vti.cpp
   src/collapse_run.cpp
 )
 target_include_directories(granvisc_axisym PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "granvisc/axisym/parallel.hpp"
@@ -182,7 +183,8 @@ StressRatios stress_ratios(const Simulation& s, const DiagnosticParams& d, std::
     dp.surface = rheology::Surface::drucker_prager;
     mc.surface = rheology::Surface::mohr_coulomb;
     mn.surface = rheology::Surface::matsuoka_nakai;
-    std::vector<double> rmc(g.cells(), 0.0), rmn(g.cells(), 0.0);
+    const double undefined = std::numeric_limits<double>::quiet_NaN();  // in the air, at rest
+    std::vector<double> rmc(g.cells(), undefined), rmn(g.cells(), undefined);
     std::vector<char> valid(g.cells(), 0);
     parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
         if (s.alpha()[k] < d.sand_fraction) return;

@@ -92,7 +92,7 @@ struct RatioStats {
 struct StressRatios {
     RatioStats mc_dp, mn_dp;
 };
-/// Per-cell ratios (0 where undefined) and their statistics.
+/// Per-cell ratios (NaN where undefined: in the air, at rest) and their statistics.
 StressRatios stress_ratios(const Simulation& s, const DiagnosticParams& d, std::vector<double>* mc_dp = nullptr,
                            std::vector<double>* mn_dp = nullptr);
 
