@@ -4,6 +4,7 @@ add_executable(granvisc
   cli_common.cpp
   element.cpp
   element_batch.cpp
+  provenance.cpp
   element_figure.cpp
   scene_cli.cpp
   scene_binder.cpp
@@ -17,3 +18,16 @@ target_link_libraries(granvisc PRIVATE granvisc::axisym)
 target_link_libraries(granvisc PRIVATE granvisc::foam)
 target_sources(granvisc PRIVATE shallow.cpp)
 target_link_libraries(granvisc PRIVATE granvisc::solver1d)
+# The commit recorded in every output (provenance.cpp), at configure time; a build outside a git
+# checkout records "unknown (not a git checkout)".
+find_package(Git QUIET)
+set(GRANVISC_COMMIT "unknown (not a git checkout)")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
+                  OUTPUT_VARIABLE granvisc_git_describe RESULT_VARIABLE granvisc_git_rc ERROR_QUIET
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(granvisc_git_rc EQUAL 0 AND granvisc_git_describe)
+    set(GRANVISC_COMMIT ${granvisc_git_describe})
+  endif()
+endif()
+set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS "GRANVISC_COMMIT=\"${GRANVISC_COMMIT}\"")

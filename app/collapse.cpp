@@ -36,6 +36,7 @@
 #include "granvisc/foam/case_writer.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/scene/auto_surface.hpp"
+#include "provenance.hpp"
 #include "scene_binder.hpp"
 #include "scene_cli.hpp"
 #include "subcommands.hpp"
@@ -390,7 +391,9 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
     fo.solver = granvisc::foam::parse_solver(o.solver);
     fo.time_stepping = granvisc::foam::parse_time_stepping(o.openfoam_time_step);
     const granvisc::foam::WrittenCase w =
-        granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
+        granvisc::foam::write_case(c, fo, o.openfoam, o.force,
+                                   {{"granvisc-scene.json", o.scene.dump(2) + "\n"},
+                                    {"granvisc.json", described({{"case", c.name}}, "collapse-openfoam", o.scene).dump(2) + "\n"}});
     const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
     const std::string friction = granvisc::rheology::to_string(c.sand.friction.law);
     const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"friction", friction},
@@ -400,9 +403,9 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
                     {"max_delta_t", max_delta_t},
                     {"sand_volume_wedge", w.sand_volume_wedge}, {"files", w.files},
-                    {"run", "cd " + w.dir.string() + " && ./Allrun"}, {"scene", o.scene}};
+                    {"run", "cd " + w.dir.string() + " && ./Allrun"}};
     if (o.json) {
-        print_json(j);
+        print_json(described(j, "collapse-openfoam", o.scene));
         return;
     }
     std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << " (friction " << friction
@@ -459,7 +462,7 @@ void run_collapse_command(const CollapseOptions& o) {
     }
 
     if (!o.run) {
-        if (o.json) print_json(case_json(c));
+        if (o.json) print_json(described(case_json(c), "collapse-case", o.scene));
         else std::cout << case_json(c).dump(2) << "\n(add --run to simulate it)\n";
         return;
     }
@@ -549,7 +552,7 @@ void run_collapse_command(const CollapseOptions& o) {
     if (o.vtk_format == "xml")
         for (const auto& [m, series] : pvd) summary["vtk"]["collections"][m] = "vtk/" + m + ".pvd";
     if (want_auto) summary["auto"] = auto_record;
-    summary["scene"] = o.scene;
+    summary = described(summary, "collapse", o.scene);
 
     if (folder) {
         const auto& d = settings.diagnostics;

@@ -14,6 +14,7 @@
 #include "cli_common.hpp"
 #include "element_batch.hpp"
 #include "element_figure.hpp"
+#include "provenance.hpp"
 #include "granvisc/element/element_scene.hpp"
 #include "scene_cli.hpp"
 #include "granvisc/element/element.hpp"
@@ -285,8 +286,7 @@ void run_element(const SceneCli& cli) {
                           {"viscosity_cap", {rq.setup.viscosity.nu_min, rq.setup.viscosity.nu_max}}};
         if (rq.setup.viscosity.friction.law == rh::FrictionLaw::mu_i_regularised)
             doc["effects"]["i_1n"] = rq.setup.viscosity.friction.i_1n;  // given, or the lower root of C(I)
-        doc["scene"] = sc;
-        print_json(doc);
+        print_json(described(doc, "element", sc));
     }
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "provenance.hpp"
 #include "granvisc/element/batch_eval.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/stream_file.hpp"
@@ -193,9 +194,8 @@ void run_element_batch(const el::Request& rq, const json& sc) {
                     {"rows_with_trace", traced},
                     {"columns", columns},
                     {"norm", "||A|| = sqrt(tr(A^2)/2) (eq. 8)"},
-                    {"vectorised", eval.vectorised()},
-                    {"scene", sc}};
-        print_json(doc);
+                    {"vectorised", eval.vectorised()}};
+        print_json(described(doc, "element-batch", sc));
     }
 }
 

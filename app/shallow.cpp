@@ -20,6 +20,7 @@
 #include "granvisc/solver1d/layer1d.hpp"
 #include "granvisc/solver1d/sweep.hpp"
 #include "granvisc/scene/auto_surface.hpp"
+#include "provenance.hpp"
 #include "scene_binder.hpp"
 #include "scene_cli.hpp"
 #include "subcommands.hpp"
@@ -152,12 +153,12 @@ void run_1d(ShallowOptions& o) {
                       << fmt(r.t_steady, 4) << "        " << r.stats.steps << "   " << fmt(r.wall_s, 3) << "\n";
     }
     if (o.json) {
-        print_json({{"mode", "1d"},
+        print_json(described({{"mode", "1d"},
                     {"bagnold_inertial_number", number_or_null(s1::bagnold_inertial_number(o.layer))},
                     {"runs", runs},
                     {"options", {{"nz", o.one_d.nz}, {"rtol", o.one_d.ida.rtol}, {"atol", o.one_d.ida.atol},
                                  {"steady_tol", o.one_d.steady_tol}, {"max_steps", o.one_d.ida.max_steps}}},
-                    {"params", params_json(o)}});
+                    {"params", params_json(o)}}, "shallow-1d", o.scene));
     }
 }
 
@@ -289,7 +290,7 @@ void run_quasi2d(ShallowOptions& o) {
     }
     if (!o.svg.empty()) io::write_file_atomic(o.svg, lode_svg(res, o.sweep.models));
     if (o.json) {
-        print_json({{"mode", "quasi2d"},
+        print_json(described({{"mode", "quasi2d"},
                     {"runs", runs},
                     {"lode_exponent", number_or_null(res.lode_exponent)},
                     {"lode_exponent_all_eps", number_or_null(res.lode_exponent_all)},
@@ -309,7 +310,7 @@ void run_quasi2d(ShallowOptions& o) {
                     {"effects", {{"yield_surfaces", o.models}, {"friction_law", rh::to_string(o.layer.viscosity.friction.law)},
                                  {"viscosity_cap", {v_cap_min(o), v_cap_max(o)}}, {"pressure", "lithostatic"},
                                  {"lode_angle_in_viscosity", "MC and MN runs only (DP does not use it)"}}},
-                    {"scene", o.scene}});
+                    }, "shallow-quasi2d", o.scene));
         return;
     }
     const bool transient = o.march.formulation == s1::Formulation::transient;

@@ -1,20 +1,17 @@
 // granvisc foam (private): formatting of OpenFOAM dictionaries.
 //
-// num() writes the shortest decimal that reads back as the same double (std::to_chars), so a
-// dictionary carries exactly the numbers of the CollapseCase; header() is the FoamFile block
-// every OpenFOAM file starts with.
+// num() writes io::decimal (number.hpp): the shortest decimal of the number without the noise of
+// binary arithmetic (writeInterval 0.1, not 0.09999999999999999); header() is the FoamFile
+// block every OpenFOAM file starts with.
 #pragma once
 
-#include <charconv>
 #include <string>
+
+#include "granvisc/io/number.hpp"
 
 namespace granvisc::foam::detail {
 
-inline std::string num(double v) {
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
+inline std::string num(double v) { return io::decimal(v); }
 
 inline std::string vec(double x, double y, double z) {
     std::string s(1, '(');  // appended piecewise: g++ 12 warns (-Wrestrict) on "(" + string

@@ -16,7 +16,7 @@ double write_interval(const collapse::Numerics& n) {
     if (n.write_times.empty()) return n.t_end / 10.0;
     std::int64_t g = 0;
     for (double t : n.write_times) g = std::gcd(g, static_cast<std::int64_t>(std::llround(t * 1e6)));
-    return g > 0 ? static_cast<double>(g) * 1e-6 : n.t_end / 10.0;
+    return g > 0 ? static_cast<double>(g) / 1e6 : n.t_end / 10.0;  // / 1e6, not * 1e-6: 0.1, not 0.09999999999999999
 }
 
 std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions& o) {

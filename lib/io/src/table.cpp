@@ -112,7 +112,11 @@ Table read_csv(std::string_view b, const std::vector<std::size_t>& widths) {
             double v = 0;
             if (parse_number(field, v)) row.push_back(v);
             else {
-                if (error.empty()) error = "'" + trim(field) + "' is not a number";
+                if (error.empty()) {  // appended: g++ 12 warns falsely (-Wrestrict) on "'" + string
+                    error = "'";
+                    error += trim(field);
+                    error += "' is not a number";
+                }
                 names.push_back(trim(field));
             }
             if (c == std::string_view::npos) break;

@@ -5,9 +5,15 @@
 // "1e-05". Every number granvisc writes as text for another program (JSON, CSV, OpenFOAM
 // dictionaries) goes through it, so that no float noise reaches a file and no digit is lost.
 // Non-finite values are "nan", "inf", "-inf" (callers that write JSON write null instead).
+// denoise(x) removes the noise that binary arithmetic leaves in a derived number (0.05 * 0.1 =
+// 0.005000000000000001, 0.5 / 5 written as 0.09999999999999999): summaries and OpenFOAM
+// dictionaries write denoise(x); tables of results (element --batch) write x exactly.
 #pragma once
 
 #include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace granvisc::io {
@@ -25,5 +31,19 @@ inline std::string shortest(double x) {
     append_shortest(s, x);
     return s;
 }
+
+/// The double nearest to x's 15-significant-digit decimal when that lies within 4 ulp of x
+/// (0.005000000000000001 -> 0.005), else x itself (1/600 keeps its 17 digits).
+inline double denoise(double x) {
+    if (!std::isfinite(x) || x == 0.0) return x;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.15g", x);
+    const double y = std::strtod(buf, nullptr);
+    const double ulp = std::nextafter(std::fabs(x), INFINITY) - std::fabs(x);
+    return std::fabs(y - x) <= 4.0 * ulp ? y : x;
+}
+
+/// The shortest text of denoise(x).
+inline std::string decimal(double x) { return shortest(denoise(x)); }
 
 }  // namespace granvisc::io

@@ -1,0 +1,96 @@
+// Self-describing results: every --json document validates against its schema in app/schemas,
+// records the build (version, commit), the resolved scene and a unit for every number in it;
+// numbers written for OpenFOAM and JSON carry no float noise.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "json_schema_lite.hpp"
+#include "run_cli.hpp"
+
+using granvisc::test::run_cli;
+using granvisc::test::SchemaValidator;
+using granvisc::test::slurp;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The JSON path of every number in `j` ("[]" for array elements), outside granvisc, units, scene.
+void number_paths(const json& j, const std::string& path, std::set<std::string>& out) {
+    if (j.is_object()) {
+        for (const auto& [k, v] : j.items())
+            if (!(path.empty() && (k == "granvisc" || k == "units" || k == "scene"))) number_paths(v, path.empty() ? k : path + "." + k, out);
+    } else if (j.is_array()) {
+        for (const auto& v : j) number_paths(v, path + "[]", out);
+    } else if (j.is_number()) {
+        out.insert(path);
+    }
+}
+
+void check_document(const json& doc, const std::string& name) {
+    INFO(name);
+    const json schema = json::parse(slurp(std::string(GRANVISC_SOURCE_DIR) + "/app/schemas/" + name + ".schema.json"));
+    const auto errors = SchemaValidator(schema).validate(doc);
+    for (const auto& e : errors) FAIL_CHECK(e);
+    CHECK(doc["document"] == name);
+    const std::string version = run_cli("--version").out;
+    CHECK(version == "granvisc " + doc["granvisc"]["version"].get<std::string>() + "\n");
+    CHECK_FALSE(doc["granvisc"]["commit"].get<std::string>().empty());
+    std::set<std::string> paths;
+    number_paths(doc, "", paths);
+    CHECK(paths.size() > 3);
+    for (const auto& p : paths) {
+        INFO("number at " << p);
+        CHECK(doc["units"].contains(p));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("every --json document validates against its schema and has a unit for every number", "[cli][schema]") {
+    const auto tmp = fs::temp_directory_path() / ("granvisc-schema-" + std::to_string(::getpid()));
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    struct Case { std::string args, document; };
+    const std::string csv = (tmp / "in.csv").string();
+    {
+        std::ofstream(csv) << "-1,0,1,0,0,0\n1,nan,0,0,0,0\n";
+    }
+    const Case cases[] = {
+        {"element --tensor \"-1 0 1 0 0 0\" --models dp,mc,mn,vm,barodesy --json", "element"},
+        {"element --table1 --json", "element"},
+        {"element --lode-sweep 5 --json", "element"},
+        {"element --tensor \"-2 1 1 0 0 0\" --models auto --json", "element"},
+        {"element --batch '" + csv + "' --out '" + (tmp / "out.csv").string() + "' --json", "element-batch"},
+        {"shallow --mode 1d --nz 16 --json", "shallow-1d"},
+        {"shallow --eps 0.05,0.1 --nz 8 --json", "shallow-quasi2d"},
+        {"collapse --json", "collapse-case"},
+        {"collapse --run --cell 0.02 --t-end 0.05 --models dp,auto --threads 1 --json --out '" + (tmp / "run").string() + "'", "collapse"},
+        {"collapse --openfoam '" + (tmp / "of").string() + "' --write-times 0.1,0.2 --json", "collapse-openfoam"},
+    };
+    for (const auto& c : cases) {
+        const auto r = run_cli(c.args);
+        INFO(c.args << "\n" << r.err);
+        REQUIRE(r.code == 0);
+        const json doc = json::parse(r.out);
+        check_document(doc, c.document);
+        CHECK(doc["scene"].is_object());
+    }
+    // the output folders record the same
+    check_document(json::parse(slurp(tmp / "run" / "summary.json")), "collapse");
+    const json of = json::parse(slurp(tmp / "of" / "granvisc.json"));
+    CHECK(of["granvisc"]["version"].is_string());
+    CHECK(of["scene"]["command"] == "collapse");
+    // no float noise: 0.1 and 0.2 give writeInterval 0.1, not 0.09999999999999999; the 5 % contour
+    // of h0 = 0.1 m is 0.005, not 0.005000000000000001
+    CHECK_THAT(slurp(tmp / "of" / "system" / "controlDict"), Catch::Contains("writeInterval   0.1;"));
+    const json run = json::parse(slurp(tmp / "run" / "summary.json"));
+    CHECK(run["runs"][0]["contours"][0]["h"].dump() == "0.005");
+    CHECK(run["lube_runout"].dump() == "0.324");
+    fs::remove_all(tmp);
+}
