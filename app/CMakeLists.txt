@@ -5,6 +5,7 @@ add_executable(granvisc
   element.cpp
   element_batch.cpp
   provenance.cpp
+  completion.cpp
   element_figure.cpp
   scene_cli.cpp
   scene_binder.cpp

@@ -490,8 +490,11 @@ void run_collapse_command(const CollapseOptions& o) {
         const std::string mname = rh::short_name(model);
         if (progress)
             cb.progress = [&](const ax::Progress& p) {
-                std::fprintf(stderr, "\r%s: step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s   ", mname.c_str(),
-                             p.step, p.t, p.dt, p.wall_s, p.eta_s);
+                // the whole run: this model's ETA, and each model still to come as long as this one in all
+                const double after = static_cast<double>(models.size() - runs.size() - 1);
+                const double all = p.eta_s + after * (p.wall_s + p.eta_s);
+                std::fprintf(stderr, "\r%s (%zu/%zu): step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s, all models %.0f s   ",
+                             mname.c_str(), runs.size() + 1, models.size(), p.step, p.t, p.dt, p.wall_s, p.eta_s, all);
             };
         if (folder)
             cb.on_state = [&](const ax::Simulation& sim, const std::string& label, const std::vector<double>* mc,

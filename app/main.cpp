@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     granvisc::app::setup_element(app);
     granvisc::app::setup_collapse(app);
     granvisc::app::setup_shallow(app);
+    granvisc::app::setup_completion(app);  // after the others: it lists their options
 
 
     try {

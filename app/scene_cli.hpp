@@ -22,6 +22,10 @@ struct SceneCli {
     std::map<std::string, CLI::Option*> options;
 };
 
+/// The value's type as --help shows it: FLOAT, INT, FILE, DIR, TEXT, {choice,...}, and ",..." for
+/// lists; bash completion (completion.cpp) reads the same names.
+std::string value_type_name(const scene::Key& key);
+
 /// Declare --scene, --print-scene and one option per flagged key of `schema`.
 void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli);
 

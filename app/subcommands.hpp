@@ -9,5 +9,7 @@ namespace granvisc::app {
 void setup_element(CLI::App& app);
 void setup_collapse(CLI::App& app);
 void setup_shallow(CLI::App& app);
+/// `granvisc completion bash`: the completion script, from the options of every subcommand (last).
+void setup_completion(CLI::App& app);
 
 }  // namespace granvisc::app

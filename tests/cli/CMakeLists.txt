@@ -1,4 +1,4 @@
-add_executable(test_cli test_cli_main.cpp test_cli_element.cpp test_cli_scene.cpp test_cli_batch.cpp test_cli_vtk.cpp test_cli_schema.cpp)
+add_executable(test_cli test_cli_main.cpp test_cli_element.cpp test_cli_scene.cpp test_cli_batch.cpp test_cli_vtk.cpp test_cli_schema.cpp test_cli_help.cpp)
 target_link_libraries(test_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json granvisc::io granvisc::rheology)
 target_compile_definitions(test_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>" GRANVISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli granvisc)
