@@ -85,7 +85,7 @@ void run_element_batch(const el::Request& rq, const json& sc) {
     for (el::Model m : rq.setup.models) surfaces.push_back(surface_of(m));
     if (as_json && rq.batch_out.empty())
         throw UsageError("output.json: with --batch the results go to stdout; give --out FILE for a JSON summary");
-    if (!rq.batch_out.empty()) io::check_output_target(rq.batch_out, force);
+    if (!rq.batch_out.empty()) io::check_output_target("--out", rq.batch_out, io::TargetKind::file, force);
 
     const std::string what = rq.batch == "-" ? std::string("stdin") : rq.batch;
     std::unique_ptr<io::InputBytes> input;
