@@ -9,7 +9,7 @@ add_executable(test_rheology
   test_batch.cpp)
 target_link_libraries(test_rheology PRIVATE granvisc::rheology granvisc_catch_main granvisc::warnings)
 if(NOT GRANVISC_KERNEL_ONLY)
-  target_sources(test_rheology PRIVATE test_element.cpp)
+  target_sources(test_rheology PRIVATE test_element.cpp test_registry.cpp)
   target_link_libraries(test_rheology PRIVATE granvisc::element)
 endif()
 catch_discover_tests(test_rheology EXTRA_ARGS --warn NoTests TEST_PREFIX "rheology: ")
