@@ -110,7 +110,7 @@ const Units collapse_run = {
     {"runs[].wall_s", "s"}, {"vtk.nonfinite[].t", "s"}, {"vtk.nonfinite[].cells", "count"}};
 
 const Units collapse_openfoam = {{"cell", "m"}, {"cells_r", "count"}, {"cells_z", "count"}, {"max_delta_t", "s"},
-                                 {"procs", "count"}, {"sand_volume_wedge", "m^3"}, {"sand_volume", "m^3"},
+                                 {"procs", "count"}, {"cells", "count"}, {"sand_volume_wedge", "m^3"}, {"sand_volume", "m^3"},
                                  {"wedge_deg", "deg"}, {"write_interval", "s"}, {"cells_xyz[]", "count"},
                                  {"slope.slope_deg", "deg"}, {"slope.column_width", "m"}, {"slope.column_x", "m"},
                                  {"slope.domain_x", "m"}, {"slope.domain_y", "m"}};

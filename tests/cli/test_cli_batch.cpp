@@ -72,7 +72,10 @@ std::vector<std::vector<double>> sample_rows(int n) {
 std::string csv_of(const std::vector<std::vector<double>>& rows) {
     std::string s = "Dxx,Dyy,Dzz,Dxy,Dxz,Dyz,p\n";
     for (const auto& r : rows) {
-        for (std::size_t k = 0; k < r.size(); ++k) s += (k ? "," : "") + io::shortest(r[k]);
+        for (std::size_t k = 0; k < r.size(); ++k) {  // appended: g++ 12 warns falsely (-Wrestrict) on "," + string
+            if (k) s += ',';
+            s += io::shortest(r[k]);
+        }
         s += '\n';
     }
     return s;
@@ -92,7 +95,10 @@ TEST_CASE("element --batch: every row as element --tensor gives it, to 1e-13", "
     REQUIRE(out.header.front() == "theta_deg");
     for (std::size_t i = 0; i < rows.size(); ++i) {
         std::string tensor;
-        for (int k = 0; k < 6; ++k) tensor += (k ? " " : "") + io::shortest(rows[i][static_cast<std::size_t>(k)]);
+        for (std::size_t k = 0; k < 6; ++k) {
+            if (k) tensor += ' ';
+            tensor += io::shortest(rows[i][k]);
+        }
         const auto e = run_cli("element --tensor \"" + tensor + "\" --p " + io::shortest(rows[i][6]) +
                                " --models dp,mc,mn,vm --json");
         const double* got = out.values + i * out.width;
