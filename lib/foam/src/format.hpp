@@ -1,7 +1,8 @@
 // granvisc foam (private): formatting of OpenFOAM dictionaries.
 //
-// num() writes io::decimal (number.hpp): the shortest decimal of the number without the noise of
-// binary arithmetic (writeInterval 0.1, not 0.09999999999999999); header() is the FoamFile
+// num() writes the shortest decimal that reads back as the same double (io::shortest), so a
+// dictionary carries exactly the numbers of the CollapseCase (derived ones, such as the write
+// interval, are computed without float noise where they are computed); header() is the FoamFile
 // block every OpenFOAM file starts with.
 #pragma once
 
@@ -11,7 +12,7 @@
 
 namespace granvisc::foam::detail {
 
-inline std::string num(double v) { return io::decimal(v); }
+inline std::string num(double v) { return io::shortest(v); }
 
 inline std::string vec(double x, double y, double z) {
     std::string s(1, '(');  // appended piecewise: g++ 12 warns (-Wrestrict) on "(" + string
