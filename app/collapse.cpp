@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -30,12 +31,14 @@
 #include "collapse_figures.hpp"
 #include "granvisc/axisym/collapse_run.hpp"
 #include "granvisc/axisym/threads.hpp"
+#include "granvisc/axisym/vti.hpp"
 #include "granvisc/axisym/vtk.hpp"
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/quote.hpp"
 #include "granvisc/scene/auto_surface.hpp"
+#include "provenance.hpp"
 #include "scene_binder.hpp"
 #include "scene_cli.hpp"
 #include "subcommands.hpp"
@@ -122,6 +125,7 @@ struct CollapseOptions {
     double rel_tol_momentum = 1e-8, rel_tol_pressure = 1e-8;
     int threads = 0;
     double lode_field_time = 0.2;
+    std::string vtk_format = "xml";  // xml: .vti + .pvd per model; legacy: ASCII .vtk
     long max_steps = 1000000;  // per model run; exit 1 naming the time reached
     double max_wall_s = 0;     // per model run [s]; 0: no limit
     // --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam)
@@ -446,7 +450,9 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
         return;
     }
     const granvisc::foam::WrittenCase w =
-        granvisc::foam::write_case(c, fo, o.openfoam, o.force, {{"granvisc-scene.json", o.scene.dump(2) + "\n"}});
+        granvisc::foam::write_case(c, fo, o.openfoam, o.force,
+                                   {{"granvisc-scene.json", o.scene.dump(2) + "\n"},
+                                    {"granvisc.json", described({{"case", c.name}}, "collapse-openfoam", o.scene).dump(2) + "\n"}});
     fo = granvisc::foam::with_defaults(fo, c);
     const bool wedge = fo.domain == granvisc::foam::Domain::wedge;
     const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
@@ -460,7 +466,7 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
                     {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
                     {"max_delta_t", max_delta_t},
                     {"sand_volume_wedge", w.sand_volume_wedge}, {"sand_volume", w.sand_volume}, {"files", w.files},
-                    {"run", "cd " + w.dir.string() + " && ./Allrun"}, {"scene", o.scene}};
+                    {"run", "cd " + w.dir.string() + " && ./Allrun"}};
     json jj = j;
     if (fo.domain == granvisc::foam::Domain::slope)
         jj["slope"] = {{"slope_deg", fo.slope.slope * 180.0 / M_PI}, {"column", granvisc::foam::column_shape_name(fo.slope.column)},
@@ -468,7 +474,7 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
                        {"domain_x", fo.slope.length}, {"domain_y", fo.slope.half_width}};
     if (!wedge) jj["cells_xyz"] = {w.cells_x, w.cells_y, w.cells_z};
     if (o.json) {
-        print_json(jj);
+        print_json(described(jj, "collapse-openfoam", o.scene));
         return;
     }
     const std::string mesh = wedge ? "wedge " + fmt(fo.wedge_angle * 180.0 / M_PI) + " deg, " + std::to_string(w.cells_r) +
@@ -560,7 +566,7 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
     if (!o.run) {
         if (have_out) throw UsageError("--out " + io::quote(o.out) + ": the output of a run: expected --run as well");
         if (dry_run_stop(o.dry_run)) return;
-        if (o.json) print_json(case_json(c));
+        if (o.json) print_json(described(case_json(c), "collapse-case", o.scene));
         else std::cout << case_json(c).dump(2) << "\n(add --run to simulate it)\n";
         return;
     }
@@ -598,14 +604,19 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
     const bool progress = stderr_is_terminal();
     std::vector<ax::RunResult> runs;
     std::string failure;
+    std::map<std::string, std::vector<ax::PvdEntry>> pvd;  // per model: the .vti files written
+    json nonfinite = json::array();                       // fields with non-finite values, per file
     for (const auto model : models) {
         ax::RunCallbacks cb;
         cb.stop = [] { return g_stop_signal.load() != 0; };
         const std::string mname = rh::short_name(model);
         if (progress)
             cb.progress = [&](const ax::Progress& p) {
-                std::fprintf(stderr, "\r%s: step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s   ", mname.c_str(),
-                             p.step, p.t, p.dt, p.wall_s, p.eta_s);
+                // the whole run: this model's ETA, and each model still to come as long as this one in all
+                const double after = static_cast<double>(models.size() - runs.size() - 1);
+                const double all = p.eta_s + after * (p.wall_s + p.eta_s);
+                std::fprintf(stderr, "\r%s (%zu/%zu): step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s, all models %.0f s   ",
+                             mname.c_str(), runs.size() + 1, models.size(), p.step, p.t, p.dt, p.wall_s, p.eta_s, all);
             };
         if (folder)
             cb.on_state = [&](const ax::Simulation& sim, const std::string& label, const std::vector<double>* mc,
@@ -614,8 +625,26 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
                 std::string name = label;
                 for (char& ch : name)
                     if (ch == '=') ch = '_';
-                io::write_file_atomic(folder->file("vtk/" + mname + "_" + name + ".vtk"),
-                                      ax::vtk_legacy(sim, "granvisc collapse " + c.name + " " + mname + " " + label, mc, mn));
+                if (o.vtk_format == "legacy") {
+                    io::write_file_atomic(folder->file("vtk/" + mname + "_" + name + ".vtk"),
+                                          ax::vtk_legacy(sim, "granvisc collapse " + c.name + " " + mname + " " + label, mc, mn));
+                    return;
+                }
+                // numbered so that the files sort in time order; the .pvd (rewritten with each
+                // file, so that a stopped run has one) gives ParaView each file's time in seconds
+                auto& series = pvd[mname];
+                char seq[16];
+                std::snprintf(seq, sizeof seq, "%03zu", series.size());
+                const std::string file = mname + "_" + seq + "_" + name + ".vti";
+                std::map<std::string, std::size_t> bad;
+                io::write_file_atomic(folder->file("vtk/" + file), ax::vtk_image_xml(sim, sim.time(), mc, mn, &bad));
+                series.push_back({sim.time(), file});
+                io::write_file_atomic(folder->file("vtk/" + mname + ".pvd"), ax::pvd_collection(series));
+                for (const auto& [field, count] : bad) {
+                    warn(mname + " at t = " + fmt(sim.time()) + " s: field " + field + " holds " + std::to_string(count) +
+                         " non-finite values (written as they are, in vtk/" + file + ")");
+                    nonfinite.push_back({{"model", mname}, {"t", sim.time()}, {"field", field}, {"cells", count}, {"file", "vtk/" + file}});
+                }
             };
         runs.push_back(ax::run_collapse(c, model, settings, cb));
         if (progress) std::fprintf(stderr, "\n");
@@ -644,8 +673,11 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
     summary["linear_solver"] = ax::to_string(settings.solver.momentum_solver.preconditioner);
     summary["threads"] = ax::threads();
     summary["output"] = have_out ? json(o.out) : json(nullptr);
+    summary["vtk"] = {{"format", o.vtk_format}, {"nonfinite", nonfinite}};
+    if (o.vtk_format == "xml")
+        for (const auto& [m, series] : pvd) summary["vtk"]["collections"][m] = "vtk/" + m + ".pvd";
     if (want_auto) summary["auto"] = auto_record;
-    summary["scene"] = o.scene;
+    summary = described(summary, "collapse", o.scene);
 
     if (folder) {
         const auto& d = settings.diagnostics;
@@ -688,7 +720,8 @@ void setup_collapse(CLI::App& app) {
         "  granvisc collapse --case cylinder-tall --run --models dp,mn --cell 2.5e-3 --json\n"
         "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
         "  granvisc collapse --case ring --model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
-        "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/*.vtk.");
+        "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/<model>.pvd\n"
+        "(open it in ParaView: the time slider in seconds) with vtk/<model>_NNN_<time>.vti (--vtk-format legacy: vtk/*.vtk).");
     auto binder = std::make_shared<SceneBinder>("collapse");
     auto cli = std::make_shared<SceneCli>();
     using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
@@ -776,6 +809,9 @@ void setup_collapse(CLI::App& app) {
                        "--contour-levels", 0, 1, true), &o.contour_levels);
     b.bind(number_key("output.lode_field_time", {}, "s", "time of the Lode-angle map (nearest output time)", "--lode-field-time",
                       0, inf), &o.lode_field_time);
+    b.bind(string_key("output.vtk_format", {},
+                      "fields as VTK XML image data (.vti, one .pvd time series per model) or legacy ASCII .vtk",
+                      "--vtk-format", {"xml", "legacy"}), &o.vtk_format);
     b.bind(boolean_key("output.run", false, "simulate the case with granvisc's axisymmetric solver", "--run"), &o.run);
     b.bind(string_key("output.folder", nullptr, "output folder (created fresh; refused if it exists, unless --force)", "--out"),
            &o.out, true);

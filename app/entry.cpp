@@ -60,6 +60,7 @@ int dispatch(int argc, char** argv) {
     setup_element(app);
     setup_collapse(app);
     setup_shallow(app);
+    setup_completion(app);  // after the others: it lists their options
 
     try {
         app.parse(argc, argv);  // runs the selected subcommand's callback

@@ -6,6 +6,25 @@
 
 namespace granvisc::app {
 
+std::string value_type_name(const scene::Key& k) {
+    std::string choices;
+    for (const auto& c : k.choices) choices += (choices.empty() ? "{" : ",") + c;
+    if (!choices.empty()) choices += "}";
+    switch (k.type) {
+        case scene::Type::number: return "FLOAT";
+        case scene::Type::integer: return "INT";
+        case scene::Type::number_list: return "FLOAT,...";
+        case scene::Type::string_list: return choices.empty() ? "TEXT,..." : choices + ",...";
+        case scene::Type::boolean: return "";
+        case scene::Type::string: break;
+    }
+    if (!choices.empty()) return choices;
+    const std::string& p = k.path;
+    if (p == "output.folder" || p == "output.openfoam") return "DIR";
+    if (p == "geometry.batch" || p == "output.out" || p == "output.svg" || p.find("svg") != std::string::npos) return "FILE";
+    return "TEXT";
+}
+
 namespace {
 /// A switch's text ("true" when given bare) through the scene's boolean parser.
 bool switch_value(const std::string& flag, const std::string& text) {
@@ -15,7 +34,8 @@ bool switch_value(const std::string& flag, const std::string& text) {
 }  // namespace
 
 void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli) {
-    cli.scene_option = sub->add_option("--scene", cli.file, "read the study from this JSON scene file (flags given here override its keys)");
+    cli.scene_option = sub->add_option("--scene", cli.file, "read the study from this JSON scene file (flags given here override its keys)")
+                           ->type_name("FILE");
     const std::pair<const char*, const char*> actions[] = {
         {"--print-scene", "print the fully resolved scene (every default filled in) as JSON and exit"},
         {"--scene-keys", "print every scene key (type, unit, default, range, flag) as a Markdown table and exit"},
@@ -33,7 +53,7 @@ void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli
         if (k.type == scene::Type::boolean)
             cli.options[k.path] = sub->add_flag(k.flag, cli.given[k.path], help);
         else
-            cli.options[k.path] = sub->add_option(k.flag, cli.given[k.path], help);
+            cli.options[k.path] = sub->add_option(k.flag, cli.given[k.path], help)->type_name(value_type_name(k));
     }
 }
 

@@ -27,6 +27,10 @@ struct SceneCli {
     CLI::Option* scene_option = nullptr;
 };
 
+/// The value's type as --help shows it: FLOAT, INT, FILE, DIR, TEXT, {choice,...}, and ",..." for
+/// lists; bash completion (completion.cpp) reads the same names.
+std::string value_type_name(const scene::Key& key);
+
 /// Declare --scene, --print-scene, --scene-keys, --dry-run and one option per flagged key of `schema`.
 void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli);
 
