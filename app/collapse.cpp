@@ -126,8 +126,8 @@ struct CollapseOptions {
     int threads = 0;
     double lode_field_time = 0.2;
     std::string vtk_format = "xml";  // xml: .vti + .pvd per model; legacy: ASCII .vtk
-    long max_steps = 1000000;  // per model run; exit 1 naming the time reached
-    double max_wall_s = 0;     // per model run [s]; 0: no limit
+    long max_steps = 1000000;        // per model run; exit 1 naming the time reached
+    double max_wall_s = 0;           // per model run [s]; 0: no limit
     // --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam)
     std::string openfoam, model = "dp", solver = "interFoam", openfoam_time_step = "viscous-limit";
     double wedge_deg = 5.0;
@@ -236,7 +236,8 @@ ax::RunSettings make_settings(const CollapseOptions& o, bool have_out) {
     s.solver.advection = parse_flag("--advection", [&] { return ax::advection_scheme_from_string(o.advection); });
     s.solver.momentum_transport =
         parse_flag("--momentum-transport", [&] { return ax::momentum_transport_from_string(o.momentum_transport); });
-    s.solver.wall_viscosity = parse_flag("--wall-viscosity", [&] { return ax::wall_viscosity_from_string(o.wall_viscosity); });
+    s.solver.wall_viscosity =
+        parse_flag("--wall-viscosity", [&] { return ax::wall_viscosity_from_string(o.wall_viscosity); });
     s.solver.momentum_solver.rel_tol = o.rel_tol_momentum;
     s.solver.pressure_solver.rel_tol = o.rel_tol_pressure;
     s.lode_field_time = o.lode_field_time;
@@ -266,13 +267,28 @@ json case_json(const co::CollapseCase& c) {
     const auto& g = c.geometry;
     return {{"name", c.name},
             {"shape", g.shape == co::Shape::ring ? "ring" : "cylinder"},
-            {"h0", g.h0}, {"r0", g.r0}, {"r_inner", g.r_inner}, {"domain_r", g.domain_r}, {"domain_z", g.domain_z},
-            {"aspect_ratio", g.aspect_ratio()}, {"sand_volume", g.sand_volume()},
-            {"phi_deg", c.sand.friction.phi * 180.0 / M_PI}, {"friction", friction_json(c.sand.friction)},
-            {"rho_sand", c.sand.rho}, {"nu_min", c.sand.nu_min}, {"nu_max", c.sand.nu_max}, {"rho_air", c.air.rho}, {"nu_air", c.air.nu},
-            {"cell", c.numerics.cell}, {"cells_r", c.numerics.cells_r(g)}, {"cells_z", c.numerics.cells_z(g)},
-            {"t_end", c.numerics.t_end}, {"max_courant", c.numerics.max_courant}, {"max_dt", c.numerics.max_dt},
-            {"write_times", c.numerics.write_times}, {"gravity", c.gravity},
+            {"h0", g.h0},
+            {"r0", g.r0},
+            {"r_inner", g.r_inner},
+            {"domain_r", g.domain_r},
+            {"domain_z", g.domain_z},
+            {"aspect_ratio", g.aspect_ratio()},
+            {"sand_volume", g.sand_volume()},
+            {"phi_deg", c.sand.friction.phi * 180.0 / M_PI},
+            {"friction", friction_json(c.sand.friction)},
+            {"rho_sand", c.sand.rho},
+            {"nu_min", c.sand.nu_min},
+            {"nu_max", c.sand.nu_max},
+            {"rho_air", c.air.rho},
+            {"nu_air", c.air.nu},
+            {"cell", c.numerics.cell},
+            {"cells_r", c.numerics.cells_r(g)},
+            {"cells_z", c.numerics.cells_z(g)},
+            {"t_end", c.numerics.t_end},
+            {"max_courant", c.numerics.max_courant},
+            {"max_dt", c.numerics.max_dt},
+            {"write_times", c.numerics.write_times},
+            {"gravity", c.gravity},
             {"runout_threshold", c.runout_threshold},
             {"lube_runout", number_or_null(g.shape == co::Shape::cylinder ? co::lube_runout(g.h0, g.r0) : NAN)}};
 }
@@ -302,24 +318,32 @@ json run_json(const ax::RunResult& r, const co::CollapseCase& c, const ax::Grid&
               {"transport_limited", r.transport_limited},
               {"dt_mean", r.dt_mean},
               {"wall_s", r.wall_s},
-              {"dissipation_fraction_lode_5deg", number_or_null(r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg)},
+              {"dissipation_fraction_lode_5deg",
+               number_or_null(r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg)},
               {"relative_runout", (r.runout - r0) / r0},
               {"contours", contours},
-              {"dt_min", r.dt_min}, {"dt_max", r.dt_max}, {"dt_limited_by", r.dt_limit_mostly},
-              {"max_courant", r.max_courant}, {"max_alpha_excess", r.max_alpha_excess},
+              {"dt_min", r.dt_min},
+              {"dt_max", r.dt_max},
+              {"dt_limited_by", r.dt_limit_mostly},
+              {"max_courant", r.max_courant},
+              {"max_alpha_excess", r.max_alpha_excess},
               {"t_reached", r.t_end_reached},
               {"momentum_iterations_per_step", r.steps ? double(r.momentum_iterations) / double(r.steps) : 0.0},
               {"pressure_iterations_per_step", r.steps ? double(r.pressure_iterations) / double(r.steps) : 0.0},
-              {"stage_wall_s", {{"interface", r.stage_times.interface}, {"properties", r.stage_times.properties},
-                                {"momentum", r.stage_times.momentum}, {"projection", r.stage_times.projection},
-                                {"diagnostics", r.stage_times.diagnostics}}}};
+              {"stage_wall_s",
+               {{"interface", r.stage_times.interface},
+                {"properties", r.stage_times.properties},
+                {"momentum", r.stage_times.momentum},
+                {"projection", r.stage_times.projection},
+                {"diagnostics", r.stage_times.diagnostics}}}};
     json snaps = json::array();
     for (const auto& s : r.snapshots) {
         json sj = {{"label", s.label}, {"t", s.t}, {"runout", s.runout}, {"final_height", s.final_height}};
         if (s.ratios.mc_dp.cells > 0)
-            sj["stress_ratios"] = {{"mc_dp", {{"max", s.ratios.mc_dp.max}, {"p99", s.ratios.mc_dp.p99}, {"min", s.ratios.mc_dp.min}}},
-                                   {"mn_dp", {{"max", s.ratios.mn_dp.max}, {"p99", s.ratios.mn_dp.p99}, {"min", s.ratios.mn_dp.min}}},
-                                   {"cells", s.ratios.mc_dp.cells}};
+            sj["stress_ratios"] = {
+                {"mc_dp", {{"max", s.ratios.mc_dp.max}, {"p99", s.ratios.mc_dp.p99}, {"min", s.ratios.mc_dp.min}}},
+                {"mn_dp", {{"max", s.ratios.mn_dp.max}, {"p99", s.ratios.mn_dp.p99}, {"min", s.ratios.mn_dp.min}}},
+                {"cells", s.ratios.mc_dp.cells}};
         sj["shear_band_area"] = s.bands.isochoric_area;
         sj["fast_area"] = s.bands.fast_area;
         snaps.push_back(sj);
@@ -339,7 +363,7 @@ std::vector<std::optional<ax::DepositDifference>> deposit_differences(const std:
     for (std::size_t k = 1; k < runs.size(); ++k)
         if (runs[0].status == "completed" && runs[k].status == "completed")
             d[k] = ax::deposit_difference(g, runs[0].h_final, runs[k].h_final, c.runout_threshold, runs[0].r_start,
-                                      levels);
+                                          levels);
     return d;
 }
 
@@ -349,8 +373,11 @@ json deposit_json(const std::optional<ax::DepositDifference>& diff, const std::s
     json contours = json::array();
     for (std::size_t k = 0; k < d.levels.size(); ++k)
         contours.push_back({{"h", d.levels[k]}, {"change", number_or_null(d.contours[k])}});
-    return {{"reference", reference}, {"runout", number_or_null(d.runout)}, {"volume", number_or_null(d.volume)},
-            {"height", number_or_null(d.height)}, {"contours", contours}};
+    return {{"reference", reference},
+            {"runout", number_or_null(d.runout)},
+            {"volume", number_or_null(d.volume)},
+            {"height", number_or_null(d.height)},
+            {"contours", contours}};
 }
 
 /// x in the printf format `format`, or "-" where x is not finite (nothing to compare with).
@@ -369,8 +396,8 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
     const double lube = c.geometry.shape == co::Shape::cylinder ? co::lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
     std::cout << "collapse " << c.name << ": h0 = " << fmt(c.geometry.h0) << " m, r0 = " << fmt(c.geometry.r0)
               << " m, a = " << fmt(c.geometry.aspect_ratio(), 4) << ", cell " << fmt(c.numerics.cell * 1e3, 4)
-              << " mm (" << c.numerics.cells_r(c.geometry) << " x " << c.numerics.cells_z(c.geometry)
-              << "), t_end " << fmt(c.numerics.t_end) << " s\n";
+              << " mm (" << c.numerics.cells_r(c.geometry) << " x " << c.numerics.cells_z(c.geometry) << "), t_end "
+              << fmt(c.numerics.t_end) << " s\n";
     if (std::isfinite(lube)) std::cout << "Lube et al. (2004) runout: " << fmt(lube, 4) << " m\n";
     else std::cout << "Lube et al. (2004): a law for cylinders, not compared for a ring (runout = outer front)\n";
     std::cout << "effects: implicit viscous term (complete, hoop term), air viscous stress "
@@ -396,7 +423,8 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
                     runs[k].model.c_str(), runs[0].model.c_str(), percent(d.runout).c_str(),
                     percent(d.volume, false).c_str(), percent(d.height, false).c_str());
         for (std::size_t l = 0; l < d.levels.size(); ++l)
-            std::printf("%s %.3g mm %s", l ? "," : "; h falls below", 1e3 * d.levels[l], percent(d.contours[l]).c_str());
+            std::printf("%s %.3g mm %s", l ? "," : "; h falls below", 1e3 * d.levels[l],
+                        percent(d.contours[l]).c_str());
         std::printf("\n");
     }
     std::cout << std::flush;
@@ -419,7 +447,8 @@ granvisc::foam::OpenfoamOptions domain_options(const CollapseOptions& o) {
                              gf::domain_name(fo.domain) + ")");
     fo.slope.column = parse_flag("--column", [&] { return gf::parse_column_shape(o.column); });
     if (given("geometry.column_width") && fo.slope.column != gf::ColumnShape::box)
-        throw UsageError("--column-width " + fmt(o.column_width) + " m: the width of a box column, expected --column box");
+        throw UsageError("--column-width " + fmt(o.column_width) +
+                         " m: the width of a box column, expected --column box");
     if (given("geometry.slope_deg")) fo.slope.slope = o.slope_deg * M_PI / 180.0;
     if (given("geometry.column_width")) fo.slope.column_width = o.column_width;
     if (given("geometry.column_x")) fo.slope.column_x = o.column_x;
@@ -449,42 +478,54 @@ void write_openfoam_case(co::CollapseCase c, const CollapseOptions& o) {
         dry_run_stop(true);
         return;
     }
-    const granvisc::foam::WrittenCase w =
-        granvisc::foam::write_case(c, fo, o.openfoam, o.force,
-                                   {{"granvisc-scene.json", o.scene.dump(2) + "\n"},
-                                    {"granvisc.json", described({{"case", c.name}}, "collapse-openfoam", o.scene).dump(2) + "\n"}});
+    const granvisc::foam::WrittenCase w = granvisc::foam::write_case(
+        c, fo, o.openfoam, o.force,
+        {{"granvisc-scene.json", o.scene.dump(2) + "\n"},
+         {"granvisc.json", described({{"case", c.name}}, "collapse-openfoam", o.scene).dump(2) + "\n"}});
     fo = granvisc::foam::with_defaults(fo, c);
     const bool wedge = fo.domain == granvisc::foam::Domain::wedge;
     const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
     const std::string friction = granvisc::rheology::to_string(c.sand.friction.law);
-    const json j = {{"case", c.name}, {"dir", w.dir.string()}, {"model", w.model}, {"friction", friction},
+    const json j = {{"case", c.name},
+                    {"dir", w.dir.string()},
+                    {"model", w.model},
+                    {"friction", friction},
                     {"solver", w.solver},
-                    {"procs", fo.procs}, {"decomposition", granvisc::foam::decomposition_name(fo.decomposition)},
-                    {"domain", w.domain}, {"cells", w.cells},
+                    {"procs", fo.procs},
+                    {"decomposition", granvisc::foam::decomposition_name(fo.decomposition)},
+                    {"domain", w.domain},
+                    {"cells", w.cells},
                     {"wedge_deg", wedge ? json(fo.wedge_angle * 180.0 / M_PI) : json(nullptr)},
-                    {"time_stepping", granvisc::foam::time_stepping_name(fo.time_stepping)}, {"cells_r", w.cells_r}, {"cells_z", w.cells_z},
-                    {"cell", c.numerics.cell}, {"write_interval", w.write_interval},
+                    {"time_stepping", granvisc::foam::time_stepping_name(fo.time_stepping)},
+                    {"cells_r", w.cells_r},
+                    {"cells_z", w.cells_z},
+                    {"cell", c.numerics.cell},
+                    {"write_interval", w.write_interval},
                     {"max_delta_t", max_delta_t},
-                    {"sand_volume_wedge", w.sand_volume_wedge}, {"sand_volume", w.sand_volume}, {"files", w.files},
+                    {"sand_volume_wedge", w.sand_volume_wedge},
+                    {"sand_volume", w.sand_volume},
+                    {"files", w.files},
                     {"run", "cd " + w.dir.string() + " && ./Allrun"}};
     json jj = j;
     if (fo.domain == granvisc::foam::Domain::slope)
-        jj["slope"] = {{"slope_deg", fo.slope.slope * 180.0 / M_PI}, {"column", granvisc::foam::column_shape_name(fo.slope.column)},
-                       {"column_width", fo.slope.column_width}, {"column_x", fo.slope.column_x},
-                       {"domain_x", fo.slope.length}, {"domain_y", fo.slope.half_width}};
+        jj["slope"] = {{"slope_deg", fo.slope.slope * 180.0 / M_PI},
+                       {"column", granvisc::foam::column_shape_name(fo.slope.column)},
+                       {"column_width", fo.slope.column_width},
+                       {"column_x", fo.slope.column_x},
+                       {"domain_x", fo.slope.length},
+                       {"domain_y", fo.slope.half_width}};
     if (!wedge) jj["cells_xyz"] = {w.cells_x, w.cells_y, w.cells_z};
     if (o.json) {
         print_json(described(jj, "collapse-openfoam", o.scene));
         return;
     }
-    const std::string mesh = wedge ? "wedge " + fmt(fo.wedge_angle * 180.0 / M_PI) + " deg, " + std::to_string(w.cells_r) +
-                                         " x " + std::to_string(w.cells_z) + " cells"
-                                   : w.domain + " domain, " + std::to_string(w.cells_x) + " x " + std::to_string(w.cells_y) +
-                                         " x " + std::to_string(w.cells_z) + " cells";
+    const std::string mesh = wedge ? "wedge " + fmt(fo.wedge_angle * 180.0 / M_PI) + " deg, " +
+                                         std::to_string(w.cells_r) + " x " + std::to_string(w.cells_z) + " cells"
+                                   : w.domain + " domain, " + std::to_string(w.cells_x) + " x " +
+                                         std::to_string(w.cells_y) + " x " + std::to_string(w.cells_z) + " cells";
     std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << " (friction " << friction
-              << "), " << w.solver << " on "
-              << fo.procs << " process(es), " << mesh << ", time step " << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT "
-              << fmt(max_delta_t) << " s), "
+              << "), " << w.solver << " on " << fo.procs << " process(es), " << mesh << ", time step "
+              << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT " << fmt(max_delta_t) << " s), "
               << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
 }
 
@@ -513,13 +554,20 @@ std::optional<scene::SurfaceChoice> choose_by_pilot(const co::CollapseCase& c, c
     for (double e : r.dissipation.edges_deg) edges.push_back(e * M_PI / 180.0);
     const double q95 = scene::dissipation_quantile(edges, r.dissipation.energy, 0.95);
     const scene::SurfaceChoice ch = scene::choose_surface(
-        q95, std::sin(c.sand.friction.phi), tolerance, "95% of the energy dissipated in a DP pilot run at " +
-                                                                      fmt(pilot.numerics.cell * 1e3, 3) + " mm cells",
+        q95, std::sin(c.sand.friction.phi), tolerance,
+        "95% of the energy dissipated in a DP pilot run at " + fmt(pilot.numerics.cell * 1e3, 3) + " mm cells",
         c.sand.mn_calibration);
-    record = {{"chosen", rh::short_name(ch.surface)}, {"reason", ch.reason}, {"lode_bound_deg", ch.theta_max * 180 / M_PI},
-              {"stress_error_mc_vs_dp", ch.stress_error_mc}, {"stress_error_mn_vs_dp", ch.stress_error_mn},
-              {"tolerance", ch.tolerance}, {"pilot", {{"cell", pilot.numerics.cell}, {"steps", r.steps}, {"wall_s", r.wall_s},
-                                                       {"dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg}}}};
+    record = {{"chosen", rh::short_name(ch.surface)},
+              {"reason", ch.reason},
+              {"lode_bound_deg", ch.theta_max * 180 / M_PI},
+              {"stress_error_mc_vs_dp", ch.stress_error_mc},
+              {"stress_error_mn_vs_dp", ch.stress_error_mn},
+              {"tolerance", ch.tolerance},
+              {"pilot",
+               {{"cell", pilot.numerics.cell},
+                {"steps", r.steps},
+                {"wall_s", r.wall_s},
+                {"dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg}}}};
     return ch;
 }
 
@@ -529,19 +577,22 @@ void refuse_ignored_keys(const CollapseOptions& o, const SceneBinder& b) {
     if (foam) {
         for (const char* path : {"effects.yield_surface", "output.folder", "output.clean_staging"})
             if (SceneBinder::is_set(o.scene, path) && b.changed(o.scene, path))
-                throw UsageError(std::string(b.schema().find(path)->flag) + " " +
-                                 io::shown(scene::at(o.scene, path).dump()) +
-                                 ": not used by --openfoam (it writes one case: its surface is --model, its folder --openfoam)");
+                throw UsageError(
+                    std::string(b.schema().find(path)->flag) + " " + io::shown(scene::at(o.scene, path).dump()) +
+                    ": not used by --openfoam (it writes one case: its surface is --model, its folder --openfoam)");
         return;
     }
     if (b.changed(o.scene, "output.openfoam_domain") && o.domain != "wedge")
-        throw UsageError("--openfoam-domain " + o.domain + (o.run ? " with --run" : "") +
-                         ": granvisc's own solver is axisymmetric; write the 3D case with --openfoam DIR and run its Allrun");
-    for (const char* path : {"output.openfoam_model", "output.wedge_deg", "output.procs", "output.solver", "output.openfoam_time_step",
-                             "output.openfoam_domain", "output.decomposition", "geometry.slope_deg", "geometry.column",
-                             "geometry.column_width", "geometry.column_x", "geometry.domain_x", "geometry.domain_y"})
+        throw UsageError(
+            "--openfoam-domain " + o.domain + (o.run ? " with --run" : "") +
+            ": granvisc's own solver is axisymmetric; write the 3D case with --openfoam DIR and run its Allrun");
+    for (const char* path :
+         {"output.openfoam_model", "output.wedge_deg", "output.procs", "output.solver", "output.openfoam_time_step",
+          "output.openfoam_domain", "output.decomposition", "geometry.slope_deg", "geometry.column",
+          "geometry.column_width", "geometry.column_x", "geometry.domain_x", "geometry.domain_y"})
         if (b.changed(o.scene, path))
-            throw UsageError(std::string(b.schema().find(path)->flag) + " " + io::shown(scene::at(o.scene, path).dump()) +
+            throw UsageError(std::string(b.schema().find(path)->flag) + " " +
+                             io::shown(scene::at(o.scene, path).dump()) +
                              ": an OpenFOAM setting, used only with --openfoam DIR");
 }
 
@@ -580,7 +631,9 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
             }
             std::error_code ec;
             std::filesystem::remove_all(stale, ec);
-            if (ec) throw ComputationError("--clean-staging: cannot remove " + io::quote(stale.string(), 4096) + ": " + ec.message());
+            if (ec)
+                throw ComputationError("--clean-staging: cannot remove " + io::quote(stale.string(), 4096) + ": " +
+                                       ec.message());
             warn("removed the staging folder of a run that was killed: " + io::quote(stale.string(), 4096));
         }
     }
@@ -605,7 +658,7 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
     std::vector<ax::RunResult> runs;
     std::string failure;
     std::map<std::string, std::vector<ax::PvdEntry>> pvd;  // per model: the .vti files written
-    json nonfinite = json::array();                       // fields with non-finite values, per file
+    json nonfinite = json::array();                        // fields with non-finite values, per file
     for (const auto model : models) {
         ax::RunCallbacks cb;
         cb.stop = [] { return g_stop_signal.load() != 0; };
@@ -615,8 +668,10 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
                 // the whole run: this model's ETA, and each model still to come as long as this one in all
                 const double after = static_cast<double>(models.size() - runs.size() - 1);
                 const double all = p.eta_s + after * (p.wall_s + p.eta_s);
-                std::fprintf(stderr, "\r%s (%zu/%zu): step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s, all models %.0f s   ",
-                             mname.c_str(), runs.size() + 1, models.size(), p.step, p.t, p.dt, p.wall_s, p.eta_s, all);
+                std::fprintf(
+                    stderr,
+                    "\r%s (%zu/%zu): step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s, all models %.0f s   ",
+                    mname.c_str(), runs.size() + 1, models.size(), p.step, p.t, p.dt, p.wall_s, p.eta_s, all);
             };
         if (folder)
             cb.on_state = [&](const ax::Simulation& sim, const std::string& label, const std::vector<double>* mc,
@@ -626,8 +681,9 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
                 for (char& ch : name)
                     if (ch == '=') ch = '_';
                 if (o.vtk_format == "legacy") {
-                    io::write_file_atomic(folder->file("vtk/" + mname + "_" + name + ".vtk"),
-                                          ax::vtk_legacy(sim, "granvisc collapse " + c.name + " " + mname + " " + label, mc, mn));
+                    io::write_file_atomic(
+                        folder->file("vtk/" + mname + "_" + name + ".vtk"),
+                        ax::vtk_legacy(sim, "granvisc collapse " + c.name + " " + mname + " " + label, mc, mn));
                     return;
                 }
                 // numbered so that the files sort in time order; the .pvd (rewritten with each
@@ -641,9 +697,13 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
                 series.push_back({sim.time(), file});
                 io::write_file_atomic(folder->file("vtk/" + mname + ".pvd"), ax::pvd_collection(series));
                 for (const auto& [field, count] : bad) {
-                    warn(mname + " at t = " + fmt(sim.time()) + " s: field " + field + " holds " + std::to_string(count) +
-                         " non-finite values (written as they are, in vtk/" + file + ")");
-                    nonfinite.push_back({{"model", mname}, {"t", sim.time()}, {"field", field}, {"cells", count}, {"file", "vtk/" + file}});
+                    warn(mname + " at t = " + fmt(sim.time()) + " s: field " + field + " holds " +
+                         std::to_string(count) + " non-finite values (written as they are, in vtk/" + file + ")");
+                    nonfinite.push_back({{"model", mname},
+                                         {"t", sim.time()},
+                                         {"field", field},
+                                         {"cells", count},
+                                         {"file", "vtk/" + file}});
                 }
             };
         runs.push_back(ax::run_collapse(c, model, settings, cb));
@@ -660,11 +720,15 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
     const std::vector<double> levels = deposit_levels(c, o.contour_levels);
     for (const auto& r : runs) summary["runs"].push_back(run_json(r, c, grid, levels));
     const auto diffs = deposit_differences(runs, grid, c, levels);
-    for (std::size_t k = 1; k < runs.size(); ++k) summary["runs"][k]["deposit_difference"] = deposit_json(diffs[k], runs[0].model);
+    for (std::size_t k = 1; k < runs.size(); ++k)
+        summary["runs"][k]["deposit_difference"] = deposit_json(diffs[k], runs[0].model);
     summary["lube_runout"] = number_or_null(lube);
     summary["case_parameters"] = case_json(c);
-    summary["effects"] = {{"implicit_viscous_term", true}, {"hoop_term", true}, {"cross_terms", true},
-                          {"air_viscous_stress", settings.air_viscous_stress}, {"momentum_advection", true},
+    summary["effects"] = {{"implicit_viscous_term", true},
+                          {"hoop_term", true},
+                          {"cross_terms", true},
+                          {"air_viscous_stress", settings.air_viscous_stress},
+                          {"momentum_advection", true},
                           {"momentum_advection_scheme", ax::to_string(settings.solver.advection)},
                           {"momentum_transport", ax::to_string(settings.solver.momentum_transport)},
                           {"wall_viscosity", ax::to_string(settings.solver.wall_viscosity)},
@@ -685,7 +749,8 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
         if (d.profiles) {
             io::write_file_atomic(folder->file("profiles.csv"), profiles_csv(runs));
             io::write_file_atomic(folder->file("profiles.json"), profiles_json(runs).dump(1) + "\n");
-            io::write_file_atomic(folder->file("profiles.svg"), profiles_svg(runs, c.name, lube, c.geometry.outer_radius()));
+            io::write_file_atomic(folder->file("profiles.svg"),
+                                  profiles_svg(runs, c.name, lube, c.geometry.outer_radius()));
         }
         if (d.dissipation) {
             io::write_file_atomic(folder->file("dissipation.csv"), dissipation_csv(runs));
@@ -693,7 +758,8 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
         }
         if (d.lode_field)
             for (const auto& r : runs)
-                if (r.lode.t >= 0) io::write_file_atomic(folder->file("lode_" + r.model + ".svg"), lode_svg(r, grid, c.name));
+                if (r.lode.t >= 0)
+                    io::write_file_atomic(folder->file("lode_" + r.model + ".svg"), lode_svg(r, grid, c.name));
         folder->commit();
     }
     if (o.json) print_json(summary);
@@ -703,7 +769,8 @@ void run_collapse_command(CollapseOptions& o, const SceneBinder& binder) {
         die_of_signal(sig, "the state at t = " + fmt(runs.back().t_end_reached) + " s was written" +
                                (have_out ? " to " + io::quote(o.out, 4096) : std::string(" (no --out given)")));
     if (!failure.empty())
-        throw ComputationError(failure + (have_out ? "; the last good state is in " + io::quote(o.out + "/vtk", 4096) : std::string()));
+        throw ComputationError(
+            failure + (have_out ? "; the last good state is in " + io::quote(o.out + "/vtk", 4096) : std::string()));
 }
 
 }  // namespace
@@ -721,137 +788,220 @@ void setup_collapse(CLI::App& app) {
         "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
         "  granvisc collapse --case ring --model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
         "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/<model>.pvd\n"
-        "(open it in ParaView: the time slider in seconds) with vtk/<model>_NNN_<time>.vti (--vtk-format legacy: vtk/*.vtk).");
+        "(open it in ParaView: the time slider in seconds) with vtk/<model>_NNN_<time>.vti (--vtk-format legacy: "
+        "vtk/*.vtk).");
     auto binder = std::make_shared<SceneBinder>("collapse");
     auto cli = std::make_shared<SceneCli>();
-    using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
+    using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key,
+        scene::boolean_key;
     const double inf = std::numeric_limits<double>::infinity();
     namespace ph = rheology::physical;
     SceneBinder& b = *binder;
     CollapseOptions& o = *opt;
     b.bind(string_key("geometry.case", {}, "preset: the paper's low cylinder, tall cylinder or ring", "--case",
-                      {"cylinder-low", "cylinder-tall", "ring"}), &o.case_name);
-    b.bind(string_key("geometry.shape", {}, "cylinder or ring (null: the preset's)", "--shape", {"cylinder", "ring"}), &o.shape, true);
-    b.bind(number_key("geometry.h0", {}, "m", "initial height h0 (null: the preset's)", "--h0", 0, inf, true), &o.h0, true);
-    b.bind(number_key("geometry.r0", {}, "m", "cylinder radius, or ring width, r0 (null: the preset's)", "--r0", 0, inf, true), &o.r0, true);
-    b.bind(number_key("geometry.r_inner", {}, "m", "inner radius of a ring (null: the preset's)", "--r-inner", 0, inf), &o.r_inner, true);
-    b.bind(number_key("geometry.domain_r", {}, "m", "domain radius (null: the preset's)", "--domain-r", 0, inf, true), &o.domain_r, true);
-    b.bind(number_key("geometry.domain_z", {}, "m", "domain height (null: the preset's)", "--domain-z", 0, inf, true), &o.domain_z, true);
-    b.bind(number_key("geometry.gravity", {}, "m/s^2", "|g|, acting in -z", "--gravity", 0, ph::gravity_max, true), &o.gravity);
-    b.bind(number_key("material.phi_deg", {}, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true), &o.phi_deg);
-    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density of the sand", "--rho", ph::density_min, ph::density_max), &o.rho_sand);
-    b.bind(number_key("material.nu_min", {}, "m^2/s", "lower cap of the sand's kinematic viscosity", "--nu-min", 0, inf), &o.nu_min);
-    b.bind(number_key("material.nu_max", {}, "m^2/s", "upper cap (static zones sit at it)", "--nu-max", 0, inf, true), &o.nu_max);
+                      {"cylinder-low", "cylinder-tall", "ring"}),
+           &o.case_name);
+    b.bind(string_key("geometry.shape", {}, "cylinder or ring (null: the preset's)", "--shape", {"cylinder", "ring"}),
+           &o.shape, true);
+    b.bind(number_key("geometry.h0", {}, "m", "initial height h0 (null: the preset's)", "--h0", 0, inf, true), &o.h0,
+           true);
+    b.bind(number_key("geometry.r0", {}, "m", "cylinder radius, or ring width, r0 (null: the preset's)", "--r0", 0, inf,
+                      true),
+           &o.r0, true);
+    b.bind(number_key("geometry.r_inner", {}, "m", "inner radius of a ring (null: the preset's)", "--r-inner", 0, inf),
+           &o.r_inner, true);
+    b.bind(number_key("geometry.domain_r", {}, "m", "domain radius (null: the preset's)", "--domain-r", 0, inf, true),
+           &o.domain_r, true);
+    b.bind(number_key("geometry.domain_z", {}, "m", "domain height (null: the preset's)", "--domain-z", 0, inf, true),
+           &o.domain_z, true);
+    b.bind(number_key("geometry.gravity", {}, "m/s^2", "|g|, acting in -z", "--gravity", 0, ph::gravity_max, true),
+           &o.gravity);
+    b.bind(number_key("material.phi_deg", {}, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true),
+           &o.phi_deg);
+    b.bind(
+        number_key("material.rho", {}, "kg/m^3", "bulk density of the sand", "--rho", ph::density_min, ph::density_max),
+        &o.rho_sand);
+    b.bind(
+        number_key("material.nu_min", {}, "m^2/s", "lower cap of the sand's kinematic viscosity", "--nu-min", 0, inf),
+        &o.nu_min);
+    b.bind(number_key("material.nu_max", {}, "m^2/s", "upper cap (static zones sit at it)", "--nu-max", 0, inf, true),
+           &o.nu_max);
     b.bind(number_key("material.p_min", {}, "Pa", "pressure floor before the rheology", "--p-min", 0, inf), &o.p_min);
     b.bind(number_key("material.strain_rate_floor", {}, "1/s", "||D|| at or below which the sand is at rest",
-                      "--strain-rate-floor", 0, inf), &o.strain_rate_floor);
-    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d (mu_i)", "--grain-diameter", 0, inf, true), &o.grain_diameter);
-    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s in I (mu_i)", "--rho-s", ph::density_min, ph::density_max), &o.rho_grain);
+                      "--strain-rate-floor", 0, inf),
+           &o.strain_rate_floor);
+    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d (mu_i)", "--grain-diameter", 0, inf, true),
+           &o.grain_diameter);
+    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s in I (mu_i)", "--rho-s", ph::density_min,
+                      ph::density_max),
+           &o.rho_grain);
     b.bind(number_key("material.mu_s", {}, "", "mu_s of mu(I)", "--mu-s", 0, 1, true, true), &o.mu_s);
     b.bind(number_key("material.mu_2", {}, "", "mu_2 of mu(I)", "--mu-2", 0, 1, true, true), &o.mu_2);
     b.bind(number_key("material.i_0", {}, "", "I_0 of mu(I)", "--i0", 0, inf, true), &o.i_0);
-    b.bind(number_key("material.mu_d", {}, "", "mu_d of the regularised mu(I) (Barker & Gray 2017)", "--mu-d", 0, 1, true, true),
+    b.bind(number_key("material.mu_d", {}, "", "mu_d of the regularised mu(I) (Barker & Gray 2017)", "--mu-d", 0, 1,
+                      true, true),
            &o.mu_d);
     b.bind(number_key("material.mu_inf", {}, "", "mu_inf of the regularised mu(I)", "--mu-inf", 0, inf), &o.mu_inf);
-    b.bind(number_key("material.alpha_reg", {}, "", "alpha of the regularised mu(I)'s low-I branch", "--alpha-reg", 0, inf, true),
+    b.bind(number_key("material.alpha_reg", {}, "", "alpha of the regularised mu(I)'s low-I branch", "--alpha-reg", 0,
+                      inf, true),
            &o.alpha_reg);
-    b.bind(number_key("material.i_1n", {}, "", "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))",
-                      "--i1n", 0, inf, true), &o.i_1n, true);
-    b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", ph::density_min, ph::density_max), &o.rho_air);
+    b.bind(number_key("material.i_1n", {}, "",
+                      "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))",
+                      "--i1n", 0, inf, true),
+           &o.i_1n, true);
+    b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", ph::density_min, ph::density_max),
+           &o.rho_air);
     b.bind(number_key("material.air_nu", {}, "m^2/s", "air kinematic viscosity", "--nu-air", 0, inf, true), &o.nu_air);
-    b.bind(names_key("effects.yield_surface", {}, "yield surfaces to run; auto: chosen from a coarse DP pilot run", "--models",
-                     rh::surface_names(true, {"auto"})), &o.models);
-    b.bind(number_key("effects.auto_tolerance", {}, "", "relative ||T_dev|| error that auto accepts from DP", "--auto-tol",
-                      0, 1, true, true), &o.auto_tolerance);
-    b.bind(string_key("effects.friction", {},
-                      "friction law: constant (mu = sin phi), mu_i (Jop et al. 2006) or mu_i_regularised (Barker & Gray 2017)",
-                      "--friction", rh::friction_law_names()), &o.friction);
+    b.bind(names_key("effects.yield_surface", {}, "yield surfaces to run; auto: chosen from a coarse DP pilot run",
+                     "--models", rh::surface_names(true, {"auto"})),
+           &o.models);
+    b.bind(number_key("effects.auto_tolerance", {}, "", "relative ||T_dev|| error that auto accepts from DP",
+                      "--auto-tol", 0, 1, true, true),
+           &o.auto_tolerance);
+    b.bind(string_key(
+               "effects.friction", {},
+               "friction law: constant (mu = sin phi), mu_i (Jop et al. 2006) or mu_i_regularised (Barker & Gray 2017)",
+               "--friction", rh::friction_law_names()),
+           &o.friction);
     b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)",
-                      "--mn-calibration", {"isochoric", "meridian"}), &o.mn_calibration);
-    b.bind(boolean_key("effects.inviscid_air", false, "neglect the air's viscous stress (eta_air = 0)", "--inviscid-air"),
-           &o.inviscid_air);
+                      "--mn-calibration", {"isochoric", "meridian"}),
+           &o.mn_calibration);
+    b.bind(
+        boolean_key("effects.inviscid_air", false, "neglect the air's viscous stress (eta_air = 0)", "--inviscid-air"),
+        &o.inviscid_air);
     b.bind(names_key("effects.diagnostics", {}, "diagnostics to compute (the others are not)", "--diagnostics",
                      {"all", "none", "profiles", "vtk", "lode_field", "dissipation", "shear_bands", "stress_ratios"}),
            &o.diagnostics);
-    b.bind(number_key("numerics.cell", {}, "m", "cell size (a fraction such as 1/600 on the command line); divides the domain",
-                      "--cell", 0, inf, true), &o.cell);
+    b.bind(number_key("numerics.cell", {}, "m",
+                      "cell size (a fraction such as 1/600 on the command line); divides the domain", "--cell", 0, inf,
+                      true),
+           &o.cell);
     b.bind(number_key("numerics.t_end", {}, "s", "end time", "--t-end", 0, inf, true), &o.t_end);
-    b.bind(number_key("numerics.max_courant", {}, "", "advective Courant number limiting dt", "--max-courant", 0, 5, true), &o.max_courant);
+    b.bind(
+        number_key("numerics.max_courant", {}, "", "advective Courant number limiting dt", "--max-courant", 0, 5, true),
+        &o.max_courant);
     b.bind(number_key("numerics.max_dt", {}, "s", "largest time step", "--max-dt", 0, inf, true), &o.max_dt);
-    b.bind(numbers_key("numerics.write_times", {}, "s", "profile/VTK output times (t_end is always added)", "--write-times",
-                       0, inf, true), &o.write_times);
-    b.bind(string_key("numerics.linear_solver", {}, "CG preconditioner: multigrid, jacobi, or ldlt (direct)", "--linear-solver",
-                      {"multigrid", "jacobi", "ldlt"}), &o.linear_solver);
-    b.bind(string_key("numerics.advection", {}, "momentum advection: tvd (van Leer, second order) or upwind (first order)",
-                      "--advection", {"tvd", "upwind"}), &o.advection);
-    b.bind(string_key("numerics.momentum_transport", {},
-                      "momentum transport form: advective (rho (v . grad) v from u^n) or conservative (rho v moved with the "
-                      "VOF's mass fluxes, in its sweeps)",
-                      "--momentum-transport", {"advective", "conservative"}), &o.momentum_transport);
-    b.bind(string_key("numerics.wall_viscosity", {},
-                      "viscosity at the corners on the no-slip walls (their friction): cell-mean (the adjacent cells') or "
-                      "wall (the kernel at the wall's own shear rate and pressure: Coulomb-consistent)",
-                      "--wall-viscosity", {"cell-mean", "wall"}), &o.wall_viscosity);
-    b.bind(number_key("numerics.rel_tol_momentum", {}, "", "relative residual of the momentum solve", "--rel-tol-momentum",
-                      0, 1, true, true), &o.rel_tol_momentum);
-    b.bind(number_key("numerics.rel_tol_pressure", {}, "", "relative residual of the pressure solve", "--rel-tol-pressure",
-                      0, 1, true, true), &o.rel_tol_pressure);
-    b.bind(integer_key("numerics.threads", {}, "threads (0: the cores other processes leave idle; results do not depend on it)",
-                       "--threads", 0, 256), &o.threads);
-    b.bind(integer_key("numerics.max_steps", {}, "time steps per model run at most; a run that reaches it stops (exit 1) with its last good state",
-                       "--max-steps", 1, 1e9), &o.max_steps);
-    b.bind(number_key("numerics.max_wall_s", {}, "s", "wall time per model run at most (0: no limit); a run that reaches it stops (exit 1) with its last good state",
-                      "--max-wall", 0, inf), &o.max_wall_s);
-    b.bind(number_key("output.runout_threshold", {}, "m", "h(r) below which the deposit ends", "--runout-threshold", 0, inf, true),
+    b.bind(numbers_key("numerics.write_times", {}, "s", "profile/VTK output times (t_end is always added)",
+                       "--write-times", 0, inf, true),
+           &o.write_times);
+    b.bind(string_key("numerics.linear_solver", {}, "CG preconditioner: multigrid, jacobi, or ldlt (direct)",
+                      "--linear-solver", {"multigrid", "jacobi", "ldlt"}),
+           &o.linear_solver);
+    b.bind(
+        string_key("numerics.advection", {}, "momentum advection: tvd (van Leer, second order) or upwind (first order)",
+                   "--advection", {"tvd", "upwind"}),
+        &o.advection);
+    b.bind(string_key(
+               "numerics.momentum_transport", {},
+               "momentum transport form: advective (rho (v . grad) v from u^n) or conservative (rho v moved with the "
+               "VOF's mass fluxes, in its sweeps)",
+               "--momentum-transport", {"advective", "conservative"}),
+           &o.momentum_transport);
+    b.bind(
+        string_key("numerics.wall_viscosity", {},
+                   "viscosity at the corners on the no-slip walls (their friction): cell-mean (the adjacent cells') or "
+                   "wall (the kernel at the wall's own shear rate and pressure: Coulomb-consistent)",
+                   "--wall-viscosity", {"cell-mean", "wall"}),
+        &o.wall_viscosity);
+    b.bind(number_key("numerics.rel_tol_momentum", {}, "", "relative residual of the momentum solve",
+                      "--rel-tol-momentum", 0, 1, true, true),
+           &o.rel_tol_momentum);
+    b.bind(number_key("numerics.rel_tol_pressure", {}, "", "relative residual of the pressure solve",
+                      "--rel-tol-pressure", 0, 1, true, true),
+           &o.rel_tol_pressure);
+    b.bind(integer_key("numerics.threads", {},
+                       "threads (0: the cores other processes leave idle; results do not depend on it)", "--threads", 0,
+                       256),
+           &o.threads);
+    b.bind(
+        integer_key("numerics.max_steps", {},
+                    "time steps per model run at most; a run that reaches it stops (exit 1) with its last good state",
+                    "--max-steps", 1, 1e9),
+        &o.max_steps);
+    b.bind(number_key("numerics.max_wall_s", {}, "s",
+                      "wall time per model run at most (0: no limit); a run that reaches it stops (exit 1) with its "
+                      "last good state",
+                      "--max-wall", 0, inf),
+           &o.max_wall_s);
+    b.bind(number_key("output.runout_threshold", {}, "m", "h(r) below which the deposit ends", "--runout-threshold", 0,
+                      inf, true),
            &o.runout_threshold);
     b.bind(numbers_key("output.contour_levels", {}, "",
                        "deposit contours reported per run and compared between models, as fractions of h0",
-                       "--contour-levels", 0, 1, true), &o.contour_levels);
-    b.bind(number_key("output.lode_field_time", {}, "s", "time of the Lode-angle map (nearest output time)", "--lode-field-time",
-                      0, inf), &o.lode_field_time);
+                       "--contour-levels", 0, 1, true),
+           &o.contour_levels);
+    b.bind(number_key("output.lode_field_time", {}, "s", "time of the Lode-angle map (nearest output time)",
+                      "--lode-field-time", 0, inf),
+           &o.lode_field_time);
     b.bind(string_key("output.vtk_format", {},
                       "fields as VTK XML image data (.vti, one .pvd time series per model) or legacy ASCII .vtk",
-                      "--vtk-format", {"xml", "legacy"}), &o.vtk_format);
+                      "--vtk-format", {"xml", "legacy"}),
+           &o.vtk_format);
     b.bind(boolean_key("output.run", false, "simulate the case with granvisc's axisymmetric solver", "--run"), &o.run);
-    b.bind(string_key("output.folder", nullptr, "output folder (created fresh; refused if it exists, unless --force)", "--out"),
+    b.bind(string_key("output.folder", nullptr, "output folder (created fresh; refused if it exists, unless --force)",
+                      "--out"),
            &o.out, true);
     b.bind(boolean_key("output.force", false, "replace an existing output folder", "--force"), &o.force);
     b.bind(boolean_key("output.clean_staging", false,
-                       "remove the staging folders (.NAME.tmp-PID-N beside --out) of runs that were killed; without it they are named in a warning",
-                       "--clean-staging"), &o.clean_staging);
+                       "remove the staging folders (.NAME.tmp-PID-N beside --out) of runs that were killed; without it "
+                       "they are named in a warning",
+                       "--clean-staging"),
+           &o.clean_staging);
     b.bind(boolean_key("output.json", false, "print one JSON summary on stdout instead of text", "--json"), &o.json);
-    b.bind(string_key("output.openfoam", nullptr, "write an OpenFOAM v1912 case of this description into DIR (run DIR/Allrun)",
-                      "--openfoam"), &o.openfoam, true);
-    b.bind(string_key("output.openfoam_model", {}, "yield surface of the OpenFOAM case", "--model", rh::openfoam_surface_names()), &o.model);
+    b.bind(string_key("output.openfoam", nullptr,
+                      "write an OpenFOAM v1912 case of this description into DIR (run DIR/Allrun)", "--openfoam"),
+           &o.openfoam, true);
+    b.bind(string_key("output.openfoam_model", {}, "yield surface of the OpenFOAM case", "--model",
+                      rh::openfoam_surface_names()),
+           &o.model);
     b.bind(number_key("output.wedge_deg", {}, "deg", "OpenFOAM wedge opening angle (null: 5 deg; wedge domain only)",
-                      "--wedge-deg", 0, 10, true), &o.wedge_deg, true);
+                      "--wedge-deg", 0, 10, true),
+           &o.wedge_deg, true);
     b.bind(string_key("output.openfoam_domain", {},
                       "OpenFOAM domain: wedge (axisymmetric), quarter (3D quarter of the column, two symmetry planes) "
                       "or slope (3D column on an inclined plane, half domain)",
-                      "--openfoam-domain", {"wedge", "quarter", "slope"}), &o.domain);
-    b.bind(string_key("output.decomposition", {}, "decomposePar method for --procs: simple (fewest cut faces) or scotch",
-                      "--decomposition", {"simple", "scotch"}), &o.decomposition);
+                      "--openfoam-domain", {"wedge", "quarter", "slope"}),
+           &o.domain);
+    b.bind(
+        string_key("output.decomposition", {}, "decomposePar method for --procs: simple (fewest cut faces) or scotch",
+                   "--decomposition", {"simple", "scotch"}),
+        &o.decomposition);
     b.bind(number_key("geometry.slope_deg", {}, "deg", "slope domain: inclination of the base plane (null: 15 deg)",
-                      "--slope-deg", 0, 45, false, true), &o.slope_deg, true);
-    b.bind(string_key("geometry.column", {}, "slope domain: the column, a cylinder of radius r0 or a box 2 r0 long "
-                      "(null: cylinder)", "--column", {"cylinder", "box"}), &o.column, true);
-    b.bind(number_key("geometry.column_width", {}, "m", "slope domain: width of a box column across the slope (null: 2 r0)",
-                      "--column-width", 0, inf, true), &o.column_width, true);
-    b.bind(number_key("geometry.column_x", {}, "m", "slope domain: the column's centre from the upslope wall (null: 1.5 r0)",
-                      "--column-x", 0, inf, true), &o.column_x, true);
+                      "--slope-deg", 0, 45, false, true),
+           &o.slope_deg, true);
+    b.bind(string_key("geometry.column", {},
+                      "slope domain: the column, a cylinder of radius r0 or a box 2 r0 long "
+                      "(null: cylinder)",
+                      "--column", {"cylinder", "box"}),
+           &o.column, true);
+    b.bind(
+        number_key("geometry.column_width", {}, "m",
+                   "slope domain: width of a box column across the slope (null: 2 r0)", "--column-width", 0, inf, true),
+        &o.column_width, true);
+    b.bind(number_key("geometry.column_x", {}, "m",
+                      "slope domain: the column's centre from the upslope wall (null: 1.5 r0)", "--column-x", 0, inf,
+                      true),
+           &o.column_x, true);
     b.bind(number_key("geometry.domain_x", {}, "m", "slope domain: length along the slope (null: column_x + 4.5 r0)",
-                      "--domain-x", 0, inf, true), &o.domain_x, true);
-    b.bind(number_key("geometry.domain_y", {}, "m",
-                      "slope domain: half width across the slope, symmetry plane y = 0 (null: 2 r0, a box's column_width)",
-                      "--domain-y", 0, inf, true), &o.domain_y, true);
-    b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", 1, 4096), &o.procs);
-    b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver", {"interFoam", "multiphaseInterFoam"}), &o.solver);
-    b.bind(string_key("output.openfoam_time_step", {},
-                      "OpenFOAM time stepping: viscous-limit (momentum predictor, dt <= min(max_dt, 0.5 cell^2 / nu_max): "
-                      "robust, tiny steps) or courant (no momentum predictor, dt by the Courant number and max_dt: "
-                      "70x fewer steps at 10 mm cells, ~1000x at 1.67 mm)",
-                      "--openfoam-time-step", {"viscous-limit", "courant"}),
-           &o.openfoam_time_step);
+                      "--domain-x", 0, inf, true),
+           &o.domain_x, true);
+    b.bind(
+        number_key("geometry.domain_y", {}, "m",
+                   "slope domain: half width across the slope, symmetry plane y = 0 (null: 2 r0, a box's column_width)",
+                   "--domain-y", 0, inf, true),
+        &o.domain_y, true);
+    b.bind(integer_key("output.procs", {}, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)", "--procs", 1,
+                       4096),
+           &o.procs);
+    b.bind(string_key("output.solver", {}, "OpenFOAM solver", "--solver", {"interFoam", "multiphaseInterFoam"}),
+           &o.solver);
+    b.bind(
+        string_key("output.openfoam_time_step", {},
+                   "OpenFOAM time stepping: viscous-limit (momentum predictor, dt <= min(max_dt, 0.5 cell^2 / nu_max): "
+                   "robust, tiny steps) or courant (no momentum predictor, dt by the Courant number and max_dt: "
+                   "70x fewer steps at 10 mm cells, ~1000x at 1.67 mm)",
+                   "--openfoam-time-step", {"viscous-limit", "courant"}),
+        &o.openfoam_time_step);
     add_scene_options(sub, b.schema(), *cli);
     sub->callback([opt, binder, cli] {
         if (!resolve_into(*binder, *cli, opt->scene)) return;

@@ -26,9 +26,10 @@ std::string profiles_svg(const std::vector<axisym::RunResult>& runs, const std::
     f.y.label = "h [m]";
     f.x.min = 0.0;
     f.y.min = 0.0;
-    f.notes.push_back("solid: end; dashed: earlier output times (t = 0.1, 0.2 s ...); " +
-                      (std::isfinite(lube_runout) ? "grey: Lube et al. 2004 runout " + fmt(lube_runout, 4) + " m; " : std::string()) +
-                      "dotted: initial outer radius " + fmt(r0, 4) + " m");
+    f.notes.push_back(
+        "solid: end; dashed: earlier output times (t = 0.1, 0.2 s ...); " +
+        (std::isfinite(lube_runout) ? "grey: Lube et al. 2004 runout " + fmt(lube_runout, 4) + " m; " : std::string()) +
+        "dotted: initial outer radius " + fmt(r0, 4) + " m");
     double hmax = 0;
     for (const auto& run : runs)
         for (std::size_t s = 0; s < run.snapshots.size(); ++s) {
@@ -136,8 +137,8 @@ nlohmann::json profiles_json(const std::vector<axisym::RunResult>& runs) {
         r["model"] = run.model;
         r["profiles"] = nlohmann::json::array();
         for (const auto& s : run.snapshots)
-            r["profiles"].push_back({{"label", s.label}, {"t", s.t}, {"runout", s.runout},
-                                     {"final_height", s.final_height}, {"h", s.h}});
+            r["profiles"].push_back(
+                {{"label", s.label}, {"t", s.t}, {"runout", s.runout}, {"final_height", s.final_height}, {"h", s.h}});
         j["runs"].push_back(r);
     }
     return j;
@@ -152,7 +153,8 @@ std::string dissipation_csv(const std::vector<axisym::RunResult>& runs) {
     const auto& e = runs.front().dissipation.edges_deg;
     for (std::size_t b = 0; b + 1 < e.size(); ++b) {
         o << fmt(e[b]) << ',' << fmt(e[b + 1]);
-        for (const auto& run : runs) o << ',' << fmt(run.dissipation.energy.empty() ? 0.0 : run.dissipation.energy[b], 8);
+        for (const auto& run : runs)
+            o << ',' << fmt(run.dissipation.energy.empty() ? 0.0 : run.dissipation.energy[b], 8);
         o << '\n';
     }
     return o.str();

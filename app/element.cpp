@@ -129,10 +129,11 @@ void print_report_text(const el::Report& r, const el::Setup& s) {
     std::cout << "  ||D|| = " << fmt(t.norm) << " 1/s  (||A|| = sqrt(tr(A^2)/2), eq. 8)\n"
               << "  I1 = " << fmt(t.i1) << "  I2 = " << fmt(t.i2) << "  I3 = " << fmt(t.i3) << "\n"
               << "  Lode angle = " << fmt(t.theta * 180 / rh::pi, 8) << " deg: " << rh::to_string(t.type) << "\n"
-              << "phi = " << fmt(r.phi * 180 / rh::pi) << " deg, p = " << fmt(r.p) << " Pa, rho = "
-              << fmt(s.viscosity.rho) << " kg/m^3, nu cap [" << fmt(s.viscosity.nu_min) << ", "
+              << "phi = " << fmt(r.phi * 180 / rh::pi) << " deg, p = " << fmt(r.p)
+              << " Pa, rho = " << fmt(s.viscosity.rho) << " kg/m^3, nu cap [" << fmt(s.viscosity.nu_min) << ", "
               << fmt(s.viscosity.nu_max) << "] m^2/s\n\n";
-    std::cout << "model            eta [Pa s] eta|D|/p |Tdev|/p  rel.DP  |T|/p eq.8 |Tdev-p/3 I|/p rel.DP  residual  nu [m^2/s] capped\n";
+    std::cout << "model            eta [Pa s] eta|D|/p |Tdev|/p  rel.DP  |T|/p eq.8 |Tdev-p/3 I|/p rel.DP  residual  "
+                 "nu [m^2/s] capped\n";
     for (const auto& m : r.results) {
         std::string nm = el::long_name(m.model);
         nm.resize(16, ' ');
@@ -145,30 +146,34 @@ void print_report_text(const el::Report& r, const el::Setup& s) {
     for (const auto& m : r.results) {
         std::cout << "  " << el::long_name(m.model);
         if (m.model == el::Model::barodesy)
-            std::cout << " (critical state, eqs. 17-19; not aligned with D by " << fmt(m.non_alignment * 180 / rh::pi, 4)
-                      << " deg; in the MN yield function: residual " << fmt(m.mn_residual, 3) << ")";
+            std::cout << " (critical state, eqs. 17-19; not aligned with D by "
+                      << fmt(m.non_alignment * 180 / rh::pi, 4) << " deg; in the MN yield function: residual "
+                      << fmt(m.mn_residual, 3) << ")";
         else if (std::isfinite(m.non_alignment) && m.model == el::Model::mn)
-            std::cout << " (associated flow rule, eq. 20, would deviate from D by " << fmt(m.non_alignment * 180 / rh::pi, 4) << " deg)";
+            std::cout << " (associated flow rule, eq. 20, would deviate from D by "
+                      << fmt(m.non_alignment * 180 / rh::pi, 4) << " deg)";
         std::cout << ":\n" << tensor_rows(m.t, "    ");
     }
     if (r.at_rest) std::cout << "\nAt rest: the stress is hydrostatic (inside every yield surface) and nu = nu_max.\n";
 }
 
 void print_table1_text(const std::vector<el::Report>& rows) {
-    std::cout << "Table 1 of Rauter, Barker & Fellin (2020): element test, phi = "
-              << fmt(rows.front().phi * 180 / rh::pi) << " deg, p = " << fmt(rows.front().p) << " Pa\n"
-              << "Norm ||A|| = sqrt(tr(A^2)/2) (eq. 8). '|T|/p Table 1' is ||T_dev - (p/3) I||/p, which reproduces the\n"
-              << "paper's ||T||/p column; '|T|/p eq.8' applies eq. 8 to T = T_dev - p I.\n\n"
-              << "  D/|D| (x, y, z)          theta  model  eta|D|/p  |Tdev|/p  rel.  |T|/p Table 1  rel.  |T|/p eq.8  residual\n";
+    std::cout
+        << "Table 1 of Rauter, Barker & Fellin (2020): element test, phi = " << fmt(rows.front().phi * 180 / rh::pi)
+        << " deg, p = " << fmt(rows.front().p) << " Pa\n"
+        << "Norm ||A|| = sqrt(tr(A^2)/2) (eq. 8). '|T|/p Table 1' is ||T_dev - (p/3) I||/p, which reproduces the\n"
+        << "paper's ||T||/p column; '|T|/p eq.8' applies eq. 8 to T = T_dev - p I.\n\n"
+        << "  D/|D| (x, y, z)          theta  model  eta|D|/p  |Tdev|/p  rel.  |T|/p Table 1  rel.  |T|/p eq.8  "
+           "residual\n";
     for (const auto& r : rows) {
         bool first = true;
         for (const auto& m : r.results) {
             char lead[64];
             if (first)
                 std::snprintf(lead, sizeof lead, "  %7.3f %7.3f %7.3f  %6.1f", r.tensor.d.xx / r.tensor.norm,
-                              r.tensor.d.yy / r.tensor.norm, r.tensor.d.zz / r.tensor.norm, r.tensor.theta * 180 / rh::pi);
-            else
-                std::snprintf(lead, sizeof lead, "  %31s", "");
+                              r.tensor.d.yy / r.tensor.norm, r.tensor.d.zz / r.tensor.norm,
+                              r.tensor.theta * 180 / rh::pi);
+            else std::snprintf(lead, sizeof lead, "  %31s", "");
             char line[256];
             std::snprintf(line, sizeof line, "%s  %-5s %9.3f %9.3f %5.2f %14.3f %5.3f %11.3f %9.1e\n", lead,
                           el::name(m.model), m.eta_normd_over_p, m.tdev_norm_over_p, m.tdev_relative_to_dp,
@@ -177,13 +182,18 @@ void print_table1_text(const std::vector<el::Report>& rows) {
             first = false;
         }
     }
-    std::cout << "\nNote: the paper prints ||T_dev||/p = 0.756 (1.27) for MN in triaxial compression; its own eta/||D|| = 0.380\n"
-                 "and ||T||/p = 0.862 in the same row both follow from 0.760, the value on the MN yield surface (residual above).\n";
+    std::cout << "\nNote: the paper prints ||T_dev||/p = 0.756 (1.27) for MN in triaxial compression; its own "
+                 "eta/||D|| = 0.380\n"
+                 "and ||T||/p = 0.862 in the same row both follow from 0.760, the value on the MN yield surface "
+                 "(residual above).\n";
 }
 
 /// Evaluate one tensor; with auto, add the chosen surface (once) and record the choice.
-el::Report evaluate_with_auto(const el::Request& rq, const std::function<el::Report(const el::Setup&)>& eval, json& choice) {
-    el::Report r = eval(rq.setup.models.empty() ? el::Setup{rq.setup.p, {el::Model::dp}, rq.setup.viscosity, rq.setup.tau_y} : rq.setup);
+el::Report evaluate_with_auto(const el::Request& rq, const std::function<el::Report(const el::Setup&)>& eval,
+                              json& choice) {
+    el::Report r =
+        eval(rq.setup.models.empty() ? el::Setup{rq.setup.p, {el::Model::dp}, rq.setup.viscosity, rq.setup.tau_y}
+                                     : rq.setup);
     if (!rq.auto_surface) return r;
     const scene::SurfaceChoice ch = choose_for(r, rq);
     el::Setup s = rq.setup;
@@ -192,8 +202,11 @@ el::Report evaluate_with_auto(const el::Request& rq, const std::function<el::Rep
     for (auto x : s.models) present |= x == m;
     if (!present) s.models.push_back(m);
     r = eval(s);
-    choice = {{"chosen", el::name(m)}, {"reason", ch.reason}, {"lode_bound_deg", ch.theta_max * 180 / rh::pi},
-              {"stress_error_mc_vs_dp", ch.stress_error_mc}, {"stress_error_mn_vs_dp", ch.stress_error_mn},
+    choice = {{"chosen", el::name(m)},
+              {"reason", ch.reason},
+              {"lode_bound_deg", ch.theta_max * 180 / rh::pi},
+              {"stress_error_mc_vs_dp", ch.stress_error_mc},
+              {"stress_error_mn_vs_dp", ch.stress_error_mn},
               {"tolerance", ch.tolerance}};
     return r;
 }
@@ -221,7 +234,9 @@ void run_element(SceneCli& cli) {
     const bool force = scene::at(sc, "output.force").get<bool>();
     const json& svg_key = scene::at(sc, "output.svg");
     const std::string svg =
-        svg_key.is_null() ? "" : io::check_output_target("--svg", svg_key.get<std::string>(), io::TargetKind::file, force).string();
+        svg_key.is_null()
+            ? ""
+            : io::check_output_target("--svg", svg_key.get<std::string>(), io::TargetKind::file, force).string();
     if (dry_run_stop(cli.dry_run)) return;
 
     json doc;
@@ -230,19 +245,23 @@ void run_element(SceneCli& cli) {
         double l[3][3] = {};
         tensor_matrix(rq.tensor, l);
         json choice;
-        reports.push_back(evaluate_with_auto(rq, [&](const el::Setup& s) { return el::evaluate(l, s); }, choice));
+        reports.push_back(evaluate_with_auto(
+            rq, [&](const el::Setup& s) { return el::evaluate(l, s); }, choice));
         for (const auto& w : reports.back().warnings) warn(w);
         doc = report_json(reports.back());
         if (!choice.is_null()) doc["auto"] = choice;
         if (!as_json) {
             print_report_text(reports.back(), rq.setup);
-            if (!choice.is_null()) std::cout << "\nauto: " << choice["chosen"].get<std::string>() << ": " << choice["reason"].get<std::string>() << "\n";
+            if (!choice.is_null())
+                std::cout << "\nauto: " << choice["chosen"].get<std::string>() << ": "
+                          << choice["reason"].get<std::string>() << "\n";
         }
     } else if (rq.table1) {
         json rows = json::array();
         for (const auto& d : el::table1_tensors()) {
             json choice;
-            reports.push_back(evaluate_with_auto(rq, [&](const el::Setup& s) { return el::evaluate(d, s); }, choice));
+            reports.push_back(evaluate_with_auto(
+                rq, [&](const el::Setup& s) { return el::evaluate(d, s); }, choice));
             rows.push_back(report_json(reports.back()));
             if (!choice.is_null()) rows.back()["auto"] = choice;
         }
@@ -253,7 +272,8 @@ void run_element(SceneCli& cli) {
         json pts = json::array();
         for (const auto& pt : sweep) {
             json j = {{"theta_deg", pt.theta * 180 / rh::pi}};
-            for (std::size_t k = 0; k < rq.setup.models.size(); ++k) j[el::name(rq.setup.models[k])] = number_or_null(pt.radius[k]);
+            for (std::size_t k = 0; k < rq.setup.models.size(); ++k)
+                j[el::name(rq.setup.models[k])] = number_or_null(pt.radius[k]);
             pts.push_back(j);
         }
         doc = {{"phi_deg", rq.setup.viscosity.friction.phi * 180 / rh::pi},
@@ -282,7 +302,8 @@ void run_element(SceneCli& cli) {
         if (!as_json) std::cout << "\nWrote " << svg << " (Fig. 3: the yield surfaces in the deviatoric plane)\n";
     }
     if (as_json) {
-        doc["effects"] = {{"models", scene::at(sc, "effects.yield_surface")}, {"friction_law", rh::to_string(rq.setup.viscosity.friction.law)},
+        doc["effects"] = {{"models", scene::at(sc, "effects.yield_surface")},
+                          {"friction_law", rh::to_string(rq.setup.viscosity.friction.law)},
                           {"mn_calibration", scene::at(sc, "effects.mn_calibration")},
                           {"viscosity_cap", {rq.setup.viscosity.nu_min, rq.setup.viscosity.nu_max}}};
         if (rq.setup.viscosity.friction.law == rh::FrictionLaw::mu_i_regularised)

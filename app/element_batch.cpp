@@ -68,7 +68,8 @@ std::string where(const io::BadRow& b) {
 /// von Mises. Returns what is wrong, or an empty string.
 std::string row_problem(const double* v, std::size_t w, double p_default, bool vm_needs_p) {
     for (std::size_t k = 0; k < 6; ++k)
-        if (!std::isfinite(v[k])) return component_names[k] + " = " + fmt(v[k]) + ": expected a finite strain rate [1/s]";
+        if (!std::isfinite(v[k]))
+            return component_names[k] + " = " + fmt(v[k]) + ": expected a finite strain rate [1/s]";
     const double p = w == 7 ? v[6] : p_default;
     if (w == 7 && !(std::isfinite(p) && p >= 0)) return "p = " + fmt(p) + ": expected a finite pressure >= 0 Pa";
     if (vm_needs_p && !(p > 0)) return "von Mises needs a yield stress > 0: p > 0 or --tau-y";
@@ -80,7 +81,9 @@ std::string row_problem(const double* v, std::size_t w, double p_default, bool v
 void run_element_batch(const el::Request& rq, const json& sc) {
     const bool as_json = scene::at(sc, "output.json").get<bool>();
     const bool force = scene::at(sc, "output.force").get<bool>();
-    if (rq.auto_surface) throw UsageError("effects.yield_surface: auto chooses per tensor: with --batch give the surfaces (vm, dp, mc, mn)");
+    if (rq.auto_surface)
+        throw UsageError(
+            "effects.yield_surface: auto chooses per tensor: with --batch give the surfaces (vm, dp, mc, mn)");
     std::vector<rh::Surface> surfaces;
     for (el::Model m : rq.setup.models) surfaces.push_back(surface_of(m));
     if (as_json && rq.batch_out.empty())
@@ -117,7 +120,8 @@ void run_element_batch(const el::Request& rq, const json& sc) {
             if (!e.empty()) bad.push_back({i, t.line.empty() ? 0 : t.line[i], std::move(e)});
         }
     }
-    if (rq.strict && !bad.empty()) throw UsageError(what + ": " + where(bad.front()) + ": " + bad.front().error + " (--strict)");
+    if (rq.strict && !bad.empty())
+        throw UsageError(what + ": " + where(bad.front()) + ": " + bad.front().error + " (--strict)");
 
     // The columns: theta_deg, then eta, nu, ||T_dev||/p, relative to DP per surface.
     std::vector<std::string> names = {"theta_deg"};
@@ -125,7 +129,8 @@ void run_element_batch(const el::Request& rq, const json& sc) {
     for (el::Model m : rq.setup.models) {
         const std::string s = el::name(m);
         for (const auto& [col, unit, meaning] :
-             {std::tuple<std::string, std::string, std::string>{"eta_", "Pa s", "viscosity on the yield surface, uncapped"},
+             {std::tuple<std::string, std::string, std::string>{"eta_", "Pa s",
+                                                                "viscosity on the yield surface, uncapped"},
               {"nu_", "m^2/s", "eta / rho after the cap [nu_min, nu_max]"},
               {"tdev_norm_over_p_", "", "||T_dev|| / p, ||A|| = sqrt(tr(A^2)/2) (eq. 8)"},
               {"tdev_relative_to_dp_", "", "||T_dev|| relative to Drucker-Prager"}}) {
@@ -166,8 +171,7 @@ void run_element_batch(const el::Request& rq, const json& sc) {
         }
         eval(d.data(), p.data(), 1, m, so.data(), out.data(), cols);
         for (std::size_t i = 0; i < m; ++i) out[i * cols] *= 180.0 / rh::pi;
-        for (std::size_t b = bad_from; b < next_bad; ++b)
-            std::fill_n(out.data() + (bad[b].row - i0) * cols, cols, nan);
+        for (std::size_t b = bad_from; b < next_bad; ++b) std::fill_n(out.data() + (bad[b].row - i0) * cols, cols, nan);
         io::append_table_rows(t.format, names, m, out.data(), text);
         sink.write(text);
         text.clear();
@@ -180,10 +184,13 @@ void run_element_batch(const el::Request& rq, const json& sc) {
         bad_rows.push_back({{"row", bad[b].row + 1}, {"line", bad[b].line}, {"error", bad[b].error}});
         if (b < 20) warn(what + ": " + where(bad[b]) + ": " + bad[b].error + ": its results are NaN");
     }
-    if (bad.size() > 20) warn(what + ": " + std::to_string(bad.size() - 20) + " more bad rows (" + std::to_string(bad.size()) + " in all)");
+    if (bad.size() > 20)
+        warn(what + ": " + std::to_string(bad.size() - 20) + " more bad rows (" + std::to_string(bad.size()) +
+             " in all)");
     if (traced > 0)
-        warn(what + ": " + std::to_string(traced) + " of " + std::to_string(n) + " tensors have a trace (the first: row " +
-             std::to_string(first_traced + 1) + "): their deviator is used (incompressible flow, tr D = 0)");
+        warn(what + ": " + std::to_string(traced) + " of " + std::to_string(n) +
+             " tensors have a trace (the first: row " + std::to_string(first_traced + 1) +
+             "): their deviator is used (incompressible flow, tr D = 0)");
     sink.commit();
     if (as_json) {
         json doc = {{"input", rq.batch == "-" ? "-" : rq.batch},

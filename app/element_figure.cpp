@@ -29,9 +29,13 @@ void project(const rh::Sym3& t, double p, double& x, double& y) {
     double s[3];
     if (diagonal) {
         const rh::Sym3 d = rh::deviator(t);
-        s[0] = -d.xx; s[1] = -d.yy; s[2] = -d.zz;
+        s[0] = -d.xx;
+        s[1] = -d.yy;
+        s[2] = -d.zz;
     } else {
-        s[0] = -pr.value[2]; s[1] = -pr.value[1]; s[2] = -pr.value[0];
+        s[0] = -pr.value[2];
+        s[1] = -pr.value[1];
+        s[2] = -pr.value[0];
     }
     x = y = 0;
     for (int i = 0; i < 3; ++i) {

@@ -20,7 +20,8 @@ namespace granvisc::app {
 
 class SceneBinder {
 public:
-    using Target = std::variant<double*, int*, long*, bool*, std::string*, std::vector<double>*, std::vector<std::string>*>;
+    using Target =
+        std::variant<double*, int*, long*, bool*, std::string*, std::vector<double>*, std::vector<std::string>*>;
 
     explicit SceneBinder(std::string command) { schema_.command = std::move(command); }
 

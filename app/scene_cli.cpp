@@ -21,7 +21,8 @@ std::string value_type_name(const scene::Key& k) {
     if (!choices.empty()) return choices;
     const std::string& p = k.path;
     if (p == "output.folder" || p == "output.openfoam") return "DIR";
-    if (p == "geometry.batch" || p == "output.out" || p == "output.svg" || p.find("svg") != std::string::npos) return "FILE";
+    if (p == "geometry.batch" || p == "output.out" || p == "output.svg" || p.find("svg") != std::string::npos)
+        return "FILE";
     return "TEXT";
 }
 
@@ -34,7 +35,8 @@ bool switch_value(const std::string& flag, const std::string& text) {
 }  // namespace
 
 void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli) {
-    cli.scene_option = sub->add_option("--scene", cli.file, "read the study from this JSON scene file (flags given here override its keys)")
+    cli.scene_option = sub->add_option("--scene", cli.file,
+                                       "read the study from this JSON scene file (flags given here override its keys)")
                            ->type_name("FILE");
     const std::pair<const char*, const char*> actions[] = {
         {"--print-scene", "print the fully resolved scene (every default filled in) as JSON and exit"},
@@ -50,10 +52,8 @@ void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli
         if (!k.unit.empty()) help += " [" + k.unit + "]";
         if (!k.value.is_null()) help += " (default " + k.value.dump() + ")";
         help += "; scene key " + k.path;
-        if (k.type == scene::Type::boolean)
-            cli.options[k.path] = sub->add_flag(k.flag, cli.given[k.path], help);
-        else
-            cli.options[k.path] = sub->add_option(k.flag, cli.given[k.path], help)->type_name(value_type_name(k));
+        if (k.type == scene::Type::boolean) cli.options[k.path] = sub->add_flag(k.flag, cli.given[k.path], help);
+        else cli.options[k.path] = sub->add_option(k.flag, cli.given[k.path], help)->type_name(value_type_name(k));
     }
 }
 

@@ -121,13 +121,12 @@ void run_1d(ShallowOptions& o) {
     json runs = json::array();
     if (!o.json) {
         std::cout << "granvisc shallow --mode 1d: uniform layer from rest to steady state (SUNDIALS IDA)\n"
-                  << "  slope " << fmt(o.slope_deg) << " deg, depth " << fmt(o.layer.depth)
-                  << " m, mu(I) (mu_s " << fmt(o.layer.viscosity.friction.mu_s) << ", mu_2 "
-                  << fmt(o.layer.viscosity.friction.mu_2) << ", I_0 " << fmt(o.layer.viscosity.friction.i_0)
-                  << "), N_z " << o.one_d.nz << ", rtol " << fmt(o.one_d.ida.rtol) << ", atol "
-                  << fmt(o.one_d.ida.atol) << "\n"
-                  << "  Bagnold: I = " << fmt(s1::bagnold_inertial_number(o.layer)) << ", u_s = "
-                  << fmt(us_exact) << " m/s\n"
+                  << "  slope " << fmt(o.slope_deg) << " deg, depth " << fmt(o.layer.depth) << " m, mu(I) (mu_s "
+                  << fmt(o.layer.viscosity.friction.mu_s) << ", mu_2 " << fmt(o.layer.viscosity.friction.mu_2)
+                  << ", I_0 " << fmt(o.layer.viscosity.friction.i_0) << "), N_z " << o.one_d.nz << ", rtol "
+                  << fmt(o.one_d.ida.rtol) << ", atol " << fmt(o.one_d.ida.atol) << "\n"
+                  << "  Bagnold: I = " << fmt(s1::bagnold_inertial_number(o.layer)) << ", u_s = " << fmt(us_exact)
+                  << " m/s\n"
                   << "  model  error_max/u_s  u_s [m/s]   max|theta| [deg]  t_steady [s]  steps  wall [s]\n";
     }
     for (auto m : models) {
@@ -140,7 +139,8 @@ void run_1d(ShallowOptions& o) {
             throw ComputationError(std::string(rh::short_name(m)) + ": " + e.what());
         }
         if (!r.steady)
-            warn(std::string(rh::short_name(m)) + ": no steady state within t_max; the error is that of the last state");
+            warn(std::string(rh::short_name(m)) +
+                 ": no steady state within t_max; the error is that of the last state");
         runs.push_back({{"model", rh::short_name(m)},
                         {"nz", o.one_d.nz},
                         {"error_max_rel", number_or_null(r.error_max)},
@@ -161,11 +161,16 @@ void run_1d(ShallowOptions& o) {
     }
     if (o.json) {
         print_json(described({{"mode", "1d"},
-                    {"bagnold_inertial_number", number_or_null(s1::bagnold_inertial_number(o.layer))},
-                    {"runs", runs},
-                    {"options", {{"nz", o.one_d.nz}, {"rtol", o.one_d.ida.rtol}, {"atol", o.one_d.ida.atol},
-                                 {"steady_tol", o.one_d.steady_tol}, {"max_steps", o.one_d.ida.max_steps}}},
-                    {"params", params_json(o)}}, "shallow-1d", o.scene));
+                              {"bagnold_inertial_number", number_or_null(s1::bagnold_inertial_number(o.layer))},
+                              {"runs", runs},
+                              {"options",
+                               {{"nz", o.one_d.nz},
+                                {"rtol", o.one_d.ida.rtol},
+                                {"atol", o.one_d.ida.atol},
+                                {"steady_tol", o.one_d.steady_tol},
+                                {"max_steps", o.one_d.ida.max_steps}}},
+                              {"params", params_json(o)}},
+                             "shallow-1d", o.scene));
     }
 }
 
@@ -175,7 +180,8 @@ std::string lode_svg(const s1::SweepResult& res, const std::vector<rh::Surface>&
     fig.x = plot::Axis{"epsilon = H / L", true, {}, {}};
     fig.y = plot::Axis{"max |theta| over the flowing region [deg]", true, {}, {}};
     std::ostringstream note;
-    note << "fitted s = " << fmt(res.lode_exponent, 3) << " (DP, small eps); eq. 45 (small-angle form of eq. 44) dashed";
+    note << "fitted s = " << fmt(res.lode_exponent, 3)
+         << " (DP, small eps); eq. 45 (small-angle form of eq. 44) dashed";
     fig.notes.push_back(note.str());
     for (auto m : models) {
         plot::Series s;
@@ -238,11 +244,16 @@ void run_quasi2d(ShallowOptions& o) {
                 q95, mu, o.sweep.tol, "95% of the dissipation of a DP pilot run, eps = " + fmt(r.eps, 3),
                 o.layer.viscosity.mn_calibration);
             need_mn |= ch.surface != rh::Surface::drucker_prager;
-            auto_choices.push_back({{"eps", r.eps}, {"chosen", rh::short_name(ch.surface)}, {"reason", ch.reason},
-                                    {"lode_bound_deg", ch.theta_max / deg}, {"stress_error_mc_vs_dp", ch.stress_error_mc},
-                                    {"stress_error_mn_vs_dp", ch.stress_error_mn}, {"tolerance", ch.tolerance}});
+            auto_choices.push_back({{"eps", r.eps},
+                                    {"chosen", rh::short_name(ch.surface)},
+                                    {"reason", ch.reason},
+                                    {"lode_bound_deg", ch.theta_max / deg},
+                                    {"stress_error_mc_vs_dp", ch.stress_error_mc},
+                                    {"stress_error_mn_vs_dp", ch.stress_error_mn},
+                                    {"tolerance", ch.tolerance}});
         }
-        if (need_mn && std::find(o.sweep.models.begin(), o.sweep.models.end(), rh::Surface::matsuoka_nakai) == o.sweep.models.end()) {
+        if (need_mn && std::find(o.sweep.models.begin(), o.sweep.models.end(), rh::Surface::matsuoka_nakai) ==
+                           o.sweep.models.end()) {
             o.sweep.models.push_back(rh::Surface::matsuoka_nakai);
             res = s1::run_sweep(o.layer, o.spread, o.march, o.sweep);
         }
@@ -266,60 +277,78 @@ void run_quasi2d(ShallowOptions& o) {
         const auto& out = m.stations.back();
         json stations = json::array();
         for (const auto& st : m.stations)
-            stations.push_back({{"x", st.x}, {"depth", st.depth}, {"width_ratio", st.width_ratio},
-                                {"mean_velocity", st.mean_velocity}, {"surface_velocity", st.surface_velocity},
-                                {"basal_shear_stress", st.basal_shear_stress}, {"lode_max_deg", st.lode_max / deg}});
-        runs.push_back({{"eps", r.eps},
-                        {"model", rh::short_name(r.model)},
-                        {"lode_max_deg", m.lode_max / deg},
-                        {"lode_signed_deg", m.lode_at_max / deg},
-                        {"lode_max_at", {{"x", m.lode_max_x}, {"x_over_L", m.lode_max_x * r.eps / o.layer.depth},
-                                         {"z_over_h", m.lode_max_eta}}},
-                        {"lode_eq45_deg", std::fabs(m.lode_eq45_at_max) / deg},
-                        {"lode_eq45_printed_deg", 3.0 * std::fabs(m.lode_eq45_at_max) / deg},
-                        {"flux_rel_diff_vs_dp", number_or_null(r.flux_rel_diff_vs_dp)},
-                        {"basal_shear_rel_diff_vs_dp", number_or_null(r.basal_shear_rel_diff_vs_dp)},
-                        {"dissipation_fraction_lode_5deg", m.power_fraction_5deg},
-                        {"dissipation_histogram", hist},
-                        {"depth_out", out.depth},
-                        {"stations", stations},
-                        {"mean_velocity_out", out.mean_velocity},
-                        {"basal_shear_stress_out", out.basal_shear_stress},
-                        {"froude_inlet", m.froude_inlet},
-                        {"froude_outlet", m.froude_outlet},
-                        {"steady", m.steady},
-                        {"t_steady", m.t_steady},
-                        {"steady_rate", m.steady_rate},
-                        {"capped_faces", m.capped_faces},
-                        {"shallow", r.eps <= o.spread.shallow_eps_max},
-                        {"warnings", m.warnings},
-                        {"steps", m.stats.steps},
-                        {"stats", stats_json(m.stats)},
-                        {"wall_s", m.wall_s}});
+            stations.push_back({{"x", st.x},
+                                {"depth", st.depth},
+                                {"width_ratio", st.width_ratio},
+                                {"mean_velocity", st.mean_velocity},
+                                {"surface_velocity", st.surface_velocity},
+                                {"basal_shear_stress", st.basal_shear_stress},
+                                {"lode_max_deg", st.lode_max / deg}});
+        runs.push_back(
+            {{"eps", r.eps},
+             {"model", rh::short_name(r.model)},
+             {"lode_max_deg", m.lode_max / deg},
+             {"lode_signed_deg", m.lode_at_max / deg},
+             {"lode_max_at",
+              {{"x", m.lode_max_x}, {"x_over_L", m.lode_max_x * r.eps / o.layer.depth}, {"z_over_h", m.lode_max_eta}}},
+             {"lode_eq45_deg", std::fabs(m.lode_eq45_at_max) / deg},
+             {"lode_eq45_printed_deg", 3.0 * std::fabs(m.lode_eq45_at_max) / deg},
+             {"flux_rel_diff_vs_dp", number_or_null(r.flux_rel_diff_vs_dp)},
+             {"basal_shear_rel_diff_vs_dp", number_or_null(r.basal_shear_rel_diff_vs_dp)},
+             {"dissipation_fraction_lode_5deg", m.power_fraction_5deg},
+             {"dissipation_histogram", hist},
+             {"depth_out", out.depth},
+             {"stations", stations},
+             {"mean_velocity_out", out.mean_velocity},
+             {"basal_shear_stress_out", out.basal_shear_stress},
+             {"froude_inlet", m.froude_inlet},
+             {"froude_outlet", m.froude_outlet},
+             {"steady", m.steady},
+             {"t_steady", m.t_steady},
+             {"steady_rate", m.steady_rate},
+             {"capped_faces", m.capped_faces},
+             {"shallow", r.eps <= o.spread.shallow_eps_max},
+             {"warnings", m.warnings},
+             {"steps", m.stats.steps},
+             {"stats", stats_json(m.stats)},
+             {"wall_s", m.wall_s}});
     }
     if (!o.svg.empty()) io::write_file_atomic(o.svg, lode_svg(res, o.sweep.models));
     if (o.json) {
-        print_json(described({{"mode", "quasi2d"},
-                    {"runs", runs},
-                    {"lode_exponent", number_or_null(res.lode_exponent)},
-                    {"lode_exponent_all_eps", number_or_null(res.lode_exponent_all)},
-                    {"eps_threshold", number_or_null(res.eps_threshold)},
-                    {"tol", o.sweep.tol},
-                    {"fit_eps_max", o.sweep.fit_eps_max},
-                    {"wall_s", res.wall_s},
-                    {"threads", o.sweep.threads},
-                    {"options", {{"formulation", s1::to_string(o.march.formulation)}, {"nz", o.march.nz},
-                                 {"nx", o.march.nx}, {"x_stretch", o.march.x_stretch}, {"transient_steady_tol", o.march.steady_tol},
-                                 {"linear_solver", s1::to_string(o.march.linear_solver)},
-                                 {"rtol", o.march.ida.rtol}, {"atol", o.march.ida.atol},
-                                 {"max_steps", o.march.ida.max_steps}, {"stations", o.march.stations},
-                                 {"flow_floor", o.march.flow_floor}, {"lode_bin_deg", o.march.lode_bin_deg}}},
-                    {"params", params_json(o)},
-                    {"auto", auto_choices},
-                    {"effects", {{"yield_surfaces", o.models}, {"friction_law", rh::to_string(o.layer.viscosity.friction.law)},
-                                 {"viscosity_cap", {v_cap_min(o), v_cap_max(o)}}, {"pressure", "lithostatic"},
-                                 {"lode_angle_in_viscosity", "MC and MN runs only (DP does not use it)"}}},
-                    }, "shallow-quasi2d", o.scene));
+        print_json(described(
+            {
+                {"mode", "quasi2d"},
+                {"runs", runs},
+                {"lode_exponent", number_or_null(res.lode_exponent)},
+                {"lode_exponent_all_eps", number_or_null(res.lode_exponent_all)},
+                {"eps_threshold", number_or_null(res.eps_threshold)},
+                {"tol", o.sweep.tol},
+                {"fit_eps_max", o.sweep.fit_eps_max},
+                {"wall_s", res.wall_s},
+                {"threads", o.sweep.threads},
+                {"options",
+                 {{"formulation", s1::to_string(o.march.formulation)},
+                  {"nz", o.march.nz},
+                  {"nx", o.march.nx},
+                  {"x_stretch", o.march.x_stretch},
+                  {"transient_steady_tol", o.march.steady_tol},
+                  {"linear_solver", s1::to_string(o.march.linear_solver)},
+                  {"rtol", o.march.ida.rtol},
+                  {"atol", o.march.ida.atol},
+                  {"max_steps", o.march.ida.max_steps},
+                  {"stations", o.march.stations},
+                  {"flow_floor", o.march.flow_floor},
+                  {"lode_bin_deg", o.march.lode_bin_deg}}},
+                {"params", params_json(o)},
+                {"auto", auto_choices},
+                {"effects",
+                 {{"yield_surfaces", o.models},
+                  {"friction_law", rh::to_string(o.layer.viscosity.friction.law)},
+                  {"viscosity_cap", {v_cap_min(o), v_cap_max(o)}},
+                  {"pressure", "lithostatic"},
+                  {"lode_angle_in_viscosity", "MC and MN runs only (DP does not use it)"}}},
+            },
+            "shallow-quasi2d", o.scene));
         return;
     }
     const bool transient = o.march.formulation == s1::Formulation::transient;
@@ -334,30 +363,34 @@ void run_quasi2d(ShallowOptions& o) {
     if (transient)
         std::cout << "N_x " << o.march.nx << " (x-stretch " << fmt(o.march.x_stretch) << "), steady tol "
                   << fmt(o.march.steady_tol) << ", " << s1::to_string(o.march.linear_solver) << "\n";
-    else
-        std::cout << o.march.stations << " stations\n";
-    std::cout
-              << "  eps      model  max|theta|  (z/h, x/L)      eq.45   dissip.|theta|<5  du_mean vs dp  dtau_b vs dp  steps  wall [s]\n";
+    else std::cout << o.march.stations << " stations\n";
+    std::cout << "  eps      model  max|theta|  (z/h, x/L)      eq.45   dissip.|theta|<5  du_mean vs dp  dtau_b vs dp  "
+                 "steps  wall [s]\n";
     for (const auto& j : runs) {
-        std::cout << "  " << fmt(j["eps"].get<double>(), 3) << std::string(9 - std::min<std::size_t>(8, fmt(j["eps"].get<double>(), 3).size()), ' ')
+        std::cout << "  " << fmt(j["eps"].get<double>(), 3)
+                  << std::string(9 - std::min<std::size_t>(8, fmt(j["eps"].get<double>(), 3).size()), ' ')
                   << j["model"].get<std::string>() << "     " << fmt(j["lode_max_deg"].get<double>(), 4) << " deg  ("
-                  << fmt(j["lode_max_at"]["z_over_h"].get<double>(), 3) << ", " << fmt(j["lode_max_at"]["x_over_L"].get<double>(), 3)
-                  << ")   " << fmt(j["lode_eq45_deg"].get<double>(), 4) << "   " << fmt(j["dissipation_fraction_lode_5deg"].get<double>(), 4)
-                  << "            " << fmt(j["flux_rel_diff_vs_dp"].get<double>(), 3) << "       "
+                  << fmt(j["lode_max_at"]["z_over_h"].get<double>(), 3) << ", "
+                  << fmt(j["lode_max_at"]["x_over_L"].get<double>(), 3) << ")   "
+                  << fmt(j["lode_eq45_deg"].get<double>(), 4) << "   "
+                  << fmt(j["dissipation_fraction_lode_5deg"].get<double>(), 4) << "            "
+                  << fmt(j["flux_rel_diff_vs_dp"].get<double>(), 3) << "       "
                   << fmt(j["basal_shear_rel_diff_vs_dp"].get<double>(), 3) << "     " << j["steps"].get<long>() << "  "
                   << fmt(j["wall_s"].get<double>(), 3) << "\n";
     }
-    std::cout << "  max|theta| ~ eps^s: s = " << fmt(res.lode_exponent, 3) << " (DP, eps <= " << fmt(o.sweep.fit_eps_max)
-              << "), " << fmt(res.lode_exponent_all, 3) << " over all eps\n";
+    std::cout << "  max|theta| ~ eps^s: s = " << fmt(res.lode_exponent, 3)
+              << " (DP, eps <= " << fmt(o.sweep.fit_eps_max) << "), " << fmt(res.lode_exponent_all, 3)
+              << " over all eps\n";
     if (std::isfinite(res.eps_threshold))
-        std::cout << "  MC or MN differ from DP by more than " << fmt(100 * o.sweep.tol) << "% above eps = "
-                  << fmt(res.eps_threshold, 3) << ": below it the deformation type does not matter\n";
+        std::cout << "  MC or MN differ from DP by more than " << fmt(100 * o.sweep.tol)
+                  << "% above eps = " << fmt(res.eps_threshold, 3)
+                  << ": below it the deformation type does not matter\n";
     else
         std::cout << "  MC and MN stay within " << fmt(100 * o.sweep.tol)
                   << "% of DP over the sweep: the deformation type does not matter here\n";
     for (const auto& a : auto_choices)
-        std::cout << "  auto, eps = " << fmt(a["eps"].get<double>(), 3) << ": " << a["chosen"].get<std::string>() << ": "
-                  << a["reason"].get<std::string>() << "\n";
+        std::cout << "  auto, eps = " << fmt(a["eps"].get<double>(), 3) << ": " << a["chosen"].get<std::string>()
+                  << ": " << a["reason"].get<std::string>() << "\n";
     std::cout << "  total " << fmt(res.wall_s, 3) << " s on " << o.sweep.threads << " threads\n";
     if (!o.svg.empty()) std::cout << "Wrote " << o.svg << "\n";
 }
@@ -389,60 +422,98 @@ void setup_shallow(CLI::App& app) {
     auto& f = v.friction;
     auto binder = std::make_shared<SceneBinder>("shallow");
     auto cli = std::make_shared<SceneCli>();
-    using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key, scene::boolean_key;
+    using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key,
+        scene::boolean_key;
     const double inf = std::numeric_limits<double>::infinity();
     namespace ph = rheology::physical;
     SceneBinder& b = *binder;
-    b.bind(string_key("geometry.mode", {}, "1d: uniform layer, error against Bagnold; quasi2d: laterally spreading layer, epsilon sweep",
-                      "--mode", {"1d", "quasi2d"}), &o->mode);
+    b.bind(string_key("geometry.mode", {},
+                      "1d: uniform layer, error against Bagnold; quasi2d: laterally spreading layer, epsilon sweep",
+                      "--mode", {"1d", "quasi2d"}),
+           &o->mode);
     b.bind(numbers_key("geometry.eps", {}, "", "aspect ratios eps = H/L of the sweep", "--eps", 1e-6, 10), &o->eps);
-    b.bind(number_key("geometry.slope_deg", {}, "deg", "bed inclination zeta", "--slope-deg", 0, 90, true, true), &o->slope_deg);
+    b.bind(number_key("geometry.slope_deg", {}, "deg", "bed inclination zeta", "--slope-deg", 0, 90, true, true),
+           &o->slope_deg);
     b.bind(number_key("geometry.depth", {}, "m", "layer (inlet) depth H", "--depth", 0, inf, true), &o->layer.depth);
-    b.bind(number_key("geometry.gravity", {}, "m/s^2", "gravitational acceleration g", "--gravity", 0, ph::gravity_max, true), &o->layer.gravity);
+    b.bind(number_key("geometry.gravity", {}, "m/s^2", "gravitational acceleration g", "--gravity", 0, ph::gravity_max,
+                      true),
+           &o->layer.gravity);
     b.bind(string_key("geometry.width_shape", {}, "quasi2d: shape of the channel width b(x)/b(0)", "--width-shape",
-                      {"exponential", "linear"}), &o->width_shape);
-    b.bind(number_key("geometry.width_ratio", {}, "", "quasi2d: b(x_end)/b(0)", "--width-ratio", 0, inf, true), &o->spread.width_ratio);
-    b.bind(number_key("geometry.length_factor", {}, "", "quasi2d: x_end / L", "--length-factor", 0, inf, true), &o->spread.length_factor);
-    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density rho", "--rho", ph::density_min, ph::density_max), &v.rho);
-    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s (solid fraction rho/rho_s)", "--rho-s", ph::density_min, ph::density_max), &f.rho_s);
-    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d", "--grain-diameter", 0, inf, true), &f.grain_diameter);
-    b.bind(number_key("material.mu_s", {}, "", "mu(I): static friction coefficient mu_s", "--mu-s", 0, 1, true, true), &f.mu_s);
-    b.bind(number_key("material.mu_2", {}, "", "mu(I): limiting friction coefficient mu_2", "--mu-2", 0, 1, true, true), &f.mu_2);
+                      {"exponential", "linear"}),
+           &o->width_shape);
+    b.bind(number_key("geometry.width_ratio", {}, "", "quasi2d: b(x_end)/b(0)", "--width-ratio", 0, inf, true),
+           &o->spread.width_ratio);
+    b.bind(number_key("geometry.length_factor", {}, "", "quasi2d: x_end / L", "--length-factor", 0, inf, true),
+           &o->spread.length_factor);
+    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density rho", "--rho", ph::density_min, ph::density_max),
+           &v.rho);
+    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s (solid fraction rho/rho_s)", "--rho-s",
+                      ph::density_min, ph::density_max),
+           &f.rho_s);
+    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d", "--grain-diameter", 0, inf, true),
+           &f.grain_diameter);
+    b.bind(number_key("material.mu_s", {}, "", "mu(I): static friction coefficient mu_s", "--mu-s", 0, 1, true, true),
+           &f.mu_s);
+    b.bind(number_key("material.mu_2", {}, "", "mu(I): limiting friction coefficient mu_2", "--mu-2", 0, 1, true, true),
+           &f.mu_2);
     b.bind(number_key("material.i_0", {}, "", "mu(I): inertial-number scale I_0", "--i0", 0, inf, true), &f.i_0);
     b.bind(number_key("material.nu_min", {}, "m^2/s", "viscosity cap, lower", "--nu-min", 0, inf), &v.nu_min);
     b.bind(number_key("material.nu_max", {}, "m^2/s", "viscosity cap, upper", "--nu-max", 0, inf, true), &v.nu_max);
-    b.bind(names_key("effects.yield_surface", {}, "yield surfaces (dp is the reference); auto: the simplest accurate enough",
-                     "--models", rh::surface_names(true, {"auto"})), &o->models);
+    b.bind(names_key("effects.yield_surface", {},
+                     "yield surfaces (dp is the reference); auto: the simplest accurate enough", "--models",
+                     rh::surface_names(true, {"auto"})),
+           &o->models);
     b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian", "--mn-calibration",
-                      {"isochoric", "meridian"}), &o->mn_calibration);
-    b.bind(number_key("effects.tol", {}, "", "relative difference vs DP that matters (threshold, and auto's tolerance)", "--tol",
-                      0, 1, true, true), &o->sweep.tol);
+                      {"isochoric", "meridian"}),
+           &o->mn_calibration);
+    b.bind(number_key("effects.tol", {}, "", "relative difference vs DP that matters (threshold, and auto's tolerance)",
+                      "--tol", 0, 1, true, true),
+           &o->sweep.tol);
     b.bind(integer_key("numerics.nz", {}, "cells across the depth N_z", "--nz", 2, 100000), &o->march.nz);
-    b.bind(number_key("numerics.rtol", {}, "", "IDA relative tolerance", "--rtol", 0, 1, true, true), &o->march.ida.rtol);
-    b.bind(number_key("numerics.atol", {}, "", "IDA absolute tolerance (scaled unknowns)", "--atol", 0, 1, true, true), &o->march.ida.atol);
+    b.bind(number_key("numerics.rtol", {}, "", "IDA relative tolerance", "--rtol", 0, 1, true, true),
+           &o->march.ida.rtol);
+    b.bind(number_key("numerics.atol", {}, "", "IDA absolute tolerance (scaled unknowns)", "--atol", 0, 1, true, true),
+           &o->march.ida.atol);
     b.bind(integer_key("numerics.max_steps", {}, "IDA step limit", "--max-steps", 1, 1e9), &o->march.ida.max_steps);
-    b.bind(string_key("numerics.formulation", {}, "quasi2d: transient (time-dependent on N_x stations, full tensor, hydrostatic gradient) "
-                      "or march (fast reduced model: viscosity without D_xx, no hydrostatic gradient)", "--formulation",
-                      {"transient", "march"}), &o->formulation);
-    b.bind(integer_key("numerics.nx", {}, "quasi2d transient: stations N_x downstream of the inlet", "--nx", 2, 4096), &o->march.nx);
-    b.bind(number_key("numerics.x_stretch", {}, "", "quasi2d transient: last / first station spacing (geometric; 1 = uniform)",
-                      "--x-stretch", 1, 1000), &o->march.x_stretch);
-    b.bind(number_key("numerics.transient_steady_tol", {}, "", "quasi2d transient: steady when max|dU/dt|, |dh/dt| (scaled by U0, H per L/U0) < this",
-                      "--transient-steady-tol", 0, 1, true, true), &o->march.steady_tol);
-    b.bind(string_key("numerics.linear_solver", {}, "quasi2d transient: spgmr (Krylov, exact block lower-triangular preconditioner) or band (direct)",
-                      "--linear-solver", {"spgmr", "band"}), &o->linear_solver);
-    b.bind(integer_key("numerics.stations", {}, "quasi2d march: output stations along x", "--stations", 2, 1e6), &o->march.stations);
+    b.bind(string_key("numerics.formulation", {},
+                      "quasi2d: transient (time-dependent on N_x stations, full tensor, hydrostatic gradient) "
+                      "or march (fast reduced model: viscosity without D_xx, no hydrostatic gradient)",
+                      "--formulation", {"transient", "march"}),
+           &o->formulation);
+    b.bind(integer_key("numerics.nx", {}, "quasi2d transient: stations N_x downstream of the inlet", "--nx", 2, 4096),
+           &o->march.nx);
+    b.bind(
+        number_key("numerics.x_stretch", {}, "",
+                   "quasi2d transient: last / first station spacing (geometric; 1 = uniform)", "--x-stretch", 1, 1000),
+        &o->march.x_stretch);
+    b.bind(number_key("numerics.transient_steady_tol", {}, "",
+                      "quasi2d transient: steady when max|dU/dt|, |dh/dt| (scaled by U0, H per L/U0) < this",
+                      "--transient-steady-tol", 0, 1, true, true),
+           &o->march.steady_tol);
+    b.bind(string_key("numerics.linear_solver", {},
+                      "quasi2d transient: spgmr (Krylov, exact block lower-triangular preconditioner) or band (direct)",
+                      "--linear-solver", {"spgmr", "band"}),
+           &o->linear_solver);
+    b.bind(integer_key("numerics.stations", {}, "quasi2d march: output stations along x", "--stations", 2, 1e6),
+           &o->march.stations);
     b.bind(number_key("numerics.flow_floor", {}, "", "quasi2d: flowing region ||D|| >= this x max ||D|| at the station",
-                      "--flow-floor", 0, 1, false, true), &o->march.flow_floor);
+                      "--flow-floor", 0, 1, false, true),
+           &o->march.flow_floor);
     b.bind(number_key("numerics.lode_bin_deg", {}, "deg", "quasi2d: Lode-angle bin of the dissipation histogram",
-                      "--lode-bin-deg", 0, 60, true), &o->march.lode_bin_deg);
-    b.bind(number_key("numerics.fit_eps_max", {}, "", "largest eps in the exponent fit", "--fit-eps-max", 0, inf, true), &o->sweep.fit_eps_max);
-    b.bind(integer_key("numerics.threads", {}, "worker threads (results do not depend on it)", "--threads", 1, 256), &o->sweep.threads);
-    b.bind(number_key("numerics.steady_tol", {}, "", "1d: steady when max|du/dt| sqrt(H/g)/sqrt(gH) < this", "--steady-tol",
-                      0, 1, true), &o->one_d.steady_tol);
+                      "--lode-bin-deg", 0, 60, true),
+           &o->march.lode_bin_deg);
+    b.bind(number_key("numerics.fit_eps_max", {}, "", "largest eps in the exponent fit", "--fit-eps-max", 0, inf, true),
+           &o->sweep.fit_eps_max);
+    b.bind(integer_key("numerics.threads", {}, "worker threads (results do not depend on it)", "--threads", 1, 256),
+           &o->sweep.threads);
+    b.bind(number_key("numerics.steady_tol", {}, "", "1d: steady when max|du/dt| sqrt(H/g)/sqrt(gH) < this",
+                      "--steady-tol", 0, 1, true),
+           &o->one_d.steady_tol);
     b.bind(number_key("numerics.shallow_eps_max", {}, "", "quasi2d: warn above this eps (shallowness violated)",
-                      "--shallow-eps-max", 0, inf, true), &o->spread.shallow_eps_max);
-    b.bind(string_key("output.svg", nullptr, "quasi2d: write max|theta| against eps (log-log, with eq. 45) to this file", "--svg"),
+                      "--shallow-eps-max", 0, inf, true),
+           &o->spread.shallow_eps_max);
+    b.bind(string_key("output.svg", nullptr,
+                      "quasi2d: write max|theta| against eps (log-log, with eq. 45) to this file", "--svg"),
            &o->svg, true);
     b.bind(boolean_key("output.json", false, "print one JSON document on stdout", "--json"), &o->json);
     b.bind(boolean_key("output.force", false, "overwrite an existing --svg file", "--force"), &o->force);

@@ -28,8 +28,7 @@ void validate(const IdaOptions& o) {
 }
 
 Context::Context() {
-    if (SUNContext_Create(nullptr, &ctx_) != 0 || !ctx_)
-        throw std::runtime_error("SUNContext_Create failed");
+    if (SUNContext_Create(nullptr, &ctx_) != 0 || !ctx_) throw std::runtime_error("SUNContext_Create failed");
 }
 Context::~Context() { SUNContext_Free(&ctx_); }
 
@@ -38,10 +37,11 @@ Vector::Vector(const Context& ctx, long n) : n_(n) {
     if (!v_) throw std::runtime_error("N_VNew_Serial(" + std::to_string(n) + ") failed");
     N_VConst(0.0, v_);
 }
-Vector::~Vector() { if (v_) N_VDestroy(v_); }
+Vector::~Vector() {
+    if (v_) N_VDestroy(v_);
+}
 
-LinearSystem::LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth,
-                           long lower_bandwidth) {
+LinearSystem::LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth, long lower_bandwidth) {
     const auto n = static_cast<sunindextype>(y.size());
     if (kind == Kind::band) {
         const auto b = static_cast<sunindextype>(half_bandwidth);
@@ -69,8 +69,7 @@ LinearSystem::~LinearSystem() {
 namespace {
 void capture_error(int, const char* module, const char* function, char* msg, void* user) {
     auto* s = static_cast<std::string*>(user);
-    *s = std::string(module ? module : "") + "/" + (function ? function : "") + ": " +
-         (msg ? msg : "");
+    *s = std::string(module ? module : "") + "/" + (function ? function : "") + ": " + (msg ? msg : "");
 }
 }  // namespace
 
@@ -80,7 +79,9 @@ Ida::Ida(const Context& ctx, std::string independent)
     if (!mem_) throw std::runtime_error("IDACreate failed");
     check(IDASetErrHandlerFn(mem_, capture_error, message_.get()), "IDASetErrHandlerFn", 0.0);
 }
-Ida::~Ida() { if (mem_) IDAFree(&mem_); }
+Ida::~Ida() {
+    if (mem_) IDAFree(&mem_);
+}
 
 void Ida::check(int flag, const char* function, double reached) const {
     if (flag >= 0) return;

@@ -51,8 +51,7 @@ double bagnold_velocity(const LayerParams& p, double h, double z) {
     const double i = bagnold_inertial_number(p);
     const auto& f = p.viscosity.friction;
     const double phi_s = p.viscosity.rho / f.rho_s;
-    const double c = (2.0 / 3.0) * (i / f.grain_diameter) *
-                     std::sqrt(phi_s * p.gravity * std::cos(p.slope));
+    const double c = (2.0 / 3.0) * (i / f.grain_diameter) * std::sqrt(phi_s * p.gravity * std::cos(p.slope));
     const double s = std::fmax(h - z, 0.0);
     return c * (h * std::sqrt(h) - s * std::sqrt(s));
 }

@@ -27,15 +27,15 @@ namespace {
 struct Problem1d {
     const LayerParams* prm = nullptr;
     int n = 0;
-    double dz = 0;       ///< cell size [m]
-    double u_ref = 0;    ///< sqrt(g H) [m/s]
+    double dz = 0;     ///< cell size [m]
+    double u_ref = 0;  ///< sqrt(g H) [m/s]
     double sin_z = 0, g_cos = 0;
 };
 
 /// The viscosity and the dimensional gradient at face f (0..n) of the scaled state y.
 struct Face {
-    double grad = 0;  ///< du/dz [1/s]
-    double nu = 0;    ///< [m^2/s]
+    double grad = 0;          ///< du/dz [1/s]
+    double nu = 0;            ///< [m^2/s]
     double eta_over_rho = 0;  ///< uncapped [m^2/s]
     double theta = 0;
 };
@@ -68,7 +68,7 @@ int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
     double* r = N_VGetArrayPointer(rr);
     const int n = pb.n;
     const double g = pb.prm->gravity;
-    r[0] = y[0];               // no slip
+    r[0] = y[0];                 // no slip
     r[n + 1] = y[n + 1] - y[n];  // stress free
     double flux_below = 0;
     for (int f = 0; f <= n; ++f) {
@@ -105,7 +105,7 @@ Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt) {
     Vector y(ctx, m), yp(ctx, m), id(ctx, m), constraints(ctx, m);
     for (long i = 0; i < m; ++i) {
         id[i] = (i == 0 || i == m - 1) ? 0.0 : 1.0;
-        constraints[i] = 1.0;  // u >= 0: the layer flows down the slope
+        constraints[i] = 1.0;      // u >= 0: the layer flows down the slope
         yp[i] = id[i] * pb.sin_z;  // at rest the viscous term vanishes: du/dt = g sin(zeta)
     }
     Ida ida(ctx, "t [s]");
@@ -128,7 +128,10 @@ Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt) {
         ida.check(flag, "IDASolve", t * t_ref);  // t: where IDA stopped
         double rate = 0;
         for (long i = 1; i < m - 1; ++i) rate = std::fmax(rate, std::fabs(yp[i]));
-        if (rate < opt.steady_tol) { res.steady = true; break; }
+        if (rate < opt.steady_tol) {
+            res.steady = true;
+            break;
+        }
         if (tout >= opt.t_max) break;
         tout = std::fmin(2.0 * tout, opt.t_max);
     }
@@ -149,8 +152,7 @@ Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt) {
     res.surface_velocity = pb.u_ref * yv[opt.nz + 1];
     for (int f = 0; f <= opt.nz; ++f) {
         const Face fs = face_state(pb, yv, f, true);
-        if (!(fs.eta_over_rho >= prm.viscosity.nu_min && fs.eta_over_rho <= prm.viscosity.nu_max))
-            ++res.capped_faces;
+        if (!(fs.eta_over_rho >= prm.viscosity.nu_min && fs.eta_over_rho <= prm.viscosity.nu_max)) ++res.capped_faces;
         res.nu_max_used = std::fmax(res.nu_max_used, fs.nu);
         res.lode_max = std::fmax(res.lode_max, std::fabs(fs.theta));
         if (f == 0) res.basal_shear_stress = prm.viscosity.rho * fs.nu * fs.grad;

@@ -11,9 +11,7 @@
 
 namespace granvisc::solver1d {
 
-const char* to_string(WidthShape s) {
-    return s == WidthShape::exponential ? "exponential" : "linear";
-}
+const char* to_string(WidthShape s) { return s == WidthShape::exponential ? "exponential" : "linear"; }
 
 WidthShape width_shape_from_string(const std::string& s) {
     if (s == "exponential" || s == "exp") return WidthShape::exponential;
@@ -69,12 +67,14 @@ void validate(const MarchOptions& o) {
     if (!(o.nz >= 4 && o.nz <= 4096)) bad("nz", o.nz, "an integer in [4, 4096]");
     if (!(o.stations >= 2 && o.stations <= 100000)) bad("stations", o.stations, "an integer in [2, 100000]");
     if (!(o.nx >= 2 && o.nx <= 4096)) bad("nx", o.nx, "an integer in [2, 4096]");
-    if (!(o.x_stretch >= 1 && o.x_stretch <= 1000)) bad("x_stretch", o.x_stretch, "a spacing ratio dx_last/dx_first in [1, 1000]");
+    if (!(o.x_stretch >= 1 && o.x_stretch <= 1000))
+        bad("x_stretch", o.x_stretch, "a spacing ratio dx_last/dx_first in [1, 1000]");
     if (!(o.steady_tol > 0 && o.steady_tol < 1)) bad("steady_tol", o.steady_tol, "a scaled rate in (0, 1)");
     if (!(o.t_max > 0 && std::isfinite(o.t_max))) bad("t_max", o.t_max, "> 0 (units of L/U0)");
     validate(o.ida);
     if (!(o.flow_floor >= 0 && o.flow_floor < 1)) bad("flow_floor", o.flow_floor, "a fraction of max ||D|| in [0, 1)");
-    if (!(o.lode_bin_deg > 0 && o.lode_bin_deg <= 30)) bad("lode_bin_deg", o.lode_bin_deg, "a bin width in (0, 30] deg");
+    if (!(o.lode_bin_deg > 0 && o.lode_bin_deg <= 30))
+        bad("lode_bin_deg", o.lode_bin_deg, "a bin width in (0, 30] deg");
 }
 
 namespace {
@@ -84,9 +84,9 @@ struct Problem : Quasi2dScales {  // H, L, U0, sin(zeta), g cos(zeta), forcing
     const LayerParams* prm = nullptr;
     const SpreadingParams* spread = nullptr;
     int n = 0;
-    double deta = 0;           ///< 1 / N_z
-    double q = 0;              ///< scaled flux, w(0) h^(0) deta sum u^_k(0)
-    double x_end = 0;          ///< x_end / L
+    double deta = 0;   ///< 1 / N_z
+    double q = 0;      ///< scaled flux, w(0) h^(0) deta sum u^_k(0)
+    double x_end = 0;  ///< x_end / L
 
     /// b(x)/b(0) and beta^ = L b'/b at scaled station xs = x / L.
     void width(double xs, double& w, double& beta) const { width_profile(*spread, xs, w, beta); }
@@ -94,10 +94,10 @@ struct Problem : Quasi2dScales {  // H, L, U0, sin(zeta), g cos(zeta), forcing
 
 /// Per-face state computed from (y, y') at a station.
 struct FaceState {
-    rheology::Sym3 d;   ///< strain rate [1/s]
-    double p = 0;       ///< [Pa]
-    double dudz = 0;    ///< [1/s]
-    double nu = 0;      ///< capped kinematic viscosity [m^2/s]
+    rheology::Sym3 d;  ///< strain rate [1/s]
+    double p = 0;      ///< [Pa]
+    double dudz = 0;   ///< [1/s]
+    double nu = 0;     ///< capped kinematic viscosity [m^2/s]
 };
 
 /// Scratch space reused across residual calls (never shared between threads).
@@ -114,8 +114,7 @@ struct UserData {
 /// Fills ws with the face states and the cell du/dx, w for the scaled state (y, yp) at xs.
 /// for_viscosity: the tensor the residual's viscosity sees (D_xx left out, see march.hpp);
 /// otherwise the full tensor of the solution (diagnostics).
-void evaluate(const Problem& pb, double xs, const double* y, const double* yp, Workspace& ws,
-              bool for_viscosity) {
+void evaluate(const Problem& pb, double xs, const double* y, const double* yp, Workspace& ws, bool for_viscosity) {
     const int n = pb.n;
     double w = 1, beta = 0;
     pb.width(xs, w, beta);
@@ -123,7 +122,10 @@ void evaluate(const Problem& pb, double xs, const double* y, const double* yp, W
     // function of u', so h stays a purely algebraic unknown (implicit h' makes the march unstable)
     const double h = y[n + 2];
     double su = 0, sdu = 0;
-    for (int k = 1; k <= n; ++k) { su += y[k]; sdu += yp[k]; }
+    for (int k = 1; k <= n; ++k) {
+        su += y[k];
+        sdu += yp[k];
+    }
     const double dh = -h * (beta + sdu / su);
     for (int f = 0; f <= n; ++f) {
         const double s = (f == 0 || f == n) ? 0.5 * pb.deta : pb.deta;
@@ -181,8 +183,8 @@ int residual(double xs, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
         r[k] = inertia - pb.forcing * accel;
         sum += y[k];
     }
-    r[0] = y[0];                 // no slip at the bed
-    r[n + 1] = y[n + 1] - y[n];  // stress-free surface
+    r[0] = y[0];                              // no slip at the bed
+    r[n + 1] = y[n + 1] - y[n];               // stress-free surface
     r[n + 2] = w * h * pb.deta * sum - pb.q;  // flux constraint
     for (int i = 0; i < n + 3; ++i)
         if (!std::isfinite(r[i])) return 1;  // recoverable: IDA retries a smaller step

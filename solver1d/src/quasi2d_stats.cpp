@@ -8,8 +8,8 @@
 
 namespace granvisc::solver1d {
 
-Quasi2dStatistics::Quasi2dStatistics(const LayerParams& prm, const SpreadingParams& spread,
-                                     const MarchOptions& opt, double length, MarchResult& res)
+Quasi2dStatistics::Quasi2dStatistics(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                                     double length, MarchResult& res)
     : prm_(prm), spread_(spread), opt_(opt), length_(length), res_(res) {
     bin_ = opt.lode_bin_deg * rheology::pi / 180.0;
     nbins_ = static_cast<int>(std::ceil(2.0 * (rheology::pi / 6.0) / bin_ - 1e-9));
@@ -78,8 +78,6 @@ void Quasi2dStatistics::add(Station st, const std::vector<FaceSample>& faces, do
     res_.stations.push_back(st);
 }
 
-void Quasi2dStatistics::finish() {
-    res_.power_fraction_5deg = power_total_ > 0 ? power_low_ / power_total_ : 0.0;
-}
+void Quasi2dStatistics::finish() { res_.power_fraction_5deg = power_total_ > 0 ? power_low_ / power_total_ : 0.0; }
 
 }  // namespace granvisc::solver1d

@@ -42,7 +42,10 @@ double fit_exponent(const std::vector<double>& e, const std::vector<double>& v) 
     for (std::size_t i = 0; i < e.size(); ++i) {
         if (!(v[i] > 0) || !(e[i] > 0)) continue;
         const double x = std::log(e[i]), y = std::log(v[i]);
-        sx += x; sy += y; sxx += x * x; sxy += x * y;
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
         ++n;
     }
     if (n < 2) return std::numeric_limits<double>::quiet_NaN();
@@ -71,8 +74,8 @@ MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread,
                                                      : solve_march(prm, spread, opt);
 }
 
-SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
-                      const MarchOptions& opt, const SweepParams& sweep) {
+SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                      const SweepParams& sweep) {
     validate(prm);
     validate(spread);
     validate(opt);
@@ -120,8 +123,7 @@ SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
 
     const std::size_t nm = sweep.models.size();
     const std::size_t idp = static_cast<std::size_t>(
-        std::find(sweep.models.begin(), sweep.models.end(), rheology::Surface::drucker_prager) -
-        sweep.models.begin());
+        std::find(sweep.models.begin(), sweep.models.end(), rheology::Surface::drucker_prager) - sweep.models.begin());
     std::vector<double> fe, fv, ae, av;
     std::vector<double> diff(eps.size(), 0.0);
     std::vector<bool> diff_ok(eps.size(), true);
@@ -130,15 +132,14 @@ SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
         for (std::size_t j = 0; j < nm; ++j) {
             SweepRun& r = out.runs[k * nm + j];
             if (!r.error.empty() || !dp.error.empty()) {
-                r.flux_rel_diff_vs_dp = r.basal_shear_rel_diff_vs_dp =
-                    std::numeric_limits<double>::quiet_NaN();
+                r.flux_rel_diff_vs_dp = r.basal_shear_rel_diff_vs_dp = std::numeric_limits<double>::quiet_NaN();
                 if (j != idp) diff_ok[k] = false;
                 continue;
             }
             r.flux_rel_diff_vs_dp = extreme_rel_diff(r.result.stations, dp.result.stations, false);
             r.basal_shear_rel_diff_vs_dp = extreme_rel_diff(r.result.stations, dp.result.stations, true);
-            diff[k] = std::fmax(diff[k], std::fmax(std::fabs(r.flux_rel_diff_vs_dp),
-                                                   std::fabs(r.basal_shear_rel_diff_vs_dp)));
+            diff[k] = std::fmax(diff[k],
+                                std::fmax(std::fabs(r.flux_rel_diff_vs_dp), std::fabs(r.basal_shear_rel_diff_vs_dp)));
         }
         if (dp.error.empty()) {
             ae.push_back(eps[k]);
@@ -157,8 +158,8 @@ SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
         if (k == 0 || !diff_ok[k - 1] || !(diff[k - 1] > 0)) {
             out.eps_threshold = eps[k];
         } else {  // log-linear interpolation of the difference between eps[k-1] and eps[k]
-            const double t = (std::log(sweep.tol) - std::log(diff[k - 1])) /
-                             (std::log(diff[k]) - std::log(diff[k - 1]));
+            const double t =
+                (std::log(sweep.tol) - std::log(diff[k - 1])) / (std::log(diff[k]) - std::log(diff[k - 1]));
             out.eps_threshold = std::exp(std::log(eps[k - 1]) + t * (std::log(eps[k]) - std::log(eps[k - 1])));
         }
         break;

@@ -20,7 +20,11 @@ std::vector<double> station_positions(double x_end, int nx, double stretch) {
     std::vector<double> x(nx + 1, 0.0);
     const double q = std::pow(stretch, 1.0 / std::max(nx - 1, 1));  // spacing ratio of neighbours
     double sum = 0, dx = 1;
-    for (int i = 1; i <= nx; ++i) { sum += dx; x[i] = sum; dx *= q; }
+    for (int i = 1; i <= nx; ++i) {
+        sum += dx;
+        x[i] = sum;
+        dx *= q;
+    }
     for (int i = 1; i <= nx; ++i) x[i] *= x_end / sum;
     x[nx] = x_end;
     return x;
@@ -47,7 +51,7 @@ void face_strain_rates(const StationKinematics& k, rheology::Sym3* out) {
         auto face_u = [&](const double* v) { return f == 0 ? v[0] : (f == n ? v[n + 1] : 0.5 * (v[f] + v[f + 1])); };
         const double spacing = (f == 0 || f == n) ? 0.5 / n : 1.0 / n;
         const double eta = static_cast<double>(f) / n;
-        const double ueta = us * (a[f + 1] - a[f]) / spacing;  // dU/deta [m/s]
+        const double ueta = us * (a[f + 1] - a[f]) / spacing;                       // dU/deta [m/s]
         const double ux = us * (c0 * face_u(a) + c1 * face_u(b) + c2 * face_u(e));  // dU/dx|_eta
         rheology::Sym3 d;
         d.xx = ux - eta * (hx / h) * ueta;  // du/dx at fixed z
@@ -63,12 +67,12 @@ namespace {
 /// The const problem (scaled unknowns, see transient.hpp).
 struct Problem : Quasi2dScales {  // H, L, U0, sin(zeta), g cos(zeta), forcing
     const LayerParams* prm = nullptr;
-    int n = 0, nx = 0, m = 0;   ///< N_z, N_x, unknowns per station (N_z + 3)
-    double deta = 0;            ///< 1 / N_z
-    std::vector<double> xs;     ///< station positions x_i / L, i = 0..N_x
+    int n = 0, nx = 0, m = 0;              ///< N_z, N_x, unknowns per station (N_z + 3)
+    double deta = 0;                       ///< 1 / N_z
+    std::vector<double> xs;                ///< station positions x_i / L, i = 0..N_x
     std::vector<std::array<double, 3>> c;  ///< upwind weights per station (times L), second order from i = 2
-    std::vector<double> inlet;  ///< the inlet station (m scaled values)
-    std::vector<double> w, beta;  ///< b(x_i)/b(0) and L b'/b at stations 0..N_x
+    std::vector<double> inlet;             ///< the inlet station (m scaled values)
+    std::vector<double> w, beta;           ///< b(x_i)/b(0) and L b'/b at stations 0..N_x
     const double* station(const double* y, int i) const { return i == 0 ? inlet.data() : y + (i - 1) * m; }
 };
 
@@ -129,7 +133,7 @@ int residual_core(const Problem& pb, Workspace& ws, const double* y, const doubl
             const double eta = f * pb.deta;
             const double p = std::fmax(prm.viscosity.rho * pb.g_cos * pb.H * h * (1.0 - eta), 0.0);
             const double nu = model.kinematic_viscosity(ws.d[f], p);  // the full tensor
-            ws.flux[f] = nu * 2.0 * ws.d[f].xz;  // tau_xz / rho [m^2/s^2]
+            ws.flux[f] = nu * 2.0 * ws.d[f].xz;                       // tau_xz / rho [m^2/s^2]
             const double s = (f == 0 || f == n) ? 0.5 * pb.deta : pb.deta;
             ws.grad[f] = (yi[f + 1] - yi[f]) / s;  // dU^/deta
         }
@@ -154,12 +158,12 @@ int residual_core(const Problem& pb, Workspace& ws, const double* y, const doubl
             const double gc = 0.5 * (ws.grad[k - 1] + ws.grad[k]);
             if (gc_out) gc_out[off + k] = gc;
             const double oc = 0.5 * (ws.omega[k - 1] + ws.omega[k]);
-            const double accel = g * pb.sin_z - pb.g_cos * (pb.H / pb.L) * hx +
-                                 (ws.flux[k] - ws.flux[k - 1]) / (pb.H * h * pb.deta);
+            const double accel =
+                g * pb.sin_z - pb.g_cos * (pb.H / pb.L) * hx + (ws.flux[k] - ws.flux[k - 1]) / (pb.H * h * pb.deta);
             r[k] = dy[(i - 1) * pb.m + k] + yi[k] * ux + oc * gc / h - pb.forcing * accel;
         }
-        r[0] = yi[0];                  // no slip at the bed
-        r[n + 1] = yi[n + 1] - yi[n];  // stress-free surface
+        r[0] = yi[0];                                                       // no slip at the bed
+        r[n + 1] = yi[n + 1] - yi[n];                                       // stress-free surface
         r[n + 2] = frozen_omega ? 0.0 : dy[(i - 1) * pb.m + n + 2] + gsum;  // mass: h_t + (1/b) d(b q)/dx = 0
         for (int j = 0; j < pb.m; ++j)
             if (!std::isfinite(r[j])) return 1;  // recoverable: IDA retries a smaller step
@@ -186,17 +190,24 @@ int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
 /// left preconditioner it makes the Krylov iteration converge in about one step.
 struct BlockPreconditioner {
     int nx = 0, m = 0;
-    std::vector<Eigen::MatrixXd> diag, sub1, sub2;   ///< J_ii (then LU'd), J_i,i-1, J_i,i-2
+    std::vector<Eigen::MatrixXd> diag, sub1, sub2;  ///< J_ii (then LU'd), J_i,i-1, J_i,i-2
     std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu;
     std::vector<double> y0, omega, gc, r0, r1;
     const double* id = nullptr;  ///< IDASetId's vector (1 differential, 0 algebraic)
     long residual_evals = 0;     ///< residual evaluations of the difference quotients (IDA does not count them)
 
-    BlockPreconditioner(int nx_, int m_) : nx(nx_), m(m_), diag(nx_, Eigen::MatrixXd::Zero(m_, m_)),
-        sub1(nx_, Eigen::MatrixXd::Zero(m_, m_)), sub2(nx_, Eigen::MatrixXd::Zero(m_, m_)), lu(nx_),
-        y0(static_cast<std::size_t>(nx_) * m_),
-        omega(static_cast<std::size_t>(nx_) * (m_ - 2)), gc(omega.size()),
-        r0(static_cast<std::size_t>(nx_) * m_), r1(r0.size()) {}
+    BlockPreconditioner(int nx_, int m_)
+        : nx(nx_),
+          m(m_),
+          diag(nx_, Eigen::MatrixXd::Zero(m_, m_)),
+          sub1(nx_, Eigen::MatrixXd::Zero(m_, m_)),
+          sub2(nx_, Eigen::MatrixXd::Zero(m_, m_)),
+          lu(nx_),
+          y0(static_cast<std::size_t>(nx_) * m_),
+          omega(static_cast<std::size_t>(nx_) * (m_ - 2)),
+          gc(omega.size()),
+          r0(static_cast<std::size_t>(nx_) * m_),
+          r1(r0.size()) {}
 };
 
 int precond_setup(double, N_Vector yy, N_Vector yp, N_Vector, double cj, void* user) {
@@ -258,7 +269,11 @@ int precond_setup(double, N_Vector yy, N_Vector yp, N_Vector, double cj, void* u
         const bool up1 = i - 1 >= 1, up2 = i - 2 >= 1;  // the upstream station is an unknown
         const double de = pb.deta;
         double s0 = 0, s1 = 0, s2 = 0;
-        for (int j = 1; j <= n; ++j) { s0 += yi[j]; s1 += y1[j]; s2 += y2[j]; }
+        for (int j = 1; j <= n; ++j) {
+            s0 += yi[j];
+            s1 += y1[j];
+            s2 += y2[j];
+        }
         Eigen::MatrixXd& D = P.diag[I];
         for (int j = 1; j <= n; ++j) D(n + 2, j) = de * c0 * h;
         D(n + 2, n + 2) = de * c0 * s0;
@@ -274,11 +289,18 @@ int precond_setup(double, N_Vector yy, N_Vector yp, N_Vector, double cj, void* u
         for (int k = 1; k <= n; ++k) {
             const double q = P.gc[off + k] / h;
             for (int j = 1; j <= n; ++j) {
-                const double a = q * (de * de * (k - 0.5) - 0.5 * de * ((j <= k - 1 ? 1.0 : 0.0) + (j <= k ? 1.0 : 0.0)));
+                const double a =
+                    q * (de * de * (k - 0.5) - 0.5 * de * ((j <= k - 1 ? 1.0 : 0.0) + (j <= k ? 1.0 : 0.0)));
                 D(k, j) += a * c0 * h;
                 D(k, n + 2) += a * c0 * yi[j];
-                if (up1) { P.sub1[I](k, j) += a * c1 * h1; P.sub1[I](k, n + 2) += a * c1 * y1[j]; }
-                if (up2) { P.sub2[I](k, j) += a * c2 * h2; P.sub2[I](k, n + 2) += a * c2 * y2[j]; }
+                if (up1) {
+                    P.sub1[I](k, j) += a * c1 * h1;
+                    P.sub1[I](k, n + 2) += a * c1 * y1[j];
+                }
+                if (up2) {
+                    P.sub2[I](k, j) += a * c2 * h2;
+                    P.sub2[I](k, n + 2) += a * c2 * y2[j];
+                }
             }
         }
     }
@@ -427,8 +449,14 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
         for (long j = 0; j < size; ++j)
             if (id[j] > 0) rate = std::fmax(rate, std::fabs(yp[j]));
         res.steady_rate = rate;
-        if (rate < opt.steady_tol) { res.steady = true; break; }
-        if (tout >= opt.t_max) { res.steady = false; break; }
+        if (rate < opt.steady_tol) {
+            res.steady = true;
+            break;
+        }
+        if (tout >= opt.t_max) {
+            res.steady = false;
+            break;
+        }
         tout = std::fmin(2.0 * tout, opt.t_max);
     }
     res.t_steady = t * t_ref;
@@ -436,8 +464,8 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     add_shallowness_warning(spread, res.warnings);
     if (!res.steady) {
         std::ostringstream s;
-        s << "no steady state within t_max = " << opt.t_max << " L/U0 at eps = " << spread.eps << " (rate " << res.steady_rate
-          << " > steady_tol " << opt.steady_tol << "): the statistics are those of the last state";
+        s << "no steady state within t_max = " << opt.t_max << " L/U0 at eps = " << spread.eps << " (rate "
+          << res.steady_rate << " > steady_tol " << opt.steady_tol << "): the statistics are those of the last state";
         res.warnings.push_back(s.str());
     }
 
@@ -484,7 +512,8 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
     }
     if (!(res.froude_outlet > 1.0)) {
         std::ostringstream s;
-        s << "the flow turned subcritical downstream at eps = " << spread.eps << " (outlet Froude number " << res.froude_outlet
+        s << "the flow turned subcritical downstream at eps = " << spread.eps << " (outlet Froude number "
+          << res.froude_outlet
           << " <= 1): the upwind outflow is no valid outlet condition, the steady state is not valid";
         res.warnings.push_back(s.str());
     }

@@ -99,8 +99,9 @@ TEST_CASE("conservative momentum transport: low cylinder at 5 mm, tall cylinder 
     // front is a fifth of a 5 mm cell; it gets 2% (measured with the wall rule, the default:
     // contours -0.56, -0.24, -0.01%, runout -1.42%; with cell-mean -0.71, -0.30, +0.06%, -0.82%)
     const Grid g = case_grid(low);
-    const DepositDifference d = deposit_difference(g, runs[0].h_final, runs[1].h_final, low.runout_threshold,
-                                                   0.0, {0.05 * low.geometry.h0, 0.1 * low.geometry.h0, 0.2 * low.geometry.h0});
+    const DepositDifference d =
+        deposit_difference(g, runs[0].h_final, runs[1].h_final, low.runout_threshold, 0.0,
+                           {0.05 * low.geometry.h0, 0.1 * low.geometry.h0, 0.2 * low.geometry.h0});
     INFO("mn against dp: runout " << d.runout << ", contours " << d.contours[0] << ", " << d.contours[1] << ", "
                                   << d.contours[2]);
     for (double c : d.contours) CHECK(std::fabs(c) < 0.01);
@@ -148,7 +149,8 @@ TEST_CASE("a blow-up hands over the last good state, a stop request ends the run
         std::string label;
         double t_state = -1;
         RunCallbacks cb;
-        cb.on_state = [&](const Simulation& sim, const std::string& l, const std::vector<double>*, const std::vector<double>*) {
+        cb.on_state = [&](const Simulation& sim, const std::string& l, const std::vector<double>*,
+                          const std::vector<double>*) {
             label = l;
             t_state = sim.time();
         };
@@ -166,7 +168,8 @@ TEST_CASE("a blow-up hands over the last good state, a stop request ends the run
         std::string label;
         RunCallbacks cb;
         cb.stop = [&] { return ++calls > 5; };
-        cb.on_state = [&](const Simulation&, const std::string& l, const std::vector<double>*, const std::vector<double>*) { label = l; };
+        cb.on_state = [&](const Simulation&, const std::string& l, const std::vector<double>*,
+                          const std::vector<double>*) { label = l; };
         const RunResult r = run_collapse(c, Surface::drucker_prager, quiet(), cb);
         CHECK(r.status == "interrupted");
         CHECK(r.steps == 5);

@@ -43,7 +43,8 @@ TEST_CASE("momentum transport: a uniform axial velocity stays uniform through sa
         for (int step = 0; step < 10; ++step) {
             t.begin(g, a, u, w, 1430.0, 1.0, sch);
             VofStats st;
-            advect_volume_fraction(g, a, u, w, 0.006, step % 2 == 0, 0.5, st, [&](const SweepFluxes& s) { t.sweep(s); });
+            advect_volume_fraction(g, a, u, w, 0.006, step % 2 == 0, 0.5, st,
+                                   [&](const SweepFluxes& s) { t.sweep(s); });
             double err = 0;
             for (double v : t.w()) err = std::max(err, std::fabs(v - 0.7));
             for (double v : t.u()) err = std::max(err, std::fabs(v));
@@ -95,7 +96,8 @@ TEST_CASE("momentum transport: the CV masses are the mass-weighted face densitie
         compute_density(g, alpha, m, pr, true);
         for (int j = 0; j < g.nz; ++j)
             for (int i = 1; i < g.nr; ++i)
-                err_u = std::max(err_u, std::fabs(t.mass_u()[g.u(i, j)] / (g.r_face(i) / g.h) - pr.rho_u[g.u(i, j)]) / 1430.0);
+                err_u = std::max(err_u,
+                                 std::fabs(t.mass_u()[g.u(i, j)] / (g.r_face(i) / g.h) - pr.rho_u[g.u(i, j)]) / 1430.0);
         for (int j = 1; j <= g.nz; ++j)
             for (int i = 0; i < g.nr; ++i) {
                 const double vol = (j == g.nz ? 0.5 : 1.0) * g.r_centre(i) / g.h;

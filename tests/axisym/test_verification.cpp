@@ -28,24 +28,23 @@ using namespace granvisc::axisym;
 TEST_CASE("hydrostatic column: sand under air at rest stays at rest", "[axisym][hydrostatic]") {
     Grid g{16, 16, 0.01, BaseBoundary::wall};
     for (auto form : {MomentumTransportForm::conservative, MomentumTransportForm::advective})
-    for (double interface : {0.08, 0.085}) {  // on a cell face, and through a row of cells
-        INFO(to_string(form) << " momentum transport, interface at z = " << interface);
-        std::vector<double> alpha(g.cells(), 0.0);
-        for (int j = 0; j < g.nz; ++j)
-            for (int i = 0; i < g.nr; ++i)
-                alpha[g.c(i, j)] = std::clamp((interface - g.z_face(j)) / g.h, 0.0, 1.0);
-        SolverOptions o;
-        o.max_dt = 1e-3;
-        o.momentum_transport = form;
-        Simulation s(g, test::paper_materials(), o, alpha);
-        s.initialise();
-        // the pressure at the base is the weight of the column above it
-        const double p_base = s.p()[g.c(0, 0)];
-        const double expect = 1430.0 * 9.81 * (interface - 0.005) + 1.0 * 9.81 * (0.16 - interface);
-        CHECK(p_base == Approx(expect).epsilon(1e-6));
-        for (int n = 0; n < 20; ++n) s.step(1e-3);
-        CHECK(test::max_speed(s) < 1e-8);
-    }
+        for (double interface : {0.08, 0.085}) {  // on a cell face, and through a row of cells
+            INFO(to_string(form) << " momentum transport, interface at z = " << interface);
+            std::vector<double> alpha(g.cells(), 0.0);
+            for (int j = 0; j < g.nz; ++j)
+                for (int i = 0; i < g.nr; ++i) alpha[g.c(i, j)] = std::clamp((interface - g.z_face(j)) / g.h, 0.0, 1.0);
+            SolverOptions o;
+            o.max_dt = 1e-3;
+            o.momentum_transport = form;
+            Simulation s(g, test::paper_materials(), o, alpha);
+            s.initialise();
+            // the pressure at the base is the weight of the column above it
+            const double p_base = s.p()[g.c(0, 0)];
+            const double expect = 1430.0 * 9.81 * (interface - 0.005) + 1.0 * 9.81 * (0.16 - interface);
+            CHECK(p_base == Approx(expect).epsilon(1e-6));
+            for (int n = 0; n < 20; ++n) s.step(1e-3);
+            CHECK(test::max_speed(s) < 1e-8);
+        }
 }
 
 namespace {
@@ -91,15 +90,15 @@ TEST_CASE("Bingham pipe flow from the von Mises surface matches the plug-flow so
     Grid g{nr, 4, 1.0 / nr, BaseBoundary::open};
     Materials m;
     m.sand.surface = granvisc::rheology::Surface::von_mises;
-    m.sand.tau_y = 0.5;      // mixture at alpha = 1/2: tau = 0.25 Pa
+    m.sand.tau_y = 0.5;  // mixture at alpha = 1/2: tau = 0.25 Pa
     m.sand.rho = 1.0;
     m.sand.nu_min = 0.0;
-    m.sand.nu_max = 1e3;     // regularisation: plug viscosity ~ 500 eta_p
+    m.sand.nu_max = 1e3;  // regularisation: plug viscosity ~ 500 eta_p
     m.rho_air = 1.0;
-    m.nu_air = 2.0;          // eta_p = 1 Pa s
+    m.nu_air = 2.0;  // eta_p = 1 Pa s
     for (const WallViscosity rule : {WallViscosity::wall, WallViscosity::cell_mean}) {
         SolverOptions o;
-        o.gravity = 1.0;         // G = rho g = 1 Pa/m
+        o.gravity = 1.0;  // G = rho g = 1 Pa/m
         o.max_dt = 1.0;
         o.max_courant = 5.0;
         o.wall_viscosity = rule;
@@ -153,7 +152,8 @@ double moment_radius(const Grid& g, const std::vector<double>& h) {
 /// the ratio of d/dt int h r^3 dr = 2 int q r^2 dr of the two.
 double film_flux_ratio(double cell) {
     const double a = 5e-3, rn = 45e-3, nu = 0.01, g0 = 9.81;
-    Grid g{static_cast<int>(std::lround(0.05 / cell)), static_cast<int>(std::lround(0.012 / cell)), cell, BaseBoundary::wall};
+    Grid g{static_cast<int>(std::lround(0.05 / cell)), static_cast<int>(std::lround(0.012 / cell)), cell,
+           BaseBoundary::wall};
     auto height = [&](double r) { return r < rn ? a * std::cbrt(1 - r * r / (rn * rn)) : 0.0; };
     std::vector<double> alpha(g.cells(), 0.0);
     const int sub = 64;  // the r-weighted share of each cell below the surface
@@ -182,7 +182,8 @@ double film_flux_ratio(double cell) {
         double sum = 0;
         for (int i = 1; i < g.nr; ++i) {
             double q = 0;
-            for (int j = 0; j < g.nz; ++j) q += s.u()[g.u(i, j)] * 0.5 * (alpha[g.c(i - 1, j)] + alpha[g.c(i, j)]) * cell;
+            for (int j = 0; j < g.nz; ++j)
+                q += s.u()[g.u(i, j)] * 0.5 * (alpha[g.c(i - 1, j)] + alpha[g.c(i, j)]) * cell;
             sum += q * g.r_face(i) * g.r_face(i);
         }
         return sum;
@@ -202,8 +203,9 @@ double film_flux_ratio(double cell) {
 }
 }  // namespace
 
-TEST_CASE("thin viscous film: the flux of Huppert's profile converges at second order, to within 5% of lubrication theory",
-          "[axisym][huppert]") {
+TEST_CASE(
+    "thin viscous film: the flux of Huppert's profile converges at second order, to within 5% of lubrication theory",
+    "[axisym][huppert]") {
     // 2.5, 5 and 10 cells across the 5 mm film. The Stokes flux is not the lubrication flux: in
     // the bulk the O(eps^2) correction (eps = a / r_N = 0.11) is about -1%, and near the front,
     // where h_r grows without bound, lubrication theory fails and the correction diverges
@@ -213,7 +215,8 @@ TEST_CASE("thin viscous film: the flux of Huppert's profile converges at second 
     const double f2 = film_flux_ratio(2e-3), f1 = film_flux_ratio(1e-3), f05 = film_flux_ratio(5e-4);
     const double order = std::log2((f2 - f1) / (f1 - f05));
     const double limit = f05 - (f1 - f05) / (std::pow(2.0, order) - 1);
-    INFO("flux / lubrication flux " << f2 << " " << f1 << " " << f05 << ", order " << order << ", extrapolated " << limit);
+    INFO("flux / lubrication flux " << f2 << " " << f1 << " " << f05 << ", order " << order << ", extrapolated "
+                                    << limit);
     CHECK(order > 1.5);
     CHECK(order < 2.5);
     CHECK(limit > 1.0);
@@ -242,7 +245,7 @@ TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[
     s.initialise();
     const double volume = s.sand_volume();
     const double k = kXiN8 * 9.81 * volume * volume * volume / (3 * nu);  // r_N^8 = k t
-    double dt = 1e-4, rn8_4 = 0, rn8_8 = 0;  // r_N^8 at t = 4 and 8 s
+    double dt = 1e-4, rn8_4 = 0, rn8_8 = 0;                               // r_N^8 at t = 4 and 8 s
     for (double t_out : {2.0, 4.0, 8.0}) {
         while (s.time() < t_out - 1e-12) {
             dt = std::min(s.stable_dt(dt), t_out - s.time());
@@ -327,11 +330,9 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
             REQUIRE(std::isfinite(err));
             worst = std::max(worst, err);
         }
-        INFO(granvisc::rheology::long_name(run.surface) << ", " << to_string(run.wall) << ": largest |u - (U0 - mu g t)| = " << worst
-                                              << " m/s");
-        if (run.wall == WallViscosity::wall)
-            CHECK(worst < 2e-3);
-        else
-            CHECK(worst > 1e-2);  // the cell mean's excess friction shows
+        INFO(granvisc::rheology::long_name(run.surface)
+             << ", " << to_string(run.wall) << ": largest |u - (U0 - mu g t)| = " << worst << " m/s");
+        if (run.wall == WallViscosity::wall) CHECK(worst < 2e-3);
+        else CHECK(worst > 1e-2);  // the cell mean's excess friction shows
     }
 }

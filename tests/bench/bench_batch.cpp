@@ -56,21 +56,28 @@ int main(int argc, char** argv) {
         }
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::printf("element --batch .npy -> .npy, models %s, %zu tensors (7 columns in, %zu bytes out): best of %d %.3f s = %.3g tensors/s\n",
-                models.c_str(), n, static_cast<std::size_t>(fs::file_size(out)), reps, best, n / best);
+    std::printf(
+        "element --batch .npy -> .npy, models %s, %zu tensors (7 columns in, %zu bytes out): best of %d %.3f s = %.3g "
+        "tensors/s\n",
+        models.c_str(), n, static_cast<std::size_t>(fs::file_size(out)), reps, best, n / best);
     if (!python.empty()) {
         const fs::path py = dir / "bench.py";
         std::ofstream(py) << "import time, numpy as np, granvisc\n"
                              "g = np.random.default_rng(42)\n"
-                             "D = g.normal(size=(" << n << ", 6)); p = 10.0 ** g.uniform(1, 5, size=" << n << ")\n"
+                             "D = g.normal(size=("
+                          << n << ", 6)); p = 10.0 ** g.uniform(1, 5, size=" << n
+                          << ")\n"
                              "for m in ('dp', 'mc', 'mn'):\n"
                              "    best = 1e300\n"
-                             "    for r in range(" << reps << "):\n"
+                             "    for r in range("
+                          << reps
+                          << "):\n"
                              "        t0 = time.perf_counter(); eta = granvisc.viscosity(D, p, model=m, phi_deg=36.5)\n"
                              "        best = min(best, time.perf_counter() - t0)\n"
-                             "    print('granvisc.viscosity(D, p, model=%r), %d tensors: best of " << reps
-                          << " %.1f ms = %.3g tensors/s' % (m, len(D), 1e3 * best, len(D) / best))\n";
-        const std::string pc = "PYTHONPATH='" + std::string(GRANVISC_PYTHON_DIR) + "' '" + python + "' '" + py.string() + "'";
+                             "    print('granvisc.viscosity(D, p, model=%r), %d tensors: best of "
+                          << reps << " %.1f ms = %.3g tensors/s' % (m, len(D), 1e3 * best, len(D) / best))\n";
+        const std::string pc =
+            "PYTHONPATH='" + std::string(GRANVISC_PYTHON_DIR) + "' '" + python + "' '" + py.string() + "'";
         if (std::system(pc.c_str()) != 0) std::fprintf(stderr, "bench_batch: the Python benchmark failed\n");
     }
     fs::remove_all(dir);

@@ -1,7 +1,7 @@
 // bench_collapse: the low cylinder (paper section 4, h0 = 0.1 m, r0 = 0.2 m, 0.5 x 0.2 m) to
 // t = 0.5 s with granvisc's axisymmetric solver: wall time, steps, linear-solver iterations,
-// CPU time (user + system, all threads), stage times, peak memory, runout, for a list of cell sizes (the mesh-refinement study) and
-// thread counts. Not part of ctest (numbers go in tests/bench/README.md with the machine).
+// CPU time (user + system, all threads), stage times, peak memory, runout, for a list of cell sizes (the
+// mesh-refinement study) and thread counts. Not part of ctest (numbers go in tests/bench/README.md with the machine).
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
 //                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
 // Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
@@ -35,16 +35,18 @@ int main(int argc, char** argv) {
         else if (s == "--wall-viscosity" && a + 1 < argc) wall = axisym::wall_viscosity_from_string(argv[++a]);
         else if (s == "--model" && a + 1 < argc) {
             const std::string m = argv[++a];
-            surface = m == "mc" ? rheology::Surface::mohr_coulomb
-                      : m == "mn" ? rheology::Surface::matsuoka_nakai : rheology::Surface::drucker_prager;
+            surface = m == "mc"   ? rheology::Surface::mohr_coulomb
+                      : m == "mn" ? rheology::Surface::matsuoka_nakai
+                                  : rheology::Surface::drucker_prager;
         } else {
             char* end = nullptr;
             const double cell = std::strtod(s.c_str(), &end);
             if (end == s.c_str() || *end != '\0' || !(cell > 0)) {
-                std::fprintf(stderr,
-                             "bench_collapse: '%s': expected a cell size in m (> 0) or one of --threads N, --model dp|mc|mn, "
-                             "--t-end T, --diagnostics, --momentum-transport F, --wall-viscosity W\n",
-                             s.c_str());
+                std::fprintf(
+                    stderr,
+                    "bench_collapse: '%s': expected a cell size in m (> 0) or one of --threads N, --model dp|mc|mn, "
+                    "--t-end T, --diagnostics, --momentum-transport F, --wall-viscosity W\n",
+                    s.c_str());
                 return 2;
             }
             cells.push_back(cell);
@@ -52,11 +54,13 @@ int main(int argc, char** argv) {
     }
     if (cells.empty()) cells.push_back(1.0 / 600.0);
     const int nt = axisym::set_threads(threads);
-    std::printf("# low cylinder, %s, t_end %.3g s, %d thread(s), diagnostics %s, %s momentum transport, %s wall viscosity\n",
-                rheology::short_name(surface), t_end, nt, diagnostics ? "all" : "none", axisym::to_string(form).c_str(),
-                axisym::to_string(wall).c_str());
-    std::printf("%-9s %-9s %-6s %-8s %-8s %-10s %-10s %-8s %-7s %-7s %-30s %-8s\n", "cell_mm", "cells", "steps", "wall_s", "cpu_s",
-                "runout_m", "h_inf_m", "vol_err", "mom_it", "p_it", "stages vof/prop/mom/proj [s]", "maxrss_MB");
+    std::printf(
+        "# low cylinder, %s, t_end %.3g s, %d thread(s), diagnostics %s, %s momentum transport, %s wall viscosity\n",
+        rheology::short_name(surface), t_end, nt, diagnostics ? "all" : "none", axisym::to_string(form).c_str(),
+        axisym::to_string(wall).c_str());
+    std::printf("%-9s %-9s %-6s %-8s %-8s %-10s %-10s %-8s %-7s %-7s %-30s %-8s\n", "cell_mm", "cells", "steps",
+                "wall_s", "cpu_s", "runout_m", "h_inf_m", "vol_err", "mom_it", "p_it", "stages vof/prop/mom/proj [s]",
+                "maxrss_MB");
     double cpu_before = 0;
     for (double cell : cells) {
         collapse::CollapseCase c = collapse::preset("cylinder-low");
@@ -72,12 +76,13 @@ int main(int argc, char** argv) {
         const auto& st = r.stage_times;
         const double cpu = double(ru.ru_utime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec) +
                            double(ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_stime.tv_usec);
-        std::printf("%-9.4g %-9d %-6ld %-8.2f %-8.2f %-10.4f %-10.4f %-8.1e %-7.1f %-7.1f %5.2f/%5.2f/%6.2f/%6.2f         %-8.0f %s\n",
-                    cell * 1e3, c.numerics.cells_r(c.geometry) * c.numerics.cells_z(c.geometry), r.steps, r.wall_s,
-                    cpu - cpu_before, r.runout,
-                    r.final_height, r.volume_error, double(r.momentum_iterations) / double(r.steps),
-                    double(r.pressure_iterations) / double(r.steps), st.interface, st.properties, st.momentum,
-                    st.projection, static_cast<double>(ru.ru_maxrss) / 1024.0, r.status.c_str());
+        std::printf(
+            "%-9.4g %-9d %-6ld %-8.2f %-8.2f %-10.4f %-10.4f %-8.1e %-7.1f %-7.1f %5.2f/%5.2f/%6.2f/%6.2f         "
+            "%-8.0f %s\n",
+            cell * 1e3, c.numerics.cells_r(c.geometry) * c.numerics.cells_z(c.geometry), r.steps, r.wall_s,
+            cpu - cpu_before, r.runout, r.final_height, r.volume_error, double(r.momentum_iterations) / double(r.steps),
+            double(r.pressure_iterations) / double(r.steps), st.interface, st.properties, st.momentum, st.projection,
+            static_cast<double>(ru.ru_maxrss) / 1024.0, r.status.c_str());
         std::fflush(stdout);
         cpu_before = cpu;
     }

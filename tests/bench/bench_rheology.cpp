@@ -37,8 +37,12 @@ Cells make_cells(std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         const double a = u(g), b = u(g);
         double* d = &c.d[6 * i];
-        d[0] = a; d[1] = b; d[2] = -a - b;
-        d[3] = 0.3 * u(g); d[4] = 0.3 * u(g); d[5] = 0.3 * u(g);
+        d[0] = a;
+        d[1] = b;
+        d[2] = -a - b;
+        d[3] = 0.3 * u(g);
+        d[4] = 0.3 * u(g);
+        d[5] = 0.3 * u(g);
         c.p[i] = std::pow(10.0, lp(g));
     }
     return c;
@@ -118,7 +122,9 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < n; ++i) {
         double* d = &tri.d[6 * i];
         const double a = d[0], s = (i % 2 ? 1.0 : -1.0) * (1.0 + 1e-5 * d[1]);
-        d[0] = 2 * a * s; d[1] = -a * s * (1 + 1e-5 * d[3]); d[2] = -d[0] - d[1];
+        d[0] = 2 * a * s;
+        d[1] = -a * s * (1 + 1e-5 * d[3]);
+        d[2] = -d[0] - d[1];
         d[3] = d[4] = d[5] = 0.0;
     }
     auto add_rows = [&](const std::string& entry, auto&& run_kernel) {
@@ -155,10 +161,11 @@ int main(int argc, char** argv) {
     if (json) {
         std::printf("{\"cells\": %zu, \"reps\": %d, \"results\": [", n, reps);
         for (std::size_t k = 0; k < rows.size(); ++k)
-            std::printf("%s{\"name\": \"%s\", \"seconds\": %.6g, \"evals_per_s\": %.6g, \"ns_per_eval\": %.4g, "
-                        "\"relative_to_dp\": %.4g, \"relative_to_memory_bound\": %.4g}",
-                        k ? ", " : "", rows[k].name.c_str(), rows[k].seconds, cells / rows[k].seconds,
-                        1e9 * rows[k].seconds / cells, rows[k].seconds / rows[rows[k].dp].seconds, rows[k].seconds / t_mem);
+            std::printf(
+                "%s{\"name\": \"%s\", \"seconds\": %.6g, \"evals_per_s\": %.6g, \"ns_per_eval\": %.4g, "
+                "\"relative_to_dp\": %.4g, \"relative_to_memory_bound\": %.4g}",
+                k ? ", " : "", rows[k].name.c_str(), rows[k].seconds, cells / rows[k].seconds,
+                1e9 * rows[k].seconds / cells, rows[k].seconds / rows[rows[k].dp].seconds, rows[k].seconds / t_mem);
         std::printf("], \"checksum\": %.17g}\n", sink);
     } else {
         std::printf("%zu cells, best of %d, one core; vs DP: against DP through the same entry point\n", n, reps);

@@ -28,11 +28,15 @@ private:
         if (t == "array") return v.is_array();
         if (t == "string") return v.is_string();
         if (t == "number") return v.is_number();
-        if (t == "integer") return v.is_number_integer() || (v.is_number_float() && v.get<double>() == static_cast<double>(static_cast<long long>(v.get<double>())));
+        if (t == "integer")
+            return v.is_number_integer() ||
+                   (v.is_number_float() &&
+                    v.get<double>() == static_cast<double>(static_cast<long long>(v.get<double>())));
         return false;
     }
 
-    void check(const nlohmann::json& v, const nlohmann::json& s, const std::string& path, std::vector<std::string>& err) const {
+    void check(const nlohmann::json& v, const nlohmann::json& s, const std::string& path,
+               std::vector<std::string>& err) const {
         if (s.is_boolean()) {
             if (!s.get<bool>()) err.push_back(path + ": not allowed");
             return;
@@ -58,20 +62,24 @@ private:
                 return;
             }
         }
-        if (s.contains("const") && v != s["const"]) err.push_back(path + ": expected " + s["const"].dump() + ", got " + v.dump());
+        if (s.contains("const") && v != s["const"])
+            err.push_back(path + ": expected " + s["const"].dump() + ", got " + v.dump());
         if (s.contains("enum")) {
             bool found = false;
             for (const auto& e : s["enum"]) found = found || e == v;
             if (!found) err.push_back(path + ": " + v.dump() + " is not one of " + s["enum"].dump());
         }
         if (v.is_number()) {
-            if (s.contains("minimum") && v.get<double>() < s["minimum"].get<double>()) err.push_back(path + ": below the minimum");
-            if (s.contains("maximum") && v.get<double>() > s["maximum"].get<double>()) err.push_back(path + ": above the maximum");
+            if (s.contains("minimum") && v.get<double>() < s["minimum"].get<double>())
+                err.push_back(path + ": below the minimum");
+            if (s.contains("maximum") && v.get<double>() > s["maximum"].get<double>())
+                err.push_back(path + ": above the maximum");
         }
         if (v.is_object()) {
             if (s.contains("required"))
                 for (const auto& k : s["required"])
-                    if (!v.contains(k.get<std::string>())) err.push_back(path + ": required key " + k.dump() + " missing");
+                    if (!v.contains(k.get<std::string>()))
+                        err.push_back(path + ": required key " + k.dump() + " missing");
             const nlohmann::json props = s.value("properties", nlohmann::json::object());
             for (const auto& [k, x] : v.items()) {
                 if (props.contains(k)) check(x, props[k], path + "." + k, err);
@@ -79,10 +87,13 @@ private:
             }
         }
         if (v.is_array()) {
-            if (s.contains("minItems") && v.size() < s["minItems"].get<std::size_t>()) err.push_back(path + ": too few items");
-            if (s.contains("maxItems") && v.size() > s["maxItems"].get<std::size_t>()) err.push_back(path + ": too many items");
+            if (s.contains("minItems") && v.size() < s["minItems"].get<std::size_t>())
+                err.push_back(path + ": too few items");
+            if (s.contains("maxItems") && v.size() > s["maxItems"].get<std::size_t>())
+                err.push_back(path + ": too many items");
             if (s.contains("items"))
-                for (std::size_t i = 0; i < v.size(); ++i) check(v[i], s["items"], path + "[" + std::to_string(i) + "]", err);
+                for (std::size_t i = 0; i < v.size(); ++i)
+                    check(v[i], s["items"], path + "[" + std::to_string(i) + "]", err);
         }
     }
 

@@ -31,7 +31,8 @@ inline CliResult run_cli(const std::string& args, const std::string& input = "/d
     const auto dir = std::filesystem::temp_directory_path();
     const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
     const auto out = dir / ("granvisc-cli-" + tag + ".out"), err = dir / ("granvisc-cli-" + tag + ".err");
-    const std::string cmd = std::string("'") + GRANVISC_EXE + "' " + args + " <'" + input + "' >'" + out.string() + "' 2>'" + err.string() + "'";
+    const std::string cmd = std::string("'") + GRANVISC_EXE + "' " + args + " <'" + input + "' >'" + out.string() +
+                            "' 2>'" + err.string() + "'";
     const int status = std::system(cmd.c_str());
     CliResult r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -105,7 +105,8 @@ TEST_CASE("element --batch: every row as element --tensor gives it, to 1e-13", "
         INFO("row " << i + 1 << ": " << tensor << " p = " << rows[i][6]);
         if (rows[i][6] == 0) {  // von Mises with tau_y = sin(phi) p = 0: refused by both
             CHECK(e.code == 2);
-            CHECK_THAT(r.err, Catch::Contains("row " + std::to_string(i + 1) + " (line " + std::to_string(i + 2) + "): von Mises"));
+            CHECK_THAT(r.err, Catch::Contains("row " + std::to_string(i + 1) + " (line " + std::to_string(i + 2) +
+                                              "): von Mises"));
             for (std::size_t c = 0; c < out.width; ++c) CHECK(std::isnan(got[c]));
             continue;
         }
@@ -127,7 +128,8 @@ TEST_CASE("element --batch: every row as element --tensor gives it, to 1e-13", "
 
 TEST_CASE("element --batch: CSV, JSON lines and .npy give the same numbers, in their own format", "[cli][batch]") {
     const auto rows = sample_rows(200);
-    const fs::path csv = scratch("same.csv"), jl = scratch("same.jsonl"), npy = scratch("same.npy"), res = scratch("same-out.npy");
+    const fs::path csv = scratch("same.csv"), jl = scratch("same.jsonl"), npy = scratch("same.npy"),
+                   res = scratch("same-out.npy");
     write(csv, csv_of(rows));
     std::string jsonl;
     std::vector<double> flat;
@@ -152,22 +154,25 @@ TEST_CASE("element --batch: CSV, JSON lines and .npy give the same numbers, in t
     CHECK(summary["bad_rows"].empty());
     CHECK(summary["columns"][1]["unit"] == "Pa s");
     const io::Table ta = io::read_table(a.out, "csv", {13}, {});
-    const io::Table tb = io::read_table(b.out, "jsonl", {13}, ta.header), tc = io::read_table(slurp(res), "npy", {13}, {});
+    const io::Table tb = io::read_table(b.out, "jsonl", {13}, ta.header),
+                    tc = io::read_table(slurp(res), "npy", {13}, {});
     REQUIRE(tc.format == io::TableFormat::npy);
     REQUIRE(tc.header == ta.header);
     REQUIRE(tb.rows == rows.size());
     REQUIRE(tb.width == 13);
     REQUIRE(tc.rows == rows.size());
     for (std::size_t i = 0; i < ta.rows * ta.width; ++i) {
-        CHECK((std::isnan(tc.values[i]) ? std::isnan(ta.values[i]) : ta.values[i] == tc.values[i]));  // exact: shortest round trip
-        const double j = tb.values[i];        // JSON lines: null for the non-finite ones
+        CHECK((std::isnan(tc.values[i]) ? std::isnan(ta.values[i])
+                                        : ta.values[i] == tc.values[i]));  // exact: shortest round trip
+        const double j = tb.values[i];                                     // JSON lines: null for the non-finite ones
         CHECK((std::isfinite(tc.values[i]) ? j == tc.values[i] : std::isnan(j)));
     }
 }
 
 TEST_CASE("element --batch: bad rows reported by number, the others computed, --strict stops", "[cli][batch]") {
     const fs::path in = scratch("bad.csv"), out = scratch("bad-out.csv");
-    write(in, "# strain rates\nDxx,Dyy,Dzz,Dxy,Dxz,Dyz\n-1,0,1,0,0,0\n1,2,nan,0,0,0\n1,2\n\n-1,0,1,0,x,0\n-2,1,1,0,0,0\n");
+    write(in,
+          "# strain rates\nDxx,Dyy,Dzz,Dxy,Dxz,Dyz\n-1,0,1,0,0,0\n1,2,nan,0,0,0\n1,2\n\n-1,0,1,0,x,0\n-2,1,1,0,0,0\n");
     auto r = run_cli("element --batch '" + in.string() + "' --models mn");
     INFO(r.err);
     REQUIRE(r.code == 0);
@@ -195,7 +200,9 @@ TEST_CASE("element --batch: input errors are one line and exit 2", "[cli][batch]
     npy.replace(npy.find("<f8"), 3, "<f4");
     write(f4, npy);
     write(ok, "-1,0,1,0,0,0\n");
-    struct Case { std::string args, names; };
+    struct Case {
+        std::string args, names;
+    };
     const Case cases[] = {
         {"element --batch '" + hdr.string() + "'", "expected 'Dxx,Dyy,Dzz,Dxy,Dxz,Dyz'"},
         {"element --batch '" + f4.string() + "'", "'<f4': expected float64"},

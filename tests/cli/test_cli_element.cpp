@@ -20,13 +20,14 @@ TEST_CASE("element --table1 --json: one document with the fixed keys and Table 1
     const json& txc = doc["rows"][0];
     CHECK(std::fabs(txc["tensor"]["lode_angle_deg"].get<double>() + 30) < 1e-9);
     CHECK(txc["tensor"]["deformation"] == "triaxial compression");
-    for (const char* key : {"D", "norm", "I1", "I2", "I3", "lode_angle_deg", "deformation"}) CHECK(txc["tensor"].contains(key));
+    for (const char* key : {"D", "norm", "I1", "I2", "I3", "lode_angle_deg", "deformation"})
+        CHECK(txc["tensor"].contains(key));
     CHECK(txc["phi_deg"].get<double>() == 36.5);
     CHECK(txc["p"].get<double>() == 1.0);
     REQUIRE(txc["results"].size() == 3);
     for (const auto& m : txc["results"])
-        for (const char* key : {"model", "eta", "eta_normD_over_p", "tdev_norm_over_p", "tdev_relative_to_dp", "t_norm_over_p",
-                                "T", "yield_residual", "nu", "nu_clipped"})
+        for (const char* key : {"model", "eta", "eta_normD_over_p", "tdev_norm_over_p", "tdev_relative_to_dp",
+                                "t_norm_over_p", "T", "yield_residual", "nu", "nu_clipped"})
             CHECK(m.contains(key));
     CHECK(txc["results"][1]["model"] == "mc");
     CHECK(std::fabs(txc["results"][1]["tdev_relative_to_dp"].get<double>() - 1.44) < 0.005);
@@ -77,7 +78,10 @@ TEST_CASE("zero tensor: no NaN, nu = nu_max, hydrostatic, said so", "[cli][eleme
 }
 
 TEST_CASE("bad input: exit code 2, one line naming the value, nothing on stdout", "[cli][element]") {
-    struct Case { const char* args; const char* names; };
+    struct Case {
+        const char* args;
+        const char* names;
+    };
     const Case cases[] = {
         {"element --tensor \"1 nan 0 0 0 0\"", "nan"},
         {"element --tensor \"1 inf 0 0 0 0\"", "inf"},
@@ -121,7 +125,8 @@ TEST_CASE("element --svg writes Fig. 3 atomically and refuses to overwrite witho
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("regularised mu(I): I_1^N computed when not given, ill-posed coefficients refused, alpha >= 2 warned", "[cli][element]") {
+TEST_CASE("regularised mu(I): I_1^N computed when not given, ill-posed coefficients refused, alpha >= 2 warned",
+          "[cli][element]") {
     // Barker & Gray's glass beads: I_1^N, the lower root of C(I), reported in the JSON
     auto r = run_cli("element --friction mu_i_regularised --mu-s 0.342 --i0 0.069 --tensor \"-2 1 1 0 0 0\" --json");
     INFO(r.err);
@@ -140,7 +145,8 @@ TEST_CASE("regularised mu(I): I_1^N computed when not given, ill-posed coefficie
         const char* names;
     };
     for (const Bad& bad : {Bad{"--mu-d 0.2", "mu_d = 0.2"}, Bad{"--mu-s 0.9 --mu-d 0.905", "no I_1^N"}}) {
-        r = run_cli(std::string("element --friction mu_i_regularised ") + bad.flags + " --tensor \"-2 1 1 0 0 0\" --json");
+        r = run_cli(std::string("element --friction mu_i_regularised ") + bad.flags +
+                    " --tensor \"-2 1 1 0 0 0\" --json");
         INFO(bad.flags << "\nstderr: " << r.err);
         CHECK(r.code == 2);
         CHECK(r.out.empty());

@@ -38,14 +38,16 @@ TEST_CASE("completion bash: generated from the options, completes subcommands, f
     std::filesystem::create_directories(dir);
     const auto script = dir / "granvisc.bash", probe = dir / "probe.sh";
     std::ofstream(script) << r.out;
-    std::ofstream(probe) << "source '" << script.string() << "'\n"
-                         << "try() { COMP_WORDS=(\"$@\"); COMP_CWORD=$(($# - 1)); _granvisc; echo \"${COMPREPLY[*]}\"; }\n"
-                            "try granvisc col\n"
-                            "try granvisc element --friction mu\n"
-                            "try granvisc collapse --models dp,m\n"
-                            "try granvisc collapse --vtk\n";
+    std::ofstream(probe)
+        << "source '" << script.string() << "'\n"
+        << "try() { COMP_WORDS=(\"$@\"); COMP_CWORD=$(($# - 1)); _granvisc; echo \"${COMPREPLY[*]}\"; }\n"
+           "try granvisc col\n"
+           "try granvisc element --friction mu\n"
+           "try granvisc collapse --models dp,m\n"
+           "try granvisc collapse --vtk\n";
     const std::string out_file = (dir / "out").string();
-    const std::string cmd = "bash -n '" + script.string() + "' && bash '" + probe.string() + "' > '" + out_file + "' 2>&1";
+    const std::string cmd =
+        "bash -n '" + script.string() + "' && bash '" + probe.string() + "' > '" + out_file + "' 2>&1";
     REQUIRE(std::system(cmd.c_str()) == 0);
     const std::string out = granvisc::test::slurp(out_file);
     CHECK(out == "collapse\nmu_i mu_i_regularised\ndp,mc dp,mn\n--vtk-format\n");

@@ -34,12 +34,15 @@ TEST_CASE("registered surfaces: each runs in element, shallow, collapse --run an
         }
         const auto sh = run_cli("shallow --eps 0.05 --models dp," + name + " --nz 8 --stations 5 --json");
         CHECK(sh.code == 0);
-        const auto co = run_cli("collapse --run --case cylinder-low --cell 0.02 --t-end 0.002 --max-dt 0.002 --threads 1 "
-                                "--diagnostics profiles --models " + name + " --json");
+        const auto co = run_cli(
+            "collapse --run --case cylinder-low --cell 0.02 --t-end 0.002 --max-dt 0.002 --threads 1 "
+            "--diagnostics profiles --models " +
+            name + " --json");
         CHECK(co.code == 0);
         if (co.code == 0) CHECK(json::parse(co.out)["runs"][0]["model"] == name);
         const auto dir = tmp / ("foam-" + name);
-        const auto fo = run_cli("collapse --case cylinder-low --cell 0.02 --model " + name + " --openfoam '" + dir.string() + "'");
+        const auto fo =
+            run_cli("collapse --case cylinder-low --cell 0.02 --model " + name + " --openfoam '" + dir.string() + "'");
         CHECK(fo.code == 0);
         CHECK_THAT(granvisc::test::slurp(dir / "constant" / "transportProperties"), Catch::Contains(e.openfoam_model));
     }

@@ -42,38 +42,50 @@ struct Scratch {
 }  // namespace
 
 TEST_CASE("numbers: one strict parser, integers range-checked before the conversion", "[cli]") {
-    CHECK_THAT(refused("element --lode-sweep 1e300"), Catch::Contains("geometry.lode_sweep: 1e300 is out of range: expected [0, 1e+06]"));
+    CHECK_THAT(refused("element --lode-sweep 1e300"),
+               Catch::Contains("geometry.lode_sweep: 1e300 is out of range: expected [0, 1e+06]"));
     CHECK_THAT(refused("shallow --nz 1e300"), Catch::Contains("numerics.nz: 1e300 is out of range"));
     CHECK_THAT(refused("shallow --nx -1e300"), Catch::Contains("numerics.nx: -1e300 is out of range"));
     CHECK_THAT(refused("shallow --max-steps 1e300"), Catch::Contains("numerics.max_steps: 1e300 is out of range"));
     CHECK_THAT(refused("collapse --threads 1e300"), Catch::Contains("numerics.threads: 1e300 is out of range"));
     CHECK_THAT(refused("collapse --openfoam x --procs 1e300"), Catch::Contains("output.procs: 1e300 is out of range"));
     CHECK_THAT(refused("element --table1 --p 0x10"), Catch::Contains("--p '0x10' is not a number"));
-    CHECK_THAT(refused("element --table1 --p 1e400"), Catch::Contains("--p '1e400' is out of range: expected a finite number"));
-    CHECK_THAT(refused("element --table1 --rho 1e-320"), Catch::Contains("material.rho: 1e-320 kg/m^3 is out of range"));
-    CHECK_THAT(refused("element --table1 --rho 1e-400"), Catch::Contains("--rho '1e-400' is too small to be represented"));
+    CHECK_THAT(refused("element --table1 --p 1e400"),
+               Catch::Contains("--p '1e400' is out of range: expected a finite number"));
+    CHECK_THAT(refused("element --table1 --rho 1e-320"),
+               Catch::Contains("material.rho: 1e-320 kg/m^3 is out of range"));
+    CHECK_THAT(refused("element --table1 --rho 1e-400"),
+               Catch::Contains("--rho '1e-400' is too small to be represented"));
     CHECK_THAT(refused("element --table1 --p nan"), Catch::Contains("--p 'nan' is not a number"));
     CHECK_THAT(refused("element --table1 --p ' 1'"), Catch::Contains("--p ' 1' is not a number"));
 }
 
 TEST_CASE("echoed values are escaped and cut: a message stays one line", "[cli]") {
-    CHECK_THAT(refused("element --tensor \"$(printf '1 2 3\\a 0 0 0')\""), Catch::Contains("--tensor '3\\x07' is not a number"));
+    CHECK_THAT(refused("element --tensor \"$(printf '1 2 3\\a 0 0 0')\""),
+               Catch::Contains("--tensor '3\\x07' is not a number"));
     CHECK(run_cli("element --tensor \"$(printf -- '-2 1 1\\n0 0 0')\"").code == 0);  // a tensor over two lines
     CHECK_THAT(refused("collapse --case \"$(printf 'ring\\nx')\""), Catch::Contains("\"ring\\nx\" is not one of"));
-    const std::string e = refused("element --tensor \"$(printf '%.0s1 ' $(seq 5000))x\" --p \"$(printf '%.0s9' $(seq 5000))x\"");
+    const std::string e =
+        refused("element --tensor \"$(printf '%.0s1 ' $(seq 5000))x\" --p \"$(printf '%.0s9' $(seq 5000))x\"");
     CHECK(e.size() < 300);
     CHECK_THAT(e, Catch::Contains("(5001 characters)"));
-    CHECK(refused("element --table1 --no-such-$(printf '%.0sa' $(seq 5000))").size() < 500);  // CLI11's own messages too
+    CHECK(refused("element --table1 --no-such-$(printf '%.0sa' $(seq 5000))").size() <
+          500);  // CLI11's own messages too
 }
 
 TEST_CASE("scene files: limits, duplicate keys, numbers beyond the double range, what is not a file", "[cli]") {
     const Scratch s;
-    const std::string deep = s.file("deep.json", "{\"geometry\": {\"tensor\": " + std::string(100000, '[') + std::string(100000, ']') + "}}");
-    CHECK_THAT(refused("element --scene " + deep), Catch::Contains("geometry.tensor[0][0]") && Catch::Contains("is nested deeper than 32 levels"));
-    const std::string desc = s.file("desc.json", "{\"description\": " + std::string(20000, '[') + std::string(20000, ']') + "}");
-    CHECK_THAT(refused("element --table1 --json --scene " + desc), Catch::Contains("description[0][0]") && Catch::Contains("is nested deeper"));
+    const std::string deep = s.file(
+        "deep.json", "{\"geometry\": {\"tensor\": " + std::string(100000, '[') + std::string(100000, ']') + "}}");
+    CHECK_THAT(refused("element --scene " + deep),
+               Catch::Contains("geometry.tensor[0][0]") && Catch::Contains("is nested deeper than 32 levels"));
+    const std::string desc =
+        s.file("desc.json", "{\"description\": " + std::string(20000, '[') + std::string(20000, ']') + "}");
+    CHECK_THAT(refused("element --table1 --json --scene " + desc),
+               Catch::Contains("description[0][0]") && Catch::Contains("is nested deeper"));
     const std::string big = s.file("big.json", R"({"material": {"rho": 1e400}})");
-    CHECK_THAT(refused("element --table1 --scene " + big), Catch::Contains(big + "': material.rho: 1e400 is out of range"));
+    CHECK_THAT(refused("element --table1 --scene " + big),
+               Catch::Contains(big + "': material.rho: 1e400 is out of range"));
     const std::string dup = s.file("dup.json", R"({"material": {"rho": -1, "rho": 1430}})");
     CHECK_THAT(refused("element --table1 --scene " + dup), Catch::Contains("material.rho is given twice"));
     CHECK_THAT(refused("element --table1 --scene " + s.dir.string()), Catch::Contains("is a folder"));
@@ -89,7 +101,8 @@ TEST_CASE("output targets are checked before any work, naming the path as typed"
         CHECK(s.empty());
         return e;
     };
-    CHECK_THAT(refused_in("element --table1 --svg /nonexistent/x.svg"), Catch::Contains("--svg '/nonexistent/x.svg': folder '/nonexistent' does not exist"));
+    CHECK_THAT(refused_in("element --table1 --svg /nonexistent/x.svg"),
+               Catch::Contains("--svg '/nonexistent/x.svg': folder '/nonexistent' does not exist"));
     CHECK_THAT(refused_in("element --table1 --svg ''"), Catch::Contains("--svg '': expected a file name"));
     CHECK_THAT(refused_in("element --table1 --svg d/"), Catch::Contains("ends in '/'"));
     CHECK_THAT(refused_in("element --table1 --svg /proc/x.svg"), Catch::Contains("'/proc' is not writable"));
@@ -107,18 +120,22 @@ TEST_CASE("bad input that was accepted: refused", "[cli]") {
     CHECK_THAT(refused("element --table1 --dry-run=maybe"), Catch::Contains("--dry-run 'maybe'"));
     CHECK_THAT(refused("collapse --run --diagnostics all,none"), Catch::Contains("'all' with others"));
     CHECK_THAT(refused("collapse --run --diagnostics profiles,none"), Catch::Contains("'none' with others"));
-    CHECK_THAT(refused("collapse --openfoam c --models dp,mc"), Catch::Contains("--models [\"dp\",\"mc\"]: not used by --openfoam"));
+    CHECK_THAT(refused("collapse --openfoam c --models dp,mc"),
+               Catch::Contains("--models [\"dp\",\"mc\"]: not used by --openfoam"));
     CHECK_THAT(refused("collapse --run --model mn"), Catch::Contains("--model \"mn\": an OpenFOAM setting"));
     CHECK_THAT(refused("collapse --case ring --shape cylinder --r-inner 0.25"),
                Catch::Contains("geometry.r_inner = 0.25: expected 0 for a cylinder"));
-    CHECK_THAT(refused("collapse --scene '" GRANVISC_SOURCE_DIR "/examples/scenes/ring.json' --shape cylinder --r-inner 0.1"),
-               Catch::Contains("expected 0 for a cylinder"));
+    CHECK_THAT(
+        refused("collapse --scene '" GRANVISC_SOURCE_DIR "/examples/scenes/ring.json' --shape cylinder --r-inner 0.1"),
+        Catch::Contains("expected 0 for a cylinder"));
 }
 
 TEST_CASE("meaningless runs: physical ranges, a denser sand than air", "[cli]") {
-    CHECK_THAT(refused("collapse --run --gravity 1e300"), Catch::Contains("geometry.gravity: 1e300 m/s^2 is out of range: expected (0, 10000]"));
+    CHECK_THAT(refused("collapse --run --gravity 1e300"),
+               Catch::Contains("geometry.gravity: 1e300 m/s^2 is out of range: expected (0, 10000]"));
     CHECK_THAT(refused("collapse --run --gravity 1e9"), Catch::Contains("(0, 10000]"));
-    CHECK_THAT(refused("collapse --run --rho 1e300"), Catch::Contains("material.rho: 1e300 kg/m^3 is out of range: expected [0.01, 30000]"));
+    CHECK_THAT(refused("collapse --run --rho 1e300"),
+               Catch::Contains("material.rho: 1e300 kg/m^3 is out of range: expected [0.01, 30000]"));
     CHECK_THAT(refused("collapse --run --rho 0.5"), Catch::Contains("the sand must be denser than the air"));
     CHECK_THAT(refused("shallow --gravity 1e300"), Catch::Contains("(0, 10000]"));
     CHECK_THAT(refused("element --table1 --rho-s 1e9 --friction mu_i"), Catch::Contains("material.rho_s"));
@@ -141,19 +158,21 @@ TEST_CASE("no null reported as a result without a warning that says why", "[cli]
     for (const auto& m : r) {
         INFO(m["model"]);
         if (m["yield_residual"].is_null() || m["mu"].is_null())
-            CHECK_THAT(mu.err, Catch::Contains(m["model"].get<std::string>() + ": ") && Catch::Contains("meaningless at these magnitudes"));
+            CHECK_THAT(mu.err, Catch::Contains(m["model"].get<std::string>() + ": ") &&
+                                   Catch::Contains("meaningless at these magnitudes"));
     }
     CHECK_THAT(mu.err, Catch::Contains("not finite (reported as null)"));
     // an ordinary tensor: no such warning
-    CHECK(run_cli("element --tensor '-2 1 1 0 0 0' --friction mu_i_regularised").err.find("meaningless") == std::string::npos);
+    CHECK(run_cli("element --tensor '-2 1 1 0 0 0' --friction mu_i_regularised").err.find("meaningless") ==
+          std::string::npos);
 }
 
 TEST_CASE("dry run: every check, nothing on stdout, nothing written", "[cli]") {
     const Scratch s;
     const std::string cd = "cd '" + s.dir.string() + "' && '" GRANVISC_EXE "' ";
-    for (const std::string args : {"element --table1 --svg f.svg --dry-run", "shallow --svg f.svg --dry-run",
-                                   "collapse --run --out r --dry-run", "collapse --openfoam c --dry-run",
-                                   "shallow --mode 1d --dry-run"}) {
+    for (const std::string args :
+         {"element --table1 --svg f.svg --dry-run", "shallow --svg f.svg --dry-run", "collapse --run --out r --dry-run",
+          "collapse --openfoam c --dry-run", "shallow --mode 1d --dry-run"}) {
         const auto r = run_cli("--version >/dev/null; " + cd + args);
         INFO(args << ": " << r.err);
         CHECK(r.code == 0);

@@ -14,14 +14,16 @@ using nlohmann::json;
 
 namespace {
 std::string write_scene(const std::string& name, const std::string& text) {
-    const auto p = std::filesystem::temp_directory_path() / ("granvisc-scene-" + std::to_string(::getpid()) + "-" + name + ".json");
+    const auto p = std::filesystem::temp_directory_path() /
+                   ("granvisc-scene-" + std::to_string(::getpid()) + "-" + name + ".json");
     std::ofstream(p) << text;
     return p.string();
 }
 }  // namespace
 
 TEST_CASE("element --print-scene prints every key with its default, and flags override the file", "[cli][scene]") {
-    const std::string f = write_scene("a", R"({"command": "element", "material": {"phi_deg": 30}, "geometry": {"table1": true}})");
+    const std::string f =
+        write_scene("a", R"({"command": "element", "material": {"phi_deg": 30}, "geometry": {"table1": true}})");
     auto r = run_cli("element --scene '" + f + "' --print-scene");
     REQUIRE(r.code == 0);
     json sc = json::parse(r.out);
@@ -44,9 +46,13 @@ TEST_CASE("element --print-scene prints every key with its default, and flags ov
 }
 
 TEST_CASE("bad scenes are refused with the key's path, exit 2, before any computation", "[cli][scene]") {
-    struct Case { const char* text; const char* says; };
+    struct Case {
+        const char* text;
+        const char* says;
+    };
     const Case cases[] = {
-        {R"({"effects": {"yield_surface": "mcc"}})", "effects.yield_surface: \"mcc\" is not one of vm, dp, mc, mn, barodesy, auto"},
+        {R"({"effects": {"yield_surface": "mcc"}})",
+         "effects.yield_surface: \"mcc\" is not one of vm, dp, mc, mn, barodesy, auto"},
         {R"({"material": {"phi_deg": "steep"}})", "material.phi_deg: \"steep\" is not a number"},
         {R"({"material": {"phi_deg": 95}})", "material.phi_deg: 95 deg is out of range: expected (0, 90)"},
         {R"({"material": {"colour": "red"}})", "material.colour: unknown key"},
@@ -68,7 +74,8 @@ TEST_CASE("bad scenes are refused with the key's path, exit 2, before any comput
     }
 }
 
-TEST_CASE("yield_surface auto: DP in shear, a Lode-dependent surface in triaxial compression, with the reason", "[cli][scene]") {
+TEST_CASE("yield_surface auto: DP in shear, a Lode-dependent surface in triaxial compression, with the reason",
+          "[cli][scene]") {
     auto r = run_cli("element --tensor \"0 0 0 0 0.5 0\" --models auto --json");
     REQUIRE(r.code == 0);
     json doc = json::parse(r.out);
@@ -81,7 +88,8 @@ TEST_CASE("yield_surface auto: DP in shear, a Lode-dependent surface in triaxial
     CHECK_THAT(doc["auto"]["reason"].get<std::string>(), Catch::Contains("deformation type matters"));
 }
 
-TEST_CASE("collapse scene: auto gives the tall cylinder a Lode-dependent surface, with the pilot's evidence", "[cli][scene]") {
+TEST_CASE("collapse scene: auto gives the tall cylinder a Lode-dependent surface, with the pilot's evidence",
+          "[cli][scene]") {
     const auto r = run_cli("collapse --case cylinder-tall --run --models auto --cell 0.02 --threads 1 --json");
     REQUIRE(r.code == 0);
     const json doc = json::parse(r.out);
@@ -118,7 +126,8 @@ TEST_CASE("every example scene resolves, and the README documents every scene ke
     }
 }
 
-TEST_CASE("collapse --friction mu_i_regularised: I_1^N computed as element does, reported, and run", "[cli][collapse]") {
+TEST_CASE("collapse --friction mu_i_regularised: I_1^N computed as element does, reported, and run",
+          "[cli][collapse]") {
     const std::string law = "--friction mu_i_regularised --mu-s 0.342 --i0 0.069";
     const auto shown = run_cli("collapse " + law + " --json");
     REQUIRE(shown.code == 0);
@@ -129,7 +138,8 @@ TEST_CASE("collapse --friction mu_i_regularised: I_1^N computed as element does,
     const auto el = run_cli("element " + law + " --tensor \"-2 1 1 0 0 0\" --json");
     REQUIRE(el.code == 0);
     CHECK(f["i_1n"].get<double>() == json::parse(el.out)["effects"]["i_1n"].get<double>());  // one computation
-    const auto run = run_cli("collapse " + law + " --run --cell 0.02 --t-end 0.05 --models dp --threads 1 --diagnostics none --json");
+    const auto run = run_cli("collapse " + law +
+                             " --run --cell 0.02 --t-end 0.05 --models dp --threads 1 --diagnostics none --json");
     INFO(run.err);
     REQUIRE(run.code == 0);
     const json j = json::parse(run.out);

@@ -24,7 +24,8 @@ namespace {
 void number_paths(const json& j, const std::string& path, std::set<std::string>& out) {
     if (j.is_object()) {
         for (const auto& [k, v] : j.items())
-            if (!(path.empty() && (k == "granvisc" || k == "units" || k == "scene"))) number_paths(v, path.empty() ? k : path + "." + k, out);
+            if (!(path.empty() && (k == "granvisc" || k == "units" || k == "scene")))
+                number_paths(v, path.empty() ? k : path + "." + k, out);
     } else if (j.is_array()) {
         for (const auto& v : j) number_paths(v, path + "[]", out);
     } else if (j.is_number()) {
@@ -56,11 +57,11 @@ TEST_CASE("every --json document validates against its schema and has a unit for
     const auto tmp = fs::temp_directory_path() / ("granvisc-schema-" + std::to_string(::getpid()));
     fs::remove_all(tmp);
     fs::create_directories(tmp);
-    struct Case { std::string args, document; };
+    struct Case {
+        std::string args, document;
+    };
     const std::string csv = (tmp / "in.csv").string();
-    {
-        std::ofstream(csv) << "-1,0,1,0,0,0\n1,nan,0,0,0,0\n";
-    }
+    { std::ofstream(csv) << "-1,0,1,0,0,0\n1,nan,0,0,0,0\n"; }
     const Case cases[] = {
         {"element --tensor \"-1 0 1 0 0 0\" --models dp,mc,mn,vm,barodesy --json", "element"},
         {"element --table1 --json", "element"},
@@ -70,7 +71,9 @@ TEST_CASE("every --json document validates against its schema and has a unit for
         {"shallow --mode 1d --nz 16 --json", "shallow-1d"},
         {"shallow --eps 0.05,0.1 --nz 8 --json", "shallow-quasi2d"},
         {"collapse --json", "collapse-case"},
-        {"collapse --run --cell 0.02 --t-end 0.05 --models dp,auto --threads 1 --json --out '" + (tmp / "run").string() + "'", "collapse"},
+        {"collapse --run --cell 0.02 --t-end 0.05 --models dp,auto --threads 1 --json --out '" +
+             (tmp / "run").string() + "'",
+         "collapse"},
         {"collapse --openfoam '" + (tmp / "of").string() + "' --write-times 0.1,0.2 --json", "collapse-openfoam"},
     };
     for (const auto& c : cases) {

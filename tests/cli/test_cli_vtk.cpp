@@ -37,8 +37,9 @@ std::vector<double> appended_array(const std::string& bytes, std::size_t base, s
 TEST_CASE("collapse --out: a .pvd per model and .vti files that read back", "[cli][collapse][vtk]") {
     const fs::path out = fs::temp_directory_path() / ("granvisc-vti-" + std::to_string(::getpid()));
     fs::remove_all(out);
-    const auto r = run_cli("collapse --run --cell 0.01 --t-end 0.1 --write-times 0.05,0.025 --models dp,mn --threads 1 --json --out '" +
-                           out.string() + "'");
+    const auto r = run_cli(
+        "collapse --run --cell 0.01 --t-end 0.1 --write-times 0.05,0.025 --models dp,mn --threads 1 --json --out '" +
+        out.string() + "'");
     INFO(r.err);
     REQUIRE(r.code == 0);
     const auto summary = nlohmann::json::parse(r.out);
@@ -101,8 +102,9 @@ TEST_CASE("collapse --out: a .pvd per model and .vti files that read back", "[cl
     }
     fs::remove_all(out);
     // the legacy writer stays as an option
-    const auto l = run_cli("collapse --run --cell 0.01 --t-end 0.05 --models dp --threads 1 --vtk-format legacy --out '" +
-                           out.string() + "'");
+    const auto l =
+        run_cli("collapse --run --cell 0.01 --t-end 0.05 --models dp --threads 1 --vtk-format legacy --out '" +
+                out.string() + "'");
     REQUIRE(l.code == 0);
     CHECK_THAT(slurp(out / "vtk" / "dp_end.vtk"), Catch::StartsWith("# vtk DataFile Version 3.0"));
     CHECK_FALSE(fs::exists(out / "vtk" / "dp.pvd"));

@@ -46,11 +46,15 @@ inline XmlDocument parse_xml(const std::string& s) {
     XmlDocument doc;
     std::vector<XmlElement*> stack;
     std::size_t i = 0;
-    auto fail = [&](const std::string& what) { throw std::runtime_error("XML: " + what + " at byte " + std::to_string(i)); };
+    auto fail = [&](const std::string& what) {
+        throw std::runtime_error("XML: " + what + " at byte " + std::to_string(i));
+    };
     auto decode = [](std::string v) {
-        const std::pair<const char*, const char*> ents[] = {{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}, {"&amp;", "&"}};
+        const std::pair<const char*, const char*> ents[] = {
+            {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}, {"&amp;", "&"}};
         for (const auto& [e, c] : ents)
-            for (std::size_t p = v.find(e); p != std::string::npos; p = v.find(e, p + 1)) v.replace(p, std::string(e).size(), c);
+            for (std::size_t p = v.find(e); p != std::string::npos; p = v.find(e, p + 1))
+                v.replace(p, std::string(e).size(), c);
         return v;
     };
     while (i < s.size()) {
@@ -83,7 +87,8 @@ inline XmlDocument parse_xml(const std::string& s) {
             if (e == std::string::npos) fail("unterminated end tag");
             std::string n = s.substr(i + 2, e - i - 2);
             while (!n.empty() && (n.back() == ' ' || n.back() == '\n')) n.pop_back();
-            if (stack.empty() || stack.back()->name != n) fail("</" + n + "> does not close <" + (stack.empty() ? "" : stack.back()->name) + ">");
+            if (stack.empty() || stack.back()->name != n)
+                fail("</" + n + "> does not close <" + (stack.empty() ? "" : stack.back()->name) + ">");
             stack.pop_back();
             i = e + 1;
             continue;
@@ -98,8 +103,15 @@ inline XmlDocument parse_xml(const std::string& s) {
         while (true) {
             while (j < s.size() && (s[j] == ' ' || s[j] == '\n' || s[j] == '\t' || s[j] == '\r')) ++j;
             if (j >= s.size()) fail("unterminated tag <" + el->name);
-            if (s[j] == '>') { ++j; break; }
-            if (s.compare(j, 2, "/>") == 0) { self_closing = true; j += 2; break; }
+            if (s[j] == '>') {
+                ++j;
+                break;
+            }
+            if (s.compare(j, 2, "/>") == 0) {
+                self_closing = true;
+                j += 2;
+                break;
+            }
             const std::size_t eq = s.find('=', j);
             if (eq == std::string::npos) fail("attribute without a value in <" + el->name);
             const std::string key = s.substr(j, eq - j);

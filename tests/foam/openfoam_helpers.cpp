@@ -24,9 +24,7 @@ void set_environment() {
     if (!std::getenv("WM_PROJECT_DIR")) setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 1);
     setenv("FOAM_SIGFPE", "true", 1);
 }
-bool on_path(const std::string& tool) {
-    return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0;
-}
+bool on_path(const std::string& tool) { return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0; }
 }  // namespace
 
 std::string openfoam_missing() {
@@ -74,7 +72,9 @@ std::vector<double> read_numbers(const std::string& t, std::size_t pos, std::siz
         }
         char* q = nullptr;
         const double v = std::strtod(p, &q);
-        if (q == p) throw std::runtime_error("unexpected text in " + file.string() + " near: " + std::string(p, std::min<std::size_t>(40, end - p)));
+        if (q == p)
+            throw std::runtime_error("unexpected text in " + file.string() +
+                                     " near: " + std::string(p, std::min<std::size_t>(40, end - p)));
         out.push_back(v);
         p = q;
     }

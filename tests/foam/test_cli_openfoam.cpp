@@ -72,13 +72,16 @@ void expect_usage_error(const std::string& args, const std::string& mentions) {
 TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "[cli]") {
     expect_usage_error("--wedge-deg 0", "output.wedge_deg: 0 deg is out of range: expected (0, 10]");
     expect_usage_error("--wedge-deg 10.5", "output.wedge_deg: 10.5 deg is out of range: expected (0, 10]");
-    expect_usage_error("--openfoam-time-step fast", "output.openfoam_time_step: \"fast\" is not one of viscous-limit, courant");
+    expect_usage_error("--openfoam-time-step fast",
+                       "output.openfoam_time_step: \"fast\" is not one of viscous-limit, courant");
     expect_usage_error("--cell 4.5e-3", "numerics.cell");
     expect_usage_error("--model vm", "output.openfoam_model: \"vm\"");
-    expect_usage_error("--solver simpleFoam", "output.solver: \"simpleFoam\" is not one of interFoam, multiphaseInterFoam");
+    expect_usage_error("--solver simpleFoam",
+                       "output.solver: \"simpleFoam\" is not one of interFoam, multiphaseInterFoam");
     expect_usage_error("--procs 0", "output.procs: 0 is out of range");
     expect_usage_error("--run", "--openfoam and --run");
-    expect_usage_error("--openfoam-domain cube", "output.openfoam_domain: \"cube\" is not one of wedge, quarter, slope");
+    expect_usage_error("--openfoam-domain cube",
+                       "output.openfoam_domain: \"cube\" is not one of wedge, quarter, slope");
     expect_usage_error("--openfoam-domain quarter --wedge-deg 5", "--wedge-deg 5: the quarter domain is 3D");
     expect_usage_error("--slope-deg 20", "geometry.slope_deg: a key of the slope domain");
     expect_usage_error("--openfoam-domain quarter --column box", "geometry.column: a key of the slope domain");
@@ -104,8 +107,10 @@ TEST_CASE("collapse --run with a 3D domain exits 2: granvisc's own solver is axi
 
 TEST_CASE("collapse --openfoam --openfoam-domain slope --json: the resolved slope scene and the 3D mesh", "[cli]") {
     const fs::path cwd = scratch("cli-slope");
-    const Result r = granvisc(cwd, "collapse --openfoam case --openfoam-domain slope --cell 0.01 --slope-deg 20 --column box "
-                                   "--procs 4 --decomposition scotch --json");
+    const Result r =
+        granvisc(cwd,
+                 "collapse --openfoam case --openfoam-domain slope --cell 0.01 --slope-deg 20 --column box "
+                 "--procs 4 --decomposition scotch --json");
     INFO(r.err);
     REQUIRE(r.code == 0);
     const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -142,8 +147,9 @@ TEST_CASE("collapse --openfoam: an existing non-empty DIR without --force exits 
 TEST_CASE("collapse --openfoam --json prints one JSON document describing the case", "[cli]") {
     const fs::path cwd = scratch("cli-json");
     const Result r =
-        granvisc(cwd, "collapse --case cylinder-tall --model mc --cell 5e-3 --procs 2 --solver multiphaseInterFoam "
-                      "--wedge-deg 4 --openfoam tall --json");
+        granvisc(cwd,
+                 "collapse --case cylinder-tall --model mc --cell 5e-3 --procs 2 --solver multiphaseInterFoam "
+                 "--wedge-deg 4 --openfoam tall --json");
     INFO(r.err);
     REQUIRE(r.code == 0);
     const nlohmann::json j = nlohmann::json::parse(r.out);  // throws unless exactly one document
@@ -163,7 +169,8 @@ TEST_CASE("collapse --openfoam --json prints one JSON document describing the ca
 
 TEST_CASE("collapse --openfoam --friction mu_i writes mu(I) with the run's coefficients", "[cli]") {
     const fs::path cwd = scratch("cli-mu-i");
-    const Result r = granvisc(cwd, "collapse --cell 1e-2 --friction mu_i --mu-s 0.4 --grain-diameter 1e-3 --openfoam low --json");
+    const Result r =
+        granvisc(cwd, "collapse --cell 1e-2 --friction mu_i --mu-s 0.4 --grain-diameter 1e-3 --openfoam low --json");
     INFO(r.err);
     REQUIRE(r.code == 0);
     const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -178,10 +185,12 @@ TEST_CASE("collapse --openfoam --friction mu_i writes mu(I) with the run's coeff
     CHECK(text.out.find("granularDruckerPrager (friction mu_i)") != std::string::npos);
 }
 
-TEST_CASE("collapse --openfoam --friction mu_i_regularised writes Barker & Gray's law, I_1^N computed or as given", "[cli]") {
+TEST_CASE("collapse --openfoam --friction mu_i_regularised writes Barker & Gray's law, I_1^N computed or as given",
+          "[cli]") {
     const fs::path cwd = scratch("cli-mu-i-reg");
-    const Result r = granvisc(cwd, "collapse --cell 1e-2 --friction mu_i_regularised --mu-s 0.342 --i0 0.069 --mu-inf 0.04 "
-                                   "--alpha-reg 1.8 --openfoam low --json");
+    const Result r = granvisc(cwd,
+                              "collapse --cell 1e-2 --friction mu_i_regularised --mu-s 0.342 --i0 0.069 --mu-inf 0.04 "
+                              "--alpha-reg 1.8 --openfoam low --json");
     INFO(r.err);
     REQUIRE(r.code == 0);
     CHECK(nlohmann::json::parse(r.out)["friction"] == "mu_i_regularised");
@@ -192,14 +201,16 @@ TEST_CASE("collapse --openfoam --friction mu_i_regularised writes Barker & Gray'
     const auto at = t.find("I1N             ");
     REQUIRE(at != std::string::npos);
     // not given: the root of C(I) (tests/rheology), the same double that `collapse --run` uses
-    const Result shown = granvisc(cwd, "collapse --cell 1e-2 --friction mu_i_regularised --mu-s 0.342 --i0 0.069 "
-                                       "--mu-inf 0.04 --alpha-reg 1.8 --json");
+    const Result shown = granvisc(cwd,
+                                  "collapse --cell 1e-2 --friction mu_i_regularised --mu-s 0.342 --i0 0.069 "
+                                  "--mu-inf 0.04 --alpha-reg 1.8 --json");
     REQUIRE(shown.code == 0);
     const double i1n = nlohmann::json::parse(shown.out)["friction"]["i_1n"].get<double>();
     CHECK(i1n > 3e-3);
     CHECK(i1n < 5e-3);
     CHECK(std::stod(t.substr(at + 16)) == i1n);
-    const Result given = granvisc(cwd, "collapse --cell 1e-2 --friction mu_i_regularised --i1n 0.01 --openfoam low --force");
+    const Result given =
+        granvisc(cwd, "collapse --cell 1e-2 --friction mu_i_regularised --i1n 0.01 --openfoam low --force");
     REQUIRE(given.code == 0);
     CHECK(slurp(cwd / "low" / "constant" / "transportProperties").find("I1N             0.01;") != std::string::npos);
     // mu_d below mu_s: refused before anything is written
@@ -213,7 +224,8 @@ TEST_CASE("collapse --openfoam --friction mu_i_regularised writes Barker & Gray'
 
 TEST_CASE("collapse --openfoam --openfoam-time-step courant writes the Courant-limited case", "[cli]") {
     const fs::path cwd = scratch("cli-courant");
-    const Result r = granvisc(cwd, "collapse --cell 1e-2 --max-dt 2e-4 --openfoam-time-step courant --openfoam low --json");
+    const Result r =
+        granvisc(cwd, "collapse --cell 1e-2 --max-dt 2e-4 --openfoam-time-step courant --openfoam low --json");
     INFO(r.err);
     REQUIRE(r.code == 0);
     const nlohmann::json j = nlohmann::json::parse(r.out);

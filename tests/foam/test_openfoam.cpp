@@ -1,9 +1,9 @@
 // granvisc foam tests against the real OpenFOAM v1912: for each of the paper's cases (5 mm
 // cells) the written case meshes (blockMesh; checkMesh "Mesh OK.", two geometric directions,
 // equal front and back wedge angles), setFields places the sand volume of the geometry (to
-// 0.5 %), and 10 time steps run with each of DP, MC and MN (and mu(I) with DP and MN, the regularised mu(I) with MN) with floating-point trapping on;
-// after the last step, the nu OpenFOAM wrote equals granvisc's kernel evaluated on OpenFOAM's
-// own U and p to 1e-10 relative.
+// 0.5 %), and 10 time steps run with each of DP, MC and MN (and mu(I) with DP and MN, the regularised mu(I) with MN)
+// with floating-point trapping on; after the last step, the nu OpenFOAM wrote equals granvisc's kernel evaluated on
+// OpenFOAM's own U and p to 1e-10 relative.
 //
 // Which U and p: the mixture corrects nu before the momentum equation, from the U and p of the
 // previous time step (nOuterCorrectors 1). So nu written at step 10 is compared with
@@ -170,8 +170,8 @@ void check_sand_volume(const std::string& name) {
         if (a[i] != 0.0 && a[i] != 1.0) ++fractional;
     }
     const double geometric = foam::sand_volume_in_wedge(c, o.wedge_angle);
-    std::printf("%s: setFields sand volume %.10g m^3, geometric %.10g m^3, relative difference %.3g\n",
-                name.c_str(), sand, geometric, sand / geometric - 1);
+    std::printf("%s: setFields sand volume %.10g m^3, geometric %.10g m^3, relative difference %.3g\n", name.c_str(),
+                sand, geometric, sand / geometric - 1);
     CHECK(fractional == 0);  // cylinderToCell fills whole cells
     CHECK(std::fabs(sand / geometric - 1) < 5e-3);
 }
@@ -180,9 +180,9 @@ struct NuComparison {
     std::size_t cells = 0, uncapped = 0, uncapped_sand = 0;
     double max_rel_error = 0, max_d_error = 0, max_p_error = 0, max_rel_vs_dp = 0;
     double mu_min = 1e300, mu_max = -1e300;  ///< friction coefficient the kernel used, uncapped sand cells
-    double max_rel_vs_default = 0;  ///< against the kernel with the default mu(I) coefficients, uncapped
-    std::size_t floored = 0;        ///< cells at rest by the strain-rate floor (0 < ||D|| <= floor)
-    std::size_t below_i1n = 0;      ///< uncapped sand cells on the regularised law's low-I branch (0 < I < I_1^N)
+    double max_rel_vs_default = 0;           ///< against the kernel with the default mu(I) coefficients, uncapped
+    std::size_t floored = 0;                 ///< cells at rest by the strain-rate floor (0 < ||D|| <= floor)
+    std::size_t below_i1n = 0;  ///< uncapped sand cells on the regularised law's low-I branch (0 < I < I_1^N)
 };
 
 NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const std::string& nu_name) {
@@ -210,7 +210,8 @@ NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const 
     defaults.friction = rheology::FrictionParams{};
     defaults.friction.law = prm.friction.law;
     defaults.friction.phi = prm.friction.phi;
-    if (prm.friction.law == rheology::FrictionLaw::mu_i_regularised)  // the defaults' own I_1^N, so both have a low-I branch
+    if (prm.friction.law ==
+        rheology::FrictionLaw::mu_i_regularised)  // the defaults' own I_1^N, so both have a low-I branch
         defaults.friction.i_1n = rheology::well_posed_i1n(defaults.friction);
     defaults.strain_rate_floor = 0;
     const rheology::ViscosityModel model(prm);
@@ -234,7 +235,8 @@ NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const 
                 out.mu_max = std::max(out.mu_max, y.mu);
                 if (y.inertial_number > 0 && y.inertial_number < prm.friction.i_1n) ++out.below_i1n;
                 const double nu_default = rheology::kinematic_viscosity(defaults, d, p[i]);
-                out.max_rel_vs_default = std::max(out.max_rel_vs_default, std::fabs(expected - nu_default) / nu_default);
+                out.max_rel_vs_default =
+                    std::max(out.max_rel_vs_default, std::fabs(expected - nu_default) / nu_default);
             }
             const double nu_dp = rheology::kinematic_viscosity(dp, d, p[i]);
             out.max_rel_vs_dp = std::max(out.max_rel_vs_dp, std::fabs(expected - nu_dp) / nu_dp);
@@ -260,13 +262,14 @@ void check_run(const std::string& name, const std::string& model, foam::Solver s
     o.write_precision = 17;
     o.write_inputs = true;
     const std::string solver_name = foam::solver_name(solver);
-    const path dir = prepare(c, o, "run-" + name + "-" + model + "-" + rheology::to_string(friction) + "-" + solver_name);
+    const path dir =
+        prepare(c, o, "run-" + name + "-" + model + "-" + rheology::to_string(friction) + "-" + solver_name);
 
     // 10 fixed steps, every one written
     const std::string set = "foamDictionary system/controlDict -entry ";
     REQUIRE(ft::run(dir,
-                    set + "adjustTimeStep -set no && " + set + "deltaT -set " + std::to_string(test_dt) + " && " +
-                        set + "endTime -set " + std::to_string(test_steps * test_dt) + " && " + set +
+                    set + "adjustTimeStep -set no && " + set + "deltaT -set " + std::to_string(test_dt) + " && " + set +
+                        "endTime -set " + std::to_string(test_steps * test_dt) + " && " + set +
                         "writeControl -set timeStep && " + set + "writeInterval -set 1",
                     "log.foamDictionary") == 0);
     const int rc = ft::run(dir, solver_name, "log." + solver_name);
@@ -281,25 +284,25 @@ void check_run(const std::string& name, const std::string& model, foam::Solver s
 
     const std::string nu_name = solver == foam::Solver::inter_foam ? "nu1" : "nu.sand";
     const NuComparison r = compare_nu(dir, c, nu_name);
-    std::printf("%s %s %s: %zu cells, %zu uncapped (%zu in sand); max |nu - kernel|/kernel = %.3g; D used vs symm(grad U) "
-                "%.3g; p used vs p %.3g; max |nu - nu_DP|/nu_DP (uncapped) = %.3g; mu in [%.4g, %.4g]; vs default coefficients "
-                "%.3g; %zu cells at rest by the strain-rate floor\n",
-                name.c_str(), model.c_str(), solver_name.c_str(), r.cells, r.uncapped, r.uncapped_sand, r.max_rel_error,
-                r.max_d_error, r.max_p_error, r.max_rel_vs_dp, r.mu_min, r.mu_max, r.max_rel_vs_default, r.floored);
+    std::printf(
+        "%s %s %s: %zu cells, %zu uncapped (%zu in sand); max |nu - kernel|/kernel = %.3g; D used vs symm(grad U) "
+        "%.3g; p used vs p %.3g; max |nu - nu_DP|/nu_DP (uncapped) = %.3g; mu in [%.4g, %.4g]; vs default coefficients "
+        "%.3g; %zu cells at rest by the strain-rate floor\n",
+        name.c_str(), model.c_str(), solver_name.c_str(), r.cells, r.uncapped, r.uncapped_sand, r.max_rel_error,
+        r.max_d_error, r.max_p_error, r.max_rel_vs_dp, r.mu_min, r.mu_max, r.max_rel_vs_default, r.floored);
     CHECK(r.max_rel_error <= 1e-10);
     CHECK(r.max_d_error <= 1e-12);
     CHECK(r.max_p_error == 0.0);
     CHECK(r.uncapped_sand >= 20);  // the comparison is not only of capped values, and covers sand
-    if (c.sand.surface == rheology::Surface::drucker_prager)
-        CHECK(r.max_rel_vs_dp == 0.0);
-    else
-        CHECK(r.max_rel_vs_dp > 1e-3);  // the Lode angle matters: the surface is really MC/MN
+    if (c.sand.surface == rheology::Surface::drucker_prager) CHECK(r.max_rel_vs_dp == 0.0);
+    else CHECK(r.max_rel_vs_dp > 1e-3);  // the Lode angle matters: the surface is really MC/MN
     if (friction != rheology::FrictionLaw::constant) {
-        CHECK(r.mu_max - r.mu_min > 0.05);       // mu(I) really depends on the inertial number
-        CHECK(r.max_rel_vs_default > 1e-2);      // the case's coefficients, not the defaults, were used
+        CHECK(r.mu_max - r.mu_min > 0.05);   // mu(I) really depends on the inertial number
+        CHECK(r.max_rel_vs_default > 1e-2);  // the case's coefficients, not the defaults, were used
     }
     if (friction == rheology::FrictionLaw::mu_i_regularised) {
-        std::printf("  %zu uncapped sand cells on the low-I branch (I < I_1^N = %.6g)\n", r.below_i1n, c.sand.friction.i_1n);
+        std::printf("  %zu uncapped sand cells on the low-I branch (I < I_1^N = %.6g)\n", r.below_i1n,
+                    c.sand.friction.i_1n);
         CHECK(r.below_i1n >= 10);  // the regularised branch itself was compared, not only the mu_inf law above it
     }
     if (c.sand.strain_rate_floor > 0) CHECK(r.floored > 0);  // the floor was read and is exercised
@@ -323,14 +326,12 @@ TEST_CASE("cylinder-low: setFields sand volume within 0.5% of the geometry", "[o
 TEST_CASE("cylinder-tall: setFields sand volume within 0.5% of the geometry", "[openfoam]") {
     check_sand_volume("cylinder-tall");
 }
-TEST_CASE("ring: setFields sand volume within 0.5% of the geometry", "[openfoam]") {
-    check_sand_volume("ring");
-}
+TEST_CASE("ring: setFields sand volume within 0.5% of the geometry", "[openfoam]") { check_sand_volume("ring"); }
 
-#define GRANVISC_FOAM_RUN_TEST(CASE, MODEL)                                                          \
+#define GRANVISC_FOAM_RUN_TEST(CASE, MODEL)                                                        \
     TEST_CASE(CASE " " MODEL ": 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", \
-              "[openfoam][run]") {                                                                  \
-        check_run(CASE, MODEL, foam::Solver::inter_foam);                                           \
+              "[openfoam][run]") {                                                                 \
+        check_run(CASE, MODEL, foam::Solver::inter_foam);                                          \
     }
 GRANVISC_FOAM_RUN_TEST("cylinder-low", "dp")
 GRANVISC_FOAM_RUN_TEST("cylinder-low", "mc")
@@ -345,11 +346,13 @@ GRANVISC_FOAM_RUN_TEST("ring", "mn")
 TEST_CASE("cylinder-low dp mu_i: 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", "[openfoam][run]") {
     check_run("cylinder-low", "dp", foam::Solver::inter_foam, rheology::FrictionLaw::mu_i);
 }
-TEST_CASE("cylinder-tall mn mu_i: 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", "[openfoam][run]") {
+TEST_CASE("cylinder-tall mn mu_i: 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10",
+          "[openfoam][run]") {
     check_run("cylinder-tall", "mn", foam::Solver::inter_foam, rheology::FrictionLaw::mu_i);
 }
 
-TEST_CASE("cylinder-low mn mu_i_regularised: 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10", "[openfoam][run]") {
+TEST_CASE("cylinder-low mn mu_i_regularised: 10 interFoam steps with FPE trapping, nu = kernel(U, p) to 1e-10",
+          "[openfoam][run]") {
     check_run("cylinder-low", "mn", foam::Solver::inter_foam, rheology::FrictionLaw::mu_i_regularised);
 }
 
@@ -369,8 +372,8 @@ TEST_CASE("cylinder-low dp: Allrun in parallel (decomposePar, mpirun -np 2, reco
                       ft::fs::copy_options::overwrite_existing);
     const std::string set = "foamDictionary system/controlDict -entry ";
     REQUIRE(ft::run(dir,
-                    set + "adjustTimeStep -set no && " + set + "deltaT -set 0.002 && " + set +
-                        "endTime -set 0.01 && " + set + "writeInterval -set 0.01",
+                    set + "adjustTimeStep -set no && " + set + "deltaT -set 0.002 && " + set + "endTime -set 0.01 && " +
+                        set + "writeInterval -set 0.01",
                     "log.foamDictionary") == 0);
     const int rc = ft::run(dir, "./Allrun", "log.Allrun");
     INFO(ft::read_text(dir / "log.Allrun"));
@@ -386,7 +389,8 @@ TEST_CASE("cylinder-low dp: Allrun in parallel (decomposePar, mpirun -np 2, reco
     CHECK(nu.size() == static_cast<std::size_t>(m.n_r * m.n_z));
 }
 
-TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, a bad phi and an unknown friction law", "[openfoam][run]") {
+TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, a bad phi and an unknown friction law",
+          "[openfoam][run]") {
     require_openfoam();
     const collapse::CollapseCase c = test_case("cylinder-low", "dp");
     const path dir = prepare(c, foam::OpenfoamOptions{}, "refuse-cylinder-low-dp");
@@ -396,14 +400,16 @@ TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, a bad p
     struct Bad {
         std::string key, value, message;
     };
-    for (const Bad& b : {Bad{"pName", "pNotThere", "no pressure field 'pNotThere' registered"},
-                         Bad{"pName", "alpha.sand", "a kinematic pressure p/rho cannot be used"},
-                         Bad{"phi", "95", "phi = 95 deg: expected a friction angle in (0, 90) deg"},
-                         Bad{"friction", "muX", "friction = muX: expected constant (mu = sin(phi)), muI or muIRegularised"},
-                         Bad{"friction", "muI", "'mu2'"},                 // muI without its coefficients
-                         Bad{"friction", "muIRegularised", "'muD'"}}) {  // and the regularised law
-        REQUIRE(ft::run(dir, "cp constant/transportProperties.orig constant/transportProperties 2>/dev/null || "
-                             "cp constant/transportProperties constant/transportProperties.orig",
+    for (const Bad& b :
+         {Bad{"pName", "pNotThere", "no pressure field 'pNotThere' registered"},
+          Bad{"pName", "alpha.sand", "a kinematic pressure p/rho cannot be used"},
+          Bad{"phi", "95", "phi = 95 deg: expected a friction angle in (0, 90) deg"},
+          Bad{"friction", "muX", "friction = muX: expected constant (mu = sin(phi)), muI or muIRegularised"},
+          Bad{"friction", "muI", "'mu2'"},                // muI without its coefficients
+          Bad{"friction", "muIRegularised", "'muD'"}}) {  // and the regularised law
+        REQUIRE(ft::run(dir,
+                        "cp constant/transportProperties.orig constant/transportProperties 2>/dev/null || "
+                        "cp constant/transportProperties constant/transportProperties.orig",
                         "log.cp") == 0);
         REQUIRE(ft::run(dir, set + b.key + " -set " + b.value, "log.foamDictionary") == 0);
         const int rc = ft::run(dir, "interFoam", "log.interFoam");
@@ -449,8 +455,9 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
         std::string dict = ft::read_text(dir / "system" / "setFieldsDict");
         const std::size_t end = dict.rfind(");");  // the end of the regions list
         REQUIRE(end != std::string::npos);
-        dict.insert(end, "    boxToCell\n    {\n        box (0.8 -1 0) (0.95 1 0.01);\n"
-                         "        fieldValues ( volVectorFieldValue U (0.5 0 0) );\n    }\n");
+        dict.insert(end,
+                    "    boxToCell\n    {\n        box (0.8 -1 0) (0.95 1 0.01);\n"
+                    "        fieldValues ( volVectorFieldValue U (0.5 0 0) );\n    }\n");
         std::ofstream out(dir / "system" / "setFieldsDict");
         out << dict;
         REQUIRE(out.good());
@@ -501,8 +508,10 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     CHECK(worst < 5e-3);
 }
 
-TEST_CASE("cylinder-low dp, courant time stepping at 10 mm: to 0.5 s in Courant-sized steps, sand conserved, deposit as granvisc's",
-          "[openfoam][run]") {
+TEST_CASE(
+    "cylinder-low dp, courant time stepping at 10 mm: to 0.5 s in Courant-sized steps, sand conserved, deposit as "
+    "granvisc's",
+    "[openfoam][run]") {
     require_openfoam();
     collapse::CollapseCase c = test_case("cylinder-low", "dp");
     c.numerics.cell = 0.01;
@@ -552,8 +561,9 @@ TEST_CASE("cylinder-low dp, courant time stepping at 10 mm: to 0.5 s in Courant-
     }
 }
 
-TEST_CASE("cylinder-low made Newtonian at 5 mm: OpenFOAM's viscous-limit run and granvisc's module give the same current",
-          "[openfoam][run]") {
+TEST_CASE(
+    "cylinder-low made Newtonian at 5 mm: OpenFOAM's viscous-limit run and granvisc's module give the same current",
+    "[openfoam][run]") {
     // nu_min = nu_max = 0.01 m^2/s (up to 1e-7): a viscous gravity current, no yield surface, no
     // pressure dependence. OpenFOAM in its accurate configuration (momentum predictor, dt <= 0.5
     // cell^2 / nu = 1.25 ms, ~430 steps) against granvisc at its defaults: the h = 1, 2, 5, 10 and

@@ -7,10 +7,10 @@
 // reconstructPar) with floating-point trapping on (FOAM_SIGFPE) and the linear solvers at
 // tolerance 1e-12: the reconstructed parallel fields equal the serial ones to 1e-8 of their
 // scale. Courant time stepping (momentumPredictor no), fixed 2 ms steps; the function object's
-// shear-band rate lowered to 0.02 1/s, so that the first steps' slow sand has bands to count. In both runs the function object's fields (lodeAngle, stressRatioMC, stressRatioMN) and
-// tables (dissipation.dat, summary.dat) at every step equal granvisc's kernel evaluated on
-// OpenFOAM's own written U (grad(U) by postProcess, the same decomposition in parallel), p and
-// alpha.sand to 1e-10.
+// shear-band rate lowered to 0.02 1/s, so that the first steps' slow sand has bands to count. In both runs the function
+// object's fields (lodeAngle, stressRatioMC, stressRatioMN) and tables (dissipation.dat, summary.dat) at every step
+// equal granvisc's kernel evaluated on OpenFOAM's own written U (grad(U) by postProcess, the same decomposition in
+// parallel), p and alpha.sand to 1e-10.
 //
 // The quarter against the wedge: the low cylinder at 20 mm cells with Courant time stepping to
 // its end; along the quarter's symmetry planes the deposit's 5-50 mm contours within 2% of the
@@ -56,9 +56,7 @@ void require_openfoam() {
              " is missing: the wmake test (foam: the plug-in ... compiles with wmake) must run first");
 }
 
-const char* mpirun() {
-    return "mpirun --allow-run-as-root --oversubscribe -np 2 ";
-}
+const char* mpirun() { return "mpirun --allow-run-as-root --oversubscribe -np 2 "; }
 
 std::size_t count(const std::string& text, const std::string& what) {
     std::size_t n = 0;
@@ -119,9 +117,9 @@ path prepare(const Case3d& k, const std::string& tag, int procs) {
     const std::string cd = "foamDictionary system/controlDict -entry ";
     const std::string fs = "foamDictionary system/fvSolution -entry solvers/";
     std::string set = cd + "adjustTimeStep -set no && " + cd + "deltaT -set " + std::to_string(step_dt) + " && " + cd +
-                      "endTime -set " + std::to_string(steps * step_dt) + " && " + cd + "writeControl -set timeStep && " +
-                      cd + "writeInterval -set 1 && " + cd + "functions/granularDiagnostics/shearBandRate -add " +
-                      std::to_string(band_rate);
+                      "endTime -set " + std::to_string(steps * step_dt) + " && " + cd +
+                      "writeControl -set timeStep && " + cd + "writeInterval -set 1 && " + cd +
+                      "functions/granularDiagnostics/shearBandRate -add " + std::to_string(band_rate);
     for (const char* s : {"p_rgh", "p_rghFinal", "\\\"U.*\\\"", "\\\"pcorr.*\\\""})
         set += " && " + fs + s + "/tolerance -set 1e-12 && " + fs + s + "/relTol -set 0";
     REQUIRE(ft::run(dir, set, "log.foamDictionary") == 0);
@@ -248,23 +246,25 @@ void check_diagnostics(const path& dir, const collapse::CollapseCase& c) {
         for (int b = 0; b < 12; ++b) worst_table = std::max(worst_table, std::fabs(table[b] - energy[b]) / total);
         std::map<std::string, double> s = read_summary(post / "summary.dat");
         auto rel = [](double x, double ref) { return std::fabs(x - ref) / std::max(std::fabs(ref), 1e-300); };
-        worst_table = std::max({worst_table, rel(s["energy_J"], total),
-                                std::fabs(s["energy_fraction_lode_5deg"] - (energy[5] + energy[6]) / total),
-                                rel(s["shear_band_volume_m3"] + 1e-300, band + 1e-300), rel(s["fast_sand_volume_m3"], fast),
-                                rel(s["stress_ratio_mc_dp_max"], *std::max_element(all_mc.begin(), all_mc.end())),
-                                rel(s["stress_ratio_mn_dp_max"], *std::max_element(all_mn.begin(), all_mn.end())),
-                                rel(s["stress_ratio_mc_dp_p99"], p99(all_mc)), rel(s["stress_ratio_mn_dp_p99"], p99(all_mn))});
+        worst_table =
+            std::max({worst_table, rel(s["energy_J"], total),
+                      std::fabs(s["energy_fraction_lode_5deg"] - (energy[5] + energy[6]) / total),
+                      rel(s["shear_band_volume_m3"] + 1e-300, band + 1e-300), rel(s["fast_sand_volume_m3"], fast),
+                      rel(s["stress_ratio_mc_dp_max"], *std::max_element(all_mc.begin(), all_mc.end())),
+                      rel(s["stress_ratio_mn_dp_max"], *std::max_element(all_mn.begin(), all_mn.end())),
+                      rel(s["stress_ratio_mc_dp_p99"], p99(all_mc)), rel(s["stress_ratio_mn_dp_p99"], p99(all_mn))});
         CHECK(s["stress_ratio_cells"] == static_cast<double>(all_mc.size()));
         ratio_cells = all_mc.size();
         last_band = band;
-        std::printf("%s t = %s: energy %.6g J (%.4g at |theta| < 5 deg), shear bands %.4g m^3, MC/DP max %.5g p99 %.5g, "
-                    "MN/DP max %.5g p99 %.5g (%zu cells)\n",
-                    dir.filename().c_str(), t.filename().c_str(), total, (energy[5] + energy[6]) / total, band,
-                    *std::max_element(all_mc.begin(), all_mc.end()), p99(all_mc),
-                    *std::max_element(all_mn.begin(), all_mn.end()), p99(all_mn), all_mc.size());
+        std::printf(
+            "%s t = %s: energy %.6g J (%.4g at |theta| < 5 deg), shear bands %.4g m^3, MC/DP max %.5g p99 %.5g, "
+            "MN/DP max %.5g p99 %.5g (%zu cells)\n",
+            dir.filename().c_str(), t.filename().c_str(), total, (energy[5] + energy[6]) / total, band,
+            *std::max_element(all_mc.begin(), all_mc.end()), p99(all_mc),
+            *std::max_element(all_mn.begin(), all_mn.end()), p99(all_mn), all_mc.size());
     }
-    std::printf("%s: function object vs kernel: fields %.3g, tables %.3g (relative)\n", dir.filename().c_str(), worst_field,
-                worst_table);
+    std::printf("%s: function object vs kernel: fields %.3g, tables %.3g (relative)\n", dir.filename().c_str(),
+                worst_field, worst_table);
     CHECK(ratio_cells > 100);  // the comparison is made on many cells
     CHECK(last_band > 0);      // and on shear bands
     CHECK(worst_field <= 1e-10);
@@ -273,7 +273,8 @@ void check_diagnostics(const path& dir, const collapse::CollapseCase& c) {
 
 /// max |a - b| / max |a| over a field's values.
 double field_difference(const path& a, const path& b, const std::string& name, int ncomp) {
-    const std::vector<double> x = ft::read_internal_field(a / name, ncomp), y = ft::read_internal_field(b / name, ncomp, x.size() / ncomp);
+    const std::vector<double> x = ft::read_internal_field(a / name, ncomp),
+                              y = ft::read_internal_field(b / name, ncomp, x.size() / ncomp);
     REQUIRE(x.size() == y.size());
     double diff = 0, scale = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -301,8 +302,8 @@ void check_3d_case(const Case3d& k) {
         double sand = 0;
         for (std::size_t i = 0; i < v.size(); ++i) sand += a[i] * v[i];
         const double geometric = foam::sand_volume_in_mesh(k.c, foam::with_defaults(k.o, k.c));
-        std::printf("%s: setFields sand volume %.8g m^3, geometric %.8g m^3 (%+.3g%%)\n", k.tag.c_str(), sand, geometric,
-                    100 * (sand / geometric - 1));
+        std::printf("%s: setFields sand volume %.8g m^3, geometric %.8g m^3 (%+.3g%%)\n", k.tag.c_str(), sand,
+                    geometric, 100 * (sand / geometric - 1));
         CHECK(std::fabs(sand / geometric - 1) < 0.01);
     }
     run_solver(serial, 1);
@@ -329,8 +330,9 @@ TEST_CASE("3D quarter (mn, 10 mm): mesh, sand volume, serial = mpirun -np 2, dia
     check_3d_case(quarter_case());
 }
 
-TEST_CASE("3D slope (box column, 25 deg, mc mu(I), 10 mm): mesh, sand volume, serial = mpirun -np 2, diagnostics = kernel",
-          "[openfoam][3d]") {
+TEST_CASE(
+    "3D slope (box column, 25 deg, mc mu(I), 10 mm): mesh, sand volume, serial = mpirun -np 2, diagnostics = kernel",
+    "[openfoam][3d]") {
     check_3d_case(slope_case());
 }
 
@@ -415,10 +417,11 @@ TEST_CASE("3D quarter against the wedge, low cylinder dp at 20 mm to the end: co
         for (double level : {c.runout_threshold, 0.002, 0.005, 0.01, 0.02, 0.05}) {
             const double rw = contour(r_w, h_w, level), rx = contour(r_x, h_x, level), ry = contour(r_x, h_y, level);
             const double rd = contour(r_d, h_d, level), ra = area_radius(level);
-            std::printf("quarter vs wedge, %g mm cells, h = %g mm: wedge %.4f m; quarter x-plane %.4f (%+.2f%%), y-plane "
-                        "%.4f (%+.2f%%), diagonal %.4f (%+.2f%%), area-equivalent %.4f (%+.2f%%)\n",
-                        h * 1e3, level * 1e3, rw, rx, 100 * (rx / rw - 1), ry, 100 * (ry / rw - 1), rd, 100 * (rd / rw - 1),
-                        ra, 100 * (ra / rw - 1));
+            std::printf(
+                "quarter vs wedge, %g mm cells, h = %g mm: wedge %.4f m; quarter x-plane %.4f (%+.2f%%), y-plane "
+                "%.4f (%+.2f%%), diagonal %.4f (%+.2f%%), area-equivalent %.4f (%+.2f%%)\n",
+                h * 1e3, level * 1e3, rw, rx, 100 * (rx / rw - 1), ry, 100 * (ry / rw - 1), rd, 100 * (rd / rw - 1), ra,
+                100 * (ra / rw - 1));
             // the body within 2%; the front (1 and 2 mm: a twentieth and a tenth of a 20 mm cell)
             // within 5% (measured -3.5 and -3.8%; at 10 mm cells -1.65 and -0.34%, lib/foam/README.md)
             const double bound = level < 0.005 ? 0.05 : 0.02;

@@ -123,11 +123,11 @@ TEST_CASE("the case is complete: system, constant, 0, Allrun and the plug-in", "
         o.solver = s;
         const fs::path dir = parent / foam::solver_name(s);
         const foam::WrittenCase w = foam::write_case(coarse("ring"), o, dir, false);
-        for (const char* f : {"system/blockMeshDict", "system/controlDict", "system/fvSchemes", "system/fvSolution",
-                              "system/setFieldsDict", "system/decomposeParDict", "constant/transportProperties",
-                              "constant/g", "constant/hRef", "constant/turbulenceProperties", "0/U", "0/p_rgh",
-                              "0/alpha.sand", "Allrun", "Allclean", "plugin/Make/files", "plugin/Make/options",
-                              "plugin/include/granvisc/rheology/viscosity.hpp"}) {
+        for (const char* f :
+             {"system/blockMeshDict", "system/controlDict", "system/fvSchemes", "system/fvSolution",
+              "system/setFieldsDict", "system/decomposeParDict", "constant/transportProperties", "constant/g",
+              "constant/hRef", "constant/turbulenceProperties", "0/U", "0/p_rgh", "0/alpha.sand", "Allrun", "Allclean",
+              "plugin/Make/files", "plugin/Make/options", "plugin/include/granvisc/rheology/viscosity.hpp"}) {
             INFO(f);
             CHECK(fs::is_regular_file(dir / f));
         }
@@ -147,7 +147,8 @@ TEST_CASE("the plug-in in the case is the repository's sources and kernel, byte 
     std::set<std::string> expected;
     for (const auto& e : fs::recursive_directory_iterator(src / "lib/foam/plugin")) {
         const std::string rel = fs::relative(e.path(), src / "lib/foam/plugin").string();
-        if (e.is_regular_file() && rel.find("lnInclude") == std::string::npos && rel.find("linux64") == std::string::npos)
+        if (e.is_regular_file() && rel.find("lnInclude") == std::string::npos &&
+            rel.find("linux64") == std::string::npos)
             expected.insert(rel);
     }
     for (const auto& e : fs::directory_iterator(src / "lib/rheology/include/granvisc/rheology"))
@@ -158,9 +159,8 @@ TEST_CASE("the plug-in in the case is the repository's sources and kernel, byte 
         const foam::EmbeddedFile& f = foam::plugin_files()[i];
         embedded.insert(f.path);
         const std::string rel = f.path;
-        const fs::path repo = rel.rfind("include/", 0) == 0
-                                  ? src / "lib/rheology/include" / rel.substr(8)
-                                  : src / "lib/foam/plugin" / rel;
+        const fs::path repo = rel.rfind("include/", 0) == 0 ? src / "lib/rheology/include" / rel.substr(8)
+                                                            : src / "lib/foam/plugin" / rel;
         INFO(rel);
         CHECK(slurp(repo) == f.text);
     }
@@ -227,9 +227,9 @@ TEST_CASE("transportProperties: the regularised mu(I) with its coefficients and 
     const std::string t = foam::transport_properties(c, foam::OpenfoamOptions{});
     CHECK(t.find("friction        muIRegularised;") != std::string::npos);
     CHECK(t.find("mu2") == std::string::npos);
-    for (const char* line : {"muS             0.342;", "muD             0.557;", "muInf           0.04;",
-                             "I0              0.069;", "alphaReg        1.8;", "d               [0 1 0 0 0 0 0] 6e-04;",
-                             "rhoS            [1 -3 0 0 0 0 0] 2600;"}) {
+    for (const char* line :
+         {"muS             0.342;", "muD             0.557;", "muInf           0.04;", "I0              0.069;",
+          "alphaReg        1.8;", "d               [0 1 0 0 0 0 0] 6e-04;", "rhoS            [1 -3 0 0 0 0 0] 2600;"}) {
         INFO(line);
         CHECK(t.find(line) != std::string::npos);
     }
@@ -251,7 +251,8 @@ TEST_CASE("maxDeltaT: the viscous limit viscous_number cell^2 / nu_max below max
     CHECK_THROWS_WITH(foam::validate(o), Catch::Contains("viscous_number"));
 }
 
-TEST_CASE("courant time stepping: no momentum predictor and maxDeltaT = max_dt (viscous-limit keeps both)", "[writer]") {
+TEST_CASE("courant time stepping: no momentum predictor and maxDeltaT = max_dt (viscous-limit keeps both)",
+          "[writer]") {
     foam::OpenfoamOptions o;
     CHECK(o.time_stepping == foam::TimeStepping::viscous_limit);
     collapse::CollapseCase c = coarse("cylinder-low");
@@ -268,7 +269,8 @@ TEST_CASE("courant time stepping: no momentum predictor and maxDeltaT = max_dt (
     CHECK(cd.find("maxDeltaT       2e-04;") != std::string::npos);
     for (foam::TimeStepping t : {foam::TimeStepping::viscous_limit, foam::TimeStepping::courant})
         CHECK(foam::parse_time_stepping(foam::time_stepping_name(t)) == t);
-    CHECK_THROWS_WITH(foam::parse_time_stepping("fast"), Catch::Contains("'fast'") && Catch::Contains("viscous-limit or courant"));
+    CHECK_THROWS_WITH(foam::parse_time_stepping("fast"),
+                      Catch::Contains("'fast'") && Catch::Contains("viscous-limit or courant"));
 }
 
 TEST_CASE("3D domains: the quarter and slope boxes, their patches, sand volumes and tilted gravity", "[writer][3d]") {
@@ -306,7 +308,8 @@ TEST_CASE("3D domains: the quarter and slope boxes, their patches, sand volumes 
     // hRef = H cos b / cos 2b: gh = 0 at the top's highest point
     const double h_ref = foam::h_ref_value(c, foam::with_defaults(s, c));
     const double gx = 9.81 * std::sin(s.slope.slope), gz = -9.81 * std::cos(s.slope.slope);
-    const double gh_ref = gx * (std::fabs(gx) / 9.81) * h_ref + gz * (std::fabs(gz) / 9.81) * h_ref;  // g . (|g_i|/|g|) hRef
+    const double gh_ref =
+        gx * (std::fabs(gx) / 9.81) * h_ref + gz * (std::fabs(gz) / 9.81) * h_ref;  // g . (|g_i|/|g|) hRef
     CHECK(std::fabs(gz * c.geometry.domain_z - gh_ref) < 1e-12);
     CHECK(gx * 1.0 + gz * c.geometry.domain_z - gh_ref > 0);  // p >= 0 further along the top
     const std::string sf = slurp(parent / "slope" / "system" / "setFieldsDict");
@@ -328,7 +331,8 @@ TEST_CASE("3D domains: the quarter and slope boxes, their patches, sand volumes 
     expect_refused(c, odd, "numerics.cell");
 }
 
-TEST_CASE("decomposition: simple cuts the fewest faces, scotch by name, 0.orig, case.foam and the function object", "[writer][3d]") {
+TEST_CASE("decomposition: simple cuts the fewest faces, scotch by name, 0.orig, case.foam and the function object",
+          "[writer][3d]") {
     collapse::CollapseCase c = coarse("cylinder-low");
     c.numerics.cell = 0.01;  // quarter 50 x 50 x 20
     foam::OpenfoamOptions o;
@@ -357,7 +361,8 @@ TEST_CASE("decomposition: simple cuts the fewest faces, scotch by name, 0.orig, 
     CHECK(foam::control_dict(c, off).find("granularDiagnostics") == std::string::npos);
 }
 
-TEST_CASE("Allrun refuses a number of processes other than the case's, Allclean restores 0 from 0.orig", "[writer][3d]") {
+TEST_CASE("Allrun refuses a number of processes other than the case's, Allclean restores 0 from 0.orig",
+          "[writer][3d]") {
     collapse::CollapseCase c = coarse("cylinder-low");
     c.numerics.cell = 0.01;
     foam::OpenfoamOptions o;
@@ -379,9 +384,10 @@ TEST_CASE("Allrun refuses a number of processes other than the case's, Allclean 
         CHECK(err.rfind("Allrun: ", 0) == 0);
     }
     run("-np 4");
-    CHECK(slurp(dir / "err.txt").find("-np 4: the case is decomposed for 2 process(es) (numberOfSubdomains in "
-                                      "system/decomposeParDict); run ./Allrun -np 2, or write the case again with "
-                                      "granvisc collapse --procs 4") != std::string::npos);
+    CHECK(slurp(dir / "err.txt")
+              .find("-np 4: the case is decomposed for 2 process(es) (numberOfSubdomains in "
+                    "system/decomposeParDict); run ./Allrun -np 2, or write the case again with "
+                    "granvisc collapse --procs 4") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "log.wmake"));  // refused before anything ran
     CHECK_FALSE(fs::exists(dir / "constant" / "polyMesh"));
 

@@ -13,7 +13,8 @@
 int main(int argc, char** argv) {
     using namespace granvisc;
     if (argc < 2) {
-        std::cerr << "usage: granvisc_foam_write_case DIR [case] [dp|mc|mn] [cell] [solver] [procs] [write_inputs] [force]\n";
+        std::cerr
+            << "usage: granvisc_foam_write_case DIR [case] [dp|mc|mn] [cell] [solver] [procs] [write_inputs] [force]\n";
         return 2;
     }
     try {
@@ -27,8 +28,8 @@ int main(int argc, char** argv) {
         o.write_inputs = argc > 7 && std::string(argv[7]) == "1";
         const bool force = argc > 8 && std::string(argv[8]) == "1";
         const foam::WrittenCase w = foam::write_case(c, o, argv[1], force);
-        std::cout << w.dir.string() << ": " << w.model << ", " << w.solver << ", " << w.cells_r << " x "
-                  << w.cells_z << " cells, " << w.files.size() << " files\n";
+        std::cout << w.dir.string() << ": " << w.model << ", " << w.solver << ", " << w.cells_r << " x " << w.cells_z
+                  << " cells, " << w.files.size() << " files\n";
     } catch (const std::invalid_argument& e) {
         std::cerr << "error: " << e.what() << '\n';
         return 2;

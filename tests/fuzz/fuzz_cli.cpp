@@ -149,7 +149,8 @@ std::string contract(const Case& c, const std::vector<std::string>& args, const 
             if (line.rfind("granvisc: ", 0) != 0) return "stderr line without 'granvisc: ': " + line.substr(0, 200);
             last = line;
         }
-        if (errors != 1 || last.rfind("granvisc: error: ", 0) != 0) return "exit 2 without exactly one final error line";
+        if (errors != 1 || last.rfind("granvisc: error: ", 0) != 0)
+            return "exit 2 without exactly one final error line";
         if (last.size() > 1500) return "an error line of " + std::to_string(last.size()) + " characters";
         return "";
     }
@@ -214,15 +215,64 @@ public:
     bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
     double real(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
     template <class T>
-    const T& pick(const std::vector<T>& v) { return v[below(v.size())]; }
+    const T& pick(const std::vector<T>& v) {
+        return v[below(v.size())];
+    }
 
     std::string number() {
-        static const std::vector<std::string> special = {
-            "0", "-0", "1", "-1", "2", "3", "0.5", "2.5", "1e400", "-1e400", "1e-400", "1e-320", "-1e-320", "1e308",
-            "1.8e308", "nan", "inf", "-inf", "0x10", "0X1p3", "1/600", "1/0", "0/0", "", " ", "1e", "e1", ".", "+",
-            "9223372036854775807", "9223372036854775808", "1e19", "-9e18", "4294967296", "1e300", "1e-300", "1\n2",
-            "1 2", "1,2", "\xd9\xa1", "1e5", "1000000", "99999999999999999999", "0.1e-5", "3/4/5", "1e+06",
-            std::string(400, '9'), "--", "-e5", "1.0.0", "\t5", "5\r", "true"};
+        static const std::vector<std::string> special = {"0",
+                                                         "-0",
+                                                         "1",
+                                                         "-1",
+                                                         "2",
+                                                         "3",
+                                                         "0.5",
+                                                         "2.5",
+                                                         "1e400",
+                                                         "-1e400",
+                                                         "1e-400",
+                                                         "1e-320",
+                                                         "-1e-320",
+                                                         "1e308",
+                                                         "1.8e308",
+                                                         "nan",
+                                                         "inf",
+                                                         "-inf",
+                                                         "0x10",
+                                                         "0X1p3",
+                                                         "1/600",
+                                                         "1/0",
+                                                         "0/0",
+                                                         "",
+                                                         " ",
+                                                         "1e",
+                                                         "e1",
+                                                         ".",
+                                                         "+",
+                                                         "9223372036854775807",
+                                                         "9223372036854775808",
+                                                         "1e19",
+                                                         "-9e18",
+                                                         "4294967296",
+                                                         "1e300",
+                                                         "1e-300",
+                                                         "1\n2",
+                                                         "1 2",
+                                                         "1,2",
+                                                         "\xd9\xa1",
+                                                         "1e5",
+                                                         "1000000",
+                                                         "99999999999999999999",
+                                                         "0.1e-5",
+                                                         "3/4/5",
+                                                         "1e+06",
+                                                         std::string(400, '9'),
+                                                         "--",
+                                                         "-e5",
+                                                         "1.0.0",
+                                                         "\t5",
+                                                         "5\r",
+                                                         "true"};
         if (chance(0.45)) return pick(special);
         char b[64];
         const double mant = std::uniform_real_distribution<double>(1, 10)(rng_);
@@ -241,13 +291,32 @@ public:
         return s;
     }
     std::string name(const std::vector<std::string>& choices) {
-        static const std::vector<std::string> junk = {"", "DP", "x", "auto", "all", "none", "dp\n", "\xff", "dp,mc", std::string(300, 'a')};
+        static const std::vector<std::string> junk = {"",     "DP",   "x",    "auto",  "all",
+                                                      "none", "dp\n", "\xff", "dp,mc", std::string(300, 'a')};
         return choices.empty() || chance(0.25) ? pick(junk) : pick(choices);
     }
     std::string path() {
-        static const std::vector<std::string> p = {"", ".", "..", "/", "out", "out/", "out//", "a/b", "/nonexistent/x",
-                                                   "/proc/x", "/dev/null", "/dev/full", "x.svg", "x.svg/", "-", "\n",
-                                                   std::string(5000, 'p'), "./y", "/tmp", "dir/.", "\xff"};
+        static const std::vector<std::string> p = {"",
+                                                   ".",
+                                                   "..",
+                                                   "/",
+                                                   "out",
+                                                   "out/",
+                                                   "out//",
+                                                   "a/b",
+                                                   "/nonexistent/x",
+                                                   "/proc/x",
+                                                   "/dev/null",
+                                                   "/dev/full",
+                                                   "x.svg",
+                                                   "x.svg/",
+                                                   "-",
+                                                   "\n",
+                                                   std::string(5000, 'p'),
+                                                   "./y",
+                                                   "/tmp",
+                                                   "dir/.",
+                                                   "\xff"};
         return pick(p);
     }
     std::string tensor() {
@@ -286,7 +355,8 @@ json random_value(Gen& g, int depth = 0) {
         }
         default: {
             json o = json::object();
-            for (std::size_t i = 0, n = g.below(4); i < n; ++i) o[g.name({"rho", "phi_deg", "x", "tensor"})] = random_value(g, depth + 1);
+            for (std::size_t i = 0, n = g.below(4); i < n; ++i)
+                o[g.name({"rho", "phi_deg", "x", "tensor"})] = random_value(g, depth + 1);
             return o;
         }
     }
@@ -305,7 +375,12 @@ std::string mutate_scene(Gen& g, const std::string& seed) {
         switch (g.below(5)) {
             case 0: j[sec].erase(key); break;
             case 1: j[sec][g.name({"rho", "cell", "tensor", "t_end", "nz"})] = random_value(g); break;
-            case 2: j[g.chance(0.5) ? sec : std::string(g.name({"material", "effects", "numerics", "output", "geometry", "bogus"}))] = random_value(g); break;
+            case 2:
+                j[g.chance(0.5)
+                      ? sec
+                      : std::string(g.name({"material", "effects", "numerics", "output", "geometry", "bogus"}))] =
+                    random_value(g);
+                break;
             default: j[sec][key] = random_value(g); break;
         }
     }
@@ -317,7 +392,8 @@ std::string mutate_scene(Gen& g, const std::string& seed) {
             case 0: {  // a number token
                 std::vector<std::size_t> starts;
                 for (std::size_t i = 1; i < s.size(); ++i)
-                    if ((std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '-') && (s[i - 1] == ' ' || s[i - 1] == ':' || s[i - 1] == '[' || s[i - 1] == ','))
+                    if ((std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '-') &&
+                        (s[i - 1] == ' ' || s[i - 1] == ':' || s[i - 1] == '[' || s[i - 1] == ','))
                         starts.push_back(i);
                 if (starts.empty()) break;
                 const std::size_t a = g.pick(starts);
@@ -331,7 +407,8 @@ std::string mutate_scene(Gen& g, const std::string& seed) {
             case 1: {  // a key given twice
                 const auto q = s.find(": {");
                 if (q == std::string::npos) break;
-                s.insert(q + 3, "\"" + g.name({"rho", "phi_deg", "tensor", "cell", "yield_surface"}) + "\": 1, \"rho\": 2, ");
+                s.insert(q + 3,
+                         "\"" + g.name({"rho", "phi_deg", "tensor", "cell", "yield_surface"}) + "\": 1, \"rho\": 2, ");
                 break;
             }
             case 2: {  // bytes
@@ -382,7 +459,8 @@ std::vector<Case> generate(std::size_t n_scene, std::size_t n_tensor, std::size_
         const auto& [command, text] = seeds[i % seeds.size()];
         Case c{{command}, mutate_scene(g, text), "scene " + std::to_string(i)};
         // a computation longer than an element test is not started
-        if (command != "element" || c.scene.find("lode_sweep") != std::string::npos || g.chance(0.3)) c.args.push_back("--dry-run");
+        if (command != "element" || c.scene.find("lode_sweep") != std::string::npos || g.chance(0.3))
+            c.args.push_back("--dry-run");
         if (g.chance(0.3)) c.args.push_back("--json");
         v.push_back(c);
     }
@@ -395,7 +473,8 @@ std::vector<Case> generate(std::size_t n_scene, std::size_t n_tensor, std::size_
         }
         if (g.chance(0.3)) {
             c.args.push_back(g.pick(std::vector<std::string>{"--p", "--friction", "--phi", "--strain-rate-floor"}));
-            c.args.push_back(c.args.back() == "--friction" ? g.name({"constant", "mu_i", "mu_i_regularised"}) : g.number());
+            c.args.push_back(c.args.back() == "--friction" ? g.name({"constant", "mu_i", "mu_i_regularised"})
+                                                           : g.number());
         }
         v.push_back(c);
     }
@@ -409,15 +488,22 @@ std::vector<Case> generate(std::size_t n_scene, std::size_t n_tensor, std::size_
         if (command == "element") {
             const std::size_t base = g.below(4);
             if (base == 0) c.args.push_back("--table1");
-            if (base == 1) { c.args.push_back("--tensor"); c.args.push_back("-2 1 1 0 0 0"); }
-            if (base == 2) { c.args.push_back("--lode-sweep"); c.args.push_back("7"); }
+            if (base == 1) {
+                c.args.push_back("--tensor");
+                c.args.push_back("-2 1 1 0 0 0");
+            }
+            if (base == 2) {
+                c.args.push_back("--lode-sweep");
+                c.args.push_back("7");
+            }
         }
         if (command == "collapse" && g.chance(0.6)) c.args.push_back("--run");
         for (std::size_t k = 0, n = 1 + g.below(3); k < n; ++k) {
             const Flag& f = g.pick(flags.at(command));
             if (f.type == "boolean") {
                 if (f.flag == "--run") continue;
-                c.args.push_back(g.chance(0.8) ? f.flag : f.flag + "=" + g.name({"true", "false", "1", "0", "2", "yes"}));
+                c.args.push_back(g.chance(0.8) ? f.flag
+                                               : f.flag + "=" + g.name({"true", "false", "1", "0", "2", "yes"}));
                 continue;
             }
             std::string value;
@@ -452,7 +538,8 @@ std::vector<std::string> run_all(const std::vector<Case>& cases, std::size_t pro
             s.clear();
             const Outcome p = run_process(args, s);
             broke = contract(c, args, p, s);
-            if (broke.empty() && (p.code != o.code || p.out != o.out)) broke = "the process differs from the in-process run";
+            if (broke.empty() && (p.code != o.code || p.out != o.out))
+                broke = "the process differs from the in-process run";
             if (!broke.empty()) broke = "as a process: " + broke;
         }
         if (!broke.empty()) failures.push_back(broke + "\n  case: " + show(c));

@@ -72,7 +72,8 @@ TEST_CASE("check_output_target: bad targets are refused naming the path as typed
     CHECK(!fs::exists("new"));  // checking creates nothing
     CHECK(fs::directory_iterator(".") != fs::directory_iterator());
     int entries = 0;
-    for (const auto& e : fs::directory_iterator(".")) entries += e.path().filename().string().rfind(".granvisc-probe", 0) == 0;
+    for (const auto& e : fs::directory_iterator("."))
+        entries += e.path().filename().string().rfind(".granvisc-probe", 0) == 0;
     CHECK(entries == 0);  // the writability probe is removed
 }
 
@@ -129,8 +130,8 @@ TEST_CASE("stale_staging_folders: the staging folders of processes that are gone
     fs::create_directories(".run.tmp-4194305-0/vtk");
     fs::create_directories(".run.tmp-4194305-1.old");
     fs::create_directories(".run.tmp-" + std::to_string(::getppid()) + "-0");  // alive: the parent
-    fs::create_directories(".other.tmp-4194305-0");                              // another target
-    fs::create_directories(".run.tmp-x-0");                                      // not a staging name
+    fs::create_directories(".other.tmp-4194305-0");                            // another target
+    fs::create_directories(".run.tmp-x-0");                                    // not a staging name
     auto stale = io::stale_staging_folders("run");
     std::sort(stale.begin(), stale.end());
     REQUIRE(stale.size() == 2);

@@ -25,7 +25,10 @@ inline void random_rotation(std::mt19937_64& g, double q[3][3]) {
     std::normal_distribution<double> n(0, 1);
     double w = n(g), x = n(g), y = n(g), z = n(g);
     const double s = 1 / std::sqrt(w * w + x * x + y * y + z * z);
-    w *= s; x *= s; y *= s; z *= s;
+    w *= s;
+    x *= s;
+    y *= s;
+    z *= s;
     const double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
                             {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
                             {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
@@ -39,7 +42,7 @@ inline rheology::Sym3 random_deviatoric(std::mt19937_64& g, bool rotated = true)
     std::uniform_int_distribution<int> kind(0, 2);
     double a = u(g), b = u(g);
     switch (kind(g)) {
-        case 1: b = a * (1 + 1e-6 * u(g)); break;  // two nearly equal values: theta -> +-30 deg
+        case 1: b = a * (1 + 1e-6 * u(g)); break;   // two nearly equal values: theta -> +-30 deg
         case 2: b = -a * (1 + 1e-6 * u(g)); break;  // third value ~ 0: theta -> 0
         default: break;
     }

@@ -17,7 +17,8 @@ const double mu = std::sin(36.5 * deg);
 const double k = matsuoka_nakai_k(mu, MnCalibration::isochoric);
 }  // namespace
 
-TEST_CASE("Barodesy: pressure p, coaxial with D, on the MN surface in triaxial compression and extension", "[barodesy]") {
+TEST_CASE("Barodesy: pressure p, coaxial with D, on the MN surface in triaxial compression and extension",
+          "[barodesy]") {
     std::mt19937_64 g(7);
     for (int n = 0; n < 500; ++n) {
         const Sym3 d = granvisc::test::random_deviatoric(g);

@@ -71,11 +71,16 @@ struct Case {
     MnCalibration calibration;
 };
 const Case cases[] = {
-    {Surface::drucker_prager, 36.5, MnCalibration::isochoric}, {Surface::drucker_prager, 20, MnCalibration::isochoric},
-    {Surface::mohr_coulomb, 36.5, MnCalibration::isochoric},   {Surface::mohr_coulomb, 20, MnCalibration::isochoric},
-    {Surface::mohr_coulomb, 50, MnCalibration::isochoric},     {Surface::matsuoka_nakai, 36.5, MnCalibration::isochoric},
-    {Surface::matsuoka_nakai, 20, MnCalibration::isochoric},   {Surface::matsuoka_nakai, 50, MnCalibration::meridian},
-    {Surface::matsuoka_nakai, 36.5, MnCalibration::meridian},  {Surface::von_mises, 36.5, MnCalibration::isochoric},
+    {Surface::drucker_prager, 36.5, MnCalibration::isochoric},
+    {Surface::drucker_prager, 20, MnCalibration::isochoric},
+    {Surface::mohr_coulomb, 36.5, MnCalibration::isochoric},
+    {Surface::mohr_coulomb, 20, MnCalibration::isochoric},
+    {Surface::mohr_coulomb, 50, MnCalibration::isochoric},
+    {Surface::matsuoka_nakai, 36.5, MnCalibration::isochoric},
+    {Surface::matsuoka_nakai, 20, MnCalibration::isochoric},
+    {Surface::matsuoka_nakai, 50, MnCalibration::meridian},
+    {Surface::matsuoka_nakai, 36.5, MnCalibration::meridian},
+    {Surface::von_mises, 36.5, MnCalibration::isochoric},
 };
 
 std::string label(const Case& c, BatchIsa isa) {
@@ -132,21 +137,21 @@ TEST_CASE("batch: exact triaxial compression and extension, plane strain, at res
           "[rheology][batch]") {
     const double s3 = 1.0 / std::sqrt(3.0), nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<Sym3> d = {
-        Sym3::diagonal(-2 * s3, s3, s3),          // theta = -30 deg exactly
-        Sym3::diagonal(2 * s3, -s3, -s3),         // +30 deg
-        Sym3::diagonal(1, 0, -1),                 // theta = 0, I3 = 0
-        Sym3::diagonal(1, 1e-300, -1),            // theta -> 0
-        Sym3{0, 0, 0, 0.5, 0, 0},                 // simple shear
-        Sym3{},                                   // at rest: nu_max
-        Sym3::diagonal(-1.155, 0.577, 0.577),     // the paper's rounded tensor (trace != 0)
-        1e-200 * Sym3::diagonal(-2, 1, 1),        // tiny: scalar path
-        1e200 * Sym3::diagonal(-2, 1, 1),         // huge: scalar path
+        Sym3::diagonal(-2 * s3, s3, s3),       // theta = -30 deg exactly
+        Sym3::diagonal(2 * s3, -s3, -s3),      // +30 deg
+        Sym3::diagonal(1, 0, -1),              // theta = 0, I3 = 0
+        Sym3::diagonal(1, 1e-300, -1),         // theta -> 0
+        Sym3{0, 0, 0, 0.5, 0, 0},              // simple shear
+        Sym3{},                                // at rest: nu_max
+        Sym3::diagonal(-1.155, 0.577, 0.577),  // the paper's rounded tensor (trace != 0)
+        1e-200 * Sym3::diagonal(-2, 1, 1),     // tiny: scalar path
+        1e200 * Sym3::diagonal(-2, 1, 1),      // huge: scalar path
         1e-90 * Sym3{0.3, -0.1, -0.2, 0.1, 0.2, 0.3},
         1e90 * Sym3{0.3, -0.1, -0.2, 0.1, 0.2, 0.3},
-        Sym3{nan, 0, 0, 0, 0, 0},                 // NaN in: the scalar kernel decides
-        Sym3::diagonal(3, 3, 3),                  // isotropic: at rest
-        Sym3{1, 2, -3, 0.1, 0.2, 0.3},            // with p = 0 below: nu_min
-        Sym3{1, 2, -3, 0.1, 0.2, 0.3},            // with p < 0 below: the floor, nu_min
+        Sym3{nan, 0, 0, 0, 0, 0},       // NaN in: the scalar kernel decides
+        Sym3::diagonal(3, 3, 3),        // isotropic: at rest
+        Sym3{1, 2, -3, 0.1, 0.2, 0.3},  // with p = 0 below: nu_min
+        Sym3{1, 2, -3, 0.1, 0.2, 0.3},  // with p < 0 below: the floor, nu_min
     };
     std::vector<double> p = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 0, -5};
     const std::size_t n0 = d.size();

@@ -33,7 +33,8 @@ TEST_CASE("non-symmetric input: the symmetric part is used, with a warning", "[e
 
 TEST_CASE("at rest: no NaN in the stress, nu = nu_max, flagged", "[element][hard]") {
     element::Setup s;
-    s.models = {element::Model::vm, element::Model::dp, element::Model::mc, element::Model::mn, element::Model::barodesy};
+    s.models = {element::Model::vm, element::Model::dp, element::Model::mc, element::Model::mn,
+                element::Model::barodesy};
     s.p = 10;
     const element::Report r = element::evaluate(rheology::Sym3{}, s);
     CHECK(r.at_rest);
@@ -74,5 +75,6 @@ TEST_CASE("bad setup values are refused naming the value", "[element][params]") 
     s.p = -1;
     CHECK_THROWS_WITH(element::evaluate(rheology::Sym3::diagonal(-1, 0, 1), s), Catch::Contains("p = -1"));
     s = element::Setup{};
-    CHECK_THROWS_WITH(element::model_from_name("mcc"), Catch::Contains("mcc") && Catch::Contains("vm, dp, mc, mn, barodesy"));
+    CHECK_THROWS_WITH(element::model_from_name("mcc"),
+                      Catch::Contains("mcc") && Catch::Contains("vm, dp, mc, mn, barodesy"));
 }

@@ -59,7 +59,8 @@ TEST_CASE("regularised mu(I): continuous at I_1^N, -> 0 as I -> 0, equals the mu
     f.i_1n = 1e-3;
     const double below = friction_coefficient(f, f.i_1n * (1 - 1e-12)), at = friction_coefficient(f, f.i_1n);
     CHECK_THAT(below, WithinRel(at, 1e-10));
-    CHECK_THAT(at, WithinRel((f.mu_s * f.i_0 + f.mu_d * f.i_1n + f.mu_inf * f.i_1n * f.i_1n) / (f.i_0 + f.i_1n), 1e-15));
+    CHECK_THAT(at,
+               WithinRel((f.mu_s * f.i_0 + f.mu_d * f.i_1n + f.mu_inf * f.i_1n * f.i_1n) / (f.i_0 + f.i_1n), 1e-15));
     CHECK(friction_coefficient(f, 1e-300) < 0.1);
     CHECK(friction_coefficient(f, 0.0) == 0.0);
     // the low-I branch: mu^2 ln(A_minus / I) = alpha
@@ -68,7 +69,8 @@ TEST_CASE("regularised mu(I): continuous at I_1^N, -> 0 as I -> 0, equals the mu
     CHECK_THAT(m * m * std::log(a_minus / i), WithinRel(f.alpha_reg, 1e-12));
 }
 
-TEST_CASE("mu(I) feeds every yield surface: viscosity with I from the kernel satisfies the yield condition", "[friction][yield]") {
+TEST_CASE("mu(I) feeds every yield surface: viscosity with I from the kernel satisfies the yield condition",
+          "[friction][yield]") {
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
         ViscosityParams p;
         p.surface = s;
@@ -81,8 +83,10 @@ TEST_CASE("mu(I) feeds every yield surface: viscosity with I from the kernel sat
     }
 }
 
-
-TEST_CASE("well-posedness: C(I) of the closed-form slope equals the finite-difference one, and constant friction is ill-posed", "[friction][well-posed]") {
+TEST_CASE(
+    "well-posedness: C(I) of the closed-form slope equals the finite-difference one, and constant friction is "
+    "ill-posed",
+    "[friction][well-posed]") {
     FrictionParams jop;
     jop.law = FrictionLaw::mu_i;
     FrictionParams bg = barker_gray();
@@ -97,7 +101,10 @@ TEST_CASE("well-posedness: C(I) of the closed-form slope equals the finite-diffe
     CHECK_THROWS_WITH(well_posed_i1n(c), Catch::Contains("ill-posed for every I"));
 }
 
-TEST_CASE("well-posedness: I_1^N is the lower root of C, and the regularised law is well-posed from 1e-12 up to its upper root", "[friction][well-posed]") {
+TEST_CASE(
+    "well-posedness: I_1^N is the lower root of C, and the regularised law is well-posed from 1e-12 up to its upper "
+    "root",
+    "[friction][well-posed]") {
     for (FrictionParams f : {barker_gray(), FrictionParams{}}) {
         if (f.law == FrictionLaw::constant) f.law = FrictionLaw::mu_i;  // Jop et al.'s glass beads
         const double i1 = well_posed_i1n(f);

@@ -32,9 +32,11 @@ TEST_CASE("paper's convention: triaxial compression -30 deg, shear 0, extension 
     CHECK_THAT(lode_angle(Sym3::diagonal(-1, 0, 1)), WithinAbs(0, 1e-16));
     CHECK_THAT(lode_angle(Sym3::diagonal(2, -1, -1)), WithinAbs(30 * deg, 1e-15));
     CHECK(deformation_type(deviatoric_invariants(Sym3::diagonal(-2, 1, 1))) == DeformationType::triaxial_compression);
-    CHECK(deformation_type(deviatoric_invariants(Sym3::diagonal(-3, 1, 2))) == DeformationType::true_triaxial_compression);
+    CHECK(deformation_type(deviatoric_invariants(Sym3::diagonal(-3, 1, 2))) ==
+          DeformationType::true_triaxial_compression);
     CHECK(deformation_type(deviatoric_invariants(Sym3::diagonal(-1, 0, 1))) == DeformationType::isochoric_shear);
-    CHECK(deformation_type(deviatoric_invariants(Sym3::diagonal(3, -1, -2))) == DeformationType::true_triaxial_extension);
+    CHECK(deformation_type(deviatoric_invariants(Sym3::diagonal(3, -1, -2))) ==
+          DeformationType::true_triaxial_extension);
     CHECK(deformation_type(deviatoric_invariants(Sym3::diagonal(2, -1, -1))) == DeformationType::triaxial_extension);
 }
 
@@ -67,7 +69,7 @@ TEST_CASE("near +-30 deg the accurate angle beats eq. 12's arcsin by orders of m
         naive_worst = std::fmax(naive_worst, std::fabs(theta_naive_eq12(r) + 30 * deg));
     }
     INFO("accurate " << worst << " rad, eq. 12's arcsin " << naive_worst << " rad");
-    CHECK(naive_worst > 1e-10);   // the pitfall: half the digits lost
+    CHECK(naive_worst > 1e-10);  // the pitfall: half the digits lost
     CHECK(worst < 1e-14);
     CHECK(worst < 1e-3 * naive_worst);
 }

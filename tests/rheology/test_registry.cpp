@@ -12,7 +12,8 @@
 
 using namespace granvisc::rheology;
 
-TEST_CASE("registry: each surface is registered once with a unique name, and names round-trip", "[rheology][registry]") {
+TEST_CASE("registry: each surface is registered once with a unique name, and names round-trip",
+          "[rheology][registry]") {
     std::set<std::string> names;
     std::set<int> ids;
     for (const SurfaceInfo& e : surface_registry) {
@@ -41,8 +42,7 @@ TEST_CASE("registry: an unknown name is refused naming the known ones, in one wo
     CHECK_THROWS_WITH(surface_from_name("vm", true), "unknown yield surface 'vm' (known: dp, mc, mn)");
     CHECK_THROWS_WITH(friction_law_from_name("muI"),
                       "unknown friction law 'muI' (known: constant, mu_i, mu_i_regularised)");
-    CHECK_THROWS_WITH(granvisc::element::model_from_name("xx"),
-                      "unknown model 'xx' (known: vm, dp, mc, mn, barodesy)");
+    CHECK_THROWS_WITH(granvisc::element::model_from_name("xx"), "unknown model 'xx' (known: vm, dp, mc, mn, barodesy)");
 }
 
 TEST_CASE("registry: the element test takes every registered surface by its name", "[rheology][registry]") {

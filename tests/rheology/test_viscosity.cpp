@@ -55,9 +55,15 @@ TEST_CASE("Table 1: published values to the paper's rounding", "[viscosity][tabl
     // Rows: strain D/||D||, then for DP, MC, MN: eta||D||/p, ||T_dev||/p, ||T||/p (Table 1's column,
     // reproduced by ||T_dev - (p/3) I||/p).
     const double s3 = 1 / sqrt3;
-    struct Row { Sym3 d; double eta[3], tdev[3], t[3]; };
+    struct Row {
+        Sym3 d;
+        double eta[3], tdev[3], t[3];
+    };
     const Row rows[3] = {
-        {Sym3::diagonal(-2 * s3, s3, s3), {0.297, 0.428, 0.380}, {0.595, 0.857, 0.760 /* printed 0.756, see below */}, {0.721, 0.949, 0.862}},
+        {Sym3::diagonal(-2 * s3, s3, s3),
+         {0.297, 0.428, 0.380},
+         {0.595, 0.857, 0.760 /* printed 0.756, see below */},
+         {0.721, 0.949, 0.862}},
         {Sym3::diagonal(-1, 0, 1), {0.297, 0.297, 0.297}, {0.595, 0.595, 0.595}, {0.721, 0.721, 0.721}},
         {Sym3::diagonal(2 * s3, -s3, -s3), {0.297, 0.287, 0.264}, {0.595, 0.573, 0.528}, {0.721, 0.703, 0.667}},
     };
@@ -78,7 +84,7 @@ TEST_CASE("Table 1: published values to the paper's rounding", "[viscosity][tabl
     const double y = radius(Surface::matsuoka_nakai, rows[0].d);
     CHECK(std::fabs(y - 0.756) > 0.003);
     CHECK_THAT(std::sqrt(y * y + 1.0 / 6.0), WithinAbs(0.862, 0.0005));  // the row's ||T||/p, from the kernel
-    CHECK_THAT(y / 2, WithinAbs(0.380, 0.0005));                        // the row's eta||D||/p
+    CHECK_THAT(y / 2, WithinAbs(0.380, 0.0005));                         // the row's eta||D||/p
     // Relative columns (1, 1.44, 1.27->1.28; 1, 0.96, 0.89) and ||T|| ratios (1.32, 1.20; 0.98, 0.925).
     const double dp = std::sin(36.5 * deg);
     CHECK_THAT(radius(Surface::mohr_coulomb, rows[0].d) / dp, WithinAbs(1.44, 0.005));
@@ -107,7 +113,8 @@ TEST_CASE("exact tensors of Table 1 against closed forms to 1e-12", "[viscosity]
     }
 }
 
-TEST_CASE("every stress satisfies its own yield condition: 1e5 random tensors per surface and friction angle", "[viscosity][yield]") {
+TEST_CASE("every stress satisfies its own yield condition: 1e5 random tensors per surface and friction angle",
+          "[viscosity][yield]") {
     std::mt19937_64 g(5);
     std::uniform_real_distribution<double> logmag(-6, 6);
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {

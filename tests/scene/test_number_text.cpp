@@ -10,8 +10,17 @@
 namespace sc = granvisc::scene;
 
 TEST_CASE("parse_number_text: decimal notation and fractions are numbers", "[scene]") {
-    for (auto [text, value] : {std::pair{"1", 1.0}, {"-2.5", -2.5}, {"+3", 3.0}, {".5", 0.5}, {"5.", 5.0}, {"1e3", 1e3},
-                               {"1E-3", 1e-3}, {"1/600", 1.0 / 600}, {"-1/4", -0.25}, {"0", 0.0}, {"0e999", 0.0},
+    for (auto [text, value] : {std::pair{"1", 1.0},
+                               {"-2.5", -2.5},
+                               {"+3", 3.0},
+                               {".5", 0.5},
+                               {"5.", 5.0},
+                               {"1e3", 1e3},
+                               {"1E-3", 1e-3},
+                               {"1/600", 1.0 / 600},
+                               {"-1/4", -0.25},
+                               {"0", 0.0},
+                               {"0e999", 0.0},
                                {"1.7976931348623157e308", 1.7976931348623157e308}}) {
         INFO(text);
         const auto r = sc::parse_number_text(text);
@@ -25,8 +34,9 @@ TEST_CASE("parse_number_text: decimal notation and fractions are numbers", "[sce
 }
 
 TEST_CASE("parse_number_text: anything else is refused with the reason", "[scene]") {
-    for (const char* text : {"", " 1", "1 ", "0x10", "0X1p3", "inf", "-inf", "nan", "NaN", "infinity", "1e", "e5", ".",
-                             "-", "1..2", "1e5.5", "1,5", "1/", "/2", "1/2/3", "1/0x2", "1\n", "١"})
+    for (const char* text :
+         {"",  " 1", "1 ",   "0x10",  "0X1p3", "inf", "-inf", "nan",   "NaN",   "infinity", "1e", "e5",
+          ".", "-",  "1..2", "1e5.5", "1,5",   "1/",  "/2",   "1/2/3", "1/0x2", "1\n",      "١"})
         CHECK(sc::parse_number_text(text).why == "is not a number");
     CHECK_THAT(sc::parse_number_text("1e400").why, Catch::StartsWith("is out of range"));
     CHECK_THAT(sc::parse_number_text("-1e400").why, Catch::StartsWith("is out of range"));

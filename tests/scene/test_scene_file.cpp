@@ -54,7 +54,8 @@ TEST_CASE("read_scene_file: a folder, a FIFO, a device, a missing file are refus
 
 TEST_CASE("read_scene_file: nesting beyond the limit is refused without recursion, naming the key", "[scene]") {
     const std::string deep = "{\"description\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
-    CHECK_THAT(refusal(write("deep.json", deep)), Catch::Contains("description") && Catch::Contains("nested deeper than 32"));
+    CHECK_THAT(refusal(write("deep.json", deep)),
+               Catch::Contains("description") && Catch::Contains("nested deeper than 32"));
     std::string objects;
     for (int i = 0; i < 40; ++i) objects += "{\"a\":";
     objects += "1" + std::string(40, '}');
@@ -67,7 +68,8 @@ TEST_CASE("read_scene_file: nesting beyond the limit is refused without recursio
 TEST_CASE("read_scene_file: a key given twice is refused, naming it", "[scene]") {
     CHECK_THAT(refusal(write("dup.json", R"({"material": {"rho": 1430, "phi_deg": 30, "rho": -1}})")),
                Catch::EndsWith("material.rho is given twice: expected each key once"));
-    CHECK_THAT(refusal(write("dup2.json", R"({"output": {}, "output": {}})")), Catch::Contains("output is given twice"));
+    CHECK_THAT(refusal(write("dup2.json", R"({"output": {}, "output": {}})")),
+               Catch::Contains("output is given twice"));
     // the same name in two objects is not a duplicate
     CHECK(refusal(write("nodup.json", R"({"material": {"rho": 1}, "geometry": {"rho": 1}})")).empty());
 }

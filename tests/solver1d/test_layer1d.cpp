@@ -48,8 +48,8 @@ TEST_CASE("1D: Bagnold profile, observed order of convergence for N_z = 16 ... 1
 
 TEST_CASE("1D: DP, MC and MN give the same flow, theta = 0 exactly in simple shear", "[solver1d]") {
     std::vector<std::vector<double>> u;
-    for (auto s : {rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb,
-                   rheology::Surface::matsuoka_nakai}) {
+    for (auto s :
+         {rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb, rheology::Surface::matsuoka_nakai}) {
         LayerParams prm;
         prm.viscosity.surface = s;
         Layer1dOptions opt;

@@ -46,8 +46,8 @@ TEST_CASE("quasi-2D: a plane layer stays in equilibrium with theta = 0, DP = MC 
     opt.stations = 20;
     double h[3];
     int k = 0;
-    for (auto s : {rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb,
-                   rheology::Surface::matsuoka_nakai}) {
+    for (auto s :
+         {rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb, rheology::Surface::matsuoka_nakai}) {
         LayerParams prm;
         prm.viscosity.surface = s;
         const auto r = solve_march(prm, sp, opt);
@@ -90,7 +90,8 @@ TEST_CASE("quasi-2D: max|theta| ~ eps^1 for small eps, and the eq. 45 estimate a
     for (int m = 0; m < 4; ++m) {
         const auto& e = rel[m];
         if (e.empty()) continue;
-        INFO("model " << m << ": relative error of eq. 45 at eps = 0.001 ... 0.01: " << e.front() << " ... " << e.back());
+        INFO("model " << m << ": relative error of eq. 45 at eps = 0.001 ... 0.01: " << e.front() << " ... "
+                      << e.back());
         CHECK(e.front() < 0.02);
         // DP: the inlet is its exact equilibrium, so the error is the leading-order one and
         // vanishes with eps (10x smaller eps: at least 3x smaller). MC and MN adjust from the

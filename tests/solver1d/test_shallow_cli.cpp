@@ -53,10 +53,11 @@ TEST_CASE("shallow CLI: text by default, and the 1D mode against Bagnold", "[sol
 }
 
 TEST_CASE("shallow CLI: --svg is written, and not overwritten without --force", "[solver1d][cli]") {
-    const auto svg = std::filesystem::temp_directory_path() /
-                     ("granvisc-shallow-" + std::to_string(::getpid()) + ".svg");
+    const auto svg =
+        std::filesystem::temp_directory_path() / ("granvisc-shallow-" + std::to_string(::getpid()) + ".svg");
     std::filesystem::remove(svg);
-    const std::string args = "shallow --eps 0.005,0.01 --models dp,mc --nz 16 --stations 10 --svg '" + svg.string() + "'";
+    const std::string args =
+        "shallow --eps 0.005,0.01 --models dp,mc --nz 16 --stations 10 --svg '" + svg.string() + "'";
     auto r = run_cli(args);
     REQUIRE(r.code == 0);
     REQUIRE(std::filesystem::exists(svg));
@@ -70,7 +71,10 @@ TEST_CASE("shallow CLI: --svg is written, and not overwritten without --force", 
 }
 
 TEST_CASE("shallow CLI: bad input exits 2 with one line and nothing on stdout", "[solver1d][cli]") {
-    struct Case { const char* args; const char* expect; };
+    struct Case {
+        const char* args;
+        const char* expect;
+    };
     const Case cases[] = {
         {"shallow --eps 0.01,abc", "--eps 'abc' is not a number"},
         {"shallow --eps 0", "geometry.eps[0]: 0 is out of range"},
@@ -111,7 +115,8 @@ TEST_CASE("shallow CLI: an IDA failure exits 1 naming the flag and the time or s
     CHECK(r.err.find("t [s] = ") != std::string::npos);
 }
 
-TEST_CASE("shallow scene: auto gives DP at eps = 0.01 and Matsuoka-Nakai where the flow is not shallow", "[solver1d][cli][scene]") {
+TEST_CASE("shallow scene: auto gives DP at eps = 0.01 and Matsuoka-Nakai where the flow is not shallow",
+          "[solver1d][cli][scene]") {
     const auto r = run_cli("shallow --eps 0.01,0.3 --models auto --json");
     REQUIRE(r.code == 0);
     const auto doc = nlohmann::json::parse(r.out);

@@ -79,7 +79,8 @@ TEST_CASE("transient: the face tensor has D_xx = du/dx at fixed z (terrain-follo
     }
 }
 
-TEST_CASE("transient: the non-uniform upwind weights are exact for quadratics, the stations stretch as asked", "[solver1d]") {
+TEST_CASE("transient: the non-uniform upwind weights are exact for quadratics, the stations stretch as asked",
+          "[solver1d]") {
     const double x0 = 1.0, x1 = 0.7, x2 = 0.55;  // h1 = 0.3, h2 = 0.15
     const auto w = upwind_weights(x0, x1, x2, true);
     auto f = [](double x) { return 2.0 - 3.0 * x + 5.0 * x * x; };
@@ -136,7 +137,8 @@ TEST_CASE("transient: the reported statistics are those of face_strain_rates on 
             CHECK(std::fabs(trace_of(d[f])) <= 1e-12 * (std::fabs(d[f].xz) + std::fabs(d[f].yy) + std::fabs(d[f].xx)));
             dxx_nonzero |= std::fabs(d[f].xx) > 1e-3 * std::fabs(d[f].yy);
             const double p = prm.viscosity.rho * prm.gravity * std::cos(prm.slope) * (state.h[i] - f * state.h[i] / n);
-            faces[f] = FaceSample{d[f], std::fmax(p, 0.0), rheology::kinematic_viscosity(prm.viscosity, d[f], std::fmax(p, 0.0))};
+            faces[f] = FaceSample{d[f], std::fmax(p, 0.0),
+                                  rheology::kinematic_viscosity(prm.viscosity, d[f], std::fmax(p, 0.0))};
         }
         MarchResult scratch;
         Quasi2dStatistics st(prm, sp, small(), prm.depth / sp.eps, scratch);
@@ -152,8 +154,8 @@ TEST_CASE("transient: a plane layer stays at its equilibrium, theta = 0 exactly,
     sp.width_ratio = 1.0;  // b' = 0: plane strain
     double h[3], tau[3];
     int j = 0;
-    for (auto s : {rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb,
-                   rheology::Surface::matsuoka_nakai}) {
+    for (auto s :
+         {rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb, rheology::Surface::matsuoka_nakai}) {
         LayerParams prm;
         prm.viscosity.surface = s;
         const auto r = solve_transient(prm, sp, small());
@@ -203,7 +205,8 @@ TEST_CASE("transient: max|theta| ~ eps^1 for eps <= 0.02, and eq. 45 approaches 
     for (int m = 0; m < 4; ++m) {
         const auto& e = rel[m];
         if (e.empty()) continue;
-        INFO("model " << m << ": relative error of eq. 45 at eps = 0.001 ... 0.02: " << e.front() << " ... " << e.back());
+        INFO("model " << m << ": relative error of eq. 45 at eps = 0.001 ... 0.02: " << e.front() << " ... "
+                      << e.back());
         CHECK(e.front() < 1e-3);
         CHECK(e.front() < 0.1 * e.back());  // the leading-order estimate: its error vanishes with eps
     }

@@ -30,21 +30,24 @@ void momentum_advection(const Grid& g, const std::vector<double>& u, const std::
 
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
-        if (i == 0 || i == nr) { a_u[k] = 0; return; }
+        if (i == 0 || i == nr) {
+            a_u[k] = 0;
+            return;
+        }
         const double uc = u[k];
         double sum = 0;
-        {   // east face, at the centre of cell i
+        {  // east face, at the centre of cell i
             const double v = 0.5 * (uc + U(i + 1, j));
             Line s{U(i - 1, j), uc, U(i + 1, j), i + 2 <= nr ? U(i + 2, j) : 0.0, true, i + 2 <= nr};
             sum += g.r_centre(i) * h * v * (face_value(s, v, k_dt, tvd) - uc);
         }
-        {   // west face, at the centre of cell i - 1
+        {  // west face, at the centre of cell i - 1
             const double v = 0.5 * (U(i - 1, j) + uc);
             Line s{i >= 2 ? U(i - 2, j) : 0.0, U(i - 1, j), uc, U(i + 1, j), i >= 2, true};
             sum -= g.r_centre(i - 1) * h * v * (face_value(s, v, k_dt, tvd) - uc);
         }
         const double a_z = g.r_face(i) * h;  // area of the CV's horizontal faces
-        {   // north face, z = (j + 1) h
+        {                                    // north face, z = (j + 1) h
             const double v = 0.5 * (W(i - 1, j + 1) + W(i, j + 1));
             double f;
             if (j + 1 == nz) f = v < 0 ? 0.0 : uc;  // open top: u = 0 flows in
@@ -54,7 +57,7 @@ void momentum_advection(const Grid& g, const std::vector<double>& u, const std::
             }
             sum += a_z * v * (f - uc);
         }
-        {   // south face, z = j h (a wall base has w = 0 there: no flux)
+        {  // south face, z = j h (a wall base has w = 0 there: no flux)
             const double v = 0.5 * (W(i - 1, j) + W(i, j));
             double f;
             if (j == 0) f = (open_base && v > 0) ? 0.0 : uc;  // open base: u = 0 flows in
@@ -69,7 +72,10 @@ void momentum_advection(const Grid& g, const std::vector<double>& u, const std::
 
     parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
-        if (!g.w_free(j)) { a_w[k] = 0; return; }
+        if (!g.w_free(j)) {
+            a_w[k] = 0;
+            return;
+        }
         const double wc = w[k];
         const bool half = j == 0 || j == nz;  // half CV on the open top (or an open base)
         const double hz = half ? 0.5 * h : h;

@@ -11,9 +11,7 @@
 namespace granvisc::axisym {
 
 namespace {
-double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 std::string time_label(double t) {
     std::ostringstream s;
     s << "t=" << t;
@@ -114,7 +112,8 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         if (want.shear_bands) s.bands = shear_bands(sim, dpar);
         std::vector<double> rmc, rmn;
         if (want.stress_ratios) s.ratios = stress_ratios(sim, dpar, &rmc, &rmn);
-        if (cb.on_state) cb.on_state(sim, label, want.stress_ratios ? &rmc : nullptr, want.stress_ratios ? &rmn : nullptr);
+        if (cb.on_state)
+            cb.on_state(sim, label, want.stress_ratios ? &rmc : nullptr, want.stress_ratios ? &rmn : nullptr);
         if (want.lode_field && res.lode.t < 0 && std::fabs(sim.time() - lode_t) < 1e-9) {
             std::vector<double> nd, th;
             strain_invariants(sim, nd, th);
@@ -146,8 +145,8 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         if (step_limit || (settings.max_wall_s > 0 && now() - wall0 >= settings.max_wall_s)) {
             res.status = (step_limit ? "step limit (" + std::to_string(settings.max_steps) + " steps)"
                                      : "wall-time limit (" + rheology::detail::num(settings.max_wall_s) + " s)") +
-                         " reached at t = " + rheology::detail::num(sim.time()) + " s of t_end = " +
-                         rheology::detail::num(t_end) + " s";
+                         " reached at t = " + rheology::detail::num(sim.time()) +
+                         " s of t_end = " + rheology::detail::num(t_end) + " s";
             sim.refresh_properties();
             if (cb.on_state) cb.on_state(sim, "last_good", nullptr, nullptr);
             break;
@@ -157,10 +156,15 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         const std::string limit = sim.dt_limit(dt_prev);
         const double left = target - sim.time();
         bool lands = false;
-        if (dt >= left * (1 - 1e-9)) { dt = left; lands = true; }
-        else if (dt > 0.8 * left) dt = 0.5 * left;  // two even steps rather than a sliver
+        if (dt >= left * (1 - 1e-9)) {
+            dt = left;
+            lands = true;
+        } else if (dt > 0.8 * left) dt = 0.5 * left;  // two even steps rather than a sliver
         ++limits[lands ? "write_time" : limit];
-        good_alpha = sim.alpha(); good_u = sim.u(); good_w = sim.w(); good_p = sim.p();
+        good_alpha = sim.alpha();
+        good_u = sim.u();
+        good_w = sim.w();
+        good_p = sim.p();
         good_t = sim.time();
         const long good_steps = sim.steps();
         StepReport rep;
@@ -173,14 +177,17 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
                 failure = "Courant number " + rheology::detail::num(rep.courant) + " far above max_courant " +
                           rheology::detail::num(so.max_courant);
             else if (!rep.momentum.converged && !(rep.momentum.residual < settings.failed_residual))
-                failure = "momentum solve failed (relative residual " + rheology::detail::num(rep.momentum.residual) + ")";
+                failure =
+                    "momentum solve failed (relative residual " + rheology::detail::num(rep.momentum.residual) + ")";
             else if (!rep.pressure.converged && !(rep.pressure.residual < settings.failed_residual))
-                failure = "pressure solve failed (relative residual " + rheology::detail::num(rep.pressure.residual) + ")";
+                failure =
+                    "pressure solve failed (relative residual " + rheology::detail::num(rep.pressure.residual) + ")";
             const bool too_fast = rep.courant > settings.reject_courant * so.max_courant;
             if ((failure.empty() && !too_fast) || attempt >= settings.max_retries) break;
             // reject the step: back to the state before it, with a smaller step
             sim.set_state(good_alpha, good_u, good_w, good_p, good_t, good_steps);
-            dt *= std::isfinite(rep.courant) && rep.courant > 0 ? std::min(0.5, 0.8 * so.max_courant / rep.courant) : 0.25;
+            dt *= std::isfinite(rep.courant) && rep.courant > 0 ? std::min(0.5, 0.8 * so.max_courant / rep.courant)
+                                                                : 0.25;
             lands = false;
             ++res.rejected_steps;
         }
@@ -223,7 +230,10 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
     if (res.steps == 0) res.dt_min = 0;
     long best = -1;
     for (const auto& [k, v] : limits)
-        if (v > best) { best = v; res.dt_limit_mostly = k; }
+        if (v > best) {
+            best = v;
+            res.dt_limit_mostly = k;
+        }
     res.volume_error = std::fabs(sim.sand_volume() / v0 - 1.0);
     const auto h = deposit_profile(g, sim.alpha());
     res.runout = runout_radius(g, h, c.runout_threshold, r_start);

@@ -18,7 +18,8 @@ DiagnosticSet DiagnosticSet::from_names(const std::vector<std::string>& names) {
     DiagnosticSet s{false, false, false, false, false, false};
     for (const auto& n : names)
         if ((n == "all" || n == "none") && names.size() > 1)
-            throw std::invalid_argument("diagnostic '" + n + "' with others: expected all or none alone, or a list of "
+            throw std::invalid_argument("diagnostic '" + n +
+                                        "' with others: expected all or none alone, or a list of "
                                         "profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios");
     for (const auto& n : names) {
         if (n == "all") s = DiagnosticSet{};
@@ -51,7 +52,8 @@ std::vector<std::string> DiagnosticSet::names() const {
 void validate(const DiagnosticParams& d) {
     using rheology::detail::require;
     require(d.shear_band_rate > 0 && std::isfinite(d.shear_band_rate), "shear_band_rate", d.shear_band_rate, "> 0 1/s");
-    require(d.shear_band_lode > 0 && d.shear_band_lode < M_PI / 6, "shear_band_lode", d.shear_band_lode, "in (0, pi/6) rad");
+    require(d.shear_band_lode > 0 && d.shear_band_lode < M_PI / 6, "shear_band_lode", d.shear_band_lode,
+            "in (0, pi/6) rad");
     require(d.lode_bins >= 2 && d.lode_bins % 2 == 0, "lode_bins", d.lode_bins, "an even number >= 2");
     require(d.sand_fraction > 0 && d.sand_fraction < 1, "sand_fraction", d.sand_fraction, "in (0, 1)");
 }
@@ -116,19 +118,20 @@ void DissipationHistogram::accumulate(const Simulation& s, double dt, const Diag
     const std::vector<double>& alpha = s.alpha();
     // per-chunk histograms, added in order (deterministic)
     std::vector<std::vector<double>> part(kReductionChunks, std::vector<double>(bins, 0.0));
-    parallel_chunks(static_cast<std::ptrdiff_t>(g.cells()), kReductionChunks, [&](int c, std::ptrdiff_t b, std::ptrdiff_t e) {
-        for (std::ptrdiff_t k = b; k < e; ++k) {
-            const double a = alpha[k];
-            if (!(a > 0)) continue;
-            const auto inv = rheology::deviatoric_invariants(cell_strain_rate(pr, k));
-            if (inv.at_rest) continue;
-            const double power = 4.0 * a * pr.eta_sand[k] * inv.norm * inv.norm;  // [W/m^3]
-            const int i = static_cast<int>(k % g.nr);
-            int bin = static_cast<int>(std::floor((inv.theta * kDeg + 30.0) / 60.0 * bins));
-            bin = std::clamp(bin, 0, bins - 1);
-            part[c][bin] += power * 2.0 * M_PI * g.cell_volume(i) * dt;
-        }
-    });
+    parallel_chunks(static_cast<std::ptrdiff_t>(g.cells()), kReductionChunks,
+                    [&](int c, std::ptrdiff_t b, std::ptrdiff_t e) {
+                        for (std::ptrdiff_t k = b; k < e; ++k) {
+                            const double a = alpha[k];
+                            if (!(a > 0)) continue;
+                            const auto inv = rheology::deviatoric_invariants(cell_strain_rate(pr, k));
+                            if (inv.at_rest) continue;
+                            const double power = 4.0 * a * pr.eta_sand[k] * inv.norm * inv.norm;  // [W/m^3]
+                            const int i = static_cast<int>(k % g.nr);
+                            int bin = static_cast<int>(std::floor((inv.theta * kDeg + 30.0) / 60.0 * bins));
+                            bin = std::clamp(bin, 0, bins - 1);
+                            part[c][bin] += power * 2.0 * M_PI * g.cell_volume(i) * dt;
+                        }
+                    });
     for (const auto& p : part)
         for (int b = 0; b < bins; ++b) energy[b] += p[b];
 }
@@ -153,15 +156,17 @@ ShearBands shear_bands(const Simulation& s, const DiagnosticParams& d) {
     const Properties& pr = s.properties();
     ShearBands out;
     const double cell_area = g.h * g.h;
-    out.isochoric_area = cell_area * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
-        if (s.alpha()[k] < d.sand_fraction) return 0.0;
-        const auto inv = rheology::deviatoric_invariants(cell_strain_rate(pr, k));
-        return (inv.norm > d.shear_band_rate && std::fabs(inv.theta) < d.shear_band_lode) ? 1.0 : 0.0;
-    });
-    out.fast_area = cell_area * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
-        if (s.alpha()[k] < d.sand_fraction) return 0.0;
-        return rheology::scaled_norm(rheology::deviator(cell_strain_rate(pr, k))) > d.shear_band_rate ? 1.0 : 0.0;
-    });
+    out.isochoric_area =
+        cell_area * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+            if (s.alpha()[k] < d.sand_fraction) return 0.0;
+            const auto inv = rheology::deviatoric_invariants(cell_strain_rate(pr, k));
+            return (inv.norm > d.shear_band_rate && std::fabs(inv.theta) < d.shear_band_lode) ? 1.0 : 0.0;
+        });
+    out.fast_area =
+        cell_area * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+            if (s.alpha()[k] < d.sand_fraction) return 0.0;
+            return rheology::scaled_norm(rheology::deviator(cell_strain_rate(pr, k))) > d.shear_band_rate ? 1.0 : 0.0;
+        });
     return out;
 }
 
@@ -203,7 +208,10 @@ StressRatios stress_ratios(const Simulation& s, const DiagnosticParams& d, std::
     });
     std::vector<double> a, b;
     for (std::size_t k = 0; k < g.cells(); ++k)
-        if (valid[k]) { a.push_back(rmc[k]); b.push_back(rmn[k]); }
+        if (valid[k]) {
+            a.push_back(rmc[k]);
+            b.push_back(rmn[k]);
+        }
     StressRatios out{stats_of(std::move(a)), stats_of(std::move(b))};
     if (mc_dp) *mc_dp = std::move(rmc);
     if (mn_dp) *mn_dp = std::move(rmn);

@@ -62,15 +62,15 @@ int gs_blocks(const Csr& a) {
 }
 
 struct Level {
-    Csr own;                     // coarse levels own their matrix; level 0 points to the caller's
+    Csr own;  // coarse levels own their matrix; level 0 points to the caller's
     const Csr* a = nullptr;
-    std::vector<int> agg;        // fine unknown -> coarse unknown (not on the coarsest level)
+    std::vector<int> agg;  // fine unknown -> coarse unknown (not on the coarsest level)
     // Galerkin product P^T A P with piecewise-constant P: coarse entry k sums the fine entries
     // galerkin_src[galerkin_ptr[k] .. galerkin_ptr[k + 1]), ascending (a parallel gather)
     std::vector<std::int64_t> galerkin_ptr, galerkin_src;
-    std::vector<std::int64_t> child_ptr; // coarse unknown -> its fine unknowns (on the next level)
+    std::vector<std::int64_t> child_ptr;  // coarse unknown -> its fine unknowns (on the next level)
     std::vector<int> child;
-    Ell ell;                     // the same matrix in fixed-width rows, for the sweeps and products
+    Ell ell;  // the same matrix in fixed-width rows, for the sweeps and products
     std::vector<double> r, b, x, b2, x2, inv_diag;
     int blocks = 1;
 };
@@ -340,10 +340,8 @@ SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b, std::
     // CG's products over fixed-width rows (bitwise the CSR's)
     const Ell& ea = o.preconditioner == Preconditioner::multigrid ? m.lv[0].ell : m.jacobi_a;
     auto precondition = [&](const std::vector<double>& r, std::vector<double>& z) {
-        if (o.preconditioner == Preconditioner::multigrid)
-            m.cycle(0, r.data(), z.data(), o);
-        else
-            parallel_for(n, [&](std::ptrdiff_t i) { z[i] = r[i] / a.val[a.diag[i]]; });
+        if (o.preconditioner == Preconditioner::multigrid) m.cycle(0, r.data(), z.data(), o);
+        else parallel_for(n, [&](std::ptrdiff_t i) { z[i] = r[i] / a.val[a.diag[i]]; });
     };
     residual(ea, b.data(), x.data(), m.r.data());
     double rn = std::sqrt(dot(m.r, m.r));

@@ -32,7 +32,11 @@ Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
     auto push = [&](Element e) {
         int m = 0;  // drop Dirichlet terms
         for (int a = 0; a < e.n; ++a)
-            if (e.id[a] >= 0) { e.id[m] = e.id[a]; e.coef[m] = e.coef[a]; ++m; }
+            if (e.id[a] >= 0) {
+                e.id[m] = e.id[a];
+                e.coef[m] = e.coef[a];
+                ++m;
+            }
         e.n = static_cast<std::int8_t>(m);
         if (m > 0) elements_.push_back(e);
     };
@@ -43,12 +47,16 @@ Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
             e.source = static_cast<std::uint32_t>(g.c(i, j));
             e.volume = g.cell_volume(i);
             e.n = 2;
-            e.id[0] = uid_[g.u(i + 1, j)]; e.coef[0] = ih;
-            e.id[1] = uid_[g.u(i, j)]; e.coef[1] = -ih;
+            e.id[0] = uid_[g.u(i + 1, j)];
+            e.coef[0] = ih;
+            e.id[1] = uid_[g.u(i, j)];
+            e.coef[1] = -ih;
             push(e);
             e.n = 2;
-            e.id[0] = wid_[g.w(i, j + 1)]; e.coef[0] = ih;
-            e.id[1] = wid_[g.w(i, j)]; e.coef[1] = -ih;
+            e.id[0] = wid_[g.w(i, j + 1)];
+            e.coef[0] = ih;
+            e.id[1] = wid_[g.w(i, j)];
+            e.coef[1] = -ih;
             push(e);
         }
     for (int j = 0; j < nz; ++j)
@@ -71,7 +79,10 @@ Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
             e.source = static_cast<std::uint32_t>(corner_index(g, i, j));
             e.volume = g.r_face(i) * h * h * s.fraction;
             e.n = static_cast<std::int8_t>(s.n);
-            for (int a = 0; a < s.n; ++a) { e.id[a] = id_of(s.t[a]); e.coef[a] = s.t[a].coef; }
+            for (int a = 0; a < s.n; ++a) {
+                e.id[a] = id_of(s.t[a]);
+                e.coef[a] = s.t[a].coef;
+            }
             push(e);
         }
     PatternBuilder pb(n);
@@ -121,14 +132,17 @@ const Csr& Momentum::assemble(const Properties& pr, double dt, bool with_mass) {
 }
 
 SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
-                           bool with_advection, AdvectionScheme scheme, std::vector<double>& u,
-                           std::vector<double>& w, const std::vector<double>* u_tr, const std::vector<double>* w_tr) {
+                           bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
+                           const std::vector<double>* u_tr, const std::vector<double>* w_tr) {
     const Grid& g = g_;
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, ih = 1.0 / h;
     assemble(pr, dt, true);
     if (with_advection && !u_tr) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_);
-    else { std::fill(adv_u_.begin(), adv_u_.end(), 0.0); std::fill(adv_w_.begin(), adv_w_.end(), 0.0); }
+    else {
+        std::fill(adv_u_.begin(), adv_u_.end(), 0.0);
+        std::fill(adv_w_.begin(), adv_w_.end(), 0.0);
+    }
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int id = uid_[k];
         if (id < 0) return;
@@ -143,9 +157,13 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
         if (id < 0) return;
         const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
         double dpdz, half = 1.0;
-        if (j == nz) { dpdz = (0.0 - p[g.c(i, nz - 1)]) * 2.0 * ih; half = 0.5; }
-        else if (j == 0) { dpdz = (p[g.c(i, 0)] - 0.0) * 2.0 * ih; half = 0.5; }
-        else dpdz = (p[g.c(i, j)] - p[g.c(i, j - 1)]) * ih;
+        if (j == nz) {
+            dpdz = (0.0 - p[g.c(i, nz - 1)]) * 2.0 * ih;
+            half = 0.5;
+        } else if (j == 0) {
+            dpdz = (p[g.c(i, 0)] - 0.0) * 2.0 * ih;
+            half = 0.5;
+        } else dpdz = (p[g.c(i, j)] - p[g.c(i, j - 1)]) * ih;
         const double vol = g.cell_volume(i) * half;
         rhs_[id] = vol * (pr.rho_w[k] * ((w_tr ? (*w_tr)[k] : w[k]) / dt - adv_w_[k] - gravity) - dpdz);
         x_[id] = w[k];
@@ -154,18 +172,18 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
     std::vector<double> start = x_;
     if (last_dt_ > 0 && last_increment_.size() == x_.size()) {
         const double s = dt / last_dt_;
-        parallel_for(static_cast<std::ptrdiff_t>(x_.size()), [&](std::ptrdiff_t k) { x_[k] += s * last_increment_[k]; });
+        parallel_for(static_cast<std::ptrdiff_t>(x_.size()),
+                     [&](std::ptrdiff_t k) { x_[k] += s * last_increment_[k]; });
     }
     const SolveStats st = solver_->solve(a_, rhs_, x_);
     last_increment_.resize(x_.size());
-    parallel_for(static_cast<std::ptrdiff_t>(x_.size()), [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start[k]; });
+    parallel_for(static_cast<std::ptrdiff_t>(x_.size()),
+                 [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start[k]; });
     last_dt_ = dt;
-    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
-        u[k] = uid_[k] >= 0 ? x_[uid_[k]] : 0.0;
-    });
-    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
-        w[k] = wid_[k] >= 0 ? x_[wid_[k]] : 0.0;
-    });
+    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()),
+                 [&](std::ptrdiff_t k) { u[k] = uid_[k] >= 0 ? x_[uid_[k]] : 0.0; });
+    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()),
+                 [&](std::ptrdiff_t k) { w[k] = wid_[k] >= 0 ? x_[wid_[k]] : 0.0; });
     return st;
 }
 

@@ -81,7 +81,8 @@ void MomentumTransport::sweep(const SweepFluxes& s) {
     mf_.resize(vel.size());
     // mass flux of the mixture through each cell face, and each cell's dilation term
     parallel_for(static_cast<std::ptrdiff_t>(vel.size()), [&](std::ptrdiff_t q) {
-        const double area = s.dir == 0 ? g.r_face(static_cast<int>(q % (nr + 1))) / h : g.r_centre(static_cast<int>(q % nr)) / h;
+        const double area =
+            s.dir == 0 ? g.r_face(static_cast<int>(q % (nr + 1))) / h : g.r_centre(static_cast<int>(q % nr)) / h;
         mf_[q] = mixture_of(f[q], area * vel[q] * k, rho_s_, rho_a_);  // f: the sand's part of the volume flux
     });
     parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t c) {
@@ -101,37 +102,46 @@ void MomentumTransport::sweep_u(const SweepFluxes& s) {
     const double kdt = s.dt / g.h;
     const std::vector<double>& vel = *s.velocity;
     auto U = [&](int i, int j) { return u_[g.u(i, j)]; };
-    double* fm = face_.data();                                   // mass flux through the CV faces
-    double* fp = face_.data() + face_.size() / 2;                // momentum flux
+    double* fm = face_.data();                     // mass flux through the CV faces
+    double* fp = face_.data() + face_.size() / 2;  // momentum flux
     tmp_.assign(u_.size(), 0.0);
     if (s.dir == 0) {  // CV faces at the cell centres (i + 1/2) h
         parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t c) {
             const int i = static_cast<int>(c % nr), j = static_cast<int>(c / nr);
             const double m = 0.5 * (mf_[g.u(i, j)] + mf_[g.u(i + 1, j)]);
             const double v = 0.5 * (vel[g.u(i, j)] + vel[g.u(i + 1, j)]);
-            const Line l{i >= 1 ? U(i - 1, j) : 0.0, U(i, j), U(i + 1, j), i + 2 <= nr ? U(i + 2, j) : 0.0, i >= 1, i + 2 <= nr};
+            const Line l{i >= 1 ? U(i - 1, j) : 0.0,      U(i, j), U(i + 1, j),
+                         i + 2 <= nr ? U(i + 2, j) : 0.0, i >= 1,  i + 2 <= nr};
             fm[c] = m;
             fp[c] = m * detail::face_value(l, v, kdt, tvd_);
         });
         parallel_for(static_cast<std::ptrdiff_t>(u_.size()), [&](std::ptrdiff_t q) {
             const int i = static_cast<int>(q % (nr + 1)), j = static_cast<int>(q / (nr + 1));
-            if (i == 0 || i == nr) { tmp_[q] = u_[q]; return; }
+            if (i == 0 || i == nr) {
+                tmp_[q] = u_[q];
+                return;
+            }
             const std::size_t e = g.c(i, j), wc = g.c(i - 1, j);
-            const double lo = std::min({U(i - 1, j), U(i, j), U(i + 1, j)}), hi = std::max({U(i - 1, j), U(i, j), U(i + 1, j)});
+            const double lo = std::min({U(i - 1, j), U(i, j), U(i + 1, j)}),
+                         hi = std::max({U(i - 1, j), U(i, j), U(i + 1, j)});
             tmp_[q] = advance(mu_[q], u_[q], fm[e] - fm[wc], fp[e] - fp[wc], 0.5 * (dil_[wc] + dil_[e]), lo, hi);
         });
     } else {  // CV faces at z = jf h, r = i h: index jf (nr + 1) + i
         const bool open_base = g.w_free(0);
         parallel_for(static_cast<std::ptrdiff_t>(nr + 1) * (nz + 1), [&](std::ptrdiff_t q) {
             const int i = static_cast<int>(q % (nr + 1)), jf = static_cast<int>(q / (nr + 1));
-            if (i == 0 || i == nr) { fm[q] = fp[q] = 0; return; }
+            if (i == 0 || i == nr) {
+                fm[q] = fp[q] = 0;
+                return;
+            }
             const double m = 0.5 * (mf_[g.w(i - 1, jf)] + mf_[g.w(i, jf)]);
             const double v = 0.5 * (vel[g.w(i - 1, jf)] + vel[g.w(i, jf)]);
             double val;
             if (jf == 0) val = (open_base && v > 0) ? 0.0 : U(i, 0);  // inflow through an open base: u = 0
-            else if (jf == nz) val = v < 0 ? 0.0 : U(i, nz - 1);       // inflow through the open top: u = 0
+            else if (jf == nz) val = v < 0 ? 0.0 : U(i, nz - 1);      // inflow through the open top: u = 0
             else {
-                const Line l{jf >= 2 ? U(i, jf - 2) : 0.0, U(i, jf - 1), U(i, jf), jf + 1 < nz ? U(i, jf + 1) : 0.0, jf >= 2, jf + 1 < nz};
+                const Line l{jf >= 2 ? U(i, jf - 2) : 0.0,     U(i, jf - 1), U(i, jf),
+                             jf + 1 < nz ? U(i, jf + 1) : 0.0, jf >= 2,      jf + 1 < nz};
                 val = detail::face_value(l, v, kdt, tvd_);
             }
             fm[q] = m;
@@ -139,8 +149,12 @@ void MomentumTransport::sweep_u(const SweepFluxes& s) {
         });
         parallel_for(static_cast<std::ptrdiff_t>(u_.size()), [&](std::ptrdiff_t q) {
             const int i = static_cast<int>(q % (nr + 1)), j = static_cast<int>(q / (nr + 1));
-            if (i == 0 || i == nr) { tmp_[q] = u_[q]; return; }
-            const std::size_t n = static_cast<std::size_t>(j + 1) * (nr + 1) + i, sf = static_cast<std::size_t>(j) * (nr + 1) + i;
+            if (i == 0 || i == nr) {
+                tmp_[q] = u_[q];
+                return;
+            }
+            const std::size_t n = static_cast<std::size_t>(j + 1) * (nr + 1) + i,
+                              sf = static_cast<std::size_t>(j) * (nr + 1) + i;
             double lo = U(i, j), hi = lo;
             if (j >= 1) widen(lo, hi, U(i, j - 1));
             if (j + 1 < nz) widen(lo, hi, U(i, j + 1));
@@ -172,13 +186,17 @@ void MomentumTransport::sweep_w(const SweepFluxes& s) {
             const int i = static_cast<int>(c % nr), j = static_cast<int>(c / nr);
             const double m = 0.5 * (mf_[g.w(i, j)] + mf_[g.w(i, j + 1)]);
             const double v = 0.5 * (vel[g.w(i, j)] + vel[g.w(i, j + 1)]);
-            const Line l{j >= 1 ? W(i, j - 1) : 0.0, W(i, j), W(i, j + 1), j + 2 <= nz ? W(i, j + 2) : 0.0, j >= 1, j + 2 <= nz};
+            const Line l{j >= 1 ? W(i, j - 1) : 0.0,      W(i, j), W(i, j + 1),
+                         j + 2 <= nz ? W(i, j + 2) : 0.0, j >= 1,  j + 2 <= nz};
             fm[c] = m;
             fp[c] = m * detail::face_value(l, v, kdt, tvd_);
         });
         parallel_for(static_cast<std::ptrdiff_t>(w_.size()), [&](std::ptrdiff_t q) {
             const int i = static_cast<int>(q % nr), j = static_cast<int>(q / nr);
-            if (!g.w_free(j)) { tmp_[q] = w_[q]; return; }
+            if (!g.w_free(j)) {
+                tmp_[q] = w_[q];
+                return;
+            }
             double out_m, out_p;
             // north: the centre of cell j, or the open top (carrying w itself: zero gradient)
             const double nm = j < nz ? fm[g.c(i, j)] : mf_[q], np = j < nz ? fp[g.c(i, j)] : mf_[q] * w_[q];
@@ -194,18 +212,32 @@ void MomentumTransport::sweep_w(const SweepFluxes& s) {
     } else {  // CV faces at r = i h (index j (nr + 1) + i), z = j h
         parallel_for(static_cast<std::ptrdiff_t>(nr + 1) * (nz + 1), [&](std::ptrdiff_t q) {
             const int i = static_cast<int>(q % (nr + 1)), j = static_cast<int>(q / (nr + 1));
-            if (i == 0 || i == nr || !g.w_free(j)) { fm[q] = fp[q] = 0; return; }
+            if (i == 0 || i == nr || !g.w_free(j)) {
+                fm[q] = fp[q] = 0;
+                return;
+            }
             double m, v;
-            if (j == nz) { m = 0.5 * mf_[g.u(i, nz - 1)]; v = vel[g.u(i, nz - 1)]; }
-            else if (j == 0) { m = 0.5 * mf_[g.u(i, 0)]; v = vel[g.u(i, 0)]; }
-            else { m = 0.5 * (mf_[g.u(i, j - 1)] + mf_[g.u(i, j)]); v = 0.5 * (vel[g.u(i, j - 1)] + vel[g.u(i, j)]); }
-            const Line l{i >= 2 ? W(i - 2, j) : 0.0, W(i - 1, j), W(i, j), i + 1 < nr ? W(i + 1, j) : 0.0, i >= 2, i + 1 < nr};
+            if (j == nz) {
+                m = 0.5 * mf_[g.u(i, nz - 1)];
+                v = vel[g.u(i, nz - 1)];
+            } else if (j == 0) {
+                m = 0.5 * mf_[g.u(i, 0)];
+                v = vel[g.u(i, 0)];
+            } else {
+                m = 0.5 * (mf_[g.u(i, j - 1)] + mf_[g.u(i, j)]);
+                v = 0.5 * (vel[g.u(i, j - 1)] + vel[g.u(i, j)]);
+            }
+            const Line l{i >= 2 ? W(i - 2, j) : 0.0,     W(i - 1, j), W(i, j),
+                         i + 1 < nr ? W(i + 1, j) : 0.0, i >= 2,      i + 1 < nr};
             fm[q] = m;
             fp[q] = m * detail::face_value(l, v, kdt, tvd_);
         });
         parallel_for(static_cast<std::ptrdiff_t>(w_.size()), [&](std::ptrdiff_t q) {
             const int i = static_cast<int>(q % nr), j = static_cast<int>(q / nr);
-            if (!g.w_free(j)) { tmp_[q] = w_[q]; return; }
+            if (!g.w_free(j)) {
+                tmp_[q] = w_[q];
+                return;
+            }
             const std::size_t e = static_cast<std::size_t>(j) * (nr + 1) + i + 1, wf = e - 1;
             double lo = W(i, j), hi = lo;
             if (i >= 1) widen(lo, hi, W(i - 1, j));

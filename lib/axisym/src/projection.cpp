@@ -35,7 +35,8 @@ void Projection::assemble(const Properties& pr, double dt) {
         const double ce = i < nr - 1 ? g.r_face(i + 1) * dt / pr.rho_u[g.u(i + 1, j)] : 0.0;
         const double cw = i > 0 ? g.r_face(i) * dt / pr.rho_u[g.u(i, j)] : 0.0;
         const double cn = g.r_centre(i) * dt / pr.rho_w[g.w(i, j + 1)] * (j < nz - 1 ? 1.0 : 2.0);
-        const double cs = j > 0 ? g.r_centre(i) * dt / pr.rho_w[g.w(i, j)] : (open_base ? 2.0 * g.r_centre(i) * dt / pr.rho_w[g.w(i, 0)] : 0.0);
+        const double cs = j > 0 ? g.r_centre(i) * dt / pr.rho_w[g.w(i, j)]
+                                : (open_base ? 2.0 * g.r_centre(i) * dt / pr.rho_w[g.w(i, 0)] : 0.0);
         const std::int64_t b = a_.ptr[k];
         // entries sorted by column: k - nr, k - 1, k, k + 1, k + nr
         std::int64_t m = b;

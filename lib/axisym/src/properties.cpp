@@ -77,8 +77,9 @@ void compute_strain_rate(const Grid& g, const std::vector<double>& u, const std:
         pr.d_rr[k] = (ue - uw) * ih;
         pr.d_zz[k] = (w[g.w(i, j + 1)] - w[g.w(i, j)]) * ih;
         pr.d_tt[k] = 0.5 * (ue + uw) / g.r_centre(i);
-        pr.d_rz[k] = 0.125 * (pr.gamma_corner[corner_index(g, i, j)] + pr.gamma_corner[corner_index(g, i + 1, j)] +
-                              pr.gamma_corner[corner_index(g, i, j + 1)] + pr.gamma_corner[corner_index(g, i + 1, j + 1)]);
+        pr.d_rz[k] =
+            0.125 * (pr.gamma_corner[corner_index(g, i, j)] + pr.gamma_corner[corner_index(g, i + 1, j)] +
+                     pr.gamma_corner[corner_index(g, i, j + 1)] + pr.gamma_corner[corner_index(g, i + 1, j + 1)]);
     });
 }
 
@@ -139,7 +140,7 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
         // the corners on the no-slip walls: the kernel at the wall's own strain rate and pressure.
         // cells: the two cells beside corner k (one in a boundary corner); next: the cell beyond
         // each, away from the wall, for the pressure's extrapolation (none: the cell's own)
-        auto wall_corner = [&](std::size_t k, int ncells, const int (*cells)[2], const int (*next)[2]) {
+        auto wall_corner = [&](std::size_t k, int ncells, const int(*cells)[2], const int(*next)[2]) {
             double a = 0, pw = 0, drr = 0, dzz = 0, dtt = 0;
             for (int e = 0; e < ncells; ++e) {
                 const std::size_t c = g.c(cells[e][0], cells[e][1]);
@@ -182,7 +183,10 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
     }
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
-        if (i == 0 || i == nr) { pr.eta_u[k] = 0; return; }
+        if (i == 0 || i == nr) {
+            pr.eta_u[k] = 0;
+            return;
+        }
         pr.eta_u[k] = 0.5 * (pr.eta[g.c(i - 1, j)] + pr.eta[g.c(i, j)]);
     });
 }

@@ -10,9 +10,7 @@
 namespace granvisc::axisym {
 
 namespace {
-double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
 void validate(const SolverOptions& o) {
@@ -20,7 +18,8 @@ void validate(const SolverOptions& o) {
     require(o.max_courant > 0 && o.max_courant <= 5, "max_courant", o.max_courant, "in (0, 5]");
     require(o.max_dt > 0 && std::isfinite(o.max_dt), "max_dt", o.max_dt, "> 0 s");
     require(o.dt_growth >= 1 && std::isfinite(o.dt_growth), "dt_growth", o.dt_growth, ">= 1");
-    require(o.max_sweep_courant > 0 && o.max_sweep_courant <= 0.5, "max_sweep_courant", o.max_sweep_courant, "in (0, 0.5]");
+    require(o.max_sweep_courant > 0 && o.max_sweep_courant <= 0.5, "max_sweep_courant", o.max_sweep_courant,
+            "in (0, 0.5]");
     require(o.blowup_courant > o.max_courant, "blowup_courant", o.blowup_courant, "> max_courant");
     require(o.gravity >= 0 && std::isfinite(o.gravity), "gravity", o.gravity, ">= 0 m/s^2");
     validate(o.momentum_solver);
@@ -83,7 +82,8 @@ double Simulation::courant_rate() const {
     return parallel_max(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % g.nr), j = static_cast<int>(k / g.nr);
         return (std::fmax(std::fabs(u_[g.u(i, j)]), std::fabs(u_[g.u(i + 1, j)])) +
-                std::fmax(std::fabs(w_[g.w(i, j)]), std::fabs(w_[g.w(i, j + 1)]))) / g.h;
+                std::fmax(std::fabs(w_[g.w(i, j)]), std::fabs(w_[g.w(i, j + 1)]))) /
+               g.h;
     });
 }
 
@@ -91,7 +91,8 @@ void Simulation::diagnostics(StepReport& rep) const {
     rep.courant = rep.dt * courant_rate();
     rep.max_divergence = proj_.max_divergence(u_, w_);
     auto finite = [](const std::vector<double>& v) {
-        return parallel_max(static_cast<std::ptrdiff_t>(v.size()), [&](std::ptrdiff_t k) { return std::isfinite(v[k]) ? 0.0 : 1.0; }) == 0.0;
+        return parallel_max(static_cast<std::ptrdiff_t>(v.size()),
+                            [&](std::ptrdiff_t k) { return std::isfinite(v[k]) ? 0.0 : 1.0; }) == 0.0;
     };
     rep.finite = finite(u_) && finite(w_) && finite(p_) && finite(alpha_) && std::isfinite(rep.courant);
 }
@@ -139,8 +140,8 @@ std::string Simulation::dt_limit(double dt_prev) const {
 double Simulation::sand_volume() const {
     const Grid& g = g_;
     return 2.0 * M_PI * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
-        return alpha_[k] * g.cell_volume(static_cast<int>(k % g.nr));
-    });
+               return alpha_[k] * g.cell_volume(static_cast<int>(k % g.nr));
+           });
 }
 
 void Simulation::set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w,

@@ -9,11 +9,19 @@
 namespace granvisc::axisym {
 
 double line_area(double nx, double ny, double a) {
-    if (nx < 0) { a -= nx; nx = -nx; }
-    if (ny < 0) { a -= ny; ny = -ny; }
+    if (nx < 0) {
+        a -= nx;
+        nx = -nx;
+    }
+    if (ny < 0) {
+        a -= ny;
+        ny = -ny;
+    }
     const double s = nx + ny;
     if (!(s > 0)) return a >= 0 ? 1.0 : 0.0;
-    nx /= s; ny /= s; a /= s;
+    nx /= s;
+    ny /= s;
+    a /= s;
     if (a <= 0) return 0.0;
     if (a >= 1) return 1.0;
     double area;
@@ -59,7 +67,11 @@ double weighted_cut_area(double nx, double ny, double a, double i0, double x0, d
     for (int k = 0; k < 4; ++k) {  // Sutherland-Hodgman against one half-plane
         const int l = (k + 1) % 4;
         const double dk = nx * rx[k] + ny * ry[k] - a, dl = nx * rx[l] + ny * ry[l] - a;
-        if (dk <= 0) { px[m] = rx[k]; py[m] = ry[k]; ++m; }
+        if (dk <= 0) {
+            px[m] = rx[k];
+            py[m] = ry[k];
+            ++m;
+        }
         if ((dk < 0 && dl > 0) || (dk > 0 && dl < 0)) {
             const double t = dk / (dk - dl);
             px[m] = rx[k] + t * (rx[l] - rx[k]);
@@ -94,8 +106,17 @@ double weighted_line_constant(double nx, double ny, double c, double i0) {
     for (int it = 0; it < 60; ++it) {
         const double f = weighted_cut_area(nx, ny, a, i0, 0, 1, 0, 1) / vol - c;
         if (std::fabs(f) < 1e-14) break;
-        if (f < 0) { lo = a; flo = f; if (side == -1) fhi *= 0.5; side = -1; }
-        else { hi = a; fhi = f; if (side == 1) flo *= 0.5; side = 1; }
+        if (f < 0) {
+            lo = a;
+            flo = f;
+            if (side == -1) fhi *= 0.5;
+            side = -1;
+        } else {
+            hi = a;
+            fhi = f;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+        }
         a = (lo * fhi - hi * flo) / (fhi - flo);
         if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
     }
@@ -140,7 +161,12 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
         const double s = std::fabs(nx) + std::fabs(ny);
         // a gradient at round-off level is no interface (a uniform mixture): the strip then
         // carries the cell's own fraction, instead of a line of arbitrary direction
-        if (s > kNoInterface) { nx /= s; ny /= s; } else { nx = ny = 0.0; }
+        if (s > kNoInterface) {
+            nx /= s;
+            ny /= s;
+        } else {
+            nx = ny = 0.0;
+        }
         nrm_r[k] = nx;
         nrm_z[k] = ny;
         line[k] = (nx == 0.0 && ny == 0.0) ? 0.0 : weighted_line_constant(nx, ny, c, static_cast<double>(i));
@@ -150,7 +176,10 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
         parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
             const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
             const double v = vel[k];
-            if (i == 0 || i == nr || v == 0.0) { flux[k] = 0.0; return; }
+            if (i == 0 || i == nr || v == 0.0) {
+                flux[k] = 0.0;
+                return;
+            }
             // strip width s (in cells) whose annular volume is the volume flux A u dt = i h^2 u dt
             const double co = std::fabs(v) * dt / h, fi = static_cast<double>(i);
             double f;
@@ -158,7 +187,7 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
                 const double s = fi - std::sqrt(std::max(0.0, fi * fi - 2.0 * fi * co));
                 const std::size_t up = g.c(i - 1, j);
                 f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], fi - 1.0, 1.0 - s, 1.0, 0.0, 1.0);
-            } else {      // upwind cell i, strip [0, s]
+            } else {  // upwind cell i, strip [0, s]
                 const double s = -fi + std::sqrt(fi * fi + 2.0 * fi * co);
                 const std::size_t up = g.c(i, j);
                 f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], fi, 0.0, s, 0.0, 1.0);
@@ -169,7 +198,10 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
         parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
             const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
             const double v = vel[k];
-            if (v == 0.0 || (j == 0 && !g.w_free(0))) { flux[k] = 0.0; return; }
+            if (v == 0.0 || (j == 0 && !g.w_free(0))) {
+                flux[k] = 0.0;
+                return;
+            }
             const double s = std::fabs(v) * dt / h;
             double f;
             if ((j == 0 && v > 0) || (j == nz && v < 0)) {
@@ -177,7 +209,8 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
             } else {
                 const std::size_t up = v > 0 ? g.c(i, j - 1) : g.c(i, j);
                 const double y0 = v > 0 ? 1.0 - s : 0.0;
-                f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], static_cast<double>(i), 0.0, 1.0, y0, y0 + s);
+                f = strip_fraction(alpha[up], nrm_r[up], nrm_z[up], line[up], static_cast<double>(i), 0.0, 1.0, y0,
+                                   y0 + s);
             }
             flux[k] = g.r_centre(i) / h * v * dt / h * f;
         });
@@ -202,8 +235,10 @@ void sweep(const Grid& g, std::vector<double>& alpha, const std::vector<double>&
 void advect_volume_fraction(const Grid& g, std::vector<double>& alpha, const std::vector<double>& u,
                             const std::vector<double>& w, double dt, bool r_first, double max_sweep_courant,
                             VofStats& stats, const SweepObserver& observer) {
-    const double umax = parallel_max(static_cast<std::ptrdiff_t>(u.size()), [&](std::ptrdiff_t k) { return std::fabs(u[k]); });
-    const double wmax = parallel_max(static_cast<std::ptrdiff_t>(w.size()), [&](std::ptrdiff_t k) { return std::fabs(w[k]); });
+    const double umax =
+        parallel_max(static_cast<std::ptrdiff_t>(u.size()), [&](std::ptrdiff_t k) { return std::fabs(u[k]); });
+    const double wmax =
+        parallel_max(static_cast<std::ptrdiff_t>(w.size()), [&](std::ptrdiff_t k) { return std::fabs(w[k]); });
     const double co = std::max(umax, wmax) * dt / g.h;
     const int n = std::max(1, static_cast<int>(std::ceil(co / max_sweep_courant)));
     stats.substeps = n;

@@ -42,7 +42,8 @@ std::string vtk_image_xml(const Simulation& s, double t, const std::vector<doubl
     Array vel{"velocity", 3, std::vector<double>(3 * g.cells(), 0.0)};
     for (int j = 0; j < g.nz; ++j)
         for (int i = 0; i < g.nr; ++i) {
-            const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nr) + static_cast<std::size_t>(i);
+            const std::size_t k =
+                static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nr) + static_cast<std::size_t>(i);
             vel.values[3 * k] = 0.5 * (s.u()[g.u(i, j)] + s.u()[g.u(i + 1, j)]);
             vel.values[3 * k + 1] = 0.5 * (s.w()[g.w(i, j)] + s.w()[g.w(i, j + 1)]);
         }
@@ -66,15 +67,19 @@ std::string vtk_image_xml(const Simulation& s, double t, const std::vector<doubl
         }
     }
 
-    std::string x = "<?xml version=\"1.0\"?>\n"
-                    "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
-    x += "  <ImageData WholeExtent=\"0 " + std::to_string(g.nr) + " 0 " + std::to_string(g.nz) + " 0 1\" Origin=\"0 0 0\" Spacing=\"";
+    std::string x =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
+    x += "  <ImageData WholeExtent=\"0 " + std::to_string(g.nr) + " 0 " + std::to_string(g.nz) +
+         " 0 1\" Origin=\"0 0 0\" Spacing=\"";
     x += io::shortest(g.h) + " " + io::shortest(g.h) + " " + io::shortest(g.h) + "\">\n";
     std::uint64_t offset = 0;
-    x += "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"appended\" offset=\"0\"/>\n"
+    x += "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+         "format=\"appended\" offset=\"0\"/>\n"
          "    </FieldData>\n";
     offset += sizeof(std::uint64_t) + sizeof(double);
-    x += "    <Piece Extent=\"0 " + std::to_string(g.nr) + " 0 " + std::to_string(g.nz) + " 0 1\">\n      <CellData Scalars=\"alpha\" Vectors=\"velocity\">\n";
+    x += "    <Piece Extent=\"0 " + std::to_string(g.nr) + " 0 " + std::to_string(g.nz) +
+         " 0 1\">\n      <CellData Scalars=\"alpha\" Vectors=\"velocity\">\n";
     for (const auto& a : arrays) {
         x += "        <DataArray type=\"Float64\" Name=\"" + xml_escape(a.name) + "\"";
         if (a.components > 1) x += " NumberOfComponents=\"" + std::to_string(a.components) + "\"";
@@ -95,9 +100,12 @@ std::string vtk_image_xml(const Simulation& s, double t, const std::vector<doubl
 
 std::string pvd_collection(std::vector<PvdEntry> entries) {
     std::stable_sort(entries.begin(), entries.end(), [](const PvdEntry& a, const PvdEntry& b) { return a.t < b.t; });
-    std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+    std::string x =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n  "
+        "<Collection>\n";
     for (const auto& e : entries)
-        x += "    <DataSet timestep=\"" + io::shortest(e.t) + "\" group=\"\" part=\"0\" file=\"" + xml_escape(e.file) + "\"/>\n";
+        x += "    <DataSet timestep=\"" + io::shortest(e.t) + "\" group=\"\" part=\"0\" file=\"" + xml_escape(e.file) +
+             "\"/>\n";
     x += "  </Collection>\n</VTKFile>\n";
     return x;
 }

@@ -57,9 +57,7 @@ const char* name(Model m) {
     return "?";
 }
 
-const char* long_name(Model m) {
-    return m == Model::barodesy ? "Barodesy" : rheology::long_name(surface_of(m));
-}
+const char* long_name(Model m) { return m == Model::barodesy ? "Barodesy" : rheology::long_name(surface_of(m)); }
 
 void Setup::validate() const {
     if (!(std::isfinite(p) && p >= 0))
@@ -68,7 +66,8 @@ void Setup::validate() const {
     rheology::ViscosityParams v = viscosity;
     v.surface = Surface::drucker_prager;  // tau_y is checked below
     rheology::validate(v);
-    if (!std::isfinite(tau_y)) throw std::invalid_argument("tau_y = " + num(tau_y) + " Pa: expected a finite yield stress");
+    if (!std::isfinite(tau_y))
+        throw std::invalid_argument("tau_y = " + num(tau_y) + " Pa: expected a finite yield stress");
 }
 
 std::vector<Sym3> table1_tensors() {
@@ -84,12 +83,12 @@ Sym3 unit_strain_rate(double theta) {
 
 Report evaluate(const double l[3][3], const Setup& setup) {
     Report rep;
-    const Sym3 sym{l[0][0], l[1][1], l[2][2], 0.5 * (l[0][1] + l[1][0]), 0.5 * (l[0][2] + l[2][0]),
-                   0.5 * (l[1][2] + l[2][1])};
+    const Sym3 sym{
+        l[0][0], l[1][1], l[2][2], 0.5 * (l[0][1] + l[1][0]), 0.5 * (l[0][2] + l[2][0]), 0.5 * (l[1][2] + l[2][1])};
     const Sym3 skew_as_sym{0, 0, 0, 0.5 * (l[0][1] - l[1][0]), 0.5 * (l[0][2] - l[2][0]), 0.5 * (l[1][2] - l[2][1])};
     // ||W|| (eq. 8) of the skew part W: tr(W^2) = -2 (w01^2 + w02^2 + w12^2), so ||W||^2 = sum w^2.
-    const double skew = std::sqrt(skew_as_sym.xy * skew_as_sym.xy + skew_as_sym.xz * skew_as_sym.xz +
-                                  skew_as_sym.yz * skew_as_sym.yz);
+    const double skew =
+        std::sqrt(skew_as_sym.xy * skew_as_sym.xy + skew_as_sym.xz * skew_as_sym.xz + skew_as_sym.yz * skew_as_sym.yz);
     rep = evaluate(sym, setup);
     rep.tensor.skew_norm = skew;
     if (skew > 0) {
@@ -152,14 +151,17 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
             r.eta_normd_over_p = nan;
             r.nu = nan;
             r.yield_residual = nan;
-            r.mn_residual = p > 0 && !rep.at_rest ? yield_residual(Surface::matsuoka_nakai, r.t, mu, 0.0, setup.viscosity.mn_calibration) : nan;
+            r.mn_residual = p > 0 && !rep.at_rest
+                                ? yield_residual(Surface::matsuoka_nakai, r.t, mu, 0.0, setup.viscosity.mn_calibration)
+                                : nan;
             r.non_alignment = rep.at_rest ? nan : deviatoric_angle(r.t, d);
         } else {
             ViscosityParams v = setup.viscosity;
             v.surface = surface_of(m);
             v.tau_y = setup.tau_y >= 0 ? setup.tau_y : std::sin(v.friction.phi) * p;
             if (m == Model::vm && !(v.tau_y > 0))
-                throw std::invalid_argument("tau_y = " + num(v.tau_y) + " Pa: von Mises needs a yield stress > 0 (p > 0 or --tau-y)");
+                throw std::invalid_argument("tau_y = " + num(v.tau_y) +
+                                            " Pa: von Mises needs a yield stress > 0 (p > 0 or --tau-y)");
             const YieldViscosity yv = yield_viscosity(v, d, p);
             r.mu = yv.mu;
             r.eta = yv.eta;
@@ -167,7 +169,8 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
             r.t = aligned_stress(yv.eta, d, p);
             r.nu = capped_kinematic_viscosity(v, yv.eta);
             r.nu_clipped = !(yv.eta / v.rho >= v.nu_min && yv.eta / v.rho <= v.nu_max);
-            r.yield_residual = p > 0 ? yield_residual(v.surface, r.t, m == Model::vm ? 0.0 : yv.mu, v.tau_y, v.mn_calibration) : nan;
+            r.yield_residual =
+                p > 0 ? yield_residual(v.surface, r.t, m == Model::vm ? 0.0 : yv.mu, v.tau_y, v.mn_calibration) : nan;
             if (!rep.at_rest && p > 0) {
                 if (m == Model::mn) r.non_alignment = flow_rule_angle(matsuoka_nakai_normal(r.t), d);
                 if (m == Model::dp) r.non_alignment = flow_rule_angle(drucker_prager_normal(r.t, yv.mu), d);
@@ -182,7 +185,8 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
             r.t_paper_over_p = scaled_norm(tdev - (p / 3.0) * Sym3::identity()) / p;
             r.t_paper_relative_to_dp = r.t_paper_over_p / t_paper_dp;
         } else {
-            r.tdev_norm_over_p = r.tdev_relative_to_dp = r.t_norm_over_p = r.t_paper_over_p = r.t_paper_relative_to_dp = nan;
+            r.tdev_norm_over_p = r.tdev_relative_to_dp = r.t_norm_over_p = r.t_paper_over_p = r.t_paper_relative_to_dp =
+                nan;
         }
         rep.results.push_back(r);
     }
@@ -194,9 +198,9 @@ void warn_non_finite(Report& rep, const Setup& setup) {
     const TensorInfo& t = rep.tensor;
     const std::string scale = "||D|| = " + num(t.norm) + " 1/s, p = " + num(setup.p) + " Pa";
     if (!std::isfinite(t.i2) || !std::isfinite(t.i3))
-        rep.warnings.push_back(std::string(!std::isfinite(t.i2) ? "I2" : "I3") +
-                               " of D exceeds the double range (" + scale +
-                               "): reported as null; the Lode angle and the results are computed on the rescaled tensor");
+        rep.warnings.push_back(
+            std::string(!std::isfinite(t.i2) ? "I2" : "I3") + " of D exceeds the double range (" + scale +
+            "): reported as null; the Lode angle and the results are computed on the rescaled tensor");
     if (rep.at_rest || !(setup.p > 0)) return;  // undefined there by definition (and said so)
     for (const auto& r : rep.results) {
         std::vector<std::string> bad;
@@ -213,21 +217,22 @@ void warn_non_finite(Report& rep, const Setup& setup) {
         check("t_norm_over_p", r.t_norm_over_p);
         if (bad.empty() && r.model != Model::barodesy && std::fabs(r.yield_residual) > 1e-8) {
             rep.warnings.push_back(std::string(name(r.model)) + ": the stress misses its own yield surface (residual " +
-                                   num(r.yield_residual) + "): its numbers under- or overflow the double range at " + scale +
-                                   "; the result is meaningless at these magnitudes");
+                                   num(r.yield_residual) + "): its numbers under- or overflow the double range at " +
+                                   scale + "; the result is meaningless at these magnitudes");
             continue;
         }
         if (bad.empty()) continue;
         std::string names;
         for (const auto& b : bad) names += (names.empty() ? "" : ", ") + b;
-        rep.warnings.push_back(std::string(name(r.model)) + ": " + names + " not finite (reported as null): mu = " + num(r.mu) +
-                               " and the stress overflow the double range at " + scale +
+        rep.warnings.push_back(std::string(name(r.model)) + ": " + names + " not finite (reported as null): mu = " +
+                               num(r.mu) + " and the stress overflow the double range at " + scale +
                                "; the result is meaningless at these magnitudes");
     }
 }
 
 std::vector<SweepPoint> lode_sweep(int n, const Setup& setup) {
-    if (n < 2 || n > 1000000) throw std::invalid_argument("lode sweep N = " + std::to_string(n) + ": expected 2 ... 1000000");
+    if (n < 2 || n > 1000000)
+        throw std::invalid_argument("lode sweep N = " + std::to_string(n) + ": expected 2 ... 1000000");
     std::vector<SweepPoint> out;
     Setup s = setup;
     if (!(s.p > 0)) s.p = 1.0;

@@ -14,28 +14,40 @@ using nlohmann::json;
 
 void add_material_keys(scene::Schema& s) {
     const double inf = std::numeric_limits<double>::infinity();
-    s.add(scene::number_key("material.phi_deg", 36.5, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true));
+    s.add(scene::number_key("material.phi_deg", 36.5, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true,
+                            true));
     namespace ph = rheology::physical;
-    s.add(scene::number_key("material.rho", 1430.0, "kg/m^3", "bulk density rho (nu = eta / rho)", "--rho", ph::density_min, ph::density_max));
+    s.add(scene::number_key("material.rho", 1430.0, "kg/m^3", "bulk density rho (nu = eta / rho)", "--rho",
+                            ph::density_min, ph::density_max));
     s.add(scene::number_key("material.nu_min", 1e-5, "m^2/s", "lower viscosity cap", "--nu-min", 0, inf, false, false));
     s.add(scene::number_key("material.nu_max", 1.0, "m^2/s", "upper viscosity cap", "--nu-max", 0, inf, true, false));
     s.add(scene::number_key("material.strain_rate_floor", 0.0, "1/s", "||D|| at or below which the material is at rest",
-           "--strain-rate-floor", 0, inf, false, false));
-    s.add(scene::number_key("material.p_min", 0.0, "Pa", "pressure floor applied before the rheology", "--p-min", 0, inf, false, false));
-    s.add(scene::number_key("material.grain_diameter", 0.5e-3, "m", "grain diameter d in I (mu(I) laws)", "--grain-diameter", 0, inf, true, false));
-    s.add(scene::number_key("material.rho_s", 2500.0, "kg/m^3", "grain density rho_s in I = 2||D|| d / sqrt(p/rho_s)", "--rho-s", ph::density_min, ph::density_max));
-    s.add(scene::number_key("material.mu_s", 0.382, "", "mu_s of mu(I) (Jop et al. 2006: tan 20.9 deg)", "--mu-s", 0, 1, true, true));
+                            "--strain-rate-floor", 0, inf, false, false));
+    s.add(scene::number_key("material.p_min", 0.0, "Pa", "pressure floor applied before the rheology", "--p-min", 0,
+                            inf, false, false));
+    s.add(scene::number_key("material.grain_diameter", 0.5e-3, "m", "grain diameter d in I (mu(I) laws)",
+                            "--grain-diameter", 0, inf, true, false));
+    s.add(scene::number_key("material.rho_s", 2500.0, "kg/m^3", "grain density rho_s in I = 2||D|| d / sqrt(p/rho_s)",
+                            "--rho-s", ph::density_min, ph::density_max));
+    s.add(scene::number_key("material.mu_s", 0.382, "", "mu_s of mu(I) (Jop et al. 2006: tan 20.9 deg)", "--mu-s", 0, 1,
+                            true, true));
     s.add(scene::number_key("material.mu_2", 0.643, "", "mu_2 of mu(I) (tan 32.76 deg)", "--mu-2", 0, 1, true, true));
     s.add(scene::number_key("material.i_0", 0.279, "", "I_0 of mu(I)", "--i0", 0, inf, true, false));
-    s.add(scene::number_key("material.mu_d", 0.557, "", "mu_d of the regularised mu(I) (Barker & Gray 2017)", "--mu-d", 0, 1, true, true));
-    s.add(scene::number_key("material.mu_inf", 0.05, "", "mu_inf of the regularised mu(I)", "--mu-inf", 0, inf, false, false));
-    s.add(scene::number_key("material.alpha_reg", 1.9, "", "alpha of the regularised mu(I)", "--alpha-reg", 0, inf, true, false));
-    s.add(scene::number_key("material.i_1n", nullptr, "", "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))", "--i1n", 0, inf, true, false));
+    s.add(scene::number_key("material.mu_d", 0.557, "", "mu_d of the regularised mu(I) (Barker & Gray 2017)", "--mu-d",
+                            0, 1, true, true));
+    s.add(scene::number_key("material.mu_inf", 0.05, "", "mu_inf of the regularised mu(I)", "--mu-inf", 0, inf, false,
+                            false));
+    s.add(scene::number_key("material.alpha_reg", 1.9, "", "alpha of the regularised mu(I)", "--alpha-reg", 0, inf,
+                            true, false));
+    s.add(
+        scene::number_key("material.i_1n", nullptr, "",
+                          "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))",
+                          "--i1n", 0, inf, true, false));
     s.add(scene::string_key("effects.friction", "constant", "friction law", "--friction",
                             rheology::friction_law_names()));
     s.add(scene::string_key("effects.mn_calibration", "isochoric",
-                            "k_MN: eq. 34 (MN = DP at theta = 0) or the meridians (MN = MC at +-30 deg)", "--mn-calibration",
-                            {"isochoric", "meridian"}));
+                            "k_MN: eq. 34 (MN = DP at theta = 0) or the meridians (MN = MC at +-30 deg)",
+                            "--mn-calibration", {"isochoric", "meridian"}));
 }
 
 rheology::ViscosityParams viscosity_from_scene(const json& sc) {
@@ -60,13 +72,14 @@ rheology::ViscosityParams viscosity_from_scene(const json& sc) {
     v.friction.i_1n = i1n.is_null() ? 0.0 : i1n.get<double>();
     const std::string f = scene::at(sc, "effects.friction").get<std::string>();
     v.friction.law = rh::friction_law_from_name(f);
-    v.mn_calibration = scene::at(sc, "effects.mn_calibration").get<std::string>() == "meridian" ? rh::MnCalibration::meridian
-                                                                                           : rh::MnCalibration::isochoric;
+    v.mn_calibration = scene::at(sc, "effects.mn_calibration").get<std::string>() == "meridian"
+                           ? rh::MnCalibration::meridian
+                           : rh::MnCalibration::isochoric;
     if (v.nu_max <= v.nu_min)
         throw scene::SceneError("material.nu_max: " + std::to_string(v.nu_max) + " m^2/s must exceed material.nu_min");
     if (v.friction.law == rh::FrictionLaw::mu_i && !(v.friction.mu_2 > v.friction.mu_s))
-        throw scene::SceneError("material.mu_2 = " + std::to_string(v.friction.mu_2) + ": expected > material.mu_s = " +
-                                std::to_string(v.friction.mu_s));
+        throw scene::SceneError("material.mu_2 = " + std::to_string(v.friction.mu_2) +
+                                ": expected > material.mu_s = " + std::to_string(v.friction.mu_s));
     // mu_d <= mu_s is left to rheology::validate, which names both values
     if (v.friction.law == rh::FrictionLaw::mu_i_regularised && i1n.is_null() && v.friction.mu_d > v.friction.mu_s) {
         try {
@@ -84,25 +97,31 @@ const scene::Schema& scene_schema() {
         scene::Schema s;
         s.command = "element";
         add_material_keys(s);
-        s.add(scene::number_key("material.tau_y", nullptr, "Pa", "von Mises yield stress (default sin(phi) p: agrees with DP)",
-               "--tau-y", 0, inf, true, false));
+        s.add(scene::number_key("material.tau_y", nullptr, "Pa",
+                                "von Mises yield stress (default sin(phi) p: agrees with DP)", "--tau-y", 0, inf, true,
+                                false));
         s.add(scene::numbers_key("geometry.tensor", nullptr, "1/s",
-                                 "strain rate D: Dxx Dyy Dzz Dxy Dxz Dyz, or 9 components row-major", "--tensor", -inf, inf));
-        s.add(scene::string_key("geometry.batch", nullptr,
-                                "many tensors from this file ('-': stdin): CSV, JSON lines or .npy, rows Dxx Dyy Dzz Dxy Dxz Dyz [p]",
-                                "--batch"));
+                                 "strain rate D: Dxx Dyy Dzz Dxy Dxz Dyz, or 9 components row-major", "--tensor", -inf,
+                                 inf));
+        s.add(scene::string_key(
+            "geometry.batch", nullptr,
+            "many tensors from this file ('-': stdin): CSV, JSON lines or .npy, rows Dxx Dyy Dzz Dxy Dxz Dyz [p]",
+            "--batch"));
         s.add(scene::number_key("geometry.p", 1.0, "Pa", "pressure p", "--p", 0, inf, false, false));
         s.add(scene::boolean_key("geometry.table1", false, "the paper's Table 1 (three tensors)", "--table1"));
         s.add(scene::integer_key("geometry.lode_sweep", 0, "N Lode angles from -30 to 30 deg (Fig. 3 data); 0: none",
                                  "--lode-sweep", 0, 1000000));
         s.add(scene::names_key("effects.yield_surface", json::array({"dp", "mc", "mn"}),
-                               "yield surfaces to evaluate; auto: the simplest accurate enough for this tensor", "--models",
-                               rheology::surface_names(false, {"barodesy", "auto"})));
-        s.add(scene::number_key("effects.auto_tolerance", 0.01, "", "relative ||T_dev|| error that auto accepts from DP",
-               "--auto-tol", 0, 1, true, true));
-        s.add(scene::string_key("output.svg", nullptr, "draw Fig. 3 (the surfaces in the deviatoric plane) into this SVG file", "--svg"));
-        s.add(scene::string_key("output.out", nullptr, "--batch: write the results into this file (default stdout), same format", "--out"));
-        s.add(scene::boolean_key("output.strict", false, "--batch: stop at the first bad row (default: report it, go on)", "--strict"));
+                               "yield surfaces to evaluate; auto: the simplest accurate enough for this tensor",
+                               "--models", rheology::surface_names(false, {"barodesy", "auto"})));
+        s.add(scene::number_key("effects.auto_tolerance", 0.01, "",
+                                "relative ||T_dev|| error that auto accepts from DP", "--auto-tol", 0, 1, true, true));
+        s.add(scene::string_key("output.svg", nullptr,
+                                "draw Fig. 3 (the surfaces in the deviatoric plane) into this SVG file", "--svg"));
+        s.add(scene::string_key("output.out", nullptr,
+                                "--batch: write the results into this file (default stdout), same format", "--out"));
+        s.add(scene::boolean_key("output.strict", false,
+                                 "--batch: stop at the first bad row (default: report it, go on)", "--strict"));
         s.add(scene::boolean_key("output.json", false, "one JSON document on stdout instead of text", "--json"));
         s.add(scene::boolean_key("output.force", false, "overwrite an existing output file", "--force"));
         return s;
@@ -129,22 +148,31 @@ Request request_from_scene(const json& sc) {
     r.strict = scene::at(sc, "output.strict").get<bool>();
     r.table1 = scene::at(sc, "geometry.table1").get<bool>();
     r.lode_sweep = scene::at(sc, "geometry.lode_sweep").get<int>();
-    if (r.lode_sweep == 1) throw scene::SceneError("geometry.lode_sweep: 1 is out of range: expected 0 (none) or 2 ... 1000000");
+    if (r.lode_sweep == 1)
+        throw scene::SceneError("geometry.lode_sweep: 1 is out of range: expected 0 (none) or 2 ... 1000000");
     r.auto_tolerance = scene::at(sc, "effects.auto_tolerance").get<double>();
     r.setup.models.clear();
     for (const auto& m : scene::at(sc, "effects.yield_surface")) {
         const std::string name = m.get<std::string>();
-        if (name == "auto") { r.auto_surface = true; continue; }
+        if (name == "auto") {
+            r.auto_surface = true;
+            continue;
+        }
         r.setup.models.push_back(model_from_name(name));
     }
     if (r.setup.models.empty() && !r.auto_surface)
         throw scene::SceneError("effects.yield_surface: expected at least one of vm, dp, mc, mn, barodesy, auto");
-    const int modes = (r.tensor.empty() ? 0 : 1) + (r.table1 ? 1 : 0) + (r.lode_sweep > 0 ? 1 : 0) + (r.batch.empty() ? 0 : 1);
+    const int modes =
+        (r.tensor.empty() ? 0 : 1) + (r.table1 ? 1 : 0) + (r.lode_sweep > 0 ? 1 : 0) + (r.batch.empty() ? 0 : 1);
     if (modes > 1) throw scene::SceneError("geometry: tensor, batch, table1 and lode_sweep are exclusive: give one");
     if (modes == 0 && scene::at(sc, "output.svg").is_null())
-        throw scene::SceneError("geometry: expected one of tensor (--tensor), batch (--batch FILE), table1 (--table1), lode_sweep (--lode-sweep N), or output.svg (--svg FILE)");
-    if (r.batch.empty() && !r.batch_out.empty()) throw scene::SceneError("output.out: only with geometry.batch (--batch FILE)");
-    if (!r.batch.empty() && !scene::at(sc, "output.svg").is_null()) throw scene::SceneError("output.svg: not with geometry.batch");
+        throw scene::SceneError(
+            "geometry: expected one of tensor (--tensor), batch (--batch FILE), table1 (--table1), lode_sweep "
+            "(--lode-sweep N), or output.svg (--svg FILE)");
+    if (r.batch.empty() && !r.batch_out.empty())
+        throw scene::SceneError("output.out: only with geometry.batch (--batch FILE)");
+    if (!r.batch.empty() && !scene::at(sc, "output.svg").is_null())
+        throw scene::SceneError("output.svg: not with geometry.batch");
     return r;
 }
 

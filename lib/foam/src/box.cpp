@@ -36,7 +36,8 @@ std::string box_block_mesh_dict(const BoxMesh& m) {
     const bool quarter = m.domain == Domain::quarter;
     std::string s = detail::header("dictionary", "system", "blockMeshDict");
     s += quarter ? "// 3D quarter of the axisymmetric collapse: the column's axis is the z axis, symmetry planes\n"
-                   "// x = 0 and y = 0; cubic cells of " + num(m.lx / m.nx) + " m.\n"
+                   "// x = 0 and y = 0; cubic cells of " +
+                       num(m.lx / m.nx) + " m.\n"
                  : "// Column on an inclined plane, in the plane's coordinates: x down the slope, z normal to\n"
                    "// it (gravity is tilted, constant/g); symmetry plane y = 0; cubic cells of " +
                        num(m.lx / m.nx) + " m.\n";

@@ -30,8 +30,9 @@ void validate_for_openfoam(const collapse::CollapseCase& c, const OpenfoamOption
     // the slope: a cylinder or box column (no ring); the case's domain_r is not used, the
     // domain's length along the slope is (its cells checked as the case's)
     if (c.geometry.shape != collapse::Shape::cylinder)
-        throw std::invalid_argument("geometry.shape = ring: the slope domain's column is a cylinder or a box "
-                                    "(geometry.column)");
+        throw std::invalid_argument(
+            "geometry.shape = ring: the slope domain's column is a cylinder or a box "
+            "(geometry.column)");
     validate(o.slope, c.geometry.r0);
     collapse::CollapseCase along = c;
     along.geometry.domain_r = o.slope.length;
@@ -40,13 +41,13 @@ void validate_for_openfoam(const collapse::CollapseCase& c, const OpenfoamOption
     if (n < 4 || std::fabs(o.slope.half_width / static_cast<double>(n) - c.numerics.cell) >
                      c.numerics.cell_tolerance * c.numerics.cell)
         throw std::invalid_argument("numerics.cell = " + rheology::detail::num(c.numerics.cell) +
-                                    " m does not divide the domain length " + rheology::detail::num(o.slope.half_width) +
+                                    " m does not divide the domain length " +
+                                    rheology::detail::num(o.slope.half_width) +
                                     " m into whole cells (at least 4): expected domain/n for a whole n");
 }
 
-WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& given,
-                       const std::filesystem::path& dir, bool force,
-                       const std::vector<std::pair<std::string, std::string>>& extra_files) {
+WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& given, const std::filesystem::path& dir,
+                       bool force, const std::vector<std::pair<std::string, std::string>>& extra_files) {
     validate_for_openfoam(c, given);
     const OpenfoamOptions o = with_defaults(given, c);
     io::check_output_target(dir, force);

@@ -16,7 +16,8 @@ using detail::num;
 std::string plugin_model_name(rheology::Surface s) {
     const rheology::SurfaceInfo& e = rheology::info(s);
     if (e.openfoam_model[0] == '\0')
-        throw std::invalid_argument("sand.surface: " + rheology::unknown_name_message("yield surface of the OpenFOAM plug-in", e.name,
+        throw std::invalid_argument("sand.surface: " +
+                                    rheology::unknown_name_message("yield surface of the OpenFOAM plug-in", e.name,
                                                                    rheology::openfoam_surface_names()));
     return e.openfoam_model;
 }
@@ -40,8 +41,9 @@ std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o
         s += i3 + "mu2             " + num(f.mu_2) + ";\n";
     }
     if (mu_i_reg) {
-        s += i3 + "friction        muIRegularised;  // Barker & Gray 2017: (muS I0 + muD I + muInf I^2)/(I0 + I) "
-                  "for I >= I1N, sqrt(alphaReg/ln(A/I)) below; I = 2||D|| d/sqrt(p/rhoS)\n";
+        s += i3 +
+             "friction        muIRegularised;  // Barker & Gray 2017: (muS I0 + muD I + muInf I^2)/(I0 + I) "
+             "for I >= I1N, sqrt(alphaReg/ln(A/I)) below; I = 2||D|| d/sqrt(p/rhoS)\n";
         s += i3 + "muD             " + num(f.mu_d) + ";\n";
         s += i3 + "muInf           " + num(f.mu_inf) + ";\n";
         s += i3 + "alphaReg        " + num(f.alpha_reg) + ";\n";
@@ -130,8 +132,7 @@ std::string h_ref(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
     if (o.domain == Domain::slope)
         s += "// Reference of p_rgh = p - rho gh: hRef = H cos(b)/cos(2b), so that gh = 0 at the open top's\n"
              "// highest point (x = 0) and >= 0 along the top; p >= 0 in the initial guess.\n";
-    else
-        s += "// Reference height of p_rgh = p - rho g (z - hRef): the open top, where p = 0.\n";
+    else s += "// Reference height of p_rgh = p - rho g (z - hRef): the open top, where p = 0.\n";
     s += "dimensions      [0 1 0 0 0 0 0];\nvalue           " + num(h_ref_value(c, o)) + ";\n";
     s += detail::footer();
     return s;

@@ -38,8 +38,7 @@ std::string field_p_rgh() {
 
 std::string field_alpha(const std::string& phase, double value_inside, double value_above) {
     std::string s = detail::header("volScalarField", "0", "alpha." + phase);
-    s += "dimensions      [0 0 0 0 0 0 0];\n\ninternalField   uniform " + num(value_inside) +
-         ";\n\nboundaryField\n{\n";
+    s += "dimensions      [0 0 0 0 0 0 0];\n\ninternalField   uniform " + num(value_inside) + ";\n\nboundaryField\n{\n";
     s += constraints;
     s += "    bottom\n    {\n        type            zeroGradient;\n    }\n"
          "    outer\n    {\n        type            zeroGradient;\n    }\n"

@@ -27,9 +27,11 @@ inline std::string header(const std::string& cls, const std::string& location, c
         "  Written by granvisc (Rauter, Barker & Fellin 2020 granular collapse).\n"
         "  OpenFOAM v1912 syntax.\n"
         "\\*---------------------------------------------------------------------------*/\n"
-        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       " + cls + ";\n";
+        "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       " +
+        cls + ";\n";
     if (!location.empty()) s += "    location    \"" + location + "\";\n";
-    s += "    object      " + object + ";\n}\n"
+    s += "    object      " + object +
+         ";\n}\n"
          "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n\n";
     return s;
 }

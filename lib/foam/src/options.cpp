@@ -14,9 +14,7 @@ std::string num(double v) {
 }
 }  // namespace
 
-const char* solver_name(Solver s) {
-    return s == Solver::inter_foam ? "interFoam" : "multiphaseInterFoam";
-}
+const char* solver_name(Solver s) { return s == Solver::inter_foam ? "interFoam" : "multiphaseInterFoam"; }
 
 Solver parse_solver(const std::string& name) {
     if (name == "interFoam") return Solver::inter_foam;

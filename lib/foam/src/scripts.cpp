@@ -23,10 +23,13 @@ std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
     const std::string n = std::to_string(o.procs);
     std::string s =
         "#!/bin/bash\n"
-        "# granvisc collapse case '" + c.name + "', " + domain_name(o.domain) + " domain, sand model " +
-        plugin_model_name(c.sand.surface) + ", solver " + solver + ", decomposed for " + n + " process(es) (" +
-        decomposition_name(o.decomposition) + ").\n"
-        "# Usage: ./Allrun [-np N] [plugin]   (N must be the " + n + " the case is decomposed for)\n"
+        "# granvisc collapse case '" +
+        c.name + "', " + domain_name(o.domain) + " domain, sand model " + plugin_model_name(c.sand.surface) +
+        ", solver " + solver + ", decomposed for " + n + " process(es) (" + decomposition_name(o.decomposition) +
+        ").\n"
+        "# Usage: ./Allrun [-np N] [plugin]   (N must be the " +
+        n +
+        " the case is decomposed for)\n"
         "# Logs go to log.<step>; the script stops at the first failing step.\n"
         "# './Allrun plugin' only builds the viscosity plug-in.\n"
         "cd \"${0%/*}\" || exit 1\n"
@@ -34,7 +37,8 @@ std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
         "export WM_PROJECT_DIR=\"${WM_PROJECT_DIR:-/usr/share/openfoam}\"\n"
         "fail() { echo \"Allrun: $*\" >&2; exit 1; }\n"
         "usage() { echo \"Allrun: $*\" >&2; exit 2; }\n"
-        "step() { local log=\"log.$1\"; echo \"Allrun: $*\" >&2; \"$@\" > \"$log\" 2>&1 || fail \"$1 failed, see $log\"; }\n"
+        "step() { local log=\"log.$1\"; echo \"Allrun: $*\" >&2; \"$@\" > \"$log\" 2>&1 || fail \"$1 failed, see "
+        "$log\"; }\n"
         "\n"
         "NP_CASE=$(sed -n 's/^numberOfSubdomains[[:space:]]*\\([0-9][0-9]*\\);.*/\\1/p' system/decomposeParDict)\n"
         "[ -n \"$NP_CASE\" ] || fail \"no numberOfSubdomains in system/decomposeParDict\"\n"
@@ -53,7 +57,9 @@ std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
         "    \"again with granvisc collapse --procs $NP\"\n"
         "\n"
         "# 1. The viscosity plug-in (granvisc's rheology kernel), built once into plugin/lib\n"
-        "if [ ! -f \"" + std::string(plugin_library) + "\" ]; then\n"
+        "if [ ! -f \"" +
+        std::string(plugin_library) +
+        "\" ]; then\n"
         "    WMAKE_ENV=\"\"\n"
         "    if ! command -v wmake > /dev/null 2>&1; then\n"
         "        WMAKE_ENV=\"${GRANVISC_OPENFOAM_CACHE:-/opt/granvisc-openfoam}/wmake-env.sh\"\n"
@@ -66,7 +72,9 @@ std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
         "        export FOAM_USER_LIBBIN=\"$CASE/plugin/lib\"\n"
         "        cd plugin && wmake libso\n"
         "    ) > log.wmake 2>&1 || fail \"plug-in build failed, see log.wmake\"\n"
-        "    [ -f \"" + std::string(plugin_library) + "\" ] || fail \"wmake wrote no library, see log.wmake\"\n"
+        "    [ -f \"" +
+        std::string(plugin_library) +
+        "\" ] || fail \"wmake wrote no library, see log.wmake\"\n"
         "fi\n"
         "[ -n \"$ONLY_PLUGIN\" ] && exit 0\n"
         "\n"
@@ -86,12 +94,17 @@ std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
         "    [ \"$(id -u)\" = 0 ] && MPIFLAGS=\"$MPIFLAGS --allow-run-as-root\"\n"
         "    [ \"$NP\" -gt \"$(nproc)\" ] && MPIFLAGS=\"$MPIFLAGS --oversubscribe\"\n"
         "    step decomposePar -force\n"
-        "    echo \"Allrun: mpirun -np $NP " + solver + " -parallel\" >&2\n"
-        "    mpirun $MPIFLAGS -np \"$NP\" " + solver + " -parallel > log." + solver +
-        " 2>&1 || fail \"" + solver + " failed, see log." + solver + "\"\n"
+        "    echo \"Allrun: mpirun -np $NP " +
+        solver +
+        " -parallel\" >&2\n"
+        "    mpirun $MPIFLAGS -np \"$NP\" " +
+        solver + " -parallel > log." + solver + " 2>&1 || fail \"" + solver + " failed, see log." + solver +
+        "\"\n"
         "    step reconstructPar\n"
         "else\n"
-        "    step " + solver + "\n"
+        "    step " +
+        solver +
+        "\n"
         "fi\n"
         "echo \"Allrun: done\" >&2\n";
     return s;

@@ -39,7 +39,8 @@ std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions&
     s += "maxAlphaCo      " + num(n.max_courant) + ";\n";
     if (o.time_stepping == TimeStepping::viscous_limit)
         s += "// min(max_dt, viscous_number cell^2 / nu_max) = min(" + num(n.max_dt) + ", " + num(o.viscous_number) +
-             " * " + num(n.cell) + "^2 / " + num(c.sand.nu_max) + "): the explicit part of the\n"
+             " * " + num(n.cell) + "^2 / " + num(c.sand.nu_max) +
+             "): the explicit part of the\n"
              "// viscous term limits the step where nu = nu_max (the Courant number alone does not)\n";
     else
         s += "// max_dt: the Courant number limits the step (momentumPredictor no, see fvSolution);\n"
@@ -53,7 +54,9 @@ std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions&
              "// (dissipation.dat, summary.dat). See plugin/granularDiagnostics.H.\n"
              "functions\n{\n    granularDiagnostics\n    {\n"
              "        type            granularDiagnostics;\n"
-             "        libs            (\"$FOAM_CASE/" + std::string(plugin_library) + "\");\n"
+             "        libs            (\"$FOAM_CASE/" +
+             std::string(plugin_library) +
+             "\");\n"
              "        writeControl    writeTime;\n"
              "        phase           sand;\n    }\n}\n";
     s += detail::footer();
@@ -127,8 +130,7 @@ std::string set_fields_dict(const collapse::CollapseCase& c, const OpenfoamOptio
              ";\n        radius      " + num(g.r0) + ";\n";
     } else {
         s += "    cylinderAnnulusToCell\n    {\n        p1          " + p1 + ";\n        p2          " + p2 +
-             ";\n        outerRadius " + num(g.outer_radius()) + ";\n        innerRadius " + num(g.r_inner) +
-             ";\n";
+             ";\n        outerRadius " + num(g.outer_radius()) + ";\n        innerRadius " + num(g.r_inner) + ";\n";
     }
     s += "        fieldValues\n        (\n            volScalarFieldValue alpha.sand 1\n";
     if (multi) s += "            volScalarFieldValue alpha.air 0\n";

@@ -36,7 +36,9 @@ std::string not_writable(const fs::path& dir) {
 
 void write_file_atomic(const fs::path& path, const std::string& content) {
     const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    if (!fs::exists(dir)) throw std::runtime_error("cannot write " + quote(path.string()) + ": folder " + quote(dir.string()) + " does not exist");
+    if (!fs::exists(dir))
+        throw std::runtime_error("cannot write " + quote(path.string()) + ": folder " + quote(dir.string()) +
+                                 " does not exist");
     const fs::path tmp = dir / (path.filename().string() + unique_suffix());
     {
         std::ofstream out(tmp, std::ios::binary);
@@ -73,8 +75,8 @@ fs::path check_output_target(const std::string& what, const std::string& text, T
         throw std::invalid_argument(named + "names an existing folder itself ('.', '..' or '/'): " + expected);
     // room for the temporary name beside it (".NAME.tmp-PID-N" or "NAME.tmp-PID-N")
     if (leaf.size() > max_name_length)
-        throw std::invalid_argument(named + "a name of " + std::to_string(leaf.size()) + " characters: expected at most " +
-                                    std::to_string(max_name_length));
+        throw std::invalid_argument(named + "a name of " + std::to_string(leaf.size()) +
+                                    " characters: expected at most " + std::to_string(max_name_length));
     if (s.size() > max_path_length)
         throw std::invalid_argument(named + "a path of " + std::to_string(s.size()) + " characters: expected at most " +
                                     std::to_string(max_path_length));
@@ -84,11 +86,14 @@ fs::path check_output_target(const std::string& what, const std::string& text, T
         if (folder) {
             if (!fs::is_directory(st)) throw std::invalid_argument(named + "exists and is not a folder: " + expected);
             if (!force && !fs::is_empty(p, ec))
-                throw std::invalid_argument(named + "exists and is not empty: expected a new folder (or --force to replace it)");
+                throw std::invalid_argument(
+                    named + "exists and is not empty: expected a new folder (or --force to replace it)");
         } else {
             if (fs::is_directory(st)) throw std::invalid_argument(named + "is a folder: " + expected);
-            if (!fs::is_regular_file(st)) throw std::invalid_argument(named + "exists and is not a regular file: " + expected);
-            if (!force) throw std::invalid_argument(named + "exists: expected a new file name (or --force to replace it)");
+            if (!fs::is_regular_file(st))
+                throw std::invalid_argument(named + "exists and is not a regular file: " + expected);
+            if (!force)
+                throw std::invalid_argument(named + "exists: expected a new file name (or --force to replace it)");
         }
     }
     const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
@@ -120,7 +125,8 @@ std::vector<fs::path> stale_staging_folders(const fs::path& target) {
         if (name.rfind(prefix, 0) != 0) continue;
         std::size_t k = prefix.size();
         long pid = 0;
-        while (k < name.size() && name[k] >= '0' && name[k] <= '9' && pid < 1'000'000'000) pid = 10 * pid + (name[k++] - '0');
+        while (k < name.size() && name[k] >= '0' && name[k] <= '9' && pid < 1'000'000'000)
+            pid = 10 * pid + (name[k++] - '0');
         if (k == prefix.size() || k >= name.size() || name[k] != '-' || pid <= 0) continue;
         if (pid == ::getpid()) continue;
         if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // its process is alive
@@ -172,15 +178,17 @@ void StagedFolder::commit() {
             kept_ = true;
             std::error_code ec2;
             fs::rename(old, target_, ec2);
-            throw std::runtime_error("cannot move the new output to " + quote(target_.string()) + ": " + ec.message() + left +
-                                     (ec2 ? "; the previous output is in " + quote(old.string(), 4096) : std::string()));
+            throw std::runtime_error(
+                "cannot move the new output to " + quote(target_.string()) + ": " + ec.message() + left +
+                (ec2 ? "; the previous output is in " + quote(old.string(), 4096) : std::string()));
         }
         fs::remove_all(old, ec);
     } else {
         fs::rename(staging_, target_, ec);
         if (ec) {
             kept_ = true;
-            throw std::runtime_error("cannot move the output to " + quote(target_.string()) + ": " + ec.message() + left);
+            throw std::runtime_error("cannot move the output to " + quote(target_.string()) + ": " + ec.message() +
+                                     left);
         }
     }
     committed_ = true;

@@ -104,15 +104,16 @@ NpyHeader parse_npy_header(std::string_view b, const std::string& what) {
             while (!type.empty() && type.front() == ' ') type.erase(type.begin());
             while (!type.empty() && type.back() == ' ') type.pop_back();
             if (!is_f8(type))
-                throw std::invalid_argument(what + ": .npy field " + item.substr(q1, q2 - q1 + 1) + " has dtype " + type +
-                                            ": expected float64 ('<f8')");
+                throw std::invalid_argument(what + ": .npy field " + item.substr(q1, q2 - q1 + 1) + " has dtype " +
+                                            type + ": expected float64 ('<f8')");
             a.fields.push_back(item.substr(q1 + 1, q2 - q1 - 1));
             i = close + 1;
         }
         if (a.fields.empty()) throw std::invalid_argument(what + ": .npy structured dtype without fields");
     } else if (!is_f8(descr)) {
-        throw std::invalid_argument(what + ": .npy dtype " + descr + ": expected float64 ('<f8'); convert with "
-                                           "numpy.asarray(a, dtype='<f8')");
+        throw std::invalid_argument(what + ": .npy dtype " + descr +
+                                    ": expected float64 ('<f8'); convert with "
+                                    "numpy.asarray(a, dtype='<f8')");
     }
     a.fortran_order = header_value(h, "fortran_order", what) == "True";
     const std::string shape = header_value(h, "shape", what);
@@ -120,7 +121,8 @@ NpyHeader parse_npy_header(std::string_view b, const std::string& what) {
     for (std::size_t i = 1; i < shape.size();) {
         if (shape[i] >= '0' && shape[i] <= '9') {
             std::size_t e = i, v = 0;
-            while (e < shape.size() && shape[e] >= '0' && shape[e] <= '9') v = v * 10 + static_cast<std::size_t>(shape[e++] - '0');
+            while (e < shape.size() && shape[e] >= '0' && shape[e] <= '9')
+                v = v * 10 + static_cast<std::size_t>(shape[e++] - '0');
             a.shape.push_back(v);
             count *= v;
             i = e;
@@ -131,8 +133,8 @@ NpyHeader parse_npy_header(std::string_view b, const std::string& what) {
     if (!a.fields.empty()) count *= a.fields.size();
     const std::size_t bytes = count * sizeof(double);
     if (b.size() - start - len < bytes)
-        throw std::invalid_argument(what + ": .npy data truncated: " + std::to_string(b.size() - start - len) + " bytes for " +
-                                    std::to_string(count) + " float64 values");
+        throw std::invalid_argument(what + ": .npy data truncated: " + std::to_string(b.size() - start - len) +
+                                    " bytes for " + std::to_string(count) + " float64 values");
     a.data_offset = start + len;
     a.values = count;
     return a;

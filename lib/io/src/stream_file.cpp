@@ -19,7 +19,8 @@ InputBytes::InputBytes(const std::string& path) {
     int fd = 0;
     if (path != "-") {
         fd = ::open(path.c_str(), O_RDONLY);
-        if (fd < 0) throw std::invalid_argument("cannot read '" + path + "': " + std::generic_category().message(errno));
+        if (fd < 0)
+            throw std::invalid_argument("cannot read '" + path + "': " + std::generic_category().message(errno));
     }
     struct stat st {};
     if (path != "-" && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
@@ -62,7 +63,8 @@ OutputStream::OutputStream(const fs::path& path) : target_(path) {
     }
     static std::atomic<unsigned> counter{0};
     const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    if (!fs::exists(dir)) throw std::runtime_error("cannot write " + path.string() + ": folder " + dir.string() + " does not exist");
+    if (!fs::exists(dir))
+        throw std::runtime_error("cannot write " + path.string() + ": folder " + dir.string() + " does not exist");
     std::string name = ".";  // built by append: g++ 12 warns falsely (-Wrestrict) on "." + string
     name += path.filename().string();
     name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
@@ -81,7 +83,8 @@ OutputStream::~OutputStream() {
 
 void OutputStream::write(const char* data, std::size_t n) {
     if (n && std::fwrite(data, 1, n, f_) != n)
-        throw std::runtime_error("cannot write " + (tmp_.empty() ? std::string("stdout") : target_.string()) + " (disk full?)");
+        throw std::runtime_error("cannot write " + (tmp_.empty() ? std::string("stdout") : target_.string()) +
+                                 " (disk full?)");
 }
 
 void OutputStream::commit() {

@@ -44,9 +44,18 @@ bool parse_number(std::string_view f, double& v) {
     if (r.ec == std::errc() && r.ptr == f.data() + f.size()) return true;
     std::string low(f);
     for (char& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (low == "nan" || low == "-nan") { v = nan; return true; }
-    if (low == "inf" || low == "infinity") { v = std::numeric_limits<double>::infinity(); return true; }
-    if (low == "-inf" || low == "-infinity") { v = -std::numeric_limits<double>::infinity(); return true; }
+    if (low == "nan" || low == "-nan") {
+        v = nan;
+        return true;
+    }
+    if (low == "inf" || low == "infinity") {
+        v = std::numeric_limits<double>::infinity();
+        return true;
+    }
+    if (low == "-inf" || low == "-infinity") {
+        v = -std::numeric_limits<double>::infinity();
+        return true;
+    }
     return false;
 }
 
@@ -78,7 +87,8 @@ void finish(Table& t, TextRows& r, const std::vector<std::size_t>& widths) {
         const auto& row = r.values[i];
         std::string& e = r.error[i];
         if (e.empty() && row.size() != t.width)
-            e = std::to_string(row.size()) + " values: expected " + (t.width ? std::to_string(t.width) : widths_text(widths));
+            e = std::to_string(row.size()) + " values: expected " +
+                (t.width ? std::to_string(t.width) : widths_text(widths));
         if (e.empty()) std::copy(row.begin(), row.end(), t.storage.begin() + static_cast<std::ptrdiff_t>(i * t.width));
         else t.bad.push_back({i, r.line[i], e});
     }
@@ -108,7 +118,8 @@ Table read_csv(std::string_view b, const std::vector<std::size_t>& widths) {
         std::vector<std::string> names;
         while (true) {
             const std::size_t c = content.find(',', f0);
-            const std::string_view field = content.substr(f0, c == std::string_view::npos ? std::string_view::npos : c - f0);
+            const std::string_view field =
+                content.substr(f0, c == std::string_view::npos ? std::string_view::npos : c - f0);
             double v = 0;
             if (parse_number(field, v)) row.push_back(v);
             else {
@@ -136,8 +147,7 @@ Table read_csv(std::string_view b, const std::vector<std::size_t>& widths) {
     return t;
 }
 
-Table read_jsonl(std::string_view b, const std::vector<std::size_t>& widths,
-                 const std::vector<std::string>& keys) {
+Table read_jsonl(std::string_view b, const std::vector<std::size_t>& widths, const std::vector<std::string>& keys) {
     Table t;
     t.format = TableFormat::jsonl;
     TextRows rows;
@@ -177,7 +187,8 @@ Table read_jsonl(std::string_view b, const std::vector<std::size_t>& widths,
                 for (const auto& k : keys) {
                     if (!j.contains(k)) continue;
                     const auto& v = j[k];
-                    if (v.is_array()) for (const auto& x : v) add(x, error, "\"" + k + "\": ");
+                    if (v.is_array())
+                        for (const auto& x : v) add(x, error, "\"" + k + "\": ");
                     else add(v, error, "\"" + k + "\": ");
                 }
             } else {
@@ -199,15 +210,20 @@ Table read_npy(std::string_view b, const std::string& what, const std::vector<st
     std::size_t rows = 0, w = 0;
     std::vector<std::size_t> shape = a.shape;
     if (!a.fields.empty()) shape.push_back(a.fields.size());
-    if (shape.size() == 1) { rows = 1; w = shape[0]; }
-    else if (shape.size() == 2) { rows = shape[0]; w = shape[1]; }
-    else {
+    if (shape.size() == 1) {
+        rows = 1;
+        w = shape[0];
+    } else if (shape.size() == 2) {
+        rows = shape[0];
+        w = shape[1];
+    } else {
         std::string s;
         for (std::size_t d : shape) s += (s.empty() ? "" : ", ") + std::to_string(d);
         throw std::invalid_argument(what + ": .npy shape (" + s + "): expected (n, " + widths_text(widths) + ")");
     }
     if (!allowed(widths, w))
-        throw std::invalid_argument(what + ": .npy rows of " + std::to_string(w) + " values: expected " + widths_text(widths));
+        throw std::invalid_argument(what + ": .npy rows of " + std::to_string(w) + " values: expected " +
+                                    widths_text(widths));
     t.width = w;
     t.rows = rows;
     if (a.fortran_order && a.shape.size() == 2) {

@@ -21,7 +21,10 @@ namespace {
 
 std::string split_section(const std::string& path, std::string& name) {
     const auto dot = path.find('.');
-    if (dot == std::string::npos) { name.clear(); return path; }
+    if (dot == std::string::npos) {
+        name.clear();
+        return path;
+    }
     name = path.substr(dot + 1);
     return path.substr(0, dot);
 }
@@ -73,7 +76,8 @@ void check_number(const Key& k, double v, const std::string& where, const std::s
 
 void check_choice(const Key& k, const std::string& s, const std::string& where) {
     if (k.choices.empty()) return;
-    for (const auto& c : k.choices) if (c == s) return;
+    for (const auto& c : k.choices)
+        if (c == s) return;
     throw SceneError(where + ": " + show(json(s)) + " is not one of " + range_text(k));
 }
 
@@ -129,7 +133,8 @@ json check(const Key& k, const json& v, const std::string& typed = "") {
 }  // namespace
 
 const Key* Schema::find(const std::string& path) const {
-    for (const auto& k : keys) if (k.path == path) return &k;
+    for (const auto& k : keys)
+        if (k.path == path) return &k;
     return nullptr;
 }
 
@@ -148,7 +153,8 @@ public:
             case E::array_start:
                 element_starts();
                 if (depth >= max_scene_depth)
-                    throw SceneError(file_ + ": " + where() + " is nested deeper than " + std::to_string(max_scene_depth) +
+                    throw SceneError(file_ + ": " + where() + " is nested deeper than " +
+                                     std::to_string(max_scene_depth) +
                                      " levels: expected a scene of sections, keys and lists");
                 frames_.push_back(Frame{ev == E::object_start, {}, {}, 0});
                 break;
@@ -163,9 +169,7 @@ public:
                     throw SceneError(file_ + ": " + where() + " is given twice: expected each key once");
                 break;
             }
-            case E::value:
-                element_starts();
-                break;
+            case E::value: element_starts(); break;
         }
         return true;
     }
@@ -239,7 +243,8 @@ json read_scene_file(const std::string& path) {
     ReadGuard guard(named);
     try {
         return json::parse(
-            text, [&guard](int depth, json::parse_event_t ev, json& parsed) { return guard.event(depth, ev, parsed); }, true,
+            text, [&guard](int depth, json::parse_event_t ev, json& parsed) { return guard.event(depth, ev, parsed); },
+            true,
             /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
         std::string what = e.what();
@@ -263,12 +268,15 @@ json resolve(const Schema& schema, const json& file, const json& overrides, cons
         out[sec][name] = k.value;
     }
     if (!file.is_null()) {
-        if (!file.is_object()) throw SceneError("scene: expected a JSON object with sections material, geometry, numerics, effects, output");
+        if (!file.is_object())
+            throw SceneError(
+                "scene: expected a JSON object with sections material, geometry, numerics, effects, output");
         for (auto it = file.begin(); it != file.end(); ++it) {
             const std::string& sec = it.key();
             if (sec == "command") {
                 if (!it.value().is_string() || it.value().get<std::string>() != schema.command)
-                    throw SceneError("command: " + show(it.value()) + " does not match the subcommand \"" + schema.command + "\"");
+                    throw SceneError("command: " + show(it.value()) + " does not match the subcommand \"" +
+                                     schema.command + "\"");
                 continue;
             }
             if (sec == "description" || sec == "$comment") continue;  // free text, kept as is
@@ -318,8 +326,10 @@ json parse_flag_value(const Key& k, const std::string& text) {
         std::vector<std::string> out;
         std::string cur;
         for (char c : s) {
-            if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') { if (!cur.empty()) out.push_back(cur); cur.clear(); }
-            else cur += c;
+            if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+                if (!cur.empty()) out.push_back(cur);
+                cur.clear();
+            } else cur += c;
         }
         if (!cur.empty()) out.push_back(cur);
         return out;

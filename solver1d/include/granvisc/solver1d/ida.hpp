@@ -29,8 +29,7 @@ namespace granvisc::solver1d {
 /// A failed SUNDIALS call: what(), plus the pieces for callers that want them.
 struct IdaError : std::runtime_error {
     IdaError(const std::string& message, std::string function_, std::string flag_, double reached_)
-        : std::runtime_error(message), function(std::move(function_)), flag(std::move(flag_)),
-          reached(reached_) {}
+        : std::runtime_error(message), function(std::move(function_)), flag(std::move(flag_)), reached(reached_) {}
     std::string function;  ///< e.g. "IDASolve"
     std::string flag;      ///< e.g. "IDA_CONV_FAIL"
     double reached;        ///< independent variable reached (t [s] or x [m])
@@ -41,24 +40,25 @@ std::string ida_flag_name(int flag);
 
 /// Tolerances and limits of one IDA integration, echoed in the output.
 struct IdaOptions {
-    double rtol = 1e-6;        ///< relative tolerance [-]; in (0, 0.1)
-    double atol = 1e-9;        ///< absolute tolerance on the scaled unknowns [-]; > 0
-    long max_steps = 200000;   ///< IDASetMaxNumSteps; >= 1
-    int max_order = 5;         ///< BDF order limit (IDASetMaxOrd); in [1, 5]
+    double rtol = 1e-6;       ///< relative tolerance [-]; in (0, 0.1)
+    double atol = 1e-9;       ///< absolute tolerance on the scaled unknowns [-]; > 0
+    long max_steps = 200000;  ///< IDASetMaxNumSteps; >= 1
+    int max_order = 5;        ///< BDF order limit (IDASetMaxOrd); in [1, 5]
 };
 void validate(const IdaOptions& o);
 
 /// Solver statistics (IDAGet*), reported in the output.
 struct IdaStats {
-    long steps = 0;             ///< IDAGetNumSteps
-    long residual_evals = 0;    ///< IDAGetNumResEvals (+ those of the difference-quotient Jacobian)
-    long jacobian_evals = 0;    ///< IDAGetNumJacEvals (direct solvers; with SPGMR the preconditioner setups, IDAGetNumPrecEvals)
-    long linear_iters = 0;      ///< IDAGetNumLinIters (Krylov iterations; 0 for direct solvers)
-    long nonlinear_iters = 0;   ///< IDAGetNumNonlinSolvIters
+    long steps = 0;           ///< IDAGetNumSteps
+    long residual_evals = 0;  ///< IDAGetNumResEvals (+ those of the difference-quotient Jacobian)
+    long jacobian_evals =
+        0;  ///< IDAGetNumJacEvals (direct solvers; with SPGMR the preconditioner setups, IDAGetNumPrecEvals)
+    long linear_iters = 0;          ///< IDAGetNumLinIters (Krylov iterations; 0 for direct solvers)
+    long nonlinear_iters = 0;       ///< IDAGetNumNonlinSolvIters
     long nonlinear_conv_fails = 0;  ///< IDAGetNumNonlinSolvConvFails
-    long error_test_fails = 0;  ///< IDAGetNumErrTestFails
-    int last_order = 0;         ///< IDAGetLastOrder
-    double last_step = 0;       ///< IDAGetLastStep
+    long error_test_fails = 0;      ///< IDAGetNumErrTestFails
+    int last_order = 0;             ///< IDAGetLastOrder
+    double last_step = 0;           ///< IDAGetLastStep
 };
 
 class Context {
@@ -68,6 +68,7 @@ public:
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
     SUNContext get() const { return ctx_; }
+
 private:
     SUNContext ctx_ = nullptr;
 };
@@ -84,6 +85,7 @@ public:
     double& operator[](long i) { return data()[i]; }
     double operator[](long i) const { return data()[i]; }
     std::vector<double> copy() const { return {data(), data() + n_}; }
+
 private:
     N_Vector v_ = nullptr;
     long n_ = 0;
@@ -95,13 +97,13 @@ private:
 class LinearSystem {
 public:
     enum class Kind { band, dense, spgmr };
-    LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth = 0,
-                 long lower_bandwidth = -1);
+    LinearSystem(const Context& ctx, const Vector& y, Kind kind, long half_bandwidth = 0, long lower_bandwidth = -1);
     ~LinearSystem();
     LinearSystem(const LinearSystem&) = delete;
     LinearSystem& operator=(const LinearSystem&) = delete;
     SUNMatrix matrix() const { return a_; }
     SUNLinearSolver solver() const { return ls_; }
+
 private:
     SUNMatrix a_ = nullptr;
     SUNLinearSolver ls_ = nullptr;
@@ -120,6 +122,7 @@ public:
     void check(int flag, const char* function, double reached) const;
     IdaStats stats() const;
     const std::string& last_message() const { return *message_; }
+
 private:
     void* mem_ = nullptr;
     std::unique_ptr<std::string> message_;

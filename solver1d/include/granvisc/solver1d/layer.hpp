@@ -30,9 +30,10 @@ rheology::ViscosityParams default_layer_viscosity();
 /// The physical description of the layer. Angles in rad inside (the CLI takes degrees).
 struct LayerParams {
     double slope = 25.0 * rheology::pi / 180.0;  ///< zeta [rad], bed inclination; in (0, pi/2)
-    double depth = 0.05;    ///< H [m], layer depth (quasi-2D: at the inlet); > 0
-    double gravity = 9.81;  ///< g [m/s^2]; > 0
-    rheology::ViscosityParams viscosity = default_layer_viscosity();  ///< the kernel's parameters (surface, mu(I), rho, cap)
+    double depth = 0.05;                         ///< H [m], layer depth (quasi-2D: at the inlet); > 0
+    double gravity = 9.81;                       ///< g [m/s^2]; > 0
+    rheology::ViscosityParams viscosity =
+        default_layer_viscosity();  ///< the kernel's parameters (surface, mu(I), rho, cap)
 };
 
 /// Throws std::invalid_argument naming the field, its value and the expected range.

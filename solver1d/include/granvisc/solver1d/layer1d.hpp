@@ -36,27 +36,27 @@
 namespace granvisc::solver1d {
 
 struct Layer1dOptions {
-    int nz = 64;              ///< N_z, cells across the depth; in [4, 100000]
-    IdaOptions ida;           ///< tolerances on the scaled unknowns
-    double steady_tol = 1e-9; ///< steady when max|du/dt| sqrt(H/g)/sqrt(gH) < steady_tol; > 0
-    double t_max = 1e4;       ///< give up after t_max sqrt(H/g) (scaled time) without steady state; > 0
+    int nz = 64;               ///< N_z, cells across the depth; in [4, 100000]
+    IdaOptions ida;            ///< tolerances on the scaled unknowns
+    double steady_tol = 1e-9;  ///< steady when max|du/dt| sqrt(H/g)/sqrt(gH) < steady_tol; > 0
+    double t_max = 1e4;        ///< give up after t_max sqrt(H/g) (scaled time) without steady state; > 0
 };
 void validate(const Layer1dOptions& o);
 
 struct Layer1dResult {
-    std::vector<double> z;        ///< cell centres [m]
-    std::vector<double> u;        ///< steady velocity at the centres [m/s]
-    std::vector<double> u_exact;  ///< Bagnold velocity at the centres [m/s] (NaN if none)
-    double surface_velocity = 0;  ///< u_s [m/s] (the algebraic unknown at z = H)
-    double error_max = 0;         ///< max_i |u_i - u_exact(z_i)| / u_exact(H) [-] (NaN if no Bagnold solution)
-    double t_steady = 0;          ///< time at which the steady criterion held [s]
-    bool steady = false;          ///< the steady criterion was met before t_max
-    double lode_max = 0;          ///< max |theta| over the faces [rad] (0 in plane shear)
-    int capped_faces = 0;         ///< faces where eta/rho is outside [nu_min, nu_max] (top face included)
-    double nu_max_used = 0;       ///< largest nu over the faces [m^2/s]
+    std::vector<double> z;          ///< cell centres [m]
+    std::vector<double> u;          ///< steady velocity at the centres [m/s]
+    std::vector<double> u_exact;    ///< Bagnold velocity at the centres [m/s] (NaN if none)
+    double surface_velocity = 0;    ///< u_s [m/s] (the algebraic unknown at z = H)
+    double error_max = 0;           ///< max_i |u_i - u_exact(z_i)| / u_exact(H) [-] (NaN if no Bagnold solution)
+    double t_steady = 0;            ///< time at which the steady criterion held [s]
+    bool steady = false;            ///< the steady criterion was met before t_max
+    double lode_max = 0;            ///< max |theta| over the faces [rad] (0 in plane shear)
+    int capped_faces = 0;           ///< faces where eta/rho is outside [nu_min, nu_max] (top face included)
+    double nu_max_used = 0;         ///< largest nu over the faces [m^2/s]
     double basal_shear_stress = 0;  ///< tau_xz(0) [Pa]
     IdaStats stats;
-    double wall_s = 0;            ///< wall time of the solve [s]
+    double wall_s = 0;  ///< wall time of the solve [s]
 };
 
 /// Runs the 1D mode. Throws std::invalid_argument for bad parameters (before any work) and

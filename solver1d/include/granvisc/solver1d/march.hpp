@@ -67,11 +67,12 @@ WidthShape width_shape_from_string(const std::string& s);
 
 /// The downslope variation of the layer (the width; the depth follows from the flux).
 struct SpreadingParams {
-    double eps = 0.01;          ///< epsilon = H / L [-], the shallowness; in [1e-6, 10]
+    double eps = 0.01;                                 ///< epsilon = H / L [-], the shallowness; in [1e-6, 10]
     WidthShape width_shape = WidthShape::exponential;  ///< b(x) / b(0): exponential or linear
-    double width_ratio = 2.0;   ///< r = b(x_end) / b(0) [-]; in [0.2, 50], != 1 for a nonzero theta
-    double length_factor = 1.0; ///< x_end / L [-], the marched length in units of L; in (0, 100]
-    double shallow_eps_max = 0.2;  ///< eps above which the result warns that the shallowness assumption is violated; > 0
+    double width_ratio = 2.0;    ///< r = b(x_end) / b(0) [-]; in [0.2, 50], != 1 for a nonzero theta
+    double length_factor = 1.0;  ///< x_end / L [-], the marched length in units of L; in (0, 100]
+    double shallow_eps_max =
+        0.2;  ///< eps above which the result warns that the shallowness assumption is violated; > 0
 };
 void validate(const SpreadingParams& s);
 
@@ -96,23 +97,29 @@ TransientSolver transient_solver_from_string(const std::string& s);
 /// Options of a quasi-2D run (both formulations; the fields marked transient/march apply to one).
 struct MarchOptions {
     Formulation formulation = Formulation::transient;  ///< transient (default) or march
-    int nz = 64;              ///< N_z, cells across the depth; in [4, 4096]
-    int stations = 100;       ///< march: output stations along x (uniform in (0, x_end]); in [2, 100000]
-    int nx = 16;              ///< transient: N_x grid stations downstream of the inlet (uniform in (0, x_end]); in [2, 4096] (16: measured, solver1d/README.md)
-    double x_stretch = 10.0;  ///< transient: dx_last / dx_first of the geometrically growing station spacing (1: uniform; 10: resolves the inlet layer, measured, solver1d/README.md); in [1, 1000]
-    double steady_tol = 1e-6; ///< transient: steady when max |dU/dt|, |dh/dt| < steady_tol (scaled: U0, H per L/U0); in (0, 1)
-    double t_max = 1e4;       ///< transient: give up after t_max L/U0 without steady state; > 0
-    TransientSolver linear_solver = TransientSolver::spgmr;  ///< transient: spgmr (block preconditioner, default) or band
-    IdaOptions ida;           ///< tolerances on the scaled unknowns
-    double flow_floor = 0.2;  ///< flowing where ||D|| >= flow_floor * max ||D|| at the station (0.2: all but the top ~4% of the depth); in [0, 1)
-    double lode_bin_deg = 1.0;  ///< width of the Lode-angle bins of the dissipation histogram [deg]; in (0, 30]
+    int nz = 64;                                       ///< N_z, cells across the depth; in [4, 4096]
+    int stations = 100;  ///< march: output stations along x (uniform in (0, x_end]); in [2, 100000]
+    int nx = 16;  ///< transient: N_x grid stations downstream of the inlet (uniform in (0, x_end]); in [2, 4096] (16:
+                  ///< measured, solver1d/README.md)
+    double x_stretch = 10.0;  ///< transient: dx_last / dx_first of the geometrically growing station spacing (1:
+                              ///< uniform; 10: resolves the inlet layer, measured, solver1d/README.md); in [1, 1000]
+    double steady_tol =
+        1e-6;  ///< transient: steady when max |dU/dt|, |dh/dt| < steady_tol (scaled: U0, H per L/U0); in (0, 1)
+    double t_max = 1e4;  ///< transient: give up after t_max L/U0 without steady state; > 0
+    TransientSolver linear_solver =
+        TransientSolver::spgmr;  ///< transient: spgmr (block preconditioner, default) or band
+    IdaOptions ida;              ///< tolerances on the scaled unknowns
+    double flow_floor = 0.2;     ///< flowing where ||D|| >= flow_floor * max ||D|| at the station (0.2: all but the top
+                                 ///< ~4% of the depth); in [0, 1)
+    double lode_bin_deg = 1.0;   ///< width of the Lode-angle bins of the dissipation histogram [deg]; in (0, 30]
 };
 void validate(const MarchOptions& o);
 /// The scales of both quasi-2D formulations' scaled unknowns (u by U0, depth by H, x by L).
 struct Quasi2dScales {
-    double H = 0;        ///< inlet depth [m]
-    double L = 0;        ///< L = H / eps [m]
-    double U0 = 0;       ///< inlet mean velocity of the plane layer, the depth average 3/5 of Bagnold's surface velocity [m/s]
+    double H = 0;  ///< inlet depth [m]
+    double L = 0;  ///< L = H / eps [m]
+    double U0 =
+        0;  ///< inlet mean velocity of the plane layer, the depth average 3/5 of Bagnold's surface velocity [m/s]
     double sin_z = 0;    ///< sin(zeta) [-]
     double g_cos = 0;    ///< g cos(zeta) [m/s^2]
     double forcing = 0;  ///< L / U0^2 [s^2/m]
@@ -131,33 +138,33 @@ void validate_quasi2d(const LayerParams& prm, const SpreadingParams& spread, con
 
 /// One output station.
 struct Station {
-    double x = 0;             ///< [m]
-    double depth = 0;         ///< h [m]
-    double width_ratio = 1;   ///< b(x) / b(0) [-]
-    double mean_velocity = 0; ///< Q / (b h) [m/s]
-    double surface_velocity = 0;  ///< u_s [m/s]
+    double x = 0;                   ///< [m]
+    double depth = 0;               ///< h [m]
+    double width_ratio = 1;         ///< b(x) / b(0) [-]
+    double mean_velocity = 0;       ///< Q / (b h) [m/s]
+    double surface_velocity = 0;    ///< u_s [m/s]
     double basal_shear_stress = 0;  ///< tau_xz at the bed [Pa]
-    double lode_max = 0;      ///< max |theta| over its flowing faces [rad]
+    double lode_max = 0;            ///< max |theta| over its flowing faces [rad]
 };
 
 struct MarchResult {
-    std::vector<Station> stations;  ///< the inlet (x = 0) first
-    double lode_max = 0;        ///< max |theta| over the flowing region [rad]
-    double lode_max_x = 0;      ///< where: x [m] ...
-    double lode_max_eta = 0;    ///< ... and z / h [-]
-    double lode_at_max = 0;     ///< theta (signed) there [rad]
-    double lode_eq45_max = 0;   ///< max |eq. 45 estimate| over the flowing region [rad]
-    double lode_eq45_at_max = 0;  ///< the eq. 45 estimate (signed) where |theta| is largest [rad]
+    std::vector<Station> stations;       ///< the inlet (x = 0) first
+    double lode_max = 0;                 ///< max |theta| over the flowing region [rad]
+    double lode_max_x = 0;               ///< where: x [m] ...
+    double lode_max_eta = 0;             ///< ... and z / h [-]
+    double lode_at_max = 0;              ///< theta (signed) there [rad]
+    double lode_eq45_max = 0;            ///< max |eq. 45 estimate| over the flowing region [rad]
+    double lode_eq45_at_max = 0;         ///< the eq. 45 estimate (signed) where |theta| is largest [rad]
     std::vector<double> lode_bin_edges;  ///< [rad], ascending, from -pi/6 to pi/6
-    std::vector<double> power;  ///< dissipated power per bin [W] (integral of 4 rho nu ||D||^2 dV, b(0) = 1 m)
-    double power_fraction_5deg = 0;  ///< share of the power dissipated at |theta| < 5 deg [-]
-    double froude_inlet = 0;    ///< mean velocity / sqrt(g H cos zeta) at the inlet [-]
-    double froude_outlet = 0;   ///< the same at the last station, with its depth [-]
+    std::vector<double> power;           ///< dissipated power per bin [W] (integral of 4 rho nu ||D||^2 dV, b(0) = 1 m)
+    double power_fraction_5deg = 0;      ///< share of the power dissipated at |theta| < 5 deg [-]
+    double froude_inlet = 0;             ///< mean velocity / sqrt(g H cos zeta) at the inlet [-]
+    double froude_outlet = 0;            ///< the same at the last station, with its depth [-]
     Formulation formulation = Formulation::march;  ///< which solver produced it
-    bool steady = true;         ///< transient: the steady criterion held before t_max (march: steady by construction)
-    double t_steady = 0;        ///< transient: time at which it held [s]
-    double steady_rate = 0;     ///< transient: max |dU/dt|, |dh/dt| (scaled) at the end [-]
-    int capped_faces = 0;       ///< face samples (all stations) where eta/rho was outside [nu_min, nu_max]
+    bool steady = true;      ///< transient: the steady criterion held before t_max (march: steady by construction)
+    double t_steady = 0;     ///< transient: time at which it held [s]
+    double steady_rate = 0;  ///< transient: max |dU/dt|, |dh/dt| (scaled) at the end [-]
+    int capped_faces = 0;    ///< face samples (all stations) where eta/rho was outside [nu_min, nu_max]
     std::vector<std::string> warnings;  ///< e.g. the shallowness assumption violated
     IdaStats stats;
     double wall_s = 0;

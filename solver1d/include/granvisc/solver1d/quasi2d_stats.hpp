@@ -23,17 +23,17 @@ namespace granvisc::solver1d {
 
 /// One face of a station: the full tensor of the solution, pressure and the viscosity used.
 struct FaceSample {
-    rheology::Sym3 d;   ///< strain rate [1/s]
-    double p = 0;       ///< pressure [Pa]
-    double nu = 0;      ///< capped kinematic viscosity [m^2/s]
+    rheology::Sym3 d;  ///< strain rate [1/s]
+    double p = 0;      ///< pressure [Pa]
+    double nu = 0;     ///< capped kinematic viscosity [m^2/s]
 };
 
 class Quasi2dStatistics {
 public:
     /// `length`: L = H / eps [m] (for eq. 45). Sets the bins of res. The parameters are copied
     /// (a temporary may be passed); `res` is written to and must outlive the statistics.
-    Quasi2dStatistics(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
-                      double length, MarchResult& res);
+    Quasi2dStatistics(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt, double length,
+                      MarchResult& res);
     Quasi2dStatistics(const LayerParams&, const SpreadingParams&, const MarchOptions&, double, MarchResult&&) = delete;
     /// Adds station st (x, depth, width_ratio set) with its N_z + 1 faces; dx [m] is the length it
     /// stands for (0: the inlet). Sets st.lode_max and appends st to the result's stations.

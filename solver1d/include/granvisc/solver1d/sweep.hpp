@@ -26,11 +26,11 @@ namespace granvisc::solver1d {
 
 struct SweepParams {
     std::vector<double> eps{0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5};  ///< epsilons; each in [1e-6, 10]
-    std::vector<rheology::Surface> models{rheology::Surface::drucker_prager,
-                                          rheology::Surface::mohr_coulomb,
+    std::vector<rheology::Surface> models{rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb,
                                           rheology::Surface::matsuoka_nakai};  ///< must include dp
     double tol = 0.01;          ///< relative difference vs DP that "matters" [-]; in (0, 1)
-    double fit_eps_max = 0.02;  ///< largest epsilon in the exponent fit [-]; > 0 (max|theta| saturates at 30 deg near the surface for eps >~ 0.05)
+    double fit_eps_max = 0.02;  ///< largest epsilon in the exponent fit [-]; > 0 (max|theta| saturates at 30 deg near
+                                ///< the surface for eps >~ 0.05)
     int threads = 2;            ///< worker threads; >= 1 (results do not depend on it)
 };
 void validate(const SweepParams& s);
@@ -39,16 +39,16 @@ struct SweepRun {
     double eps = 0;
     rheology::Surface model = rheology::Surface::drucker_prager;
     MarchResult result;
-    double flux_rel_diff_vs_dp = 0;   ///< mean velocity relative difference vs DP (extreme, signed) [-]
+    double flux_rel_diff_vs_dp = 0;         ///< mean velocity relative difference vs DP (extreme, signed) [-]
     double basal_shear_rel_diff_vs_dp = 0;  ///< basal shear stress relative difference vs DP [-]
-    std::string error;                ///< non-empty when the run failed (an IdaError message)
+    std::string error;                      ///< non-empty when the run failed (an IdaError message)
 };
 
 struct SweepResult {
-    std::vector<SweepRun> runs;       ///< eps-major, models in the given order
-    double lode_exponent = 0;         ///< s of max|theta| ~ eps^s (DP, eps <= fit_eps_max); NaN if < 2 points
-    double lode_exponent_all = 0;     ///< the same fit over every epsilon of the sweep
-    double eps_threshold = 0;         ///< see above; NaN when no epsilon exceeds tol
+    std::vector<SweepRun> runs;    ///< eps-major, models in the given order
+    double lode_exponent = 0;      ///< s of max|theta| ~ eps^s (DP, eps <= fit_eps_max); NaN if < 2 points
+    double lode_exponent_all = 0;  ///< the same fit over every epsilon of the sweep
+    double eps_threshold = 0;      ///< see above; NaN when no epsilon exceeds tol
     double wall_s = 0;
 };
 
@@ -57,7 +57,7 @@ MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread,
 
 /// Runs the sweep. prm.viscosity.surface is overridden per run. Throws std::invalid_argument
 /// for bad parameters (before any run); a failed run is reported in its `error`, not thrown.
-SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread,
-                      const MarchOptions& opt, const SweepParams& sweep);
+SweepResult run_sweep(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                      const SweepParams& sweep);
 
 }  // namespace granvisc::solver1d

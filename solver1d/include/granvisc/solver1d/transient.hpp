@@ -68,13 +68,14 @@ namespace granvisc::solver1d {
 
 /// The state of stations i, i-1 (and i-2) that the tensor at station i needs.
 struct StationKinematics {
-    int nz = 0;                 ///< N_z
+    int nz = 0;                    ///< N_z
     double weight[3] = {0, 0, 0};  ///< upwind weights [1/m]: df/dx = w0 f_i + w1 f_{i-1} + w2 f_{i-2} (upwind_weights)
-    double spread = 0;          ///< b'/b at station i [1/m]
-    const double* u[3] = {nullptr, nullptr, nullptr};  ///< u at stations i, i-1, i-2: N_z + 2 values (u_b, cells, u_s) times u_scale; u[2] null: first-order difference
-    double h[3] = {0, 0, 0};    ///< depths of stations i, i-1, i-2, times h_scale
-    double u_scale = 1;         ///< [m/s] per unit of u[.]
-    double h_scale = 1;         ///< [m] per unit of h[.]
+    double spread = 0;             ///< b'/b at station i [1/m]
+    const double* u[3] = {nullptr, nullptr, nullptr};  ///< u at stations i, i-1, i-2: N_z + 2 values (u_b, cells, u_s)
+                                                       ///< times u_scale; u[2] null: first-order difference
+    double h[3] = {0, 0, 0};                           ///< depths of stations i, i-1, i-2, times h_scale
+    double u_scale = 1;                                ///< [m/s] per unit of u[.]
+    double h_scale = 1;                                ///< [m] per unit of h[.]
 };
 
 /// The station positions x_0 = 0 < ... < x_N = x_end, spacing growing geometrically with
@@ -111,10 +112,10 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
 /// values per station, inlet first) and h [m] per station, and the scales.
 struct TransientState {
     int nz = 0;
-    std::vector<double> x;  ///< station positions [m]
-    double u_scale = 0;     ///< U0 [m/s]
-    std::vector<double> u;  ///< (N_x + 1) (N_z + 2) values
-    std::vector<double> h;  ///< N_x + 1 depths [m]
+    std::vector<double> x;       ///< station positions [m]
+    double u_scale = 0;          ///< U0 [m/s]
+    std::vector<double> u;       ///< (N_x + 1) (N_z + 2) values
+    std::vector<double> h;       ///< N_x + 1 depths [m]
     std::vector<double> spread;  ///< b'/b per station [1/m]
 };
 /// As solve_transient, also returning the final state.

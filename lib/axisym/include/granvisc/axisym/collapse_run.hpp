@@ -30,16 +30,16 @@ namespace granvisc::axisym {
 
 /// Numerics and effects beyond the CollapseCase (the lead's scene maps onto this struct).
 struct RunSettings {
-    SolverOptions solver;         ///< linear solvers etc.; max_courant, max_dt, gravity come from the case
+    SolverOptions solver;            ///< linear solvers etc.; max_courant, max_dt, gravity come from the case
     bool air_viscous_stress = true;  ///< false: inviscid air (properties.hpp)
-    DiagnosticSet diagnostics;    ///< which diagnostics to compute
+    DiagnosticSet diagnostics;       ///< which diagnostics to compute
     DiagnosticParams diagnostic_params;
-    double lode_field_time = 0.2; ///< time of the Lode-angle map [s]; > 0
+    double lode_field_time = 0.2;   ///< time of the Lode-angle map [s]; > 0
     double failed_residual = 1e-3;  ///< a linear solve ending above this relative residual fails; (0, 1)
     /// a step ending with a Courant number above reject_courant x max_courant (or failing) is redone
     /// from its start with a smaller dt, at most max_retries times; > 1
     double reject_courant = 2.0;
-    int max_retries = 6;            ///< >= 0
+    int max_retries = 6;  ///< >= 0
     /// a run stops (status "step limit ..." / "wall-time limit ...", the last good state kept)
     /// after this many time steps, or this wall time [s] (0: none); >= 1, >= 0
     long max_steps = 1000000;
@@ -55,28 +55,28 @@ struct Progress {
 
 struct ProfileSnapshot {
     double t = 0;
-    std::string label;          ///< "t=0.1" or "end"
-    std::vector<double> h;      ///< h(r_i) [m]
+    std::string label;      ///< "t=0.1" or "end"
+    std::vector<double> h;  ///< h(r_i) [m]
     double runout = 0, final_height = 0;
-    ShearBands bands;           ///< when shear_bands is on
-    StressRatios ratios;        ///< when stress_ratios is on
+    ShearBands bands;     ///< when shear_bands is on
+    StressRatios ratios;  ///< when stress_ratios is on
 };
 
 struct LodeField {
-    double t = -1;              ///< < 0: not taken
+    double t = -1;                  ///< < 0: not taken
     std::vector<double> theta_deg;  ///< NaN outside the sand or where ||D|| <= shear-band rate / 100
-    std::vector<double> h;      ///< the profile at that time (overlay)
+    std::vector<double> h;          ///< the profile at that time (overlay)
 };
 
 struct RunResult {
-    std::string model;          ///< "dp", "mc", "mn"
+    std::string model;                 ///< "dp", "mc", "mn"
     std::string status = "completed";  ///< "completed", "interrupted", "blow-up: ..."
     double runout = 0, final_height = 0;
-    double volume_error = 0;    ///< |V_end / V_0 - 1| of the sand
+    double volume_error = 0;      ///< |V_end / V_0 - 1| of the sand
     double max_alpha_excess = 0;  ///< largest clip of alpha outside [0, 1] in any step
     long steps = 0;
-    long rejected_steps = 0;    ///< steps redone with a smaller dt
-    long transport_limited = 0; ///< conservative momentum transport: CV velocities limited (all steps)
+    long rejected_steps = 0;     ///< steps redone with a smaller dt
+    long transport_limited = 0;  ///< conservative momentum transport: CV velocities limited (all steps)
     double dt_mean = 0, dt_min = 0, dt_max = 0;
     std::string dt_limit_mostly;  ///< the limit that set most steps: courant, max_dt, growth
     double max_courant = 0;
@@ -88,9 +88,9 @@ struct RunResult {
     DissipationHistogram dissipation;
     double dissipation_fraction_lode_5deg = 0;
     LodeField lode;
-    std::vector<double> r;      ///< cell-centre radii of the profiles [m]
+    std::vector<double> r;        ///< cell-centre radii of the profiles [m]
     std::vector<double> h_final;  ///< h(r) at the end [m] (always, whatever the diagnostics)
-    double r_start = 0;         ///< where the runout is measured from: 0, or a ring's inner radius [m]
+    double r_start = 0;           ///< where the runout is measured from: 0, or a ring's inner radius [m]
 };
 
 struct RunCallbacks {

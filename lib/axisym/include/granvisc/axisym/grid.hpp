@@ -17,8 +17,8 @@ namespace granvisc::axisym {
 enum class BaseBoundary { wall, open };
 
 struct Grid {
-    int nr = 0, nz = 0;   ///< cells in r and z
-    double h = 0;         ///< cell size [m]
+    int nr = 0, nz = 0;  ///< cells in r and z
+    double h = 0;        ///< cell size [m]
     BaseBoundary base = BaseBoundary::wall;
 
     double r_centre(int i) const { return (i + 0.5) * h; }

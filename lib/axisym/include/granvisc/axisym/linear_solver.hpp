@@ -33,12 +33,12 @@ Preconditioner preconditioner_from_string(const std::string& name);
 
 struct LinearSolverOptions {
     Preconditioner preconditioner = Preconditioner::multigrid;  ///< see above
-    double rel_tol = 1e-8;    ///< relative residual ||r|| / ||b|| to reach; (0, 1)
-    double abs_tol = 1e-300;  ///< absolute residual that also counts as converged; >= 0
-    int max_iterations = 500; ///< CG iterations before the solve counts as failed; >= 1
-    int smoothing_sweeps = 1; ///< Gauss-Seidel sweeps before and after the coarse correction; >= 1
-    int coarse_size = 64;     ///< unknowns at or below which a level is solved directly; >= 4
-    bool w_cycle = false;     ///< W-cycle (true) or V-cycle (false)
+    double rel_tol = 1e-8;                                      ///< relative residual ||r|| / ||b|| to reach; (0, 1)
+    double abs_tol = 1e-300;    ///< absolute residual that also counts as converged; >= 0
+    int max_iterations = 500;   ///< CG iterations before the solve counts as failed; >= 1
+    int smoothing_sweeps = 1;   ///< Gauss-Seidel sweeps before and after the coarse correction; >= 1
+    int coarse_size = 64;       ///< unknowns at or below which a level is solved directly; >= 4
+    bool w_cycle = false;       ///< W-cycle (true) or V-cycle (false)
     double coarse_scale = 1.0;  ///< over-correction factor of the coarse-grid correction; (0, 3)
 };
 void validate(const LinearSolverOptions& o);

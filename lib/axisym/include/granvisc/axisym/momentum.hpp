@@ -35,9 +35,10 @@ public:
     Momentum(const Grid& g, const LinearSolverOptions& options);
     /// u, w: in u^n, out u*. p: p^n in cells. with_advection: include (u.grad)u, by `scheme`, in
     /// advective form; or, given u_transported and w_transported, take them as u~ (conservative form).
-    SolveStats solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
-                     bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
-                     const std::vector<double>* u_transported = nullptr, const std::vector<double>* w_transported = nullptr);
+    SolveStats solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt, bool with_advection,
+                     AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
+                     const std::vector<double>* u_transported = nullptr,
+                     const std::vector<double>* w_transported = nullptr);
     /// The viscous matrix alone (Hessian of Q/2) for the eta in pr: for tests.
     const Csr& assemble(const Properties& pr, double dt, bool with_mass);
     int unknowns() const { return a_.n; }
@@ -48,9 +49,9 @@ public:
 private:
     struct Element {
         std::int8_t n = 0;
-        std::int8_t kind = 0;       // 0: cell (2 eta V), 1: u-face hoop (2 eta V), 2: corner (eta V f)
-        std::uint32_t source = 0;   // cell, u-face or corner index
-        double volume = 0;          // V (times f for corners)
+        std::int8_t kind = 0;      // 0: cell (2 eta V), 1: u-face hoop (2 eta V), 2: corner (eta V f)
+        std::uint32_t source = 0;  // cell, u-face or corner index
+        double volume = 0;         // V (times f for corners)
         int id[4] = {0, 0, 0, 0};
         double coef[4] = {0, 0, 0, 0};
         std::int32_t pos[16] = {};

@@ -60,7 +60,7 @@ private:
     const Grid* g_ = nullptr;
     double rho_s_ = 0, rho_a_ = 0;
     bool tvd_ = true;
-    std::vector<double> u_, w_, mu_, mw_;     // velocities and CV masses (per radian / h^3)
+    std::vector<double> u_, w_, mu_, mw_;        // velocities and CV masses (per radian / h^3)
     std::vector<double> mf_, dil_, face_, tmp_;  // scratch: cell-face mass fluxes, dilation, CV-face fluxes
     long limited_ = 0;
 };

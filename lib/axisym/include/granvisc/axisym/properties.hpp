@@ -44,8 +44,8 @@ struct StencilTerm {
 /// du/dz + dw/dr at corner (i h, j h), i = 0..nr, j = 0..nz, with the boundary rules: no-slip
 /// wall base and outer wall (ghost velocity -v, so the derivative is 2 v / h); at an open top or
 /// base the tangential velocity u is 0 (an inlet-outlet boundary that lets fluid through only
-/// normally, p = 0; consistent with fully developed flow); u = 0 and dw/dr = 0 on the axis. `fraction` is the share of the
-/// h x h corner control area inside the domain (1/2 on a boundary, 1/4 in a boundary corner).
+/// normally, p = 0; consistent with fully developed flow); u = 0 and dw/dr = 0 on the axis. `fraction` is the share of
+/// the h x h corner control area inside the domain (1/2 on a boundary, 1/4 in a boundary corner).
 struct CornerStencil {
     StencilTerm t[4];
     int n = 0;
@@ -55,13 +55,13 @@ CornerStencil corner_shear(const Grid& g, int i, int j);
 inline std::size_t corner_index(const Grid& g, int i, int j) { return static_cast<std::size_t>(j) * (g.nr + 1) + i; }
 
 struct Properties {
-    std::vector<double> rho_u, rho_w;   ///< density on u- and w-faces [kg/m^3]
-    std::vector<double> eta;            ///< mixture viscosity in cells [Pa s]
-    std::vector<double> eta_sand;       ///< sand viscosity in cells, rho_s nu_s [Pa s] (0 where alpha = 0)
-    std::vector<double> eta_corner;     ///< at corners [Pa s]
-    std::vector<double> eta_u;          ///< on u-faces (for the hoop term) [Pa s]
+    std::vector<double> rho_u, rho_w;            ///< density on u- and w-faces [kg/m^3]
+    std::vector<double> eta;                     ///< mixture viscosity in cells [Pa s]
+    std::vector<double> eta_sand;                ///< sand viscosity in cells, rho_s nu_s [Pa s] (0 where alpha = 0)
+    std::vector<double> eta_corner;              ///< at corners [Pa s]
+    std::vector<double> eta_u;                   ///< on u-faces (for the hoop term) [Pa s]
     std::vector<double> d_rr, d_zz, d_tt, d_rz;  ///< strain rate in cells [1/s]
-    std::vector<double> gamma_corner;   ///< du/dz + dw/dr at corners [1/s]
+    std::vector<double> gamma_corner;            ///< du/dz + dw/dr at corners [1/s]
     void resize(const Grid& g);
 };
 

@@ -31,12 +31,12 @@
 namespace granvisc::axisym {
 
 struct SolverOptions {
-    double max_courant = 1.0;    ///< advective Courant number dt (|u| + |w|) / h limiting dt; (0, 5]
-    double max_dt = 5e-3;        ///< largest time step [s]; > 0
-    double dt_growth = 1.2;      ///< largest ratio dt_{n+1} / dt_n; >= 1
+    double max_courant = 1.0;        ///< advective Courant number dt (|u| + |w|) / h limiting dt; (0, 5]
+    double max_dt = 5e-3;            ///< largest time step [s]; > 0
+    double dt_growth = 1.2;          ///< largest ratio dt_{n+1} / dt_n; >= 1
     double max_sweep_courant = 0.5;  ///< per-direction Courant number of a VOF sub-step; (0, 0.5]
-    double blowup_courant = 10;  ///< a step whose Courant number exceeds this is a blow-up; > max_courant
-    double gravity = 9.81;       ///< |g| [m/s^2] in -z; >= 0
+    double blowup_courant = 10;      ///< a step whose Courant number exceeds this is a blow-up; > max_courant
+    double gravity = 9.81;           ///< |g| [m/s^2] in -z; >= 0
     bool momentum_advection = true;  ///< include (u . grad) u (false: Stokes flow)
     AdvectionScheme advection = AdvectionScheme::tvd;  ///< its discretisation (advection.hpp): tvd | upwind
     /// its form: advective, rho^{n+1} (v . grad) v from u^n (advection.hpp), or conservative,
@@ -63,12 +63,12 @@ struct StageTimes {
 
 struct StepReport {
     double t = 0, dt = 0;
-    double courant = 0;            ///< dt max(|u| + |w|) / h after the step
+    double courant = 0;  ///< dt max(|u| + |w|) / h after the step
     SolveStats momentum, pressure;
     VofStats vof;
-    long transport_limited = 0;    ///< conservative transport: CV velocities limited to their stencil
-    double max_divergence = 0;     ///< |div u| after the projection [1/s]
-    bool finite = true;            ///< no NaN or inf in u, p, alpha
+    long transport_limited = 0;  ///< conservative transport: CV velocities limited to their stencil
+    double max_divergence = 0;   ///< |div u| after the projection [1/s]
+    bool finite = true;          ///< no NaN or inf in u, p, alpha
 };
 
 class Simulation {
@@ -112,8 +112,8 @@ public:
 
     /// Overwrite the state (restart, tests).
     /// steps >= 0 also resets the step counter (a rejected step).
-    void set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w, std::vector<double> p, double t,
-                   long steps = -1);
+    void set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w, std::vector<double> p,
+                   double t, long steps = -1);
 
 private:
     bool conservative() const;  ///< the conservative momentum transport is on

@@ -15,10 +15,10 @@ namespace granvisc::axisym {
 
 struct Csr {
     int n = 0;
-    std::vector<std::int64_t> ptr;  ///< row starts, size n + 1
-    std::vector<int> col;           ///< column of each entry, sorted within a row
-    std::vector<double> val;        ///< value of each entry
-    std::vector<std::int64_t> diag; ///< position of the diagonal entry of each row
+    std::vector<std::int64_t> ptr;   ///< row starts, size n + 1
+    std::vector<int> col;            ///< column of each entry, sorted within a row
+    std::vector<double> val;         ///< value of each entry
+    std::vector<std::int64_t> diag;  ///< position of the diagonal entry of each row
     std::int64_t nnz() const { return ptr.empty() ? 0 : ptr.back(); }
     /// Position of (row, col); -1 when absent.
     std::int64_t position(int row, int c) const;

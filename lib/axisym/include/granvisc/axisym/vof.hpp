@@ -30,7 +30,7 @@ namespace granvisc::axisym {
 
 struct VofStats {
     int substeps = 0;
-    double clipped = 0;    ///< largest |alpha - clamp(alpha, 0, 1)| removed after the sweeps
+    double clipped = 0;            ///< largest |alpha - clamp(alpha, 0, 1)| removed after the sweeps
     double max_sweep_courant = 0;  ///< largest per-direction Courant number of a sub-step
 };
 
@@ -42,11 +42,11 @@ double line_constant(double nx, double ny, double c);
 /// What one direction-split sweep moved, handed to an observer (momentum_transport.hpp).
 /// Fluxes in the VOF's units: volumes per radian divided by h^3 (a cell holds r_i / h).
 struct SweepFluxes {
-    int dir = 0;                                    ///< 0: r (u-faces), 1: z (w-faces)
-    double dt = 0;                                  ///< the sub-step [s]
-    const std::vector<double>* velocity = nullptr;  ///< the face velocities of the sweep [m/s]
-    const std::vector<double>* sand_flux = nullptr; ///< sand volume through each face
-    const std::vector<double>* alpha_c = nullptr;   ///< Weymouth & Yue's cell indicator [alpha > 1/2]
+    int dir = 0;                                     ///< 0: r (u-faces), 1: z (w-faces)
+    double dt = 0;                                   ///< the sub-step [s]
+    const std::vector<double>* velocity = nullptr;   ///< the face velocities of the sweep [m/s]
+    const std::vector<double>* sand_flux = nullptr;  ///< sand volume through each face
+    const std::vector<double>* alpha_c = nullptr;    ///< Weymouth & Yue's cell indicator [alpha > 1/2]
 };
 using SweepObserver = std::function<void(const SweepFluxes&)>;
 

@@ -49,17 +49,17 @@ struct Geometry {
 };
 
 struct Air {
-    double rho = 1.0;      ///< air density [kg/m^3]; > 0
-    double nu = 1.48e-5;   ///< air kinematic viscosity [m^2/s]; > 0
+    double rho = 1.0;     ///< air density [kg/m^3]; > 0
+    double nu = 1.48e-5;  ///< air kinematic viscosity [m^2/s]; > 0
 };
 
 struct Numerics {
-    double cell = 1.0 / 600.0;  ///< cell size [m] (square cells); divides the domain
-    double t_end = 0.5;          ///< end time [s]; > 0
-    double max_courant = 1.0;    ///< advective Courant number limiting the time step; (0, 5]
-    double max_dt = 5e-3;        ///< upper bound of the time step [s]; > 0
+    double cell = 1.0 / 600.0;                          ///< cell size [m] (square cells); divides the domain
+    double t_end = 0.5;                                 ///< end time [s]; > 0
+    double max_courant = 1.0;                           ///< advective Courant number limiting the time step; (0, 5]
+    double max_dt = 5e-3;                               ///< upper bound of the time step [s]; > 0
     std::vector<double> write_times = {0.1, 0.2, 0.5};  ///< profile/VTK output times [s]
-    double cell_tolerance = 5e-3;  ///< relative mismatch allowed between cell and domain/n
+    double cell_tolerance = 5e-3;                       ///< relative mismatch allowed between cell and domain/n
     int cells_r(const Geometry& g) const { return static_cast<int>(std::lround(g.domain_r / cell)); }
     int cells_z(const Geometry& g) const { return static_cast<int>(std::lround(g.domain_z / cell)); }
 };
@@ -109,10 +109,10 @@ inline void validate(const CollapseCase& c) {
     require(g.r0 > 0 && std::isfinite(g.r0), "geometry.r0", g.r0, "> 0 m");
     if (g.shape == Shape::ring)
         require(g.r_inner > 0 && std::isfinite(g.r_inner), "geometry.r_inner", g.r_inner, "> 0 m for a ring");
-    else
-        require(g.r_inner == 0, "geometry.r_inner", g.r_inner, "0 for a cylinder (r_inner is a ring's inner radius)");
+    else require(g.r_inner == 0, "geometry.r_inner", g.r_inner, "0 for a cylinder (r_inner is a ring's inner radius)");
     require(std::isfinite(g.domain_z), "geometry.domain_z", g.domain_z, "a finite height in m");
-    require(g.domain_z > g.h0, "geometry.h0", g.h0, "< geometry.domain_z = " + rheology::detail::num(g.domain_z) + " m");
+    require(g.domain_z > g.h0, "geometry.h0", g.h0,
+            "< geometry.domain_z = " + rheology::detail::num(g.domain_z) + " m");
     require(g.domain_r > g.outer_radius() && std::isfinite(g.domain_r), "geometry.domain_r", g.domain_r,
             "> the outer radius of the sand m");
     const Numerics& n = c.numerics;
@@ -133,7 +133,8 @@ inline void validate(const CollapseCase& c) {
             "> air.rho = " + rheology::detail::num(c.air.rho) + " kg/m^3 (the sand must be denser than the air)");
     require(c.air.nu > 0 && std::isfinite(c.air.nu), "air.nu", c.air.nu, "> 0 m^2/s");
     require(rheology::physical::gravity_ok(c.gravity), "gravity", c.gravity, rheology::physical::gravity_range());
-    require(c.runout_threshold > 0 && std::isfinite(c.runout_threshold), "runout_threshold", c.runout_threshold, "> 0 m");
+    require(c.runout_threshold > 0 && std::isfinite(c.runout_threshold), "runout_threshold", c.runout_threshold,
+            "> 0 m");
 }
 
 }  // namespace granvisc::collapse

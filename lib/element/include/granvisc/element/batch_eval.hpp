@@ -89,7 +89,8 @@ public:
             const rheology::Sym3* dd = d + i0;
             if (theta) {
                 for (std::size_t i = 0; i < m; ++i) {
-                    const rheology::DeviatoricInvariants inv = rheology::deviatoric_invariants(rheology::deviator(dd[i]));
+                    const rheology::DeviatoricInvariants inv =
+                        rheology::deviatoric_invariants(rheology::deviator(dd[i]));
                     norm[i] = inv.norm;
                     theta[(i0 + i) * theta_stride] = inv.theta;
                 }

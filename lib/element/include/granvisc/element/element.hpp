@@ -31,7 +31,7 @@ const char* long_name(Model m);
 
 /// What the element test is evaluated with. Angles in rad.
 struct Setup {
-    double p = 1.0;                       ///< pressure p [Pa]; >= 0
+    double p = 1.0;                                                 ///< pressure p [Pa]; >= 0
     std::vector<Model> models = {Model::dp, Model::mc, Model::mn};  ///< non-empty
     rheology::ViscosityParams viscosity;  ///< phi (friction.phi), rho, cap, MN calibration, friction law
     double tau_y = -1.0;                  ///< von Mises yield stress [Pa]; < 0: sin(phi) p (agrees with DP)
@@ -40,13 +40,13 @@ struct Setup {
 
 /// The tensor after projection, with its invariants (of the deviatoric D actually used).
 struct TensorInfo {
-    rheology::Sym3 d;              ///< D used [1/s]: symmetric, traceless
-    double norm = 0;               ///< ||D|| (eq. 8) [1/s]
-    double i1 = 0, i2 = 0, i3 = 0; ///< invariants of D (eqs. 5, 7, 11)
-    double theta = 0;              ///< Lode angle [rad] (eq. 12, paper's sign convention)
+    rheology::Sym3 d;               ///< D used [1/s]: symmetric, traceless
+    double norm = 0;                ///< ||D|| (eq. 8) [1/s]
+    double i1 = 0, i2 = 0, i3 = 0;  ///< invariants of D (eqs. 5, 7, 11)
+    double theta = 0;               ///< Lode angle [rad] (eq. 12, paper's sign convention)
     rheology::DeformationType type = rheology::DeformationType::at_rest;
-    double trace_removed = 0;      ///< tr of the symmetric input [1/s]
-    double skew_norm = 0;          ///< ||(L - L^T)/2|| (eq. 8 norm) of the input [1/s]
+    double trace_removed = 0;  ///< tr of the symmetric input [1/s]
+    double skew_norm = 0;      ///< ||(L - L^T)/2|| (eq. 8 norm) of the input [1/s]
 };
 
 struct ModelResult {
@@ -58,14 +58,14 @@ struct ModelResult {
     double t_norm_over_p = 0;        ///< ||T|| / p with eq. 8 applied to T = T_dev - p I
     double t_paper_over_p = 0;       ///< ||T_dev - (p/3) I|| / p: Table 1's "||T||/p" column
     double t_paper_relative_to_dp = 0;
-    rheology::Sym3 t;                ///< stress [Pa], tension positive
-    double yield_residual = 0;       ///< relative residual of the model's own yield function; NaN for Barodesy
-    double mn_residual = 0;          ///< Barodesy only: its stress in the Matsuoka-Nakai yield function
-    double nu = 0;                   ///< eta / rho after the cap [m^2/s] (Barodesy: NaN)
-    bool nu_clipped = false;         ///< the cap acted
-    double mu = 0;                   ///< friction coefficient used (sin(phi) or mu(I))
-    double non_alignment = 0;        ///< [rad] Barodesy: angle between T_dev and D; MN/DP: between
-                                     ///< the associated flow direction dev(df/dT) and D; NaN otherwise
+    rheology::Sym3 t;           ///< stress [Pa], tension positive
+    double yield_residual = 0;  ///< relative residual of the model's own yield function; NaN for Barodesy
+    double mn_residual = 0;     ///< Barodesy only: its stress in the Matsuoka-Nakai yield function
+    double nu = 0;              ///< eta / rho after the cap [m^2/s] (Barodesy: NaN)
+    bool nu_clipped = false;    ///< the cap acted
+    double mu = 0;              ///< friction coefficient used (sin(phi) or mu(I))
+    double non_alignment = 0;   ///< [rad] Barodesy: angle between T_dev and D; MN/DP: between
+                                ///< the associated flow direction dev(df/dT) and D; NaN otherwise
 };
 
 struct Report {
@@ -94,7 +94,7 @@ rheology::Sym3 unit_strain_rate(double theta);
 
 /// Deviatoric radius ||T_dev|| / p of each surface at Lode angle theta (Fig. 3's data).
 struct SweepPoint {
-    double theta = 0;  ///< [rad]
+    double theta = 0;            ///< [rad]
     std::vector<double> radius;  ///< per model of Setup::models (Barodesy: ||T_dev||/p of its stress)
 };
 std::vector<SweepPoint> lode_sweep(int n, const Setup& setup);

@@ -22,13 +22,13 @@ rheology::ViscosityParams viscosity_from_scene(const nlohmann::json& scene);
 /// What an element scene asks for.
 struct Request {
     Setup setup;
-    std::vector<double> tensor;   ///< 6 or 9 components, empty when not given
-    std::string batch;            ///< file of many tensors ("-": stdin), empty when not given
-    std::string batch_out;        ///< where the batch results go; empty: stdout
-    bool strict = false;          ///< batch: a bad row stops the run
+    std::vector<double> tensor;  ///< 6 or 9 components, empty when not given
+    std::string batch;           ///< file of many tensors ("-": stdin), empty when not given
+    std::string batch_out;       ///< where the batch results go; empty: stdout
+    bool strict = false;         ///< batch: a bad row stops the run
     bool table1 = false;
     int lode_sweep = 0;
-    bool auto_surface = false;    ///< "auto" was among the models
+    bool auto_surface = false;  ///< "auto" was among the models
     double auto_tolerance = 0.01;
 };
 Request request_from_scene(const nlohmann::json& scene);

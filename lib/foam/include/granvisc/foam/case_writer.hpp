@@ -30,18 +30,18 @@
 namespace granvisc::foam {
 
 struct WrittenCase {
-    std::filesystem::path dir;        ///< the case folder
-    std::vector<std::string> files;   ///< relative paths of the files written, in order
-    std::string model;                ///< the plug-in's model name, e.g. granularDruckerPrager
-    std::string solver;               ///< interFoam or multiphaseInterFoam
-    std::string domain;               ///< wedge, quarter or slope
-    int cells_r = 0, cells_z = 0;     ///< the wedge's cells (cells_z: the box's too)
-    int cells_x = 0, cells_y = 0;     ///< the box's cells (quarter, slope)
-    long cells = 0;                   ///< all cells of the mesh
-    double wedge_angle = 0;           ///< [rad]
-    double write_interval = 0;        ///< [s]
-    double sand_volume_wedge = 0;     ///< initial sand volume inside the wedge sector [m^3] (wedge only)
-    double sand_volume = 0;           ///< initial sand volume inside the mesh [m^3] (box.hpp)
+    std::filesystem::path dir;       ///< the case folder
+    std::vector<std::string> files;  ///< relative paths of the files written, in order
+    std::string model;               ///< the plug-in's model name, e.g. granularDruckerPrager
+    std::string solver;              ///< interFoam or multiphaseInterFoam
+    std::string domain;              ///< wedge, quarter or slope
+    int cells_r = 0, cells_z = 0;    ///< the wedge's cells (cells_z: the box's too)
+    int cells_x = 0, cells_y = 0;    ///< the box's cells (quarter, slope)
+    long cells = 0;                  ///< all cells of the mesh
+    double wedge_angle = 0;          ///< [rad]
+    double write_interval = 0;       ///< [s]
+    double sand_volume_wedge = 0;    ///< initial sand volume inside the wedge sector [m^3] (wedge only)
+    double sand_volume = 0;          ///< initial sand volume inside the mesh [m^3] (box.hpp)
 };
 
 /// The options with the slope scene's defaults filled in (resolve_slope; other domains as given).
@@ -53,8 +53,7 @@ void validate_for_openfoam(const collapse::CollapseCase& c, const OpenfoamOption
 /// Write the case into `dir` (see the file header). Throws std::invalid_argument for bad input
 /// (before anything is written) and std::runtime_error for file-system failures.
 /// `extra_files` (relative path, text) are written into the case too, e.g. the resolved scene.
-WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& o,
-                       const std::filesystem::path& dir, bool force,
-                       const std::vector<std::pair<std::string, std::string>>& extra_files = {});
+WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& o, const std::filesystem::path& dir,
+                       bool force, const std::vector<std::pair<std::string, std::string>>& extra_files = {});
 
 }  // namespace granvisc::foam

@@ -41,7 +41,7 @@ constexpr double max_slope = 45.0 * M_PI / 180.0;  ///< slopes accepted: [0, 45)
 /// The slope scene (Domain::slope); lengths in m, the angle in rad. A length of 0 takes its
 /// default, from the column's r0 (resolve_slope).
 struct SlopeScene {
-    double slope = 15.0 * M_PI / 180.0;      ///< inclination of the base plane [rad]; [0, 45) deg
+    double slope = 15.0 * M_PI / 180.0;  ///< inclination of the base plane [rad]; [0, 45) deg
     ColumnShape column = ColumnShape::cylinder;
     double column_width = 0;  ///< box: full width across the slope [m]; 0: 2 r0
     double column_x = 0;      ///< centre of the column from the upslope wall [m]; 0: 1.5 r0

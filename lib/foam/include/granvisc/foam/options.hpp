@@ -64,9 +64,9 @@ constexpr double max_wedge_angle = 10.0 * M_PI / 180.0;  ///< largest wedge_angl
 struct OpenfoamOptions {
     double wedge_angle = 5.0 * M_PI / 180.0;  ///< total wedge opening angle [rad]; (0, 10 deg]
     Solver solver = Solver::inter_foam;       ///< the solver Allrun runs
-    int procs = 1;             ///< MPI ranks (decomposePar + mpirun in Allrun); [1, 4096]
-    int write_precision = 12;  ///< significant digits of written fields (17: exact doubles); [6, 17]
-    double initial_dt = 1e-6;  ///< first time step [s], then adjusted (see max_delta_t); > 0
+    int procs = 1;                            ///< MPI ranks (decomposePar + mpirun in Allrun); [1, 4096]
+    int write_precision = 12;                 ///< significant digits of written fields (17: exact doubles); [6, 17]
+    double initial_dt = 1e-6;                 ///< first time step [s], then adjusted (see max_delta_t); > 0
     /// Viscous stability number C of the time-step limit dt <= C cell^2 / nu_max [-]; (0, 10];
     /// used with TimeStepping::viscous_limit only.
     /// interFoam and multiphaseInterFoam limit dt by the Courant number only, but treat part of
@@ -76,7 +76,7 @@ struct OpenfoamOptions {
     /// viscosity into the stability criterion likewise (time steps ~1e-6 s at 1.67 mm cells).
     double viscous_number = 0.5;
     TimeStepping time_stepping = TimeStepping::viscous_limit;  ///< see TimeStepping
-    bool write_inputs = false; ///< plug-in writes the D and p it used (D_nu1, p_nu1): for checks
+    bool write_inputs = false;      ///< plug-in writes the D and p it used (D_nu1, p_nu1): for checks
     Domain domain = Domain::wedge;  ///< the mesh: the wedge, the 3D quarter or the slope (domain.hpp)
     SlopeScene slope;               ///< Domain::slope only
     Decomposition decomposition = Decomposition::simple;  ///< decomposePar's method

@@ -7,8 +7,8 @@
 //
 // Output targets are checked before any work (check_output_target): the name is not empty, not
 // '.', '..' or '/'; its folder exists and is writable (probed by creating a file there, so a
-// read-only or virtual file system is caught too); the name fits the file system's limits; an existing target is refused without force,
-// and never replaced by the other kind (a file by a folder or the reverse). A folder's trailing
+// read-only or virtual file system is caught too); the name fits the file system's limits; an existing target is
+// refused without force, and never replaced by the other kind (a file by a folder or the reverse). A folder's trailing
 // slashes are dropped ("out/" is "out"); a file's are refused. Messages name the path as the
 // user typed it. Bad targets throw std::invalid_argument (exit code 2); failed writes
 // std::runtime_error with the path (exit code 1).
@@ -34,7 +34,8 @@ constexpr std::size_t max_name_length = 220, max_path_length = 4000;
 
 /// Check an output target before any work; returns the path to write (a folder's trailing
 /// slashes removed). `what` names it in messages ("--svg", "--out"). Throws std::invalid_argument.
-std::filesystem::path check_output_target(const std::string& what, const std::string& path, TargetKind kind, bool force);
+std::filesystem::path check_output_target(const std::string& what, const std::string& path, TargetKind kind,
+                                          bool force);
 
 /// check_output_target("output folder", path, TargetKind::folder, force).
 void check_output_target(const std::filesystem::path& path, bool force);

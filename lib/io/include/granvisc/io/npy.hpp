@@ -29,8 +29,8 @@ struct NpyHeader {
     std::vector<std::size_t> shape;   ///< as written (without the axis of fields)
     std::vector<std::string> fields;  ///< structured: the field names; empty for a plain array
     bool fortran_order = false;
-    std::size_t data_offset = 0;      ///< bytes before the data
-    std::size_t values = 0;           ///< float64 values in the data block (records * fields)
+    std::size_t data_offset = 0;  ///< bytes before the data
+    std::size_t values = 0;       ///< float64 values in the data block (records * fields)
 };
 
 /// Parse the header of .npy bytes and check that the data block holds every value. Throws as

@@ -40,10 +40,10 @@ struct Table {
     std::vector<std::string> header;  ///< CSV header names, .npy field names; empty when none
     std::size_t width = 0;            ///< values per row (the header's count, or the first good row's)
     std::size_t rows = 0;
-    const double* values = nullptr;   ///< rows * width values, row after row; a bad row's are NaN
-    std::vector<BadRow> bad;          ///< the rows that could not be read, in order
-    std::vector<std::size_t> line;    ///< text formats: each row's line (1-based); empty for .npy
-    std::vector<double> storage;      ///< what `values` points into, unless into the input (.npy)
+    const double* values = nullptr;  ///< rows * width values, row after row; a bad row's are NaN
+    std::vector<BadRow> bad;         ///< the rows that could not be read, in order
+    std::vector<std::size_t> line;   ///< text formats: each row's line (1-based); empty for .npy
+    std::vector<double> storage;     ///< what `values` points into, unless into the input (.npy)
 };
 
 /// Read a table whose rows must have one of `widths` values (a row with another count is a bad
@@ -60,10 +60,11 @@ Table read_table(std::string_view bytes, const std::string& what, const std::vec
 std::string table_header_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows);
 
 /// Append `rows` rows (rows * names.size() values, row after row) in `format` to `out`.
-void append_table_rows(TableFormat format, const std::vector<std::string>& names, std::size_t rows, const double* values,
-                       std::string& out);
+void append_table_rows(TableFormat format, const std::vector<std::string>& names, std::size_t rows,
+                       const double* values, std::string& out);
 
 /// Header and rows together.
-std::string table_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows, const double* values);
+std::string table_bytes(TableFormat format, const std::vector<std::string>& names, std::size_t rows,
+                        const double* values);
 
 }  // namespace granvisc::io

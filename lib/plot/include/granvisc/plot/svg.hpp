@@ -13,14 +13,14 @@
 namespace granvisc::plot {
 
 struct Series {
-    std::string label;             ///< legend text; empty: not in the legend
+    std::string label;  ///< legend text; empty: not in the legend
     std::vector<double> x, y;
-    std::string color;             ///< CSS colour; empty: the palette's next colour
-    bool line = true;              ///< polyline through the points
+    std::string color;  ///< CSS colour; empty: the palette's next colour
+    bool line = true;   ///< polyline through the points
     bool dashed = false;
-    bool markers = false;          ///< a circle at each point
-    bool bars = false;             ///< histogram bars: x are bin centres, width from spacing
-    double width = 2.0;            ///< stroke width [px]
+    bool markers = false;  ///< a circle at each point
+    bool bars = false;     ///< histogram bars: x are bin centres, width from spacing
+    double width = 2.0;    ///< stroke width [px]
 };
 
 struct Axis {
@@ -43,9 +43,9 @@ struct Figure {
     std::vector<Series> series;
     std::vector<std::string> notes;  ///< lines of small text under the title
     double width = 720, height = 480;
-    bool equal_aspect = false;       ///< same scale on both axes (deviatoric plane)
+    bool equal_aspect = false;  ///< same scale on both axes (deviatoric plane)
     bool grid = true;
-    bool hide_axes = false;          ///< no ticks/frame (for a polar picture with its own axes)
+    bool hide_axes = false;  ///< no ticks/frame (for a polar picture with its own axes)
 };
 
 /// A scalar field on cell centres of a uniform grid, value[j * nx + i], i along x.
@@ -53,11 +53,11 @@ struct FieldMap {
     std::string title, colorbar_label;
     int nx = 0, ny = 0;
     double x0 = 0, x1 = 1, y0 = 0, y1 = 1;  ///< extent [m]
-    std::vector<double> value;               ///< NaN: not drawn (e.g. outside the material)
+    std::vector<double> value;              ///< NaN: not drawn (e.g. outside the material)
     double vmin = 0, vmax = 1;
-    bool diverging = false;                  ///< blue-white-red palette centred between vmin, vmax
+    bool diverging = false;  ///< blue-white-red palette centred between vmin, vmax
     std::string x_label = "r [m]", y_label = "z [m]";
-    std::vector<Series> overlays;            ///< lines drawn on top (e.g. the free surface)
+    std::vector<Series> overlays;  ///< lines drawn on top (e.g. the free surface)
     double width = 900;
 };
 

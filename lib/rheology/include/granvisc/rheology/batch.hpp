@@ -75,13 +75,13 @@ namespace detail {
 /// Per-model constants of the vectorised loop.
 struct BatchConstants {
     Surface surface = Surface::drucker_prager;
-    double mu = 0;          ///< MC, MN: mu limited to mu_limit (DP's is in c_eta)
-    double c_eta = 0;       ///< DP: mu / (2 rho); von Mises: tau_y / (2 rho); MC, MN: 1 / (2 rho)
+    double mu = 0;     ///< MC, MN: mu limited to mu_limit (DP's is in c_eta)
+    double c_eta = 0;  ///< DP: mu / (2 rho); von Mises: tau_y / (2 rho); MC, MN: 1 / (2 rho)
     double nu_min = 0, nu_max = 0, p_min = 0, floor = 0;
     double n2_lo = cubic_safe_norm2_lo, n2_hi = cubic_safe_norm2_hi;  ///< ||D||^2 range of the vector path
-    MatsuokaNakaiCubic mn;  ///< MN cubic (a = k - 9, b = k - 3, k)
-    double mn_start[6] = {0, 0, 0, 0, 0, 0};  ///< MN: z(j) ~ sum c_i t^i, t = j / j_max
-    int mn_steps = 0;       ///< MN: Halley steps after the start
+    MatsuokaNakaiCubic mn;                                            ///< MN cubic (a = k - 9, b = k - 3, k)
+    double mn_start[6] = {0, 0, 0, 0, 0, 0};                          ///< MN: z(j) ~ sum c_i t^i, t = j / j_max
+    int mn_steps = 0;                                                 ///< MN: Halley steps after the start
 };
 
 /// x / 3 without a division where FMA is available: q = x (1/3) is within one ulp of x / 3, and
@@ -117,12 +117,12 @@ constexpr std::size_t batch_block = 128;
 
 /// The per-block buffers between the stages.
 struct BatchBuffers {
-    double c[6][batch_block];  ///< the cells' components (structure of arrays)
-    double scale[batch_block]; ///< nu / y: p / (2 rho ||D||) (DP, vM: nu itself); +inf at rest
-    double ir[batch_block];    ///< 1 / ||D||
-    double j[batch_block];     ///< I3(D^) of the unit-norm deviator, in [-j_max, j_max]
-    double c3[batch_block];    ///< cos(3 theta) (MC)
-    double ct[batch_block];    ///< MC: the start of cos(theta); MN: z before its last Halley step
+    double c[6][batch_block];   ///< the cells' components (structure of arrays)
+    double scale[batch_block];  ///< nu / y: p / (2 rho ||D||) (DP, vM: nu itself); +inf at rest
+    double ir[batch_block];     ///< 1 / ||D||
+    double j[batch_block];      ///< I3(D^) of the unit-norm deviator, in [-j_max, j_max]
+    double c3[batch_block];     ///< cos(3 theta) (MC)
+    double ct[batch_block];     ///< MC: the start of cos(theta); MN: z before its last Halley step
 };
 
 /// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
@@ -232,7 +232,7 @@ inline void batch_transpose(const double* __restrict d, BatchBuffers& b, std::si
 }
 #if GRANVISC_BATCH_DISPATCH
 __attribute__((target("avx2"))) inline void batch_transpose_avx2(const double* __restrict d, BatchBuffers& b,
-                                                                  std::size_t n) {
+                                                                 std::size_t n) {
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         const double* q = d + 6 * i;  // cells i .. i+3: 24 doubles
@@ -296,12 +296,12 @@ inline bool batch_baseline(const BatchConstants& k, const double* d, const doubl
 }
 #if GRANVISC_BATCH_DISPATCH
 __attribute__((target("avx2,fma"))) inline bool batch_avx2(const BatchConstants& k, const double* d, const double* p,
-                                                             double* nu, std::size_t n) {
+                                                           double* nu, std::size_t n) {
     return batch_any_surface<true>(k, d, p, nu, n);
 }
 __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) inline bool batch_avx512(const BatchConstants& k,
-                                                                                   const double* d, const double* p,
-                                                                                   double* nu, std::size_t n) {
+                                                                                  const double* d, const double* p,
+                                                                                  double* nu, std::size_t n) {
     return batch_any_surface<true>(k, d, p, nu, n);
 }
 #endif
@@ -309,8 +309,7 @@ __attribute__((target("avx512f,avx512dq,avx512vl,fma"))) inline bool batch_avx51
 inline BatchIsa best_batch_isa() {
 #if GRANVISC_BATCH_DISPATCH
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-        __builtin_cpu_supports("avx512vl"))
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
         return BatchIsa::avx512;
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return BatchIsa::avx2;
 #endif

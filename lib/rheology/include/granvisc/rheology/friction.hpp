@@ -34,14 +34,14 @@ struct FrictionParams {
     FrictionLaw law = FrictionLaw::constant;
     double phi = 36.5 * pi / 180.0;  ///< friction angle [rad], (0, pi/2); constant law: mu = sin(phi)
     // mu(I), Jop, Forterre & Pouliquen (2006), glass beads:
-    double mu_s = 0.382;   ///< static friction coefficient [-], tan(20.9 deg); > 0
-    double mu_2 = 0.643;   ///< limiting friction coefficient [-], tan(32.76 deg); > mu_s
-    double i_0 = 0.279;    ///< inertial-number scale I_0 [-]; > 0
+    double mu_s = 0.382;  ///< static friction coefficient [-], tan(20.9 deg); > 0
+    double mu_2 = 0.643;  ///< limiting friction coefficient [-], tan(32.76 deg); > mu_s
+    double i_0 = 0.279;   ///< inertial-number scale I_0 [-]; > 0
     // Partially regularised mu(I), Barker & Gray (2017):
-    double mu_d = 0.557;   ///< mu_d [-] of the regularised law; > mu_s
-    double mu_inf = 0.05;  ///< mu_inf [-], coefficient of the I^2 growth; >= 0
+    double mu_d = 0.557;     ///< mu_d [-] of the regularised law; > mu_s
+    double mu_inf = 0.05;    ///< mu_inf [-], coefficient of the I^2 growth; >= 0
     double alpha_reg = 1.9;  ///< alpha [-] of the low-I branch; > 0
-    double i_1n = 0.0;     ///< I_1^N [-]: where the low-I branch takes over; must be set (> 0) for mu_i_regularised
+    double i_1n = 0.0;       ///< I_1^N [-]: where the low-I branch takes over; must be set (> 0) for mu_i_regularised
     double grain_diameter = 0.5e-3;  ///< d [m]; > 0 (used by the mu(I) laws only)
     double rho_s = 2500.0;           ///< intrinsic grain density rho_s [kg/m^3] in I; > 0
 };
@@ -81,9 +81,7 @@ inline double friction_coefficient(const FrictionParams& f, double i) {
 }
 
 /// True when the law needs the inertial number (so a caller can skip computing it).
-constexpr bool needs_inertial_number(const FrictionParams& f) {
-    return f.law != FrictionLaw::constant;
-}
+constexpr bool needs_inertial_number(const FrictionParams& f) { return f.law != FrictionLaw::constant; }
 
 }  // namespace rheology
 }  // namespace granvisc

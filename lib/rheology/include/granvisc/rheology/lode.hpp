@@ -33,12 +33,12 @@ namespace rheology {
 
 /// The deviatoric invariants of a tensor, the only information an isotropic rheology needs.
 struct DeviatoricInvariants {
-    double norm = 0;       ///< ||dev(A)|| (eq. 8), same unit as A
-    double j = 0;          ///< I3(dev A) / ||dev A||^3, in [-j_max, j_max]; 0 at rest
-    double sin3 = 0;       ///< sin(3 theta) = j / j_max
-    double cos3 = 1;       ///< cos(3 theta) >= 0, accurate near theta = +-30 deg
-    double theta = 0;      ///< Lode angle [rad], in [-pi/6, pi/6]
-    bool at_rest = true;   ///< ||dev A|| == 0: theta defined as 0
+    double norm = 0;      ///< ||dev(A)|| (eq. 8), same unit as A
+    double j = 0;         ///< I3(dev A) / ||dev A||^3, in [-j_max, j_max]; 0 at rest
+    double sin3 = 0;      ///< sin(3 theta) = j / j_max
+    double cos3 = 1;      ///< cos(3 theta) >= 0, accurate near theta = +-30 deg
+    double theta = 0;     ///< Lode angle [rad], in [-pi/6, pi/6]
+    bool at_rest = true;  ///< ||dev A|| == 0: theta defined as 0
 };
 
 /// |sin(3 theta)| from which cos(3 theta) is taken from the discriminant instead of
@@ -150,13 +150,12 @@ inline DeviatoricInvariants deviatoric_invariants(const Sym3& a, bool with_angle
 inline double lode_cos_start(double u) {
     return 0.99999999899218406 +
            u * (-0.11111094828991275 +
-           u * (-0.016465187227794865 +
-           u * (-0.0042248336837972045 +
-           u * (-0.0015657934365856214 +
-           u * (9.2657409621790769e-05 +
-           u * (-0.0010556107010254549 +
-           u * (0.00065797673821528545 +
-           u * -0.00030285420134007826)))))));
+                u * (-0.016465187227794865 +
+                     u * (-0.0042248336837972045 +
+                          u * (-0.0015657934365856214 +
+                               u * (9.2657409621790769e-05 +
+                                    u * (-0.0010556107010254549 +
+                                         u * (0.00065797673821528545 + u * -0.00030285420134007826)))))));
 }
 
 /// The cubic whose root is cos(theta): f(c) = 4 c^3 - 3 c - cos(3 theta), and its slope
@@ -202,8 +201,7 @@ inline DeformationType deformation_type(const DeviatoricInvariants& inv) {
     if (t <= -b + tol) return DeformationType::triaxial_compression;
     if (t >= b - tol) return DeformationType::triaxial_extension;
     if (std::fabs(t) <= tol) return DeformationType::isochoric_shear;
-    return t < 0 ? DeformationType::true_triaxial_compression
-                 : DeformationType::true_triaxial_extension;
+    return t < 0 ? DeformationType::true_triaxial_compression : DeformationType::true_triaxial_extension;
 }
 
 inline const char* to_string(DeformationType t) {

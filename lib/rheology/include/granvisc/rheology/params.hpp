@@ -48,18 +48,19 @@ inline void validate(const FrictionParams& f) {
     using detail::require;
     const double phi_deg = f.phi * 180.0 / pi;
     if (!(std::isfinite(f.phi) && f.phi > 0 && f.phi < pi / 2))
-        throw std::invalid_argument("phi = " + detail::num(phi_deg) +
-                                    " deg: expected a friction angle in (0, 90) deg");
+        throw std::invalid_argument("phi = " + detail::num(phi_deg) + " deg: expected a friction angle in (0, 90) deg");
     if (f.law == FrictionLaw::constant) return;
     require(std::isfinite(f.grain_diameter) && f.grain_diameter > 0, "grain_diameter", f.grain_diameter, "> 0 m");
     require(physical::density_ok(f.rho_s), "rho_s", f.rho_s, physical::density_range());
     require(std::isfinite(f.i_0) && f.i_0 > 0, "i_0", f.i_0, "> 0");
     require(std::isfinite(f.mu_s) && f.mu_s > 0 && f.mu_s < 1, "mu_s", f.mu_s, "in (0, 1)");
     if (f.law == FrictionLaw::mu_i) {
-        require(std::isfinite(f.mu_2) && f.mu_2 > f.mu_s && f.mu_2 < 1, "mu_2", f.mu_2, "in (mu_s = " + detail::num(f.mu_s) + ", 1)");
+        require(std::isfinite(f.mu_2) && f.mu_2 > f.mu_s && f.mu_2 < 1, "mu_2", f.mu_2,
+                "in (mu_s = " + detail::num(f.mu_s) + ", 1)");
         return;
     }
-    require(std::isfinite(f.mu_d) && f.mu_d > f.mu_s && f.mu_d < 1, "mu_d", f.mu_d, "in (mu_s = " + detail::num(f.mu_s) + ", 1)");
+    require(std::isfinite(f.mu_d) && f.mu_d > f.mu_s && f.mu_d < 1, "mu_d", f.mu_d,
+            "in (mu_s = " + detail::num(f.mu_s) + ", 1)");
     require(std::isfinite(f.mu_inf) && f.mu_inf >= 0, "mu_inf", f.mu_inf, ">= 0");
     require(std::isfinite(f.alpha_reg) && f.alpha_reg > 0, "alpha_reg", f.alpha_reg, "> 0");
     require(std::isfinite(f.i_1n) && f.i_1n > 0, "i_1n", f.i_1n,
@@ -72,8 +73,8 @@ inline void validate(const ViscosityParams& p) {
     require(physical::density_ok(p.rho), "rho", p.rho, physical::density_range());
     require(std::isfinite(p.nu_min) && p.nu_min >= 0, "nu_min", p.nu_min, ">= 0 m^2/s");
     require(std::isfinite(p.nu_max) && p.nu_max > p.nu_min, "nu_max", p.nu_max, "> nu_min m^2/s");
-    require(std::isfinite(p.strain_rate_floor) && p.strain_rate_floor >= 0, "strain_rate_floor",
-            p.strain_rate_floor, ">= 0 1/s");
+    require(std::isfinite(p.strain_rate_floor) && p.strain_rate_floor >= 0, "strain_rate_floor", p.strain_rate_floor,
+            ">= 0 1/s");
     require(std::isfinite(p.p_min) && p.p_min >= 0, "p_min", p.p_min, ">= 0 Pa");
     if (p.surface == Surface::von_mises)
         require(std::isfinite(p.tau_y) && p.tau_y > 0, "tau_y", p.tau_y, "> 0 Pa for von Mises");

@@ -56,7 +56,9 @@ inline Principal principal(const Sym3& t) {
     for (int i = 0; i < 2; ++i)
         for (int j = i + 1; j < 3; ++j)
             if (a[order[j]][order[j]] > a[order[i]][order[i]]) {
-                const int tmp = order[i]; order[i] = order[j]; order[j] = tmp;
+                const int tmp = order[i];
+                order[i] = order[j];
+                order[j] = tmp;
             }
     Principal out;
     for (int k = 0; k < 3; ++k) {

@@ -23,12 +23,12 @@ namespace rheology {
 /// A registered yield surface.
 struct SurfaceInfo {
     Surface surface;
-    const char* name;             ///< short name: command line, JSON, OpenFOAM dictionaries
-    const char* long_name;        ///< for reports and figures
-    bool needs_lode_angle;        ///< whether y depends on theta: depends_on_lode_angle (yield_surface.hpp)
-    bool granular;                ///< pressure-dependent (mu p): usable by shallow, collapse, OpenFOAM
-    const char* parameters;       ///< the parameters it reads besides the friction law's
-    const char* openfoam_model;   ///< the plug-in's viscosityModel name; "" when it has none
+    const char* name;            ///< short name: command line, JSON, OpenFOAM dictionaries
+    const char* long_name;       ///< for reports and figures
+    bool needs_lode_angle;       ///< whether y depends on theta: depends_on_lode_angle (yield_surface.hpp)
+    bool granular;               ///< pressure-dependent (mu p): usable by shallow, collapse, OpenFOAM
+    const char* parameters;      ///< the parameters it reads besides the friction law's
+    const char* openfoam_model;  ///< the plug-in's viscosityModel name; "" when it has none
 };
 
 /// Every yield surface granvisc evaluates, in the order reports list them.

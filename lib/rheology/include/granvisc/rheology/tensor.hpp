@@ -66,8 +66,7 @@ constexpr double invariant2(const Sym3& a) {
 
 /// I3(A) = det(A), eq. 11.
 constexpr double invariant3(const Sym3& a) {
-    return a.xx * (a.yy * a.zz - a.yz * a.yz) - a.xy * (a.xy * a.zz - a.yz * a.xz) +
-           a.xz * (a.xy * a.yz - a.yy * a.xz);
+    return a.xx * (a.yy * a.zz - a.yz * a.yz) - a.xy * (a.xy * a.zz - a.yz * a.xz) + a.xz * (a.xy * a.yz - a.yy * a.xz);
 }
 
 /// The largest absolute component: a scale that makes A / max_abs(A) safe from over- and
@@ -91,25 +90,26 @@ inline double scaled_norm(const Sym3& a) {
 
 /// A^2 (a symmetric tensor, since A is).
 constexpr Sym3 square(const Sym3& a) {
-    return {a.xx * a.xx + a.xy * a.xy + a.xz * a.xz,
-            a.xy * a.xy + a.yy * a.yy + a.yz * a.yz,
-            a.xz * a.xz + a.yz * a.yz + a.zz * a.zz,
-            a.xx * a.xy + a.xy * a.yy + a.xz * a.yz,
-            a.xx * a.xz + a.xy * a.yz + a.xz * a.zz,
-            a.xy * a.xz + a.yy * a.yz + a.yz * a.zz};
+    return {a.xx * a.xx + a.xy * a.xy + a.xz * a.xz, a.xy * a.xy + a.yy * a.yy + a.yz * a.yz,
+            a.xz * a.xz + a.yz * a.yz + a.zz * a.zz, a.xx * a.xy + a.xy * a.yy + a.xz * a.yz,
+            a.xx * a.xz + a.xy * a.yz + a.xz * a.zz, a.xy * a.xz + a.yy * a.yz + a.yz * a.zz};
 }
 
 /// Component access by row and column (0..2), for printing and general loops.
 constexpr double component(const Sym3& a, int i, int j) {
-    if (i > j) { const int t = i; i = j; j = t; }
+    if (i > j) {
+        const int t = i;
+        i = j;
+        j = t;
+    }
     if (i == j) return i == 0 ? a.xx : (i == 1 ? a.yy : a.zz);
     if (i == 0) return j == 1 ? a.xy : a.xz;
     return a.yz;
 }
 
 inline bool all_finite(const Sym3& a) {
-    return std::isfinite(a.xx) && std::isfinite(a.yy) && std::isfinite(a.zz) &&
-           std::isfinite(a.xy) && std::isfinite(a.xz) && std::isfinite(a.yz);
+    return std::isfinite(a.xx) && std::isfinite(a.yy) && std::isfinite(a.zz) && std::isfinite(a.xy) &&
+           std::isfinite(a.xz) && std::isfinite(a.yz);
 }
 
 }  // namespace rheology

@@ -39,23 +39,23 @@ inline double viscosity_cap(double nu, double nu_min, double nu_max) {
 
 /// Everything that defines a granular viscosity. Ranges are checked by validate() (params.hpp).
 struct ViscosityParams {
-    Surface surface = Surface::drucker_prager;  ///< yield surface
+    Surface surface = Surface::drucker_prager;                ///< yield surface
     MnCalibration mn_calibration = MnCalibration::isochoric;  ///< k_MN: eq. 34 or the meridians
-    FrictionParams friction;      ///< mu = sin(phi), mu(I) or regularised mu(I)
-    double rho = 1430.0;          ///< bulk density rho [kg/m^3] for nu = eta/rho; > 0
-    double nu_min = 1e-5;         ///< lower viscosity cap [m^2/s]; >= 0
-    double nu_max = 1.0;          ///< upper viscosity cap [m^2/s]; > nu_min
-    double tau_y = 0.0;           ///< von Mises yield stress [Pa]; > 0 when surface is von Mises
+    FrictionParams friction;                                  ///< mu = sin(phi), mu(I) or regularised mu(I)
+    double rho = 1430.0;                                      ///< bulk density rho [kg/m^3] for nu = eta/rho; > 0
+    double nu_min = 1e-5;                                     ///< lower viscosity cap [m^2/s]; >= 0
+    double nu_max = 1.0;                                      ///< upper viscosity cap [m^2/s]; > nu_min
+    double tau_y = 0.0;              ///< von Mises yield stress [Pa]; > 0 when surface is von Mises
     double strain_rate_floor = 0.0;  ///< ||D|| [1/s] at or below which the material is at rest; >= 0
-    double p_min = 0.0;           ///< pressure floor [Pa] applied before the rheology; >= 0
+    double p_min = 0.0;              ///< pressure floor [Pa] applied before the rheology; >= 0
 };
 
 /// The yield-surface viscosity before the cap, with what it was computed from.
 struct YieldViscosity {
-    double eta = 0;        ///< dynamic viscosity on the yield surface [Pa s]; +inf at rest
-    double mu = 0;         ///< friction coefficient used [-]
-    double radius = 0;     ///< y = ||T_dev|| / p on the surface [-] (von Mises: tau_y / p)
-    double pressure = 0;   ///< pressure after the floor [Pa]
+    double eta = 0;              ///< dynamic viscosity on the yield surface [Pa s]; +inf at rest
+    double mu = 0;               ///< friction coefficient used [-]
+    double radius = 0;           ///< y = ||T_dev|| / p on the surface [-] (von Mises: tau_y / p)
+    double pressure = 0;         ///< pressure after the floor [Pa]
     double inertial_number = 0;  ///< I [-], 0 when the friction law does not use it
     DeviatoricInvariants inv;    ///< ||dev D||, and theta when the surface needs it
     bool at_rest = false;        ///< ||D|| <= strain_rate_floor
@@ -68,7 +68,8 @@ struct YieldViscosity {
 class ViscosityModel {
 public:
     explicit ViscosityModel(const ViscosityParams& prm)
-        : prm_(prm), mu_const_(std::sin(prm.friction.phi)),
+        : prm_(prm),
+          mu_const_(std::sin(prm.friction.phi)),
           mn_const_(lode_surface_mu(mu_const_), prm.mn_calibration),
           constant_friction_(!needs_inertial_number(prm.friction)) {}
 
@@ -109,7 +110,8 @@ private:
         } else {
             const Sym3 dev = deviator(d);
             const double n2 = norm_squared(dev);
-            inv.norm = (n2 > quadratic_safe_norm2_lo && n2 < quadratic_safe_norm2_hi) ? std::sqrt(n2) : scaled_norm(dev);
+            inv.norm =
+                (n2 > quadratic_safe_norm2_lo && n2 < quadratic_safe_norm2_hi) ? std::sqrt(n2) : scaled_norm(dev);
             inv.at_rest = !(inv.norm > 0.0);
         }
         const double r = inv.norm;

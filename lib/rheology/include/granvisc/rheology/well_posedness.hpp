@@ -102,7 +102,8 @@ inline double well_posed_i1n(FrictionParams f) {
 /// C = nu (4 nu - 4 + 2 alpha (1 - nu/2)^2) with nu = mu^2 / (2 alpha), so alpha >= 2 does not.
 /// True for the other laws, and without I_1^N (they have no such branch).
 inline bool low_branch_well_posed(const FrictionParams& f) {
-    if (f.law != FrictionLaw::mu_i_regularised || !(f.i_1n > 0)) return true;  // no low-I branch (validate refuses i_1n <= 0)
+    if (f.law != FrictionLaw::mu_i_regularised || !(f.i_1n > 0))
+        return true;  // no low-I branch (validate refuses i_1n <= 0)
     for (double i = 1e-12; i < f.i_1n; i *= std::pow(10.0, 1.0 / 40.0))
         if (!(well_posedness_coefficient(f, i) < 0)) return false;
     return well_posedness_coefficient(f, f.i_1n * (1 - 1e-9)) < 0;

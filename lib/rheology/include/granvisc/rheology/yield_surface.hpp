@@ -38,9 +38,7 @@ enum class Surface { von_mises, drucker_prager, mohr_coulomb, matsuoka_nakai };
 // registered in registry.hpp.
 
 /// Does the surface depend on the Lode angle (so a caller must compute it)?
-constexpr bool depends_on_lode_angle(Surface s) {
-    return s == Surface::mohr_coulomb || s == Surface::matsuoka_nakai;
-}
+constexpr bool depends_on_lode_angle(Surface s) { return s == Surface::mohr_coulomb || s == Surface::matsuoka_nakai; }
 
 enum class MnCalibration {
     isochoric,  ///< eq. 34: MN = DP = MC at theta = 0 (the paper's choice, the default)
@@ -59,7 +57,9 @@ struct MatsuokaNakaiCubic {
     double a = 0, b = 0, k = 0, z0 = 0;  ///< a = k - 9, b = k - 3, z0 = sqrt(b/a) (theta = 0 root)
     MatsuokaNakaiCubic() = default;
     MatsuokaNakaiCubic(double mu, MnCalibration c)
-        : a(matsuoka_nakai_k(mu, c) - 9.0), b(matsuoka_nakai_k(mu, c) - 3.0), k(matsuoka_nakai_k(mu, c)),
+        : a(matsuoka_nakai_k(mu, c) - 9.0),
+          b(matsuoka_nakai_k(mu, c) - 3.0),
+          k(matsuoka_nakai_k(mu, c)),
           z0(std::sqrt(b / a)) {}
 };
 
@@ -122,8 +122,7 @@ inline double mohr_coulomb_radius(double mu, double sin_theta, double cos_theta)
 /// `mn` may carry the precomputed cubic for this mu; pass nullptr to compute it here.
 /// For von Mises the radius is tau_y / p (see viscosity.hpp).
 inline double deviatoric_radius(Surface s, double mu, const DeviatoricInvariants& inv,
-                                MnCalibration c = MnCalibration::isochoric,
-                                const MatsuokaNakaiCubic* mn = nullptr) {
+                                MnCalibration c = MnCalibration::isochoric, const MatsuokaNakaiCubic* mn = nullptr) {
     switch (s) {
         case Surface::drucker_prager: return mu;
         case Surface::mohr_coulomb: {

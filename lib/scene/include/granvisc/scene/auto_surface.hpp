@@ -27,7 +27,7 @@ struct SurfaceChoice {
     double stress_error_mc = 0;  ///< e_MC: what DP would miss against MC, relative
     double stress_error_mn = 0;  ///< e_MN
     double tolerance = 0.01;
-    std::string reason;          ///< one sentence for the summary
+    std::string reason;  ///< one sentence for the summary
 };
 
 /// e_s for surface s and friction coefficient mu over |theta| <= theta_max [rad].
@@ -98,10 +98,12 @@ inline SurfaceChoice choose_surface(double theta_max, double mu, double toleranc
                       deg, source.c_str(), 100 * ch.stress_error_mc, 100 * ch.stress_error_mn, 100 * tolerance);
     } else {
         ch.surface = rheology::Surface::matsuoka_nakai;
-        std::snprintf(buf, sizeof buf,
-                      "|theta| reaches %.3g deg (%s): DP would miss MC by up to %.2g%% and MN by up to %.2g%% in ||T_dev||, "
-                      "above the tolerance %.3g%%, so the deformation type matters: Matsuoka-Nakai (smooth, equal to DP in shear)",
-                      deg, source.c_str(), 100 * ch.stress_error_mc, 100 * ch.stress_error_mn, 100 * tolerance);
+        std::snprintf(
+            buf, sizeof buf,
+            "|theta| reaches %.3g deg (%s): DP would miss MC by up to %.2g%% and MN by up to %.2g%% in ||T_dev||, "
+            "above the tolerance %.3g%%, so the deformation type matters: Matsuoka-Nakai (smooth, equal to DP in "
+            "shear)",
+            deg, source.c_str(), 100 * ch.stress_error_mc, 100 * ch.stress_error_mn, 100 * tolerance);
     }
     ch.reason = buf;
     return ch;

@@ -32,24 +32,32 @@ struct SceneError : std::invalid_argument {
 enum class Type { number, integer, boolean, string, number_list, string_list };
 
 struct Key {
-    std::string path;            ///< "section.name", e.g. "material.phi_deg"
+    std::string path;  ///< "section.name", e.g. "material.phi_deg"
     Type type = Type::number;
-    nlohmann::json value;        ///< default (null: no default; the key is optional)
-    std::string unit;            ///< "deg", "Pa", "m", "1/s", "" ...
-    std::string help;            ///< one line: meaning, and reference where it has one
-    std::string flag;            ///< command-line flag, e.g. "--phi"; empty: scene file only
+    nlohmann::json value;  ///< default (null: no default; the key is optional)
+    std::string unit;      ///< "deg", "Pa", "m", "1/s", "" ...
+    std::string help;      ///< one line: meaning, and reference where it has one
+    std::string flag;      ///< command-line flag, e.g. "--phi"; empty: scene file only
     double min = -std::numeric_limits<double>::infinity();
     double max = std::numeric_limits<double>::infinity();
     bool min_open = false, max_open = false;  ///< exclusive bounds
-    std::vector<std::string> choices;        ///< allowed strings (each item, for lists)
+    std::vector<std::string> choices;         ///< allowed strings (each item, for lists)
 };
 
 /// Key builders (readable schema tables). Bounds: lo/hi with open (exclusive) flags.
 inline Key number_key(std::string path, nlohmann::json def, std::string unit, std::string help, std::string flag,
                       double lo, double hi, bool lo_open = false, bool hi_open = false) {
     Key k;
-    k.path = std::move(path); k.type = Type::number; k.value = std::move(def); k.unit = std::move(unit);
-    k.help = std::move(help); k.flag = std::move(flag); k.min = lo; k.max = hi; k.min_open = lo_open; k.max_open = hi_open;
+    k.path = std::move(path);
+    k.type = Type::number;
+    k.value = std::move(def);
+    k.unit = std::move(unit);
+    k.help = std::move(help);
+    k.flag = std::move(flag);
+    k.min = lo;
+    k.max = hi;
+    k.min_open = lo_open;
+    k.max_open = hi_open;
     return k;
 }
 inline Key integer_key(std::string path, nlohmann::json def, std::string help, std::string flag, double lo, double hi) {
@@ -59,23 +67,33 @@ inline Key integer_key(std::string path, nlohmann::json def, std::string help, s
 }
 inline Key boolean_key(std::string path, bool def, std::string help, std::string flag) {
     Key k;
-    k.path = std::move(path); k.type = Type::boolean; k.value = def; k.help = std::move(help); k.flag = std::move(flag);
+    k.path = std::move(path);
+    k.type = Type::boolean;
+    k.value = def;
+    k.help = std::move(help);
+    k.flag = std::move(flag);
     return k;
 }
 inline Key string_key(std::string path, nlohmann::json def, std::string help, std::string flag,
                       std::vector<std::string> choices = {}) {
     Key k;
-    k.path = std::move(path); k.type = Type::string; k.value = std::move(def); k.help = std::move(help);
-    k.flag = std::move(flag); k.choices = std::move(choices);
+    k.path = std::move(path);
+    k.type = Type::string;
+    k.value = std::move(def);
+    k.help = std::move(help);
+    k.flag = std::move(flag);
+    k.choices = std::move(choices);
     return k;
 }
 inline Key numbers_key(std::string path, nlohmann::json def, std::string unit, std::string help, std::string flag,
                        double lo, double hi, bool lo_open = false) {
-    Key k = number_key(std::move(path), std::move(def), std::move(unit), std::move(help), std::move(flag), lo, hi, lo_open);
+    Key k =
+        number_key(std::move(path), std::move(def), std::move(unit), std::move(help), std::move(flag), lo, hi, lo_open);
     k.type = Type::number_list;
     return k;
 }
-inline Key names_key(std::string path, nlohmann::json def, std::string help, std::string flag, std::vector<std::string> choices) {
+inline Key names_key(std::string path, nlohmann::json def, std::string help, std::string flag,
+                     std::vector<std::string> choices) {
     Key k = string_key(std::move(path), std::move(def), std::move(help), std::move(flag), std::move(choices));
     k.type = Type::string_list;
     return k;
@@ -86,7 +104,10 @@ struct Schema {
     std::vector<Key> keys;
 
     /// Add a key; returns it for chained settings.
-    Key& add(Key k) { keys.push_back(std::move(k)); return keys.back(); }
+    Key& add(Key k) {
+        keys.push_back(std::move(k));
+        return keys.back();
+    }
     const Key* find(const std::string& path) const;
 };
 
