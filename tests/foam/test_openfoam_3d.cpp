@@ -12,9 +12,9 @@
 // equal granvisc's kernel evaluated on OpenFOAM's own written U (grad(U) by postProcess, the same decomposition in
 // parallel), p and alpha.sand to 1e-10.
 //
-// The quarter against the wedge: the low cylinder at 20 mm cells with Courant time stepping to
-// its end; along the quarter's symmetry planes the deposit's 5-50 mm contours within 2% of the
-// wedge's at the same cell size, the runout (1 mm) and 2 mm contour, a fraction of a cell, 5%.
+// The quarter against the wedge: the low cylinder at 10 mm cells with Courant time stepping to
+// its end; along the quarter's symmetry planes the runout (1 mm) and the deposit's 2-50 mm
+// contours within 2% of the wedge's at the same cell size.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -350,7 +350,7 @@ double contour(const std::vector<double>& r, const std::vector<double>& h, doubl
 
 }  // namespace
 
-TEST_CASE("3D quarter against the wedge, low cylinder dp at 20 mm to the end: contours within 2%, the front 5%",
+TEST_CASE("3D quarter against the wedge, low cylinder dp at 10 mm to the end: runout and contours within 2%",
           "[openfoam][3d]") {
     // Courant time stepping (the 10 mm wedge test's configuration), the same cell in both. The
     // contours are measured along the quarter's two symmetry planes (the rows of cells next to
@@ -360,7 +360,7 @@ TEST_CASE("3D quarter against the wedge, low cylinder dp at 20 mm to the end: co
     require_openfoam();
     collapse::CollapseCase c = collapse::preset("cylinder-low");
     c.sand.surface = rheology::Surface::drucker_prager;
-    c.numerics.cell = 0.02;
+    c.numerics.cell = 0.01;
     c.numerics.write_times = {0.5};
     foam::OpenfoamOptions ow, oq;
     ow.time_stepping = oq.time_stepping = foam::TimeStepping::courant;
@@ -368,8 +368,9 @@ TEST_CASE("3D quarter against the wedge, low cylinder dp at 20 mm to the end: co
     oq.procs = 2;
     ft::fs::create_directories(ft::work_dir());
     std::vector<double> h_w, h_x, h_y, h_d, r_w, r_x, r_d;
-    const int n = 25, nz = 10;
     const double h = c.numerics.cell;
+    const int n = static_cast<int>(std::lround(c.geometry.domain_r / h));
+    const int nz = static_cast<int>(std::lround(c.geometry.domain_z / h));
     for (const auto& [tag, o] : {std::pair<std::string, foam::OpenfoamOptions>{"wedge", ow}, {"quarter", oq}}) {
         const path dir = ft::work_dir() / ("3d-versus-" + tag);
         foam::write_case(c, o, dir, true);
@@ -422,11 +423,8 @@ TEST_CASE("3D quarter against the wedge, low cylinder dp at 20 mm to the end: co
                 "%.4f (%+.2f%%), diagonal %.4f (%+.2f%%), area-equivalent %.4f (%+.2f%%)\n",
                 h * 1e3, level * 1e3, rw, rx, 100 * (rx / rw - 1), ry, 100 * (ry / rw - 1), rd, 100 * (rd / rw - 1), ra,
                 100 * (ra / rw - 1));
-            // the body within 2%; the front (1 and 2 mm: a twentieth and a tenth of a 20 mm cell)
-            // within 5% (measured -3.5 and -3.8%; at 10 mm cells -1.65 and -0.34%, lib/foam/README.md)
-            const double bound = level < 0.005 ? 0.05 : 0.02;
-            CHECK(std::fabs(rx / rw - 1) < bound);
-            CHECK(std::fabs(ry / rw - 1) < bound);
+            CHECK(std::fabs(rx / rw - 1) < 0.02);
+            CHECK(std::fabs(ry / rw - 1) < 0.02);
         }
     }
 }
