@@ -38,7 +38,7 @@ rc=$?
 [ $rc -eq 1 ] || fail "--max-steps 3: exit $rc, expected 1"
 grep -q "dp: step limit (3 steps) reached at t = [0-9.e-]* s of t_end = 1 s; the last good state is in 'lim/vtk'" err.txt ||
     fail "--max-steps 3: message"
-[ -s lim/vtk/dp_last_good.vtk ] || fail "--max-steps 3: no last good state"
+f=$(ls lim/vtk/dp_*_last_good.vti 2> /dev/null | head -n 1); [ -s "$f" ] || fail "--max-steps 3: no last good state"
 $G $RUN --t-end 100 --max-wall 0.5 > out.txt 2> err.txt
 rc=$?
 [ $rc -eq 1 ] || fail "--max-wall 0.5: exit $rc, expected 1"
@@ -66,7 +66,7 @@ wait $pid
 rc=$?
 [ $rc -eq 129 ] || fail "SIGHUP: exit $rc, expected 129"
 grep -q "interrupted (SIGHUP)" err.txt || fail "SIGHUP: message"
-[ -s hup/vtk/dp_interrupted.vtk ] || fail "SIGHUP: no interrupted state"
+f=$(ls hup/vtk/dp_*_interrupted.vti 2> /dev/null | head -n 1); [ -s "$f" ] || fail "SIGHUP: no interrupted state"
 no_staging
 
 # Ctrl-C during the auto pilot run: exit 130 at once, no output, no staging folder
