@@ -208,7 +208,8 @@ TEST_CASE("collapse --openfoam --friction mu_i_regularised writes Barker & Gray'
     const double i1n = nlohmann::json::parse(shown.out)["friction"]["i_1n"].get<double>();
     CHECK(i1n > 3e-3);
     CHECK(i1n < 5e-3);
-    CHECK(std::stod(t.substr(at + 16)) == i1n);
+    // the dictionary holds the double itself; the JSON summary drops float noise (a few ulp)
+    CHECK(std::stod(t.substr(at + 16)) == Approx(i1n).epsilon(1e-15));
     const Result given =
         granvisc(cwd, "collapse --cell 1e-2 --friction mu_i_regularised --i1n 0.01 --openfoam low --force");
     REQUIRE(given.code == 0);
