@@ -153,9 +153,10 @@ TEST_CASE("element --batch: CSV, JSON lines and .npy give the same numbers, in t
     CHECK(summary["format"] == "npy");
     CHECK(summary["bad_rows"].empty());
     CHECK(summary["columns"][1]["unit"] == "Pa s");
+    const std::string res_bytes = slurp(res);  // the .npy table points into it
     const io::Table ta = io::read_table(a.out, "csv", {13}, {});
     const io::Table tb = io::read_table(b.out, "jsonl", {13}, ta.header),
-                    tc = io::read_table(slurp(res), "npy", {13}, {});
+                    tc = io::read_table(res_bytes, "npy", {13}, {});
     REQUIRE(tc.format == io::TableFormat::npy);
     REQUIRE(tc.header == ta.header);
     REQUIRE(tb.rows == rows.size());

@@ -54,6 +54,9 @@ struct Table {
 /// when the input as a whole cannot be read (a malformed .npy).
 Table read_table(std::string_view bytes, const std::string& what, const std::vector<std::size_t>& widths,
                  const std::vector<std::string>& object_keys);
+/// A temporary would not outlive the table that may point into it.
+Table read_table(std::string&& bytes, const std::string& what, const std::vector<std::size_t>& widths,
+                 const std::vector<std::string>& object_keys) = delete;
 
 /// What comes before the rows: the CSV header line, the .npy header (for `rows` records);
 /// nothing for JSON lines.
