@@ -313,6 +313,7 @@ json run_json(const ax::RunResult& r, const co::CollapseCase& c, const ax::Grid&
               {"runout", r.runout},
               {"final_height", r.final_height},
               {"volume_error", r.volume_error},
+              {"sand_beyond_deposit", r.sand_beyond_deposit},
               {"steps", r.steps},
               {"rejected_steps", r.rejected_steps},
               {"transport_limited", r.transport_limited},
@@ -416,6 +417,8 @@ void print_text(const co::CollapseCase& c, const std::vector<ax::RunResult>& run
                     r.dissipation.energy.empty() ? "-" : fmt(r.dissipation_fraction_lode_5deg, 3).c_str(),
                     r.status.c_str());
     }
+    for (const auto& r : runs)
+        std::printf("%s: %.3g%% of the sand lies beyond the runout\n", r.model.c_str(), 100 * r.sand_beyond_deposit);
     for (std::size_t k = 1; k < runs.size(); ++k) {
         if (!diffs[k]) continue;
         const ax::DepositDifference& d = *diffs[k];

@@ -11,8 +11,9 @@ axisymmetric module and in the real OpenFOAM, from the same case description.
 1. granvisc collapse --case cylinder-low --run --models MODEL --cell C --json   (granvisc's module)
 2. granvisc collapse --case cylinder-low --model MODEL --cell C --openfoam DIR, then DIR/Allrun
    (the plug-in is built first with './Allrun plugin' and not timed)
-3. prints one JSON document: runout, final height, steps and wall time of each, and the radii
-   where the final h(r) falls below 1, 2, 5, 10 and 20 mm ("contours") in both.
+3. prints one JSON document: runout, final height, steps and wall time of each, the radii
+   where the final h(r) falls below 1, 2, 5, 10 and 20 mm ("contours") and the share of the sand
+   beyond the runout ("sand_beyond_deposit") in both.
 --friction, --max-courant, --max-dt and the --case-args (any of granvisc collapse's case flags,
 e.g. the friction law's coefficients) go to both codes (the case they share): e.g. mu(I), or
 `--openfoam-time-step courant --max-courant 0.5 --max-dt 2e-4` for both with the same steps.
@@ -75,6 +76,13 @@ def runout_radius(h, cell, threshold):
             r1, r2 = (i - 0.5) * cell, (i + 0.5) * cell
             return r1 + (h[i - 1] - threshold) / (h[i - 1] - h[i]) * (r2 - r1)
     return nr * cell
+
+
+def sand_beyond(h, cell, r_front):
+    """As granvisc::axisym::sand_beyond: share of the volume in the columns beyond r_front."""
+    total = sum(hi * (i + 0.5) for i, hi in enumerate(h))
+    beyond = sum(hi * (i + 0.5) for i, hi in enumerate(h) if (i + 0.5) * cell > r_front)
+    return beyond / total if total > 0 else 0.0
 
 
 def machine():
@@ -144,6 +152,7 @@ def main():
         "granvisc": {"runout": r["runout"], "final_height": r["final_height"], "steps": r["steps"],
                      "wall_s": r["wall_s"], "dt_mean": r["dt_mean"], "volume_error": r["volume_error"],
                      "status": r["status"], "threads": gv.get("threads"),
+                     "sand_beyond_deposit": r["sand_beyond_deposit"],
                      "contours": [{"h": c["h"], "r": c["r"]} for c in r["contours"]]},
     }
 
@@ -178,8 +187,9 @@ def main():
     h = profile(alpha, nr, nz, a.cell)
     import math
     volume = sum(h[i] * math.pi * ((i + 1) ** 2 - i ** 2) * a.cell ** 2 for i in range(nr))
+    runout = runout_radius(h, a.cell, case["runout_threshold"])
     result["openfoam"] = {
-        "runout": runout_radius(h, a.cell, case["runout_threshold"]), "final_height": max(h),
+        "runout": runout, "final_height": max(h), "sand_beyond_deposit": sand_beyond(h, a.cell, runout),
         "contours": [{"h": x, "r": runout_radius(h, a.cell, x)} for x in LEVELS],
         "steps": steps, "wall_s": wall, "solver_clock_s": float(clock[-1]) if clock else None,
         "dt_mean": float(times[-1][0]) / steps if steps else None,

@@ -2,7 +2,7 @@
 //   - the initial body has exactly the volume pi (r_o^2 - r_i^2) h0;
 //   - the low cylinder at 5 mm: runout within 10% of Lube et al. (2004), DP/MC/MN deposits
 //     within 1% of each other (the paper's finding), sand volume conserved to 1e-6 and alpha
-//     in [0, 1] to 1e-6;
+//     in [0, 1] to 1e-6, less than 1.6% of the sand beyond the runout;
 //   - the tall cylinder and the ring run to the end at 10 mm;
 //   - with the conservative momentum transport: the low cylinder at 5 mm within 10% of Lube, DP and
 //     MN deposits within 1% (the 1 mm front within 2%), the tall cylinder at 10 mm to the end,
@@ -71,6 +71,10 @@ TEST_CASE("low cylinder at 5 mm, runout near Lube's law, yield surfaces within 1
         CHECK(r.snapshots[0].runout < r.snapshots[2].runout);
         // most energy is dissipated in nearly isochoric shear (paper Fig. 17)
         CHECK(r.dissipation_fraction_lode_5deg > 0.5);
+        // the sand beyond the runout (sand_beyond): droplets and film thrown past the front, which
+        // must land and stop; 2.5% before the base friction counted a thin layer's fraction once
+        CHECK(r.sand_beyond_deposit >= 0);
+        CHECK(r.sand_beyond_deposit < 0.016);
         runout[k++] = r.runout;
     }
     CHECK(std::fabs(runout[1] - runout[0]) < 0.01 * runout[0]);

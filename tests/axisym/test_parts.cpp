@@ -3,9 +3,10 @@
 //   - the viscous matrix is symmetric, and zero for rigid vertical translation away from walls;
 //   - the fixed-width (ELL) copy of a matrix gives the CSR's products bit for bit;
 //   - multigrid-CG, Jacobi-CG and the direct LDLT solve give the same pressure;
-//   - runout of a synthetic profile; dissipation of simple shear lies at theta = 0;
+//   - runout of a synthetic profile, the sand beyond it; dissipation of simple shear lies at theta = 0;
 //   - deposit differences of cones whose radius differs by 2%, and of a local bump;
 //   - the busy-core sample behind --threads 0 sees a thread that spins;
+//   - a layer thinner than a cell gets the base friction mu rho_s g s of its own weight;
 //   - the base's shear stress of sliding sand: Coulomb's mu p_wall with the "wall" rule, up to
 //     2x that with "cell-mean".
 #include <catch2/catch.hpp>
@@ -246,6 +247,15 @@ TEST_CASE("runout of a profile and dissipation of simple shear", "[axisym][diagn
     std::vector<double> both = {0.01, 0.005, 0.0, 0.0, 0.02, 0.03, 0.01, 0.0, 0.0, 0.0};
     CHECK(runout_radius(g, both, 1e-3) == Approx(0.015 + (0.005 - 0.001) / 0.005 * 0.01));
     CHECK(runout_radius(g, both, 1e-3, 0.03) == Approx(0.065 + (0.01 - 0.001) / 0.01 * 0.01));
+    // the sand beyond the runout: a droplet of 3 mm in the column at r = 0.085 m, beyond the front
+    // at 0.06 m; the share of the r-weighted volume (columns' r_i = 0.005 + 0.01 i)
+    std::vector<double> thrown = h;
+    thrown[8] = 0.003;
+    double total = 0;
+    for (int i = 0; i < g.nr; ++i) total += thrown[i] * g.r_centre(i);
+    CHECK(sand_beyond(g, thrown, runout_radius(g, thrown, 1e-3)) == Approx(0.003 * 0.085 / total));
+    CHECK(sand_beyond(g, h, runout_radius(g, h, 1e-3)) == 0.0);       // nothing beyond the front
+    CHECK(sand_beyond(g, std::vector<double>(10, 0.0), 0.0) == 0.0);  // no sand
 
     // simple shear w = gamma r: theta = 0 everywhere away from the axis
     set_threads(1);
@@ -304,6 +314,43 @@ TEST_CASE("the wall rule gives sliding sand the base's Coulomb friction, the cel
             CHECK(lo > 1.8);
             CHECK(hi < 2.0);
         }
+    }
+}
+
+TEST_CASE("a sand layer thinner than a cell gets the base's Coulomb friction of its weight",
+          "[axisym][properties][wall]") {
+    // a layer of thickness s = a h in the base row (alpha = a), air above, sliding at 0.5 m/s at
+    // the discrete hydrostatic pressure of the projection (p_1 = 0 in the air row above, p_0 = p_1
+    // + g h (rho_0 + rho_1) / 2): the base's stress against mu rho_s g s, the weight of the layer.
+    // Counting the fraction once in the pressure and again in the mixture (a eta_s(p_wall)), with
+    // the linear extrapolation 3/2 p_0 - 1/2 p_1, gives about 3/4 a of it: 0.22 at a = 0.3
+    const Grid g{30, 6, 0.01, BaseBoundary::wall};
+    const Materials m = test::paper_materials();
+    const double rho = m.sand.rho, grav = 9.81, U = 0.5;
+    const double mu = granvisc::rheology::ViscosityModel(m.sand).constant_mu();
+    for (double a : {0.1, 0.3, 0.6}) {
+        std::vector<double> alpha(g.cells(), 0.0), p(g.cells(), 0.0), u(g.u_size(), 0.0), w(g.w_size(), 0.0);
+        const double rho0 = a * rho + (1 - a) * m.rho_air, rho1 = m.rho_air;
+        for (int i = 0; i < g.nr; ++i) {
+            alpha[g.c(i, 0)] = a;
+            p[g.c(i, 0)] = grav * g.h * 0.5 * (rho0 + rho1);
+            if (i > 0) u[g.u(i, 0)] = U;
+        }
+        Properties pr;
+        pr.resize(g);
+        compute_strain_rate(g, u, w, pr);
+        compute_viscosity(g, alpha, p, m, pr, WallViscosity::wall);
+        const double coulomb = mu * rho * grav * a * g.h;
+        double lo = 1e300, hi = 0;
+        for (int i = 10; i < g.nr - 2; ++i) {  // r > 0.1 m: the hoop rate u / r is small
+            const std::size_t k = corner_index(g, i, 0);
+            const double tau = pr.eta_corner[k] * pr.gamma_corner[k];
+            lo = std::min(lo, tau / coulomb);
+            hi = std::max(hi, tau / coulomb);
+        }
+        INFO("alpha " << a << ": base stress / (mu rho_s g a h) in [" << lo << ", " << hi << "]");
+        CHECK(lo > 0.97);  // the air's weight in p_0 adds (rho_a / (a rho_s)) / 2, the hoop rate takes
+        CHECK(hi < 1.01);
     }
 }
 

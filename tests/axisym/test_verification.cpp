@@ -12,7 +12,8 @@
 //       h = a (1 - (r / r_N)^2)^(1/3),  a = 4 V / (3 pi r_N^2),
 //       r_N = xi_N (g V^3 t / (3 nu))^(1/8),  xi_N = (1024 / (81 pi^3))^(1/8) = 0.894;
 //     its moment int h r^3 dr / int h r dr = 3/7 r_N^2 measures r_N without a threshold.
-//   - a sand sheet sliding on the no-slip base (Coulomb's sliding block): u = U0 - mu g t.
+//   - a sand sheet sliding on the no-slip base (Coulomb's sliding block): u = U0 - mu g t, also
+//     for a sheet thinner than a cell.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -335,4 +336,51 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
         if (run.wall == WallViscosity::wall) CHECK(worst < 2e-3);
         else CHECK(worst > 1e-2);  // the cell mean's excess friction shows
     }
+}
+
+TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisym][sliding]") {
+    // As above with the sheet 2 mm thick in 5 mm cells (alpha = 0.4 in the base row, air above):
+    // the base's friction is mu times the sheet's weight (properties.hpp, the wall rule), so the
+    // middle decelerates at mu g, as the sand thrown beyond a collapse's front should when it
+    // lands. Counting the fraction twice (the mixture of a viscosity already evaluated at the
+    // fraction's weight) gave about 0.3 mu g.
+    const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.4 * cell;
+    Grid g{200, 6, cell, BaseBoundary::wall};
+    std::vector<double> alpha(g.cells(), 0.0);
+    for (int i = 0; i < g.nr; ++i)
+        if (g.r_centre(i) > r_a && g.r_centre(i) < r_b) alpha[g.c(i, 0)] = hs / cell;
+    Materials m = test::paper_materials();
+    SolverOptions o;
+    o.max_courant = 0.5;
+    o.max_dt = 2e-4;
+    Simulation s(g, m, o, alpha);
+    s.initialise();
+    std::vector<double> u = s.u();
+    for (int i = 1; i < g.nr; ++i)
+        if (g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, 0)] = u0;
+    s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
+    const double mu_g = std::sin(m.sand.friction.phi) * o.gravity;
+    double dt = 0, worst = 0;
+    for (int k = 1; k <= 6; ++k) {
+        const double t_out = 0.01 * k;
+        while (s.time() < t_out - 1e-12) {
+            dt = std::min(s.stable_dt(dt), t_out - s.time());
+            REQUIRE(s.step(dt).finite);
+        }
+        double su = 0, sa = 0;
+        for (int j = 0; j < g.nz; ++j)
+            for (int i = 0; i < g.nr; ++i)
+                if (g.r_centre(i) > 0.85 && g.r_centre(i) < 0.90) {
+                    const double a = s.alpha()[g.c(i, j)] * g.r_centre(i);
+                    su += a * 0.5 * (s.u()[g.u(i, j)] + s.u()[g.u(i + 1, j)]);
+                    sa += a;
+                }
+        REQUIRE(sa > 0);
+        const double err = su / sa - std::max(0.0, u0 - mu_g * s.time());
+        INFO("t = " << s.time() << ": u = " << su / sa << " m/s, exact " << u0 - mu_g * s.time());
+        REQUIRE(std::isfinite(err));
+        worst = std::max(worst, std::fabs(err));
+    }
+    INFO("largest |u - (U0 - mu g t)| = " << worst << " m/s");
+    CHECK(worst < 1e-2);  // measured 4.0e-3 m/s (0.8% of U0)
 }

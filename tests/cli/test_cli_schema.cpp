@@ -95,5 +95,8 @@ TEST_CASE("every --json document validates against its schema and has a unit for
     const json run = json::parse(slurp(tmp / "run" / "summary.json"));
     CHECK(run["runs"][0]["contours"][0]["h"].dump() == "0.005");
     CHECK(run["lube_runout"].dump() == "0.324");
+    const double beyond = run["runs"][0]["sand_beyond_deposit"];
+    CHECK(beyond >= 0);
+    CHECK(beyond <= 1);
     fs::remove_all(tmp);
 }

@@ -238,6 +238,7 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
     const auto h = deposit_profile(g, sim.alpha());
     res.runout = runout_radius(g, h, c.runout_threshold, r_start);
     res.final_height = *std::max_element(h.begin(), h.end());
+    res.sand_beyond_deposit = sand_beyond(g, h, res.runout);
     res.h_final = h;
     res.r_start = r_start;
     if (want.dissipation) res.dissipation_fraction_lode_5deg = res.dissipation.fraction_within(5.0);

@@ -82,6 +82,18 @@ double runout_radius(const Grid& g, const std::vector<double>& h, double thresho
     return g.nr * g.h;  // reaches the outer wall
 }
 
+double sand_beyond(const Grid& g, const std::vector<double>& h, double r_front) {
+    if (h.size() != static_cast<std::size_t>(g.nr))
+        throw std::invalid_argument("sand_beyond: the profile needs one value per column");
+    double beyond = 0, total = 0;
+    for (int i = 0; i < g.nr; ++i) {
+        const double v = h[i] * g.r_centre(i);
+        total += v;
+        if (g.r_centre(i) > r_front) beyond += v;
+    }
+    return total > 0 ? beyond / total : 0.0;
+}
+
 DepositDifference deposit_difference(const Grid& g, const std::vector<double>& h_ref, const std::vector<double>& h,
                                      double threshold, double r_start, const std::vector<double>& levels) {
     if (h_ref.size() != static_cast<std::size_t>(g.nr) || h.size() != h_ref.size())

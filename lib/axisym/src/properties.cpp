@@ -149,13 +149,30 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
                 drr += pr.d_rr[c];
                 dzz += pr.d_zz[c];
                 dtt += pr.d_tt[c];
-                pw += (ni >= 0 && ni < nr && nj >= 0 && nj < nz) ? 1.5 * p[c] - 0.5 * p[g.c(ni, nj)] : p[c];
+                if (ni >= 0 && ni < nr && nj >= 0 && nj < nz) {
+                    // the wall-normal pressure gradient between the two cells shared in proportion
+                    // to their densities (dp/dn = -rho (g + a).n in each): the half cell next to
+                    // the wall carries its own density's share, so a layer thinner than a cell
+                    // presses the base with its weight (3/2 p_1 - 1/2 p_2 where the density is
+                    // uniform)
+                    const std::size_t cn = g.c(ni, nj);
+                    const double rc = mixture(alpha[c], rs, m.rho_air), rn = mixture(alpha[cn], rs, m.rho_air);
+                    pw += p[c] + (p[c] - p[cn]) * rc / (rc + rn);
+                } else {
+                    pw += p[c];
+                }
             }
             const int n = ncells;
             a /= n;
             pw = std::max(0.0, pw / n);
             const rheology::Sym3 d{drr / n, dtt / n, dzz / n, 0.0, 0.5 * pr.gamma_corner[k], 0.0};
-            const double es = a > 0 ? rs * sand.kinematic_viscosity(d, pw) : 0.0;
+            // pw is the mean normal stress on the corner's wall segment, carried by the share of it
+            // that the sand covers (the air's part is negligible): the sand's own pressure there is
+            // pw / a, and a eta_s(pw / a) gives the segment Coulomb's mu pw whatever the sand's
+            // shape in the cell (a layer of thickness a h on the base, or a column over a of it).
+            // eta_s(pw) would count the fraction twice: a layer of thickness a h would slide at
+            // a mu g.
+            const double es = a > 0 ? rs * sand.kinematic_viscosity(d, pw / a) : 0.0;
             pr.eta_corner[k] = mixture(a, es, eta_air);
         };
         if (!g.w_free(0))  // the base: corners (i, 0), i = 1..nr

@@ -72,8 +72,9 @@ struct RunResult {
     std::string model;                 ///< "dp", "mc", "mn"
     std::string status = "completed";  ///< "completed", "interrupted", "blow-up: ..."
     double runout = 0, final_height = 0;
-    double volume_error = 0;      ///< |V_end / V_0 - 1| of the sand
-    double max_alpha_excess = 0;  ///< largest clip of alpha outside [0, 1] in any step
+    double volume_error = 0;         ///< |V_end / V_0 - 1| of the sand
+    double sand_beyond_deposit = 0;  ///< share of the final sand volume beyond the runout (sand_beyond)
+    double max_alpha_excess = 0;     ///< largest clip of alpha outside [0, 1] in any step
     long steps = 0;
     long rejected_steps = 0;     ///< steps redone with a smaller dt
     long transport_limited = 0;  ///< conservative momentum transport: CV velocities limited (all steps)

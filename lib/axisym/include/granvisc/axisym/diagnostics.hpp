@@ -51,6 +51,13 @@ std::vector<double> deposit_profile(const Grid& g, const std::vector<double>& al
 /// its outer front (material that spread inward, possibly to the axis, is not counted).
 double runout_radius(const Grid& g, const std::vector<double>& h, double threshold, double r_start = 0.0);
 
+/// The share of the sand beyond the deposit: the volume in the columns whose centre lies beyond
+/// the front r_front (the runout, runout_radius) over the whole volume, sum_{r_i > r_front} h_i r_i
+/// / sum_i h_i r_i (the columns' common 2 pi h cancels) [-]. It is the sand thrown or spread past
+/// the first radius where the deposit falls below the runout threshold: droplets and a film thinner
+/// than the threshold. 0 when no column lies beyond r_front or the profile holds no sand.
+double sand_beyond(const Grid& g, const std::vector<double>& h, double r_front);
+
 /// How a deposit h(r) differs from a reference deposit h_ref(r) (the paper's "the yield
 /// surfaces change the deposit by less than 1%"), each relative to the reference:
 ///   runout    r_inf / r_inf,ref - 1 (runout_radius with `threshold`, from r_start);

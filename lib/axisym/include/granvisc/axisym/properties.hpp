@@ -80,10 +80,17 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
 ///              wall's stress exceeds its Coulomb value mu p by up to 2x.
 ///   wall       the kernel evaluated at the corner itself: the wall's shear rate (D_rz = half the
 ///              corner's du/dz + dw/dr), D_rr, D_zz, D_tt and alpha of the adjacent cells, and the
-///              pressure extrapolated linearly to the wall (3/2 p_1 - 1/2 p_2, floored at 0).
-///              Then the wall's stress obeys the yield condition of the wall's own strain rate
-///              and pressure (Coulomb friction |tau| <= mu p_wall for DP), as OpenFOAM's boundary
-///              viscosity does (nu on the wall face from the wall-normal gradient).
+///              pressure at the wall, p_w = p_1 + (p_1 - p_2) rho_1 / (rho_1 + rho_2) (the
+///              wall-normal gradient between the first two cells shared by their densities, as
+///              dp/dn = -rho (g + a).n in each; 3/2 p_1 - 1/2 p_2 where the density is uniform;
+///              floored at 0), so that a layer thinner than a cell presses the base with its
+///              weight. p_w is the mean normal stress on the wall segment, carried by the share
+///              alpha of it that the sand covers: the sand's pressure is p_w / alpha and the
+///              corner's viscosity alpha eta_s(D, p_w / alpha), which gives the segment Coulomb's
+///              mu p_w whatever the sand's shape in the cell. Then the wall's stress obeys the
+///              yield condition of the wall's own strain rate and pressure (Coulomb friction
+///              |tau| <= mu p_wall for DP) also under a layer thinner than a cell, which slides
+///              to rest at mu g as a thick one does.
 /// The default is `wall` (SolverOptions): the base of a collapse carries Coulomb friction by construction.
 enum class WallViscosity { cell_mean, wall };
 /// "cell-mean" / "wall".
