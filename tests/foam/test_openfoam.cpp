@@ -545,8 +545,8 @@ TEST_CASE(
     // the deposit h(r) against granvisc's module: the 2, 5, 10 and 20 mm contours within 5%.
     // blockMesh numbers the one block's cells r fastest, as granvisc's grid does, so the
     // module's own deposit_profile reads OpenFOAM's alpha. (The 1 mm front is a tenth of a cell
-    // here: OpenFOAM's film of sand thinner than a cell puts it 4-8% further. Measured with the
-    // wall rule: +4.7, +2.0, +1.9, +0.5% at the 2, 5, 10, 20 mm contours.)
+    // here: OpenFOAM's film of sand thinner than a cell puts it about 8% further. Measured with
+    // the wall rule: 0.0, +2.4, +4.4, +2.2% at the 2, 5, 10, 20 mm contours.)
     const axisym::Grid g = axisym::case_grid(c);
     REQUIRE(a1.size() == g.cells());
     const std::vector<double> h_of = axisym::deposit_profile(g, a1);
