@@ -101,7 +101,7 @@ TEST_CASE("conservative momentum transport: low cylinder at 5 mm, tall cylinder 
     }
     // the deposit's shape (the paper's "< 1%"): where h falls below 5, 10 and 20% of h0. The 1 mm
     // front is a fifth of a 5 mm cell; it gets 2% (measured with the wall rule, the default:
-    // contours -0.56, -0.24, -0.01%, runout -1.42%; with cell-mean -0.71, -0.30, +0.06%, -0.82%)
+    // contours -0.63, -0.31, +0.04%, runout +0.84%; with cell-mean -0.71, -0.30, +0.06%, -0.82%)
     const Grid g = case_grid(low);
     const DepositDifference d =
         deposit_difference(g, runs[0].h_final, runs[1].h_final, low.runout_threshold, 0.0,
