@@ -1,6 +1,8 @@
 // granvisc foam tests: running OpenFOAM and reading its ascii files (see openfoam_helpers.hpp).
 #include "openfoam_helpers.hpp"
 
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -40,6 +42,14 @@ std::string openfoam_missing() {
         return "the wmake chain for the plug-in is missing in " + openfoam_cache().string() +
                ". Run tests/foam/install-openfoam.sh (as root).";
     return {};
+}
+
+void require_openfoam() {
+    const std::string missing = openfoam_missing();
+    if (!missing.empty()) FAIL(missing);
+    if (!fs::exists(plugin_library_path()))
+        FAIL("the plug-in library " + plugin_library_path().string() +
+             " is missing: the wmake test (foam: the plug-in ... compiles with wmake) must run first");
 }
 
 int run(const fs::path& dir, const std::string& command, const std::string& log) {

@@ -1,7 +1,8 @@
 // granvisc foam tests: running the real OpenFOAM (Debian's v1912) and reading what it writes.
 //
 // Policy: these tests never skip. If OpenFOAM or the wmake chain is missing, require_openfoam()
-// fails the test with a message telling to run tests/foam/install-openfoam.sh.
+// fails the test with a message telling to run tests/foam/install-openfoam.sh (and, for the run
+// tests, if the plug-in library of the wmake test is missing, with a message saying so).
 // The environment OpenFOAM needs is set here: WM_PROJECT_DIR=/usr/share/openfoam (unless set)
 // and FOAM_SIGFPE=true (floating-point trapping on, so a NaN or a division by zero in the
 // plug-in kills the run instead of being clipped).
@@ -24,6 +25,11 @@ fs::path openfoam_cache();
 
 /// Empty when OpenFOAM and the wmake chain are usable; otherwise what is missing and what to do.
 std::string openfoam_missing();
+
+/// Fails the current test (Catch2 FAIL) with what is missing and what to do when OpenFOAM, the
+/// wmake chain or the plug-in library built by the wmake test is missing; the run tests call it
+/// first.
+void require_openfoam();
 
 /// Run `command` in `dir` with the OpenFOAM environment, stdout+stderr into dir/log; exit code.
 int run(const fs::path& dir, const std::string& command, const std::string& log);

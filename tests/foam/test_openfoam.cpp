@@ -84,14 +84,6 @@ collapse::CollapseCase test_case(const std::string& name, const std::string& mod
     return c;
 }
 
-void require_openfoam() {
-    const std::string missing = ft::openfoam_missing();
-    if (!missing.empty()) FAIL(missing);
-    if (!ft::fs::exists(ft::plugin_library_path()))
-        FAIL("the plug-in library " + ft::plugin_library_path().string() +
-             " is missing: the wmake test (foam: the plug-in ... compiles with wmake) must run first");
-}
-
 /// Write the case, install the plug-in library built by the wmake test, mesh it, set the sand.
 path prepare(const collapse::CollapseCase& c, const foam::OpenfoamOptions& o, const std::string& tag) {
     ft::fs::create_directories(ft::work_dir());
@@ -119,7 +111,7 @@ double wedge_angle_in_log(const std::string& log, const std::string& patch) {
 }
 
 void check_mesh(const std::string& name) {
-    require_openfoam();
+    ft::require_openfoam();
     const collapse::CollapseCase c = test_case(name, "dp");
     foam::OpenfoamOptions o;
     const path dir = prepare(c, o, "mesh-" + name);
@@ -155,7 +147,7 @@ void check_mesh(const std::string& name) {
 }
 
 void check_sand_volume(const std::string& name) {
-    require_openfoam();
+    ft::require_openfoam();
     const collapse::CollapseCase c = test_case(name, "dp");
     foam::OpenfoamOptions o;
     const path dir = prepare(c, o, "sand-" + name);
@@ -255,7 +247,7 @@ NuComparison compare_nu(const path& dir, const collapse::CollapseCase& c, const 
 
 void check_run(const std::string& name, const std::string& model, foam::Solver solver,
                rheology::FrictionLaw friction = rheology::FrictionLaw::constant) {
-    require_openfoam();
+    ft::require_openfoam();
     const collapse::CollapseCase c = test_case(name, model, friction);
     foam::OpenfoamOptions o;
     o.solver = solver;
@@ -361,7 +353,7 @@ TEST_CASE("ring mn: 10 multiphaseInterFoam steps with FPE trapping, nu = kernel(
 }
 
 TEST_CASE("cylinder-low dp: Allrun in parallel (decomposePar, mpirun -np 2, reconstructPar)", "[openfoam][run]") {
-    require_openfoam();
+    ft::require_openfoam();
     const collapse::CollapseCase c = test_case("cylinder-low", "dp");
     foam::OpenfoamOptions o;
     o.procs = 2;
@@ -391,7 +383,7 @@ TEST_CASE("cylinder-low dp: Allrun in parallel (decomposePar, mpirun -np 2, reco
 
 TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, a bad phi and an unknown friction law",
           "[openfoam][run]") {
-    require_openfoam();
+    ft::require_openfoam();
     const collapse::CollapseCase c = test_case("cylinder-low", "dp");
     const path dir = prepare(c, foam::OpenfoamOptions{}, "refuse-cylinder-low-dp");
     const std::string entry = "sand/granularDruckerPragerCoeffs/";
@@ -431,7 +423,7 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     // 0.01-0.06 s; with the momentum predictor and the viscous limit 2.7e-4 m/s (granvisc 2.5e-4).
     // (At 1.67 mm the same Courant configuration lags by up to 0.022 m/s, and the reference's
     // maxCo 1 by 0.15 m/s: its relaxed viscous term; lib/axisym/README.md, "granvisc and OpenFOAM".)
-    require_openfoam();
+    ft::require_openfoam();
     collapse::CollapseCase c = collapse::preset("ring");
     c.sand.surface = rheology::Surface::drucker_prager;
     c.geometry.h0 = 0.01;
@@ -512,7 +504,7 @@ TEST_CASE(
     "cylinder-low dp, courant time stepping at 10 mm: to 0.5 s in Courant-sized steps, sand conserved, deposit as "
     "granvisc's",
     "[openfoam][run]") {
-    require_openfoam();
+    ft::require_openfoam();
     collapse::CollapseCase c = test_case("cylinder-low", "dp");
     c.numerics.cell = 0.01;
     foam::OpenfoamOptions o;
@@ -570,7 +562,7 @@ TEST_CASE(
     // 20 mm contours within 2% at t = 0.1 and 0.2 s (measured 1.2%: granvisc's 5 ms steps in the
     // release) and within 1% at 0.5 s (measured 0.03-0.32%). The granular DP case on the same
     // mesh differs by up to 2.6% at the body (lib/axisym/README.md, "granvisc and OpenFOAM").
-    require_openfoam();
+    ft::require_openfoam();
     collapse::CollapseCase c = test_case("cylinder-low", "dp");
     c.sand.nu_min = 0.01;
     c.sand.nu_max = 0.0100001;

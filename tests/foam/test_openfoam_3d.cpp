@@ -49,14 +49,6 @@ constexpr double step_dt = 0.002;  // [s]
 // is slower than the default 1 1/s
 constexpr double band_rate = 0.02;
 
-void require_openfoam() {
-    const std::string missing = ft::openfoam_missing();
-    if (!missing.empty()) FAIL(missing);
-    if (!ft::fs::exists(ft::plugin_library_path()))
-        FAIL("the plug-in library " + ft::plugin_library_path().string() +
-             " is missing: the wmake test (foam: the plug-in ... compiles with wmake) must run first");
-}
-
 const char* mpirun() { return "mpirun --allow-run-as-root --oversubscribe -np 2 "; }
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -287,7 +279,7 @@ double field_difference(const path& a, const path& b, const std::string& name, i
 }
 
 void check_3d_case(const Case3d& k) {
-    require_openfoam();
+    ft::require_openfoam();
     const path serial = prepare(k, "serial", 1);
     {  // the mesh
         const std::string log = ft::read_text(serial / "log.checkMesh");
@@ -358,7 +350,7 @@ TEST_CASE("3D quarter against the wedge, low cylinder dp at 10 mm to the end: ru
     // them, at the radius of their centres), where the quarter and the wedge see the same
     // section; the area-equivalent radius sqrt(4 A / pi) of h >= level and the diagonal are
     // printed too (the Cartesian mesh carries the thin front further along its diagonal).
-    require_openfoam();
+    ft::require_openfoam();
     collapse::CollapseCase c = collapse::preset("cylinder-low");
     c.sand.surface = rheology::Surface::drucker_prager;
     // GRANVISC_QUARTER_WEDGE_CELL=1/150 (as a number, in m) repeats it at a finer cell (the docs)
