@@ -272,30 +272,46 @@ TEST_CASE("batch: the laws it does not vectorise put the stress on the yield sur
     CHECK(worst < 5e-10);
 }
 
-#if GRANVISC_BATCH_DISPATCH
-namespace {
-__attribute__((target("fma"))) double third_with_fma(double x) { return detail::batch_third<true>(x); }
-}  // namespace
-
-TEST_CASE("batch: the FMA form of x / 3 in the deviator is x / 3.0 bit for bit", "[rheology][batch]") {
-    if (!__builtin_cpu_supports("fma")) return;  // the FMA path is never taken on this CPU
+TEST_CASE("batch: the mean normal component tr(D) RN(1/3) is within one ulp of tr(D) / 3.0", "[rheology][batch]") {
+    // The bound behind batch_trace_ratio_max (batch.hpp), over every exponent, subnormals included.
     std::mt19937_64 g(7);
-    long differ = 0, n = 0;
-    for (int i = 0; i < 2000000; ++i) {
+    long n = 0, beyond = 0;
+    auto check = [&](double x) {
+        if (!std::isfinite(x)) return;
+        ++n;
+        const double a = x / 3.0, b = x * (1.0 / 3.0);
+        beyond += b != a && b != std::nextafter(a, b);
+    };
+    for (int i = 0; i < 1000000; ++i) {
         const std::uint64_t bits = g();
         double x;
-        std::memcpy(&x, &bits, sizeof x);  // every exponent, subnormals included
-        if (!std::isfinite(x)) continue;
-        ++n;
-        const double a = x / 3.0, b = third_with_fma(x);
-        differ += std::memcmp(&a, &b, sizeof a) != 0;
+        std::memcpy(&x, &bits, sizeof x);
+        check(x);
     }
-    for (int i = 0; i < 1000000; ++i) {  // consecutive mantissas of [1, 2)
-        const double x = 1.0 + i * 0x1p-52, a = x / 3.0, b = third_with_fma(x);
-        differ += std::memcmp(&a, &b, sizeof a) != 0;
-        ++n;
-    }
-    CHECK(n > 2000000);
-    CHECK(differ == 0);
+    for (int ex = -1074; ex <= 1023; ++ex)  // 100 mantissas in every binade
+        for (int i = 0; i < 100; ++i) check(std::ldexp(1.0 + std::ldexp(double(g() >> 12), -52), ex));
+    for (int i = 0; i < 500000; ++i) check(1.0 + i * 0x1p-52);  // consecutive mantissas of [1, 2)
+    CHECK(n > 1500000);
+    CHECK(beyond == 0);
 }
-#endif
+
+TEST_CASE("batch: equals the scalar kernel with a trace up to 10^3 times ||dev D|| on every instruction set",
+          "[rheology][batch]") {
+    // Compressible or rounded input: the batch's tr(D) RN(1/3) is within one ulp of the per-cell
+    // kernel's tr(D) / 3.0, and the cells whose trace exceeds 16 ||dev D|| take the scalar path.
+    std::vector<double> p;
+    std::vector<Sym3> d = random_cells(20000, 13, p);
+    std::mt19937_64 g(17);
+    std::uniform_real_distribution<double> ratio(-3, 3), sign(-1, 1);
+    for (Sym3& e : d) {
+        const double t = (sign(g) < 0 ? -1 : 1) * std::pow(10.0, ratio(g)) * norm(e) / 3.0;
+        e = e + Sym3::diagonal(t, t, t);  // |tr D| / ||dev D|| from 1e-3 to 1e3
+    }
+    for (const Case& c : cases) {
+        const ViscosityModel model(params(c.surface, c.phi_deg, c.calibration));
+        for (BatchIsa isa : isas()) {
+            INFO(label(c, isa));
+            CHECK(worst_difference(ViscosityBatch(model, isa), model, d, p) < 1e-13);
+        }
+    }
+}

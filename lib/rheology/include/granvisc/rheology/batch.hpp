@@ -7,17 +7,18 @@
 // the cap: tensor.hpp, lode.hpp, yield_surface.hpp, viscosity.hpp), composed so that every cell
 // takes the same path: no branch, no loop of data-dependent length, so that the compiler
 // vectorises the loop (2, 4 or 8 cells per instruction). Cells that need another path - a
-// magnitude outside the range where the cubic invariants are safe, ||D|| = 0, NaN - are detected
-// in the same pass and re-evaluated by the scalar kernel, so the two entry points agree for every
-// input (to a few ulp; both satisfy the yield condition to round-off, which the tests check).
+// magnitude outside the range where the cubic invariants are safe, ||D|| = 0, NaN, a trace above
+// 16 ||dev D|| - are detected in the same pass and re-evaluated by the scalar kernel, so the two
+// entry points agree for every input (to 1e-13, which the tests check; both satisfy the yield
+// condition to round-off).
 //
-// Per cell, with S = dev(D) and r = ||S||:
+// Per cell, with S = dev(D) (its mean tr(D) RN(1/3), no division) and r = ||S||:
 //   Drucker-Prager   nu = p mu / (2 rho r)                         one sqrt, one division
 //   von Mises        nu = tau_y / (2 rho r)
 //   Mohr-Coulomb     S^ = S / r (unit norm); sin(3 theta) = I3(S^) / j_max (eq. 12);
 //                    cos(3 theta) = sqrt(1 - sin^2(3 theta)), or sqrt(Delta(S^)) / 2 from the
-//                    discriminant (lode.hpp) for the groups of cells that hold one with
-//                    |sin 3 theta| >= 0.99 (accurate at theta = +-30 deg);
+//                    discriminant (lode.hpp, its squares summed by halves) for the groups of
+//                    cells that hold one with |sin 3 theta| >= 0.99 (accurate at +-30 deg);
 //                    cos(theta) = c from 4 c^3 - 3 c = cos(3 theta): the degree-8 start of
 //                    lode_cos_sin and one Newton step (fixed: the start's error, 1.8e-9, leaves
 //                    ~1e-17 after one step); sin(theta) = sin(3 theta) / (4 c^2 - 1), and
@@ -84,32 +85,40 @@ struct BatchConstants {
     int mn_steps = 0;                                                 ///< MN: Halley steps after the start
 };
 
-/// x / 3 without a division where FMA is available: q = x (1/3) is within one ulp of x / 3, and
-/// one correction with the exact remainder fma(-q, 3, x) rounds it correctly (Markstein's
-/// theorem, with 1/3 correctly rounded), so the result is x / 3.0 bit for bit (the tests check).
-template <bool Fma>
-GRANVISC_BATCH_INLINE double batch_third(double x) {
-    if (!Fma) return x / 3.0;
-    const double q = x * (1.0 / 3.0);
-    return std::fma(std::fma(-q, 3.0, x), 1.0 / 3.0, q);
-}
+/// |tr D| / ||dev D|| above which a cell takes the scalar path. The batch computes the mean normal
+/// component tr(D) / 3 without a division, as tr(D) RN(1/3), within one ulp of the per-cell
+/// kernel's tr(D) / 3.0; for |tr D| <= 16 ||dev D|| that ulp moves dev(D) by at most
+/// 2^-52 (16 / 3) ||dev D|| (5 ulp of ||dev D||, the size of the per-cell kernel's own rounding of
+/// dev D), so both entry points agree to round-off (1e-13, the tests check, traces included).
+constexpr double batch_trace_ratio_max = 16.0;
 
-/// dev(D) of a cell and ||dev D||^2 (eq. 8): the per-cell kernel's deviator() and
-/// norm_squared() on the cell's components.
-template <bool Fma>
-GRANVISC_BATCH_INLINE Sym3 batch_deviator(double xx, double yy, double zz, double xy, double xz, double yz,
+/// dev(D) of a cell, its trace and ||dev D||^2 (eq. 8): the per-cell kernel's deviator() and
+/// norm_squared() on the cell's components, with the mean tr(D) RN(1/3) (batch_trace_ratio_max).
+GRANVISC_BATCH_INLINE Sym3 batch_deviator(double xx, double yy, double zz, double xy, double xz, double yz, double& tr,
                                           double& n2) {
     const Sym3 d{xx, yy, zz, xy, xz, yz};
-    const Sym3 s = deviator(d, batch_third<Fma>(trace(d)));
+    tr = trace(d);
+    const Sym3 s = deviator(d, tr * (1.0 / 3.0));
     n2 = norm_squared(s);
     return s;
 }
 
-/// Does the cell lie outside the vector path's range (||D|| too small or too large, 0, NaN)?
+/// The lower bound of ||dev D||^2 on the vector path: the larger of n2_lo and
+/// (tr D / batch_trace_ratio_max)^2, so that one comparison checks both (a NaN trace gives n2_lo,
+/// and ||dev D||^2 is NaN then).
+GRANVISC_BATCH_INLINE double batch_norm2_lo(const BatchConstants& k, double tr) {
+    const double t = tr * (1.0 / batch_trace_ratio_max), t2 = t * t;
+    return t2 > k.n2_lo ? t2 : k.n2_lo;
+}
+
+/// Does the cell need the scalar path (||D|| too small or too large, 0, NaN, a large trace)?
+/// Evaluated after the vector loop for the cells of a block in which the loop found any; with a
+/// margin of 1e-12 at the bounds, so that a cell the loop left out is never kept because a few
+/// ulp of ||dev D||^2 differ here (FMA contraction in the loop).
 inline bool needs_scalar(const BatchConstants& k, const double* d) {
-    double n2;
-    batch_deviator<false>(d[0], d[1], d[2], d[3], d[4], d[5], n2);
-    return !(n2 > k.n2_lo && n2 < k.n2_hi);
+    double tr, n2;
+    batch_deviator(d[0], d[1], d[2], d[3], d[4], d[5], tr, n2);
+    return !(n2 > (1.0 + 1e-12) * batch_norm2_lo(k, tr) && n2 < (1.0 - 1e-12) * k.n2_hi);
 }
 
 /// Cells per call of the vector loops (their buffers live on the stack, in L1).
@@ -127,15 +136,15 @@ struct BatchBuffers {
 
 /// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
 /// cells that must take the scalar path (returns whether there are any).
-template <Surface S, bool Fma>
+template <Surface S>
 GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& k, BatchBuffers& b, const double* __restrict p,
                                       std::size_t n) {
     unsigned any = 0;
     const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
-        double n2;
-        const Sym3 sd = batch_deviator<Fma>(b.c[0][i], b.c[1][i], b.c[2][i], b.c[3][i], b.c[4][i], b.c[5][i], n2);
-        const bool ok = n2 > k.n2_lo && n2 < k.n2_hi;  // false for NaN too
+        double tr, n2;
+        const Sym3 sd = batch_deviator(b.c[0][i], b.c[1][i], b.c[2][i], b.c[3][i], b.c[4][i], b.c[5][i], tr, n2);
+        const bool ok = n2 > batch_norm2_lo(k, tr) && n2 < k.n2_hi;  // false for NaN too
         any |= ok ? 0u : 1u;
         const double r = std::sqrt(ok ? n2 : 1.0);
         const double pp = p[i] > k.p_min ? p[i] : k.p_min;
@@ -181,7 +190,7 @@ GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
         if (!any) continue;
         for (std::size_t l = 0; l < m; ++l) {
             const std::size_t i = i0 + l;
-            const double c3 = lode_cos3_from_discriminant(discriminant(batch_unit_deviator(bf, i)), 1.0);
+            const double c3 = lode_cos3_from_discriminant(discriminant<true>(batch_unit_deviator(bf, i)), 1.0);
             bf.c3[i] = std::fabs(bf.j[i]) >= from ? c3 : bf.c3[i];
         }
     }
@@ -267,7 +276,7 @@ GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& k_in, const double* 
 #else
     batch_transpose(d, b, n);
 #endif
-    const bool any = stage_norm<S, Avx2>(k, b, p, n);  // AVX2 and AVX-512 come with FMA
+    const bool any = stage_norm<S>(k, b, p, n);
     if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) stage_invariants<S>(b, n);
     stage_radius<S, MnSteps>(k, b, nu, n);
     return any;

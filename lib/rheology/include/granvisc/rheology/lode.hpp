@@ -45,12 +45,32 @@ struct DeviatoricInvariants {
 /// sqrt(1 - sin^2(3 theta)), which loses half the digits as |sin(3 theta)| -> 1.
 constexpr double discriminant_from = 0.99;
 
+/// The sum of the squares of m[0] .. m[N-1], by halves (a tree of depth log2 N) or in order.
+template <int N>
+struct SumOfSquares {
+    static double by_halves(const double* m) {
+        return SumOfSquares<N / 2>::by_halves(m) + SumOfSquares<N - N / 2>::by_halves(m + N / 2);
+    }
+    static double in_order(const double* m) { return SumOfSquares<N - 1>::in_order(m) + m[N - 1] * m[N - 1]; }
+};
+template <>
+struct SumOfSquares<1> {
+    static double by_halves(const double* m) { return m[0] * m[0]; }
+    static double in_order(const double* m) { return m[0] * m[0]; }
+};
+
 /// The discriminant Delta = prod_{i<j} (s_i - s_j)^2 of a deviatoric S (for a unit-norm S,
 /// Delta = 4 cos^2(3 theta)), summed as the squares of the 3x3 minors of the 6x3 matrix whose
 /// columns are I, S, S^2 in the orthonormal component basis (xx, yy, zz, sqrt2 xy, sqrt2 xz,
 /// sqrt2 yz) (Cauchy-Binet on the Gram matrix of I, S, S^2). The minors with two or three of
 /// the off-diagonal rows have a zero first column or are p_bc alone; each square keeps the
 /// absolute accuracy eps ||S||^6. S should be O(1) (scaled) so that nothing over- or underflows.
+/// The squares are summed in the lexicographic order of the minors' rows, or with ByHalves by
+/// halves within each first row a = 0, 1, 2 (10, 6 and 3 minors), then the three sums: the same
+/// 19 nonnegative terms, so the two agree to 18 eps relative. The second is the batch loop's
+/// form: a dependency chain of 6 additions instead of 18, and the three rows' sub-sums of
+/// p34^2 + p35^2 + p45^2 have the same form, so the compiler computes them once.
+template <bool ByHalves = false>
 inline double discriminant(const Sym3& s) {
     const Sym3 q = square(s);
     const double u0 = s.xx, u1 = s.yy, u2 = s.zz, u3 = sqrt2 * s.xy, u4 = sqrt2 * s.xz, u5 = sqrt2 * s.yz;
@@ -62,31 +82,12 @@ inline double discriminant(const Sym3& s) {
     const double p23 = u2 * q3 - u3 * q2, p24 = u2 * q4 - u4 * q2, p25 = u2 * q5 - u5 * q2;
     const double p34 = u3 * q4 - u4 * q3, p35 = u3 * q5 - u5 * q3, p45 = u4 * q5 - u5 * q4;
     // the 3x3 minors (rows a < b < c) with the identity column: p_bc - p_ac + p_ab, the terms of
-    // the off-diagonal rows (first column 0) left out; summed in lexicographic order of (a, b, c)
-    const double m012 = p12 - p02 + p01;
-    const double e013 = p13 - p03, e014 = p14 - p04, e015 = p15 - p05;
-    const double e023 = p23 - p03, e024 = p24 - p04, e025 = p25 - p05;
-    const double e123 = p23 - p13, e124 = p24 - p14, e125 = p25 - p15;
-    double sum = m012 * m012;
-    sum += e013 * e013;
-    sum += e014 * e014;
-    sum += e015 * e015;
-    sum += e023 * e023;
-    sum += e024 * e024;
-    sum += e025 * e025;
-    sum += p34 * p34;
-    sum += p35 * p35;
-    sum += p45 * p45;
-    sum += e123 * e123;
-    sum += e124 * e124;
-    sum += e125 * e125;
-    sum += p34 * p34;
-    sum += p35 * p35;
-    sum += p45 * p45;
-    sum += p34 * p34;
-    sum += p35 * p35;
-    sum += p45 * p45;
-    return sum;
+    // the off-diagonal rows (first column 0) left out, in lexicographic order of (a, b, c)
+    const double m[19] = {
+        p12 - p02 + p01, p13 - p03, p14 - p04, p15 - p05, p23 - p03, p24 - p04, p25 - p05, p34, p35, p45,
+        p23 - p13,       p24 - p14, p25 - p15, p34,       p35,       p45,       p34,       p35, p45};
+    if (!ByHalves) return SumOfSquares<19>::in_order(m);
+    return SumOfSquares<10>::by_halves(m) + SumOfSquares<6>::by_halves(m + 10) + SumOfSquares<3>::by_halves(m + 16);
 }
 
 /// cos(3 theta) = sqrt(Delta) / (2 ||S||^3) (at most 1) from the discriminant of S and ||S||^3.
