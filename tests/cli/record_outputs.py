@@ -7,7 +7,8 @@ can be compared number for number (a refactoring must not change any of it).
     diff -r /tmp/a /tmp/b
 
 The command lines: every scene of examples/scenes/ (--json and text; the collapses at 5 mm
-cells, one thread), the three case prints, OpenFOAM cases of the three domains, --help and
+cells, one thread), the three case prints, OpenFOAM cases of the three domains, each mode of
+shallow and element with and without auto (text, --json, --svg, a failed run), --help and
 --scene-keys of each subcommand, and bad inputs (stderr and exit code). For each: stdout,
 stderr, the exit code and every file written. What differs between two runs of one build is
 taken out: wall times (JSON keys wall_s and stage_wall_s, the wall columns of the text
@@ -133,6 +134,32 @@ def main():
         ("element-tensor-json", ["element", "--tensor", "0 0 0 0 0.5 0", "--p", "1000", "--json"]),
         ("element-auto", ["element", "--tensor", "-1 0.5 0.5 0 0 0", "--models", "auto"]),
         ("element-table1-mu-i", ["element", "--table1", "--friction", "mu_i", "--json"]),
+        ("element-table1-auto", ["element", "--table1", "--models", "auto"]),
+        ("element-table1-auto-json", ["element", "--table1", "--models", "dp,auto", "--json"]),
+        ("element-lode-json", ["element", "--lode-sweep", "7", "--models", "dp,mc,mn,vm", "--json"]),
+        ("element-lode-text", ["element", "--lode-sweep", "7", "--models", "dp,barodesy"]),
+        ("element-rest", ["element", "--tensor", "0 0 0 0 0 0", "--models", "dp,mc,mn,vm,barodesy"]),
+        ("element-rest-json", ["element", "--tensor", "0 0 0 0 0 0", "--models", "dp,barodesy", "--json"]),
+        ("element-regularised-json", ["element", "--tensor", "0 0 0 0 0.5 0", "--friction", "mu_i_regularised",
+                                      "--json"]),
+        ("element-auto-json-svg", ["element", "--tensor", "-1 0.5 0.5 0 0 0", "--models", "auto", "--json",
+                                   "--svg", "element-auto.svg"]),
+        ("element-auto-present", ["element", "--tensor", "1 -2 1 0 0 0", "--models", "mn,auto"]),
+        ("element-tensor-svg", ["element", "--tensor", "-2 1 1 0 0 0", "--svg", "element-tensor.svg"]),
+        ("element-nine", ["element", "--tensor", "0 0 1 0 0 0 0 0 0"]),
+        ("element-dry", ["element", "--tensor", "-2 1 1 0 0 0", "--dry-run"]),
+        ("shallow-1d-auto-json", ["shallow", "--mode", "1d", "--models", "auto", "--nz", "32", "--json"]),
+        ("shallow-1d-fail", ["shallow", "--mode", "1d", "--nz", "16", "--max-steps", "50"]),
+        ("shallow-auto-json", ["shallow", "--eps", "0.01,0.5", "--formulation", "march", "--models", "auto",
+                               "--json"]),
+        ("shallow-auto-text", ["shallow", "--eps", "0.01,0.5", "--formulation", "march", "--models", "auto,mc",
+                               "--svg", "shallow-auto.svg"]),
+        ("shallow-linear-json", ["shallow", "--eps", "0.01,0.02", "--formulation", "march", "--models", "dp,mc",
+                                 "--svg", "shallow-linear.svg", "--mn-calibration", "meridian", "--width-shape",
+                                 "linear", "--json"]),
+        ("shallow-transient-text", ["shallow", "--eps", "0.02", "--nx", "4", "--models", "dp,mn,auto"]),
+        ("shallow-march-fail", ["shallow", "--eps", "0.01", "--formulation", "march", "--max-steps", "5"]),
+        ("shallow-dry", ["shallow", "--dry-run", "--json"]),
         ("completion", ["completion"]),
         ("help", ["--help"]),
     ]
