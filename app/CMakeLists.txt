@@ -23,7 +23,7 @@ target_sources(granvisc_cli PRIVATE collapse.cpp collapse_inputs.cpp collapse_ke
   collapse_sweep.cpp)
 target_link_libraries(granvisc_cli PUBLIC granvisc::axisym granvisc::collapse_sweep)
 target_link_libraries(granvisc_cli PUBLIC granvisc::foam)
-target_sources(granvisc_cli PRIVATE shallow.cpp)
+target_sources(granvisc_cli PRIVATE shallow.cpp shallow_figure.cpp)
 target_link_libraries(granvisc_cli PUBLIC granvisc::solver1d)
 
 add_executable(granvisc main.cpp)

@@ -4,27 +4,25 @@
 // Parses options into the solver1d parameter structs, calls granvisc::solver1d, prints text
 // (default) or one JSON document (--json), draws max|theta| against epsilon with --svg. No
 // physics here. Angles in degrees at the command line only (_deg), radians inside.
-#include <algorithm>
 #include <cmath>
-#include <limits>
-#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_common.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/quote.hpp"
-#include "granvisc/plot/svg.hpp"
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/solver1d/layer1d.hpp"
+#include "granvisc/solver1d/shallow_auto.hpp"
+#include "granvisc/solver1d/shallow_report.hpp"
 #include "granvisc/solver1d/sweep.hpp"
-#include "granvisc/scene/auto_surface.hpp"
 #include "provenance.hpp"
 #include "scene_binder.hpp"
 #include "scene_cli.hpp"
+#include "shallow_figure.hpp"
 #include "subcommands.hpp"
 
 namespace granvisc::app {
@@ -56,57 +54,20 @@ struct ShallowOptions {
     nlohmann::json scene;  // the resolved scene, recorded in the JSON output
 };
 
-rh::Surface surface_from(const std::string& s) {
-    try {
-        return rh::surface_from_name(s, true);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--models: ") + e.what());
+/// The surfaces named by --models; want_auto tells whether "auto" is among them.
+std::vector<rh::Surface> named_surfaces(const std::vector<std::string>& names, bool& want_auto) {
+    std::vector<rh::Surface> out;
+    for (const auto& m : names) {
+        if (m == "auto") want_auto = true;
+        else out.push_back(parse_flag("--models", [&] { return rh::surface_from_name(m, true); }));
     }
-}
-
-json stats_json(const s1::IdaStats& st) {
-    return {{"steps", st.steps},
-            {"residual_evals", st.residual_evals},
-            {"jacobian_evals", st.jacobian_evals},
-            {"linear_iters", st.linear_iters},
-            {"nonlinear_iters", st.nonlinear_iters},
-            {"nonlinear_conv_fails", st.nonlinear_conv_fails},
-            {"error_test_fails", st.error_test_fails},
-            {"last_order", st.last_order}};
-}
-
-json params_json(const ShallowOptions& o) {
-    const auto& v = o.layer.viscosity;
-    const auto& f = v.friction;
-    return {{"slope_deg", o.layer.slope / deg},
-            {"depth", o.layer.depth},
-            {"gravity", o.layer.gravity},
-            {"rho", v.rho},
-            {"rho_s", f.rho_s},
-            {"grain_diameter", f.grain_diameter},
-            {"mu_s", f.mu_s},
-            {"mu_2", f.mu_2},
-            {"i_0", f.i_0},
-            {"nu_min", v.nu_min},
-            {"nu_max", v.nu_max},
-            {"mn_calibration", v.mn_calibration == rh::MnCalibration::isochoric ? "isochoric" : "meridian"},
-            {"width_shape", s1::to_string(o.spread.width_shape)},
-            {"width_ratio", o.spread.width_ratio},
-            {"length_factor", o.spread.length_factor},
-            {"shallow_eps_max", o.spread.shallow_eps_max},
-            {"norm", "||A|| = sqrt(tr(A^2)/2) (paper eq. 8)"}};
+    return out;
 }
 
 void run_1d(ShallowOptions& o) {
-    std::vector<rh::Surface> models;
     bool want_auto = false;
-    for (const auto& m : o.models) {
-        if (m == "auto") want_auto = true;
-        else models.push_back(surface_from(m));
-    }
-    // auto in plane shear: theta = 0 exactly, so all surfaces coincide and DP is the simplest.
-    if (want_auto && std::find(models.begin(), models.end(), rh::Surface::drucker_prager) == models.end())
-        models.push_back(rh::Surface::drucker_prager);
+    const std::vector<rh::Surface> named = named_surfaces(o.models, want_auto);
+    const std::vector<rh::Surface> models = s1::layer1d_models(named, want_auto);
     if (models.empty()) throw UsageError("--models: expected at least one of dp, mc, mn, auto");
     for (auto m : models) {  // every parameter checked before any computation
         s1::LayerParams p = o.layer;
@@ -117,18 +78,8 @@ void run_1d(ShallowOptions& o) {
     if (SceneBinder::is_set(o.scene, "output.svg"))
         throw UsageError("--svg " + io::quote(o.svg) + ": the figure is of the quasi2d sweep: expected --mode quasi2d");
     if (dry_run_stop(o.dry_run)) return;
-    const double us_exact = s1::bagnold_velocity(o.layer, o.layer.depth, o.layer.depth);
     json runs = json::array();
-    if (!o.json) {
-        std::cout << "granvisc shallow --mode 1d: uniform layer from rest to steady state (SUNDIALS IDA)\n"
-                  << "  slope " << fmt(o.slope_deg) << " deg, depth " << fmt(o.layer.depth) << " m, mu(I) (mu_s "
-                  << fmt(o.layer.viscosity.friction.mu_s) << ", mu_2 " << fmt(o.layer.viscosity.friction.mu_2)
-                  << ", I_0 " << fmt(o.layer.viscosity.friction.i_0) << "), N_z " << o.one_d.nz << ", rtol "
-                  << fmt(o.one_d.ida.rtol) << ", atol " << fmt(o.one_d.ida.atol) << "\n"
-                  << "  Bagnold: I = " << fmt(s1::bagnold_inertial_number(o.layer)) << ", u_s = " << fmt(us_exact)
-                  << " m/s\n"
-                  << "  model  error_max/u_s  u_s [m/s]   max|theta| [deg]  t_steady [s]  steps  wall [s]\n";
-    }
+    if (!o.json) std::cout << s1::layer1d_text_header(o.layer, o.one_d);
     for (auto m : models) {
         s1::LayerParams p = o.layer;
         p.viscosity.surface = m;
@@ -138,142 +89,17 @@ void run_1d(ShallowOptions& o) {
         } catch (const s1::IdaError& e) {
             throw ComputationError(std::string(rh::short_name(m)) + ": " + e.what());
         }
-        if (!r.steady)
-            warn(std::string(rh::short_name(m)) +
-                 ": no steady state within t_max; the error is that of the last state");
-        runs.push_back({{"model", rh::short_name(m)},
-                        {"nz", o.one_d.nz},
-                        {"error_max_rel", number_or_null(r.error_max)},
-                        {"surface_velocity", r.surface_velocity},
-                        {"surface_velocity_exact", number_or_null(us_exact)},
-                        {"basal_shear_stress", r.basal_shear_stress},
-                        {"lode_max_deg", r.lode_max / deg},
-                        {"capped_faces", r.capped_faces},
-                        {"steady", r.steady},
-                        {"t_steady", r.t_steady},
-                        {"steps", r.stats.steps},
-                        {"stats", stats_json(r.stats)},
-                        {"wall_s", r.wall_s}});
-        if (!o.json)
-            std::cout << "  " << rh::short_name(m) << "     " << fmt(r.error_max, 4) << "      "
-                      << fmt(r.surface_velocity, 7) << "   " << fmt(r.lode_max / deg, 3) << "                "
-                      << fmt(r.t_steady, 4) << "        " << r.stats.steps << "   " << fmt(r.wall_s, 3) << "\n";
+        if (!r.steady) warn(s1::layer1d_warning(m, r));
+        runs.push_back(s1::layer1d_run_json(m, r, o.layer, o.one_d));
+        if (!o.json) std::cout << s1::layer1d_text_row(m, r);
     }
-    if (o.json) {
-        print_json(described({{"mode", "1d"},
-                              {"bagnold_inertial_number", number_or_null(s1::bagnold_inertial_number(o.layer))},
-                              {"runs", runs},
-                              {"options",
-                               {{"nz", o.one_d.nz},
-                                {"rtol", o.one_d.ida.rtol},
-                                {"atol", o.one_d.ida.atol},
-                                {"steady_tol", o.one_d.steady_tol},
-                                {"max_steps", o.one_d.ida.max_steps}}},
-                              {"params", params_json(o)}},
-                             "shallow-1d", o.scene));
-    }
+    if (o.json) print_json(described(s1::layer1d_json(runs, o.layer, o.spread, o.one_d), "shallow-1d", o.scene));
 }
-
-std::string lode_svg(const s1::SweepResult& res, const s1::SweepParams& sweep, double shallow_eps_max) {
-    const double tol = sweep.tol;
-    plot::Figure fig;
-    fig.title = "Lode angle against shallowness: max|theta| ~ eps^s";
-    fig.x = plot::Axis{"epsilon = H / L", true, {}, {}};
-    fig.y = plot::Axis{"max |theta| over the flowing region [deg]", true, {}, {}};
-    fig.legend_place = plot::LegendPlace::inside_top_left;
-    fig.notes.push_back((std::isfinite(res.lode_exponent)
-                             ? "fitted s = " + fmt(res.lode_exponent, 3) + " (Drucker-Prager, eps <= "
-                             : "s not fitted (fewer than two Drucker-Prager runs with eps <= ") +
-                        fmt(sweep.fit_eps_max, 3) + "); eq. 45: the small-angle form of eq. 44, theta ~ eps");
-    // Each surface its own colour, marker shape and line style: where the surfaces agree (small
-    // eps) the hollow markers lie on each other and all stay visible.
-    struct Look {
-        const char* colour;
-        plot::Marker marker;
-        plot::Dash dash;
-        double width;
-    };
-    auto look = [](rh::Surface m) -> Look {
-        switch (m) {
-            case rh::Surface::drucker_prager: return {"#0072B2", plot::Marker::circle, plot::Dash::solid, 2.4};
-            case rh::Surface::mohr_coulomb: return {"#D55E00", plot::Marker::square, plot::Dash::dashed, 1.8};
-            case rh::Surface::matsuoka_nakai: return {"#009E73", plot::Marker::triangle, plot::Dash::dotted, 1.8};
-            default: return {"#555555", plot::Marker::diamond, plot::Dash::dash_dot, 1.5};
-        }
-    };
-    double eps_hi = 0;
-    for (const auto& r : res.runs) eps_hi = std::max(eps_hi, r.eps);
-    if (eps_hi > shallow_eps_max) {
-        plot::Span not_shallow;
-        not_shallow.x0 = shallow_eps_max;
-        not_shallow.x1 = 1e300;
-        not_shallow.label = "eps > " + fmt(shallow_eps_max, 3) + ": shallowness assumption violated";
-        fig.spans.push_back(not_shallow);
-    } else {
-        fig.notes.push_back(
-            "every eps of the sweep within the shallowness assumption (eps <= " + fmt(shallow_eps_max, 3) + ")");
-    }
-    if (std::isfinite(res.eps_threshold)) {
-        plot::Rule matters;
-        matters.at = res.eps_threshold;
-        matters.label = "eps = " + fmt(res.eps_threshold, 3) + ": from here MC or MN differ from DP by > " +
-                        fmt(100 * tol, 3) + "%";
-        matters.color = "#CC79A7";
-        matters.dash = plot::Dash::dash_dot;
-        fig.rules.push_back(matters);
-    } else {
-        fig.notes.push_back("MC and MN within " + fmt(100 * tol, 3) + "% of DP at every eps of the sweep (up to " +
-                            fmt(eps_hi, 3) + ")");
-    }
-    for (auto m : sweep.models) {
-        plot::Series s;
-        s.label = rh::long_name(m);
-        s.color = look(m).colour;
-        s.marker = look(m).marker;
-        s.dash = look(m).dash;
-        s.width = look(m).width;
-        for (const auto& r : res.runs)
-            if (r.model == m && r.error.empty() && r.result.lode_max > 0) {
-                s.x.push_back(r.eps);
-                s.y.push_back(r.result.lode_max / deg);
-            }
-        fig.series.push_back(s);
-    }
-    plot::Series e45;
-    e45.label = "eq. 45 estimate (DP)";
-    e45.color = "#000000";
-    e45.dash = plot::Dash::long_dash;
-    e45.width = 1.2;
-    for (const auto& r : res.runs)
-        if (r.model == rh::Surface::drucker_prager && r.error.empty() && std::fabs(r.result.lode_eq45_at_max) > 0) {
-            e45.x.push_back(r.eps);
-            e45.y.push_back(std::fabs(r.result.lode_eq45_at_max) / deg);
-        }
-    fig.series.push_back(e45);
-    plot::Rule bound;
-    bound.vertical = false;
-    bound.at = 30;
-    bound.label = "|theta| <= 30 deg, the bound (TXC, TXE)";
-    bound.color = "#444444";
-    bound.dash = plot::Dash::dashed;
-    bound.width = 1.2;
-    fig.rules.push_back(bound);
-    return plot::to_svg(fig);
-}
-
-double v_cap_min(const ShallowOptions& o) { return o.layer.viscosity.nu_min; }
-double v_cap_max(const ShallowOptions& o) { return o.layer.viscosity.nu_max; }
 
 void run_quasi2d(ShallowOptions& o) {
     o.sweep.eps = o.eps;
-    o.sweep.models.clear();
     bool want_auto = false;
-    for (const auto& m : o.models) {
-        if (m == "auto") want_auto = true;
-        else o.sweep.models.push_back(surface_from(m));
-    }
-    if (std::find(o.sweep.models.begin(), o.sweep.models.end(), rh::Surface::drucker_prager) == o.sweep.models.end())
-        o.sweep.models.insert(o.sweep.models.begin(), rh::Surface::drucker_prager);  // the reference (and auto's pilot)
+    o.sweep.models = s1::sweep_models(named_surfaces(o.models, want_auto));  // DP: the reference (and auto's pilot)
     s1::validate(o.layer);
     s1::validate(o.spread);
     s1::validate(o.march);
@@ -285,168 +111,19 @@ void run_quasi2d(ShallowOptions& o) {
         o.svg = io::check_output_target("--svg", o.svg, io::TargetKind::file, o.force).string();
     if (dry_run_stop(o.dry_run)) return;
 
-    s1::SweepResult res = s1::run_sweep(o.layer, o.spread, o.march, o.sweep);
-    // auto: per epsilon, the Lode angle below which 95% of the DP run's power is dissipated
-    // bounds the stress error DP makes where the work is done (granvisc::scene::choose_surface).
-    json auto_choices = json::array();
-    if (want_auto) {
-        bool need_mn = false;
-        const double mu = std::tan(o.layer.slope);  // Bagnold: mu = tan(zeta) throughout the depth
-        for (const auto& r : res.runs) {
-            if (r.model != rh::Surface::drucker_prager || !r.error.empty()) continue;
-            const double q95 = scene::dissipation_quantile(r.result.lode_bin_edges, r.result.power, 0.95);
-            const scene::SurfaceChoice ch = scene::choose_surface(
-                q95, mu, o.sweep.tol, "95% of the dissipation of a DP pilot run, eps = " + fmt(r.eps, 3),
-                o.layer.viscosity.mn_calibration);
-            need_mn |= ch.surface != rh::Surface::drucker_prager;
-            auto_choices.push_back({{"eps", r.eps},
-                                    {"chosen", rh::short_name(ch.surface)},
-                                    {"reason", ch.reason},
-                                    {"lode_bound_deg", ch.theta_max / deg},
-                                    {"stress_error_mc_vs_dp", ch.stress_error_mc},
-                                    {"stress_error_mn_vs_dp", ch.stress_error_mn},
-                                    {"tolerance", ch.tolerance}});
-        }
-        if (need_mn && std::find(o.sweep.models.begin(), o.sweep.models.end(), rh::Surface::matsuoka_nakai) ==
-                           o.sweep.models.end()) {
-            o.sweep.models.push_back(rh::Surface::matsuoka_nakai);
-            res = s1::run_sweep(o.layer, o.spread, o.march, o.sweep);
-        }
-    }
-    for (const auto& r : res.runs)
+    const s1::AutoSweep s = s1::run_sweep_with_auto(o.layer, o.spread, o.march, o.sweep, want_auto);
+    o.sweep.models = s.models;
+    for (const auto& r : s.result.runs)
         if (!r.error.empty())
             throw ComputationError("eps " + fmt(r.eps) + ", " + rh::short_name(r.model) + ": " + r.error);
-    std::vector<double> warned;
-    json runs = json::array();
-    for (const auto& r : res.runs) {
-        const auto& m = r.result;
-        for (const auto& w : m.warnings)
-            if (r.model == rh::Surface::drucker_prager) warn(w);
-            else if (w.rfind("no steady state", 0) == 0 || w.rfind("the flow turned subcritical", 0) == 0)
-                warn(std::string(rh::short_name(r.model)) + ": " + w);
-        json hist = json::array();
-        for (std::size_t b = 0; b < m.power.size(); ++b)
-            hist.push_back({{"theta_lo_deg", m.lode_bin_edges[b] / deg},
-                            {"theta_hi_deg", m.lode_bin_edges[b + 1] / deg},
-                            {"power_W", m.power[b]}});
-        const auto& out = m.stations.back();
-        json stations = json::array();
-        for (const auto& st : m.stations)
-            stations.push_back({{"x", st.x},
-                                {"depth", st.depth},
-                                {"width_ratio", st.width_ratio},
-                                {"mean_velocity", st.mean_velocity},
-                                {"surface_velocity", st.surface_velocity},
-                                {"basal_shear_stress", st.basal_shear_stress},
-                                {"lode_max_deg", st.lode_max / deg}});
-        runs.push_back(
-            {{"eps", r.eps},
-             {"model", rh::short_name(r.model)},
-             {"lode_max_deg", m.lode_max / deg},
-             {"lode_signed_deg", m.lode_at_max / deg},
-             {"lode_max_at",
-              {{"x", m.lode_max_x}, {"x_over_L", m.lode_max_x * r.eps / o.layer.depth}, {"z_over_h", m.lode_max_zh}}},
-             {"lode_eq45_deg", std::fabs(m.lode_eq45_at_max) / deg},
-             {"lode_eq45_printed_deg", 3.0 * std::fabs(m.lode_eq45_at_max) / deg},
-             {"flux_rel_diff_vs_dp", number_or_null(r.flux_rel_diff_vs_dp)},
-             {"basal_shear_rel_diff_vs_dp", number_or_null(r.basal_shear_rel_diff_vs_dp)},
-             {"dissipation_fraction_lode_5deg", m.power_fraction_5deg},
-             {"dissipation_histogram", hist},
-             {"depth_out", out.depth},
-             {"stations", stations},
-             {"mean_velocity_out", out.mean_velocity},
-             {"basal_shear_stress_out", out.basal_shear_stress},
-             {"froude_inlet", m.froude_inlet},
-             {"froude_outlet", m.froude_outlet},
-             {"steady", m.steady},
-             {"t_steady", m.t_steady},
-             {"steady_rate", m.steady_rate},
-             {"capped_faces", m.capped_faces},
-             {"shallow", r.eps <= o.spread.shallow_eps_max},
-             {"warnings", m.warnings},
-             {"steps", m.stats.steps},
-             {"stats", stats_json(m.stats)},
-             {"wall_s", m.wall_s}});
-    }
-    if (!o.svg.empty()) io::write_file_atomic(o.svg, lode_svg(res, o.sweep, o.spread.shallow_eps_max));
+    for (const auto& w : s1::sweep_warnings(s.result)) warn(w);
+    if (!o.svg.empty()) io::write_file_atomic(o.svg, lode_svg(s.result, o.sweep, o.spread.shallow_eps_max));
     if (o.json) {
-        print_json(described(
-            {
-                {"mode", "quasi2d"},
-                {"runs", runs},
-                {"lode_exponent", number_or_null(res.lode_exponent)},
-                {"lode_exponent_all_eps", number_or_null(res.lode_exponent_all)},
-                {"eps_threshold", number_or_null(res.eps_threshold)},
-                {"tol", o.sweep.tol},
-                {"fit_eps_max", o.sweep.fit_eps_max},
-                {"wall_s", res.wall_s},
-                {"threads", o.sweep.threads},
-                {"options",
-                 {{"formulation", s1::to_string(o.march.formulation)},
-                  {"nz", o.march.nz},
-                  {"nx", o.march.nx},
-                  {"x_stretch", o.march.x_stretch},
-                  {"transient_steady_tol", o.march.steady_tol},
-                  {"linear_solver", s1::to_string(o.march.linear_solver)},
-                  {"rtol", o.march.ida.rtol},
-                  {"atol", o.march.ida.atol},
-                  {"max_steps", o.march.ida.max_steps},
-                  {"stations", o.march.stations},
-                  {"flow_floor", o.march.flow_floor},
-                  {"lode_bin_deg", o.march.lode_bin_deg}}},
-                {"params", params_json(o)},
-                {"auto", auto_choices},
-                {"effects",
-                 {{"yield_surfaces", o.models},
-                  {"friction_law", rh::to_string(o.layer.viscosity.friction.law)},
-                  {"viscosity_cap", {v_cap_min(o), v_cap_max(o)}},
-                  {"pressure", "lithostatic"},
-                  {"lode_angle_in_viscosity", "MC and MN runs only (DP does not use it)"}}},
-            },
-            "shallow-quasi2d", o.scene));
+        print_json(
+            described(s1::sweep_json(s, o.layer, o.spread, o.march, o.sweep, o.models), "shallow-quasi2d", o.scene));
         return;
     }
-    const bool transient = o.march.formulation == s1::Formulation::transient;
-    std::cout << "granvisc shallow: quasi-2D laterally spreading layer, "
-              << (transient ? "time-dependent on N_x stations to steady state (full tensor, hydrostatic gradient)"
-                            : "marched downslope (reduced: viscosity without D_xx, no hydrostatic gradient)")
-              << ", SUNDIALS IDA\n"
-              << "  slope " << fmt(o.slope_deg) << " deg, inlet depth " << fmt(o.layer.depth) << " m, width "
-              << s1::to_string(o.spread.width_shape) << " x" << fmt(o.spread.width_ratio) << " over "
-              << fmt(o.spread.length_factor) << " L, N_z " << o.march.nz << ", rtol " << fmt(o.march.ida.rtol)
-              << ", atol " << fmt(o.march.ida.atol) << ", ";
-    if (transient)
-        std::cout << "N_x " << o.march.nx << " (x-stretch " << fmt(o.march.x_stretch) << "), steady tol "
-                  << fmt(o.march.steady_tol) << ", " << s1::to_string(o.march.linear_solver) << "\n";
-    else std::cout << o.march.stations << " stations\n";
-    std::cout << "  eps      model  max|theta|  (z/h, x/L)      eq.45   dissip.|theta|<5  du_mean vs dp  dtau_b vs dp  "
-                 "steps  wall [s]\n";
-    for (const auto& j : runs) {
-        std::cout << "  " << fmt(j["eps"].get<double>(), 3)
-                  << std::string(9 - std::min<std::size_t>(8, fmt(j["eps"].get<double>(), 3).size()), ' ')
-                  << j["model"].get<std::string>() << "     " << fmt(j["lode_max_deg"].get<double>(), 4) << " deg  ("
-                  << fmt(j["lode_max_at"]["z_over_h"].get<double>(), 3) << ", "
-                  << fmt(j["lode_max_at"]["x_over_L"].get<double>(), 3) << ")   "
-                  << fmt(j["lode_eq45_deg"].get<double>(), 4) << "   "
-                  << fmt(j["dissipation_fraction_lode_5deg"].get<double>(), 4) << "            "
-                  << fmt(j["flux_rel_diff_vs_dp"].get<double>(), 3) << "       "
-                  << fmt(j["basal_shear_rel_diff_vs_dp"].get<double>(), 3) << "     " << j["steps"].get<long>() << "  "
-                  << fmt(j["wall_s"].get<double>(), 3) << "\n";
-    }
-    std::cout << "  max|theta| ~ eps^s: s = " << fmt(res.lode_exponent, 3)
-              << " (DP, eps <= " << fmt(o.sweep.fit_eps_max) << "), " << fmt(res.lode_exponent_all, 3)
-              << " over all eps\n";
-    if (std::isfinite(res.eps_threshold))
-        std::cout << "  MC or MN differ from DP by more than " << fmt(100 * o.sweep.tol)
-                  << "% above eps = " << fmt(res.eps_threshold, 3)
-                  << ": below it the deformation type does not matter\n";
-    else
-        std::cout << "  MC and MN stay within " << fmt(100 * o.sweep.tol)
-                  << "% of DP over the sweep: the deformation type does not matter here\n";
-    for (const auto& a : auto_choices)
-        std::cout << "  auto, eps = " << fmt(a["eps"].get<double>(), 3) << ": " << a["chosen"].get<std::string>()
-                  << ": " << a["reason"].get<std::string>() << "\n";
-    std::cout << "  total " << fmt(res.wall_s, 3) << " s on " << o.sweep.threads << " threads\n";
+    std::cout << s1::sweep_text(s, o.layer, o.spread, o.march, o.sweep);
     if (!o.svg.empty()) std::cout << "Wrote " << o.svg << "\n";
 }
 
