@@ -9,6 +9,7 @@ target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2 PRIVATE granvisc
 add_subdirectory(rheology)
 if(NOT GRANVISC_KERNEL_ONLY)
   add_subdirectory(cli)
+  add_subdirectory(element)
   add_subdirectory(io)
   add_subdirectory(plot)
   add_subdirectory(scene)

@@ -99,6 +99,22 @@ Report evaluate(const double l[3][3], const Setup& setup) {
     return rep;
 }
 
+Report evaluate(const std::vector<double>& v, const Setup& setup) {
+    if (v.size() != 6 && v.size() != 9)
+        throw std::invalid_argument("tensor: " + std::to_string(v.size()) +
+                                    " numbers: expected 6 (Dxx Dyy Dzz Dxy Dxz Dyz) or 9 (row-major)");
+    double l[3][3];
+    if (v.size() == 6) {
+        const double m[3][3] = {{v[0], v[3], v[4]}, {v[3], v[1], v[5]}, {v[4], v[5], v[2]}};
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) l[i][j] = m[i][j];
+    } else {
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) l[i][j] = v[static_cast<std::size_t>(3 * i + j)];
+    }
+    return evaluate(l, setup);
+}
+
 Report evaluate(const Sym3& d_in, const Setup& setup) {
     setup.validate();
     if (!all_finite(d_in)) throw std::invalid_argument("strain rate: expected finite components");

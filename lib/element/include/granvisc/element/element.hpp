@@ -80,6 +80,9 @@ struct Report {
 /// Evaluate a (possibly non-symmetric, compressible) tensor L[i][j] [1/s].
 Report evaluate(const double l[3][3], const Setup& setup);
 Report evaluate(const rheology::Sym3& d, const Setup& setup);
+/// Evaluate a tensor [1/s] of 6 components (Dxx Dyy Dzz Dxy Dxz Dyz: symmetric) or 9 (row-major);
+/// throws std::invalid_argument for any other count.
+Report evaluate(const std::vector<double>& components, const Setup& setup);
 
 /// Append a warning for every quantity of `rep` that should be finite but is not (an invariant of
 /// a huge tensor, a result whose numbers overflow): no null is reported without saying why.

@@ -1,0 +1,36 @@
+#include "granvisc/element/element_auto.hpp"
+
+#include <cmath>
+
+namespace granvisc::element {
+
+namespace rh = granvisc::rheology;
+
+scene::SurfaceChoice choose_for(const Report& r, const Request& rq) {
+    const double mu = std::sin(rq.setup.viscosity.friction.phi);
+    return scene::choose_surface(r.tensor.theta, mu, rq.auto_tolerance, "the Lode angle of this tensor",
+                                 rq.setup.viscosity.mn_calibration);
+}
+
+AutoEvaluation evaluate_with_auto(const Request& rq, const std::function<Report(const Setup&)>& eval) {
+    AutoEvaluation out;
+    out.report =
+        eval(rq.setup.models.empty() ? Setup{rq.setup.p, {Model::dp}, rq.setup.viscosity, rq.setup.tau_y} : rq.setup);
+    if (!rq.auto_surface) return out;
+    const scene::SurfaceChoice ch = choose_for(out.report, rq);
+    Setup s = rq.setup;
+    const Model m = model_from_name(rh::short_name(ch.surface));
+    bool present = false;
+    for (auto x : s.models) present |= x == m;
+    if (!present) s.models.push_back(m);
+    out.report = eval(s);
+    out.choice = {{"chosen", name(m)},
+                  {"reason", ch.reason},
+                  {"lode_bound_deg", ch.theta_max * 180 / rh::pi},
+                  {"stress_error_mc_vs_dp", ch.stress_error_mc},
+                  {"stress_error_mn_vs_dp", ch.stress_error_mn},
+                  {"tolerance", ch.tolerance}};
+    return out;
+}
+
+}  // namespace granvisc::element

@@ -1,0 +1,7 @@
+# tests/element: the element test's report (JSON and text) and its auto choice. The computation
+# itself is checked in tests/rheology (test_element.cpp), the command in tests/cli.
+add_executable(test_element
+  test_element_report.cpp
+  test_element_auto.cpp)
+target_link_libraries(test_element PRIVATE granvisc::element granvisc_catch_main granvisc::warnings)
+catch_discover_tests(test_element EXTRA_ARGS --warn NoTests TEST_PREFIX "element: ")
