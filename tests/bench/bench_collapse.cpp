@@ -6,7 +6,9 @@
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
 //                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
 //                  [--momentum-tol TOL] [--pressure-tol TOL] [--sweeps N] [--coarse-scale S] [--w-cycle]
-// The last five set the linear solvers' options (linear_solver.hpp), to measure what they cost.
+//                  [--dt-growth G]
+// The five before the last set the linear solvers' options (linear_solver.hpp), the last the
+// largest ratio of two successive time steps (solver.hpp), to measure what they cost.
 // Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
 // 0.2 GB, runout 0.335 m.
 #include <sys/resource.h>
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
         else if (s == "--sweeps" && a + 1 < argc) solver.momentum_solver.smoothing_sweeps = std::atoi(argv[++a]);
         else if (s == "--coarse-scale" && a + 1 < argc) solver.momentum_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--w-cycle") solver.momentum_solver.w_cycle = true;
+        else if (s == "--dt-growth" && a + 1 < argc) solver.dt_growth = std::atof(argv[++a]);
         else if (s == "--momentum-transport" && a + 1 < argc) form = axisym::momentum_transport_from_string(argv[++a]);
         else if (s == "--wall-viscosity" && a + 1 < argc) wall = axisym::wall_viscosity_from_string(argv[++a]);
         else if (s == "--model" && a + 1 < argc) {
@@ -56,7 +59,7 @@ int main(int argc, char** argv) {
                     stderr,
                     "bench_collapse: '%s': expected a cell size in m (> 0) or one of --threads N, --model dp|mc|mn, "
                     "--t-end T, --diagnostics, --momentum-transport F, --wall-viscosity W, --momentum-tol TOL, "
-                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-cycle\n",
+                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-cycle, --dt-growth G\n",
                     s.c_str());
                 return 2;
             }
