@@ -64,7 +64,7 @@ def main():
     knob_cell = "1/100" if a.quick else "1/400"
     mm = {"1/100": "10", "1/200": "5", "1/400": "2.5", "1/600": "1.67", "1/800": "1.25"}
 
-    print("#### Cell size (Courant 1, tolerances 1e-7 momentum and 1e-8 pressure, TVD): change against the previous row\n")
+    print("#### Cell size (Courant 1, tolerances 1e-8, TVD): change against the previous row\n")
     table(a.exe, a.threads, "cell [m]", cells, lambda v: ["--cell", v])
     cell_args = ["--cell", knob_cell]
     print(f"#### Courant number (cell {mm[knob_cell]} mm): change against Courant 0.25\n")

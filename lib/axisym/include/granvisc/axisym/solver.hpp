@@ -45,11 +45,11 @@ struct SolverOptions {
     /// the viscosity at the corners on the no-slip walls, i.e. the walls' friction (properties.hpp):
     /// by default the kernel at the wall's own strain rate and pressure (Coulomb-consistent)
     WallViscosity wall_viscosity = WallViscosity::wall;
-    /// the coupled viscous system: relative residual 1e-7 (1e-6 is not enough: the Bingham plug
-    /// test then misses the plug velocity by 60%, the system being as ill-conditioned as the
-    /// viscosity contrast), the coarse correction over-scaled by 1.3; what each costs and changes:
-    /// tests/bench/README.md ("The momentum solve")
-    LinearSolverOptions momentum_solver{.rel_tol = 1e-7, .coarse_scale = 1.3};
+    /// the coupled viscous system (1e-6 is not enough: the Bingham plug test then misses the plug
+    /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast). An over-
+    /// scaled coarse correction (1.3) saves 7% of the CG iterations per step but, the steps
+    /// changing, only ~1% of a whole 2.5 mm run: not used.
+    LinearSolverOptions momentum_solver{.rel_tol = 1e-8};
     /// the pressure equation: 1e-8 keeps div u (and the sand volume) at round-off; the coarse
     /// correction over-scaled by 1.6 halves the iterations of plain aggregation on the Laplacian
     LinearSolverOptions pressure_solver{.rel_tol = 1e-8, .coarse_scale = 1.6};
