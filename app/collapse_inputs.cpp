@@ -33,8 +33,6 @@ co::CollapseCase make_case(const CollapseInputs& in) {
                                {"geometry.domain_r", &co::Geometry::domain_r},
                                {"geometry.domain_z", &co::Geometry::domain_z}})
         if (given(path)) g.*field = in.geometry.*field;
-    // phi_deg is in (0, 90): its scene key's range
-    c.sand.friction.phi = in.phi_deg * M_PI / 180.0;
     c.sand.friction.law = parse_flag("--friction", [&] { return rh::friction_law_from_name(in.friction); });
     // mu_d <= mu_s is left to co::validate below (rheology::validate names both values)
     if (c.sand.friction.law == rh::FrictionLaw::mu_i_regularised && !given("material.i_1n") &&

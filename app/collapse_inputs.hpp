@@ -17,13 +17,13 @@
 namespace granvisc::app {
 
 struct CollapseInputs {
-    /// sand, air, numerics, gravity and runout threshold; its geometry is the preset's
+    /// sand (its material keys bound to its fields), air, numerics, gravity and runout threshold;
+    /// its geometry is the preset's
     collapse::CollapseCase c = collapse::preset("cylinder-low");
     collapse::Geometry geometry;  ///< the geometry keys, each over the preset only where given
     axisym::RunSettings settings;
     foam::OpenfoamOptions foam;  ///< procs and the slope domain's lengths (0: their defaults)
     std::string case_name = "cylinder-low", shape;
-    double phi_deg = 36.5;
     std::string friction = "constant", mn_calibration = "isochoric";
     std::vector<std::string> models = {"dp", "mc", "mn"};  // "auto": chosen from a coarse DP pilot run
     double auto_tolerance = 0.01;

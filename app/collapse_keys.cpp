@@ -31,41 +31,8 @@ void bind_collapse_keys(SceneBinder& b, CollapseInputs& in) {
            &in.geometry.domain_z, true);
     b.bind(number_key("geometry.gravity", {}, "m/s^2", "|g|, acting in -z", "--gravity", 0, ph::gravity_max, true),
            &in.c.gravity);
-    b.bind(number_key("material.phi_deg", {}, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true, true),
-           &in.phi_deg);
-    b.bind(
-        number_key("material.rho", {}, "kg/m^3", "bulk density of the sand", "--rho", ph::density_min, ph::density_max),
-        &in.c.sand.rho);
-    b.bind(
-        number_key("material.nu_min", {}, "m^2/s", "lower cap of the sand's kinematic viscosity", "--nu-min", 0, inf),
-        &in.c.sand.nu_min);
-    b.bind(number_key("material.nu_max", {}, "m^2/s", "upper cap (static zones sit at it)", "--nu-max", 0, inf, true),
-           &in.c.sand.nu_max);
-    b.bind(number_key("material.p_min", {}, "Pa", "pressure floor before the rheology", "--p-min", 0, inf),
-           &in.c.sand.p_min);
-    b.bind(number_key("material.strain_rate_floor", {}, "1/s", "||D|| at or below which the sand is at rest",
-                      "--strain-rate-floor", 0, inf),
-           &in.c.sand.strain_rate_floor);
-    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d (mu_i)", "--grain-diameter", 0, inf, true),
-           &in.c.sand.friction.grain_diameter);
-    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s in I (mu_i)", "--rho-s", ph::density_min,
-                      ph::density_max),
-           &in.c.sand.friction.rho_s);
-    b.bind(number_key("material.mu_s", {}, "", "mu_s of mu(I)", "--mu-s", 0, 1, true, true), &in.c.sand.friction.mu_s);
-    b.bind(number_key("material.mu_2", {}, "", "mu_2 of mu(I)", "--mu-2", 0, 1, true, true), &in.c.sand.friction.mu_2);
-    b.bind(number_key("material.i_0", {}, "", "I_0 of mu(I)", "--i0", 0, inf, true), &in.c.sand.friction.i_0);
-    b.bind(number_key("material.mu_d", {}, "", "mu_d of the regularised mu(I) (Barker & Gray 2017)", "--mu-d", 0, 1,
-                      true, true),
-           &in.c.sand.friction.mu_d);
-    b.bind(number_key("material.mu_inf", {}, "", "mu_inf of the regularised mu(I)", "--mu-inf", 0, inf),
-           &in.c.sand.friction.mu_inf);
-    b.bind(number_key("material.alpha_reg", {}, "", "alpha of the regularised mu(I)'s low-I branch", "--alpha-reg", 0,
-                      inf, true),
-           &in.c.sand.friction.alpha_reg);
-    b.bind(number_key("material.i_1n", {}, "",
-                      "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))",
-                      "--i1n", 0, inf, true),
-           &in.c.sand.friction.i_1n, true);
+    b.bind_material(in.c.sand, {"phi", "rho", "nu_min", "nu_max", "p_min", "strain_rate_floor", "grain_diameter",
+                                "rho_s", "mu_s", "mu_2", "i_0", "mu_d", "mu_inf", "alpha_reg", "i_1n"});
     b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", ph::density_min, ph::density_max),
            &in.c.air.rho);
     b.bind(number_key("material.air_nu", {}, "m^2/s", "air kinematic viscosity", "--nu-air", 0, inf, true),

@@ -14,7 +14,13 @@ void SceneBinder::bind(scene::Key key, Target target, bool keep_null) {
     schema_.add(std::move(key));
 }
 
+void SceneBinder::bind_material(rheology::ViscosityParams& v, const std::vector<std::string>& names) {
+    scene::add_material_keys(schema_, v, names);
+    materials_.push_back(&v);
+}
+
 void SceneBinder::apply(const json& resolved) const {
+    for (rheology::ViscosityParams* v : materials_) scene::material_from_scene(resolved, *v);
     for (const auto& [path, target] : targets_) {
         const json& v = scene::at(resolved, path);
         if (v.is_null()) continue;

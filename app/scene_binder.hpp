@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "granvisc/scene/material_keys.hpp"
 #include "granvisc/scene/scene.hpp"
 #include "scene_cli.hpp"
 
@@ -29,6 +30,10 @@ public:
     /// written unless the scene sets the key).
     void bind(scene::Key key, Target target, bool keep_null = false);
 
+    /// Bind the material keys named (rheology/material.hpp: "phi", "rho", ...), in that order, to
+    /// the fields of v; each default is v's value. Their ranges are v's validation's.
+    void bind_material(rheology::ViscosityParams& v, const std::vector<std::string>& names);
+
     const scene::Schema& schema() const { return schema_; }
 
     /// Write the resolved scene's values into the fields (null values are skipped).
@@ -43,6 +48,7 @@ public:
 private:
     scene::Schema schema_;
     std::vector<std::pair<std::string, Target>> targets_;
+    std::vector<rheology::ViscosityParams*> materials_;
 };
 
 /// The callback's first half for a bound subcommand: handle --scene-keys and --print-scene

@@ -474,7 +474,6 @@ void setup_shallow(CLI::App& app) {
         "Inclined granular layer on SUNDIALS IDA: the 1D mode against the exact Bagnold profile, and the "
         "quasi-2D epsilon sweep of the Lode angle (paper section 5, eqs. 38-45): does the yield surface matter?");
     auto& v = o->layer.viscosity;
-    auto& f = v.friction;
     auto binder = std::make_shared<SceneBinder>("shallow");
     auto cli = std::make_shared<SceneCli>();
     using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key,
@@ -500,20 +499,7 @@ void setup_shallow(CLI::App& app) {
            &o->spread.width_ratio);
     b.bind(number_key("geometry.length_factor", {}, "", "quasi2d: x_end / L", "--length-factor", 0, inf, true),
            &o->spread.length_factor);
-    b.bind(number_key("material.rho", {}, "kg/m^3", "bulk density rho", "--rho", ph::density_min, ph::density_max),
-           &v.rho);
-    b.bind(number_key("material.rho_s", {}, "kg/m^3", "grain density rho_s (solid fraction rho/rho_s)", "--rho-s",
-                      ph::density_min, ph::density_max),
-           &f.rho_s);
-    b.bind(number_key("material.grain_diameter", {}, "m", "grain diameter d", "--grain-diameter", 0, inf, true),
-           &f.grain_diameter);
-    b.bind(number_key("material.mu_s", {}, "", "mu(I): static friction coefficient mu_s", "--mu-s", 0, 1, true, true),
-           &f.mu_s);
-    b.bind(number_key("material.mu_2", {}, "", "mu(I): limiting friction coefficient mu_2", "--mu-2", 0, 1, true, true),
-           &f.mu_2);
-    b.bind(number_key("material.i_0", {}, "", "mu(I): inertial-number scale I_0", "--i0", 0, inf, true), &f.i_0);
-    b.bind(number_key("material.nu_min", {}, "m^2/s", "viscosity cap, lower", "--nu-min", 0, inf), &v.nu_min);
-    b.bind(number_key("material.nu_max", {}, "m^2/s", "viscosity cap, upper", "--nu-max", 0, inf, true), &v.nu_max);
+    b.bind_material(v, {"rho", "rho_s", "grain_diameter", "mu_s", "mu_2", "i_0", "nu_min", "nu_max"});
     b.bind(names_key("effects.yield_surface", {},
                      "yield surfaces (dp is the reference); auto: the simplest accurate enough", "--models",
                      rh::surface_names(true, {"auto"})),

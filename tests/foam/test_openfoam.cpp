@@ -403,7 +403,7 @@ TEST_CASE("the plug-in refuses a missing pressure, a pressure not in Pa, a bad p
     for (const Bad& b :
          {Bad{"pName", "pNotThere", "no pressure field 'pNotThere' registered"},
           Bad{"pName", "alpha.sand", "a kinematic pressure p/rho cannot be used"},
-          Bad{"phi", "95", "phi = 95 deg: expected a friction angle in (0, 90) deg"},
+          Bad{"phi", "95", "phi = 95 deg: expected in (0, 90) deg"},
           Bad{"friction", "muX", "friction: unknown friction law 'muX' (known: constant, muI, muIRegularised)"},
           Bad{"friction", "muI", "'mu2'"},                // muI without its coefficients
           Bad{"friction", "muIRegularised", "'muD'"}}) {  // and the regularised law

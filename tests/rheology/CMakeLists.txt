@@ -6,7 +6,8 @@ add_executable(test_rheology
   test_viscosity.cpp
   test_friction.cpp
   test_barodesy.cpp
-  test_batch.cpp)
+  test_batch.cpp
+  test_material.cpp)
 target_link_libraries(test_rheology PRIVATE granvisc::rheology granvisc_catch_main granvisc::warnings)
 if(NOT GRANVISC_KERNEL_ONLY)
   target_sources(test_rheology PRIVATE test_element.cpp test_registry.cpp)

@@ -40,7 +40,7 @@ void granvisc_default_params(granvisc_params* prm) {
     const rh::ViscosityParams v;
     prm->abi = GRANVISC_C_ABI;
     prm->surface = "mn";
-    prm->phi_deg = 36.5;
+    prm->phi_deg = rh::typed_value(*rh::find_material_param("phi"), v);  // the declared default, in degrees
     prm->rho = v.rho;
     prm->nu_min = v.nu_min;
     prm->nu_max = v.nu_max;

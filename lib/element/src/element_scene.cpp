@@ -7,42 +7,14 @@
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/registry.hpp"
 #include "granvisc/rheology/well_posedness.hpp"
+#include "granvisc/scene/material_keys.hpp"
 
 namespace granvisc::element {
 
 using nlohmann::json;
 
 void add_material_keys(scene::Schema& s) {
-    const double inf = std::numeric_limits<double>::infinity();
-    s.add(scene::number_key("material.phi_deg", 36.5, "deg", "friction angle phi (mu = sin phi)", "--phi", 0, 90, true,
-                            true));
-    namespace ph = rheology::physical;
-    s.add(scene::number_key("material.rho", 1430.0, "kg/m^3", "bulk density rho (nu = eta / rho)", "--rho",
-                            ph::density_min, ph::density_max));
-    s.add(scene::number_key("material.nu_min", 1e-5, "m^2/s", "lower viscosity cap", "--nu-min", 0, inf, false, false));
-    s.add(scene::number_key("material.nu_max", 1.0, "m^2/s", "upper viscosity cap", "--nu-max", 0, inf, true, false));
-    s.add(scene::number_key("material.strain_rate_floor", 0.0, "1/s", "||D|| at or below which the material is at rest",
-                            "--strain-rate-floor", 0, inf, false, false));
-    s.add(scene::number_key("material.p_min", 0.0, "Pa", "pressure floor applied before the rheology", "--p-min", 0,
-                            inf, false, false));
-    s.add(scene::number_key("material.grain_diameter", 0.5e-3, "m", "grain diameter d in I (mu(I) laws)",
-                            "--grain-diameter", 0, inf, true, false));
-    s.add(scene::number_key("material.rho_s", 2500.0, "kg/m^3", "grain density rho_s in I = 2||D|| d / sqrt(p/rho_s)",
-                            "--rho-s", ph::density_min, ph::density_max));
-    s.add(scene::number_key("material.mu_s", 0.382, "", "mu_s of mu(I) (Jop et al. 2006: tan 20.9 deg)", "--mu-s", 0, 1,
-                            true, true));
-    s.add(scene::number_key("material.mu_2", 0.643, "", "mu_2 of mu(I) (tan 32.76 deg)", "--mu-2", 0, 1, true, true));
-    s.add(scene::number_key("material.i_0", 0.279, "", "I_0 of mu(I)", "--i0", 0, inf, true, false));
-    s.add(scene::number_key("material.mu_d", 0.557, "", "mu_d of the regularised mu(I) (Barker & Gray 2017)", "--mu-d",
-                            0, 1, true, true));
-    s.add(scene::number_key("material.mu_inf", 0.05, "", "mu_inf of the regularised mu(I)", "--mu-inf", 0, inf, false,
-                            false));
-    s.add(scene::number_key("material.alpha_reg", 1.9, "", "alpha of the regularised mu(I)", "--alpha-reg", 0, inf,
-                            true, false));
-    s.add(
-        scene::number_key("material.i_1n", nullptr, "",
-                          "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))",
-                          "--i1n", 0, inf, true, false));
+    scene::add_material_keys(s, rheology::ViscosityParams{});  // every declared one, its default the struct's
     s.add(scene::string_key("effects.friction", "constant", "friction law", "--friction",
                             rheology::friction_law_names()));
     s.add(scene::string_key("effects.mn_calibration", "isochoric",
@@ -53,34 +25,14 @@ void add_material_keys(scene::Schema& s) {
 rheology::ViscosityParams viscosity_from_scene(const json& sc) {
     namespace rh = rheology;
     rh::ViscosityParams v;
-    auto num = [&](const char* path) { return scene::at(sc, path).get<double>(); };
-    v.friction.phi = num("material.phi_deg") * rh::pi / 180.0;
-    v.rho = num("material.rho");
-    v.nu_min = num("material.nu_min");
-    v.nu_max = num("material.nu_max");
-    v.strain_rate_floor = num("material.strain_rate_floor");
-    v.p_min = num("material.p_min");
-    v.friction.grain_diameter = num("material.grain_diameter");
-    v.friction.rho_s = num("material.rho_s");
-    v.friction.mu_s = num("material.mu_s");
-    v.friction.mu_2 = num("material.mu_2");
-    v.friction.i_0 = num("material.i_0");
-    v.friction.mu_d = num("material.mu_d");
-    v.friction.mu_inf = num("material.mu_inf");
-    v.friction.alpha_reg = num("material.alpha_reg");
+    scene::material_from_scene(sc, v);  // the ranges were checked by scene::resolve (rheology::validate_ranges)
     const json& i1n = scene::at(sc, "material.i_1n");
-    v.friction.i_1n = i1n.is_null() ? 0.0 : i1n.get<double>();
     const std::string f = scene::at(sc, "effects.friction").get<std::string>();
     v.friction.law = rh::friction_law_from_name(f);
     v.mn_calibration = scene::at(sc, "effects.mn_calibration").get<std::string>() == "meridian"
                            ? rh::MnCalibration::meridian
                            : rh::MnCalibration::isochoric;
-    if (v.nu_max <= v.nu_min)
-        throw scene::SceneError("material.nu_max: " + std::to_string(v.nu_max) + " m^2/s must exceed material.nu_min");
-    if (v.friction.law == rh::FrictionLaw::mu_i && !(v.friction.mu_2 > v.friction.mu_s))
-        throw scene::SceneError("material.mu_2 = " + std::to_string(v.friction.mu_2) +
-                                ": expected > material.mu_s = " + std::to_string(v.friction.mu_s));
-    // mu_d <= mu_s is left to rheology::validate, which names both values
+    // nu_max > nu_min, mu_2 > mu_s and mu_d > mu_s are left to rheology::validate, which names both values
     if (v.friction.law == rh::FrictionLaw::mu_i_regularised && i1n.is_null() && v.friction.mu_d > v.friction.mu_s) {
         try {
             v.friction.i_1n = rh::well_posed_i1n(v.friction);  // the lower root of Barker & Gray's C(I)

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "granvisc/io/quote.hpp"
+#include "granvisc/scene/material_keys.hpp"
 #include "granvisc/scene/number_text.hpp"
 
 namespace granvisc::scene {
@@ -62,16 +63,9 @@ std::string range_text(const Key& k) {
 
 /// `typed`: the value as the user typed it (a flag's text), shown instead of v when given.
 void check_number(const Key& k, double v, const std::string& where, const std::string& typed = "") {
+    if (k.validated) return;  // the parameter struct's validate() checks it (check_material)
     const bool ok = std::isfinite(v) && (k.min_open ? v > k.min : v >= k.min) && (k.max_open ? v < k.max : v <= k.max);
-    if (!ok) {
-        std::ostringstream o;
-        o.precision(12);
-        o << where << ": ";
-        if (typed.empty()) o << v;
-        else o << io::shown(typed);
-        o << (k.unit.empty() ? "" : " " + k.unit) << " is out of range: expected " << range_text(k);
-        throw SceneError(o.str());
-    }
+    if (!ok) throw SceneError(out_of_range_message(k, v, where, typed));
 }
 
 void check_choice(const Key& k, const std::string& s, const std::string& where) {
@@ -131,6 +125,16 @@ json check(const Key& k, const json& v, const std::string& typed = "") {
 }
 
 }  // namespace
+
+std::string out_of_range_message(const Key& k, double v, const std::string& where, const std::string& typed) {
+    std::ostringstream o;
+    o.precision(12);
+    o << where << ": ";
+    if (typed.empty()) o << v;
+    else o << io::shown(typed);
+    o << (k.unit.empty() ? "" : " " + k.unit) << " is out of range: expected " << range_text(k);
+    return o.str();
+}
 
 const Key* Schema::find(const std::string& path) const {
     for (const auto& k : keys)
@@ -306,6 +310,7 @@ json resolve(const Schema& schema, const json& file, const json& overrides, cons
         const json& v = at(out, k.path);
         if (!v.is_null()) check(k, v);
     }
+    check_material(schema, out, typed);
     return out;
 }
 

@@ -7,6 +7,7 @@
 #include "flow_rule.hpp"
 #include "friction.hpp"
 #include "lode.hpp"
+#include "material.hpp"
 #include "params.hpp"
 #include "principal.hpp"
 #include "registry.hpp"

@@ -14,6 +14,8 @@
 // recorded in every output) and the table of keys in lib/scene/README.md.
 //
 // Resolution order: schema defaults < scene file (--scene FILE) < flags given on the command line.
+// The material keys are declared once, in rheology/material.hpp (material_keys.hpp makes them
+// scene keys); their ranges are checked by the parameter struct's validation, worded here.
 #pragma once
 
 #include <limits>
@@ -42,6 +44,9 @@ struct Key {
     double max = std::numeric_limits<double>::infinity();
     bool min_open = false, max_open = false;  ///< exclusive bounds
     std::vector<std::string> choices;         ///< allowed strings (each item, for lists)
+    /// The range is a parameter struct's, checked by its validate() (material_keys.hpp): shown in
+    /// the schema, not checked again by resolve().
+    bool validated = false;
 };
 
 /// Key builders (readable schema tables). Bounds: lo/hi with open (exclusive) flags.
@@ -126,6 +131,10 @@ nlohmann::json read_scene_file(const std::string& path);
 /// (named in a range error as typed). Throws SceneError with the path.
 nlohmann::json resolve(const Schema& schema, const nlohmann::json& file, const nlohmann::json& overrides,
                        const nlohmann::json& typed = nlohmann::json::object());
+
+/// The refusal of a number out of k's range: "material.rho: 0.001 kg/m^3 is out of range: expected
+/// [0.01, 30000]", with `typed` (the flag's text) instead of v when given.
+std::string out_of_range_message(const Key& k, double v, const std::string& where, const std::string& typed = "");
 
 /// The value at "section.name" of a resolved scene.
 const nlohmann::json& at(const nlohmann::json& scene, const std::string& path);
