@@ -1,0 +1,490 @@
+#!/usr/bin/env python3
+"""What accuracy costs in granvisc and in OpenFOAM, side by side: error against CPU time, serial.
+
+    python3 examples/accuracy_cost.py [--granvisc build/app/granvisc]
+                                      [--sheet-driver build/tests/bench/bench_sliding_sheet]
+                                      [--data examples/accuracy_cost_openfoam.json] [--rerun-openfoam]
+                                      [--only-openfoam] [--svg FILE] [--json FILE] [--work DIR]
+                                      [--cells 10,5,2.5,1.67,1.25] [--quick]
+
+Two problems, each code over its knobs (cell size; Courant number; largest time step):
+  sheet     a sand sheet 10 mm thick, r in [0.8, 0.95] m, sliding on the no-slip base at U0 =
+            0.5 m/s (DP; the exact u = U0 - mu g t until it stops at 0.086 s): the error is the
+            largest |u - (U0 - mu g t)| / U0 of the middle (r in [0.85, 0.90], sand-weighted) at
+            t = 0.01, ..., 0.06 s. The case of tests/axisym/test_verification.cpp and
+            tests/foam/test_openfoam.cpp (`collapse --case ring` with a 1 x 0.05 m domain): granvisc
+            through bench_sliding_sheet (tests/bench), OpenFOAM through `granvisc collapse
+            --openfoam` with the sheet's velocity added to setFieldsDict.
+  collapse  the low cylinder, DP, to t = 0.5 s: the error is the largest relative error of the
+            radii where the final h(r) falls below 5, 10 and 20 mm ("contours"), against each
+            code's own converged reference (its finest affordable run; the two references'
+            agreement is printed).
+Time is the CPU time (user + system, os.wait4) of the solver process, one thread (granvisc
+--threads 1) and serial OpenFOAM (interFoam; blockMesh, setFields and the plug-in's build are not
+counted). OpenFOAM's runs take up to ~20 min each: they are read from --data (written by
+--rerun-openfoam, with the command, machine, date, commit and load average) unless
+--rerun-openfoam is given; granvisc's runs are made every time (about 15 min CPU in all, the
+1.25 mm reference 4-5 min of it; --cells limits them, --quick runs 10 and 5 mm only).
+Prints Markdown tables on stdout (progress on stderr) and writes the SVG of both codes' fronts
+(error against CPU time, log-log). Needs python3 (standard library only), a built granvisc and
+bench_sliding_sheet (`cmake --build build --target bench_sliding_sheet`), and OpenFOAM for
+--rerun-openfoam (tests/foam/install-openfoam.sh).
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from side_by_side import REPO, read_internal_field, profile, runout_radius, machine  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+H0 = 0.1                                  # the low cylinder's height [m]
+LEVELS = [0.005, 0.01, 0.02]              # the body's contours [m]
+SHEET_U0 = 0.5                            # the sheet's initial speed [m/s]
+SHEET_TIMES = [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
+SHEET_CASE = ["--case", "ring", "--h0", "0.01", "--r0", "0.15", "--r-inner", "0.8", "--domain-r", "1.0",
+              "--domain-z", "0.05", "--t-end", "0.06", "--write-times", "0.01,0.02,0.03,0.04,0.05"]
+MM = {10: 0.01, 5: 0.005, 2.5: 0.0025, 1.67: 1.0 / 600, 1.25: 0.00125}  # cell sizes [m] by their mm label
+
+# The runs (cell label in mm, max Courant, max dt [s]); the reference of each code is marked.
+GV_COLLAPSE = [(c, co, dt) for c in (10, 5, 2.5, 1.67, 1.25) for co, dt in ((1.0, 5e-3), (0.5, 1e-3), (0.5, 2e-4))]
+GV_COLLAPSE_REF = (1.25, 0.5, 1e-4)
+# OpenFOAM's runs, in the order made (cheap first): ("collapse", cell, Co, dt) or ("sheet", cell, Co, dt, stepping)
+_C = [(10, 1.0, 5e-3), (10, 0.5, 1e-3), (10, 0.5, 2e-4), (5, 1.0, 5e-3), (5, 0.5, 1e-3), (5, 0.5, 2e-4),
+      (2.5, 1.0, 5e-3), (2.5, 0.5, 1e-3), (1.67, 1.0, 5e-3)]
+_S = [(c, co, dt, "courant") for c in (10, 5, 2.5, 1.67) for co, dt in ((1.0, 5e-3), (0.5, 1e-3), (0.5, 2e-4))] + \
+     [(c, 0.5, 5e-5, "courant") for c in (10, 5, 2.5)] + [(10, 1.0, 5e-3, "viscous-limit"), (5, 1.0, 5e-3, "viscous-limit")]
+OF_JOBS = [("collapse",) + x for x in _C] + [("sheet",) + x for x in _S] + \
+          [("collapse", 2.5, 0.5, 2e-4), ("collapse", 1.67, 0.5, 1e-3), ("sheet", 1.67, 0.5, 5e-5, "courant"),
+           ("collapse", 1.67, 0.5, 2e-4)]
+GV_SHEET = [(c, co, dt) for c in (10, 5, 2.5, 1.67, 1.25) for co, dt in ((1.0, 5e-3), (0.5, 1e-3), (0.5, 2e-4),
+                                                                         (0.5, 5e-5))]
+
+
+def log(msg):
+    print("accuracy_cost: " + msg, file=sys.stderr, flush=True)
+
+
+def run_cpu(cmd, cwd=None, env=None, stdout_path=None):
+    """Run cmd, wait for it with os.wait4: (exit code, CPU seconds user + system, wall seconds, stdout)."""
+    import time
+    out = open(stdout_path, "w+") if stdout_path else tempfile.TemporaryFile("w+")
+    err = tempfile.TemporaryFile("w+")
+    t0 = time.monotonic()
+    p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=out, stderr=err, text=True)
+    _, status, ru = os.wait4(p.pid, 0)
+    p.returncode = os.waitstatus_to_exitcode(status)
+    wall = time.monotonic() - t0
+    out.seek(0)
+    err.seek(0)
+    text, etext = out.read(), err.read()
+    out.close()
+    err.close()
+    if p.returncode != 0:
+        sys.exit("accuracy_cost: %s failed (exit %d): %s" % (" ".join(cmd), p.returncode, etext.strip()[-2000:]))
+    return ru.ru_utime + ru.ru_stime, wall, text
+
+
+def read_vector_x(path):
+    """x components of the internalField of an ascii OpenFOAM vector field."""
+    with open(path) as f:
+        text = f.read()
+    rest = text[text.index("internalField") + len("internalField"):].lstrip()
+    if rest.startswith("uniform"):
+        return None
+    rest = rest[rest.index(">") + 1:]
+    m = re.match(r"\s*(\d+)\s*\(", rest)
+    n = int(m.group(1))
+    vals = re.findall(r"\(\s*([^\s()]+)\s+[^\s()]+\s+[^\s()]+\s*\)", rest[m.end():])
+    return [float(v) for v in vals[:n]]
+
+
+def time_dirs(case_dir):
+    out = {}
+    for d in os.listdir(case_dir):
+        try:
+            out[float(d)] = d
+        except ValueError:
+            pass
+    return out
+
+
+def sheet_error(times_u):
+    """Largest |u - (U0 - mu g t)| / U0 over (t, u) pairs (DP, phi = 36.5 deg, g = 9.81)."""
+    mu_g = math.sin(math.radians(36.5)) * 9.81
+    return max(abs(u - max(0.0, SHEET_U0 - mu_g * t)) for t, u in times_u) / SHEET_U0
+
+
+# ---------------------------------------------------------------- OpenFOAM
+class Foam:
+    def __init__(self, exe, work):
+        self.exe, self.work, self.plugin = exe, work, None
+        self.env = dict(os.environ)
+        self.env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+
+    def write(self, name, args):
+        d = os.path.join(self.work, name)
+        out = subprocess.run([self.exe, "collapse"] + args + ["--openfoam", d, "--force", "--json"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if out.returncode != 0:
+            sys.exit("accuracy_cost: granvisc collapse --openfoam failed: " + out.stderr.strip())
+        lib = os.path.join(d, "plugin", "lib", "libgranularViscosity.so")
+        if self.plugin:
+            os.makedirs(os.path.dirname(lib), exist_ok=True)
+            shutil.copy(self.plugin, lib)
+        else:  # the same sources in every case: built once, kept beside the cases
+            if subprocess.run(["./Allrun", "plugin"], cwd=d, env=self.env).returncode != 0:
+                sys.exit("accuracy_cost: building the plug-in failed, see %s/log.wmake" % d)
+            self.plugin = os.path.join(self.work, "libgranularViscosity.so")
+            shutil.copy(lib, self.plugin)
+        return d, json.loads(out.stdout)
+
+    def mesh(self, d):
+        for step in ("blockMesh", "setFields"):
+            with open(os.path.join(d, "log." + step), "w") as logf:
+                if subprocess.run([step], cwd=d, env=self.env, stdout=logf, stderr=subprocess.STDOUT).returncode:
+                    sys.exit("accuracy_cost: %s failed, see %s/log.%s" % (step, d, step))
+
+    def solve(self, d):
+        cpu, wall, _ = run_cpu(["interFoam"], cwd=d, env=self.env, stdout_path=os.path.join(d, "log.interFoam"))
+        with open(os.path.join(d, "log.interFoam")) as f:
+            steps = sum(1 for line in f if line.startswith("Time = "))
+        return cpu, wall, steps
+
+    def collapse(self, cell, co, dt):
+        name = "collapse-%g-%g-%g" % (cell, co, dt)
+        d, fo = self.write(name, ["--case", "cylinder-low", "--model", "dp", "--cell", repr(MM[cell]),
+                                  "--max-courant", repr(co), "--max-dt", repr(dt), "--t-end", "0.5",
+                                  "--write-times", "0.5", "--openfoam-time-step", "courant"])
+        self.mesh(d)
+        cpu, wall, steps = self.solve(d)
+        written = time_dirs(d)
+        last = written[max(written)]
+        if abs(max(written) - 0.5) > 1e-9:
+            sys.exit("accuracy_cost: OpenFOAM stopped at t = %s in %s" % (last, d))
+        h = profile(read_internal_field(os.path.join(d, last, "alpha.sand")), fo["cells_r"], fo["cells_z"], MM[cell])
+        shutil.rmtree(d, ignore_errors=True)
+        return {"code": "openfoam", "problem": "collapse", "cell_mm": cell, "max_courant": co, "max_dt": dt,
+                "time_stepping": "courant", "cpu_s": cpu, "wall_s": wall, "steps": steps,
+                "contours": [runout_radius(h, MM[cell], x) for x in LEVELS],
+                "runout": runout_radius(h, MM[cell], 0.001)}
+
+    def sheet(self, cell, co, dt, ts):
+        name = "sheet-%g-%g-%g-%s" % (cell, co, dt, ts)
+        d, fo = self.write(name, SHEET_CASE + ["--model", "dp", "--cell", repr(MM[cell]), "--max-courant",
+                                               repr(co), "--max-dt", repr(dt), "--openfoam-time-step", ts])
+        path = os.path.join(d, "system", "setFieldsDict")
+        with open(path) as f:
+            text = f.read()
+        end = text.rfind(");")  # the end of the regions list, as tests/foam/test_openfoam.cpp does
+        text = text[:end] + ("    boxToCell\n    {\n        box (0.8 -1 0) (0.95 1 0.01);\n"
+                             "        fieldValues ( volVectorFieldValue U (%r 0 0) );\n    }\n" % SHEET_U0) + text[end:]
+        with open(path, "w") as f:
+            f.write(text)
+        self.mesh(d)
+        cpu, wall, steps = self.solve(d)
+        nr = fo["cells_r"]
+        pairs = []
+        for t, name_t in sorted(time_dirs(d).items()):
+            if t <= 0:
+                continue
+            a = read_internal_field(os.path.join(d, name_t, "alpha.sand"))
+            u = read_vector_x(os.path.join(d, name_t, "U"))
+            su = sa = 0.0
+            for k, ak in enumerate(a):
+                r = (k % nr + 0.5) * MM[cell]
+                if 0.85 < r < 0.90:
+                    su += ak * r * u[k]
+                    sa += ak * r
+            pairs.append((t, su / sa))
+        if len(pairs) != len(SHEET_TIMES):
+            sys.exit("accuracy_cost: OpenFOAM's sheet in %s wrote %d times, expected %d" % (d, len(pairs),
+                                                                                          len(SHEET_TIMES)))
+        shutil.rmtree(d, ignore_errors=True)
+        return {"code": "openfoam", "problem": "sheet", "cell_mm": cell, "max_courant": co, "max_dt": dt,
+                "time_stepping": ts, "cpu_s": cpu, "wall_s": wall, "steps": steps,
+                "u": [[t, u] for t, u in pairs], "error": sheet_error(pairs)}
+
+
+# ---------------------------------------------------------------- granvisc
+def gv_collapse(exe, cell, co, dt):
+    cpu, wall, out = run_cpu([exe, "collapse", "--case", "cylinder-low", "--run", "--models", "dp", "--cell",
+                              repr(MM[cell]), "--max-courant", repr(co), "--max-dt", repr(dt), "--t-end", "0.5",
+                              "--write-times", "0.5", "--diagnostics", "none", "--threads", "1",
+                              "--contour-levels", ",".join(repr(x / H0) for x in LEVELS), "--json"])
+    r = json.loads(out)["runs"][0]
+    if r["status"] != "completed":
+        sys.exit("accuracy_cost: granvisc's collapse at %g mm: %s" % (cell, r["status"]))
+    return {"code": "granvisc", "problem": "collapse", "cell_mm": cell, "max_courant": co, "max_dt": dt,
+            "cpu_s": cpu, "wall_s": wall, "steps": r["steps"], "contours": [c["r"] for c in r["contours"]],
+            "runout": r["runout"]}
+
+
+def gv_sheet(driver, cell, co, dt):
+    cpu, wall, out = run_cpu([driver, "--cell", repr(MM[cell]), "--max-courant", repr(co), "--max-dt", repr(dt),
+                              "--threads", "1"])
+    d = json.loads(out)
+    pairs = [(s["t"], s["u"]) for s in d["samples"]]
+    return {"code": "granvisc", "problem": "sheet", "cell_mm": cell, "max_courant": co, "max_dt": dt, "cpu_s": cpu,
+            "wall_s": wall, "steps": d["steps"], "u": [[t, u] for t, u in pairs], "error": sheet_error(pairs)}
+
+
+# ---------------------------------------------------------------- analysis
+def commit():
+    try:
+        return subprocess.run(["git", "-C", REPO, "rev-parse", "--short", "HEAD"], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True).stdout.strip()
+    except OSError:
+        return ""
+
+
+def collapse_errors(runs, ref):
+    for r in runs:
+        r["contour_errors"] = [x / y - 1 for x, y in zip(r["contours"], ref["contours"])]
+        r["error"] = max(abs(e) for e in r["contour_errors"])
+
+
+def front(runs):
+    """The runs no other run beats in both error and CPU time, by CPU time."""
+    pts = sorted(runs, key=lambda r: (r["cpu_s"], r["error"]))
+    out, best = [], float("inf")
+    for r in pts:
+        if r["error"] < best:
+            out.append(r)
+            best = r["error"]
+    return out
+
+
+def time_for(runs, target):
+    """Least CPU time of a run within target, else the front's log-log interpolation (None if out of reach)."""
+    f = front([r for r in runs if r["error"] > 0])
+    hit = [r["cpu_s"] for r in f if r["error"] <= target]
+    if not hit:
+        return None, None
+    t_hit = min(hit)
+    for a, b in zip(f, f[1:]):
+        if a["error"] > target >= b["error"]:
+            s = (math.log(target) - math.log(a["error"])) / (math.log(b["error"]) - math.log(a["error"]))
+            return t_hit, math.exp(math.log(a["cpu_s"]) + s * (math.log(b["cpu_s"]) - math.log(a["cpu_s"])))
+    return t_hit, t_hit
+
+
+def label(r):
+    s = "%g mm, Co %g, dt <= %g s" % (r["cell_mm"], r["max_courant"], r["max_dt"])
+    if r.get("time_stepping") == "viscous-limit":
+        s = "%g mm, viscous-limit (momentum predictor, dt <= 0.5 cell^2/nu_max)" % r["cell_mm"]
+    return s
+
+
+def svg(problems, path):
+    """Two panels (sheet, collapse), error [%] against CPU time [s], log-log, both codes' runs and fronts."""
+    W, H, ml, mr, mt, mb = 940, 420, 70, 20, 50, 60
+    pw = (W - ml - mr - 60) / 2
+    colours = {"granvisc": "#1f77b4", "openfoam": "#d62728"}
+    parts = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" '
+             'font-size="12">' % (W, H), '<rect width="100%" height="100%" fill="white"/>']
+    for k, (title, runs) in enumerate(problems):
+        x0 = ml + k * (pw + 60)
+        ph = H - mt - mb
+        pos = [r for r in runs if r["error"] > 0]
+        lx = [math.log10(r["cpu_s"]) for r in pos]
+        ly = [math.log10(100 * r["error"]) for r in pos]
+        ax0, ax1 = math.floor(min(lx)), math.ceil(max(lx))
+        ay0, ay1 = math.floor(min(ly)), math.ceil(max(ly))
+
+        def X(v):
+            return x0 + (math.log10(v) - ax0) / (ax1 - ax0) * pw
+
+        def Y(v):
+            return mt + ph - (math.log10(100 * v) - ay0) / (ay1 - ay0) * ph
+        parts.append('<text x="%.1f" y="%d" text-anchor="middle" font-size="14">%s</text>' % (x0 + pw / 2, mt - 25,
+                                                                                          title))
+        parts.append('<rect x="%.1f" y="%d" width="%.1f" height="%d" fill="none" stroke="black"/>' % (x0, mt, pw, ph))
+        for e in range(ax0, ax1 + 1):
+            x = x0 + (e - ax0) / (ax1 - ax0) * pw
+            parts.append('<line x1="%.1f" y1="%d" x2="%.1f" y2="%d" stroke="#ddd"/>' % (x, mt, x, mt + ph))
+            parts.append('<text x="%.1f" y="%d" text-anchor="middle">%g</text>' % (x, mt + ph + 16, 10.0 ** e))
+        for e in range(ay0, ay1 + 1):
+            y = mt + ph - (e - ay0) / (ay1 - ay0) * ph
+            parts.append('<line x1="%.1f" y1="%.1f" x2="%.1f" y2="%.1f" stroke="#ddd"/>' % (x0, y, x0 + pw, y))
+            parts.append('<text x="%.1f" y="%.1f" text-anchor="end">%g</text>' % (x0 - 5, y + 4, 10.0 ** e))
+        if ay0 <= 0 <= ay1:  # the 1% line
+            y = mt + ph - (0 - ay0) / (ay1 - ay0) * ph
+            parts.append('<line x1="%.1f" y1="%.1f" x2="%.1f" y2="%.1f" stroke="#888" stroke-dasharray="4,3"/>'
+                         % (x0, y, x0 + pw, y))
+            parts.append('<text x="%.1f" y="%.1f" text-anchor="end" fill="#666">1%%</text>' % (x0 + pw - 4, y - 4))
+        parts.append('<text x="%.1f" y="%d" text-anchor="middle">CPU time, one core [s]</text>' % (x0 + pw / 2,
+                                                                                                 H - 18))
+        parts.append('<text transform="translate(%.1f %.1f) rotate(-90)" text-anchor="middle">error [%%]</text>'
+                     % (x0 - 45, mt + ph / 2))
+        for code in ("granvisc", "openfoam"):
+            mine = [r for r in pos if r["code"] == code]
+            for r in mine:
+                parts.append('<circle cx="%.1f" cy="%.1f" r="3.5" fill="none" stroke="%s"><title>%s: %s, %.3g%%, '
+                             '%.3g s</title></circle>' % (X(r["cpu_s"]), Y(r["error"]), colours[code], code,
+                                                          label(r), 100 * r["error"], r["cpu_s"]))
+            f = front(mine)
+            if f:
+                parts.append('<polyline fill="none" stroke="%s" stroke-width="2" points="%s"/>' % (
+                    colours[code], " ".join("%.1f,%.1f" % (X(r["cpu_s"]), Y(r["error"])) for r in f)))
+        for i, code in enumerate(("granvisc", "openfoam")):
+            ly_ = mt + 16 + 16 * i
+            parts.append('<line x1="%.1f" y1="%d" x2="%.1f" y2="%d" stroke="%s" stroke-width="2"/>' % (
+                x0 + pw - 150, ly_ - 4, x0 + pw - 125, ly_ - 4, colours[code]))
+            parts.append('<text x="%.1f" y="%d">%s</text>' % (x0 + pw - 120, ly_,
+                                                            "granvisc" if code == "granvisc" else "OpenFOAM (serial)"))
+    parts.append("</svg>")
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("\n".join(parts) + "\n")
+    os.replace(tmp, path)
+
+
+def table(runs, kind):
+    if kind == "sheet":
+        print("| code | run | steps | CPU [s] | largest error of u [% of U0] |")
+        print("|---|---|---:|---:|---:|")
+        for r in sorted(runs, key=lambda r: (r["code"], -r["cell_mm"], r["cpu_s"])):
+            print("| %s | %s | %d | %.3g | %.3g |" % (r["code"], label(r), r["steps"], r["cpu_s"], 100 * r["error"]))
+    else:
+        print("| code | run | steps | CPU [s] | 5, 10, 20 mm contours [m] | their errors [%] | largest [%] |")
+        print("|---|---|---:|---:|---|---|---:|")
+        for r in sorted(runs, key=lambda r: (r["code"], -r["cell_mm"], r["cpu_s"])):
+            print("| %s | %s%s | %d | %.3g | %s | %s | %.2f |" % (
+                r["code"], label(r), " (reference)" if r.get("reference") else "", r["steps"], r["cpu_s"],
+                ", ".join("%.4f" % x for x in r["contours"]),
+                ", ".join("%+.2f" % (100 * e) for e in r["contour_errors"]), 100 * r["error"]))
+    print()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--granvisc", default=os.path.join(REPO, "build", "app", "granvisc"))
+    ap.add_argument("--sheet-driver", default=os.path.join(REPO, "build", "tests", "bench", "bench_sliding_sheet"))
+    ap.add_argument("--data", default=os.path.join(HERE, "accuracy_cost_openfoam.json"),
+                    help="OpenFOAM's runs (read; written with --rerun-openfoam)")
+    ap.add_argument("--rerun-openfoam", action="store_true", help="run OpenFOAM's cases again (hours) into --data")
+    ap.add_argument("--only-openfoam", action="store_true", help="with --rerun-openfoam: OpenFOAM's runs only")
+    ap.add_argument("--cells", default="10,5,2.5,1.67,1.25", help="granvisc's cell sizes [mm], of 10,5,2.5,1.67,1.25")
+    ap.add_argument("--quick", action="store_true", help="granvisc at 10 and 5 mm only, the reference at 5 mm")
+    ap.add_argument("--svg", default=os.path.join(REPO, "build", "accuracy_cost.svg"))
+    ap.add_argument("--json", help="also write every run as one JSON document here")
+    ap.add_argument("--work", help="folder for the OpenFOAM cases (default: a temporary one, removed)")
+    a = ap.parse_args()
+    try:
+        cells = [float(x) for x in a.cells.split(",")]
+    except ValueError:
+        sys.exit("accuracy_cost: --cells '%s': expected comma-separated cell sizes in mm" % a.cells)
+    if any(c not in MM for c in cells):
+        sys.exit("accuracy_cost: --cells '%s': expected sizes among %s mm" % (a.cells, ",".join("%g" % c for c in MM)))
+    if a.quick:
+        cells = [10, 5]
+    exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
+    if not exe:
+        sys.exit("accuracy_cost: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
+
+    if a.rerun_openfoam:
+        work = a.work or tempfile.mkdtemp(prefix="granvisc-accuracy-cost-")
+        os.makedirs(work, exist_ok=True)
+        foam = Foam(exe, work)
+        data = {"command": "python3 examples/accuracy_cost.py --rerun-openfoam" +
+                (" --only-openfoam" if a.only_openfoam else ""),
+                "commit": commit(), "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
+                "machine": machine(), "load_average_start": list(os.getloadavg()),
+                "solver": "interFoam (OpenFOAM v1912), serial, --openfoam-time-step as given", "runs": []}
+
+        def save():
+            data["load_average_end"] = list(os.getloadavg())
+            tmp = a.data + ".tmp"
+            with open(tmp, "w") as f:
+                json.dump(data, f, indent=1)
+                f.write("\n")
+            os.replace(tmp, a.data)
+        for job in OF_JOBS:
+            log("OpenFOAM %s, %g mm, Co %g, dt %g %s" % (job[0], job[1], job[2], job[3], " ".join(job[4:])))
+            data["runs"].append(foam.collapse(*job[1:]) if job[0] == "collapse" else foam.sheet(*job[1:]))
+            log("  %.1f s CPU, %.1f s wall, %d steps" % (data["runs"][-1]["cpu_s"], data["runs"][-1]["wall_s"],
+                                                       data["runs"][-1]["steps"]))
+            save()
+        if not a.work:
+            shutil.rmtree(work, ignore_errors=True)
+        if a.only_openfoam:
+            return
+    with open(a.data) as f:
+        data = json.load(f)
+    of_runs = data["runs"]
+    of_ref_rec = data.get("reference")
+
+    driver = a.sheet_driver
+    if not os.path.exists(driver):
+        sys.exit("accuracy_cost: %s not found (cmake --build build --target bench_sliding_sheet, or pass "
+                 "--sheet-driver)" % driver)
+    gv_runs = []
+    for cell, co, dt in GV_SHEET:
+        if cell in cells:
+            log("granvisc sheet, %g mm, Co %g, dt %g" % (cell, co, dt))
+            gv_runs.append(gv_sheet(driver, cell, co, dt))
+    ref_cfg = GV_COLLAPSE_REF if not a.quick else (5, 0.5, 1e-4)
+    for cell, co, dt in GV_COLLAPSE + [ref_cfg]:
+        if cell in cells:
+            log("granvisc collapse, %g mm, Co %g, dt %g" % (cell, co, dt))
+            gv_runs.append(gv_collapse(exe, cell, co, dt))
+            log("  %.1f s CPU, %d steps" % (gv_runs[-1]["cpu_s"], gv_runs[-1]["steps"]))
+    gv_ref = gv_runs[-1]
+    gv_ref["reference"] = True
+
+    # the references: each code's finest affordable collapse run
+    of_collapse = [r for r in of_runs if r["problem"] == "collapse"]
+    of_ref = dict(of_ref_rec) if of_ref_rec else None
+    if of_ref:
+        of_ref["reference"] = True
+        of_ref.setdefault("contour_errors", [0.0] * len(LEVELS))
+        of_ref["error"] = 0.0
+    gv_collapse_runs = [r for r in gv_runs if r["problem"] == "collapse" and r is not gv_ref]
+    collapse_errors(gv_collapse_runs + [gv_ref], gv_ref)
+    collapse_errors(of_collapse, of_ref)
+    sheet = [r for r in gv_runs + of_runs if r["problem"] == "sheet"]
+    collapse = gv_collapse_runs + of_collapse
+
+    m = machine()
+    print("granvisc (one thread) and serial OpenFOAM v1912 interFoam, CPU time (user + system) of the solver "
+          "process; %s, %d cores. granvisc: commit %s, %s, load average %s. OpenFOAM: %s (commit %s, %s, load "
+          "average %s at the start, %s at the end).\n" % (
+              m["cpu"], m["cores"], commit(), datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
+              "%.1f" % os.getloadavg()[0], data["command"], data["commit"], data["date"],
+              "%.1f" % data["load_average_start"][0], "%.1f" % data["load_average_end"][0]))
+    print("### The sliding sheet: largest |u - (U0 - mu g t)| / U0 at t = 0.01-0.06 s\n")
+    table(sheet, "sheet")
+    print("### The low cylinder: the 5, 10, 20 mm contours against each code's reference\n")
+    print("References: granvisc %s, %s m; OpenFOAM %s, %s m%s. granvisc's reference against OpenFOAM's: %s %%.\n" % (
+        label(gv_ref), ", ".join("%.4f" % x for x in gv_ref["contours"]), label(of_ref),
+        ", ".join("%.4f" % x for x in of_ref["contours"]), " (%s)" % of_ref["note"] if of_ref.get("note") else "",
+        ", ".join("%+.2f" % (100 * (x / y - 1)) for x, y in zip(gv_ref["contours"], of_ref["contours"]))))
+    table(collapse + [gv_ref], "collapse")
+    print("### CPU time for a 1% error (the least measured; in brackets the front's log-log interpolation)\n")
+    print("| problem | granvisc | OpenFOAM |")
+    print("|---|---:|---:|")
+    for name, runs in (("sliding sheet", sheet), ("low cylinder, contours", collapse)):
+        cols = []
+        for code in ("granvisc", "openfoam"):
+            t, ti = time_for([r for r in runs if r["code"] == code], 0.01)
+            cols.append("not reached" if t is None else "%.3g s (%.3g s)" % (t, ti))
+        print("| %s | %s |" % (name, " | ".join(cols)))
+    print()
+    svg([("The sliding sheet: error of u", sheet), ("The low cylinder: error of the 5, 10, 20 mm contours",
+                                                     collapse)], a.svg)
+    log("wrote " + a.svg)
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"granvisc": gv_runs, "openfoam": of_runs, "openfoam_reference": of_ref}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
