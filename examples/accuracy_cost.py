@@ -32,6 +32,7 @@ bench_sliding_sheet (`cmake --build build --target bench_sliding_sheet`), and Op
 """
 import argparse
 import datetime
+import html
 import json
 import math
 import os
@@ -54,8 +55,9 @@ SHEET_CASE = ["--case", "ring", "--h0", "0.01", "--r0", "0.15", "--r-inner", "0.
 MM = {10: 0.01, 5: 0.005, 2.5: 0.0025, 1.67: 1.0 / 600, 1.25: 0.00125}  # cell sizes [m] by their mm label
 
 # The runs (cell label in mm, max Courant, max dt [s]); the reference of each code is marked.
-GV_COLLAPSE = [(c, co, dt) for c in (10, 5, 2.5, 1.67, 1.25) for co, dt in ((1.0, 5e-3), (0.5, 1e-3), (0.5, 2e-4))]
-GV_COLLAPSE_REF = (1.25, 0.5, 1e-4)
+GV_COLLAPSE = [(c, co, dt) for c in (10, 5, 2.5, 1.67) for co, dt in ((1.0, 5e-3), (0.5, 1e-3), (0.5, 2e-4))] + \
+    [(1.25, 1.0, 5e-3)]
+GV_COLLAPSE_REF = (1.25, 0.5, 2e-4)
 # OpenFOAM's runs, in the order made (cheap first): ("collapse", cell, Co, dt) or ("sheet", cell, Co, dt, stepping)
 _C = [(10, 1.0, 5e-3), (10, 0.5, 1e-3), (10, 0.5, 2e-4), (5, 1.0, 5e-3), (5, 0.5, 1e-3), (5, 0.5, 2e-4),
       (2.5, 1.0, 5e-3), (2.5, 0.5, 1e-3), (1.67, 1.0, 5e-3)]
@@ -64,8 +66,15 @@ _S = [(c, co, dt, "courant") for c in (10, 5, 2.5, 1.67) for co, dt in ((1.0, 5e
 OF_JOBS = [("collapse",) + x for x in _C] + [("sheet",) + x for x in _S] + \
           [("collapse", 2.5, 0.5, 2e-4), ("collapse", 1.67, 0.5, 1e-3), ("sheet", 1.67, 0.5, 5e-5, "courant"),
            ("collapse", 1.67, 0.5, 2e-4)]
-GV_SHEET = [(c, co, dt) for c in (10, 5, 2.5, 1.67, 1.25) for co, dt in ((1.0, 5e-3), (0.5, 1e-3), (0.5, 2e-4),
-                                                                         (0.5, 5e-5))]
+GV_SHEET = [(c, co, dt) for c in (10, 5, 2.5, 1.67, 1.25) for co, dt in ((1.0, 5e-3), (0.5, 1e-3), (0.5, 2e-4))] + \
+    [(c, 0.5, 5e-5) for c in (10, 5, 2.5)]
+
+
+def key(x):
+    """(problem, cell, Co, dt, stepping) of a job tuple or a run's record."""
+    if isinstance(x, dict):
+        return (x["problem"], x["cell_mm"], x["max_courant"], x["max_dt"], x.get("time_stepping", "courant"))
+    return tuple(x) + (() if len(x) == 5 else ("courant",))
 
 
 def log(msg):
@@ -329,7 +338,7 @@ def svg(problems, path):
             for r in mine:
                 parts.append('<circle cx="%.1f" cy="%.1f" r="3.5" fill="none" stroke="%s"><title>%s: %s, %.3g%%, '
                              '%.3g s</title></circle>' % (X(r["cpu_s"]), Y(r["error"]), colours[code], code,
-                                                          label(r), 100 * r["error"], r["cpu_s"]))
+                                                          html.escape(label(r)), 100 * r["error"], r["cpu_s"]))
             f = front(mine)
             if f:
                 parts.append('<polyline fill="none" stroke="%s" stroke-width="2" points="%s"/>' % (
@@ -371,9 +380,14 @@ def main():
     ap.add_argument("--data", default=os.path.join(HERE, "accuracy_cost_openfoam.json"),
                     help="OpenFOAM's runs (read; written with --rerun-openfoam)")
     ap.add_argument("--rerun-openfoam", action="store_true", help="run OpenFOAM's cases again (hours) into --data")
+    ap.add_argument("--resume", action="store_true", help="with --rerun-openfoam: keep the runs in --data, "
+                    "make the missing ones")
+    ap.add_argument("--granvisc-runs", help="read granvisc's runs from this file (an earlier --json) instead of "
+                    "running them")
     ap.add_argument("--only-openfoam", action="store_true", help="with --rerun-openfoam: OpenFOAM's runs only")
     ap.add_argument("--cells", default="10,5,2.5,1.67,1.25", help="granvisc's cell sizes [mm], of 10,5,2.5,1.67,1.25")
-    ap.add_argument("--quick", action="store_true", help="granvisc at 10 and 5 mm only, the reference at 5 mm")
+    ap.add_argument("--quick", action="store_true", help="granvisc at 10 and 5 mm only (--cells 10,5), the "
+                    "reference at 5 mm")
     ap.add_argument("--svg", default=os.path.join(REPO, "build", "accuracy_cost.svg"))
     ap.add_argument("--json", help="also write every run as one JSON document here")
     ap.add_argument("--work", help="folder for the OpenFOAM cases (default: a temporary one, removed)")
@@ -399,15 +413,23 @@ def main():
                 "commit": commit(), "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
                 "machine": machine(), "load_average_start": list(os.getloadavg()),
                 "solver": "interFoam (OpenFOAM v1912), serial, --openfoam-time-step as given", "runs": []}
+        if a.resume and os.path.exists(a.data):
+            with open(a.data) as f:
+                data = json.load(f)
+            data.setdefault("resumed", []).append({"commit": commit(), "date": datetime.datetime.utcnow().strftime(
+                "%Y-%m-%d %H:%M UTC"), "load_average_start": list(os.getloadavg())})
 
         def save():
-            data["load_average_end"] = list(os.getloadavg())
+            (data["resumed"][-1] if data.get("resumed") else data)["load_average_end"] = list(os.getloadavg())
             tmp = a.data + ".tmp"
             with open(tmp, "w") as f:
                 json.dump(data, f, indent=1)
                 f.write("\n")
             os.replace(tmp, a.data)
+        done = set(key(r) for r in data["runs"])
         for job in OF_JOBS:
+            if key(job) in done:
+                continue
             log("OpenFOAM %s, %g mm, Co %g, dt %g %s" % (job[0], job[1], job[2], job[3], " ".join(job[4:])))
             data["runs"].append(foam.collapse(*job[1:]) if job[0] == "collapse" else foam.sheet(*job[1:]))
             log("  %.1f s CPU, %.1f s wall, %d steps" % (data["runs"][-1]["cpu_s"], data["runs"][-1]["wall_s"],
@@ -419,47 +441,53 @@ def main():
             return
     with open(a.data) as f:
         data = json.load(f)
-    of_runs = data["runs"]
-    of_ref_rec = data.get("reference")
-
-    driver = a.sheet_driver
-    if not os.path.exists(driver):
-        sys.exit("accuracy_cost: %s not found (cmake --build build --target bench_sliding_sheet, or pass "
-                 "--sheet-driver)" % driver)
-    gv_runs = []
-    for cell, co, dt in GV_SHEET:
-        if cell in cells:
-            log("granvisc sheet, %g mm, Co %g, dt %g" % (cell, co, dt))
-            gv_runs.append(gv_sheet(driver, cell, co, dt))
-    ref_cfg = GV_COLLAPSE_REF if not a.quick else (5, 0.5, 1e-4)
-    for cell, co, dt in GV_COLLAPSE + [ref_cfg]:
-        if cell in cells:
-            log("granvisc collapse, %g mm, Co %g, dt %g" % (cell, co, dt))
-            gv_runs.append(gv_collapse(exe, cell, co, dt))
-            log("  %.1f s CPU, %d steps" % (gv_runs[-1]["cpu_s"], gv_runs[-1]["steps"]))
-    gv_ref = gv_runs[-1]
-    gv_ref["reference"] = True
-
-    # the references: each code's finest affordable collapse run
+    of_runs = data["runs"] + data.get("recorded", [])  # recorded: runs kept from an earlier commit, with a note
     of_collapse = [r for r in of_runs if r["problem"] == "collapse"]
-    of_ref = dict(of_ref_rec) if of_ref_rec else None
-    if of_ref:
-        of_ref["reference"] = True
-        of_ref.setdefault("contour_errors", [0.0] * len(LEVELS))
-        of_ref["error"] = 0.0
+    refs = [r for r in of_collapse if r.get("reference")]
+    of_ref = refs[0] if refs else min(of_collapse, key=lambda r: (r["cell_mm"], r["max_dt"], r["max_courant"]))
+    of_ref["reference"] = True
+    of_collapse = [r for r in of_collapse if r is not of_ref]
+    if a.granvisc_runs:
+        with open(a.granvisc_runs) as f:
+            saved = json.load(f)
+        gv_runs, gv_runs_meta = saved["granvisc"], saved["granvisc_made"]
+        gv_ref = [r for r in gv_runs if r.get("reference")][0]
+    else:
+        driver = a.sheet_driver
+        if not os.path.exists(driver):
+            sys.exit("accuracy_cost: %s not found (cmake --build build --target bench_sliding_sheet, or pass "
+                     "--sheet-driver)" % driver)
+        gv_runs, gv_load = [], list(os.getloadavg())
+        for cell, co, dt in GV_SHEET:
+            if cell in cells:
+                log("granvisc sheet, %g mm, Co %g, dt %g" % (cell, co, dt))
+                gv_runs.append(gv_sheet(driver, cell, co, dt))
+        for cell, co, dt in GV_COLLAPSE + [GV_COLLAPSE_REF]:
+            if cell in cells:
+                log("granvisc collapse, %g mm, Co %g, dt %g" % (cell, co, dt))
+                gv_runs.append(gv_collapse(exe, cell, co, dt))
+                log("  %.1f s CPU, %d steps" % (gv_runs[-1]["cpu_s"], gv_runs[-1]["steps"]))
+        # the reference: GV_COLLAPSE_REF, or the finest run made when --cells leaves it out
+        gv_ref = min((r for r in gv_runs if r["problem"] == "collapse"),
+                     key=lambda r: (r["cell_mm"], r["max_dt"], r["max_courant"]))
+        gv_ref["reference"] = True
+        gv_runs_meta = {"commit": commit(), "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
+                        "load_average_start": gv_load, "load_average_end": list(os.getloadavg())}
     gv_collapse_runs = [r for r in gv_runs if r["problem"] == "collapse" and r is not gv_ref]
     collapse_errors(gv_collapse_runs + [gv_ref], gv_ref)
-    collapse_errors(of_collapse, of_ref)
+    collapse_errors(of_collapse + [of_ref], of_ref)
     sheet = [r for r in gv_runs + of_runs if r["problem"] == "sheet"]
     collapse = gv_collapse_runs + of_collapse
 
     m = machine()
+    of_end = (data["resumed"][-1] if data.get("resumed") else data)["load_average_end"]
     print("granvisc (one thread) and serial OpenFOAM v1912 interFoam, CPU time (user + system) of the solver "
-          "process; %s, %d cores. granvisc: commit %s, %s, load average %s. OpenFOAM: %s (commit %s, %s, load "
-          "average %s at the start, %s at the end).\n" % (
-              m["cpu"], m["cores"], commit(), datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
-              "%.1f" % os.getloadavg()[0], data["command"], data["commit"], data["date"],
-              "%.1f" % data["load_average_start"][0], "%.1f" % data["load_average_end"][0]))
+          "process; %s, %d cores. granvisc: commit %s, %s, load average %.1f to %.1f. OpenFOAM: `%s` (commit %s, "
+          "%s%s, load average %.1f to %.1f).\n" % (
+              m["cpu"], m["cores"], gv_runs_meta["commit"], gv_runs_meta["date"],
+              gv_runs_meta["load_average_start"][0], gv_runs_meta["load_average_end"][0], data["command"],
+              data["commit"], data["date"], "".join(", resumed %s" % x["date"] for x in data.get("resumed", [])),
+              data["load_average_start"][0], of_end[0]))
     print("### The sliding sheet: largest |u - (U0 - mu g t)| / U0 at t = 0.01-0.06 s\n")
     table(sheet, "sheet")
     print("### The low cylinder: the 5, 10, 20 mm contours against each code's reference\n")
@@ -467,7 +495,7 @@ def main():
         label(gv_ref), ", ".join("%.4f" % x for x in gv_ref["contours"]), label(of_ref),
         ", ".join("%.4f" % x for x in of_ref["contours"]), " (%s)" % of_ref["note"] if of_ref.get("note") else "",
         ", ".join("%+.2f" % (100 * (x / y - 1)) for x, y in zip(gv_ref["contours"], of_ref["contours"]))))
-    table(collapse + [gv_ref], "collapse")
+    table(collapse + [gv_ref, of_ref], "collapse")
     print("### CPU time for a 1% error (the least measured; in brackets the front's log-log interpolation)\n")
     print("| problem | granvisc | OpenFOAM |")
     print("|---|---:|---:|")
@@ -483,7 +511,7 @@ def main():
     log("wrote " + a.svg)
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"granvisc": gv_runs, "openfoam": of_runs, "openfoam_reference": of_ref}, f, indent=1)
+            json.dump({"granvisc": gv_runs, "granvisc_made": gv_runs_meta, "openfoam": of_runs}, f, indent=1)
 
 
 if __name__ == "__main__":

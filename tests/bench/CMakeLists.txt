@@ -8,6 +8,10 @@ if(NOT GRANVISC_KERNEL_ONLY)
   add_executable(bench_collapse EXCLUDE_FROM_ALL bench_collapse.cpp)
   target_link_libraries(bench_collapse PRIVATE granvisc::axisym granvisc::warnings OpenMP::OpenMP_CXX)
   add_dependencies(benchmarks bench_collapse)
+  # the sliding sheet (Coulomb's block) for examples/accuracy_cost.py
+  add_executable(bench_sliding_sheet EXCLUDE_FROM_ALL bench_sliding_sheet.cpp)
+  target_link_libraries(bench_sliding_sheet PRIVATE granvisc::axisym granvisc::warnings)
+  add_dependencies(benchmarks bench_sliding_sheet)
   # how the collapse's cost grows from 5 to 0.83 mm (about ten CPU minutes): a table on stdout,
   # the log-log picture in the build tree (tests/bench/README.md)
   add_custom_target(bench_growth

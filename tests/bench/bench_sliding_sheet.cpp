@@ -1,0 +1,126 @@
+// bench_sliding_sheet: Coulomb's sliding block in granvisc's axisymmetric solver, for
+// examples/accuracy_cost.py. A DP sand sheet 10 mm thick, r in [0.8, 0.95] m, in a 1 x 0.05 m
+// domain (the case tests/foam/test_openfoam.cpp writes for OpenFOAM: the ring preset with these
+// lengths), set sliding radially at U0 = 0.5 m/s on the no-slip base (the r-faces inside the
+// sheet, as tests/axisym/test_verification.cpp does); the exact u = U0 - mu g t until it stops at
+// U0 / (mu g) = 0.086 s. Prints one JSON document: the sand-weighted radial velocity of the middle
+// (r in [0.85, 0.90]) at t = 0.01, ..., 0.06 s, with U0 - mu g t, the steps and the CPU time.
+//   bench_sliding_sheet [--cell H] [--max-courant C] [--max-dt S] [--threads N]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/axisym/solver.hpp"
+#include "granvisc/axisym/threads.hpp"
+
+using namespace granvisc;
+
+namespace {
+double parse(const char* flag, const char* s) {
+    char* end = nullptr;
+    const double v = std::strtod(s, &end);
+    if (end == s || *end != '\0' || !(v > 0) || !std::isfinite(v)) {
+        std::fprintf(stderr, "bench_sliding_sheet: %s '%s': expected a number > 0\n", flag, s);
+        std::exit(2);
+    }
+    return v;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    collapse::CollapseCase c = collapse::preset("ring");
+    c.sand.surface = rheology::Surface::drucker_prager;
+    c.geometry.h0 = 0.01;
+    c.geometry.r0 = 0.15;
+    c.geometry.r_inner = 0.8;
+    c.geometry.domain_r = 1.0;
+    c.geometry.domain_z = 0.05;
+    c.numerics.cell = 0.005;
+    c.numerics.max_courant = 0.5;
+    c.numerics.max_dt = 2e-4;
+    int threads = 1;
+    for (int a = 1; a < argc; ++a) {
+        const std::string s = argv[a];
+        if (a + 1 >= argc) {
+            std::fprintf(stderr,
+                         "bench_sliding_sheet: '%s': expected one of --cell H, --max-courant C, --max-dt S, "
+                         "--threads N, each with its value\n",
+                         s.c_str());
+            return 2;
+        }
+        if (s == "--cell") c.numerics.cell = parse("--cell", argv[++a]);
+        else if (s == "--max-courant") c.numerics.max_courant = parse("--max-courant", argv[++a]);
+        else if (s == "--max-dt") c.numerics.max_dt = parse("--max-dt", argv[++a]);
+        else if (s == "--threads") threads = static_cast<int>(parse("--threads", argv[++a]));
+        else {
+            std::fprintf(stderr, "bench_sliding_sheet: unknown option '%s'\n", s.c_str());
+            return 2;
+        }
+    }
+    try {
+        collapse::validate(c);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_sliding_sheet: %s\n", e.what());
+        return 2;
+    }
+    const int nt = axisym::set_threads(threads);
+    const axisym::Grid g = axisym::case_grid(c);
+    axisym::Materials m;  // as run_collapse builds them from the case
+    m.sand = c.sand;
+    m.rho_air = c.air.rho;
+    m.nu_air = c.air.nu;
+    axisym::SolverOptions o;
+    o.max_courant = c.numerics.max_courant;
+    o.max_dt = c.numerics.max_dt;
+    o.gravity = c.gravity;
+    axisym::Simulation s(g, m, o, axisym::initial_alpha(c, g));
+    s.initialise();
+    const double u0 = 0.5, r_a = c.geometry.r_inner, r_b = c.geometry.r_inner + c.geometry.r0, hs = c.geometry.h0;
+    std::vector<double> u = s.u();
+    for (int j = 0; j < g.nz; ++j)
+        for (int i = 1; i < g.nr; ++i)
+            if (g.z_centre(j) < hs && g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, j)] = u0;
+    s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
+    const double mu_g = std::sin(c.sand.friction.phi) * c.gravity;
+    std::printf(
+        "{\"cell\": %.17g, \"cells\": [%d, %d], \"max_courant\": %.17g, \"max_dt\": %.17g, \"threads\": %d, "
+        "\"u0\": %.17g, \"mu_g\": %.17g, \"samples\": [",
+        c.numerics.cell, g.nr, g.nz, o.max_courant, o.max_dt, nt, u0, mu_g);
+    double dt = 0;
+    for (int k = 1; k <= 6; ++k) {
+        const double t_out = 0.01 * k;
+        while (s.time() < t_out - 1e-12) {
+            dt = std::min(s.stable_dt(dt), t_out - s.time());
+            if (!s.step(dt).finite) {
+                std::fprintf(stderr, "bench_sliding_sheet: non-finite state at t = %g s\n", s.time());
+                return 1;
+            }
+        }
+        double su = 0, sa = 0;  // sand-weighted radial velocity of the middle
+        for (int j = 0; j < g.nz; ++j)
+            for (int i = 0; i < g.nr; ++i)
+                if (g.r_centre(i) > 0.85 && g.r_centre(i) < 0.90) {
+                    const double a = s.alpha()[g.c(i, j)] * g.r_centre(i);
+                    su += a * 0.5 * (s.u()[g.u(i, j)] + s.u()[g.u(i + 1, j)]);
+                    sa += a;
+                }
+        if (!(sa > 0)) {
+            std::fprintf(stderr, "bench_sliding_sheet: no sand left in r in [0.85, 0.90] m at t = %g s\n", s.time());
+            return 1;
+        }
+        std::printf("%s{\"t\": %.17g, \"u\": %.17g, \"exact\": %.17g}", k > 1 ? ", " : "", s.time(), su / sa,
+                    std::max(0.0, u0 - mu_g * s.time()));
+    }
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const double cpu = double(ru.ru_utime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec) + double(ru.ru_stime.tv_sec) +
+                       1e-6 * double(ru.ru_stime.tv_usec);
+    std::printf("], \"steps\": %ld, \"cpu_s\": %.6g}\n", s.steps(), cpu);
+    return 0;
+}
