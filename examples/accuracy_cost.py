@@ -23,8 +23,9 @@ Time is the CPU time (user + system, os.wait4) of the solver process, one thread
 --threads 1) and serial OpenFOAM (interFoam; blockMesh, setFields and the plug-in's build are not
 counted). OpenFOAM's runs take up to ~20 min each: they are read from --data (written by
 --rerun-openfoam, with the command, machine, date, commit and load average) unless
---rerun-openfoam is given; granvisc's runs are made every time (about 15 min CPU in all, the
-1.25 mm reference 4-5 min of it; --cells limits them, --quick runs 10 and 5 mm only).
+--rerun-openfoam is given; granvisc's runs are made every time (about 12 min CPU in all, the
+1.25 mm reference 5 min of it; --cells limits them, --quick runs 10 and 5 mm only), or read from
+an earlier --json with --granvisc-runs.
 Prints Markdown tables on stdout (progress on stderr) and writes the SVG of both codes' fronts
 (error against CPU time, log-log). Needs python3 (standard library only), a built granvisc and
 bench_sliding_sheet (`cmake --build build --target bench_sliding_sheet`), and OpenFOAM for
