@@ -318,16 +318,10 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
                 dt = std::min(s.stable_dt(dt), t_out - s.time());
                 REQUIRE(s.step(dt).finite);
             }
-            double su = 0, sa = 0;  // sand-weighted radial velocity of the middle
-            for (int j = 0; j < g.nz; ++j)
-                for (int i = 0; i < g.nr; ++i)
-                    if (g.r_centre(i) > 0.85 && g.r_centre(i) < 0.90) {
-                        const double a = s.alpha()[g.c(i, j)] * g.r_centre(i);
-                        su += a * 0.5 * (s.u()[g.u(i, j)] + s.u()[g.u(i + 1, j)]);
-                        sa += a;
-                    }
+            double sa = 0;  // sand-weighted radial velocity of the middle
+            const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
             REQUIRE(sa > 0);  // sand in the middle: the comparison is made
-            const double err = std::fabs(su / sa - (u0 - mu_g * s.time()));
+            const double err = std::fabs(um - (u0 - mu_g * s.time()));
             REQUIRE(std::isfinite(err));
             worst = std::max(worst, err);
         }
@@ -367,17 +361,11 @@ TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisy
             dt = std::min(s.stable_dt(dt), t_out - s.time());
             REQUIRE(s.step(dt).finite);
         }
-        double su = 0, sa = 0;
-        for (int j = 0; j < g.nz; ++j)
-            for (int i = 0; i < g.nr; ++i)
-                if (g.r_centre(i) > 0.85 && g.r_centre(i) < 0.90) {
-                    const double a = s.alpha()[g.c(i, j)] * g.r_centre(i);
-                    su += a * 0.5 * (s.u()[g.u(i, j)] + s.u()[g.u(i + 1, j)]);
-                    sa += a;
-                }
+        double sa = 0;  // sand-weighted radial velocity of the middle
+        const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
         REQUIRE(sa > 0);
-        const double err = su / sa - std::max(0.0, u0 - mu_g * s.time());
-        INFO("t = " << s.time() << ": u = " << su / sa << " m/s, exact " << u0 - mu_g * s.time());
+        const double err = um - std::max(0.0, u0 - mu_g * s.time());
+        INFO("t = " << s.time() << ": u = " << um << " m/s, exact " << u0 - mu_g * s.time());
         REQUIRE(std::isfinite(err));
         worst = std::max(worst, std::fabs(err));
     }

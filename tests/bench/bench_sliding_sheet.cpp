@@ -19,6 +19,8 @@
 #include "granvisc/axisym/solver.hpp"
 #include "granvisc/axisym/threads.hpp"
 
+#include "../axisym/helpers.hpp"
+
 using namespace granvisc;
 
 namespace {
@@ -102,19 +104,13 @@ int main(int argc, char** argv) {
                 return 1;
             }
         }
-        double su = 0, sa = 0;  // sand-weighted radial velocity of the middle
-        for (int j = 0; j < g.nz; ++j)
-            for (int i = 0; i < g.nr; ++i)
-                if (g.r_centre(i) > 0.85 && g.r_centre(i) < 0.90) {
-                    const double a = s.alpha()[g.c(i, j)] * g.r_centre(i);
-                    su += a * 0.5 * (s.u()[g.u(i, j)] + s.u()[g.u(i + 1, j)]);
-                    sa += a;
-                }
+        double sa = 0;  // sand-weighted radial velocity of the middle
+        const double um = axisym::test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
         if (!(sa > 0)) {
             std::fprintf(stderr, "bench_sliding_sheet: no sand left in r in [0.85, 0.90] m at t = %g s\n", s.time());
             return 1;
         }
-        std::printf("%s{\"t\": %.17g, \"u\": %.17g, \"exact\": %.17g}", k > 1 ? ", " : "", s.time(), su / sa,
+        std::printf("%s{\"t\": %.17g, \"u\": %.17g, \"exact\": %.17g}", k > 1 ? ", " : "", s.time(), um,
                     std::max(0.0, u0 - mu_g * s.time()));
     }
     rusage ru{};
