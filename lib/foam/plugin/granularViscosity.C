@@ -87,6 +87,45 @@ Foam::viscosityModels::granularViscosity::granularViscosity
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
+namespace
+{
+
+//- The value (as typed: phi in degrees) of a parameter's entry in the
+//  coefficients, with the dimensions of its unit; an optional entry that is
+//  not given is the field's default
+Foam::scalar readEntry
+(
+    const Foam::dictionary& coeffs,
+    const granvisc::rheology::MaterialParam& p
+)
+{
+    using namespace Foam;
+    namespace rh = granvisc::rheology;
+    int d[7];
+    if (!rh::foam_dimensions(p.unit, d))
+    {
+        FatalErrorInFunction
+            << "material parameter " << p.name << ": no OpenFOAM dimensions"
+            << " for its unit '" << p.unit << "'" << exit(FatalError);
+    }
+    const word name(p.foam.name);
+    const bool optional = p.foam.read == rh::FoamRead::optional;
+    const scalar byDefault = rh::typed_value(p, rh::ViscosityParams());
+    if (rh::dimensionless(d))
+    {
+        return optional
+          ? coeffs.getOrDefault<scalar>(name, byDefault)
+          : coeffs.get<scalar>(name);
+    }
+    const dimensionSet dims(d[0], d[1], d[2], d[3], d[4], d[5], d[6]);
+    return optional
+      ? dimensionedScalar::getOrDefault(name, coeffs, dims, byDefault).value()
+      : dimensionedScalar(name, dims, coeffs).value();
+}
+
+} // End anonymous namespace
+
+
 void Foam::viscosityModels::granularViscosity::readCoeffs
 (
     const dictionary& viscosityProperties
@@ -94,18 +133,20 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
 {
     coeffs_ = viscosityProperties.optionalSubDict(modelType_ + "Coeffs");
 
-    const scalar phiDeg = coeffs_.get<scalar>("phi");
-    const dimensionedScalar rho("rho", dimDensity, coeffs_);
-    const dimensionedScalar nuMin("nuMin", dimViscosity, coeffs_);
-    const dimensionedScalar nuMax("nuMax", dimViscosity, coeffs_);
-    const dimensionedScalar pMin("pMin", dimPressure, coeffs_);
-    const dimensionedScalar strainRateFloor
-    (
-        dimensionedScalar::getOrDefault
-        (
-            "strainRateFloor", coeffs_, dimless/dimTime, 0.0
-        )
-    );
+    // The entries every friction law reads, then (below, after the friction
+    // keyword) the law's own: both in the case writer's order, as the
+    // parameter table (granvisc/rheology/material.hpp) declares them
+    namespace rh = granvisc::rheology;
+    const std::vector<const rh::MaterialParam*> entries = rh::foam_entries();
+    rh::ViscosityParams prm;
+    prm.surface = surface_;
+    for (const rh::MaterialParam* p : entries)
+    {
+        if (p->foam.read != rh::FoamRead::by_law)
+        {
+            rh::set_typed_value(*p, prm, readEntry(coeffs_, *p));
+        }
+    }
     pName_ = coeffs_.getOrDefault<word>("pName", "p");
     writeInputs_ = coeffs_.getOrDefault<bool>("writeInputs", false);
 
@@ -116,19 +157,16 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
         (
             "rho", dimDensity, viscosityProperties
         );
-        if (mag(rhoPhase.value() - rho.value()) > 1e-12*rho.value())
+        if (mag(rhoPhase.value() - prm.rho) > 1e-12*prm.rho)
         {
             FatalIOErrorInFunction(coeffs_)
-                << modelType_ << "Coeffs: rho = " << rho.value()
+                << modelType_ << "Coeffs: rho = " << prm.rho
                 << " kg/m^3 differs from the phase's rho = "
                 << rhoPhase.value() << " kg/m^3: expected the same density"
                 << exit(FatalIOError);
         }
     }
 
-    granvisc::rheology::ViscosityParams prm;
-    prm.surface = surface_;
-    prm.friction.phi = phiDeg*constant::mathematical::pi/180.0;
     const word friction = coeffs_.getOrDefault<word>("friction", "constant");
     bool knownFriction = false;
     for (const granvisc::rheology::FrictionLawInfo& e
@@ -156,39 +194,21 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
                ).c_str()
             << exit(FatalIOError);
     }
-    const bool muI =
-        prm.friction.law == granvisc::rheology::FrictionLaw::mu_i;
-    const bool muIReg =
-        prm.friction.law == granvisc::rheology::FrictionLaw::mu_i_regularised;
-    if (muI)
+    // mu2 of mu(I) (Jop, Forterre & Pouliquen 2006); muD, muInf, alphaReg and
+    // I1N of the regularised mu(I) (Barker & Gray 2017: the mu_inf law above
+    // I1N, sqrt(alpha/ln(A/I)) below it; I1N as written by granvisc, the
+    // lower root of C(I)); muS, I0, d and rhoS of both, I = 2||D|| d/sqrt(p/rhoS)
+    for (const rh::MaterialParam* p : entries)
     {
-        // Jop, Forterre & Pouliquen 2006
-        prm.friction.mu_2 = coeffs_.get<scalar>("mu2");
+        if
+        (
+            p->foam.read == rh::FoamRead::by_law
+         && rh::foam_reads(*p, prm.friction.law)
+        )
+        {
+            rh::set_typed_value(*p, prm, readEntry(coeffs_, *p));
+        }
     }
-    else if (muIReg)
-    {
-        // Barker & Gray 2017: the mu_inf law above I1N, sqrt(alpha/ln(A/I))
-        // below it; I1N as written by granvisc (the lower root of C(I))
-        prm.friction.mu_d = coeffs_.get<scalar>("muD");
-        prm.friction.mu_inf = coeffs_.get<scalar>("muInf");
-        prm.friction.alpha_reg = coeffs_.get<scalar>("alphaReg");
-        prm.friction.i_1n = coeffs_.get<scalar>("I1N");
-    }
-    if (muI || muIReg)
-    {
-        // shared by both laws; I = 2||D|| d / sqrt(p/rhoS)
-        prm.friction.mu_s = coeffs_.get<scalar>("muS");
-        prm.friction.i_0 = coeffs_.get<scalar>("I0");
-        prm.friction.grain_diameter =
-            dimensionedScalar("d", dimLength, coeffs_).value();
-        prm.friction.rho_s =
-            dimensionedScalar("rhoS", dimDensity, coeffs_).value();
-    }
-    prm.rho = rho.value();
-    prm.nu_min = nuMin.value();
-    prm.nu_max = nuMax.value();
-    prm.p_min = pMin.value();
-    prm.strain_rate_floor = strainRateFloor.value();
     if (surface_ == granvisc::rheology::Surface::matsuoka_nakai)
     {
         const word cal =

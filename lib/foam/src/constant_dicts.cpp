@@ -8,6 +8,7 @@
 #include "format.hpp"
 #include "granvisc/foam/dictionaries.hpp"
 #include "granvisc/rheology/constants.hpp"
+#include "granvisc/rheology/material.hpp"
 #include "granvisc/rheology/registry.hpp"
 
 namespace granvisc::foam {
@@ -25,6 +26,33 @@ std::string plugin_model_name(rheology::Surface s) {
 
 namespace {
 
+/// An entry's name, padded to the column of the values.
+std::string entry_name(const std::string& name) { return name + std::string(name.size() < 16 ? 16 - name.size() : 1, ' '); }
+
+/// "name  [dimensions] value;  // note" of a plug-in entry (material.hpp), without the newline.
+std::string entry(const rheology::MaterialParam& p, double typed) {
+    int dims[7];
+    if (!rheology::foam_dimensions(p.unit, dims))
+        throw std::logic_error(std::string("material parameter ") + p.name + ": no OpenFOAM dimensions for its unit '" +
+                               p.unit + "' (rheology/material.hpp)");
+    std::string s = entry_name(p.foam.name);
+    if (!rheology::dimensionless(dims)) {
+        s += "[";
+        for (int i = 0; i < 7; ++i) s += (i ? " " : "") + std::to_string(dims[i]);
+        s += "] ";
+    }
+    s += num(typed) + ";";
+    if (*p.foam.note) s += std::string("  // ") + p.foam.note;
+    return s;
+}
+
+/// The comment of the "friction" entry: the law's formula.
+std::string friction_note(rheology::FrictionLaw law) {
+    if (law == rheology::FrictionLaw::mu_i) return "mu(I) = muS + (mu2 - muS) I/(I0 + I), I = 2||D|| d/sqrt(p/rhoS)";
+    return "Barker & Gray 2017: (muS I0 + muD I + muInf I^2)/(I0 + I) for I >= I1N, sqrt(alphaReg/ln(A/I)) below; "
+           "I = 2||D|| d/sqrt(p/rhoS)";
+}
+
 std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o, const std::string& indent) {
     const rheology::ViscosityParams& v = c.sand;
     const std::string model = plugin_model_name(v.surface);
@@ -32,36 +60,19 @@ std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o
     std::string s = indent + "sand\n" + indent + "{\n";
     s += i2 + "transportModel  " + model + ";\n";
     s += i2 + model + "Coeffs\n" + i2 + "{\n";
-    const rheology::FrictionParams& f = v.friction;
-    const bool mu_i = f.law == rheology::FrictionLaw::mu_i;
-    const bool mu_i_reg = f.law == rheology::FrictionLaw::mu_i_regularised;
-    s += i3 + "phi             " + num(f.phi * 180.0 / rheology::pi) + ";  // friction angle [deg]" +
-         (mu_i || mu_i_reg ? " (mu = sin(phi) of the constant law; mu(I) does not use it)\n" : "\n");
-    if (mu_i) {
-        s += i3 + "friction        " + rheology::info(f.law).openfoam_name +
-             ";  // mu(I) = muS + (mu2 - muS) I/(I0 + I), I = 2||D|| d/sqrt(p/rhoS)\n";
-        s += i3 + "mu2             " + num(f.mu_2) + ";\n";
+    const rheology::FrictionLaw law = v.friction.law;
+    bool law_entries = false;  // the law's own entries follow its "friction" line
+    for (const rheology::MaterialParam* p : rheology::foam_entries()) {
+        if (!rheology::foam_reads(*p, law)) continue;
+        if (p->foam.read == rheology::FoamRead::by_law && !law_entries) {
+            s += i3 + entry_name("friction") + rheology::info(law).openfoam_name + ";  // " + friction_note(law) + "\n";
+            law_entries = true;
+        }
+        s += i3 + entry(*p, rheology::typed_value(*p, v));
+        if (!rheology::law_uses(*p, law))  // phi, read by the plug-in whatever the law
+            s += " (mu = sin(phi) of the constant law; mu(I) does not use it)";
+        s += "\n";
     }
-    if (mu_i_reg) {
-        s += i3 + "friction        " + rheology::info(f.law).openfoam_name +
-             ";  // Barker & Gray 2017: (muS I0 + muD I + muInf I^2)/(I0 + I) "
-             "for I >= I1N, sqrt(alphaReg/ln(A/I)) below; I = 2||D|| d/sqrt(p/rhoS)\n";
-        s += i3 + "muD             " + num(f.mu_d) + ";\n";
-        s += i3 + "muInf           " + num(f.mu_inf) + ";\n";
-        s += i3 + "alphaReg        " + num(f.alpha_reg) + ";\n";
-        s += i3 + "I1N             " + num(f.i_1n) + ";  // where the low-I branch takes over\n";
-    }
-    if (mu_i || mu_i_reg) {
-        s += i3 + "muS             " + num(f.mu_s) + ";\n";
-        s += i3 + "I0              " + num(f.i_0) + ";\n";
-        s += i3 + "d               [0 1 0 0 0 0 0] " + num(f.grain_diameter) + ";  // grain diameter [m]\n";
-        s += i3 + "rhoS            [1 -3 0 0 0 0 0] " + num(f.rho_s) + ";  // grain density in I [kg/m^3]\n";
-    }
-    s += i3 + "rho             [1 -3 0 0 0 0 0] " + num(v.rho) + ";  // [kg/m^3], nu = eta/rho\n";
-    s += i3 + "nuMin           [0 2 -1 0 0 0 0] " + num(v.nu_min) + ";  // [m^2/s]\n";
-    s += i3 + "nuMax           [0 2 -1 0 0 0 0] " + num(v.nu_max) + ";  // [m^2/s]\n";
-    s += i3 + "pMin            [1 -1 -2 0 0 0 0] " + num(v.p_min) + ";  // pressure floor [Pa]\n";
-    s += i3 + "strainRateFloor [0 0 -1 0 0 0 0] " + num(v.strain_rate_floor) + ";  // ||D|| at rest [1/s]\n";
     if (v.surface == rheology::Surface::matsuoka_nakai)
         s += i3 + "calibration     " +
              std::string(v.mn_calibration == rheology::MnCalibration::isochoric ? "isochoric" : "meridian") +
