@@ -2,7 +2,9 @@
 // parameter, the value as the user types it and the range; its bounds are where it says.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <tuple>
 #include <string>
@@ -145,4 +147,71 @@ TEST_CASE("material: degrees are typed, radians stored, as the kernel computes t
     rh::set_typed_value(rho, v, 1600.0);
     CHECK(v.rho == 1600.0);
     CHECK(rh::typed_value(rho, v) == 1600.0);
+}
+
+TEST_CASE("material: each row declares its OpenFOAM entry, and the plug-in reads each for a law that uses it",
+          "[material][openfoam]") {
+    std::vector<int> orders;
+    std::set<std::string> names;
+    for (const auto* p : rows()) {
+        INFO(p->key);
+        REQUIRE(p->foam.name != nullptr);  // a row without its OpenFOAM column ("" when it has none)
+        REQUIRE(p->foam.note != nullptr);
+        int dims[7];
+        CHECK(rh::foam_dimensions(p->unit, dims));  // the writer and the plug-in know its unit
+        if (p->foam.read == rh::FoamRead::none) {
+            CHECK(std::string(p->foam.name).empty());
+            continue;
+        }
+        CHECK_FALSE(std::string(p->foam.name).empty());
+        CHECK(names.insert(p->foam.name).second);
+        orders.push_back(p->foam.order);
+        bool read = false;
+        for (const rh::FrictionLawInfo& law : rh::friction_law_registry) {
+            read |= rh::foam_reads(*p, law.law);
+            // what the plug-in requires of a law is what the law uses (phi: of every law)
+            if (p->foam.read == rh::FoamRead::by_law) CHECK(rh::foam_reads(*p, law.law) == rh::law_uses(*p, law.law));
+        }
+        CHECK(read);  // an entry no law reads would be written and never read
+    }
+    std::vector<int> expected(orders.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) expected[i] = static_cast<int>(i);
+    std::sort(orders.begin(), orders.end());
+    CHECK(orders == expected);  // one position each
+    std::vector<const rh::MaterialParam*> in_order = rh::foam_entries();
+    REQUIRE(in_order.size() == names.size());
+    for (std::size_t i = 0; i < in_order.size(); ++i) CHECK(in_order[i]->foam.order == static_cast<int>(i));
+    // every field a friction law's registry entry names is a row the plug-in reads for it
+    for (const rh::FrictionLawInfo& law : rh::friction_law_registry) {
+        std::istringstream list(law.parameters);
+        std::string name;
+        while (std::getline(list >> std::ws, name, ',')) {
+            INFO(law.name << ": " << name);
+            const rh::MaterialParam* p = rh::find_material_param(name);
+            REQUIRE(p != nullptr);
+            CHECK(rh::foam_reads(*p, law.law));
+            CHECK(rh::law_uses(*p, law.law));
+        }
+    }
+    CHECK(rh::names_field("mu_s, mu_2, i_0", "mu_2"));
+    CHECK(rh::names_field("mu_s, mu_2, i_0", "i_0"));
+    CHECK_FALSE(rh::names_field("mu_s, mu_2, i_0", "mu"));
+    CHECK_FALSE(rh::names_field("mu_s, mu_2, i_0", "mu_2, i_0"));
+    CHECK_FALSE(rh::names_field("", "phi"));
+}
+
+TEST_CASE("material: tau_y is declared, optional, and required of von Mises only", "[material]") {
+    const rh::MaterialParam& tau = *rh::find_material_param("tau_y");
+    CHECK(std::string(tau.key) == "material.tau_y");
+    CHECK(tau.optional);
+    rh::ViscosityParams v;
+    CHECK_NOTHROW(rh::validate(v));  // 0: not given, and DP does not use it
+    v.surface = rh::Surface::von_mises;
+    CHECK_THROWS_WITH(rh::validate(v), "tau_y = 0: expected > 0 Pa for von Mises");
+    v.tau_y = -5;
+    CHECK_THROWS_WITH(rh::validate(v), "tau_y = -5 Pa: expected > 0 Pa");
+    v.surface = rh::Surface::drucker_prager;  // its range holds whatever the surface
+    CHECK_THROWS_AS(rh::validate(v), rh::ParameterError);
+    v.tau_y = 20;
+    CHECK_NOTHROW(rh::validate(v));
 }

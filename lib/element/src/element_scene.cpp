@@ -14,7 +14,10 @@ namespace granvisc::element {
 using nlohmann::json;
 
 void add_material_keys(scene::Schema& s) {
-    scene::add_material_keys(s, rheology::ViscosityParams{});  // every declared one, its default the struct's
+    // every declared one, its default the struct's; tau_y (von Mises only) follows the effects keys
+    for (const rheology::MaterialParam* p = rheology::material_params_begin(); p != rheology::material_params_end();
+         ++p)
+        if (p != &scene::material_param("tau_y")) s.add(scene::material_key(*p, rheology::ViscosityParams{}));
     s.add(scene::string_key("effects.friction", "constant", "friction law", "--friction",
                             rheology::friction_law_names()));
     s.add(scene::string_key("effects.mn_calibration", "isochoric",
@@ -49,9 +52,7 @@ const scene::Schema& scene_schema() {
         scene::Schema s;
         s.command = "element";
         add_material_keys(s);
-        s.add(scene::number_key("material.tau_y", nullptr, "Pa",
-                                "von Mises yield stress (default sin(phi) p: agrees with DP)", "--tau-y", 0, inf, true,
-                                false));
+        s.add(scene::material_key(scene::material_param("tau_y"), rheology::ViscosityParams{}));
         s.add(scene::numbers_key("geometry.tensor", nullptr, "1/s",
                                  "strain rate D: Dxx Dyy Dzz Dxy Dxz Dyz, or 9 components row-major", "--tensor", -inf,
                                  inf));

@@ -23,7 +23,9 @@ Description
     granularDruckerPrager, granularMohrCoulomb and granularMatsuokaNakai
     (granularModels.C) only choose the yield surface.
 
-    Coefficients (<model>Coeffs sub-dictionary of the phase):
+    Coefficients (<model>Coeffs sub-dictionary of the phase; the material
+    entries are read through granvisc's parameter table, its names, units
+    and ranges, granvisc/rheology/material.hpp):
         phi        friction angle [deg], in (0, 90)
         friction   (optional, default constant) constant: mu = sin(phi) |
                    muI: mu(I), with the entries muS in (0, 1), mu2 in

@@ -80,6 +80,8 @@ inline const MaterialParam* material_params_begin() {
     constexpr double inf = std::numeric_limits<double>::infinity();
     using V = ViscosityParams;
     using F = FrictionParams;
+    // one row per parameter, not reflowed
+    // clang-format off
     static const MaterialParam table[] = {
         {"phi", "material.phi_deg", "--phi", "deg", "friction angle phi (mu = sin phi)", 0, 90, true, true, true, false,
          nullptr, &F::phi, {"phi", FoamRead::always, 0, "friction angle [deg]"}},
@@ -112,10 +114,13 @@ inline const MaterialParam* material_params_begin() {
         {"i_1n", "material.i_1n", "--i1n", "",
          "I_1^N of the regularised mu(I) (null: the lower root of its well-posedness condition C(I))", 0, inf, true,
          false, false, true, nullptr, &F::i_1n, {"I1N", FoamRead::by_law, 5, "where the low-I branch takes over"}},
+        {"tau_y", "material.tau_y", "--tau-y", "Pa", "von Mises yield stress (default sin(phi) p: agrees with DP)", 0,
+         inf, true, false, false, true, &V::tau_y, nullptr, {"", FoamRead::none, 0, ""}},
     };
+    // clang-format on
     return table;
 }
-constexpr std::size_t material_param_count = 15;
+constexpr std::size_t material_param_count = 16;
 inline const MaterialParam* material_params_end() { return material_params_begin() + material_param_count; }
 
 /// The row of a scene key ("material.mu_s") or field name ("mu_s"); null when there is none.
@@ -174,7 +179,7 @@ inline bool foam_dimensions(const char* unit, int (&dims)[7]) {
         int dims[7];
     };
     static const Unit units[] = {
-        {"", {0, 0, 0, 0, 0, 0, 0}},      {"deg", {0, 0, 0, 0, 0, 0, 0}},   {"kg/m^3", {1, -3, 0, 0, 0, 0, 0}},
+        {"", {0, 0, 0, 0, 0, 0, 0}},       {"deg", {0, 0, 0, 0, 0, 0, 0}},  {"kg/m^3", {1, -3, 0, 0, 0, 0, 0}},
         {"m^2/s", {0, 2, -1, 0, 0, 0, 0}}, {"Pa", {1, -1, -2, 0, 0, 0, 0}}, {"1/s", {0, 0, -1, 0, 0, 0, 0}},
         {"m", {0, 1, 0, 0, 0, 0, 0}},
     };
@@ -202,8 +207,12 @@ inline void set_typed_value(const MaterialParam& p, ViscosityParams& v, double t
     else v.friction.*(p.friction_field) = si;
 }
 
+// The range functions take a row of this table or of another parameter struct's table with the
+// same columns (name, key, unit, lo, hi, lo_open, hi_open): collapse::CaseParam.
+
 /// The range as the schema table and the messages show it: "(0, 90)", "[0.01, 30000]", "> 0".
-inline std::string range_text(const MaterialParam& p) {
+template <class Param>
+std::string range_text(const Param& p) {
     std::ostringstream o;
     o.precision(6);
     const bool lo = std::isfinite(p.lo), hi = std::isfinite(p.hi);
@@ -213,21 +222,33 @@ inline std::string range_text(const MaterialParam& p) {
     return o.str();
 }
 
-inline bool in_range(const MaterialParam& p, double typed) {
+template <class Param>
+bool in_range(const Param& p, double typed) {
     return std::isfinite(typed) && (p.lo_open ? typed > p.lo : typed >= p.lo) &&
            (p.hi_open ? typed < p.hi : typed <= p.hi);
 }
 
-/// A material value out of its declared range: which parameter, and the value as typed.
+namespace detail {
+inline const MaterialParam* material_row(const MaterialParam& p) { return &p; }
+template <class Param>
+const MaterialParam* material_row(const Param&) {
+    return nullptr;
+}
+}  // namespace detail
+
+/// A parameter value out of its declared range: which parameter, and the value as typed.
 struct ParameterError : std::invalid_argument {
-    ParameterError(const MaterialParam& p, double typed, const std::string& what)
-        : std::invalid_argument(what), param(&p), value(typed) {}
-    const MaterialParam* param;
+    template <class Param>
+    ParameterError(const Param& p, double typed, const std::string& what)
+        : std::invalid_argument(what), param(detail::material_row(p)), key(p.key), value(typed) {}
+    const MaterialParam* param;  ///< the row of the material table; null for another table's
+    const char* key;             ///< the parameter's scene key: "material.mu_s"
     double value;
 };
 
 /// Throws ParameterError ("mu_s = 1.5: expected in (0, 1)") unless `typed` is in p's range.
-inline void check_range(const MaterialParam& p, double typed) {
+template <class Param>
+void check_range(const Param& p, double typed) {
     if (in_range(p, typed)) return;
     std::ostringstream o;
     o.precision(12);

@@ -50,14 +50,13 @@ inline void validate(const FrictionParams& f) {
 }
 
 /// The declared ranges of v and its friction (material.hpp), the friction law's needs,
-/// nu_max > nu_min, and tau_y for von Mises.
+/// nu_max > nu_min, and tau_y given (its range is declared) for von Mises.
 inline void validate(const ViscosityParams& p) {
     using detail::require;
     validate_ranges(p);
     detail::validate_law(p.friction);
     require(p.nu_max > p.nu_min, "nu_max", p.nu_max, "> nu_min m^2/s");
-    if (p.surface == Surface::von_mises)
-        require(std::isfinite(p.tau_y) && p.tau_y > 0, "tau_y", p.tau_y, "> 0 Pa for von Mises");
+    if (p.surface == Surface::von_mises) require(p.tau_y != 0.0, "tau_y", p.tau_y, "> 0 Pa for von Mises");
 }
 
 }  // namespace rheology
