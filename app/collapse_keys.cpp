@@ -11,7 +11,6 @@ void bind_collapse_keys(SceneBinder& b, CollapseInputs& in) {
     using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key,
         scene::boolean_key;
     namespace rh = granvisc::rheology;
-    namespace ph = rheology::physical;
     const double inf = std::numeric_limits<double>::infinity();
     b.bind(string_key("geometry.case", {}, "preset: the paper's low cylinder, tall cylinder or ring", "--case",
                       {"cylinder-low", "cylinder-tall", "ring"}),
@@ -29,14 +28,22 @@ void bind_collapse_keys(SceneBinder& b, CollapseInputs& in) {
            &in.geometry.domain_r, true);
     b.bind(number_key("geometry.domain_z", {}, "m", "domain height (null: the preset's)", "--domain-z", 0, inf, true),
            &in.geometry.domain_z, true);
-    b.bind(number_key("geometry.gravity", {}, "m/s^2", "|g|, acting in -z", "--gravity", 0, ph::gravity_max, true),
-           &in.c.gravity);
+    // gravity and the air's (collapse::CaseParam), their ranges checked by collapse::validate_ranges
+    const auto bind_case_param = [&](const char* name) {
+        const collapse::CaseParam& p = *collapse::find_case_param(name);
+        b.bind(scene::param_key(p, {}), &collapse::field(p, in.c));
+    };
+    b.add_check([](const nlohmann::json& resolved) {
+        collapse::CollapseCase c;  // the declared defaults, each in its range, under the scene's values
+        for (const collapse::CaseParam* p = collapse::case_params_begin(); p != collapse::case_params_end(); ++p)
+            if (const nlohmann::json* x = scene::value_at(resolved, p->key)) collapse::field(*p, c) = x->get<double>();
+        collapse::validate_ranges(c);
+    });
+    bind_case_param("gravity");
     b.bind_material(in.c.sand, {"phi", "rho", "nu_min", "nu_max", "p_min", "strain_rate_floor", "grain_diameter",
                                 "rho_s", "mu_s", "mu_2", "i_0", "mu_d", "mu_inf", "alpha_reg", "i_1n"});
-    b.bind(number_key("material.air_rho", {}, "kg/m^3", "air density", "--rho-air", ph::density_min, ph::density_max),
-           &in.c.air.rho);
-    b.bind(number_key("material.air_nu", {}, "m^2/s", "air kinematic viscosity", "--nu-air", 0, inf, true),
-           &in.c.air.nu);
+    bind_case_param("air.rho");
+    bind_case_param("air.nu");
     b.bind(names_key("effects.yield_surface", {}, "yield surfaces to run; auto: chosen from a coarse DP pilot run",
                      "--models", rh::surface_names(true, {"auto"})),
            &in.models);

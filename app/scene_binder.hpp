@@ -8,6 +8,7 @@
 // field alone unless the scene or a flag sets it, and is_set() tells which.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
@@ -33,6 +34,11 @@ public:
     /// Bind the material keys named (rheology/material.hpp: "phi", "rho", ...), in that order, to
     /// the fields of v; each default is v's value. Their ranges are v's validation's.
     void bind_material(rheology::ViscosityParams& v, const std::vector<std::string>& names);
+
+    /// Add a range check run when the scene is resolved (scene::Schema::checks).
+    void add_check(std::function<void(const nlohmann::json& resolved)> check) {
+        schema_.checks.push_back(std::move(check));
+    }
 
     const scene::Schema& schema() const { return schema_; }
 

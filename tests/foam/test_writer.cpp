@@ -239,6 +239,71 @@ TEST_CASE("transportProperties: the regularised mu(I) with its coefficients and 
     CHECK(i1n == f.i_1n);  // shortest round-trip form: the plug-in reads the same double
 }
 
+namespace {
+/// "name<padding>[dims] " of a declared entry, as the plug-in's dictionaries align them.
+template <class Param>
+std::string entry_head(const Param& p) {
+    std::string name = p.foam.name;
+    name += std::string(name.size() < 16 ? 16 - name.size() : 1, ' ');
+    int dims[7];
+    REQUIRE(rheology::foam_dimensions(p.unit, dims));
+    if (rheology::dimensionless(dims)) return name;
+    std::string d = "[";
+    for (int i = 0; i < 7; ++i) {
+        if (i) d += ' ';
+        d += std::to_string(dims[i]);
+    }
+    return name + d + "] ";
+}
+/// Where the entry that starts with `head` after `indent` is in `text` (npos when absent), and its value.
+std::size_t find_entry(const std::string& text, const std::string& indent, const std::string& head, double& value) {
+    const auto at = text.find("\n" + indent + head);
+    if (at == std::string::npos) return at;
+    const auto from = at + 1 + indent.size() + head.size();
+    value = std::stod(text.substr(from, text.find(';', from) - from));
+    return at;
+}
+}  // namespace
+
+TEST_CASE("transportProperties: every declared entry, with its unit's dimensions, for the laws that read it, in order",
+          "[writer]") {
+    for (const rheology::FrictionLawInfo& law : rheology::friction_law_registry) {
+        collapse::CollapseCase c = coarse("cylinder-low");
+        c.sand.friction.law = law.law;
+        c.sand.friction.i_1n = 0.0123;
+        const std::string t = foam::transport_properties(c, foam::OpenfoamOptions{});
+        for (const rheology::MaterialParam* p = rheology::material_params_begin(); p != rheology::material_params_end();
+             ++p) {
+            INFO(law.name << ": " << p->name);
+            REQUIRE(p->foam.name != nullptr);  // a row without its OpenFOAM column
+            double v = 0;
+            if (p->foam.read == rheology::FoamRead::none) continue;
+            const auto at = find_entry(t, "        ", entry_head(*p), v);  // in the sand's <model>Coeffs
+            CHECK((at != std::string::npos) == rheology::foam_reads(*p, law.law));
+            if (at != std::string::npos) CHECK(v == rheology::typed_value(*p, c.sand));  // round trip; phi in deg
+        }
+        std::size_t last = 0;  // in the declared order, which the plug-in reads
+        for (const rheology::MaterialParam* p : rheology::foam_entries()) {
+            if (!rheology::foam_reads(*p, law.law)) continue;
+            INFO(law.name << ": " << p->name);
+            double v = 0;
+            const auto at = find_entry(t, "        ", entry_head(*p), v);
+            CHECK(at > last);
+            last = at;
+        }
+        // the air phase: the case's declared entries (collapse/case.hpp)
+        const std::string air = t.substr(t.find("\nair\n"));
+        for (const collapse::CaseParam* p = collapse::case_params_begin(); p != collapse::case_params_end(); ++p) {
+            INFO(p->name);
+            REQUIRE(p->foam.name != nullptr);
+            if (p->foam.read == rheology::FoamRead::none) continue;
+            double v = 0;
+            REQUIRE(find_entry(air, "    ", entry_head(*p), v) != std::string::npos);
+            CHECK(v == collapse::field(*p, c));
+        }
+    }
+}
+
 TEST_CASE("maxDeltaT: the viscous limit viscous_number cell^2 / nu_max below max_dt", "[writer]") {
     foam::OpenfoamOptions o;
     o.viscous_number = 0.5;

@@ -1,5 +1,6 @@
 // granvisc foam: constant/ dictionaries (transportProperties with the plug-in's coefficients in
 // kinematic units, g, hRef, turbulenceProperties); see dictionaries.hpp for the mapping.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -27,10 +28,14 @@ std::string plugin_model_name(rheology::Surface s) {
 namespace {
 
 /// An entry's name, padded to the column of the values.
-std::string entry_name(const std::string& name) { return name + std::string(name.size() < 16 ? 16 - name.size() : 1, ' '); }
+std::string entry_name(const std::string& name) {
+    return name + std::string(name.size() < 16 ? 16 - name.size() : 1, ' ');
+}
 
-/// "name  [dimensions] value;  // note" of a plug-in entry (material.hpp), without the newline.
-std::string entry(const rheology::MaterialParam& p, double typed) {
+/// "name  [dimensions] value;  // note" of a declared parameter's entry (rheology::MaterialParam,
+/// collapse::CaseParam), without the newline.
+template <class Param>
+std::string entry(const Param& p, double typed) {
     int dims[7];
     if (!rheology::foam_dimensions(p.unit, dims))
         throw std::logic_error(std::string("material parameter ") + p.name + ": no OpenFOAM dimensions for its unit '" +
@@ -38,7 +43,10 @@ std::string entry(const rheology::MaterialParam& p, double typed) {
     std::string s = entry_name(p.foam.name);
     if (!rheology::dimensionless(dims)) {
         s += "[";
-        for (int i = 0; i < 7; ++i) s += (i ? " " : "") + std::to_string(dims[i]);
+        for (int i = 0; i < 7; ++i) {
+            if (i) s += ' ';
+            s += std::to_string(dims[i]);
+        }
         s += "] ";
     }
     s += num(typed) + ";";
@@ -89,8 +97,12 @@ std::string air_phase(const collapse::CollapseCase& c, const std::string& indent
     const std::string i2 = indent + "    ";
     std::string s = indent + "air\n" + indent + "{\n";
     s += i2 + "transportModel  Newtonian;\n";
-    s += i2 + "nu              [0 2 -1 0 0 0 0] " + num(c.air.nu) + ";\n";
-    s += i2 + "rho             [1 -3 0 0 0 0 0] " + num(c.air.rho) + ";\n";
+    std::vector<const collapse::CaseParam*> entries;  // the air's (collapse/case.hpp), in their order
+    for (const collapse::CaseParam* p = collapse::case_params_begin(); p != collapse::case_params_end(); ++p)
+        if (p->air_field && p->foam.read != rheology::FoamRead::none) entries.push_back(p);
+    std::sort(entries.begin(), entries.end(),
+              [](const collapse::CaseParam* a, const collapse::CaseParam* b) { return a->foam.order < b->foam.order; });
+    for (const collapse::CaseParam* p : entries) s += i2 + entry(*p, collapse::field(*p, c)) + "\n";
     s += indent + "}\n";
     return s;
 }

@@ -8,10 +8,7 @@ namespace rh = granvisc::rheology;
 using nlohmann::json;
 
 Key material_key(const rh::MaterialParam& p, const rh::ViscosityParams& defaults) {
-    const json def = p.optional ? json(nullptr) : json(rh::typed_value(p, defaults));
-    Key k = number_key(p.key, def, p.unit, p.help, p.flag, p.lo, p.hi, p.lo_open, p.hi_open);
-    k.validated = true;
-    return k;
+    return param_key(p, p.optional ? json(nullptr) : json(rh::typed_value(p, defaults)));
 }
 
 const rh::MaterialParam& material_param(const std::string& name) {
@@ -29,36 +26,34 @@ void add_material_keys(Schema& schema, const rh::ViscosityParams& defaults, cons
     for (const auto& n : names) schema.add(material_key(material_param(n), defaults));
 }
 
-namespace {
-/// The value of a declared parameter's key in a resolved scene; null when absent.
-const json* value_of(const json& resolved, const rh::MaterialParam& p) {
-    const std::string path = p.key;
+const json* value_at(const json& resolved, const std::string& path) {
     const auto dot = path.find('.');
     const std::string sec = path.substr(0, dot), name = path.substr(dot + 1);
     if (!resolved.contains(sec) || !resolved.at(sec).is_object() || !resolved.at(sec).contains(name)) return nullptr;
     const json& v = resolved.at(sec).at(name);
     return v.is_null() ? nullptr : &v;
 }
-}  // namespace
 
 void material_from_scene(const json& resolved, rh::ViscosityParams& v) {
     for (const rh::MaterialParam* p = rh::material_params_begin(); p != rh::material_params_end(); ++p)
-        if (const json* x = value_of(resolved, *p)) rh::set_typed_value(*p, v, x->get<double>());
+        if (const json* x = value_at(resolved, p->key)) rh::set_typed_value(*p, v, x->get<double>());
 }
 
 void check_material(const Schema& schema, const json& resolved, const json& typed) {
     bool any = false;
-    for (const auto& k : schema.keys) any |= k.validated;
-    if (!any) return;
-    rh::ViscosityParams v;  // the declared defaults, each in its range, under the scene's values
-    material_from_scene(resolved, v);
+    for (const auto& k : schema.keys) any |= k.validated && rh::find_material_param(k.path);
     try {
-        rh::validate_ranges(v);
-        for (const rh::MaterialParam* p = rh::material_params_begin(); p != rh::material_params_end(); ++p)
-            if (const json* x = value_of(resolved, *p); x && p->optional)  // its 0 in v means "not given"
-                rh::check_range(*p, x->get<double>());
+        if (any) {
+            rh::ViscosityParams v;  // the declared defaults, each in its range, under the scene's values
+            material_from_scene(resolved, v);
+            rh::validate_ranges(v);
+            for (const rh::MaterialParam* p = rh::material_params_begin(); p != rh::material_params_end(); ++p)
+                if (const json* x = value_at(resolved, p->key); x && p->optional)  // its 0 in v means "not given"
+                    rh::check_range(*p, x->get<double>());
+        }
+        for (const auto& check : schema.checks) check(resolved);
     } catch (const rh::ParameterError& e) {
-        const std::string path = e.param->key;
+        const std::string path = e.key;
         const Key* k = schema.find(path);
         if (!k) throw;
         const bool has_text = typed.is_object() && typed.contains(path) && typed[path].is_string();

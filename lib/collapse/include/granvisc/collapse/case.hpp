@@ -21,10 +21,13 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "granvisc/rheology/material.hpp"
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/viscosity.hpp"
 
@@ -73,6 +76,66 @@ struct CollapseCase {
     double gravity = 9.81;           ///< |g| [m/s^2], acting in -z
     double runout_threshold = 1e-3;  ///< h(r) below which the deposit ends [m]
 };
+
+/// The parameters of a case a user sets besides the sand's (rheology/material.hpp): the air's
+/// and gravity, declared once, with the material table's columns (the field: of Air, or of the
+/// case). Their scene keys are generated from this table (app/collapse_keys.cpp), their ranges
+/// checked by validate_ranges() (called by validate()) and nowhere else, and the OpenFOAM case
+/// writer writes the air phase's entries through the last column.
+struct CaseParam {
+    const char* name;  ///< the field's name, as the messages name it: "air.rho"
+    const char* key;   ///< scene key: "material.air_rho"
+    const char* flag;  ///< command-line flag: "--rho-air"
+    const char* unit;  ///< unit of the value the user types: "kg/m^3"
+    const char* help;  ///< one line: meaning
+    double lo, hi;     ///< range of the typed value
+    bool lo_open, hi_open;
+    bool degrees;                 ///< typed in degrees, stored in radians
+    bool optional;                ///< 0 in the field: not given
+    double Air::*air_field;       ///< the Air field, or null
+    double CollapseCase::*field;  ///< the CollapseCase field, or null for an Air field
+    rheology::FoamEntry foam;     ///< the entry of the OpenFOAM air phase (name "": none)
+};
+
+/// The table, in the order of the collapse schema.
+inline const CaseParam* case_params_begin() {
+    namespace ph = rheology::physical;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    using R = rheology::FoamRead;
+    // one row per parameter, not reflowed
+    // clang-format off
+    static const CaseParam table[] = {
+        {"gravity", "geometry.gravity", "--gravity", "m/s^2", "|g|, acting in -z", 0, ph::gravity_max, true, false,
+         false, false, nullptr, &CollapseCase::gravity, {"", R::none, 0, ""}},
+        {"air.rho", "material.air_rho", "--rho-air", "kg/m^3", "air density", ph::density_min, ph::density_max, false,
+         false, false, false, &Air::rho, nullptr, {"rho", R::always, 1, ""}},
+        {"air.nu", "material.air_nu", "--nu-air", "m^2/s", "air kinematic viscosity", 0, inf, true, false, false, false,
+         &Air::nu, nullptr, {"nu", R::always, 0, ""}},
+    };
+    // clang-format on
+    return table;
+}
+constexpr std::size_t case_param_count = 3;
+inline const CaseParam* case_params_end() { return case_params_begin() + case_param_count; }
+
+/// The row of a scene key ("material.air_rho") or name ("air.rho"); null when there is none.
+inline const CaseParam* find_case_param(const std::string& key_or_name) {
+    for (const CaseParam* p = case_params_begin(); p != case_params_end(); ++p)
+        if (key_or_name == p->key || key_or_name == p->name) return p;
+    return nullptr;
+}
+
+/// The field of c a row sets (SI; none of them is typed in degrees).
+inline double& field(const CaseParam& p, CollapseCase& c) { return p.field ? c.*(p.field) : c.air.*(p.air_field); }
+inline double field(const CaseParam& p, const CollapseCase& c) { return p.field ? c.*(p.field) : c.air.*(p.air_field); }
+
+/// Every declared range of the table's fields of c (rheology::ParameterError otherwise).
+inline void validate_ranges(const CollapseCase& c) {
+    for (const CaseParam* p = case_params_begin(); p != case_params_end(); ++p) {
+        if (p->optional && field(*p, c) == 0.0) continue;
+        rheology::check_range(*p, field(*p, c));
+    }
+}
 
 /// The three cases of the paper by name: "cylinder-low", "cylinder-tall", "ring".
 inline CollapseCase preset(const std::string& name) {
@@ -128,11 +191,9 @@ inline void validate(const CollapseCase& c) {
     require(n.max_courant > 0 && n.max_courant <= 5, "numerics.max_courant", n.max_courant, "in (0, 5]");
     require(n.max_dt > 0 && std::isfinite(n.max_dt), "numerics.max_dt", n.max_dt, "> 0 s");
     for (double t : n.write_times) require(t > 0 && std::isfinite(t), "numerics.write_times", t, "> 0 s");
-    require(rheology::physical::density_ok(c.air.rho), "air.rho", c.air.rho, rheology::physical::density_range());
+    validate_ranges(c);
     require(c.sand.rho > c.air.rho, "material.rho", c.sand.rho,
             "> air.rho = " + rheology::detail::num(c.air.rho) + " kg/m^3 (the sand must be denser than the air)");
-    require(c.air.nu > 0 && std::isfinite(c.air.nu), "air.nu", c.air.nu, "> 0 m^2/s");
-    require(rheology::physical::gravity_ok(c.gravity), "gravity", c.gravity, rheology::physical::gravity_range());
     require(c.runout_threshold > 0 && std::isfinite(c.runout_threshold), "runout_threshold", c.runout_threshold,
             "> 0 m");
 }

@@ -69,8 +69,6 @@ namespace physical {
 constexpr double density_min = 1e-2, density_max = 3e4;
 /// |g| [m/s^2]: up to about 1000 g, the largest geotechnical centrifuges.
 constexpr double gravity_max = 1e4;
-inline std::string density_range() { return "in [0.01, 30000] kg/m^3 (a rarefied gas ... above the densest solid)"; }
-inline bool density_ok(double rho) { return std::isfinite(rho) && rho >= density_min && rho <= density_max; }
 inline bool gravity_ok(double g) { return std::isfinite(g) && g > 0 && g <= gravity_max; }
 inline std::string gravity_range() { return "in (0, 10000] m/s^2 (up to about 1000 g)"; }
 }  // namespace physical

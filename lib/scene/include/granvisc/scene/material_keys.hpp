@@ -16,6 +16,19 @@
 
 namespace granvisc::scene {
 
+/// The scene key of a row of a parameter table with the material table's columns (rheology::
+/// MaterialParam, collapse::CaseParam), with the default `def`: its range is shown and left to
+/// the struct's validation (a material key's by check_material, another's by a Schema check).
+template <class Param>
+Key param_key(const Param& p, nlohmann::json def) {
+    Key k = number_key(p.key, std::move(def), p.unit, p.help, p.flag, p.lo, p.hi, p.lo_open, p.hi_open);
+    k.validated = true;
+    return k;
+}
+
+/// The value of the key `path` of a resolved scene; null when it is absent or null.
+const nlohmann::json* value_at(const nlohmann::json& resolved, const std::string& path);
+
 /// The scene key of a declared parameter; its default is the field's value in `defaults` (null
 /// for an optional parameter).
 Key material_key(const rheology::MaterialParam& p, const rheology::ViscosityParams& defaults);
@@ -33,9 +46,9 @@ void add_material_keys(Schema& schema, const rheology::ViscosityParams& defaults
 /// keys the scene does not have leave their fields alone.
 void material_from_scene(const nlohmann::json& resolved, rheology::ViscosityParams& v);
 
-/// The schema's material keys of a resolved scene through rheology::validate_ranges; a refusal
-/// becomes a SceneError with the key's path and the value as typed (`typed`: path -> the flag's
-/// text). Called by resolve().
+/// The schema's material keys of a resolved scene through rheology::validate_ranges, then the
+/// schema's other checks; a refusal becomes a SceneError with the key's path and the value as
+/// typed (`typed`: path -> the flag's text). Called by resolve().
 void check_material(const Schema& schema, const nlohmann::json& resolved,
                     const nlohmann::json& typed = nlohmann::json::object());
 

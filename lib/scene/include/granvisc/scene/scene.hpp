@@ -18,6 +18,7 @@
 // scene keys); their ranges are checked by the parameter struct's validation, worded here.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -107,6 +108,10 @@ inline Key names_key(std::string path, nlohmann::json def, std::string help, std
 struct Schema {
     std::string command;
     std::vector<Key> keys;
+    /// Range checks of validated keys other than the material ones: each fills its parameter
+    /// struct from the resolved scene and validates its ranges, throwing rheology::ParameterError,
+    /// which resolve() words as a scene refusal (material_keys.hpp: check_material).
+    std::vector<std::function<void(const nlohmann::json& resolved)>> checks;
 
     /// Add a key; returns it for chained settings.
     Key& add(Key k) {
