@@ -124,30 +124,6 @@ TEST_CASE("Bingham pipe flow from the von Mises surface matches the plug-flow so
 }
 
 namespace {
-/// A Newtonian fluid of kinematic viscosity nu in the sand phase: the kernel's von Mises surface
-/// with a negligible yield stress (1e-9 Pa), so the lower cap nu_min = nu decides everywhere.
-Materials viscous_fluid(double nu, double rho) {
-    Materials m;
-    m.sand.surface = granvisc::rheology::Surface::von_mises;
-    m.sand.tau_y = 1e-9;
-    m.sand.rho = rho;
-    m.sand.nu_min = nu;
-    m.sand.nu_max = nu * (1 + 1e-9);
-    return m;
-}
-constexpr double kXiN8 = 1024.0 / (81.0 * M_PI * M_PI * M_PI);  // xi_N^8 of Huppert's solution
-
-/// r_N from the moment of h(r): int h r^3 dr / int h r dr = 3/7 r_N^2 for the similarity profile.
-double moment_radius(const Grid& g, const std::vector<double>& h) {
-    double m0 = 0, m2 = 0;
-    for (int i = 0; i < g.nr; ++i) {
-        const double r = g.r_centre(i);
-        m0 += h[i] * r;
-        m2 += h[i] * r * r * r;
-    }
-    return std::sqrt(7.0 / 3.0 * m2 / m0);
-}
-
 /// The fluid flux of the similarity profile (a = 5 mm, r_N = 45 mm, frozen) in the quasi-steady
 /// Stokes flow granvisc computes on it, against lubrication theory's q = -g h^3 h_r / (3 nu):
 /// the ratio of d/dt int h r^3 dr = 2 int q r^2 dr of the two.
@@ -170,7 +146,7 @@ double film_flux_ratio(double cell) {
         }
     SolverOptions o;
     o.momentum_advection = false;  // Reynolds number ~2e-4 for this profile: Stokes flow
-    Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
+    Simulation s(g, test::viscous_fluid(nu, 1000.0), o, alpha);
     s.initialise();
     // both fluxes as sums over the u-faces of q r^2 (the faces' dr cancels in the ratio)
     double lub = 0;
@@ -225,45 +201,21 @@ TEST_CASE(
     CHECK(std::fabs(f05 - 1) < 0.06);
 }
 
-TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[axisym][huppert]") {
+TEST_CASE("viscous gravity current: r_N follows Huppert's similarity solution within 2.5%", "[axisym][huppert]") {
     // A cylinder of fluid (radius and height 20 mm, nu = 0.01 m^2/s; Reynolds number ~0.1 in the
     // slump, < 2e-3 from t = 2 s) on the no-slip base slumps and spreads; r_N(t) -> xi_N (g V^3 t
     // / (3 nu))^(1/8). 2 mm cells: measured 0.988, 1.004, 1.018 of it at t = 2, 4, 8 s (OpenFOAM
-    // on the same mesh 0.988, 1.003, 1.017); at 1 mm 0.990, 1.004, 1.011 (OpenFOAM 0.976, 0.988,
-    // 0.995). r_N hides errors behind its 1/8 power: the spreading rate d(r_N^8)/dt over 4-8 s is
-    // 1.285 of Huppert's here and 1.15-1.18 at 0.5-1 mm (OpenFOAM at 1 mm: 1.013); about half of
-    // the excess at 1 mm is air the advancing front traps in the base rows (tests/README.md). The rate's
-    // bound below is a regression bound on that known defect, not agreement.
-    const double cell = 2e-3, nu = 0.01, r0 = 0.02, h0 = 0.02;
-    Grid g{30, 12, cell, BaseBoundary::wall};
-    std::vector<double> alpha(g.cells(), 0.0);
-    for (int j = 0; j < g.nz; ++j)
-        for (int i = 0; i < g.nr; ++i) alpha[g.c(i, j)] = g.r_centre(i) < r0 && g.z_centre(j) < h0 ? 1.0 : 0.0;
-    SolverOptions o;
-    o.max_courant = 0.5;
-    o.max_dt = 0.05;
-    Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
-    s.initialise();
-    const double volume = s.sand_volume();
-    const double k = kXiN8 * 9.81 * volume * volume * volume / (3 * nu);  // r_N^8 = k t
-    double dt = 1e-4, rn8_4 = 0, rn8_8 = 0;                               // r_N^8 at t = 4 and 8 s
-    for (double t_out : {2.0, 4.0, 8.0}) {
-        while (s.time() < t_out - 1e-12) {
-            dt = std::min(s.stable_dt(dt), t_out - s.time());
-            REQUIRE(s.step(dt).finite);
-        }
-        const double rn = moment_radius(g, deposit_profile(g, s.alpha()));
-        const double exact = std::pow(k * s.time(), 0.125);
-        INFO("t = " << s.time() << " s: r_N = " << rn << " m, Huppert " << exact << " m, " << s.steps() << " steps");
-        CHECK(rn == Approx(exact).epsilon(0.025));
-        if (t_out == 4.0) rn8_4 = std::pow(rn, 8);
-        if (t_out == 8.0) rn8_8 = std::pow(rn, 8);
+    // on the same mesh 0.988, 1.003, 1.017); at 1 mm 0.990, 1.003, 1.011 (OpenFOAM 0.976, 0.988,
+    // 0.995). The spreading rate d(r_N^8)/dt, which magnifies r_N's errors eightfold, is not
+    // checked here: it is 1.16-1.18 of Huppert's at 1-1.25 mm (air trapped under the advancing
+    // front, lib/axisym/README.md, "Limitations"; measured by bench_huppert).
+    const test::HuppertSpread run = test::huppert_spread(2e-3);
+    REQUIRE(run.finite);
+    for (std::size_t k = 0; k < run.times.size(); ++k) {
+        INFO("t = " << run.times[k] << " s: r_N = " << run.r_n[k] << " m, Huppert " << run.r_huppert[k] << " m");
+        CHECK(run.r_n[k] == Approx(run.r_huppert[k]).epsilon(0.025));
     }
-    const double rate = (rn8_8 - rn8_4) / (k * 4.0);
-    INFO("d(r_N^8)/dt over 4-8 s / Huppert's " << rate);
-    CHECK(rate > 0.9);
-    CHECK(rate < 1.4);
-    CHECK(std::fabs(s.sand_volume() / volume - 1) < 1e-6);
+    CHECK(run.volume_error < 1e-6);
 }
 
 TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb's sliding block), for DP, MC and MN",

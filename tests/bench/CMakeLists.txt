@@ -12,6 +12,10 @@ if(NOT GRANVISC_KERNEL_ONLY)
   add_executable(bench_sliding_sheet EXCLUDE_FROM_ALL bench_sliding_sheet.cpp)
   target_link_libraries(bench_sliding_sheet PRIVATE granvisc::axisym granvisc::warnings)
   add_dependencies(benchmarks bench_sliding_sheet)
+  # Huppert's viscous current's spreading rate over the cell size (lib/axisym/README.md)
+  add_executable(bench_huppert EXCLUDE_FROM_ALL bench_huppert.cpp)
+  target_link_libraries(bench_huppert PRIVATE granvisc::axisym granvisc::warnings)
+  add_dependencies(benchmarks bench_huppert)
   # how the collapse's cost grows from 5 to 0.83 mm (about ten CPU minutes): a table on stdout,
   # the log-log picture in the build tree (tests/bench/README.md)
   add_custom_target(bench_growth
