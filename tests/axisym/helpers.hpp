@@ -43,6 +43,14 @@ inline double sand_radial_velocity(const Grid& g, const Simulation& s, double r_
     return sa > 0 ? su / sa : 0.0;
 }
 
+/// Coulomb's sliding block as the model sees it: a sand sheet of thickness h (density rho_s)
+/// under a column `air_above` of air (density rho_a) up to the open top, where p = 0, presses the
+/// base with rho_s g h + rho_a g air_above, so the base's friction mu p decelerates it at
+/// mu g (1 + rho_a air_above / (rho_s h)) [m/s^2].
+inline double sliding_deceleration(double mu, double gravity, double rho_s, double h, double rho_a, double air_above) {
+    return mu * gravity * (1 + rho_a * air_above / (rho_s * h));
+}
+
 /// A Newtonian fluid of kinematic viscosity nu in the sand phase: the kernel's von Mises surface
 /// with a negligible yield stress (1e-9 Pa), so the lower cap nu_min = nu decides everywhere.
 inline Materials viscous_fluid(double nu, double rho) {

@@ -12,8 +12,9 @@
 //       h = a (1 - (r / r_N)^2)^(1/3),  a = 4 V / (3 pi r_N^2),
 //       r_N = xi_N (g V^3 t / (3 nu))^(1/8),  xi_N = (1024 / (81 pi^3))^(1/8) = 0.894;
 //     its moment int h r^3 dr / int h r dr = 3/7 r_N^2 measures r_N without a threshold.
-//   - a sand sheet sliding on the no-slip base (Coulomb's sliding block): u = U0 - mu g t, also
-//     for a sheet thinner than a cell.
+//   - a sand sheet sliding on the no-slip base (Coulomb's sliding block): u = U0 - a t, a = mu g
+//     with the weight of the air above the sheet added to the sheet's, also for a sheet thinner
+//     than a cell.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -222,19 +223,18 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
           "[axisym][sliding]") {
     // A sheet 10 mm thick, r in [0.8, 0.95] m, set sliding radially at U0 = 0.5 m/s on the no-slip
     // base (the r-faces inside the sheet; its two edge faces start at rest, and the first step's
-    // projection makes the field divergence-free; setting them too moves the middle's error to
-    // 1.6e-3 m/s by t = 0.06 s, not examined further). Far from the axis the hoop terms are
-    // at most ~h/(2r) = 0.6% of the friction (the sheet stretches at u/r, while the base's shear
-    // rate, U0 over half a cell, dominates ||D|| there). The base carries
-    // Coulomb's friction mu p = mu rho g h wherever it slides (the wall rule, properties.hpp), so
-    // away from the sheet's edges u(t) = U0 - mu g t until it stops at U0 / (mu g) = 0.086 s; in
-    // simple shear (theta = 0) MC and MN give the same mu = sin(phi) as DP. 5 mm cells, Courant
-    // 0.5, dt <= 2e-4 s: the middle (r in [0.85, 0.90]) measured within 4.4e-4, 4.1e-4 and
-    // 4.7e-4 m/s of it (0.1% of U0) at t = 0.01-0.06 s with DP, MC and MN (DP in a 0.05 m tall
-    // domain, not a test: 2.5e-4, 1.3e-3, 8e-4 and 4e-4 m/s at 5, 2.5, 1.67 and 1.25 mm, not
-    // shrinking steadily with the cell). With the cell-mean base corners
-    // (--wall-viscosity cell-mean, 1.87 times Coulomb's friction in the collapse) it is up to
-    // 0.042 m/s slower: the bound 2e-3 m/s fails it.
+    // projection makes the field divergence-free). Far from the axis the hoop terms are at most
+    // ~h/(2r) = 0.6% of the friction (the sheet stretches at u/r, while the base's shear rate, U0
+    // over half a cell, dominates ||D|| there). The base carries Coulomb's friction mu p wherever
+    // it slides (the wall rule, properties.hpp), p = rho_s g h plus the weight of the 20 mm of air
+    // above up to the open top (0.14% of it), so away from the sheet's edges u(t) = U0 - mu g
+    // (1 + 0.0014) t until it stops at 0.086 s; in simple shear (theta = 0) MC and MN give the same
+    // mu = sin(phi) as DP. 5 mm cells, Courant 0.5, dt <= 2e-4 s: the middle (r in [0.85, 0.90])
+    // measured within 3.7e-4, 9.5e-4 and 1.13e-3 m/s of it (0.07-0.23% of U0) at t = 0.01-0.06 s
+    // with DP, MC and MN, all slower. Without the air's weight in the exact solution these grow
+    // with the air column: DP 8.6e-4, 1.37e-3, 2.6e-3 m/s under 20, 40, 90 mm of air. With the
+    // cell-mean base corners (--wall-viscosity cell-mean, 1.87 times Coulomb's friction in the
+    // collapse) it is up to 0.042 m/s slower: the bound 1.5e-3 m/s fails it.
     const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.01;
     Grid g{200, 6, cell, BaseBoundary::wall};
     std::vector<double> alpha(g.cells(), 0.0);
@@ -262,7 +262,8 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
             for (int i = 1; i < g.nr; ++i)
                 if (g.z_centre(j) < hs && g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, j)] = u0;
         s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-        const double mu_g = std::sin(m.sand.friction.phi) * o.gravity;
+        const double decel = test::sliding_deceleration(std::sin(m.sand.friction.phi), o.gravity, m.sand.rho, hs,
+                                                        m.rho_air, g.nz * cell - hs);
         double dt = 0, worst = 0;
         for (int k = 1; k <= 6; ++k) {
             const double t_out = 0.01 * k;
@@ -273,22 +274,25 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
             double sa = 0;  // sand-weighted radial velocity of the middle
             const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
             REQUIRE(sa > 0);  // sand in the middle: the comparison is made
-            const double err = std::fabs(um - (u0 - mu_g * s.time()));
+            const double err = std::fabs(um - (u0 - decel * s.time()));
             REQUIRE(std::isfinite(err));
             worst = std::max(worst, err);
         }
         INFO(granvisc::rheology::long_name(run.surface)
-             << ", " << to_string(run.wall) << ": largest |u - (U0 - mu g t)| = " << worst << " m/s");
-        if (run.wall == WallViscosity::wall) CHECK(worst < 2e-3);
+             << ", " << to_string(run.wall) << ": largest |u - exact| = " << worst << " m/s");
+        if (run.wall == WallViscosity::wall) CHECK(worst < 1.5e-3);
         else CHECK(worst > 1e-2);  // the cell mean's excess friction shows
     }
 }
 
 TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisym][sliding]") {
     // As above with the sheet 2 mm thick in 5 mm cells (alpha = 0.4 in the base row, air above):
-    // the base's friction is mu times the sheet's weight (properties.hpp, the wall rule), so the
-    // middle decelerates at mu g, as the sand thrown beyond a collapse's front should when it
-    // lands. Counting the fraction twice (the mixture of a viscosity already evaluated at the
+    // the base's friction is mu times the sheet's weight and the 28 mm of air above it (1% of it;
+    // properties.hpp, the wall rule), so the middle decelerates at mu g (1 + 0.0098), as the sand
+    // thrown beyond a collapse's front should when it lands. Measured: within 7.4e-3 m/s (1.5% of
+    // U0), sliding faster than that: the wall rule gives a layer thinner than a cell 0.97-1.0 of Coulomb's
+    // friction (the test "a sand layer thinner than a cell gets the base's Coulomb friction of its
+    // weight"). Counting the fraction twice (the mixture of a viscosity already evaluated at the
     // fraction's weight) gave about 0.3 mu g.
     const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.4 * cell;
     Grid g{200, 6, cell, BaseBoundary::wall};
@@ -305,7 +309,8 @@ TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisy
     for (int i = 1; i < g.nr; ++i)
         if (g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, 0)] = u0;
     s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-    const double mu_g = std::sin(m.sand.friction.phi) * o.gravity;
+    const double decel = test::sliding_deceleration(std::sin(m.sand.friction.phi), o.gravity, m.sand.rho, hs, m.rho_air,
+                                                    g.nz * cell - hs);
     double dt = 0, worst = 0;
     for (int k = 1; k <= 6; ++k) {
         const double t_out = 0.01 * k;
@@ -316,11 +321,11 @@ TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisy
         double sa = 0;  // sand-weighted radial velocity of the middle
         const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
         REQUIRE(sa > 0);
-        const double err = um - std::max(0.0, u0 - mu_g * s.time());
-        INFO("t = " << s.time() << ": u = " << um << " m/s, exact " << u0 - mu_g * s.time());
+        const double err = um - std::max(0.0, u0 - decel * s.time());
+        INFO("t = " << s.time() << ": u = " << um << " m/s, exact " << u0 - decel * s.time());
         REQUIRE(std::isfinite(err));
         worst = std::max(worst, std::fabs(err));
     }
-    INFO("largest |u - (U0 - mu g t)| = " << worst << " m/s");
-    CHECK(worst < 1e-2);  // measured 4.0e-3 m/s (0.8% of U0)
+    INFO("largest |u - exact| = " << worst << " m/s");
+    CHECK(worst < 1e-2);  // measured 7.4e-3 m/s (1.5% of U0)
 }

@@ -2,9 +2,11 @@
 // examples/accuracy_cost.py. A DP sand sheet 10 mm thick, r in [0.8, 0.95] m, in a 1 x 0.05 m
 // domain (the case tests/foam/test_openfoam.cpp writes for OpenFOAM: the ring preset with these
 // lengths), set sliding radially at U0 = 0.5 m/s on the no-slip base (the r-faces inside the
-// sheet, as tests/axisym/test_verification.cpp does); the exact u = U0 - mu g t until it stops at
-// U0 / (mu g) = 0.086 s. Prints one JSON document: the sand-weighted radial velocity of the middle
-// (r in [0.85, 0.90]) at t = 0.01, ..., 0.06 s, with U0 - mu g t, the steps and the CPU time.
+// sheet, as tests/axisym/test_verification.cpp does); the exact u = U0 - a t until it stops at
+// 0.086 s, a = mu g (1 + 0.0028) the base's friction of the sheet's weight and of the 40 mm of air
+// above it (test::sliding_deceleration). Prints one JSON document: the sand-weighted radial
+// velocity of the middle (r in [0.85, 0.90]) at t = 0.01, ..., 0.06 s, with U0 - a t, the steps
+// and the CPU time.
 //   bench_sliding_sheet [--cell H] [--max-courant C] [--max-dt S] [--threads N]
 #include <sys/resource.h>
 
@@ -89,11 +91,12 @@ int main(int argc, char** argv) {
         for (int i = 1; i < g.nr; ++i)
             if (g.z_centre(j) < hs && g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, j)] = u0;
     s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-    const double mu_g = std::sin(c.sand.friction.phi) * c.gravity;
+    const double decel = axisym::test::sliding_deceleration(std::sin(c.sand.friction.phi), c.gravity, c.sand.rho, hs,
+                                                            c.air.rho, c.geometry.domain_z - hs);
     std::printf(
         "{\"cell\": %.17g, \"cells\": [%d, %d], \"max_courant\": %.17g, \"max_dt\": %.17g, \"threads\": %d, "
-        "\"u0\": %.17g, \"mu_g\": %.17g, \"samples\": [",
-        c.numerics.cell, g.nr, g.nz, o.max_courant, o.max_dt, nt, u0, mu_g);
+        "\"u0\": %.17g, \"deceleration\": %.17g, \"samples\": [",
+        c.numerics.cell, g.nr, g.nz, o.max_courant, o.max_dt, nt, u0, decel);
     double dt = 0;
     for (int k = 1; k <= 6; ++k) {
         const double t_out = 0.01 * k;
@@ -111,7 +114,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         std::printf("%s{\"t\": %.17g, \"u\": %.17g, \"exact\": %.17g}", k > 1 ? ", " : "", s.time(), um,
-                    std::max(0.0, u0 - mu_g * s.time()));
+                    std::max(0.0, u0 - decel * s.time()));
     }
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);

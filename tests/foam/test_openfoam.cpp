@@ -16,7 +16,8 @@
 // The Courant time stepping (momentumPredictor no, no viscous limit) runs the low cylinder at
 // 10 mm cells to its end: in Courant-sized steps, conserving the sand, and with the deposit of
 // granvisc's own module at the same cell. A sand sheet sliding on the base follows the exact
-// u = U0 - mu g t (Coulomb's friction, from the plug-in's wall-face viscosity).
+// u = U0 - a t (Coulomb's friction of the sheet's and the air's weight, from the plug-in's wall-face
+// viscosity).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -32,6 +33,7 @@
 #include "granvisc/foam/wedge.hpp"
 #include "granvisc/rheology/viscosity.hpp"
 #include "granvisc/rheology/well_posedness.hpp"
+#include "../axisym/helpers.hpp"
 #include "openfoam_helpers.hpp"
 
 using namespace granvisc;
@@ -418,9 +420,11 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     // The exact test of tests/axisym ("Coulomb's sliding block") in the real engine: a DP sheet 10
     // mm thick, r in [0.8, 0.95] m, set sliding at U0 = 0.5 m/s (a boxToCell region added to the
     // written setFieldsDict); the plug-in evaluates nu on the wall faces from the wall's own shear
-    // rate and pressure, so the base carries mu p and u = U0 - mu g t. Courant time stepping,
-    // dt <= 2e-4 s (momentumPredictor no): measured within 2.5e-3 m/s (0.5% of U0) at t =
-    // 0.01-0.06 s; with the momentum predictor and the viscous limit 2.7e-4 m/s (granvisc 2.5e-4).
+    // rate and pressure, so the base carries mu p (p of the sheet and of the 40 mm of air above it)
+    // and u = U0 - a t, a = mu g (1 + 0.0028) (tests/axisym/helpers.hpp). Courant time stepping,
+    // dt <= 2e-4 s (momentumPredictor no): measured within 3.4e-3 m/s (0.7% of U0, sliding faster)
+    // at t = 0.01-0.06 s (granvisc 3.9e-4 m/s on the same case; the other configurations in
+    // examples/README.md, "accuracy_cost.py").
     // (At 1.67 mm the same Courant configuration lags by up to 0.022 m/s, and the reference's
     // maxCo 1 by 0.15 m/s: its relaxed viscous term; lib/axisym/README.md, "granvisc and OpenFOAM".)
     ft::require_openfoam();
@@ -474,7 +478,9 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     const std::vector<path> times = ft::time_dirs(dir);
     REQUIRE(times.size() == 6);
     const foam::WedgeMesh m = foam::wedge_mesh(c, o);
-    const double mu_g = std::sin(c.sand.friction.phi) * c.gravity;
+    const double decel =
+        granvisc::axisym::test::sliding_deceleration(std::sin(c.sand.friction.phi), c.gravity, c.sand.rho,
+                                                     c.geometry.h0, c.air.rho, c.geometry.domain_z - c.geometry.h0);
     double worst = 0;
     for (const path& t : times) {
         const std::vector<double> a = ft::read_internal_field(t / "alpha.sand", 1);
@@ -491,9 +497,9 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
             }
         REQUIRE(sa > 0);  // sand in the middle: the comparison is made
         const double time = std::stod(t.filename().string());
-        const double err = std::fabs(su / sa - (u0 - mu_g * time));
-        std::printf("sliding sheet, OpenFOAM, t = %.2f s: u = %.5f m/s, U0 - mu g t = %.5f m/s\n", time, su / sa,
-                    u0 - mu_g * time);
+        const double err = std::fabs(su / sa - (u0 - decel * time));
+        std::printf("sliding sheet, OpenFOAM, t = %.2f s: u = %.5f m/s, exact U0 - a t = %.5f m/s\n", time, su / sa,
+                    u0 - decel * time);
         REQUIRE(std::isfinite(err));
         worst = std::max(worst, err);
     }
