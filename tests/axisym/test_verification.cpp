@@ -219,11 +219,50 @@ TEST_CASE("viscous gravity current: r_N follows Huppert's similarity solution wi
     CHECK(run.volume_error < 1e-6);
 }
 
+namespace {
+/// Coulomb's sliding block on 5 mm cells in a 1 x 0.03 m domain: a sand sheet of thickness hs, r
+/// in [0.8, 0.95] m, set sliding radially at U0 = 0.5 m/s on the no-slip base (the r-faces of the
+/// rows holding sand, inside the sheet; its two edge faces start at rest, and the first step's
+/// projection makes the field divergence-free). The largest |u - (U0 - a t)| of the middle's
+/// sand-weighted velocity (r in [0.85, 0.90]) at t = 0.01, ..., 0.06 s, a the exact deceleration
+/// with the air's weight (test::sliding_deceleration); NaN when a step is not finite or the middle
+/// holds no sand.
+double sliding_sheet_error(Materials m, SolverOptions o, double hs) {
+    const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95;
+    const Grid g{200, 6, cell, BaseBoundary::wall};
+    auto in_sheet = [&](int i) { return g.r_centre(i) > r_a && g.r_centre(i) < r_b; };
+    std::vector<double> alpha(g.cells(), 0.0);
+    for (int j = 0; j < g.nz; ++j)
+        for (int i = 0; i < g.nr; ++i)
+            if (in_sheet(i)) alpha[g.c(i, j)] = std::clamp((hs - g.z_face(j)) / cell, 0.0, 1.0);
+    Simulation s(g, m, o, alpha);
+    s.initialise();
+    std::vector<double> u = s.u();
+    for (int j = 0; j < g.nz && g.z_face(j) < hs; ++j)
+        for (int i = 1; i < g.nr; ++i)
+            if (in_sheet(i - 1) && in_sheet(i)) u[g.u(i, j)] = u0;
+    s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
+    const double decel = test::sliding_deceleration(std::sin(m.sand.friction.phi), o.gravity, m.sand.rho, hs, m.rho_air,
+                                                    g.nz * cell - hs);
+    double dt = 0, worst = 0;
+    for (int k = 1; k <= 6; ++k) {
+        const double t_out = 0.01 * k;
+        while (s.time() < t_out - 1e-12) {
+            dt = std::min(s.stable_dt(dt), t_out - s.time());
+            if (!s.step(dt).finite) return std::nan("");
+        }
+        double sa = 0;
+        const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
+        if (!(sa > 0)) return std::nan("");
+        worst = std::max(worst, std::fabs(um - std::max(0.0, u0 - decel * s.time())));
+    }
+    return worst;
+}
+}  // namespace
+
 TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb's sliding block), for DP, MC and MN",
           "[axisym][sliding]") {
-    // A sheet 10 mm thick, r in [0.8, 0.95] m, set sliding radially at U0 = 0.5 m/s on the no-slip
-    // base (the r-faces inside the sheet; its two edge faces start at rest, and the first step's
-    // projection makes the field divergence-free). Far from the axis the hoop terms are at most
+    // A sheet 10 mm thick (sliding_sheet_error above). Far from the axis the hoop terms are at most
     // ~h/(2r) = 0.6% of the friction (the sheet stretches at u/r, while the base's shear rate, U0
     // over half a cell, dominates ||D|| there). The base carries Coulomb's friction mu p wherever
     // it slides (the wall rule, properties.hpp), p = rho_s g h plus the weight of the 20 mm of air
@@ -235,12 +274,6 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
     // with the air column: DP 8.6e-4, 1.37e-3, 2.6e-3 m/s under 20, 40, 90 mm of air. With the
     // cell-mean base corners (--wall-viscosity cell-mean, 1.87 times Coulomb's friction in the
     // collapse) it is up to 0.042 m/s slower: the bound 1.5e-3 m/s fails it.
-    const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.01;
-    Grid g{200, 6, cell, BaseBoundary::wall};
-    std::vector<double> alpha(g.cells(), 0.0);
-    for (int j = 0; j < g.nz; ++j)
-        for (int i = 0; i < g.nr; ++i)
-            alpha[g.c(i, j)] = g.r_centre(i) > r_a && g.r_centre(i) < r_b && g.z_centre(j) < hs ? 1.0 : 0.0;
     struct Run {
         granvisc::rheology::Surface surface;
         WallViscosity wall;
@@ -255,29 +288,8 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
         o.max_courant = 0.5;
         o.max_dt = 2e-4;
         o.wall_viscosity = run.wall;
-        Simulation s(g, m, o, alpha);
-        s.initialise();
-        std::vector<double> u = s.u();
-        for (int j = 0; j < g.nz; ++j)
-            for (int i = 1; i < g.nr; ++i)
-                if (g.z_centre(j) < hs && g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, j)] = u0;
-        s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-        const double decel = test::sliding_deceleration(std::sin(m.sand.friction.phi), o.gravity, m.sand.rho, hs,
-                                                        m.rho_air, g.nz * cell - hs);
-        double dt = 0, worst = 0;
-        for (int k = 1; k <= 6; ++k) {
-            const double t_out = 0.01 * k;
-            while (s.time() < t_out - 1e-12) {
-                dt = std::min(s.stable_dt(dt), t_out - s.time());
-                REQUIRE(s.step(dt).finite);
-            }
-            double sa = 0;  // sand-weighted radial velocity of the middle
-            const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
-            REQUIRE(sa > 0);  // sand in the middle: the comparison is made
-            const double err = std::fabs(um - (u0 - decel * s.time()));
-            REQUIRE(std::isfinite(err));
-            worst = std::max(worst, err);
-        }
+        const double worst = sliding_sheet_error(m, o, 0.01);
+        REQUIRE(std::isfinite(worst));
         INFO(granvisc::rheology::long_name(run.surface)
              << ", " << to_string(run.wall) << ": largest |u - exact| = " << worst << " m/s");
         if (run.wall == WallViscosity::wall) CHECK(worst < 1.5e-3);
@@ -294,38 +306,11 @@ TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisy
     // friction (the test "a sand layer thinner than a cell gets the base's Coulomb friction of its
     // weight"). Counting the fraction twice (the mixture of a viscosity already evaluated at the
     // fraction's weight) gave about 0.3 mu g.
-    const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.4 * cell;
-    Grid g{200, 6, cell, BaseBoundary::wall};
-    std::vector<double> alpha(g.cells(), 0.0);
-    for (int i = 0; i < g.nr; ++i)
-        if (g.r_centre(i) > r_a && g.r_centre(i) < r_b) alpha[g.c(i, 0)] = hs / cell;
-    Materials m = test::paper_materials();
     SolverOptions o;
     o.max_courant = 0.5;
     o.max_dt = 2e-4;
-    Simulation s(g, m, o, alpha);
-    s.initialise();
-    std::vector<double> u = s.u();
-    for (int i = 1; i < g.nr; ++i)
-        if (g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, 0)] = u0;
-    s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-    const double decel = test::sliding_deceleration(std::sin(m.sand.friction.phi), o.gravity, m.sand.rho, hs, m.rho_air,
-                                                    g.nz * cell - hs);
-    double dt = 0, worst = 0;
-    for (int k = 1; k <= 6; ++k) {
-        const double t_out = 0.01 * k;
-        while (s.time() < t_out - 1e-12) {
-            dt = std::min(s.stable_dt(dt), t_out - s.time());
-            REQUIRE(s.step(dt).finite);
-        }
-        double sa = 0;  // sand-weighted radial velocity of the middle
-        const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
-        REQUIRE(sa > 0);
-        const double err = um - std::max(0.0, u0 - decel * s.time());
-        INFO("t = " << s.time() << ": u = " << um << " m/s, exact " << u0 - decel * s.time());
-        REQUIRE(std::isfinite(err));
-        worst = std::max(worst, std::fabs(err));
-    }
+    const double worst = sliding_sheet_error(test::paper_materials(), o, 0.4 * 5e-3);
+    REQUIRE(std::isfinite(worst));
     INFO("largest |u - exact| = " << worst << " m/s");
     CHECK(worst < 1e-2);  // measured 7.4e-3 m/s (1.5% of U0)
 }
