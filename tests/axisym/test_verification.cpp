@@ -12,8 +12,9 @@
 //       h = a (1 - (r / r_N)^2)^(1/3),  a = 4 V / (3 pi r_N^2),
 //       r_N = xi_N (g V^3 t / (3 nu))^(1/8),  xi_N = (1024 / (81 pi^3))^(1/8) = 0.894;
 //     its moment int h r^3 dr / int h r dr = 3/7 r_N^2 measures r_N without a threshold.
-//   - a sand sheet sliding on the no-slip base (Coulomb's sliding block): u = U0 - mu g t, also
-//     for a sheet thinner than a cell.
+//   - a sand sheet sliding on the no-slip base (Coulomb's sliding block): u = U0 - a t, a = mu g
+//     with the weight of the air above the sheet added to the sheet's, also for a sheet thinner
+//     than a cell.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -124,30 +125,6 @@ TEST_CASE("Bingham pipe flow from the von Mises surface matches the plug-flow so
 }
 
 namespace {
-/// A Newtonian fluid of kinematic viscosity nu in the sand phase: the kernel's von Mises surface
-/// with a negligible yield stress (1e-9 Pa), so the lower cap nu_min = nu decides everywhere.
-Materials viscous_fluid(double nu, double rho) {
-    Materials m;
-    m.sand.surface = granvisc::rheology::Surface::von_mises;
-    m.sand.tau_y = 1e-9;
-    m.sand.rho = rho;
-    m.sand.nu_min = nu;
-    m.sand.nu_max = nu * (1 + 1e-9);
-    return m;
-}
-constexpr double kXiN8 = 1024.0 / (81.0 * M_PI * M_PI * M_PI);  // xi_N^8 of Huppert's solution
-
-/// r_N from the moment of h(r): int h r^3 dr / int h r dr = 3/7 r_N^2 for the similarity profile.
-double moment_radius(const Grid& g, const std::vector<double>& h) {
-    double m0 = 0, m2 = 0;
-    for (int i = 0; i < g.nr; ++i) {
-        const double r = g.r_centre(i);
-        m0 += h[i] * r;
-        m2 += h[i] * r * r * r;
-    }
-    return std::sqrt(7.0 / 3.0 * m2 / m0);
-}
-
 /// The fluid flux of the similarity profile (a = 5 mm, r_N = 45 mm, frozen) in the quasi-steady
 /// Stokes flow granvisc computes on it, against lubrication theory's q = -g h^3 h_r / (3 nu):
 /// the ratio of d/dt int h r^3 dr = 2 int q r^2 dr of the two.
@@ -170,7 +147,7 @@ double film_flux_ratio(double cell) {
         }
     SolverOptions o;
     o.momentum_advection = false;  // Reynolds number ~2e-4 for this profile: Stokes flow
-    Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
+    Simulation s(g, test::viscous_fluid(nu, 1000.0), o, alpha);
     s.initialise();
     // both fluxes as sums over the u-faces of q r^2 (the faces' dr cancels in the ratio)
     double lub = 0;
@@ -225,70 +202,78 @@ TEST_CASE(
     CHECK(std::fabs(f05 - 1) < 0.06);
 }
 
-TEST_CASE("viscous gravity current spreads as Huppert's similarity solution", "[axisym][huppert]") {
+TEST_CASE("viscous gravity current: r_N follows Huppert's similarity solution within 2.5%", "[axisym][huppert]") {
     // A cylinder of fluid (radius and height 20 mm, nu = 0.01 m^2/s; Reynolds number ~0.1 in the
     // slump, < 2e-3 from t = 2 s) on the no-slip base slumps and spreads; r_N(t) -> xi_N (g V^3 t
     // / (3 nu))^(1/8). 2 mm cells: measured 0.988, 1.004, 1.018 of it at t = 2, 4, 8 s (OpenFOAM
-    // on the same mesh 0.988, 1.003, 1.017); at 1 mm 0.990, 1.004, 1.011 (OpenFOAM 0.976, 0.988,
-    // 0.995). r_N hides errors behind its 1/8 power: the spreading rate d(r_N^8)/dt over 4-8 s is
-    // 1.285 of Huppert's here and 1.15-1.18 at 0.5-1 mm (OpenFOAM at 1 mm: 1.013); about half of
-    // the excess at 1 mm is air the advancing front traps in the base rows (tests/README.md). The rate's
-    // bound below is a regression bound on that known defect, not agreement.
-    const double cell = 2e-3, nu = 0.01, r0 = 0.02, h0 = 0.02;
-    Grid g{30, 12, cell, BaseBoundary::wall};
-    std::vector<double> alpha(g.cells(), 0.0);
-    for (int j = 0; j < g.nz; ++j)
-        for (int i = 0; i < g.nr; ++i) alpha[g.c(i, j)] = g.r_centre(i) < r0 && g.z_centre(j) < h0 ? 1.0 : 0.0;
-    SolverOptions o;
-    o.max_courant = 0.5;
-    o.max_dt = 0.05;
-    Simulation s(g, viscous_fluid(nu, 1000.0), o, alpha);
-    s.initialise();
-    const double volume = s.sand_volume();
-    const double k = kXiN8 * 9.81 * volume * volume * volume / (3 * nu);  // r_N^8 = k t
-    double dt = 1e-4, rn8_4 = 0, rn8_8 = 0;                               // r_N^8 at t = 4 and 8 s
-    for (double t_out : {2.0, 4.0, 8.0}) {
-        while (s.time() < t_out - 1e-12) {
-            dt = std::min(s.stable_dt(dt), t_out - s.time());
-            REQUIRE(s.step(dt).finite);
-        }
-        const double rn = moment_radius(g, deposit_profile(g, s.alpha()));
-        const double exact = std::pow(k * s.time(), 0.125);
-        INFO("t = " << s.time() << " s: r_N = " << rn << " m, Huppert " << exact << " m, " << s.steps() << " steps");
-        CHECK(rn == Approx(exact).epsilon(0.025));
-        if (t_out == 4.0) rn8_4 = std::pow(rn, 8);
-        if (t_out == 8.0) rn8_8 = std::pow(rn, 8);
+    // on the same mesh 0.988, 1.003, 1.017); at 1 mm 0.990, 1.003, 1.011 (OpenFOAM 0.976, 0.988,
+    // 0.995). The spreading rate d(r_N^8)/dt, which magnifies r_N's errors eightfold, is not
+    // checked here: it is 1.16-1.18 of Huppert's at 1-1.25 mm (air trapped under the advancing
+    // front, lib/axisym/README.md, "Limitations"; measured by bench_huppert).
+    const test::HuppertSpread run = test::huppert_spread(2e-3);
+    REQUIRE(run.finite);
+    for (std::size_t k = 0; k < run.times.size(); ++k) {
+        INFO("t = " << run.times[k] << " s: r_N = " << run.r_n[k] << " m, Huppert " << run.r_huppert[k] << " m");
+        CHECK(run.r_n[k] == Approx(run.r_huppert[k]).epsilon(0.025));
     }
-    const double rate = (rn8_8 - rn8_4) / (k * 4.0);
-    INFO("d(r_N^8)/dt over 4-8 s / Huppert's " << rate);
-    CHECK(rate > 0.9);
-    CHECK(rate < 1.4);
-    CHECK(std::fabs(s.sand_volume() / volume - 1) < 1e-6);
+    CHECK(run.volume_error < 1e-6);
 }
 
-TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb's sliding block), for DP, MC and MN",
-          "[axisym][sliding]") {
-    // A sheet 10 mm thick, r in [0.8, 0.95] m, set sliding radially at U0 = 0.5 m/s on the no-slip
-    // base (the r-faces inside the sheet; its two edge faces start at rest, and the first step's
-    // projection makes the field divergence-free; setting them too moves the middle's error to
-    // 1.6e-3 m/s by t = 0.06 s, not examined further). Far from the axis the hoop terms are
-    // at most ~h/(2r) = 0.6% of the friction (the sheet stretches at u/r, while the base's shear
-    // rate, U0 over half a cell, dominates ||D|| there). The base carries
-    // Coulomb's friction mu p = mu rho g h wherever it slides (the wall rule, properties.hpp), so
-    // away from the sheet's edges u(t) = U0 - mu g t until it stops at U0 / (mu g) = 0.086 s; in
-    // simple shear (theta = 0) MC and MN give the same mu = sin(phi) as DP. 5 mm cells, Courant
-    // 0.5, dt <= 2e-4 s: the middle (r in [0.85, 0.90]) measured within 4.4e-4, 4.1e-4 and
-    // 4.7e-4 m/s of it (0.1% of U0) at t = 0.01-0.06 s with DP, MC and MN (DP in a 0.05 m tall
-    // domain, not a test: 2.5e-4, 1.3e-3, 8e-4 and 4e-4 m/s at 5, 2.5, 1.67 and 1.25 mm, not
-    // shrinking steadily with the cell). With the cell-mean base corners
-    // (--wall-viscosity cell-mean, 1.87 times Coulomb's friction in the collapse) it is up to
-    // 0.042 m/s slower: the bound 2e-3 m/s fails it.
-    const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.01;
-    Grid g{200, 6, cell, BaseBoundary::wall};
+namespace {
+/// Coulomb's sliding block on 5 mm cells in a 1 x 0.03 m domain: a sand sheet of thickness hs, r
+/// in [0.8, 0.95] m, set sliding radially at U0 = 0.5 m/s on the no-slip base (the r-faces of the
+/// rows holding sand, inside the sheet; its two edge faces start at rest, and the first step's
+/// projection makes the field divergence-free). The largest |u - (U0 - a t)| of the middle's
+/// sand-weighted velocity (r in [0.85, 0.90]) at t = 0.01, ..., 0.06 s, a the exact deceleration
+/// with the air's weight (test::sliding_deceleration); NaN when a step is not finite or the middle
+/// holds no sand.
+double sliding_sheet_error(Materials m, SolverOptions o, double hs) {
+    const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95;
+    const Grid g{200, 6, cell, BaseBoundary::wall};
+    auto in_sheet = [&](int i) { return g.r_centre(i) > r_a && g.r_centre(i) < r_b; };
     std::vector<double> alpha(g.cells(), 0.0);
     for (int j = 0; j < g.nz; ++j)
         for (int i = 0; i < g.nr; ++i)
-            alpha[g.c(i, j)] = g.r_centre(i) > r_a && g.r_centre(i) < r_b && g.z_centre(j) < hs ? 1.0 : 0.0;
+            if (in_sheet(i)) alpha[g.c(i, j)] = std::clamp((hs - g.z_face(j)) / cell, 0.0, 1.0);
+    Simulation s(g, m, o, alpha);
+    s.initialise();
+    std::vector<double> u = s.u();
+    for (int j = 0; j < g.nz && g.z_face(j) < hs; ++j)
+        for (int i = 1; i < g.nr; ++i)
+            if (in_sheet(i - 1) && in_sheet(i)) u[g.u(i, j)] = u0;
+    s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
+    const double decel = test::sliding_deceleration(std::sin(m.sand.friction.phi), o.gravity, m.sand.rho, hs, m.rho_air,
+                                                    g.nz * cell - hs);
+    double dt = 0, worst = 0;
+    for (int k = 1; k <= 6; ++k) {
+        const double t_out = 0.01 * k;
+        while (s.time() < t_out - 1e-12) {
+            dt = std::min(s.stable_dt(dt), t_out - s.time());
+            if (!s.step(dt).finite) return std::nan("");
+        }
+        double sa = 0;
+        const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
+        if (!(sa > 0)) return std::nan("");
+        worst = std::max(worst, std::fabs(um - std::max(0.0, u0 - decel * s.time())));
+    }
+    return worst;
+}
+}  // namespace
+
+TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb's sliding block), for DP, MC and MN",
+          "[axisym][sliding]") {
+    // A sheet 10 mm thick (sliding_sheet_error above). Far from the axis the hoop terms are at most
+    // ~h/(2r) = 0.6% of the friction (the sheet stretches at u/r, while the base's shear rate, U0
+    // over half a cell, dominates ||D|| there). The base carries Coulomb's friction mu p wherever
+    // it slides (the wall rule, properties.hpp), p = rho_s g h plus the weight of the 20 mm of air
+    // above up to the open top (0.14% of it), so away from the sheet's edges u(t) = U0 - mu g
+    // (1 + 0.0014) t until it stops at 0.086 s; in simple shear (theta = 0) MC and MN give the same
+    // mu = sin(phi) as DP. 5 mm cells, Courant 0.5, dt <= 2e-4 s: the middle (r in [0.85, 0.90])
+    // measured within 3.7e-4, 9.5e-4 and 1.13e-3 m/s of it (0.07-0.23% of U0) at t = 0.01-0.06 s
+    // with DP, MC and MN, all slower. Without the air's weight in the exact solution these grow
+    // with the air column: DP 8.6e-4, 1.37e-3, 2.6e-3 m/s under 20, 40, 90 mm of air. With the
+    // cell-mean base corners (--wall-viscosity cell-mean, 1.87 times Coulomb's friction in the
+    // collapse) it is up to 0.042 m/s slower: the bound 1.5e-3 m/s fails it.
     struct Run {
         granvisc::rheology::Surface surface;
         WallViscosity wall;
@@ -303,72 +288,29 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
         o.max_courant = 0.5;
         o.max_dt = 2e-4;
         o.wall_viscosity = run.wall;
-        Simulation s(g, m, o, alpha);
-        s.initialise();
-        std::vector<double> u = s.u();
-        for (int j = 0; j < g.nz; ++j)
-            for (int i = 1; i < g.nr; ++i)
-                if (g.z_centre(j) < hs && g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, j)] = u0;
-        s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-        const double mu_g = std::sin(m.sand.friction.phi) * o.gravity;
-        double dt = 0, worst = 0;
-        for (int k = 1; k <= 6; ++k) {
-            const double t_out = 0.01 * k;
-            while (s.time() < t_out - 1e-12) {
-                dt = std::min(s.stable_dt(dt), t_out - s.time());
-                REQUIRE(s.step(dt).finite);
-            }
-            double sa = 0;  // sand-weighted radial velocity of the middle
-            const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
-            REQUIRE(sa > 0);  // sand in the middle: the comparison is made
-            const double err = std::fabs(um - (u0 - mu_g * s.time()));
-            REQUIRE(std::isfinite(err));
-            worst = std::max(worst, err);
-        }
+        const double worst = sliding_sheet_error(m, o, 0.01);
+        REQUIRE(std::isfinite(worst));
         INFO(granvisc::rheology::long_name(run.surface)
-             << ", " << to_string(run.wall) << ": largest |u - (U0 - mu g t)| = " << worst << " m/s");
-        if (run.wall == WallViscosity::wall) CHECK(worst < 2e-3);
+             << ", " << to_string(run.wall) << ": largest |u - exact| = " << worst << " m/s");
+        if (run.wall == WallViscosity::wall) CHECK(worst < 1.5e-3);
         else CHECK(worst > 1e-2);  // the cell mean's excess friction shows
     }
 }
 
 TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisym][sliding]") {
     // As above with the sheet 2 mm thick in 5 mm cells (alpha = 0.4 in the base row, air above):
-    // the base's friction is mu times the sheet's weight (properties.hpp, the wall rule), so the
-    // middle decelerates at mu g, as the sand thrown beyond a collapse's front should when it
-    // lands. Counting the fraction twice (the mixture of a viscosity already evaluated at the
+    // the base's friction is mu times the sheet's weight and the 28 mm of air above it (1% of it;
+    // properties.hpp, the wall rule), so the middle decelerates at mu g (1 + 0.0098), as the sand
+    // thrown beyond a collapse's front should when it lands. Measured: within 7.4e-3 m/s (1.5% of
+    // U0), sliding faster than that: the wall rule gives a layer thinner than a cell 0.97-1.0 of Coulomb's
+    // friction (the test "a sand layer thinner than a cell gets the base's Coulomb friction of its
+    // weight"). Counting the fraction twice (the mixture of a viscosity already evaluated at the
     // fraction's weight) gave about 0.3 mu g.
-    const double cell = 5e-3, u0 = 0.5, r_a = 0.8, r_b = 0.95, hs = 0.4 * cell;
-    Grid g{200, 6, cell, BaseBoundary::wall};
-    std::vector<double> alpha(g.cells(), 0.0);
-    for (int i = 0; i < g.nr; ++i)
-        if (g.r_centre(i) > r_a && g.r_centre(i) < r_b) alpha[g.c(i, 0)] = hs / cell;
-    Materials m = test::paper_materials();
     SolverOptions o;
     o.max_courant = 0.5;
     o.max_dt = 2e-4;
-    Simulation s(g, m, o, alpha);
-    s.initialise();
-    std::vector<double> u = s.u();
-    for (int i = 1; i < g.nr; ++i)
-        if (g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, 0)] = u0;
-    s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-    const double mu_g = std::sin(m.sand.friction.phi) * o.gravity;
-    double dt = 0, worst = 0;
-    for (int k = 1; k <= 6; ++k) {
-        const double t_out = 0.01 * k;
-        while (s.time() < t_out - 1e-12) {
-            dt = std::min(s.stable_dt(dt), t_out - s.time());
-            REQUIRE(s.step(dt).finite);
-        }
-        double sa = 0;  // sand-weighted radial velocity of the middle
-        const double um = test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
-        REQUIRE(sa > 0);
-        const double err = um - std::max(0.0, u0 - mu_g * s.time());
-        INFO("t = " << s.time() << ": u = " << um << " m/s, exact " << u0 - mu_g * s.time());
-        REQUIRE(std::isfinite(err));
-        worst = std::max(worst, std::fabs(err));
-    }
-    INFO("largest |u - (U0 - mu g t)| = " << worst << " m/s");
-    CHECK(worst < 1e-2);  // measured 4.0e-3 m/s (0.8% of U0)
+    const double worst = sliding_sheet_error(test::paper_materials(), o, 0.4 * 5e-3);
+    REQUIRE(std::isfinite(worst));
+    INFO("largest |u - exact| = " << worst << " m/s");
+    CHECK(worst < 1e-2);  // measured 7.4e-3 m/s (1.5% of U0)
 }
