@@ -9,8 +9,9 @@
 
 Two problems, each code over its knobs (cell size; Courant number; largest time step):
   sheet     a sand sheet 10 mm thick, r in [0.8, 0.95] m, sliding on the no-slip base at U0 =
-            0.5 m/s (DP; the exact u = U0 - mu g t until it stops at 0.086 s): the error is the
-            largest |u - (U0 - mu g t)| / U0 of the middle (r in [0.85, 0.90], sand-weighted) at
+            0.5 m/s (DP; the exact u = U0 - a t until it stops at 0.086 s, a = mu g (1 + 0.0028),
+            the base's friction of the sheet's weight and the air's above it): the error is the
+            largest |u - (U0 - a t)| / U0 of the middle (r in [0.85, 0.90], sand-weighted) at
             t = 0.01, ..., 0.06 s. The case of tests/axisym/test_verification.cpp and
             tests/foam/test_openfoam.cpp (`collapse --case ring` with a 1 x 0.05 m domain): granvisc
             through bench_sliding_sheet (tests/bench), OpenFOAM through `granvisc collapse
@@ -50,6 +51,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 H0 = 0.1                                  # the low cylinder's height [m]
 LEVELS = [0.005, 0.01, 0.02]              # the body's contours [m]
 SHEET_U0 = 0.5                            # the sheet's initial speed [m/s]
+SHEET_H, SHEET_TOP = 0.01, 0.05           # the sheet's thickness and the domain's height [m]
+SHEET_RHO, SHEET_RHO_AIR = 1430.0, 1.0    # the sand's and the air's density [kg/m^3]
 SHEET_TIMES = [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
 SHEET_CASE = ["--case", "ring", "--h0", "0.01", "--r0", "0.15", "--r-inner", "0.8", "--domain-r", "1.0",
               "--domain-z", "0.05", "--t-end", "0.06", "--write-times", "0.01,0.02,0.03,0.04,0.05"]
@@ -126,10 +129,17 @@ def time_dirs(case_dir):
     return out
 
 
+def sheet_deceleration():
+    """The sheet's exact deceleration [m/s^2]: the base's Coulomb friction mu p of the sheet's
+    weight and of the air's above it up to the open top (p = 0 there): mu g (1 + rho_a (H - h) /
+    (rho_s h)), 0.28% above mu g (DP, phi = 36.5 deg, g = 9.81; tests/axisym/helpers.hpp)."""
+    return math.sin(math.radians(36.5)) * 9.81 * (1 + SHEET_RHO_AIR * (SHEET_TOP - SHEET_H) / (SHEET_RHO * SHEET_H))
+
+
 def sheet_error(times_u):
-    """Largest |u - (U0 - mu g t)| / U0 over (t, u) pairs (DP, phi = 36.5 deg, g = 9.81)."""
-    mu_g = math.sin(math.radians(36.5)) * 9.81
-    return max(abs(u - max(0.0, SHEET_U0 - mu_g * t)) for t, u in times_u) / SHEET_U0
+    """Largest |u - (U0 - a t)| / U0 over (t, u) pairs, a the exact deceleration."""
+    a = sheet_deceleration()
+    return max(abs(u - max(0.0, SHEET_U0 - a * t)) for t, u in times_u) / SHEET_U0
 
 
 # ---------------------------------------------------------------- OpenFOAM
@@ -478,6 +488,8 @@ def main():
     collapse_errors(gv_collapse_runs + [gv_ref], gv_ref)
     collapse_errors(of_collapse + [of_ref], of_ref)
     sheet = [r for r in gv_runs + of_runs if r["problem"] == "sheet"]
+    for r in sheet:  # from the kept velocities, against today's exact solution
+        r["error"] = sheet_error(r["u"])
     collapse = gv_collapse_runs + of_collapse
 
     m = machine()
@@ -489,7 +501,7 @@ def main():
               gv_runs_meta["load_average_start"][0], gv_runs_meta["load_average_end"][0], data["command"],
               data["commit"], data["date"], "".join(", resumed %s" % x["date"] for x in data.get("resumed", [])),
               data["load_average_start"][0], of_end[0]))
-    print("### The sliding sheet: largest |u - (U0 - mu g t)| / U0 at t = 0.01-0.06 s\n")
+    print("### The sliding sheet: largest |u - (U0 - a t)| / U0, a = mu g (1 + 0.0028), at t = 0.01-0.06 s\n")
     table(sheet, "sheet")
     print("### The low cylinder: the 5, 10, 20 mm contours against each code's reference\n")
     print("References: granvisc %s, %s m; OpenFOAM %s, %s m%s. granvisc's reference against OpenFOAM's: %s %%.\n" % (
