@@ -1,6 +1,7 @@
-# tests/element: the element test's report (JSON and text) and its auto choice. The computation
-# itself is checked in tests/rheology (test_element.cpp), the command in tests/cli.
+# tests/element: the element test's computation (projections of the input, the reported
+# quantities), its report (JSON and text) and its auto choice. The command is checked in tests/cli.
 add_executable(test_element
+  test_element.cpp
   test_element_report.cpp
   test_element_auto.cpp)
 target_link_libraries(test_element PRIVATE granvisc::element granvisc_catch_main granvisc::warnings)

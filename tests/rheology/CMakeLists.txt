@@ -1,4 +1,4 @@
-# The kernel's tests need only Catch2 (and build with GRANVISC_KERNEL_ONLY); the element test
+# The kernel's tests need only Catch2 (and build with GRANVISC_KERNEL_ONLY); the registry test
 # also needs granvisc::element.
 add_executable(test_rheology
   test_invariants.cpp
@@ -10,7 +10,7 @@ add_executable(test_rheology
   test_material.cpp)
 target_link_libraries(test_rheology PRIVATE granvisc::rheology granvisc_catch_main granvisc::warnings)
 if(NOT GRANVISC_KERNEL_ONLY)
-  target_sources(test_rheology PRIVATE test_element.cpp test_registry.cpp)
+  target_sources(test_rheology PRIVATE test_registry.cpp)
   target_link_libraries(test_rheology PRIVATE granvisc::element)
 endif()
 catch_discover_tests(test_rheology EXTRA_ARGS --warn NoTests TEST_PREFIX "rheology: ")

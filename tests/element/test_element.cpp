@@ -1,4 +1,4 @@
-// The element test library: projections of user input and the reported quantities.
+// tests/element: the element test library: projections of user input and the reported quantities.
 #include <catch2/catch.hpp>
 
 #include <cmath>
