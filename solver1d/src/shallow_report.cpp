@@ -176,14 +176,11 @@ json sweep_run_json(const SweepRun& r, const LayerParams& layer, const Spreading
 
 json auto_json(const std::vector<EpsChoice>& choices) {
     json out = json::array();
-    for (const auto& [eps, ch] : choices)
-        out.push_back({{"eps", eps},
-                       {"chosen", rh::short_name(ch.surface)},
-                       {"reason", ch.reason},
-                       {"lode_bound_deg", ch.theta_max / deg},
-                       {"stress_error_mc_vs_dp", ch.stress_error_mc},
-                       {"stress_error_mn_vs_dp", ch.stress_error_mn},
-                       {"tolerance", ch.tolerance}});
+    for (const auto& [eps, ch] : choices) {
+        json record = ch;
+        record["eps"] = eps;
+        out.push_back(record);
+    }
     return out;
 }
 

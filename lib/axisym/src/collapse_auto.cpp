@@ -41,18 +41,11 @@ std::optional<PilotChoice> choose_by_pilot(const co::CollapseCase& c, const RunS
                                      "95% of the energy dissipated in a DP pilot run at " +
                                          io::significant(pilot.numerics.cell * 1e3, 3) + " mm cells",
                                      c.sand.mn_calibration);
-    const scene::SurfaceChoice& ch = p.choice;
-    p.record = {{"chosen", rh::short_name(ch.surface)},
-                {"reason", ch.reason},
-                {"lode_bound_deg", ch.theta_max * 180 / M_PI},
-                {"stress_error_mc_vs_dp", ch.stress_error_mc},
-                {"stress_error_mn_vs_dp", ch.stress_error_mn},
-                {"tolerance", ch.tolerance},
-                {"pilot",
-                 {{"cell", pilot.numerics.cell},
-                  {"steps", r.steps},
-                  {"wall_s", r.wall_s},
-                  {"dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg}}}};
+    p.record = p.choice;
+    p.record["pilot"] = {{"cell", pilot.numerics.cell},
+                         {"steps", r.steps},
+                         {"wall_s", r.wall_s},
+                         {"dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg}};
     return p;
 }
 

@@ -24,12 +24,7 @@ AutoEvaluation evaluate_with_auto(const Request& rq, const std::function<Report(
     for (auto x : s.models) present |= x == m;
     if (!present) s.models.push_back(m);
     out.report = eval(s);
-    out.choice = {{"chosen", name(m)},
-                  {"reason", ch.reason},
-                  {"lode_bound_deg", ch.theta_max * 180 / rh::pi},
-                  {"stress_error_mc_vs_dp", ch.stress_error_mc},
-                  {"stress_error_mn_vs_dp", ch.stress_error_mn},
-                  {"tolerance", ch.tolerance}};
+    out.choice = ch;
     return out;
 }
 

@@ -51,8 +51,8 @@ std::vector<std::string> sweep_warnings(const SweepResult& res);
 /// histogram, the stations, Froude numbers, steady state and IDA's counters.
 nlohmann::json sweep_run_json(const SweepRun& r, const LayerParams& layer, const SpreadingParams& spread);
 
-/// auto's choices: per epsilon the surface, the reason, the Lode-angle bound [deg], the stress
-/// errors of MC and MN against DP and the tolerance.
+/// auto's choices: per epsilon (key eps) the choice's record (scene::to_json of SurfaceChoice:
+/// the surface, the reason, the Lode-angle bound [deg], the stress errors, the tolerance).
 nlohmann::json auto_json(const std::vector<EpsChoice>& choices);
 
 /// Quasi-2D: the document: the runs, the exponent fits, the threshold, the options, params_json,

@@ -18,8 +18,8 @@ namespace granvisc::axisym {
 
 struct PilotChoice {
     scene::SurfaceChoice choice;
-    /// chosen, reason, lode_bound_deg, stress errors, tolerance and the pilot run (cell, steps,
-    /// wall time, dissipation share at |theta| < 5 deg): the summary's "auto"
+    /// the choice's record (scene::to_json of SurfaceChoice) and the pilot run under "pilot"
+    /// (cell, steps, wall time, dissipation share at |theta| < 5 deg): the summary's "auto"
     nlohmann::json record;
 };
 

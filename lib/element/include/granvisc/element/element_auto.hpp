@@ -18,8 +18,8 @@ scene::SurfaceChoice choose_for(const Report& r, const Request& rq);
 /// A tensor evaluated with auto's choice.
 struct AutoEvaluation {
     Report report;
-    /// null without auto; else chosen, reason, lode_bound_deg, the stress errors of MC and MN
-    /// against DP, and the tolerance
+    /// null without auto; else the choice's record (scene::to_json of SurfaceChoice: chosen,
+    /// reason, lode_bound_deg, the stress errors of MC and MN against DP, the tolerance)
     nlohmann::json choice;
 };
 

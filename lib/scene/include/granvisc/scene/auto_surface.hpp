@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,11 @@ struct SurfaceChoice {
     double tolerance = 0.01;
     std::string reason;  ///< one sentence for the summary
 };
+
+/// The record of a choice in every JSON report (element, shallow, collapse): chosen (the short
+/// name), reason, lode_bound_deg (theta_max [deg]), stress_error_mc_vs_dp, stress_error_mn_vs_dp
+/// and tolerance. nlohmann::json finds it by argument-dependent lookup: `json j = choice;`.
+void to_json(nlohmann::json& j, const SurfaceChoice& ch);
 
 /// e_s for surface s and friction coefficient mu over |theta| <= theta_max [rad].
 inline double stress_difference_vs_dp(rheology::Surface s, double mu, double theta_max,
