@@ -1,6 +1,7 @@
 """granvisc's Python module against the command line: granvisc.viscosity / evaluate give the
 numbers of `granvisc element --tensor` and `granvisc element --batch` to 1e-13 relative, for
-random tensors of many magnitudes, the exact Table 1 directions, at rest and p = 0.
+random tensors of many magnitudes, the exact Table 1 directions, at rest and p = 0; its defaults
+(granvisc.defaults(), taken from the C library) are the command line's.
 
 Run by ctest: python3 test_python.py GRANVISC_EXE (with PYTHONPATH at the build tree's package)."""
 
@@ -94,7 +95,22 @@ with tempfile.TemporaryDirectory() as tmp:
             check(ok, "%s %s: module and --batch differ" % (m, k))
         check(np.allclose(r["theta_deg"], res["theta_deg"], rtol=1e-13, atol=0), "theta_deg differs")
 
-# 3. shapes, broadcasting, errors
+# 3. the defaults are the library's, which are the command line's; None (left out) takes them
+code, out, err = cli("element", "--tensor", "0 0 0 0 0.5 0", "--print-scene")
+check(code == 0, "element --print-scene: exit %d %s" % (code, err))
+scene = json.loads(out)
+d = granvisc.defaults()
+for k in ("phi_deg", "rho", "nu_min", "nu_max", "strain_rate_floor", "p_min", "tau_y"):
+    check(d[k] == scene["material"][k], "default %s: module %r, CLI %r" % (k, d[k], scene["material"][k]))
+check(d["mn_calibration"] == scene["effects"]["mn_calibration"], "default mn_calibration %r" % d["mn_calibration"])
+check(d["model"] in MODELS, "default model %r" % d["model"])
+D, p = sample(200, seed=3)
+left_out, given = granvisc.evaluate(D, p), granvisc.evaluate(D, p, **d)
+check(all(np.array_equal(left_out[k], given[k], equal_nan=True) for k in given), "left out differs from defaults()")
+changed = granvisc.evaluate(D, p, phi_deg=d["phi_deg"] + 1.0, rho=2.0 * d["rho"])
+check(not np.array_equal(changed["eta"], given["eta"], equal_nan=True), "phi_deg given is not used")
+
+# 4. shapes, broadcasting, errors
 D3 = np.zeros((2, 3, 3, 3))
 D3[..., 0, 0], D3[..., 2, 2] = -1.0, 1.0
 D3[..., 0, 2] = 0.4  # non-symmetric: its symmetric part

@@ -11,7 +11,8 @@ Conventions as in granvisc: SI units, angles in degrees at the interface (_deg),
 positive in extension, p positive in compression, the norm ||A|| = sqrt(tr(A^2)/2) (paper eq. 8).
 D has shape (..., 6) (xx yy zz xy xz yz) or (..., 3, 3) (its symmetric part is used); the trace is
 removed (incompressible flow). p is a number or an array of D's leading shape. The numbers are
-those of `granvisc element --tensor` (to round-off).
+those of `granvisc element --tensor` (to round-off). Every parameter left out (None) takes the C
+library's default (granvisc_default_params, the same as granvisc's): see defaults().
 """
 
 import ctypes
@@ -19,7 +20,7 @@ import os
 
 import numpy as np
 
-__all__ = ["viscosity", "kinematic_viscosity", "evaluate", "version", "library_path"]
+__all__ = ["viscosity", "kinematic_viscosity", "evaluate", "defaults", "version", "library_path"]
 
 MODELS = ("dp", "mc", "mn", "vm")
 
@@ -71,6 +72,26 @@ def version():
     return _lib.granvisc_version().decode()
 
 
+_PARAMS = ("model", "phi_deg", "rho", "nu_min", "nu_max", "tau_y", "strain_rate_floor", "p_min", "mn_calibration")
+
+
+def _default_params():
+    prm = _Params()
+    _lib.granvisc_default_params(ctypes.byref(prm))
+    return prm
+
+
+def defaults():
+    """The parameters a call takes when they are left out (None), from the C library
+    (granvisc_default_params): model, phi_deg [deg], rho [kg/m^3], nu_min, nu_max [m^2/s], tau_y [Pa]
+    (None: sin(phi) p per tensor), strain_rate_floor [1/s], p_min [Pa], mn_calibration."""
+    prm = _default_params()
+    return {"model": prm.surface.decode(), "phi_deg": prm.phi_deg, "rho": prm.rho, "nu_min": prm.nu_min,
+            "nu_max": prm.nu_max, "tau_y": None if prm.tau_y < 0 else prm.tau_y,
+            "strain_rate_floor": prm.strain_rate_floor, "p_min": prm.p_min,
+            "mn_calibration": prm.mn_calibration.decode()}
+
+
 def _tensors(D):
     D = np.asarray(D, dtype=np.float64)
     if D.ndim >= 2 and D.shape[-2:] == (3, 3):
@@ -81,8 +102,9 @@ def _tensors(D):
     return np.ascontiguousarray(D)
 
 
-def _call(D, p, model, phi_deg, rho, nu_min, nu_max, tau_y, strain_rate_floor, p_min, mn_calibration, wanted):
-    if model not in MODELS:
+def _call(D, p, given, wanted):
+    model = given["model"]
+    if model is not None and model not in MODELS:
         raise ValueError("model %r: expected one of %s" % (model, ", ".join(MODELS)))
     D = _tensors(D)
     shape = D.shape[:-1]
@@ -94,13 +116,16 @@ def _call(D, p, model, phi_deg, rho, nu_min, nu_max, tau_y, strain_rate_floor, p
         if p.shape != shape:
             p = np.broadcast_to(p, shape)
         p_arr, stride = np.ascontiguousarray(p.reshape(n)), 1
-    prm = _Params()
-    _lib.granvisc_default_params(ctypes.byref(prm))
-    prm.surface = model.encode()
-    prm.phi_deg, prm.rho, prm.nu_min, prm.nu_max = float(phi_deg), float(rho), float(nu_min), float(nu_max)
-    prm.tau_y = -1.0 if tau_y is None else float(tau_y)
-    prm.strain_rate_floor, prm.p_min = float(strain_rate_floor), float(p_min)
-    prm.mn_calibration = mn_calibration.encode()
+    prm = _default_params()
+    for key, value in given.items():
+        if value is None:
+            continue
+        if key == "model":
+            prm.surface = value.encode()
+        elif key == "mn_calibration":
+            prm.mn_calibration = value.encode()
+        else:
+            setattr(prm, key, float(value))
     outs = {k: np.empty(n) for k in wanted}
 
     def ptr(a):
@@ -114,27 +139,28 @@ def _call(D, p, model, phi_deg, rho, nu_min, nu_max, tau_y, strain_rate_floor, p
     return {k: v.reshape(shape) for k, v in outs.items()}
 
 
-def viscosity(D, p, model="mn", phi_deg=36.5, *, rho=1430.0, nu_min=1e-5, nu_max=1.0, tau_y=None,
-              strain_rate_floor=0.0, p_min=0.0, mn_calibration="isochoric"):
+def _given(args):
+    return {k: args[k] for k in _PARAMS}
+
+
+def viscosity(D, p, model=None, phi_deg=None, *, rho=None, nu_min=None, nu_max=None, tau_y=None,
+              strain_rate_floor=None, p_min=None, mn_calibration=None):
     """The viscosity eta [Pa s] on the yield surface `model` (dp, mc, mn, vm), uncapped
     (+inf at rest), for strain rates D [1/s] and pressures p [Pa]: the element test's eta."""
-    return _call(D, p, model, phi_deg, rho, nu_min, nu_max, tau_y, strain_rate_floor, p_min, mn_calibration,
-                 ("eta",))["eta"]
+    return _call(D, p, _given(locals()), ("eta",))["eta"]
 
 
-def kinematic_viscosity(D, p, model="mn", phi_deg=36.5, *, rho=1430.0, nu_min=1e-5, nu_max=1.0, tau_y=None,
-                        strain_rate_floor=0.0, p_min=0.0, mn_calibration="isochoric"):
+def kinematic_viscosity(D, p, model=None, phi_deg=None, *, rho=None, nu_min=None, nu_max=None, tau_y=None,
+                        strain_rate_floor=None, p_min=None, mn_calibration=None):
     """nu = clamp(eta / rho, nu_min, nu_max) [m^2/s], the value the solvers use."""
-    return _call(D, p, model, phi_deg, rho, nu_min, nu_max, tau_y, strain_rate_floor, p_min, mn_calibration,
-                 ("nu",))["nu"]
+    return _call(D, p, _given(locals()), ("nu",))["nu"]
 
 
-def evaluate(D, p, model="mn", phi_deg=36.5, *, rho=1430.0, nu_min=1e-5, nu_max=1.0, tau_y=None,
-             strain_rate_floor=0.0, p_min=0.0, mn_calibration="isochoric"):
+def evaluate(D, p, model=None, phi_deg=None, *, rho=None, nu_min=None, nu_max=None, tau_y=None,
+             strain_rate_floor=None, p_min=None, mn_calibration=None):
     """Everything `granvisc element --batch` writes for one surface, as a dict of arrays:
     eta [Pa s], nu [m^2/s], tdev_norm_over_p [-] (||T_dev||/p), tdev_relative_to_dp [-],
     theta_deg [deg] (the Lode angle, eq. 12)."""
-    r = _call(D, p, model, phi_deg, rho, nu_min, nu_max, tau_y, strain_rate_floor, p_min, mn_calibration,
-              ("eta", "nu", "tdev_norm_over_p", "tdev_relative_to_dp", "theta"))
+    r = _call(D, p, _given(locals()), ("eta", "nu", "tdev_norm_over_p", "tdev_relative_to_dp", "theta"))
     r["theta_deg"] = np.degrees(r.pop("theta"))
     return r
