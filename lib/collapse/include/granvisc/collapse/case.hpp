@@ -16,8 +16,9 @@
 //   cylinder-low   h0 = 0.1, r0 = 0.2, domain 0.5 x 0.2  (a = h0/r0 = 1/2)
 //   cylinder-tall  h0 = 0.2, r0 = 0.1, domain 0.4 x 0.3  (a = 2)
 //   ring           h0 = 0.1, r0 = 0.1, r_inner = 2.5 h0 = 0.25, domain 0.6 x 0.2  (a = 1)
-// Material: sand rho = 1430 kg/m^3, phi = 36.5 deg, nu in [1e-5, 1] m^2/s; air rho = 1 kg/m^3,
-// nu = 1.48e-5 m^2/s.
+// Material: the sand is the kernel's defaults (rheology::ViscosityParams, FrictionParams), which
+// are the paper's collapse sand (section 4 and REFERENCES.md: rho = 1430 kg/m^3, phi = 36.5 deg,
+// nu in [1e-5, 1] m^2/s); air rho = 1 kg/m^3, nu = 1.48e-5 m^2/s (Air).
 #pragma once
 
 #include <cmath>
@@ -67,7 +68,7 @@ struct Numerics {
 struct CollapseCase {
     std::string name = "cylinder-low";
     Geometry geometry;
-    rheology::ViscosityParams sand;  ///< surface, friction, rho = 1430, cap [1e-5, 1] m^2/s
+    rheology::ViscosityParams sand;  ///< surface, friction, rho, cap: the kernel's defaults
     Air air;
     Numerics numerics;
     double gravity = 9.81;           ///< |g| [m/s^2], acting in -z
@@ -77,11 +78,7 @@ struct CollapseCase {
 /// The three cases of the paper by name: "cylinder-low", "cylinder-tall", "ring".
 inline CollapseCase preset(const std::string& name) {
     CollapseCase c;
-    c.name = name;
-    c.sand.rho = 1430.0;
-    c.sand.nu_min = 1e-5;
-    c.sand.nu_max = 1.0;
-    c.sand.friction.phi = 36.5 * M_PI / 180.0;
+    c.name = name;  // the sand stays ViscosityParams{}: the paper's section 4 values
     if (name == "cylinder-low") {
         c.geometry = {Shape::cylinder, 0.1, 0.2, 0.0, 0.5, 0.2};
     } else if (name == "cylinder-tall") {
