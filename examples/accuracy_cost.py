@@ -37,16 +37,16 @@ import html
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from side_by_side import REPO, read_internal_field, profile, runout_radius, machine  # noqa: E402
+from granvisc_examples import (HERE, REPO, fail, find_granvisc, install_plugin, log, machine,  # noqa: E402
+                               openfoam_env, profile, read_internal_field, read_vector_x, run_granvisc,
+                               runout_radius, time_dirs)
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 H0 = 0.1                                  # the low cylinder's height [m]
 LEVELS = [0.005, 0.01, 0.02]              # the body's contours [m]
 SHEET_U0 = 0.5                            # the sheet's initial speed [m/s]
@@ -78,10 +78,6 @@ def key(x):
     return tuple(x) + (() if len(x) == 5 else ("courant",))
 
 
-def log(msg):
-    print("accuracy_cost: " + msg, file=sys.stderr, flush=True)
-
-
 def run_cpu(cmd, cwd=None, env=None, stdout_path=None):
     """Run cmd, wait for it with os.wait4: (exit code, CPU seconds user + system, wall seconds, stdout)."""
     import time
@@ -98,32 +94,8 @@ def run_cpu(cmd, cwd=None, env=None, stdout_path=None):
     out.close()
     err.close()
     if p.returncode != 0:
-        sys.exit("accuracy_cost: %s failed (exit %d): %s" % (" ".join(cmd), p.returncode, etext.strip()[-2000:]))
+        fail("%s failed (exit %d): %s" % (" ".join(cmd), p.returncode, etext.strip()[-2000:]))
     return ru.ru_utime + ru.ru_stime, wall, text
-
-
-def read_vector_x(path):
-    """x components of the internalField of an ascii OpenFOAM vector field."""
-    with open(path) as f:
-        text = f.read()
-    rest = text[text.index("internalField") + len("internalField"):].lstrip()
-    if rest.startswith("uniform"):
-        return None
-    rest = rest[rest.index(">") + 1:]
-    m = re.match(r"\s*(\d+)\s*\(", rest)
-    n = int(m.group(1))
-    vals = re.findall(r"\(\s*([^\s()]+)\s+[^\s()]+\s+[^\s()]+\s*\)", rest[m.end():])
-    return [float(v) for v in vals[:n]]
-
-
-def time_dirs(case_dir):
-    out = {}
-    for d in os.listdir(case_dir):
-        try:
-            out[float(d)] = d
-        except ValueError:
-            pass
-    return out
 
 
 def sheet_error(times_u):
@@ -136,31 +108,22 @@ def sheet_error(times_u):
 class Foam:
     def __init__(self, exe, work):
         self.exe, self.work, self.plugin = exe, work, None
-        self.env = dict(os.environ)
-        self.env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+        self.env = openfoam_env()
 
     def write(self, name, args):
         d = os.path.join(self.work, name)
-        out = subprocess.run([self.exe, "collapse"] + args + ["--openfoam", d, "--force", "--json"],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        if out.returncode != 0:
-            sys.exit("accuracy_cost: granvisc collapse --openfoam failed: " + out.stderr.strip())
-        lib = os.path.join(d, "plugin", "lib", "libgranularViscosity.so")
-        if self.plugin:
-            os.makedirs(os.path.dirname(lib), exist_ok=True)
-            shutil.copy(self.plugin, lib)
-        else:  # the same sources in every case: built once, kept beside the cases
-            if subprocess.run(["./Allrun", "plugin"], cwd=d, env=self.env).returncode != 0:
-                sys.exit("accuracy_cost: building the plug-in failed, see %s/log.wmake" % d)
+        fo = run_granvisc(self.exe, ["collapse"] + args + ["--openfoam", d, "--force", "--json"])
+        lib = install_plugin(d, self.env, self.plugin)
+        if not self.plugin:  # built once, kept beside the cases (which are removed)
             self.plugin = os.path.join(self.work, "libgranularViscosity.so")
             shutil.copy(lib, self.plugin)
-        return d, json.loads(out.stdout)
+        return d, fo
 
     def mesh(self, d):
         for step in ("blockMesh", "setFields"):
             with open(os.path.join(d, "log." + step), "w") as logf:
                 if subprocess.run([step], cwd=d, env=self.env, stdout=logf, stderr=subprocess.STDOUT).returncode:
-                    sys.exit("accuracy_cost: %s failed, see %s/log.%s" % (step, d, step))
+                    fail("%s failed, see %s/log.%s" % (step, d, step))
 
     def solve(self, d):
         cpu, wall, _ = run_cpu(["interFoam"], cwd=d, env=self.env, stdout_path=os.path.join(d, "log.interFoam"))
@@ -178,7 +141,7 @@ class Foam:
         written = time_dirs(d)
         last = written[max(written)]
         if abs(max(written) - 0.5) > 1e-9:
-            sys.exit("accuracy_cost: OpenFOAM stopped at t = %s in %s" % (last, d))
+            fail("OpenFOAM stopped at t = %s in %s" % (last, d))
         h = profile(read_internal_field(os.path.join(d, last, "alpha.sand")), fo["cells_r"], fo["cells_z"], MM[cell])
         shutil.rmtree(d, ignore_errors=True)
         return {"code": "openfoam", "problem": "collapse", "cell_mm": cell, "max_courant": co, "max_dt": dt,
@@ -215,7 +178,7 @@ class Foam:
                     sa += ak * r
             pairs.append((t, su / sa))
         if len(pairs) != len(SHEET_TIMES):
-            sys.exit("accuracy_cost: OpenFOAM's sheet in %s wrote %d times, expected %d" % (d, len(pairs),
+            fail("OpenFOAM's sheet in %s wrote %d times, expected %d" % (d, len(pairs),
                                                                                           len(SHEET_TIMES)))
         shutil.rmtree(d, ignore_errors=True)
         return {"code": "openfoam", "problem": "sheet", "cell_mm": cell, "max_courant": co, "max_dt": dt,
@@ -231,7 +194,7 @@ def gv_collapse(exe, cell, co, dt):
                               "--contour-levels", ",".join(repr(x / H0) for x in LEVELS), "--json"])
     r = json.loads(out)["runs"][0]
     if r["status"] != "completed":
-        sys.exit("accuracy_cost: granvisc's collapse at %g mm: %s" % (cell, r["status"]))
+        fail("granvisc's collapse at %g mm: %s" % (cell, r["status"]))
     return {"code": "granvisc", "problem": "collapse", "cell_mm": cell, "max_courant": co, "max_dt": dt,
             "cpu_s": cpu, "wall_s": wall, "steps": r["steps"], "contours": [c["r"] for c in r["contours"]],
             "runout": r["runout"]}
@@ -396,14 +359,12 @@ def main():
     try:
         cells = [float(x) for x in a.cells.split(",")]
     except ValueError:
-        sys.exit("accuracy_cost: --cells '%s': expected comma-separated cell sizes in mm" % a.cells)
+        fail("--cells '%s': expected comma-separated cell sizes in mm" % a.cells)
     if any(c not in MM for c in cells):
-        sys.exit("accuracy_cost: --cells '%s': expected sizes among %s mm" % (a.cells, ",".join("%g" % c for c in MM)))
+        fail("--cells '%s': expected sizes among %s mm" % (a.cells, ",".join("%g" % c for c in MM)))
     if a.quick:
         cells = [10, 5]
-    exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
-    if not exe:
-        sys.exit("accuracy_cost: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
+    exe = find_granvisc(a.granvisc)
 
     if a.rerun_openfoam:
         work = a.work or tempfile.mkdtemp(prefix="granvisc-accuracy-cost-")
@@ -456,7 +417,7 @@ def main():
     else:
         driver = a.sheet_driver
         if not os.path.exists(driver):
-            sys.exit("accuracy_cost: %s not found (cmake --build build --target bench_sliding_sheet, or pass "
+            fail("%s not found (cmake --build build --target bench_sliding_sheet, or pass "
                      "--sheet-driver)" % driver)
         gv_runs, gv_load = [], list(os.getloadavg())
         for cell, co, dt in GV_SHEET:

@@ -27,30 +27,16 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from side_by_side import REPO, read_internal_field, profile, runout_radius, run_granvisc, machine  # noqa: E402
+from granvisc_examples import (REPO, fail, find_granvisc, install_plugin, log, machine, openfoam_env,  # noqa: E402
+                               profile, read_internal_field, run_granvisc, runout_radius, time_dirs)
 
 LEVELS = [0.001, 0.002, 0.005, 0.01, 0.02]
-
-
-def log(msg):
-    print("openfoam_time_step: " + msg, file=sys.stderr, flush=True)
 
 
 def centre_height(h):
     """int h^2/2 dA / int h dA over columns i (dA ~ r_i = (i + 1/2) cell); NaN without sand."""
     area = sum(x * (i + 0.5) for i, x in enumerate(h))
     return sum(x * x / 2 * (i + 0.5) for i, x in enumerate(h)) / area if area > 0 else float("nan")
-
-
-def time_dirs(case_dir):
-    """{time: folder name} of the case's numeric time folders (OpenFOAM writes 5e-05 too)."""
-    out = {}
-    for d in os.listdir(case_dir):
-        try:
-            out[float(d)] = d
-        except ValueError:
-            pass
-    return out
 
 
 def row(label, steps, wall, h, cell):
@@ -72,17 +58,14 @@ def main():
         dts = sorted(set(float(x) for x in a.max_dt.split(",")), reverse=True)
         times = sorted(set([float(x) for x in a.times.split(",")] + [a.t_end]))
     except ValueError as e:
-        sys.exit("openfoam_time_step: --max-dt and --times take comma-separated numbers: %s" % e)
+        fail("--max-dt and --times take comma-separated numbers: %s" % e)
     if not all(math.isfinite(v) for v in dts + times + [a.cell, a.t_end]) or any(d <= 0 for d in dts) or \
             any(t <= 0 or t > a.t_end for t in times):
-        sys.exit("openfoam_time_step: expected max-dt > 0 and output times in (0, t-end]")
-    exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
-    if not exe:
-        sys.exit("openfoam_time_step: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
+        fail("expected max-dt > 0 and output times in (0, t-end]")
+    exe = find_granvisc(a.granvisc)
     work = a.work or tempfile.mkdtemp(prefix="granvisc-openfoam-dt-")
     os.makedirs(work, exist_ok=True)
-    env = dict(os.environ)
-    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    env = openfoam_env()
     common = ["collapse", "--case", "cylinder-low", "--cell", repr(a.cell), "--t-end", repr(a.t_end),
               "--write-times", ",".join(repr(t) for t in times), "--max-courant", "0.5"]
 
@@ -93,17 +76,11 @@ def main():
         log("OpenFOAM, max-dt %g s: %s" % (dt, case_dir))
         fo = run_granvisc(exe, common + ["--max-dt", repr(dt), "--openfoam-time-step", "courant", "--procs",
                                          str(a.procs), "--openfoam", case_dir, "--force", "--json"])
-        lib = os.path.join(case_dir, "plugin", "lib", "libgranularViscosity.so")
-        if plugin:
-            os.makedirs(os.path.dirname(lib), exist_ok=True)
-            shutil.copy(plugin, lib)  # the same sources: build once
-        elif subprocess.run(["./Allrun", "plugin"], cwd=case_dir, env=env).returncode != 0:  # not timed
-            sys.exit("openfoam_time_step: building the plug-in failed, see %s/log.wmake" % case_dir)
+        plugin = install_plugin(case_dir, env, plugin)  # built once, not timed
         t0 = time.monotonic()
         if subprocess.run(["./Allrun"], cwd=case_dir, env=env).returncode != 0:
-            sys.exit("openfoam_time_step: OpenFOAM's Allrun failed, see the logs in %s" % case_dir)
+            fail("OpenFOAM's Allrun failed, see the logs in %s" % case_dir)
         wall = time.monotonic() - t0
-        plugin = plugin or lib
         with open(os.path.join(case_dir, "log." + fo["solver"])) as f:
             steps = sum(1 for line in f if line.startswith("Time = "))
         nu_dt = fo["scene"]["material"]["nu_max"] * dt / a.cell ** 2
@@ -111,7 +88,7 @@ def main():
         for t in times:
             d = [name for tw, name in written.items() if abs(tw - t) < 1e-9]
             if not d:
-                sys.exit("openfoam_time_step: OpenFOAM wrote no time %g in %s" % (t, case_dir))
+                fail("OpenFOAM wrote no time %g in %s" % (t, case_dir))
             h = profile(read_internal_field(os.path.join(case_dir, d[0], "alpha.sand")), fo["cells_r"], fo["cells_z"],
                         a.cell)
             results[t].append(row("OpenFOAM, max-dt %g s (nu_max dt / cell^2 = %.3g)" % (dt, nu_dt), steps,
@@ -128,7 +105,7 @@ def main():
     for t in times:
         name = "h_m_dp_end" if abs(t - a.t_end) < 1e-12 else "h_m_dp_t=%g" % t
         if name not in head:
-            sys.exit("openfoam_time_step: granvisc's %s/profiles.csv has no column %s" % (out, name))
+            fail("granvisc's %s/profiles.csv has no column %s" % (out, name))
         col = head.index(name)
         h = [float(l[col]) for l in lines[1:]]
         results[t].append(row("granvisc, max-dt %g s" % min(dts), r["steps"], "%.1f" % r["wall_s"], h, a.cell))

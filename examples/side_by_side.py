@@ -26,8 +26,8 @@ max h. Needs python3 (standard library only), a built granvisc and OpenFOAM
 """
 import argparse
 import json
+import math
 import os
-import platform
 import re
 import shlex
 import shutil
@@ -36,74 +36,9 @@ import sys
 import tempfile
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
-
-
-def log(msg):
-    print("side_by_side: " + msg, file=sys.stderr, flush=True)
-
-
-def read_internal_field(path):
-    """internalField of an ascii OpenFOAM scalar field as a list of floats (None if uniform)."""
-    with open(path) as f:
-        text = f.read()
-    rest = text[text.index("internalField") + len("internalField"):].lstrip()
-    if rest.startswith("uniform"):
-        return None
-    rest = rest[rest.index(">") + 1:]
-    m = re.match(r"\s*(\d+)\s*\(", rest)
-    n = int(m.group(1))
-    values = rest[m.end():].split(")", 1)[0].split()
-    return [float(v) for v in values[:n]]
-
-
-def profile(alpha, nr, nz, cell):
-    """h(r_i) = sum_j alpha_ij dz; blockMesh numbers the cells of the one block r fastest."""
-    return [sum(alpha[i + nr * j] for j in range(nz)) * cell for i in range(nr)]
-
-
-def runout_radius(h, cell, threshold):
-    """As granvisc::axisym::runout_radius: first drop below threshold, linear between centres."""
-    nr = len(h)
-    i0 = 0
-    while i0 < nr and h[i0] < threshold:
-        i0 += 1
-    if i0 == nr:
-        return 0.0
-    for i in range(i0 + 1, nr):
-        if h[i] < threshold:
-            r1, r2 = (i - 0.5) * cell, (i + 0.5) * cell
-            return r1 + (h[i - 1] - threshold) / (h[i - 1] - h[i]) * (r2 - r1)
-    return nr * cell
-
-
-def sand_beyond(h, cell, r_front):
-    """As granvisc::axisym::sand_beyond: share of the volume in the columns beyond r_front."""
-    total = sum(hi * (i + 0.5) for i, hi in enumerate(h))
-    beyond = sum(hi * (i + 0.5) for i, hi in enumerate(h) if (i + 0.5) * cell > r_front)
-    return beyond / total if total > 0 else 0.0
-
-
-def machine():
-    model = ""
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return {"cpu": model, "cores": os.cpu_count(), "system": platform.platform()}
-
-
-def run_granvisc(exe, args):
-    out = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if out.returncode != 0:
-        sys.exit("side_by_side: granvisc %s failed (exit %d): %s" % (" ".join(args), out.returncode, out.stderr.strip()))
-    return json.loads(out.stdout)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from granvisc_examples import (REPO, fail, find_granvisc, install_plugin, log, machine, openfoam_env,  # noqa: E402
+                               profile, read_internal_field, run_granvisc, runout_radius, sand_beyond)
 
 H0 = 0.1                                    # the low cylinder's height [m] (the case is fixed here)
 LEVELS = [0.001, 0.002, 0.005, 0.01, 0.02]  # deposit contours compared [m]
@@ -128,9 +63,7 @@ def main():
     ap.add_argument("--max-dt", type=float, help="largest time step [s], both codes (default: the case's)")
     a = ap.parse_args()
 
-    exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
-    if not exe:
-        sys.exit("side_by_side: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
+    exe = find_granvisc(a.granvisc)
     common = ["collapse", "--case", "cylinder-low", "--cell", repr(a.cell), "--t-end", repr(a.t_end),
               "--write-times", repr(a.t_end), "--friction", a.friction,
               "--contour-levels", ",".join(repr(round(x / H0, 12)) for x in LEVELS)]
@@ -163,19 +96,17 @@ def main():
     log("granvisc collapse --openfoam %s" % case_dir)
     fo = run_granvisc(exe, common + ["--model", a.model, "--procs", str(a.procs), "--openfoam", case_dir,
                                      "--openfoam-time-step", a.openfoam_time_step, "--force", "--json"])
-    env = dict(os.environ)
-    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+    env = openfoam_env()
     log("./Allrun plugin (wmake, not timed)")
     t0 = time.monotonic()
-    if subprocess.run(["./Allrun", "plugin"], cwd=case_dir, env=env).returncode != 0:
-        sys.exit("side_by_side: building the plug-in failed, see %s/log.wmake" % case_dir)
+    install_plugin(case_dir, env)
     plugin_s = time.monotonic() - t0
     log("./Allrun (blockMesh, setFields, %s)" % fo["solver"])
     t0 = time.monotonic()
     rc = subprocess.run(["./Allrun"], cwd=case_dir, env=env).returncode
     wall = time.monotonic() - t0
     if rc != 0:
-        sys.exit("side_by_side: OpenFOAM's Allrun failed, see the logs in %s" % case_dir)
+        fail("OpenFOAM's Allrun failed, see the logs in %s" % case_dir)
     with open(os.path.join(case_dir, "log." + fo["solver"])) as f:
         solver_log = f.read()
     steps = len(re.findall(r"^Time = ", solver_log, re.M))
@@ -185,7 +116,6 @@ def main():
     alpha = read_internal_field(os.path.join(last, "alpha.sand"))
     nr, nz = fo["cells_r"], fo["cells_z"]
     h = profile(alpha, nr, nz, a.cell)
-    import math
     volume = sum(h[i] * math.pi * ((i + 1) ** 2 - i ** 2) * a.cell ** 2 for i in range(nr))
     runout = runout_radius(h, a.cell, case["runout_threshold"])
     result["openfoam"] = {
