@@ -1,10 +1,9 @@
 // bench_sliding_sheet: Coulomb's sliding block in granvisc's axisymmetric solver, for
-// examples/accuracy_cost.py. A DP sand sheet 10 mm thick, r in [0.8, 0.95] m, in a 1 x 0.05 m
-// domain (the case tests/foam/test_openfoam.cpp writes for OpenFOAM: the ring preset with these
-// lengths), set sliding radially at U0 = 0.5 m/s on the no-slip base (the r-faces inside the
-// sheet, as tests/axisym/test_verification.cpp does); the exact u = U0 - mu g t until it stops at
-// U0 / (mu g) = 0.086 s. Prints one JSON document: the sand-weighted radial velocity of the middle
-// (r in [0.85, 0.90]) at t = 0.01, ..., 0.06 s, with U0 - mu g t, the steps and the CPU time.
+// examples/accuracy_cost.py: the case of tests/sliding_sheet.hpp (the one
+// tests/foam/test_openfoam.cpp runs in OpenFOAM), set sliding at U0 on the no-slip base (the
+// r-faces inside the sheet, as tests/axisym/test_verification.cpp does). Prints one JSON
+// document: the sand-weighted radial velocity of the middle at t = 0.01, ..., 0.06 s, with
+// U0 - mu g t, the steps and the CPU time.
 //   bench_sliding_sheet [--cell H] [--max-courant C] [--max-dt S] [--threads N]
 #include <sys/resource.h>
 
@@ -20,6 +19,7 @@
 #include "granvisc/axisym/threads.hpp"
 
 #include "../axisym/helpers.hpp"
+#include "../sliding_sheet.hpp"
 
 using namespace granvisc;
 
@@ -36,16 +36,7 @@ double parse(const char* flag, const char* s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    collapse::CollapseCase c = collapse::preset("ring");
-    c.sand.surface = rheology::Surface::drucker_prager;
-    c.geometry.h0 = 0.01;
-    c.geometry.r0 = 0.15;
-    c.geometry.r_inner = 0.8;
-    c.geometry.domain_r = 1.0;
-    c.geometry.domain_z = 0.05;
-    c.numerics.cell = 0.005;
-    c.numerics.max_courant = 0.5;
-    c.numerics.max_dt = 2e-4;
+    collapse::CollapseCase c = test::sliding_sheet_case();
     int threads = 1;
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
@@ -83,7 +74,8 @@ int main(int argc, char** argv) {
     o.gravity = c.gravity;
     axisym::Simulation s(g, m, o, axisym::initial_alpha(c, g));
     s.initialise();
-    const double u0 = 0.5, r_a = c.geometry.r_inner, r_b = c.geometry.r_inner + c.geometry.r0, hs = c.geometry.h0;
+    const double u0 = test::sheet_u0, r_a = c.geometry.r_inner, r_b = c.geometry.r_inner + c.geometry.r0,
+                 hs = c.geometry.h0;
     std::vector<double> u = s.u();
     for (int j = 0; j < g.nz; ++j)
         for (int i = 1; i < g.nr; ++i)
@@ -105,7 +97,7 @@ int main(int argc, char** argv) {
             }
         }
         double sa = 0;  // sand-weighted radial velocity of the middle
-        const double um = axisym::test::sand_radial_velocity(g, s, 0.85, 0.90, sa);
+        const double um = axisym::test::sand_radial_velocity(g, s, test::sheet_middle_lo, test::sheet_middle_hi, sa);
         if (!(sa > 0)) {
             std::fprintf(stderr, "bench_sliding_sheet: no sand left in r in [0.85, 0.90] m at t = %g s\n", s.time());
             return 1;

@@ -32,6 +32,7 @@
 #include "granvisc/foam/wedge.hpp"
 #include "granvisc/rheology/viscosity.hpp"
 #include "granvisc/rheology/well_posedness.hpp"
+#include "../sliding_sheet.hpp"
 #include "openfoam_helpers.hpp"
 
 using namespace granvisc;
@@ -424,25 +425,14 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     // (At 1.67 mm the same Courant configuration lags by up to 0.022 m/s, and the reference's
     // maxCo 1 by 0.15 m/s: its relaxed viscous term; lib/axisym/README.md, "granvisc and OpenFOAM".)
     ft::require_openfoam();
-    collapse::CollapseCase c = collapse::preset("ring");
-    c.sand.surface = rheology::Surface::drucker_prager;
-    c.geometry.h0 = 0.01;
-    c.geometry.r0 = 0.15;
-    c.geometry.r_inner = 0.8;
-    c.geometry.domain_r = 1.0;
-    c.geometry.domain_z = 0.05;
-    c.numerics.cell = 0.005;
-    c.numerics.t_end = 0.06;
-    c.numerics.max_courant = 0.5;
-    c.numerics.max_dt = 2e-4;
-    c.numerics.write_times = {0.01, 0.02, 0.03, 0.04, 0.05};
+    const collapse::CollapseCase c = granvisc::test::sliding_sheet_case();
     foam::OpenfoamOptions o;
     o.time_stepping = foam::TimeStepping::courant;
     const path dir = ft::work_dir() / "sliding-sheet";
     foam::write_case(c, o, dir, true);
     ft::fs::copy_file(ft::plugin_library_path(), dir / "plugin" / "lib" / "libgranularViscosity.so",
                       ft::fs::copy_options::overwrite_existing);
-    const double u0 = 0.5;
+    const double u0 = granvisc::test::sheet_u0;
     {
         std::string dict = ft::read_text(dir / "system" / "setFieldsDict");
         const std::size_t end = dict.rfind(");");  // the end of the regions list
@@ -484,7 +474,7 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
             for (int i = 0; i < m.n_r; ++i) {
                 const double r = (i + 0.5) * c.numerics.cell;
                 const std::size_t k = static_cast<std::size_t>(j) * m.n_r + i;  // blockMesh: r fastest
-                if (r > 0.85 && r < 0.90) {
+                if (r > granvisc::test::sheet_middle_lo && r < granvisc::test::sheet_middle_hi) {
                     su += a[k] * r * u[3 * k];
                     sa += a[k] * r;
                 }
