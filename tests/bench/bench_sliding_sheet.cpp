@@ -2,8 +2,9 @@
 // examples/accuracy_cost.py: the case of tests/sliding_sheet.hpp (the one
 // tests/foam/test_openfoam.cpp runs in OpenFOAM), set sliding at U0 on the no-slip base (the
 // r-faces inside the sheet, as tests/axisym/test_verification.cpp does). Prints one JSON
-// document: the sand-weighted radial velocity of the middle at t = 0.01, ..., 0.06 s, with
-// U0 - mu g t, the steps and the CPU time.
+// document: the sand-weighted radial velocity of the middle at t = 0.01, ..., 0.06 s, with the
+// exact U0 - a t (a: test::sliding_deceleration, the base's friction of the sheet's weight and of
+// the air above it), the steps and the CPU time.
 //   bench_sliding_sheet [--cell H] [--max-courant C] [--max-dt S] [--threads N]
 #include <sys/resource.h>
 
@@ -81,11 +82,12 @@ int main(int argc, char** argv) {
         for (int i = 1; i < g.nr; ++i)
             if (g.z_centre(j) < hs && g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, j)] = u0;
     s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-    const double mu_g = std::sin(c.sand.friction.phi) * c.gravity;
+    const double decel = axisym::test::sliding_deceleration(std::sin(c.sand.friction.phi), c.gravity, c.sand.rho, hs,
+                                                            c.air.rho, c.geometry.domain_z - hs);
     std::printf(
         "{\"cell\": %.17g, \"cells\": [%d, %d], \"max_courant\": %.17g, \"max_dt\": %.17g, \"threads\": %d, "
-        "\"u0\": %.17g, \"mu_g\": %.17g, \"samples\": [",
-        c.numerics.cell, g.nr, g.nz, o.max_courant, o.max_dt, nt, u0, mu_g);
+        "\"u0\": %.17g, \"deceleration\": %.17g, \"samples\": [",
+        c.numerics.cell, g.nr, g.nz, o.max_courant, o.max_dt, nt, u0, decel);
     double dt = 0;
     for (int k = 1; k <= 6; ++k) {
         const double t_out = 0.01 * k;
@@ -103,7 +105,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         std::printf("%s{\"t\": %.17g, \"u\": %.17g, \"exact\": %.17g}", k > 1 ? ", " : "", s.time(), um,
-                    std::max(0.0, u0 - mu_g * s.time()));
+                    std::max(0.0, u0 - decel * s.time()));
     }
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
