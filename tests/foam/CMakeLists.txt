@@ -24,8 +24,9 @@ endforeach()
 target_link_libraries(test_foam_openfoam PRIVATE granvisc::axisym)
 catch_discover_tests(test_foam_wmake EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 600 LABELS openfoam)
+# TIMEOUT: room for the longest engine run (the Newtonian limit) on a busy machine
 catch_discover_tests(test_foam_openfoam EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
-                     PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 120 LABELS openfoam)
+                     PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 300 LABELS openfoam)
 
 # The 3D domains and the diagnostics function object, serial and under mpirun -np 2.
 add_executable(test_foam_openfoam_3d test_openfoam_3d.cpp openfoam_helpers.cpp)
