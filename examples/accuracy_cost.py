@@ -9,8 +9,9 @@
 
 Two problems, each code over its knobs (cell size; Courant number; largest time step):
   sheet     a sand sheet 10 mm thick, r in [0.8, 0.95] m, sliding on the no-slip base at U0 =
-            0.5 m/s (DP; the exact u = U0 - mu g t until it stops at 0.086 s): the error is the
-            largest |u - (U0 - mu g t)| / U0 of the middle (r in [0.85, 0.90], sand-weighted) at
+            0.5 m/s (DP; the exact u = U0 - a t until it stops at 0.086 s, a = mu g (1 + 0.0028),
+            the base's friction of the sheet's weight and the air's above it): the error is the
+            largest |u - (U0 - a t)| / U0 of the middle (r in [0.85, 0.90], sand-weighted) at
             t = 0.01, ..., 0.06 s. The case of tests/axisym/test_verification.cpp and
             tests/foam/test_openfoam.cpp (`collapse --case ring` with a 1 x 0.05 m domain): granvisc
             through bench_sliding_sheet (tests/bench), OpenFOAM through `granvisc collapse
@@ -37,19 +38,21 @@ import html
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from side_by_side import REPO, read_internal_field, profile, runout_radius, machine  # noqa: E402
+from granvisc_examples import (HERE, REPO, fail, find_granvisc, install_plugin, log, machine,  # noqa: E402
+                               openfoam_env, profile, read_internal_field, read_vector_x, run_granvisc,
+                               runout_radius, time_dirs)
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 H0 = 0.1                                  # the low cylinder's height [m]
 LEVELS = [0.005, 0.01, 0.02]              # the body's contours [m]
 SHEET_U0 = 0.5                            # the sheet's initial speed [m/s]
+SHEET_H, SHEET_TOP = 0.01, 0.05           # the sheet's thickness and the domain's height [m]
+SHEET_RHO, SHEET_RHO_AIR = 1430.0, 1.0    # the sand's and the air's density [kg/m^3]
 SHEET_TIMES = [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
 SHEET_CASE = ["--case", "ring", "--h0", "0.01", "--r0", "0.15", "--r-inner", "0.8", "--domain-r", "1.0",
               "--domain-z", "0.05", "--t-end", "0.06", "--write-times", "0.01,0.02,0.03,0.04,0.05"]
@@ -78,10 +81,6 @@ def key(x):
     return tuple(x) + (() if len(x) == 5 else ("courant",))
 
 
-def log(msg):
-    print("accuracy_cost: " + msg, file=sys.stderr, flush=True)
-
-
 def run_cpu(cmd, cwd=None, env=None, stdout_path=None):
     """Run cmd, wait for it with os.wait4: (exit code, CPU seconds user + system, wall seconds, stdout)."""
     import time
@@ -98,69 +97,43 @@ def run_cpu(cmd, cwd=None, env=None, stdout_path=None):
     out.close()
     err.close()
     if p.returncode != 0:
-        sys.exit("accuracy_cost: %s failed (exit %d): %s" % (" ".join(cmd), p.returncode, etext.strip()[-2000:]))
+        fail("%s failed (exit %d): %s" % (" ".join(cmd), p.returncode, etext.strip()[-2000:]))
     return ru.ru_utime + ru.ru_stime, wall, text
 
 
-def read_vector_x(path):
-    """x components of the internalField of an ascii OpenFOAM vector field."""
-    with open(path) as f:
-        text = f.read()
-    rest = text[text.index("internalField") + len("internalField"):].lstrip()
-    if rest.startswith("uniform"):
-        return None
-    rest = rest[rest.index(">") + 1:]
-    m = re.match(r"\s*(\d+)\s*\(", rest)
-    n = int(m.group(1))
-    vals = re.findall(r"\(\s*([^\s()]+)\s+[^\s()]+\s+[^\s()]+\s*\)", rest[m.end():])
-    return [float(v) for v in vals[:n]]
-
-
-def time_dirs(case_dir):
-    out = {}
-    for d in os.listdir(case_dir):
-        try:
-            out[float(d)] = d
-        except ValueError:
-            pass
-    return out
+def sheet_deceleration():
+    """The sheet's exact deceleration [m/s^2]: the base's Coulomb friction mu p of the sheet's
+    weight and of the air's above it up to the open top (p = 0 there): mu g (1 + rho_a (H - h) /
+    (rho_s h)), 0.28% above mu g (DP, phi = 36.5 deg, g = 9.81; tests/axisym/helpers.hpp)."""
+    return math.sin(math.radians(36.5)) * 9.81 * (1 + SHEET_RHO_AIR * (SHEET_TOP - SHEET_H) / (SHEET_RHO * SHEET_H))
 
 
 def sheet_error(times_u):
-    """Largest |u - (U0 - mu g t)| / U0 over (t, u) pairs (DP, phi = 36.5 deg, g = 9.81)."""
-    mu_g = math.sin(math.radians(36.5)) * 9.81
-    return max(abs(u - max(0.0, SHEET_U0 - mu_g * t)) for t, u in times_u) / SHEET_U0
+    """Largest |u - (U0 - a t)| / U0 over (t, u) pairs, a the exact deceleration."""
+    a = sheet_deceleration()
+    return max(abs(u - max(0.0, SHEET_U0 - a * t)) for t, u in times_u) / SHEET_U0
 
 
 # ---------------------------------------------------------------- OpenFOAM
 class Foam:
     def __init__(self, exe, work):
         self.exe, self.work, self.plugin = exe, work, None
-        self.env = dict(os.environ)
-        self.env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
+        self.env = openfoam_env()
 
     def write(self, name, args):
         d = os.path.join(self.work, name)
-        out = subprocess.run([self.exe, "collapse"] + args + ["--openfoam", d, "--force", "--json"],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        if out.returncode != 0:
-            sys.exit("accuracy_cost: granvisc collapse --openfoam failed: " + out.stderr.strip())
-        lib = os.path.join(d, "plugin", "lib", "libgranularViscosity.so")
-        if self.plugin:
-            os.makedirs(os.path.dirname(lib), exist_ok=True)
-            shutil.copy(self.plugin, lib)
-        else:  # the same sources in every case: built once, kept beside the cases
-            if subprocess.run(["./Allrun", "plugin"], cwd=d, env=self.env).returncode != 0:
-                sys.exit("accuracy_cost: building the plug-in failed, see %s/log.wmake" % d)
+        fo = run_granvisc(self.exe, ["collapse"] + args + ["--openfoam", d, "--force", "--json"])
+        lib = install_plugin(d, self.env, self.plugin)
+        if not self.plugin:  # built once, kept beside the cases (which are removed)
             self.plugin = os.path.join(self.work, "libgranularViscosity.so")
             shutil.copy(lib, self.plugin)
-        return d, json.loads(out.stdout)
+        return d, fo
 
     def mesh(self, d):
         for step in ("blockMesh", "setFields"):
             with open(os.path.join(d, "log." + step), "w") as logf:
                 if subprocess.run([step], cwd=d, env=self.env, stdout=logf, stderr=subprocess.STDOUT).returncode:
-                    sys.exit("accuracy_cost: %s failed, see %s/log.%s" % (step, d, step))
+                    fail("%s failed, see %s/log.%s" % (step, d, step))
 
     def solve(self, d):
         cpu, wall, _ = run_cpu(["interFoam"], cwd=d, env=self.env, stdout_path=os.path.join(d, "log.interFoam"))
@@ -178,7 +151,7 @@ class Foam:
         written = time_dirs(d)
         last = written[max(written)]
         if abs(max(written) - 0.5) > 1e-9:
-            sys.exit("accuracy_cost: OpenFOAM stopped at t = %s in %s" % (last, d))
+            fail("OpenFOAM stopped at t = %s in %s" % (last, d))
         h = profile(read_internal_field(os.path.join(d, last, "alpha.sand")), fo["cells_r"], fo["cells_z"], MM[cell])
         shutil.rmtree(d, ignore_errors=True)
         return {"code": "openfoam", "problem": "collapse", "cell_mm": cell, "max_courant": co, "max_dt": dt,
@@ -215,7 +188,7 @@ class Foam:
                     sa += ak * r
             pairs.append((t, su / sa))
         if len(pairs) != len(SHEET_TIMES):
-            sys.exit("accuracy_cost: OpenFOAM's sheet in %s wrote %d times, expected %d" % (d, len(pairs),
+            fail("OpenFOAM's sheet in %s wrote %d times, expected %d" % (d, len(pairs),
                                                                                           len(SHEET_TIMES)))
         shutil.rmtree(d, ignore_errors=True)
         return {"code": "openfoam", "problem": "sheet", "cell_mm": cell, "max_courant": co, "max_dt": dt,
@@ -231,7 +204,7 @@ def gv_collapse(exe, cell, co, dt):
                               "--contour-levels", ",".join(repr(x / H0) for x in LEVELS), "--json"])
     r = json.loads(out)["runs"][0]
     if r["status"] != "completed":
-        sys.exit("accuracy_cost: granvisc's collapse at %g mm: %s" % (cell, r["status"]))
+        fail("granvisc's collapse at %g mm: %s" % (cell, r["status"]))
     return {"code": "granvisc", "problem": "collapse", "cell_mm": cell, "max_courant": co, "max_dt": dt,
             "cpu_s": cpu, "wall_s": wall, "steps": r["steps"], "contours": [c["r"] for c in r["contours"]],
             "runout": r["runout"]}
@@ -396,14 +369,12 @@ def main():
     try:
         cells = [float(x) for x in a.cells.split(",")]
     except ValueError:
-        sys.exit("accuracy_cost: --cells '%s': expected comma-separated cell sizes in mm" % a.cells)
+        fail("--cells '%s': expected comma-separated cell sizes in mm" % a.cells)
     if any(c not in MM for c in cells):
-        sys.exit("accuracy_cost: --cells '%s': expected sizes among %s mm" % (a.cells, ",".join("%g" % c for c in MM)))
+        fail("--cells '%s': expected sizes among %s mm" % (a.cells, ",".join("%g" % c for c in MM)))
     if a.quick:
         cells = [10, 5]
-    exe = a.granvisc if os.path.exists(a.granvisc) else shutil.which("granvisc")
-    if not exe:
-        sys.exit("accuracy_cost: granvisc not found at %s or on PATH (build it, or pass --granvisc)" % a.granvisc)
+    exe = find_granvisc(a.granvisc)
 
     if a.rerun_openfoam:
         work = a.work or tempfile.mkdtemp(prefix="granvisc-accuracy-cost-")
@@ -456,7 +427,7 @@ def main():
     else:
         driver = a.sheet_driver
         if not os.path.exists(driver):
-            sys.exit("accuracy_cost: %s not found (cmake --build build --target bench_sliding_sheet, or pass "
+            fail("%s not found (cmake --build build --target bench_sliding_sheet, or pass "
                      "--sheet-driver)" % driver)
         gv_runs, gv_load = [], list(os.getloadavg())
         for cell, co, dt in GV_SHEET:
@@ -478,6 +449,8 @@ def main():
     collapse_errors(gv_collapse_runs + [gv_ref], gv_ref)
     collapse_errors(of_collapse + [of_ref], of_ref)
     sheet = [r for r in gv_runs + of_runs if r["problem"] == "sheet"]
+    for r in sheet:  # from the kept velocities, against today's exact solution
+        r["error"] = sheet_error(r["u"])
     collapse = gv_collapse_runs + of_collapse
 
     m = machine()
@@ -489,7 +462,7 @@ def main():
               gv_runs_meta["load_average_start"][0], gv_runs_meta["load_average_end"][0], data["command"],
               data["commit"], data["date"], "".join(", resumed %s" % x["date"] for x in data.get("resumed", [])),
               data["load_average_start"][0], of_end[0]))
-    print("### The sliding sheet: largest |u - (U0 - mu g t)| / U0 at t = 0.01-0.06 s\n")
+    print("### The sliding sheet: largest |u - (U0 - a t)| / U0, a = mu g (1 + 0.0028), at t = 0.01-0.06 s\n")
     table(sheet, "sheet")
     print("### The low cylinder: the 5, 10, 20 mm contours against each code's reference\n")
     print("References: granvisc %s, %s m; OpenFOAM %s, %s m%s. granvisc's reference against OpenFOAM's: %s %%.\n" % (
