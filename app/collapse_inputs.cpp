@@ -43,8 +43,7 @@ co::CollapseCase make_case(const CollapseInputs& in) {
             throw UsageError(std::string("material.i_1n: not given, and ") + e.what());
         }
     }
-    c.sand.mn_calibration =
-        in.mn_calibration == "meridian" ? rh::MnCalibration::meridian : rh::MnCalibration::isochoric;
+    c.sand.mn_calibration = rh::mn_calibration_from_name(in.mn_calibration);  // a name the scene key allows
     co::validate(c);  // std::invalid_argument naming the field -> exit 2
     return c;
 }

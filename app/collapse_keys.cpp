@@ -56,7 +56,7 @@ void bind_collapse_keys(SceneBinder& b, CollapseInputs& in) {
                "--friction", rh::friction_law_names()),
            &in.friction);
     b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)",
-                      "--mn-calibration", {"isochoric", "meridian"}),
+                      "--mn-calibration", rh::mn_calibration_names()),
            &in.mn_calibration);
     b.bind(
         boolean_key("effects.inviscid_air", false, "neglect the air's viscous stress (eta_air = 0)", "--inviscid-air"),

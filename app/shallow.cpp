@@ -132,9 +132,8 @@ void run_shallow(ShallowOptions& o) {
     o.spread.width_shape = s1::width_shape_from_string(o.width_shape);
     o.march.formulation = s1::formulation_from_string(o.formulation);
     o.march.linear_solver = s1::transient_solver_from_string(o.linear_solver);
-    if (o.mn_calibration == "isochoric") o.layer.viscosity.mn_calibration = rh::MnCalibration::isochoric;
-    else if (o.mn_calibration == "meridian") o.layer.viscosity.mn_calibration = rh::MnCalibration::meridian;
-    else throw UsageError("--mn-calibration '" + o.mn_calibration + "': expected isochoric or meridian");
+    o.layer.viscosity.mn_calibration =
+        parse_flag("--mn-calibration", [&] { return rh::mn_calibration_from_name(o.mn_calibration); });
     o.one_d.nz = o.march.nz;
     o.one_d.ida = o.march.ida;
     if (o.mode == "1d") return run_1d(o);
@@ -182,7 +181,7 @@ void setup_shallow(CLI::App& app) {
                      rh::surface_names(true, {"auto"})),
            &o->models);
     b.bind(string_key("effects.mn_calibration", {}, "k_MN: isochoric (eq. 34) or meridian", "--mn-calibration",
-                      {"isochoric", "meridian"}),
+                      rh::mn_calibration_names()),
            &o->mn_calibration);
     b.bind(number_key("effects.tol", {}, "", "relative difference vs DP that matters (threshold, and auto's tolerance)",
                       "--tol", 0, 1, true, true),

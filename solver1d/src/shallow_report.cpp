@@ -50,7 +50,7 @@ json params_json(const LayerParams& layer, const SpreadingParams& spread) {
             {"i_0", f.i_0},
             {"nu_min", v.nu_min},
             {"nu_max", v.nu_max},
-            {"mn_calibration", v.mn_calibration == rh::MnCalibration::isochoric ? "isochoric" : "meridian"},
+            {"mn_calibration", rh::to_string(v.mn_calibration)},
             {"width_shape", to_string(spread.width_shape)},
             {"width_ratio", spread.width_ratio},
             {"length_factor", spread.length_factor},

@@ -1,4 +1,4 @@
-// The registry of yield surfaces and friction laws (registry.hpp): every enumerator is registered
+// The registry of yield surfaces, friction laws and MN calibrations (registry.hpp): every enumerator is registered
 // once, names round-trip, an unknown name is refused with the list of known ones, and the
 // consumers that take names (the element test, the OpenFOAM writer) accept every registered one.
 #include <catch2/catch.hpp>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "granvisc/element/element.hpp"
+#include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/registry.hpp"
 
 using namespace granvisc::rheology;
@@ -35,6 +36,15 @@ TEST_CASE("registry: each surface is registered once with a unique name, and nam
         CHECK(std::string(to_string(e.law)) == e.name);
     }
     CHECK(laws.size() == 3);
+    std::set<int> calibrations;
+    for (const MnCalibrationInfo& e : mn_calibration_registry) {
+        CHECK(calibrations.insert(static_cast<int>(e.calibration)).second);
+        CHECK(mn_calibration_from_name(e.name) == e.calibration);
+        CHECK(std::string(to_string(e.calibration)) == e.name);
+    }
+    for (MnCalibration c : {MnCalibration::isochoric, MnCalibration::meridian})
+        CHECK(calibrations.count(static_cast<int>(c)) == 1);
+    CHECK(mn_calibration_names().front() == to_string(ViscosityParams{}.mn_calibration));  // the default first
 }
 
 TEST_CASE("registry: an unknown name is refused naming the known ones, in one wording", "[rheology][registry]") {
@@ -42,6 +52,8 @@ TEST_CASE("registry: an unknown name is refused naming the known ones, in one wo
     CHECK_THROWS_WITH(surface_from_name("vm", true), "unknown yield surface 'vm' (known: dp, mc, mn)");
     CHECK_THROWS_WITH(friction_law_from_name("muI"),
                       "unknown friction law 'muI' (known: constant, mu_i, mu_i_regularised)");
+    CHECK_THROWS_WITH(mn_calibration_from_name("Meridian"),
+                      "unknown MN calibration 'Meridian' (known: isochoric, meridian)");
     CHECK_THROWS_WITH(granvisc::element::model_from_name("xx"), "unknown model 'xx' (known: vm, dp, mc, mn, barodesy)");
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "granvisc/element/batch_eval.hpp"
+#include "granvisc/rheology/registry.hpp"
 
 namespace {
 
@@ -16,20 +17,10 @@ namespace rh = granvisc::rheology;
 
 thread_local std::string last_error;
 
-rh::Surface surface_from(const char* s) {
-    const std::string n = s ? s : "";
-    if (n == "dp") return rh::Surface::drucker_prager;
-    if (n == "mc") return rh::Surface::mohr_coulomb;
-    if (n == "mn") return rh::Surface::matsuoka_nakai;
-    if (n == "vm") return rh::Surface::von_mises;
-    throw std::invalid_argument("surface '" + n + "': expected one of dp, mc, mn, vm");
-}
-
+/// The registry's names (registry.hpp), refused in its words; a null calibration: the default.
+rh::Surface surface_from(const char* s) { return rh::surface_from_name(s ? s : ""); }
 rh::MnCalibration calibration_from(const char* s) {
-    const std::string n = s ? s : "isochoric";
-    if (n == "isochoric") return rh::MnCalibration::isochoric;
-    if (n == "meridian") return rh::MnCalibration::meridian;
-    throw std::invalid_argument("mn_calibration '" + n + "': expected isochoric or meridian");
+    return s ? rh::mn_calibration_from_name(s) : rh::ViscosityParams{}.mn_calibration;
 }
 
 }  // namespace

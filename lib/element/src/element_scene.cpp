@@ -22,7 +22,7 @@ void add_material_keys(scene::Schema& s) {
                             rheology::friction_law_names()));
     s.add(scene::string_key("effects.mn_calibration", "isochoric",
                             "k_MN: eq. 34 (MN = DP at theta = 0) or the meridians (MN = MC at +-30 deg)",
-                            "--mn-calibration", {"isochoric", "meridian"}));
+                            "--mn-calibration", rheology::mn_calibration_names()));
 }
 
 rheology::ViscosityParams viscosity_from_scene(const json& sc) {
@@ -32,9 +32,7 @@ rheology::ViscosityParams viscosity_from_scene(const json& sc) {
     const json& i1n = scene::at(sc, "material.i_1n");
     const std::string f = scene::at(sc, "effects.friction").get<std::string>();
     v.friction.law = rh::friction_law_from_name(f);
-    v.mn_calibration = scene::at(sc, "effects.mn_calibration").get<std::string>() == "meridian"
-                           ? rh::MnCalibration::meridian
-                           : rh::MnCalibration::isochoric;
+    v.mn_calibration = rh::mn_calibration_from_name(scene::at(sc, "effects.mn_calibration").get<std::string>());
     // nu_max > nu_min, mu_2 > mu_s and mu_d > mu_s are left to rheology::validate, which names both values
     if (v.friction.law == rh::FrictionLaw::mu_i_regularised && i1n.is_null() && v.friction.mu_d > v.friction.mu_s) {
         try {

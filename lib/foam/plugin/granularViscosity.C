@@ -211,21 +211,21 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
     }
     if (surface_ == granvisc::rheology::Surface::matsuoka_nakai)
     {
-        const word cal =
-            coeffs_.getOrDefault<word>("calibration", "isochoric");
-        if (cal == "isochoric")
+        const word cal = coeffs_.getOrDefault<word>
+        (
+            "calibration",
+            granvisc::rheology::to_string(prm.mn_calibration)
+        );
+        try
         {
-            prm.mn_calibration = granvisc::rheology::MnCalibration::isochoric;
+            prm.mn_calibration =
+                granvisc::rheology::mn_calibration_from_name(cal);
         }
-        else if (cal == "meridian")
-        {
-            prm.mn_calibration = granvisc::rheology::MnCalibration::meridian;
-        }
-        else
+        catch (const std::invalid_argument& e)
         {
             FatalIOErrorInFunction(coeffs_)
-                << modelType_ << "Coeffs: calibration = " << cal
-                << ": expected isochoric or meridian" << exit(FatalIOError);
+                << modelType_ << "Coeffs: calibration: " << e.what()
+                << exit(FatalIOError);
         }
     }
 

@@ -82,8 +82,7 @@ std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o
         s += "\n";
     }
     if (v.surface == rheology::Surface::matsuoka_nakai)
-        s += i3 + "calibration     " +
-             std::string(v.mn_calibration == rheology::MnCalibration::isochoric ? "isochoric" : "meridian") +
+        s += i3 + "calibration     " + std::string(rheology::to_string(v.mn_calibration)) +
              ";  // k_MN, eq. 34 or the meridians\n";
     s += i3 + "pName           p;  // static pressure [Pa]\n";
     s += i3 + "writeInputs     " + std::string(o.write_inputs ? "true" : "false") + ";  // write D_, p_ used\n";

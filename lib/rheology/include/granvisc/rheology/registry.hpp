@@ -1,7 +1,7 @@
 // granvisc rheology kernel: the registry of yield surfaces and friction laws.
 //
-// One table per kind, read by every consumer: the command line and the scenes (names, and the
-// list of known names in their help and errors), the element test, both solvers, the OpenFOAM
+// One table per kind (yield surfaces, friction laws, MN calibrations), read by every consumer: the command line and the
+// scenes (names, and the list of known names in their help and errors), the element test, both solvers, the OpenFOAM
 // case writer and the plug-in (its run-time class names). An unknown name is refused with the
 // list of known ones, in the same words everywhere (unknown_name_message).
 // Adding a yield surface: lib/rheology/README.md, "Adding a yield surface".
@@ -58,6 +58,17 @@ constexpr FrictionLawInfo friction_law_registry[] = {
      "mu_s, mu_d, mu_inf, alpha_reg, i_1n, i_0, grain_diameter, rho_s", "muIRegularised"},
 };
 
+/// A registered calibration of the Matsuoka-Nakai surface (k_MN, yield_surface.hpp).
+struct MnCalibrationInfo {
+    MnCalibration calibration;
+    const char* name;  ///< command line, JSON, OpenFOAM dictionaries ("calibration" keyword)
+};
+
+constexpr MnCalibrationInfo mn_calibration_registry[] = {
+    {MnCalibration::isochoric, "isochoric"},
+    {MnCalibration::meridian, "meridian"},
+};
+
 /// The registry entry of a surface (every enumerator is registered; the tests check).
 inline const SurfaceInfo& info(Surface s) {
     for (const SurfaceInfo& e : surface_registry)
@@ -103,6 +114,19 @@ inline std::vector<std::string> friction_law_names() {
     return out;
 }
 
+/// The names of the MN calibrations, the default (isochoric) first.
+inline std::vector<std::string> mn_calibration_names() {
+    std::vector<std::string> out;
+    for (const MnCalibrationInfo& e : mn_calibration_registry) out.push_back(e.name);
+    return out;
+}
+/// The name of an MN calibration.
+inline const char* to_string(MnCalibration c) {
+    for (const MnCalibrationInfo& e : mn_calibration_registry)
+        if (e.calibration == c) return e.name;
+    return "";
+}
+
 /// "a, b, c": a list of names for messages and help texts.
 inline std::string join_names(const std::vector<std::string>& names) {
     std::string s;
@@ -129,6 +153,13 @@ inline FrictionLaw friction_law_from_name(const std::string& name) {
     for (const FrictionLawInfo& e : friction_law_registry)
         if (name == e.name) return e.law;
     throw std::invalid_argument(unknown_name_message("friction law", name, friction_law_names()));
+}
+
+/// The MN calibration of a name; throws std::invalid_argument naming the known ones.
+inline MnCalibration mn_calibration_from_name(const std::string& name) {
+    for (const MnCalibrationInfo& e : mn_calibration_registry)
+        if (name == e.name) return e.calibration;
+    throw std::invalid_argument(unknown_name_message("MN calibration", name, mn_calibration_names()));
 }
 
 }  // namespace rheology
