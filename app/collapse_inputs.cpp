@@ -8,7 +8,7 @@
 #include "cli_common.hpp"
 #include "collapse_inputs.hpp"
 #include "granvisc/io/quote.hpp"
-#include "granvisc/rheology/well_posedness.hpp"
+#include "granvisc/scene/material_keys.hpp"
 
 namespace granvisc::app {
 
@@ -34,15 +34,8 @@ co::CollapseCase make_case(const CollapseInputs& in) {
                                {"geometry.domain_z", &co::Geometry::domain_z}})
         if (given(path)) g.*field = in.geometry.*field;
     c.sand.friction.law = parse_flag("--friction", [&] { return rh::friction_law_from_name(in.friction); });
-    // mu_d <= mu_s is left to co::validate below (rheology::validate names both values)
-    if (c.sand.friction.law == rh::FrictionLaw::mu_i_regularised && !given("material.i_1n") &&
-        c.sand.friction.mu_d > c.sand.friction.mu_s) {
-        try {
-            c.sand.friction.i_1n = rh::well_posed_i1n(c.sand.friction);  // the lower root of C(I)
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(std::string("material.i_1n: not given, and ") + e.what());
-        }
-    }
+    // the regularised law's I_1^N when not given; mu_d <= mu_s is left to co::validate below
+    scene::default_i1n(in.scene, c.sand.friction);
     c.sand.mn_calibration = rh::mn_calibration_from_name(in.mn_calibration);  // a name the scene key allows
     co::validate(c);  // std::invalid_argument naming the field -> exit 2
     return c;

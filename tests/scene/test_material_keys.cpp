@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "granvisc/rheology/well_posedness.hpp"
 #include "granvisc/scene/material_keys.hpp"
 
 namespace rh = granvisc::rheology;
@@ -122,4 +123,25 @@ TEST_CASE("material keys: resolve leaves a validated key's range to the struct",
     t.add(k);
     CHECK(refusal(t, json{{"material", {{"other", 5}}}}, json::object()) ==
           "material.other: 5 is out of range: expected [0, 1]");
+}
+
+TEST_CASE("material keys: the regularised law's I_1^N, when not given, is the lower root of C(I)", "[scene]") {
+    rh::FrictionParams f;
+    f.law = rh::FrictionLaw::mu_i_regularised;
+    const json absent = json::object(), given = json{{"material", {{"i_1n", 1e-3}}}};
+    rh::FrictionParams d = f;
+    sc::default_i1n(absent, d);
+    CHECK(d.i_1n == rh::well_posed_i1n(f));
+    CHECK(d.i_1n > 0);
+    rh::FrictionParams g = f;  // given: left as the scene set it
+    sc::default_i1n(given, g);
+    CHECK(g.i_1n == f.i_1n);
+    rh::FrictionParams pair = f;  // mu_d <= mu_s: left to rheology::validate, which names both
+    pair.mu_d = pair.mu_s;
+    sc::default_i1n(absent, pair);
+    CHECK(pair.i_1n == f.i_1n);
+    rh::FrictionParams other = f;  // another law has no I_1^N
+    other.law = rh::FrictionLaw::mu_i;
+    sc::default_i1n(absent, other);
+    CHECK(other.i_1n == f.i_1n);
 }

@@ -6,7 +6,6 @@
 
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/registry.hpp"
-#include "granvisc/rheology/well_posedness.hpp"
 #include "granvisc/scene/material_keys.hpp"
 
 namespace granvisc::element {
@@ -29,18 +28,11 @@ rheology::ViscosityParams viscosity_from_scene(const json& sc) {
     namespace rh = rheology;
     rh::ViscosityParams v;
     scene::material_from_scene(sc, v);  // the ranges were checked by scene::resolve (rheology::validate_ranges)
-    const json& i1n = scene::at(sc, "material.i_1n");
     const std::string f = scene::at(sc, "effects.friction").get<std::string>();
     v.friction.law = rh::friction_law_from_name(f);
     v.mn_calibration = rh::mn_calibration_from_name(scene::at(sc, "effects.mn_calibration").get<std::string>());
     // nu_max > nu_min, mu_2 > mu_s and mu_d > mu_s are left to rheology::validate, which names both values
-    if (v.friction.law == rh::FrictionLaw::mu_i_regularised && i1n.is_null() && v.friction.mu_d > v.friction.mu_s) {
-        try {
-            v.friction.i_1n = rh::well_posed_i1n(v.friction);  // the lower root of Barker & Gray's C(I)
-        } catch (const std::invalid_argument& e) {
-            throw scene::SceneError(std::string("material.i_1n: not given, and ") + e.what());
-        }
-    }
+    scene::default_i1n(sc, v.friction);
     return v;
 }
 

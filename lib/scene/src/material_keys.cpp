@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "granvisc/rheology/well_posedness.hpp"
+
 namespace granvisc::scene {
 
 namespace rh = granvisc::rheology;
@@ -24,6 +26,15 @@ void add_material_keys(Schema& schema, const rh::ViscosityParams& defaults, cons
         return;
     }
     for (const auto& n : names) schema.add(material_key(material_param(n), defaults));
+}
+
+void default_i1n(const json& resolved, rh::FrictionParams& f) {
+    if (f.law != rh::FrictionLaw::mu_i_regularised || value_at(resolved, "material.i_1n") || f.mu_d <= f.mu_s) return;
+    try {
+        f.i_1n = rh::well_posed_i1n(f);
+    } catch (const std::invalid_argument& e) {
+        throw SceneError(std::string("material.i_1n: not given, and ") + e.what());
+    }
 }
 
 const json* value_at(const json& resolved, const std::string& path) {

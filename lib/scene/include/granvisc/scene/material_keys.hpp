@@ -46,6 +46,12 @@ void add_material_keys(Schema& schema, const rheology::ViscosityParams& defaults
 /// keys the scene does not have leave their fields alone.
 void material_from_scene(const nlohmann::json& resolved, rheology::ViscosityParams& v);
 
+/// The regularised mu(I)'s I_1^N when the resolved scene does not give material.i_1n: the lower
+/// root of Barker & Gray's C(I) (rheology::well_posed_i1n), written into f.i_1n. Only when
+/// mu_d > mu_s (otherwise rheology::validate refuses the pair, naming both values); other laws
+/// are left alone. Throws SceneError ("material.i_1n: not given, and ...") when C(I) has no root.
+void default_i1n(const nlohmann::json& resolved, rheology::FrictionParams& f);
+
 /// The schema's material keys of a resolved scene through rheology::validate_ranges, then the
 /// schema's other checks; a refusal becomes a SceneError with the key's path and the value as
 /// typed (`typed`: path -> the flag's text). Called by resolve().
