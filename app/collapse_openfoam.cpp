@@ -1,11 +1,14 @@
 // granvisc collapse --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "collapse_inputs.hpp"
+#include "granvisc/foam/case_report.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "provenance.hpp"
 #include "scene_cli.hpp"
@@ -16,7 +19,6 @@ namespace {
 
 namespace co = granvisc::collapse;
 namespace rh = granvisc::rheology;
-using nlohmann::json;
 
 /// The OpenFOAM domain and its keys; refuses keys that the chosen domain does not use.
 granvisc::foam::OpenfoamOptions domain_options(const CollapseInputs& in) {
@@ -45,12 +47,10 @@ granvisc::foam::OpenfoamOptions domain_options(const CollapseInputs& in) {
 
 void write_openfoam_case(co::CollapseCase c, const CollapseInputs& in) {
     if (in.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
-    try {
-        if (in.model == "auto") throw std::invalid_argument("auto");
-        c.sand.surface = rh::surface_from_name(in.model, true);
-    } catch (const std::invalid_argument&) {
-        throw UsageError("--model '" + in.model + "': expected one of dp, mc, mn");
-    }
+    const std::vector<std::string> known = rh::openfoam_surface_names();  // the surfaces with a plug-in model
+    if (std::find(known.begin(), known.end(), in.model) == known.end())
+        throw UsageError("--model: " + rh::unknown_name_message("yield surface", in.model, known));
+    c.sand.surface = rh::surface_from_name(in.model, true);
     granvisc::foam::OpenfoamOptions fo = domain_options(in);
     if (SceneBinder::is_set(in.scene, "output.wedge_deg")) fo.wedge_angle = in.wedge_deg * M_PI / 180.0;
     fo.solver = granvisc::foam::parse_solver(in.solver);
@@ -65,50 +65,8 @@ void write_openfoam_case(co::CollapseCase c, const CollapseInputs& in) {
         {{"granvisc-scene.json", in.scene.dump(2) + "\n"},
          {"granvisc.json", described({{"case", c.name}}, "collapse-openfoam", in.scene).dump(2) + "\n"}});
     fo = granvisc::foam::with_defaults(fo, c);
-    const bool wedge = fo.domain == granvisc::foam::Domain::wedge;
-    const double max_delta_t = granvisc::foam::max_delta_t(c.numerics.cell, c.sand.nu_max, c.numerics.max_dt, fo);
-    const std::string friction = granvisc::rheology::to_string(c.sand.friction.law);
-    const json j = {{"case", c.name},
-                    {"dir", w.dir.string()},
-                    {"model", w.model},
-                    {"friction", friction},
-                    {"solver", w.solver},
-                    {"procs", fo.procs},
-                    {"decomposition", granvisc::foam::decomposition_name(fo.decomposition)},
-                    {"domain", w.domain},
-                    {"cells", w.cells},
-                    {"wedge_deg", wedge ? json(fo.wedge_angle * 180.0 / M_PI) : json(nullptr)},
-                    {"time_stepping", granvisc::foam::time_stepping_name(fo.time_stepping)},
-                    {"cells_r", w.cells_r},
-                    {"cells_z", w.cells_z},
-                    {"cell", c.numerics.cell},
-                    {"write_interval", w.write_interval},
-                    {"max_delta_t", max_delta_t},
-                    {"sand_volume_wedge", w.sand_volume_wedge},
-                    {"sand_volume", w.sand_volume},
-                    {"files", w.files},
-                    {"run", "cd " + w.dir.string() + " && ./Allrun"}};
-    json jj = j;
-    if (fo.domain == granvisc::foam::Domain::slope)
-        jj["slope"] = {{"slope_deg", fo.slope.slope * 180.0 / M_PI},
-                       {"column", granvisc::foam::column_shape_name(fo.slope.column)},
-                       {"column_width", fo.slope.column_width},
-                       {"column_x", fo.slope.column_x},
-                       {"domain_x", fo.slope.length},
-                       {"domain_y", fo.slope.half_width}};
-    if (!wedge) jj["cells_xyz"] = {w.cells_x, w.cells_y, w.cells_z};
-    if (in.json) {
-        print_json(described(jj, "collapse-openfoam", in.scene));
-        return;
-    }
-    const std::string mesh = wedge ? "wedge " + fmt(fo.wedge_angle * 180.0 / M_PI) + " deg, " +
-                                         std::to_string(w.cells_r) + " x " + std::to_string(w.cells_z) + " cells"
-                                   : w.domain + " domain, " + std::to_string(w.cells_x) + " x " +
-                                         std::to_string(w.cells_y) + " x " + std::to_string(w.cells_z) + " cells";
-    std::cout << "OpenFOAM case " << w.dir.string() << ": " << c.name << ", " << w.model << " (friction " << friction
-              << "), " << w.solver << " on " << fo.procs << " process(es), " << mesh << ", time step "
-              << granvisc::foam::time_stepping_name(fo.time_stepping) << " (maxDeltaT " << fmt(max_delta_t) << " s), "
-              << w.files.size() << " files\nrun it: cd " << w.dir.string() << " && ./Allrun\n";
+    if (in.json) print_json(described(granvisc::foam::case_report_json(c, fo, w), "collapse-openfoam", in.scene));
+    else std::cout << granvisc::foam::case_report_text(c, fo, w);
 }
 
 }  // namespace granvisc::app

@@ -4,7 +4,7 @@ add_executable(granvisc_foam_write_case write_case.cpp)
 target_link_libraries(granvisc_foam_write_case PRIVATE granvisc::foam granvisc::warnings)
 
 # The writer, without OpenFOAM.
-add_executable(test_foam test_writer.cpp)
+add_executable(test_foam test_writer.cpp test_case_report.cpp)
 target_link_libraries(test_foam PRIVATE granvisc::foam granvisc_catch_main granvisc::warnings)
 target_compile_definitions(test_foam PRIVATE GRANVISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GRANVISC_FOAM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/writer")
