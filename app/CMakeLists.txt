@@ -19,7 +19,7 @@ target_link_libraries(granvisc_cli PUBLIC
   granvisc::rheology granvisc::element granvisc::plot granvisc::io
   CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE granvisc::warnings)
 target_compile_definitions(granvisc_cli PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")
-target_sources(granvisc_cli PRIVATE collapse.cpp collapse_inputs.cpp collapse_keys.cpp collapse_openfoam.cpp collapse_figures.cpp
+target_sources(granvisc_cli PRIVATE collapse.cpp collapse_inputs.cpp collapse_keys.cpp collapse_openfoam.cpp
   collapse_sweep.cpp)
 target_link_libraries(granvisc_cli PUBLIC granvisc::axisym granvisc::collapse_sweep)
 target_link_libraries(granvisc_cli PUBLIC granvisc::foam)

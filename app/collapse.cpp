@@ -23,11 +23,12 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "collapse_figures.hpp"
 #include "collapse_inputs.hpp"
 #include "granvisc/axisym/collapse_auto.hpp"
 #include "granvisc/axisym/collapse_fields.hpp"
+#include "granvisc/axisym/collapse_figures.hpp"
 #include "granvisc/axisym/collapse_report.hpp"
+#include "granvisc/axisym/collapse_tables.hpp"
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/quote.hpp"
@@ -58,13 +59,7 @@ std::vector<ax::RunResult> run_models(const co::CollapseCase& c, const std::vect
         const std::string mname = rh::short_name(model);
         if (progress)
             cb.progress = [&](const ax::Progress& p) {
-                // the whole run: this model's ETA, and each model still to come as long as this one in all
-                const double after = static_cast<double>(models.size() - runs.size() - 1);
-                const double all = p.eta_s + after * (p.wall_s + p.eta_s);
-                std::fprintf(
-                    stderr,
-                    "\r%s (%zu/%zu): step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s, all models %.0f s   ",
-                    mname.c_str(), runs.size() + 1, models.size(), p.step, p.t, p.dt, p.wall_s, p.eta_s, all);
+                std::fprintf(stderr, "\r%s", ax::progress_text(mname, runs.size(), models.size(), p).c_str());
             };
         if (fields)
             cb.on_state = [&](const ax::Simulation& sim, const std::string& label, const std::vector<double>* mc,
@@ -141,30 +136,27 @@ void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
     const std::vector<double> levels = ax::deposit_levels(c, in.contour_levels);
     const auto diffs = ax::deposit_differences(runs, grid, c, levels);
     json summary = ax::summary_json(c, runs, settings, grid, levels, diffs);
-    summary["output"] = have_out ? json(in.out) : json(nullptr);
-    summary["vtk"] = {{"format", in.vtk_format}, {"nonfinite", fields ? fields->nonfinite() : json::array()}};
-    if (fields && in.vtk_format == "xml")
-        for (const auto& [m, file] : fields->collections()) summary["vtk"]["collections"][m] = file;
-    if (pilot) summary["auto"] = pilot->record;
+    ax::add_outputs_json(summary, have_out ? in.out : "", in.vtk_format, fields.get(),
+                         pilot ? pilot->record : json(nullptr));
     summary = described(summary, "collapse", in.scene);
 
     if (folder) {
         const auto& d = settings.diagnostics;
         io::write_file_atomic(folder->file("summary.json"), summary.dump(2) + "\n");
         if (d.profiles) {
-            io::write_file_atomic(folder->file("profiles.csv"), profiles_csv(runs));
-            io::write_file_atomic(folder->file("profiles.json"), profiles_json(runs).dump(1) + "\n");
+            io::write_file_atomic(folder->file("profiles.csv"), ax::profiles_csv(runs));
+            io::write_file_atomic(folder->file("profiles.json"), ax::profiles_json(runs).dump(1) + "\n");
             io::write_file_atomic(folder->file("profiles.svg"),
-                                  profiles_svg(runs, c.name, lube, c.geometry.outer_radius()));
+                                  ax::profiles_svg(runs, c.name, lube, c.geometry.outer_radius()));
         }
         if (d.dissipation) {
-            io::write_file_atomic(folder->file("dissipation.csv"), dissipation_csv(runs));
-            io::write_file_atomic(folder->file("dissipation.svg"), dissipation_svg(runs, c.name));
+            io::write_file_atomic(folder->file("dissipation.csv"), ax::dissipation_csv(runs));
+            io::write_file_atomic(folder->file("dissipation.svg"), ax::dissipation_svg(runs, c.name));
         }
         if (d.lode_field)
             for (const auto& r : runs)
                 if (r.lode.t >= 0)
-                    io::write_file_atomic(folder->file("lode_" + r.model + ".svg"), lode_svg(r, grid, c.name));
+                    io::write_file_atomic(folder->file("lode_" + r.model + ".svg"), ax::lode_svg(r, grid, c.name));
         folder->commit();
     }
     if (in.json) print_json(summary);

@@ -1,6 +1,7 @@
 # granvisc::axisym - the bundled axisymmetric two-phase finite-volume module (paper section 4):
 # grid, volume fraction, properties, implicit momentum, projection, multigrid-preconditioned CG,
-# diagnostics and writers, the collapse run driver, its report (JSON, text) and its auto pilot. OpenMP for the hot loops (parallel.hpp).
+# diagnostics and writers, the collapse run driver, its report (JSON, text), tables (CSV, JSON) and
+# figures (SVG), and its auto pilot. OpenMP for the hot loops (parallel.hpp).
 add_library(granvisc_axisym STATIC
   src/parallel.cpp
   src/sparse.cpp
@@ -17,6 +18,8 @@ add_library(granvisc_axisym STATIC
   src/vti.cpp
   src/collapse_run.cpp
   src/collapse_report.cpp
+  src/collapse_tables.cpp
+  src/collapse_figures.cpp
   src/collapse_auto.cpp
   src/collapse_fields.cpp
 )

@@ -128,3 +128,32 @@ TEST_CASE("the text report: one row per run, no Lube comparison for a ring, the 
     CHECK(t.substr(t.size() - 18) == "\noutput: ring-out\n");
     CHECK(summary_text(c, runs, RunSettings{}, "", d).find("output:") == std::string::npos);
 }
+
+TEST_CASE("the summary's record of the outputs: the folder or null, the VTK format, auto's choice when given",
+          "[collapse]") {
+    nlohmann::json s = nlohmann::json::object();
+    add_outputs_json(s, "", "xml", nullptr, nullptr);
+    CHECK(s["output"].is_null());
+    CHECK(s["vtk"] == nlohmann::json({{"format", "xml"}, {"nonfinite", nlohmann::json::array()}}));
+    CHECK(!s.contains("auto"));
+    nlohmann::json t = nlohmann::json::object();
+    add_outputs_json(t, "low5mm", "legacy", nullptr, {{"chosen", "dp"}});
+    CHECK(t["output"] == "low5mm");
+    CHECK(t["vtk"]["format"] == "legacy");
+    CHECK(!t["vtk"].contains("collections"));
+    CHECK(t["auto"] == nlohmann::json({{"chosen", "dp"}}));
+}
+
+TEST_CASE("the progress line: this run's ETA, and all runs' with each one to come as long as this one", "[collapse]") {
+    Progress p;
+    p.step = 12;
+    p.t = 0.125;
+    p.dt = 2.5e-4;
+    p.wall_s = 10;
+    p.eta_s = 30;
+    // run 1 of 3: itself 30 s more, then two runs of 10 + 30 s each
+    CHECK(progress_text("dp", 0, 3, p) ==
+          "dp (1/3): step 12  t = 0.1250 s  dt = 2.50e-04 s  wall 10.0 s  ETA 30 s, all models 110 s   ");
+    CHECK(progress_text("mn", 2, 3, p) ==
+          "mn (3/3): step 12  t = 0.1250 s  dt = 2.50e-04 s  wall 10.0 s  ETA 30 s, all models 30 s   ");
+}

@@ -239,4 +239,24 @@ std::string summary_text(const co::CollapseCase& c, const std::vector<RunResult>
     return t;
 }
 
+void add_outputs_json(nlohmann::json& summary, const std::string& folder, const std::string& vtk_format,
+                      const CollapseFieldFiles* fields, const nlohmann::json& auto_record) {
+    using nlohmann::json;
+    summary["output"] = folder.empty() ? json(nullptr) : json(folder);
+    summary["vtk"] = {{"format", vtk_format}, {"nonfinite", fields ? fields->nonfinite() : json::array()}};
+    if (fields && vtk_format == "xml")
+        for (const auto& [m, file] : fields->collections()) summary["vtk"]["collections"][m] = file;
+    if (!auto_record.is_null()) summary["auto"] = auto_record;
+}
+
+std::string progress_text(const std::string& model, std::size_t k, std::size_t n, const Progress& p) {
+    const double after = static_cast<double>(n - k - 1);  // runs still to come after this one
+    const double all = p.eta_s + after * (p.wall_s + p.eta_s);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%s (%zu/%zu): step %ld  t = %.4f s  dt = %.2e s  wall %.1f s  ETA %.0f s, all models %.0f s   ",
+                  model.c_str(), k + 1, n, p.step, p.t, p.dt, p.wall_s, p.eta_s, all);
+    return line;
+}
+
 }  // namespace granvisc::axisym

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "granvisc/axisym/collapse_fields.hpp"
 #include "granvisc/axisym/collapse_run.hpp"
 #include "granvisc/collapse/case.hpp"
 
@@ -44,10 +45,22 @@ std::vector<std::optional<DepositDifference>> deposit_differences(const std::vec
 nlohmann::json deposit_json(const std::optional<DepositDifference>& d, const std::string& reference);
 
 /// The summary of the runs: case, runs with their deposit differences, effects, diagnostics,
-/// linear solver and threads (the caller adds the output folder, the VTK files and auto's choice).
+/// linear solver and threads (add_outputs_json adds the output folder, the VTK files and auto's choice).
 nlohmann::json summary_json(const collapse::CollapseCase& c, const std::vector<RunResult>& runs, const RunSettings& s,
                             const Grid& g, const std::vector<double>& levels,
                             const std::vector<std::optional<DepositDifference>>& diffs);
+
+/// The summary's record of the outputs: "output" (the folder; null when `folder` is empty), "vtk"
+/// ({"format", "nonfinite": the fields with non-finite values; with `fields` and the xml format,
+/// "collections": model -> .pvd file}) and, when `auto_record` is not null, "auto" (auto's choice).
+/// `fields`: the field files written (nullptr: none).
+void add_outputs_json(nlohmann::json& summary, const std::string& folder, const std::string& vtk_format,
+                      const CollapseFieldFiles* fields, const nlohmann::json& auto_record);
+
+/// The progress line of run `k` (from 0) of `n`, of the model `model`: the step, t, dt, the wall
+/// time, this run's ETA and that of all runs (each run still to come taken as long as this one
+/// in all).
+std::string progress_text(const std::string& model, std::size_t k, std::size_t n, const Progress& p);
 
 /// The text report: the case, the effects, one table row per run, each deposit against the
 /// first run's, and the output folder (when not empty).

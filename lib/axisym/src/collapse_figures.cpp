@@ -1,31 +1,49 @@
-// granvisc collapse: figures and tables of a run (see collapse_figures.hpp).
-#include "collapse_figures.hpp"
+#include "granvisc/axisym/collapse_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
-#include <sstream>
 
-#include "cli_common.hpp"
+#include "granvisc/io/number.hpp"
 #include "granvisc/plot/svg.hpp"
+#include "granvisc/rheology/registry.hpp"
 
-namespace granvisc::app {
+namespace granvisc::axisym {
 
 namespace {
+/// The colour of each yield surface in the figures (a plot choice: the same surface keeps its
+/// colour in every figure); a surface not in the table is grey.
+struct SurfaceColour {
+    rheology::Surface surface;
+    const char* colour;
+};
+constexpr SurfaceColour surface_colours[] = {
+    {rheology::Surface::drucker_prager, "#0072B2"},
+    {rheology::Surface::mohr_coulomb, "#D55E00"},
+    {rheology::Surface::matsuoka_nakai, "#009E73"},
+};
+
+/// The registry entry of a run's model name; nullptr for a name not registered.
+const rheology::SurfaceInfo* registered(const std::string& m) {
+    for (const rheology::SurfaceInfo& e : rheology::surface_registry)
+        if (m == e.name) return &e;
+    return nullptr;
+}
+
 const char* model_colour(const std::string& m) {
-    if (m == "dp") return "#0072B2";
-    if (m == "mc") return "#D55E00";
-    if (m == "mn") return "#009E73";
+    if (const rheology::SurfaceInfo* e = registered(m))
+        for (const SurfaceColour& c : surface_colours)
+            if (c.surface == e->surface) return c.colour;
     return "#555555";
 }
 
-/// The model's name as the figures' legends spell it.
+/// The model's name as the figures' legends spell it: "Drucker-Prager (dp)".
 std::string model_title(const std::string& m) {
-    if (m == "dp") return "Drucker-Prager (dp)";
-    if (m == "mc") return "Mohr-Coulomb (mc)";
-    if (m == "mn") return "Matsuoka-Nakai (mn)";
-    return m;
+    const rheology::SurfaceInfo* e = registered(m);
+    return e ? std::string(e->long_name) + " (" + m + ")" : m;
 }
+
+std::string fmt(double value, int digits = 6) { return io::significant(value, digits); }
 
 std::string seconds(double t) { return fmt(t, 4) + " s"; }
 
@@ -37,7 +55,7 @@ struct TimeStyle {
     plot::Dash dash = plot::Dash::solid;
     std::string legend;
 };
-std::vector<TimeStyle> time_styles(const std::vector<axisym::RunResult>& runs) {
+std::vector<TimeStyle> time_styles(const std::vector<RunResult>& runs) {
     std::vector<TimeStyle> ts;
     for (const auto& run : runs)
         for (const auto& snap : run.snapshots) {
@@ -64,7 +82,7 @@ std::vector<TimeStyle> time_styles(const std::vector<axisym::RunResult>& runs) {
 }
 }  // namespace
 
-std::string profiles_svg(const std::vector<axisym::RunResult>& runs, const std::string& case_name, double lube_runout,
+std::string profiles_svg(const std::vector<RunResult>& runs, const std::string& case_name, double lube_runout,
                          double r0) {
     plot::Figure f;
     f.title = "Profiles h(r) of the sand, " + case_name;
@@ -118,7 +136,7 @@ std::string profiles_svg(const std::vector<axisym::RunResult>& runs, const std::
     return plot::to_svg(f);
 }
 
-std::string lode_svg(const axisym::RunResult& run, const axisym::Grid& g, const std::string& case_name) {
+std::string lode_svg(const RunResult& run, const Grid& g, const std::string& case_name) {
     plot::FieldMap m;
     m.title =
         "Lode angle of D in the sand, " + case_name + ", " + model_title(run.model) + ", t = " + seconds(run.lode.t);
@@ -144,7 +162,7 @@ std::string lode_svg(const axisym::RunResult& run, const axisym::Grid& g, const 
     return plot::to_svg(m);
 }
 
-std::string dissipation_svg(const std::vector<axisym::RunResult>& runs, const std::string& case_name) {
+std::string dissipation_svg(const std::vector<RunResult>& runs, const std::string& case_name) {
     plot::Figure f;
     f.title = "Dissipated energy over the Lode angle of D (paper Fig. 17), " + case_name;
     f.x.label = "Lode angle theta [deg] (-30: triaxial compression, 0: shear, +30: triaxial extension)";
@@ -183,52 +201,4 @@ std::string dissipation_svg(const std::vector<axisym::RunResult>& runs, const st
     return plot::to_svg(f);
 }
 
-std::string profiles_csv(const std::vector<axisym::RunResult>& runs) {
-    std::ostringstream o;
-    o << "r_m";
-    for (const auto& run : runs)
-        for (const auto& s : run.snapshots) o << ",h_m_" << run.model << "_" << s.label;
-    o << '\n';
-    if (runs.empty()) return o.str();
-    for (std::size_t i = 0; i < runs.front().r.size(); ++i) {
-        o << fmt(runs.front().r[i], 8);
-        for (const auto& run : runs)
-            for (const auto& s : run.snapshots) o << ',' << fmt(s.h[i], 8);
-        o << '\n';
-    }
-    return o.str();
-}
-
-nlohmann::json profiles_json(const std::vector<axisym::RunResult>& runs) {
-    nlohmann::json j;
-    j["r"] = runs.empty() ? std::vector<double>{} : runs.front().r;
-    j["runs"] = nlohmann::json::array();
-    for (const auto& run : runs) {
-        nlohmann::json r;
-        r["model"] = run.model;
-        r["profiles"] = nlohmann::json::array();
-        for (const auto& s : run.snapshots)
-            r["profiles"].push_back(
-                {{"label", s.label}, {"t", s.t}, {"runout", s.runout}, {"final_height", s.final_height}, {"h", s.h}});
-        j["runs"].push_back(r);
-    }
-    return j;
-}
-
-std::string dissipation_csv(const std::vector<axisym::RunResult>& runs) {
-    std::ostringstream o;
-    o << "theta_low_deg,theta_high_deg";
-    for (const auto& run : runs) o << ",energy_J_" << run.model;
-    o << '\n';
-    if (runs.empty() || runs.front().dissipation.energy.empty()) return o.str();
-    const auto& e = runs.front().dissipation.edges_deg;
-    for (std::size_t b = 0; b + 1 < e.size(); ++b) {
-        o << fmt(e[b]) << ',' << fmt(e[b + 1]);
-        for (const auto& run : runs)
-            o << ',' << fmt(run.dissipation.energy.empty() ? 0.0 : run.dissipation.energy[b], 8);
-        o << '\n';
-    }
-    return o.str();
-}
-
-}  // namespace granvisc::app
+}  // namespace granvisc::axisym
