@@ -8,6 +8,7 @@ add_executable(test_axisym
   test_momentum_transport.cpp
   test_collapse_report.cpp
   test_collapse_tables.cpp
+  test_collapse_figures.cpp
   test_collapse_auto.cpp)
 # OpenMP: test_parts.cpp runs the OpenMP loops of parallel.hpp itself.
 target_link_libraries(test_axisym PRIVATE granvisc::axisym granvisc_catch_main granvisc::warnings OpenMP::OpenMP_CXX)
