@@ -29,11 +29,11 @@ TEST_CASE("collapse: each bad flag exits 2 before any work, one line on stderr n
     // the flags | what the one line must contain
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"--run --cell 0.0031", "numerics.cell = 0.0031"},
-        {"--run --case cylinder-medium", "geometry.case: \"cylinder-medium\" is not one of"},
-        {"--run --models dp,xx", "effects.yield_surface[1]: \"xx\""},
+        {"--run --case cylinder-medium", "geometry.case: unknown case 'cylinder-medium' (known: "},
+        {"--run --models dp,xx", "effects.yield_surface[1]: unknown yield surface 'xx'"},
         {"--run --phi 95", "material.phi_deg: 95 deg is out of range"},
         {"--run --nu-max 1e-6", "nu_max = 1e-06"},
-        {"--run --diagnostics profiles,nonsense", "effects.diagnostics[1]: \"nonsense\""},
+        {"--run --diagnostics profiles,nonsense", "effects.diagnostics[1]: unknown diagnostics 'nonsense'"},
         {"--run --h0 0.25", "geometry.h0 = 0.25: expected < geometry.domain_z = 0.2 m"},
         {"--run --t-end -1", "numerics.t_end: -1 s is out of range"},
         {"--run --linear-solver gmres", "numerics.linear_solver: \"gmres\""},

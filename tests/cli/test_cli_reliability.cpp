@@ -64,7 +64,8 @@ TEST_CASE("echoed values are escaped and cut: a message stays one line", "[cli]"
     CHECK_THAT(refused("element --tensor \"$(printf '1 2 3\\a 0 0 0')\""),
                Catch::Contains("--tensor '3\\x07' is not a number"));
     CHECK(run_cli("element --tensor \"$(printf -- '-2 1 1\\n0 0 0')\"").code == 0);  // a tensor over two lines
-    CHECK_THAT(refused("collapse --case \"$(printf 'ring\\nx')\""), Catch::Contains("\"ring\\nx\" is not one of"));
+    CHECK_THAT(refused("collapse --case \"$(printf 'ring\\nx')\""),
+               Catch::Contains("unknown case 'ring\\nx' (known: "));
     const std::string e =
         refused("element --tensor \"$(printf '%.0s1 ' $(seq 5000))x\" --p \"$(printf '%.0s9' $(seq 5000))x\"");
     CHECK(e.size() < 300);

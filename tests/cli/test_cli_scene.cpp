@@ -56,7 +56,7 @@ TEST_CASE("bad scenes are refused with the key's path, exit 2, before any comput
     };
     const Case cases[] = {
         {R"({"effects": {"yield_surface": "mcc"}})",
-         "effects.yield_surface: \"mcc\" is not one of vm, dp, mc, mn, barodesy, auto"},
+         "effects.yield_surface: unknown yield surface 'mcc' (known: vm, dp, mc, mn, barodesy, auto)"},
         {R"({"material": {"phi_deg": "steep"}})", "material.phi_deg: \"steep\" is not a number"},
         {R"({"material": {"phi_deg": 95}})", "material.phi_deg: 95 deg is out of range: expected (0, 90)"},
         {R"({"material": {"colour": "red"}})", "material.colour: unknown key"},

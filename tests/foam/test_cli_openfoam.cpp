@@ -73,15 +73,15 @@ TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "
     expect_usage_error("--wedge-deg 0", "output.wedge_deg: 0 deg is out of range: expected (0, 10]");
     expect_usage_error("--wedge-deg 10.5", "output.wedge_deg: 10.5 deg is out of range: expected (0, 10]");
     expect_usage_error("--openfoam-time-step fast",
-                       "output.openfoam_time_step: \"fast\" is not one of viscous-limit, courant");
+                       "output.openfoam_time_step: unknown openfoam time step 'fast' (known: viscous-limit, courant)");
     expect_usage_error("--cell 4.5e-3", "numerics.cell");
-    expect_usage_error("--model vm", "output.openfoam_model: \"vm\"");
+    expect_usage_error("--model vm", "output.openfoam_model: unknown yield surface 'vm' (known: dp, mc, mn)");
     expect_usage_error("--solver simpleFoam",
-                       "output.solver: \"simpleFoam\" is not one of interFoam, multiphaseInterFoam");
+                       "output.solver: unknown solver 'simpleFoam' (known: interFoam, multiphaseInterFoam)");
     expect_usage_error("--procs 0", "output.procs: 0 is out of range");
     expect_usage_error("--run", "--openfoam and --run");
     expect_usage_error("--openfoam-domain cube",
-                       "output.openfoam_domain: \"cube\" is not one of wedge, quarter, slope");
+                       "output.openfoam_domain: unknown openfoam domain 'cube' (known: wedge, quarter, slope)");
     expect_usage_error("--openfoam-domain quarter --wedge-deg 5", "--wedge-deg 5: the quarter domain is 3D");
     expect_usage_error("--slope-deg 20", "geometry.slope_deg: a key of the slope domain");
     expect_usage_error("--openfoam-domain quarter --column box", "geometry.column: a key of the slope domain");
@@ -89,7 +89,8 @@ TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "
     expect_usage_error("--openfoam-domain slope --column-width 0.1", "--column-width 0.1 m: the width of a box column");
     expect_usage_error("--openfoam-domain slope --case ring", "geometry.shape = ring");
     expect_usage_error("--openfoam-domain slope --cell 0.01 --column-x 0.1", "geometry.column_x");
-    expect_usage_error("--decomposition metis", "output.decomposition: \"metis\" is not one of simple, scotch");
+    expect_usage_error("--decomposition metis",
+                       "output.decomposition: unknown decomposition 'metis' (known: simple, scotch)");
 }
 
 TEST_CASE("collapse --run with a 3D domain exits 2: granvisc's own solver is axisymmetric", "[cli]") {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "granvisc/io/quote.hpp"
+#include "granvisc/rheology/registry.hpp"
 #include "granvisc/scene/material_keys.hpp"
 #include "granvisc/scene/number_text.hpp"
 
@@ -72,7 +73,7 @@ void check_choice(const Key& k, const std::string& s, const std::string& where) 
     if (k.choices.empty()) return;
     for (const auto& c : k.choices)
         if (c == s) return;
-    throw SceneError(where + ": " + show(json(s)) + " is not one of " + range_text(k));
+    throw SceneError(where + ": " + rheology::unknown_name_message(choice_kind(k.path), io::shown(s), k.choices));
 }
 
 /// Validate one value against its key (type, range, choices); returns it normalised.
@@ -125,6 +126,17 @@ json check(const Key& k, const json& v, const std::string& typed = "") {
 }
 
 }  // namespace
+
+std::string choice_kind(const std::string& path) {
+    const std::string last = path.substr(path.rfind('.') + 1);
+    if (last == "yield_surface" || last == "openfoam_model") return rheology::surface_kind;
+    if (last == "friction") return rheology::friction_law_kind;
+    if (last == "mn_calibration") return rheology::mn_calibration_kind;
+    std::string words = last;
+    for (char& c : words)
+        if (c == '_') c = ' ';
+    return words;
+}
 
 std::string out_of_range_message(const Key& k, double v, const std::string& where, const std::string& typed) {
     std::ostringstream o;

@@ -69,16 +69,17 @@ constexpr MnCalibrationInfo mn_calibration_registry[] = {
     {MnCalibration::meridian, "meridian"},
 };
 
-/// The registry entry of a surface (every enumerator is registered; the tests check).
+/// The registry entry of a surface (every enumerator is registered, the tests check; one that is
+/// not is a programming error, thrown as std::logic_error).
 inline const SurfaceInfo& info(Surface s) {
     for (const SurfaceInfo& e : surface_registry)
         if (e.surface == s) return e;
-    return surface_registry[0];
+    throw std::logic_error("yield surface " + std::to_string(static_cast<int>(s)) + " is not in surface_registry");
 }
 inline const FrictionLawInfo& info(FrictionLaw f) {
     for (const FrictionLawInfo& e : friction_law_registry)
         if (e.law == f) return e;
-    return friction_law_registry[0];
+    throw std::logic_error("friction law " + std::to_string(static_cast<int>(f)) + " is not in friction_law_registry");
 }
 
 /// Short name (command line, JSON, OpenFOAM dictionaries) and long name of a surface.
@@ -134,6 +135,11 @@ inline std::string join_names(const std::vector<std::string>& names) {
     return s;
 }
 
+/// What each registry's names are called in messages ("unknown yield surface 'xx' ...").
+constexpr const char* surface_kind = "yield surface";
+constexpr const char* friction_law_kind = "friction law";
+constexpr const char* mn_calibration_kind = "MN calibration";
+
 /// The one wording of an unknown name: "unknown yield surface 'xx' (known: dp, mc, mn)".
 inline std::string unknown_name_message(const std::string& kind, const std::string& name,
                                         const std::vector<std::string>& known) {
@@ -145,21 +151,21 @@ inline std::string unknown_name_message(const std::string& kind, const std::stri
 inline Surface surface_from_name(const std::string& name, bool granular_only = false) {
     for (const SurfaceInfo& e : surface_registry)
         if (name == e.name && (e.granular || !granular_only)) return e.surface;
-    throw std::invalid_argument(unknown_name_message("yield surface", name, surface_names(granular_only)));
+    throw std::invalid_argument(unknown_name_message(surface_kind, name, surface_names(granular_only)));
 }
 
 /// The friction law of a name; throws std::invalid_argument naming the known ones.
 inline FrictionLaw friction_law_from_name(const std::string& name) {
     for (const FrictionLawInfo& e : friction_law_registry)
         if (name == e.name) return e.law;
-    throw std::invalid_argument(unknown_name_message("friction law", name, friction_law_names()));
+    throw std::invalid_argument(unknown_name_message(friction_law_kind, name, friction_law_names()));
 }
 
 /// The MN calibration of a name; throws std::invalid_argument naming the known ones.
 inline MnCalibration mn_calibration_from_name(const std::string& name) {
     for (const MnCalibrationInfo& e : mn_calibration_registry)
         if (name == e.name) return e.calibration;
-    throw std::invalid_argument(unknown_name_message("MN calibration", name, mn_calibration_names()));
+    throw std::invalid_argument(unknown_name_message(mn_calibration_kind, name, mn_calibration_names()));
 }
 
 }  // namespace rheology

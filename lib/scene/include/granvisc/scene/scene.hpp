@@ -141,6 +141,12 @@ nlohmann::json resolve(const Schema& schema, const nlohmann::json& file, const n
 /// [0.01, 30000]", with `typed` (the flag's text) instead of v when given.
 std::string out_of_range_message(const Key& k, double v, const std::string& where, const std::string& typed = "");
 
+/// What the names of a key with choices are called in its refusal, "<path>: unknown <what> 'xx'
+/// (known: a, b)" (rheology::unknown_name_message): the registry's kind for the keys that take
+/// registered names (yield_surface, openfoam_model, friction, mn_calibration), else the key's
+/// last path component in words ("geometry.width_shape": "width shape").
+std::string choice_kind(const std::string& path);
+
 /// The value at "section.name" of a resolved scene.
 const nlohmann::json& at(const nlohmann::json& scene, const std::string& path);
 
