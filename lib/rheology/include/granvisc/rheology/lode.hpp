@@ -182,6 +182,14 @@ inline void lode_cos_sin(const DeviatoricInvariants& inv, double& c, double& s) 
 /// The Lode angle [rad] of A (eq. 12, accurate everywhere); 0 for a tensor at rest.
 inline double lode_angle(const Sym3& a) { return deviatoric_invariants(a).theta; }
 
+/// The strain rate of unit norm (eq. 8) with Lode angle theta [rad] (eq. 12), principal axes x,
+/// y, z: the principal values of a unit-norm deviator, d_y = -(2/sqrt3) sin(theta) and
+/// d_x - d_z = 2 cos(theta).
+inline Sym3 unit_strain_rate(double theta) {
+    const double d2 = -2.0 / sqrt3 * std::sin(theta), c = std::cos(theta);
+    return Sym3::diagonal(0.5 * (-d2 + 2 * c), d2, 0.5 * (-d2 - 2 * c));
+}
+
 /// The deformation types of the paper's Fig. 1, by Lode angle.
 enum class DeformationType {
     at_rest,

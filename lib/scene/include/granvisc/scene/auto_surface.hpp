@@ -42,9 +42,7 @@ inline double stress_difference_vs_dp(rheology::Surface s, double mu, double the
     namespace rh = rheology;
     double worst = 0;
     for (double t : {-theta_max, theta_max}) {
-        const double d2 = -2.0 / rh::sqrt3 * std::sin(t), ct = std::cos(t);
-        const rh::Sym3 d = rh::Sym3::diagonal(0.5 * (-d2 + 2 * ct), d2, 0.5 * (-d2 - 2 * ct));
-        const rh::DeviatoricInvariants inv = rh::deviatoric_invariants(d);
+        const rh::DeviatoricInvariants inv = rh::deviatoric_invariants(rh::unit_strain_rate(t));
         worst = std::fmax(worst, std::fabs(rh::deviatoric_radius(s, mu, inv, c) / mu - 1.0));
     }
     return worst;
