@@ -38,7 +38,7 @@ void run_element(SceneCli& cli) {
     warn_if_low_branch_ill_posed(rq.setup.viscosity.friction);
     {
         el::Setup check = rq.setup;  // "auto" alone: the surfaces are chosen per tensor
-        if (check.models.empty()) check.models = {el::Model::dp};
+        if (check.models.empty()) check.models = {rheology::Surface::drucker_prager};
         check.validate();
     }
     if (!rq.batch.empty()) {
@@ -80,7 +80,7 @@ void run_element(SceneCli& cli) {
     }
     if (!svg.empty()) {
         el::Setup fig = rq.setup;
-        if (fig.models.empty()) fig.models = {el::Model::dp, el::Model::mc, el::Model::mn};
+        if (fig.models.empty()) fig.models = el::default_models();
         io::write_file_atomic(svg, deviatoric_plane_svg(fig, reports));
         if (!as_json) std::cout << "\nWrote " << svg << " (Fig. 3: the yield surfaces in the deviatoric plane)\n";
     }

@@ -33,15 +33,15 @@ TEST_CASE("non-symmetric input: the symmetric part is used, with a warning", "[e
 
 TEST_CASE("at rest: no NaN in the stress, nu = nu_max, flagged", "[element][hard]") {
     element::Setup s;
-    s.models = {element::Model::vm, element::Model::dp, element::Model::mc, element::Model::mn,
-                element::Model::barodesy};
+    s.models = {rheology::Surface::von_mises, rheology::Surface::drucker_prager, rheology::Surface::mohr_coulomb,
+                rheology::Surface::matsuoka_nakai, element::Model::barodesy()};
     s.p = 10;
     const element::Report r = element::evaluate(rheology::Sym3{}, s);
     CHECK(r.at_rest);
     for (const auto& m : r.results) {
         CHECK(m.t.xx == -10.0);
         CHECK(m.tdev_norm_over_p == 0.0);
-        if (m.model != element::Model::barodesy) {
+        if (!m.model.is_barodesy()) {
             CHECK(m.nu == s.viscosity.nu_max);
             CHECK(m.nu_clipped);
             CHECK(m.yield_residual < 0);  // inside the surface
@@ -64,7 +64,7 @@ TEST_CASE("lode sweep: unit tensors span -30 ... 30 deg and DP is a circle", "[e
     CHECK_THAT(sweep.front().theta, WithinAbs(-rheology::pi / 6, 1e-15));
     CHECK_THAT(sweep.back().theta, WithinAbs(rheology::pi / 6, 1e-15));
     for (const auto& pt : sweep) {
-        CHECK_THAT(rheology::lode_angle(element::unit_strain_rate(pt.theta)), WithinAbs(pt.theta, 1e-14));
+        CHECK_THAT(rheology::lode_angle(rheology::unit_strain_rate(pt.theta)), WithinAbs(pt.theta, 1e-14));
         CHECK_THAT(pt.radius[0], WithinRel(std::sin(36.5 * rheology::pi / 180), 1e-14));
     }
     CHECK(sweep.front().radius[1] > sweep.back().radius[1]);  // MC: compression above extension
@@ -75,6 +75,5 @@ TEST_CASE("bad setup values are refused naming the value", "[element][params]") 
     s.p = -1;
     CHECK_THROWS_WITH(element::evaluate(rheology::Sym3::diagonal(-1, 0, 1), s), Catch::Contains("p = -1"));
     s = element::Setup{};
-    CHECK_THROWS_WITH(element::model_from_name("mcc"),
-                      Catch::Contains("mcc") && Catch::Contains("vm, dp, mc, mn, barodesy"));
+    CHECK_THROWS_WITH(element::model_from_name("mcc"), "unknown yield surface 'mcc' (known: vm, dp, mc, mn, barodesy)");
 }

@@ -61,20 +61,22 @@ TEST_CASE("auto for a tensor: the choice added once, evaluated again and recorde
     CHECK(models_of(a.report) == rq.setup.models);
 
     rq.auto_surface = true;
-    rq.setup.models = {Model::dp, Model::mc};
+    rq.setup.models = {Model(rh::Surface::drucker_prager), Model(rh::Surface::mohr_coulomb)};
     calls = 0;
     a = evaluate_with_auto(rq, eval);
     CHECK(calls == 2);
-    CHECK(models_of(a.report) == std::vector<Model>{Model::dp, Model::mc, Model::mn});
+    CHECK(models_of(a.report) == std::vector<Model>{Model(rh::Surface::drucker_prager),
+                                                    Model(rh::Surface::mohr_coulomb),
+                                                    Model(rh::Surface::matsuoka_nakai)});
     CHECK(a.choice["chosen"] == "mn");
     CHECK(a.choice["lode_bound_deg"].get<double>() == Approx(30));
     CHECK(a.choice["tolerance"] == rq.auto_tolerance);
     for (const char* k : {"reason", "stress_error_mc_vs_dp", "stress_error_mn_vs_dp"}) CHECK(a.choice.contains(k));
 
-    rq.setup.models = {Model::mn};  // already there: not twice
-    CHECK(models_of(evaluate_with_auto(rq, eval).report) == std::vector<Model>{Model::mn});
+    rq.setup.models = {Model(rh::Surface::matsuoka_nakai)};  // already there: not twice
+    CHECK(models_of(evaluate_with_auto(rq, eval).report) == std::vector<Model>{Model(rh::Surface::matsuoka_nakai)});
     rq.setup.models.clear();  // auto alone: the choice alone
-    CHECK(models_of(evaluate_with_auto(rq, eval).report) == std::vector<Model>{Model::mn});
+    CHECK(models_of(evaluate_with_auto(rq, eval).report) == std::vector<Model>{Model(rh::Surface::matsuoka_nakai)});
     CHECK(models_of(evaluate_with_auto(rq, [](const Setup& s) { return evaluate(shear(), s); }).report) ==
-          std::vector<Model>{Model::dp});
+          std::vector<Model>{Model(rh::Surface::drucker_prager)});
 }

@@ -39,7 +39,8 @@ bool has_line_starting(const std::vector<std::string>& ls, const std::string& st
 TEST_CASE("report: every key of a tensor's JSON, degrees, T symmetric with tr T = -3 p", "[element][report]") {
     Setup s;
     s.p = 1000;
-    s.models = {Model::dp, Model::mc, Model::mn, Model::vm, Model::barodesy};
+    s.models = {Model(rh::Surface::drucker_prager), Model(rh::Surface::mohr_coulomb),
+                Model(rh::Surface::matsuoka_nakai), Model(rh::Surface::von_mises), Model::barodesy()};
     const json j = report_json(evaluate(txc, s));
     const json& t = j["tensor"];
     for (const char* k : {"norm", "I1", "I2", "I3", "lode_angle_deg", "trace_removed", "skew_norm_removed"})
@@ -93,7 +94,7 @@ TEST_CASE("report: at rest, null viscosities, and the text says so", "[element][
 
 TEST_CASE("report: the text of a tensor: D, its invariants, one row per model, auto's line", "[element][report]") {
     Setup s;
-    s.models = {Model::dp, Model::mn};
+    s.models = {Model(rh::Surface::drucker_prager), Model(rh::Surface::matsuoka_nakai)};
     const Report r = evaluate(txc, s);
     auto t = lines(report_text(r, s));
     CHECK(t[0] == "Strain rate D [1/s] used (symmetric, deviatoric):");
@@ -129,7 +130,7 @@ TEST_CASE("report: Table 1's text, three tensors of three rows, the paper's DP r
 
 TEST_CASE("report: the Lode-angle sweep from -30 to 30 deg, null and '-' where not finite", "[element][report]") {
     Setup s;
-    s.models = {Model::dp, Model::barodesy};
+    s.models = {Model(rh::Surface::drucker_prager), Model::barodesy()};
     const auto sweep = lode_sweep(3, s);
     const json j = lode_sweep_json(sweep, s);
     CHECK(j["phi_deg"].get<double>() == Approx(36.5));

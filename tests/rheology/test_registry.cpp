@@ -54,7 +54,8 @@ TEST_CASE("registry: an unknown name is refused naming the known ones, in one wo
                       "unknown friction law 'muI' (known: constant, mu_i, mu_i_regularised)");
     CHECK_THROWS_WITH(mn_calibration_from_name("Meridian"),
                       "unknown MN calibration 'Meridian' (known: isochoric, meridian)");
-    CHECK_THROWS_WITH(granvisc::element::model_from_name("xx"), "unknown model 'xx' (known: vm, dp, mc, mn, barodesy)");
+    CHECK_THROWS_WITH(granvisc::element::model_from_name("xx"),
+                      "unknown yield surface 'xx' (known: vm, dp, mc, mn, barodesy)");
 }
 
 TEST_CASE("registry: the element test takes every registered surface by its name", "[rheology][registry]") {

@@ -19,15 +19,6 @@ std::string num(double v) {
     return s.str();
 }
 
-Surface surface_of(Model m) {
-    switch (m) {
-        case Model::vm: return Surface::von_mises;
-        case Model::mc: return Surface::mohr_coulomb;
-        case Model::mn: return Surface::matsuoka_nakai;
-        default: return Surface::drucker_prager;
-    }
-}
-
 /// Angle between the deviator of the associated flow direction and D, sign of lambda chosen so
 /// that the angle is at most 90 deg (dissipative flow).
 double flow_rule_angle(const Sym3& n, const Sym3& d) {
@@ -36,33 +27,36 @@ double flow_rule_angle(const Sym3& n, const Sym3& d) {
 }
 }  // namespace
 
+Surface Model::surface() const {
+    if (barodesy_) throw std::invalid_argument("barodesy is not a yield surface: a stress law, not a viscosity");
+    return surface_;
+}
+
+std::vector<std::string> model_names() { return rheology::surface_names(false, {barodesy_name}); }
+
 Model model_from_name(const std::string& s) {
-    if (s == "vm") return Model::vm;
-    if (s == "dp") return Model::dp;
-    if (s == "mc") return Model::mc;
-    if (s == "mn") return Model::mn;
-    if (s == "barodesy") return Model::barodesy;
-    const std::vector<std::string> known = rheology::surface_names(false, {"barodesy"});
-    throw std::invalid_argument(rheology::unknown_name_message("model", s, known));
+    if (s == barodesy_name) return Model::barodesy();
+    for (const SurfaceInfo& e : surface_registry)
+        if (s == e.name) return e.surface;
+    throw std::invalid_argument(rheology::unknown_name_message(surface_kind, s, model_names()));
 }
 
-const char* name(Model m) {
-    switch (m) {
-        case Model::vm: return "vm";
-        case Model::dp: return "dp";
-        case Model::mc: return "mc";
-        case Model::mn: return "mn";
-        case Model::barodesy: return "barodesy";
-    }
-    return "?";
-}
+const char* name(Model m) { return m.is_barodesy() ? barodesy_name : rheology::short_name(m.surface()); }
 
-const char* long_name(Model m) { return m == Model::barodesy ? "Barodesy" : rheology::long_name(surface_of(m)); }
+const char* long_name(Model m) { return m.is_barodesy() ? barodesy_long_name : rheology::long_name(m.surface()); }
+
+std::vector<Model> default_models() {
+    std::vector<Model> out;
+    for (const SurfaceInfo& e : surface_registry)
+        if (e.granular) out.push_back(e.surface);
+    return out;
+}
 
 void Setup::validate() const {
     if (!(std::isfinite(p) && p >= 0))
         throw std::invalid_argument("p = " + num(p) + " Pa: expected a finite pressure >= 0");
-    if (models.empty()) throw std::invalid_argument("models: expected at least one of vm, dp, mc, mn, barodesy");
+    if (models.empty())
+        throw std::invalid_argument("models: expected at least one of " + rheology::join_names(model_names()));
     rheology::ViscosityParams v = viscosity;
     v.surface = Surface::drucker_prager;  // tau_y is checked below
     rheology::validate(v);
@@ -73,12 +67,6 @@ void Setup::validate() const {
 std::vector<Sym3> table1_tensors() {
     const double s = 1.0 / sqrt3;
     return {Sym3::diagonal(-2 * s, s, s), Sym3::diagonal(-1, 0, 1), Sym3::diagonal(2 * s, -s, -s)};
-}
-
-Sym3 unit_strain_rate(double theta) {
-    // Principal values of a unit-norm deviator: d2 = -(2/sqrt3) sin(theta), d1 - d3 = 2 cos(theta).
-    const double d2 = -2.0 / sqrt3 * std::sin(theta), c = std::cos(theta);
-    return Sym3::diagonal(0.5 * (-d2 + 2 * c), d2, 0.5 * (-d2 - 2 * c));
 }
 
 Report evaluate(const double l[3][3], const Setup& setup) {
@@ -158,7 +146,7 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
         ModelResult r;
         r.model = m;
         r.non_alignment = nan;
-        if (m == Model::barodesy) {
+        if (m.is_barodesy()) {
             const double mu = sin(setup.viscosity.friction.phi);
             const double k = matsuoka_nakai_k(mu, setup.viscosity.mn_calibration);
             r.mu = mu;
@@ -173,9 +161,9 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
             r.non_alignment = rep.at_rest ? nan : deviatoric_angle(r.t, d);
         } else {
             ViscosityParams v = setup.viscosity;
-            v.surface = surface_of(m);
+            v.surface = m.surface();
             v.tau_y = setup.tau_y >= 0 ? setup.tau_y : std::sin(v.friction.phi) * p;
-            if (m == Model::vm && !(v.tau_y > 0))
+            if (m.is(Surface::von_mises) && !(v.tau_y > 0))
                 throw std::invalid_argument("tau_y = " + num(v.tau_y) +
                                             " Pa: von Mises needs a yield stress > 0 (p > 0 or --tau-y)");
             const YieldViscosity yv = yield_viscosity(v, d, p);
@@ -185,11 +173,13 @@ Report evaluate(const Sym3& d_in, const Setup& setup) {
             r.t = aligned_stress(yv.eta, d, p);
             r.nu = capped_kinematic_viscosity(v, yv.eta);
             r.nu_clipped = !(yv.eta / v.rho >= v.nu_min && yv.eta / v.rho <= v.nu_max);
-            r.yield_residual =
-                p > 0 ? yield_residual(v.surface, r.t, m == Model::vm ? 0.0 : yv.mu, v.tau_y, v.mn_calibration) : nan;
+            r.yield_residual = p > 0 ? yield_residual(v.surface, r.t, m.is(Surface::von_mises) ? 0.0 : yv.mu, v.tau_y,
+                                                      v.mn_calibration)
+                                     : nan;
             if (!rep.at_rest && p > 0) {
-                if (m == Model::mn) r.non_alignment = flow_rule_angle(matsuoka_nakai_normal(r.t), d);
-                if (m == Model::dp) r.non_alignment = flow_rule_angle(drucker_prager_normal(r.t, yv.mu), d);
+                if (m.is(Surface::matsuoka_nakai)) r.non_alignment = flow_rule_angle(matsuoka_nakai_normal(r.t), d);
+                if (m.is(Surface::drucker_prager))
+                    r.non_alignment = flow_rule_angle(drucker_prager_normal(r.t, yv.mu), d);
             }
         }
         const Sym3 tdev = deviator(r.t);
@@ -223,7 +213,7 @@ void warn_non_finite(Report& rep, const Setup& setup) {
         auto check = [&](const char* name, double v) {
             if (!std::isfinite(v)) bad.emplace_back(name);
         };
-        if (r.model != Model::barodesy) {
+        if (!r.model.is_barodesy()) {
             check("eta", r.eta);
             check("yield_residual", r.yield_residual);
             check("nu", r.nu);
@@ -231,7 +221,7 @@ void warn_non_finite(Report& rep, const Setup& setup) {
         check("mu", r.mu);
         check("tdev_norm_over_p", r.tdev_norm_over_p);
         check("t_norm_over_p", r.t_norm_over_p);
-        if (bad.empty() && r.model != Model::barodesy && std::fabs(r.yield_residual) > 1e-8) {
+        if (bad.empty() && !r.model.is_barodesy() && std::fabs(r.yield_residual) > 1e-8) {
             rep.warnings.push_back(std::string(name(r.model)) + ": the stress misses its own yield surface (residual " +
                                    num(r.yield_residual) + "): its numbers under- or overflow the double range at " +
                                    scale + "; the result is meaningless at these magnitudes");

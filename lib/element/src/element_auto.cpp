@@ -14,12 +14,13 @@ scene::SurfaceChoice choose_for(const Report& r, const Request& rq) {
 
 AutoEvaluation evaluate_with_auto(const Request& rq, const std::function<Report(const Setup&)>& eval) {
     AutoEvaluation out;
-    out.report =
-        eval(rq.setup.models.empty() ? Setup{rq.setup.p, {Model::dp}, rq.setup.viscosity, rq.setup.tau_y} : rq.setup);
+    out.report = eval(rq.setup.models.empty()
+                          ? Setup{rq.setup.p, {rh::Surface::drucker_prager}, rq.setup.viscosity, rq.setup.tau_y}
+                          : rq.setup);
     if (!rq.auto_surface) return out;
     const scene::SurfaceChoice ch = choose_for(out.report, rq);
     Setup s = rq.setup;
-    const Model m = model_from_name(rh::short_name(ch.surface));
+    const Model m = ch.surface;
     bool present = false;
     for (auto x : s.models) present |= x == m;
     if (!present) s.models.push_back(m);

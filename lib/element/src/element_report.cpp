@@ -84,7 +84,7 @@ json report_json(const Report& r, const json& choice) {
                   {"nu", number_or_null(m.nu)},
                   {"nu_clipped", m.nu_clipped},
                   {"mu", m.mu}};
-        if (m.model == Model::barodesy) {
+        if (m.model.is_barodesy()) {
             j["mn_yield_residual"] = number_or_null(m.mn_residual);
             j["non_alignment_deg"] = number_or_null(m.non_alignment * 180.0 / rh::pi);
         } else if (std::isfinite(m.non_alignment)) {
@@ -114,15 +114,15 @@ std::string report_text(const Report& r, const Setup& s, const json& choice) {
         o << nm << cell(m.eta, 10) << cell(m.eta_normd_over_p, 9) << cell(m.tdev_norm_over_p, 9)
           << cell(m.tdev_relative_to_dp, 8) << cell(m.t_norm_over_p, 11) << cell(m.t_paper_over_p, 14)
           << cell(m.t_paper_relative_to_dp, 7) << cell(m.yield_residual, 10, 2) << cell(m.nu, 11)
-          << (m.model == Model::barodesy ? "      -" : (m.nu_clipped ? "    yes" : "     no")) << "\n";
+          << (m.model.is_barodesy() ? "      -" : (m.nu_clipped ? "    yes" : "     no")) << "\n";
     }
     o << "\nStress T = 2 eta D - p I [Pa] (tension positive):\n";
     for (const auto& m : r.results) {
         o << "  " << long_name(m.model);
-        if (m.model == Model::barodesy)
+        if (m.model.is_barodesy())
             o << " (critical state, eqs. 17-19; not aligned with D by " << fmt(m.non_alignment * 180 / rh::pi, 4)
               << " deg; in the MN yield function: residual " << fmt(m.mn_residual, 3) << ")";
-        else if (std::isfinite(m.non_alignment) && m.model == Model::mn)
+        else if (std::isfinite(m.non_alignment) && m.model.is(rh::Surface::matsuoka_nakai))
             o << " (associated flow rule, eq. 20, would deviate from D by " << fmt(m.non_alignment * 180 / rh::pi, 4)
               << " deg)";
         o << ":\n" << tensor_rows(m.t, "    ");

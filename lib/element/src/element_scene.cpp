@@ -62,9 +62,13 @@ const scene::Schema& scene_schema() {
         s.add(scene::boolean_key("geometry.table1", false, "the paper's Table 1 (three tensors)", "--table1"));
         s.add(scene::integer_key("geometry.lode_sweep", 0, "N Lode angles from -30 to 30 deg (Fig. 3 data); 0: none",
                                  "--lode-sweep", 0, 1000000));
-        s.add(scene::names_key("effects.yield_surface", json::array({"dp", "mc", "mn"}),
+        std::vector<std::string> choices = model_names();
+        choices.push_back("auto");
+        json defaults = json::array();
+        for (Model m : default_models()) defaults.push_back(name(m));
+        s.add(scene::names_key("effects.yield_surface", defaults,
                                "yield surfaces to evaluate; auto: the simplest accurate enough for this tensor",
-                               "--models", rheology::surface_names(false, {"barodesy", "auto"})));
+                               "--models", choices));
         s.add(scene::number_key("effects.auto_tolerance", 0.01, "",
                                 "relative ||T_dev|| error that auto accepts from DP", "--auto-tol", 0, 1, true, true));
         s.add(scene::string_key("output.svg", nullptr,
@@ -112,7 +116,8 @@ Request request_from_scene(const json& sc) {
         r.setup.models.push_back(model_from_name(name));
     }
     if (r.setup.models.empty() && !r.auto_surface)
-        throw scene::SceneError("effects.yield_surface: expected at least one of vm, dp, mc, mn, barodesy, auto");
+        throw scene::SceneError("effects.yield_surface: expected at least one of " +
+                                rheology::join_names(model_names()) + ", auto");
     const int modes =
         (r.tensor.empty() ? 0 : 1) + (r.table1 ? 1 : 0) + (r.lode_sweep > 0 ? 1 : 0) + (r.batch.empty() ? 0 : 1);
     if (modes > 1) throw scene::SceneError("geometry: tensor, batch, table1 and lode_sweep are exclusive: give one");

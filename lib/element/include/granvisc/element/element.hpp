@@ -22,19 +22,49 @@
 
 namespace granvisc::element {
 
-enum class Model { vm, dp, mc, mn, barodesy };
+/// A model of the element test: a registered yield surface (rheology/registry.hpp), or
+/// Barodesy, which is element-only: a stress law of its own (eqs. 17-19), not a viscosity, so
+/// the solvers, the batch and OpenFOAM cannot take it and the surface registry does not hold it.
+class Model {
+public:
+    /// Every registered yield surface is a model.
+    constexpr Model(rheology::Surface s) : surface_(s) {}  // NOLINT(google-explicit-constructor)
+    static constexpr Model barodesy() { return Model(); }
+    constexpr bool is_barodesy() const { return barodesy_; }
+    /// Whether this is the yield surface s.
+    constexpr bool is(rheology::Surface s) const { return !barodesy_ && surface_ == s; }
+    /// The yield surface; throws std::invalid_argument for Barodesy, which is none.
+    rheology::Surface surface() const;
+    friend constexpr bool operator==(const Model& a, const Model& b) {
+        return a.barodesy_ == b.barodesy_ && (a.barodesy_ || a.surface_ == b.surface_);
+    }
 
-/// "vm", "dp", "mc", "mn", "barodesy"; throws std::invalid_argument listing the valid names.
+private:
+    constexpr Model() : barodesy_(true) {}
+    rheology::Surface surface_ = rheology::Surface::drucker_prager;  ///< unused for Barodesy
+    bool barodesy_ = false;
+};
+
+/// Barodesy's name and long name, the element-only model.
+constexpr const char* barodesy_name = "barodesy";
+constexpr const char* barodesy_long_name = "Barodesy";
+
+/// The names the element test takes: the registry's surfaces, then barodesy.
+std::vector<std::string> model_names();
+/// The model of a name of model_names(); throws std::invalid_argument in the registry's words
+/// (unknown yield surface 'xx' (known: vm, dp, mc, mn, barodesy)).
 Model model_from_name(const std::string& name);
 const char* name(Model m);
 const char* long_name(Model m);
+/// The default models: the registry's pressure-dependent (granular) surfaces, dp, mc, mn.
+std::vector<Model> default_models();
 
 /// What the element test is evaluated with. Angles in rad.
 struct Setup {
-    double p = 1.0;                                                 ///< pressure p [Pa]; >= 0
-    std::vector<Model> models = {Model::dp, Model::mc, Model::mn};  ///< non-empty
-    rheology::ViscosityParams viscosity;  ///< phi (friction.phi), rho, cap, MN calibration, friction law
-    double tau_y = -1.0;                  ///< von Mises yield stress [Pa]; < 0: sin(phi) p (agrees with DP)
+    double p = 1.0;                                ///< pressure p [Pa]; >= 0
+    std::vector<Model> models = default_models();  ///< non-empty
+    rheology::ViscosityParams viscosity;           ///< phi (friction.phi), rho, cap, MN calibration, friction law
+    double tau_y = -1.0;                           ///< von Mises yield stress [Pa]; < 0: sin(phi) p (agrees with DP)
     void validate() const;
 };
 
@@ -50,7 +80,7 @@ struct TensorInfo {
 };
 
 struct ModelResult {
-    Model model = Model::dp;
+    Model model = rheology::Surface::drucker_prager;
     double eta = 0;                  ///< [Pa s] on the yield surface (uncapped); +inf at rest; NaN for Barodesy
     double eta_normd_over_p = 0;     ///< eta ||D|| / p; NaN at rest and for Barodesy
     double tdev_norm_over_p = 0;     ///< ||T_dev|| / p
@@ -91,9 +121,6 @@ void warn_non_finite(Report& rep, const Setup& setup);
 
 /// Table 1's three strain-rate tensors, exact: (-2, 1, 1)/sqrt3, (-1, 0, 1), (2, -1, -1)/sqrt3.
 std::vector<rheology::Sym3> table1_tensors();
-
-/// Strain rate of unit norm (eq. 8) with Lode angle theta [rad], principal axes x, y, z.
-rheology::Sym3 unit_strain_rate(double theta);
 
 /// Deviatoric radius ||T_dev|| / p of each surface at Lode angle theta (Fig. 3's data).
 struct SweepPoint {
