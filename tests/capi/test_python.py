@@ -17,7 +17,7 @@ import numpy as np
 import granvisc
 
 EXE = sys.argv[1]
-MODELS = ("dp", "mc", "mn", "vm")
+MODELS = granvisc.surface_names()  # the registry's, from the C library
 failures = []
 
 
@@ -80,7 +80,7 @@ p[4] = 2.0  # p = 0 makes the row bad for von Mises (no tau_y), and a bad row is
 with tempfile.TemporaryDirectory() as tmp:
     src, dst = os.path.join(tmp, "in.npy"), os.path.join(tmp, "out.npy")
     np.save(src, np.column_stack([D, p]))
-    code, out, err = cli("element", "--batch", src, "--out", dst, "--models", "dp,mc,mn,vm", "--json")
+    code, out, err = cli("element", "--batch", src, "--out", dst, "--models", ",".join(MODELS), "--json")
     check(code == 0, "element --batch: exit %d %s" % (code, err))
     res = np.load(dst)
     check(res.dtype.names[0] == "theta_deg", "the .npy result has named fields: %r" % (res.dtype.names,))
@@ -119,12 +119,22 @@ check(eta.shape == (2, 3), "shape (..., 3, 3) -> %r" % (eta.shape,))
 sym = np.array([-1.0, 0, 1, 0, 0.2, 0])
 check(close(float(eta[0, 0]), float(granvisc.viscosity(sym, 1000.0, model="dp"))), "3x3 input uses the symmetric part")
 check(granvisc.viscosity(np.ones((4, 6)) * sym, np.array([1.0, 2, 3, 4]), model="mc").shape == (4,), "p per tensor")
-for bad, text in (((sym, 1.0), {"model": "xx"}), ((np.ones(5), 1.0), {}), ((sym, 1.0), {"phi_deg": 95})):
+for bad, text in (((np.ones(5), 1.0), {}), ((sym, 1.0), {"phi_deg": 95})):
     try:
         granvisc.viscosity(*bad, **text)
         failures.append("no error for %r" % (text,))
     except ValueError as e:
         check("expected" in str(e), "error message %r" % str(e))
+# an unknown name: the registry's words (unknown_name_message), the same as the command line's
+unknown = "unknown yield surface 'xx' (known: "
+try:
+    granvisc.viscosity(sym, 1.0, model="xx")
+    failures.append("no error for model 'xx'")
+except ValueError as e:
+    check(str(e) == "granvisc: " + unknown + ", ".join(MODELS) + ")", "error message %r" % str(e))
+code, out, err = cli("element", "--tensor", "0 0 0 0 0.5 0", "--models", "xx")
+check(code == 2 and unknown in err, "element --models xx: exit %d %r" % (code, err))
+check(tuple(MODELS[:4]) == ("vm", "dp", "mc", "mn"), "surface names %r" % (MODELS,))
 check(granvisc.version().count(".") == 2, "version %r" % granvisc.version())
 
 if failures:

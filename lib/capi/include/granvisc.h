@@ -31,7 +31,7 @@ extern "C" {
 /** The parameters of one evaluation; granvisc_default_params fills in granvisc's defaults. */
 typedef struct granvisc_params {
     int abi;                   /**< GRANVISC_C_ABI */
-    const char* surface;       /**< "dp", "mc", "mn" or "vm" */
+    const char* surface;       /**< a name of granvisc_surface_names(): "vm", "dp", "mc", "mn" */
     double phi_deg;            /**< friction angle [deg], mu = sin(phi); default 36.5 */
     double rho;                /**< bulk density [kg/m^3] for nu = eta / rho; default 1430 */
     double nu_min, nu_max;     /**< the cap [m^2/s]; default 1e-5, 1 */
@@ -51,6 +51,11 @@ GRANVISC_C_API int granvisc_evaluate(const granvisc_params* prm, size_t n, const
 
 /** The message of the last failed call in this thread ("" when none). */
 GRANVISC_C_API const char* granvisc_last_error(void);
+
+/** The names `surface` takes (the registry's, lib/rheology registry.hpp), in registry order,
+ *  separated by ", ": "vm, dp, mc, mn". An unknown name makes granvisc_evaluate return 2 with
+ *  "unknown yield surface 'xx' (known: vm, dp, mc, mn)". */
+GRANVISC_C_API const char* granvisc_surface_names(void);
 
 /** The granvisc version, e.g. "0.1.0". */
 GRANVISC_C_API const char* granvisc_version(void);

@@ -78,4 +78,9 @@ const char* granvisc_last_error(void) { return last_error.c_str(); }
 
 const char* granvisc_version(void) { return GRANVISC_VERSION; }
 
+const char* granvisc_surface_names(void) {
+    static const std::string names = rh::join_names(rh::surface_names());
+    return names.c_str();
+}
+
 }  // extern "C"

@@ -20,9 +20,7 @@ import os
 
 import numpy as np
 
-__all__ = ["viscosity", "kinematic_viscosity", "evaluate", "defaults", "version", "library_path"]
-
-MODELS = ("dp", "mc", "mn", "vm")
+__all__ = ["viscosity", "kinematic_viscosity", "evaluate", "defaults", "surface_names", "version", "library_path"]
 
 
 class _Params(ctypes.Structure):
@@ -65,6 +63,13 @@ _lib.granvisc_evaluate.argtypes = [ctypes.POINTER(_Params), ctypes.c_size_t, _db
 _lib.granvisc_evaluate.restype = ctypes.c_int
 _lib.granvisc_last_error.restype = ctypes.c_char_p
 _lib.granvisc_version.restype = ctypes.c_char_p
+_lib.granvisc_surface_names.restype = ctypes.c_char_p
+
+
+def surface_names():
+    """The names `model` takes, from the C library's registry (granvisc_surface_names), in
+    registry order: vm, dp, mc, mn."""
+    return tuple(_lib.granvisc_surface_names().decode().split(", "))
 
 
 def version():
@@ -104,8 +109,8 @@ def _tensors(D):
 
 def _call(D, p, given, wanted):
     model = given["model"]
-    if model is not None and model not in MODELS:
-        raise ValueError("model %r: expected one of %s" % (model, ", ".join(MODELS)))
+    if model is not None and not isinstance(model, str):
+        raise TypeError("model: %r is not a string" % (model,))
     D = _tensors(D)
     shape = D.shape[:-1]
     n = int(np.prod(shape, dtype=np.int64))
@@ -145,7 +150,7 @@ def _given(args):
 
 def viscosity(D, p, model=None, phi_deg=None, *, rho=None, nu_min=None, nu_max=None, tau_y=None,
               strain_rate_floor=None, p_min=None, mn_calibration=None):
-    """The viscosity eta [Pa s] on the yield surface `model` (dp, mc, mn, vm), uncapped
+    """The viscosity eta [Pa s] on the yield surface `model` (one of surface_names()), uncapped
     (+inf at rest), for strain rates D [1/s] and pressures p [Pa]: the element test's eta."""
     return _call(D, p, _given(locals()), ("eta",))["eta"]
 
