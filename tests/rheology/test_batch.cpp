@@ -315,3 +315,38 @@ TEST_CASE("batch: equals the scalar kernel with a trace up to 10^3 times ||dev D
         }
     }
 }
+
+TEST_CASE("batch: a surface without a vector loop takes the scalar kernel for every cell, on every instruction set",
+          "[rheology][batch]") {
+    // One past the last enumerator stands for a newly added surface that batch.hpp has no loop for.
+    const Surface added = static_cast<Surface>(static_cast<int>(Surface::matsuoka_nakai) + 1);
+    REQUIRE(!detail::has_vector_loop(added));
+    for (Surface s : {Surface::von_mises, Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai})
+        CHECK(detail::has_vector_loop(s));
+    ViscosityParams prm = params(Surface::drucker_prager, 36.5);
+    prm.surface = added;
+    const ViscosityModel model(prm);
+    std::vector<double> p;
+    const std::vector<Sym3> d = random_cells(300, 11, p);  // more than two blocks
+    for (BatchIsa isa : isas()) {
+        const ViscosityBatch batch(model, isa);
+        CHECK(!batch.vectorised());
+        std::vector<double> nu(d.size(), -1.0);
+        batch(d.data(), p.data(), nu.data(), d.size());
+        bool all_equal = true;
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            const double ref = model.kinematic_viscosity(d[i], p[i]);
+            all_equal = all_equal && (nu[i] == ref || (std::isnan(nu[i]) && std::isnan(ref)));
+        }
+        CHECK(all_equal);
+    }
+    // The block loop itself, reached with such a surface, writes every cell (NaN) and hands them
+    // all to the scalar kernel.
+    detail::BatchConstants c;
+    c.surface = added;
+    std::vector<double> nu(d.size(), -1.0);
+    CHECK(detail::batch_baseline(c, reinterpret_cast<const double*>(d.data()), p.data(), nu.data(), 100) ==
+          detail::BatchRest::all);
+    for (std::size_t i = 0; i < 100; ++i) CHECK(std::isnan(nu[i]));
+    CHECK(nu[100] == -1.0);
+}

@@ -31,9 +31,10 @@
 //                    against the scalar root at 257 values of j (phi = 36.5 deg: 2 steps). A
 //                    friction coefficient for which 4 steps do not reach 1e-14 (mu -> 1) leaves
 //                    Matsuoka-Nakai to the scalar kernel. One sqrt and 2 + steps divisions.
-// Only a constant friction coefficient (mu = sin phi) is vectorised; mu(I) laws go through the
-// scalar kernel cell by cell (their inertial number needs the pressure and ||D|| per cell, and
-// the solvers that use them evaluate one face at a time).
+// A surface without a vector loop here (has_vector_loop) goes through the scalar kernel cell by
+// cell, so a new surface needs no change in this file. Only a constant friction coefficient (mu = sin phi) is
+// vectorised; mu(I) laws go through the scalar kernel cell by cell (their inertial number needs the pressure and ||D||
+// per cell, and the solvers that use them evaluate one face at a time).
 //
 // Instruction sets: on x86-64 with GCC, the loop is compiled three times (baseline SSE2, AVX2 +
 // FMA, AVX-512) and the widest one the running CPU supports is chosen at run time, so a binary
@@ -106,19 +107,19 @@ GRANVISC_BATCH_INLINE Sym3 batch_deviator(double xx, double yy, double zz, doubl
 /// The lower bound of ||dev D||^2 on the vector path: the larger of n2_lo and
 /// (tr D / batch_trace_ratio_max)^2, so that one comparison checks both (a NaN trace gives n2_lo,
 /// and ||dev D||^2 is NaN then).
-GRANVISC_BATCH_INLINE double batch_norm2_lo(const BatchConstants& k, double tr) {
+GRANVISC_BATCH_INLINE double batch_norm2_lo(const BatchConstants& c, double tr) {
     const double t = tr * (1.0 / batch_trace_ratio_max), t2 = t * t;
-    return t2 > k.n2_lo ? t2 : k.n2_lo;
+    return t2 > c.n2_lo ? t2 : c.n2_lo;
 }
 
 /// Does the cell need the scalar path (||D|| too small or too large, 0, NaN, a large trace)?
 /// Evaluated after the vector loop for the cells of a block in which the loop found any; with a
 /// margin of 1e-12 at the bounds, so that a cell the loop left out is never kept because a few
 /// ulp of ||dev D||^2 differ here (FMA contraction in the loop).
-inline bool needs_scalar(const BatchConstants& k, const double* d) {
+inline bool needs_scalar(const BatchConstants& c, const double* d) {
     double tr, n2;
     batch_deviator(d[0], d[1], d[2], d[3], d[4], d[5], tr, n2);
-    return !(n2 > (1.0 + 1e-12) * batch_norm2_lo(k, tr) && n2 < (1.0 - 1e-12) * k.n2_hi);
+    return !(n2 > (1.0 + 1e-12) * batch_norm2_lo(c, tr) && n2 < (1.0 - 1e-12) * c.n2_hi);
 }
 
 /// Cells per call of the vector loops (their buffers live on the stack, in L1).
@@ -137,20 +138,20 @@ struct BatchBuffers {
 /// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
 /// cells that must take the scalar path (returns whether there are any).
 template <Surface S>
-GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& k, BatchBuffers& b, const double* __restrict p,
+GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, const double* __restrict p,
                                       std::size_t n) {
     unsigned any = 0;
     const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
         double tr, n2;
         const Sym3 sd = batch_deviator(b.c[0][i], b.c[1][i], b.c[2][i], b.c[3][i], b.c[4][i], b.c[5][i], tr, n2);
-        const bool ok = n2 > batch_norm2_lo(k, tr) && n2 < k.n2_hi;  // false for NaN too
+        const bool ok = n2 > batch_norm2_lo(c, tr) && n2 < c.n2_hi;  // false for NaN too
         any |= ok ? 0u : 1u;
         const double r = std::sqrt(ok ? n2 : 1.0);
-        const double pp = p[i] > k.p_min ? p[i] : k.p_min;
+        const double pp = p[i] > c.p_min ? p[i] : c.p_min;
         const double ir = 1.0 / r;
-        double scale = (S == Surface::von_mises ? 1.0 : pp) * k.c_eta * ir;
-        scale = r <= k.floor ? inf : scale;  // at rest by the strain-rate floor: nu_max
+        double scale = (S == Surface::von_mises ? 1.0 : pp) * c.c_eta * ir;
+        scale = r <= c.floor ? inf : scale;  // at rest by the strain-rate floor: nu_max
         b.scale[i] = scale;
         if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) {
             b.ir[i] = ir;
@@ -200,16 +201,16 @@ GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
 /// start of the iteration is a loop of its own (shorter loops overlap more cells); the last step
 /// and y share one division.
 template <Surface S, int MnSteps>
-GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, BatchBuffers& b, double* __restrict nu,
+GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& c, BatchBuffers& b, double* __restrict nu,
                                         std::size_t n) {
     if (S == Surface::mohr_coulomb)
         for (std::size_t i = 0; i < n; ++i) b.ct[i] = lode_cos_start(1.0 - b.c3[i]);
     if (S == Surface::matsuoka_nakai)
         for (std::size_t i = 0; i < n; ++i) {
             const double j = b.j[i], tt = j * (1.0 / j_max);
-            const double* s = k.mn_start;
+            const double* s = c.mn_start;
             const double zz = s[0] + tt * (s[1] + tt * (s[2] + tt * (s[3] + tt * (s[4] + tt * s[5]))));
-            b.ct[i] = mn_halley(k.mn, k.mn.k * j, zz, MnSteps - 1);  // the last step is below
+            b.ct[i] = mn_halley(c.mn, c.mn.k * j, zz, MnSteps - 1);  // the last step is below
         }
     for (std::size_t i = 0; i < n; ++i) {
         double v;
@@ -218,7 +219,7 @@ GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, BatchBuffers& b
         } else if (S == Surface::matsuoka_nakai) {
             // the last Halley step and y = 1 / z share one division: y = den / (z den - num)
             const double z = b.ct[i];
-            const HalleyStep h = mn_halley_step(k.mn, k.mn.k * b.j[i], z);
+            const HalleyStep h = mn_halley_step(c.mn, c.mn.k * b.j[i], z);
             v = b.scale[i] * h.den / (z * h.den - h.num);
         } else {  // Mohr-Coulomb
             // lode_cos_sin's start and one Newton step, c = N / F with F = 12 c0^2 - 3 in [6, 9],
@@ -226,9 +227,9 @@ GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& k, BatchBuffers& b
             // on the two fractions: the step and y share one division.
             const double s3 = b.j[i] * (1.0 / j_max), c0 = b.ct[i];
             const double F = lode_cos_cubic_slope(c0), N = c0 * F - lode_cos_cubic(c0, b.c3[i]);
-            v = b.scale[i] * mohr_coulomb_radius(k.mu, s3 * (F * F), lode_sin_den(N, F), N, F);
+            v = b.scale[i] * mohr_coulomb_radius(c.mu, s3 * (F * F), lode_sin_den(N, F), N, F);
         }
-        nu[i] = viscosity_cap(v, k.nu_min, k.nu_max);
+        nu[i] = viscosity_cap(v, c.nu_min, c.nu_max);
     }
 }
 
@@ -266,9 +267,9 @@ __attribute__((target("avx2"))) inline void batch_transpose_avx2(const double* _
 /// the scalar path. Separate loops, each short, let the processor overlap many cells' long
 /// chains of square roots and divisions (one fused loop is latency-bound).
 template <Surface S, int MnSteps, bool Avx2>
-GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& k_in, const double* __restrict d,
+GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& c_in, const double* __restrict d,
                                       const double* __restrict p, double* __restrict nu, std::size_t n) {
-    const BatchConstants k = k_in;  // a local copy: the stores cannot alias the constants
+    const BatchConstants c = c_in;  // a local copy: the stores cannot alias the constants
     BatchBuffers b;
 #if GRANVISC_BATCH_DISPATCH
     if (Avx2) batch_transpose_avx2(d, b, n);
@@ -276,42 +277,62 @@ GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& k_in, const double* 
 #else
     batch_transpose(d, b, n);
 #endif
-    const bool any = stage_norm<S>(k, b, p, n);
+    const bool any = stage_norm<S>(c, b, p, n);
     if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) stage_invariants<S>(b, n);
-    stage_radius<S, MnSteps>(k, b, nu, n);
+    stage_radius<S, MnSteps>(c, b, nu, n);
     return any;
 }
 
-template <bool Avx2>
-GRANVISC_BATCH_INLINE bool batch_any_surface(const BatchConstants& k, const double* d, const double* p, double* nu,
-                                             std::size_t n) {
-    switch (k.surface) {
-        case Surface::drucker_prager: return batch_loop<Surface::drucker_prager, 0, Avx2>(k, d, p, nu, n);
-        case Surface::mohr_coulomb: return batch_loop<Surface::mohr_coulomb, 0, Avx2>(k, d, p, nu, n);
-        case Surface::matsuoka_nakai:  // the Halley steps as a constant: no inner loop
-            switch (k.mn_steps) {
-                case 1: return batch_loop<Surface::matsuoka_nakai, 1, Avx2>(k, d, p, nu, n);
-                case 2: return batch_loop<Surface::matsuoka_nakai, 2, Avx2>(k, d, p, nu, n);
-                case 3: return batch_loop<Surface::matsuoka_nakai, 3, Avx2>(k, d, p, nu, n);
-                default: return batch_loop<Surface::matsuoka_nakai, 4, Avx2>(k, d, p, nu, n);
-            }
-        case Surface::von_mises: return batch_loop<Surface::von_mises, 0, Avx2>(k, d, p, nu, n);
-    }
-    return true;
+/// What a block's vector loop leaves to the scalar kernel: no cell, the cells needs_scalar
+/// flags, or every cell (a surface without a vector loop).
+enum class BatchRest { none, flagged, all };
+
+/// The surfaces batch_any_surface has a vector loop for; any other goes through the scalar kernel.
+constexpr bool has_vector_loop(Surface s) {
+    return s == Surface::drucker_prager || s == Surface::von_mises || s == Surface::mohr_coulomb ||
+           s == Surface::matsuoka_nakai;
 }
 
-inline bool batch_baseline(const BatchConstants& k, const double* d, const double* p, double* nu, std::size_t n) {
-    return batch_any_surface<false>(k, d, p, nu, n);
+template <Surface S, int MnSteps, bool Avx2>
+GRANVISC_BATCH_INLINE BatchRest batch_block_rest(const BatchConstants& c, const double* d, const double* p, double* nu,
+                                                 std::size_t n) {
+    return batch_loop<S, MnSteps, Avx2>(c, d, p, nu, n) ? BatchRest::flagged : BatchRest::none;
+}
+
+/// One block through the vector loop of c.surface. A surface without one (has_vector_loop) gets
+/// NaN and BatchRest::all: the caller evaluates every cell with the scalar kernel.
+template <bool Avx2>
+GRANVISC_BATCH_INLINE BatchRest batch_any_surface(const BatchConstants& c, const double* d, const double* p, double* nu,
+                                                  std::size_t n) {
+    switch (c.surface) {
+        case Surface::drucker_prager: return batch_block_rest<Surface::drucker_prager, 0, Avx2>(c, d, p, nu, n);
+        case Surface::mohr_coulomb: return batch_block_rest<Surface::mohr_coulomb, 0, Avx2>(c, d, p, nu, n);
+        case Surface::matsuoka_nakai:  // the Halley steps as a constant: no inner loop
+            switch (c.mn_steps) {
+                case 1: return batch_block_rest<Surface::matsuoka_nakai, 1, Avx2>(c, d, p, nu, n);
+                case 2: return batch_block_rest<Surface::matsuoka_nakai, 2, Avx2>(c, d, p, nu, n);
+                case 3: return batch_block_rest<Surface::matsuoka_nakai, 3, Avx2>(c, d, p, nu, n);
+                default: return batch_block_rest<Surface::matsuoka_nakai, 4, Avx2>(c, d, p, nu, n);
+            }
+        case Surface::von_mises: return batch_block_rest<Surface::von_mises, 0, Avx2>(c, d, p, nu, n);
+        default: break;  // a surface without a vector loop
+    }
+    for (std::size_t i = 0; i < n; ++i) nu[i] = std::numeric_limits<double>::quiet_NaN();
+    return BatchRest::all;
+}
+
+inline BatchRest batch_baseline(const BatchConstants& c, const double* d, const double* p, double* nu, std::size_t n) {
+    return batch_any_surface<false>(c, d, p, nu, n);
 }
 #if GRANVISC_BATCH_DISPATCH
-__attribute__((target("avx2,fma"))) inline bool batch_avx2(const BatchConstants& k, const double* d, const double* p,
-                                                           double* nu, std::size_t n) {
-    return batch_any_surface<true>(k, d, p, nu, n);
+__attribute__((target("avx2,fma"))) inline BatchRest batch_avx2(const BatchConstants& c, const double* d,
+                                                                const double* p, double* nu, std::size_t n) {
+    return batch_any_surface<true>(c, d, p, nu, n);
 }
-__attribute__((target("avx512f,avx512dq,avx512vl,fma"))) inline bool batch_avx512(const BatchConstants& k,
-                                                                                  const double* d, const double* p,
-                                                                                  double* nu, std::size_t n) {
-    return batch_any_surface<true>(k, d, p, nu, n);
+__attribute__((target("avx512f,avx512dq,avx512vl,fma"))) inline BatchRest batch_avx512(const BatchConstants& c,
+                                                                                       const double* d, const double* p,
+                                                                                       double* nu, std::size_t n) {
+    return batch_any_surface<true>(c, d, p, nu, n);
 }
 #endif
 
@@ -338,31 +359,23 @@ public:
         const BatchIsa best = detail::best_batch_isa();
         isa_ = static_cast<int>(isa) <= static_cast<int>(best) ? isa : best;
         const ViscosityParams& prm = model.params();
-        detail::BatchConstants& k = k_;
-        k.surface = prm.surface;
-        k.nu_min = prm.nu_min;
-        k.nu_max = prm.nu_max;
-        k.p_min = prm.p_min;
-        k.floor = prm.strain_rate_floor;
+        consts_.surface = prm.surface;
+        consts_.nu_min = prm.nu_min;
+        consts_.nu_max = prm.nu_max;
+        consts_.p_min = prm.p_min;
+        consts_.floor = prm.strain_rate_floor;
         const double mu = model.constant_mu();
-        switch (prm.surface) {
-            case Surface::drucker_prager:
-                k.c_eta = mu / (2.0 * prm.rho);
-                k.n2_lo = quadratic_safe_norm2_lo;  // no cubic invariant: the scalar kernel's own range
-                k.n2_hi = quadratic_safe_norm2_hi;
-                break;
-            case Surface::von_mises:
-                k.c_eta = prm.tau_y / (2.0 * prm.rho);
-                k.n2_lo = quadratic_safe_norm2_lo;
-                k.n2_hi = quadratic_safe_norm2_hi;
-                break;
-            case Surface::mohr_coulomb:
-            case Surface::matsuoka_nakai:
-                k.mu = lode_surface_mu(mu);
-                k.c_eta = 1.0 / (2.0 * prm.rho);
-                break;
+        if (prm.surface == Surface::drucker_prager || prm.surface == Surface::von_mises) {
+            consts_.c_eta = (prm.surface == Surface::von_mises ? prm.tau_y : mu) / (2.0 * prm.rho);
+            consts_.n2_lo = quadratic_safe_norm2_lo;  // no cubic invariant: the scalar kernel's own range
+            consts_.n2_hi = quadratic_safe_norm2_hi;
+        } else {
+            consts_.mu = lode_surface_mu(mu);
+            consts_.c_eta = 1.0 / (2.0 * prm.rho);
         }
-        vector_ = prm.surface == Surface::von_mises || model.constant_friction();  // vM has no friction law
+        // a surface without a vector loop, and mu(I) laws (vM has no friction law), take the scalar kernel
+        vector_ =
+            detail::has_vector_loop(prm.surface) && (prm.surface == Surface::von_mises || model.constant_friction());
         if (prm.surface == Surface::matsuoka_nakai && vector_) vector_ = build_mn_start();
     }
 
@@ -377,40 +390,41 @@ public:
         const std::size_t block = detail::batch_block;
         for (std::size_t i0 = 0; i0 < n; i0 += block) {
             const std::size_t m = n - i0 < block ? n - i0 : block;
-            if (run(dd + 6 * i0, p + i0, nu + i0, m)) {
-                for (std::size_t i = i0; i < i0 + m; ++i)
-                    if (detail::needs_scalar(k_, dd + 6 * i)) nu[i] = model_.kinematic_viscosity(d[i], p[i]);
-            }
+            const detail::BatchRest rest = run(dd + 6 * i0, p + i0, nu + i0, m);
+            if (rest == detail::BatchRest::none) continue;
+            for (std::size_t i = i0; i < i0 + m; ++i)
+                if (rest == detail::BatchRest::all || detail::needs_scalar(consts_, dd + 6 * i))
+                    nu[i] = model_.kinematic_viscosity(d[i], p[i]);
         }
     }
 
     /// The instruction set the loop runs on.
     BatchIsa isa() const { return isa_; }
-    /// Whether the cells go through the vectorised loop (false: mu(I) laws, or MN with mu -> 1).
+    /// Whether the cells go through the vectorised loop (false: mu(I) laws, MN with mu -> 1, or a
+    /// surface without a vector loop: has_vector_loop).
     bool vectorised() const { return vector_; }
     /// MN: the Halley steps after the start (0 for the other surfaces).
-    int mn_steps() const { return k_.mn_steps; }
+    int mn_steps() const { return consts_.mn_steps; }
 
 private:
-    bool run(const double* d, const double* p, double* nu, std::size_t n) const {
+    detail::BatchRest run(const double* d, const double* p, double* nu, std::size_t n) const {
 #if GRANVISC_BATCH_DISPATCH
-        if (isa_ == BatchIsa::avx512) return detail::batch_avx512(k_, d, p, nu, n);
-        if (isa_ == BatchIsa::avx2) return detail::batch_avx2(k_, d, p, nu, n);
+        if (isa_ == BatchIsa::avx512) return detail::batch_avx512(consts_, d, p, nu, n);
+        if (isa_ == BatchIsa::avx2) return detail::batch_avx2(consts_, d, p, nu, n);
 #endif
-        return detail::batch_baseline(k_, d, p, nu, n);
+        return detail::batch_baseline(consts_, d, p, nu, n);
     }
 
     /// The MN start: the degree-5 polynomial in t = j / j_max through z(j) at the 6 Chebyshev
     /// nodes, and the fewest Halley steps (1-4) that reach 1e-14 of the scalar root at 257 values
     /// of t in [-1, 1]. Returns false when 4 steps are not enough.
     bool build_mn_start() {
-        detail::BatchConstants& k = k_;
-        k.mn = model_.mn_cubic();
+        consts_.mn = model_.mn_cubic();
         const int n = 6;
         double tn[n], zn[n];
         for (int i = 0; i < n; ++i) {
             tn[i] = std::cos(pi * (i + 0.5) / n);
-            zn[i] = 1.0 / matsuoka_nakai_radius(k.mn, tn[i] * j_max);
+            zn[i] = 1.0 / matsuoka_nakai_radius(consts_.mn, tn[i] * j_max);
         }
         // Newton's divided differences, then expanded to monomials in t.
         double dd[n];
@@ -423,20 +437,20 @@ private:
             for (int l = n - 1; l >= 1; --l) c[l] = c[l - 1] - tn[i] * c[l];
             c[0] = -tn[i] * c[0] + dd[i];
         }
-        for (int i = 0; i < n; ++i) k.mn_start[i] = c[i];
+        for (int i = 0; i < n; ++i) consts_.mn_start[i] = c[i];
         for (int steps = 1; steps <= 4; ++steps) {
             double worst = 0;
             for (int i = 0; i <= 256; ++i) {
                 const double t = -1.0 + i / 128.0, j = t * j_max;
                 const double z0 = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
-                const double z = mn_halley(k.mn, k.mn.k * j, z0, steps);
-                const double ref = 1.0 / matsuoka_nakai_radius(k.mn, j);
+                const double z = mn_halley(consts_.mn, consts_.mn.k * j, z0, steps);
+                const double ref = 1.0 / matsuoka_nakai_radius(consts_.mn, j);
                 const double e = std::fabs(z - ref) / ref;
                 worst = e > worst ? e : worst;
                 if (!(worst <= 1e-14)) break;
             }
             if (worst <= 1e-14) {
-                k.mn_steps = steps;
+                consts_.mn_steps = steps;
                 return true;
             }
         }
@@ -444,7 +458,7 @@ private:
     }
 
     ViscosityModel model_;
-    detail::BatchConstants k_;
+    detail::BatchConstants consts_;
     BatchIsa isa_ = BatchIsa::baseline;
     bool vector_ = false;
 };
