@@ -1,14 +1,12 @@
-// Fig. 3: yield surfaces in the deviatoric (pi) plane. Principal stresses are drawn compression
-// positive, sigma_i = -T_i, with the sigma_1 axis up and sigma_2, sigma_3 at 210 and 330 deg.
-// A deviatoric direction at polar angle w has sigma_i = (2/sqrt3) cos(w - beta_i), of unit norm
-// (eq. 8); the aligned strain rate is D = -sigma (D parallel to T_dev), so the radius drawn at w
-// is the model's ||T_dev||/p for that D. Barodesy is not aligned: its stress is drawn where it
-// falls, for strain rates sweeping all directions.
+// Fig. 3: yield surfaces in the deviatoric plane, drawn. The geometry (the plane points of the
+// stresses, the sweep of D) is element/deviatoric_plane.hpp; here the colours, rings, axes and
+// labels.
 #include "element_figure.hpp"
 
 #include <cmath>
 
 #include "cli_common.hpp"
+#include "granvisc/element/deviatoric_plane.hpp"
 #include "granvisc/plot/svg.hpp"
 
 namespace granvisc::app {
@@ -16,51 +14,22 @@ namespace granvisc::app {
 namespace {
 namespace rh = granvisc::rheology;
 namespace el = granvisc::element;
-constexpr double beta[3] = {rh::pi / 2, rh::pi / 2 + 2 * rh::pi / 3, rh::pi / 2 + 4 * rh::pi / 3};
+constexpr const double (&beta)[3] = el::plane_axis_angle;
 
-/// Plane coordinates of a tensor's principal deviatoric stress (compression positive), scaled
-/// so that the distance from the origin is ||dev T|| / p.
-void project(const rh::Sym3& t, double p, double& x, double& y) {
-    const rh::Principal pr = rh::principal(rh::deviator(t));
-    // Compression-positive principal stresses, sorted: sigma_1 >= sigma_2 >= sigma_3 along the
-    // axes x, y, z would need the directions; an isotropic picture only needs the values, each
-    // placed on the axis of its own direction. Use the tensor's diagonal when it is diagonal.
-    const bool diagonal = t.xy == 0 && t.xz == 0 && t.yz == 0;
-    double s[3];
-    if (diagonal) {
-        const rh::Sym3 d = rh::deviator(t);
-        s[0] = -d.xx;
-        s[1] = -d.yy;
-        s[2] = -d.zz;
-    } else {
-        s[0] = -pr.value[2];
-        s[1] = -pr.value[1];
-        s[2] = -pr.value[0];
-    }
-    x = y = 0;
-    for (int i = 0; i < 3; ++i) {
-        x += s[i] * std::cos(beta[i]);
-        y += s[i] * std::sin(beta[i]);
-    }
-    x /= (rh::sqrt3 * p);
-    y /= (rh::sqrt3 * p);
-}
-}  // namespace
-
-namespace {
 struct Look {
     const char* colour;
     plot::Dash dash;
 };
+/// The colour and dash of a model; a surface without its own is drawn black and solid.
 Look look(el::Model m) {
-    switch (m) {
-        case el::Model::dp: return {"#0072B2", plot::Dash::solid};
-        case el::Model::mc: return {"#D55E00", plot::Dash::dashed};
-        case el::Model::mn: return {"#009E73", plot::Dash::dash_dot};
-        case el::Model::barodesy: return {"#CC79A7", plot::Dash::dotted};
-        case el::Model::vm: return {"#555555", plot::Dash::long_dash};
+    if (m.is_barodesy()) return {"#CC79A7", plot::Dash::dotted};
+    switch (m.surface()) {
+        case rh::Surface::drucker_prager: return {"#0072B2", plot::Dash::solid};
+        case rh::Surface::mohr_coulomb: return {"#D55E00", plot::Dash::dashed};
+        case rh::Surface::matsuoka_nakai: return {"#009E73", plot::Dash::dash_dot};
+        case rh::Surface::von_mises: return {"#555555", plot::Dash::long_dash};
+        default: return {"#000000", plot::Dash::solid};
     }
-    return {"#000000", plot::Dash::solid};
 }
 
 /// The ring radii of the radial scale: a 1-2-5 step giving 3 to 6 rings up to r_max.
@@ -88,8 +57,6 @@ std::string deviatoric_plane_svg(const el::Setup& setup, const std::vector<el::R
     f.legend_place = plot::LegendPlace::inside_top_left;
     f.width = 640;
     f.height = 670;
-    el::Setup s = setup;
-    if (!(s.p > 0)) s.p = 1;
     const int n = 720;
     double rmax = 0;
     std::vector<plot::Series> surfaces;
@@ -98,28 +65,18 @@ std::string deviatoric_plane_svg(const el::Setup& setup, const std::vector<el::R
         ser.label = el::long_name(m);
         ser.color = look(m).colour;
         ser.dash = look(m).dash;
-        s.models = {m};
-        for (int k = 0; k <= n; ++k) {
-            const double w = 2 * rh::pi * k / n;
-            rh::Sym3 d;  // D = -sigma_dev, unit norm
-            d.xx = -2 / rh::sqrt3 * std::cos(w - beta[0]);
-            d.yy = -2 / rh::sqrt3 * std::cos(w - beta[1]);
-            d.zz = -2 / rh::sqrt3 * std::cos(w - beta[2]);
-            const el::Report r = el::evaluate(d, s);
-            double x, y;
-            project(r.results[0].t, s.p, x, y);
-            ser.x.push_back(x);
-            ser.y.push_back(y);
-            rmax = std::fmax(rmax, std::hypot(x, y));
+        for (const el::PlanePoint& q : el::plane_curve(m, setup, n)) {
+            ser.x.push_back(q.x);
+            ser.y.push_back(q.y);
+            rmax = std::fmax(rmax, std::hypot(q.x, q.y));
         }
         surfaces.push_back(std::move(ser));
     }
     for (const auto& r : reports)
         if (!r.at_rest)
             for (const auto& m : r.results) {
-                double x, y;
-                project(m.t, r.p > 0 ? r.p : 1, x, y);
-                rmax = std::fmax(rmax, std::hypot(x, y));
+                const el::PlanePoint q = el::plane_point(m.t, r.p > 0 ? r.p : 1);
+                rmax = std::fmax(rmax, std::hypot(q.x, q.y));
             }
     if (!(rmax > 0)) rmax = 1;
     // radial scale: rings of constant ||T_dev||/p, labelled along the ray half-way between the
@@ -163,12 +120,12 @@ std::string deviatoric_plane_svg(const el::Setup& setup, const std::vector<el::R
     // Barodesy lies on Matsuoka-Nakai at the meridians and close to it between: drawn first and
     // wide, its dots show on both sides of the surface drawn over it.
     for (std::size_t k = 0; k < surfaces.size(); ++k)
-        if (setup.models[k] == el::Model::barodesy) {
+        if (setup.models[k].is_barodesy()) {
             surfaces[k].width = 4.0;
             f.series.push_back(surfaces[k]);
         }
     for (std::size_t k = 0; k < surfaces.size(); ++k)
-        if (setup.models[k] != el::Model::barodesy) f.series.push_back(std::move(surfaces[k]));
+        if (!setup.models[k].is_barodesy()) f.series.push_back(std::move(surfaces[k]));
     bool first = true;
     for (const auto& r : reports) {
         if (r.at_rest) continue;
@@ -179,10 +136,9 @@ std::string deviatoric_plane_svg(const el::Setup& setup, const std::vector<el::R
             pt.color = "#000";
             if (first) pt.label = "evaluated stress";
             first = false;
-            double x, y;
-            project(m.t, r.p > 0 ? r.p : 1, x, y);
-            pt.x = {x};
-            pt.y = {y};
+            const el::PlanePoint q = el::plane_point(m.t, r.p > 0 ? r.p : 1);
+            pt.x = {q.x};
+            pt.y = {q.y};
             f.series.push_back(pt);
         }
     }
