@@ -36,10 +36,11 @@ TEST_CASE("collapse: each bad flag exits 2 before any work, one line on stderr n
         {"--run --diagnostics profiles,nonsense", "effects.diagnostics[1]: unknown diagnostics 'nonsense'"},
         {"--run --h0 0.25", "geometry.h0 = 0.25: expected < geometry.domain_z = 0.2 m"},
         {"--run --t-end -1", "numerics.t_end: -1 s is out of range"},
-        {"--run --linear-solver gmres", "numerics.linear_solver: \"gmres\""},
-        {"--run --advection central", "numerics.advection: \"central\""},
-        {"--run --momentum-transport lagrangian", "numerics.momentum_transport: \"lagrangian\""},
-        {"--run --wall-viscosity slip", "numerics.wall_viscosity: \"slip\""},
+        {"--run --linear-solver gmres", "numerics.linear_solver: unknown linear solver 'gmres'"},
+        {"--run --advection central", "numerics.advection: unknown advection 'central'"},
+        {"--run --momentum-transport lagrangian",
+         "numerics.momentum_transport: unknown momentum transport 'lagrangian'"},
+        {"--run --wall-viscosity slip", "numerics.wall_viscosity: unknown wall viscosity 'slip'"},
         {"--run --max-courant 0", "numerics.max_courant: 0 is out of range"},
         {"--run --contour-levels 0.1,1.5", "output.contour_levels[1]: 1.5 is out of range"},
         {"--sweep-aspect 0", "geometry.sweep_aspect[0]: 0 is out of range: expected > 0"},
@@ -50,7 +51,7 @@ TEST_CASE("collapse: each bad flag exits 2 before any work, one line on stderr n
         {"--sweep-aspect 1 --cell 0.01", "--cell 0.01: not used by --sweep-aspect"},
         {"--sweep-aspect 1 --case ring", "laws are for cylinders (expected --shape cylinder)"},
         {"--sweep-aspect 1 --models auto", "--models auto: the sweep runs every model"},
-        {"--sweep-aspect 1 --sweep-hold mass", "geometry.sweep_held_fixed: \"mass\""},
+        {"--sweep-aspect 1 --sweep-hold mass", "geometry.sweep_held_fixed: unknown sweep held fixed 'mass'"},
     };
     for (const auto& [flags, expect] : cases) {
         INFO("collapse " << flags);

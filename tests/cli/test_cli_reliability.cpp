@@ -182,5 +182,5 @@ TEST_CASE("dry run: every check, nothing on stdout, nothing written", "[cli]") {
         CHECK(s.empty());
     }
     CHECK_THAT(refused("collapse --openfoam c --dry-run --wedge-deg 20"), Catch::Contains("output.wedge_deg"));
-    CHECK_THAT(refused("collapse --openfoam c --dry-run --model vm"), Catch::Contains("\"vm\""));
+    CHECK_THAT(refused("collapse --openfoam c --dry-run --model vm"), Catch::Contains("unknown yield surface 'vm'"));
 }
