@@ -105,8 +105,7 @@ TEST_CASE("batch table: each good row gives element::evaluate's numbers, each ba
 
     const std::vector<std::string> w = batch_warnings("in.csv", bad, run, t.rows);
     REQUIRE(w.size() == 3);
-    CHECK(w[0] ==
-          "in.csv: row 3 (line 4): Dyy = nan: expected a finite strain rate [1/s]: its results are NaN");
+    CHECK(w[0] == "in.csv: row 3 (line 4): Dyy = nan: expected a finite strain rate [1/s]: its results are NaN");
     CHECK(w[2] ==
           "in.csv: 1 of 6 tensors have a trace (the first: row 5): their deviator is used (incompressible flow, tr D "
           "= 0)");
