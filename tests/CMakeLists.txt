@@ -1,7 +1,7 @@
 # granvisc tests: Catch2 v2, one executable per library folder, each test case registered with
 # CTest. A shared main keeps each test executable's compile small. Every catch_discover_tests
 # passes --warn NoTests: a CTest entry whose filter matches no test case fails instead of passing
-# with "No tests ran" (CTest splits a test name at ';', which once left four tests unrun).
+# with "No tests ran" (CTest splits a test name at ';', so a name with one matches nothing).
 include(Catch)
 add_library(granvisc_catch_main STATIC catch_main.cpp)
 target_link_libraries(granvisc_catch_main PUBLIC Catch2::Catch2 PRIVATE granvisc::warnings)

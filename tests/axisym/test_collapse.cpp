@@ -72,7 +72,7 @@ TEST_CASE("low cylinder at 5 mm, runout near Lube's law, yield surfaces within 1
         // most energy is dissipated in nearly isochoric shear (paper Fig. 17)
         CHECK(r.dissipation_fraction_lode_5deg > 0.5);
         // the sand beyond the runout (sand_beyond): droplets and film thrown past the front, which
-        // must land and stop; 2.5% before the base friction counted a thin layer's fraction once
+        // must land and stop; the bound fails a wall rule that counts a thin layer's fraction twice
         CHECK(r.sand_beyond_deposit >= 0);
         CHECK(r.sand_beyond_deposit < 0.016);
         runout[k++] = r.runout;
@@ -100,8 +100,8 @@ TEST_CASE("conservative momentum transport: low cylinder at 5 mm, tall cylinder 
         runs.push_back(r);
     }
     // the deposit's shape (the paper's "< 1%"): where h falls below 5, 10 and 20% of h0. The 1 mm
-    // front is a fifth of a 5 mm cell; it gets 2% (measured with the wall rule, the default:
-    // contours -0.63, -0.31, +0.04%, runout +0.84%; with cell-mean -0.71, -0.30, +0.06%, -0.82%)
+    // front is a fifth of a 5 mm cell; it gets 2% (the margins of both wall rules are in
+    // tests/README.md)
     const Grid g = case_grid(low);
     const DepositDifference d =
         deposit_difference(g, runs[0].h_final, runs[1].h_final, low.runout_threshold, 0.0,

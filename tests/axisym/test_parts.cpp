@@ -313,7 +313,7 @@ TEST_CASE("the wall rule gives sliding sand the base's Coulomb friction, the cel
             CHECK(lo > 0.99);          // and at it, the hoop rate aside
         } else {
             // the cells' mean shear rate is about half the wall's (less the hoop rate), their
-            // pressure a half cell lower: measured 1.86-1.87
+            // pressure a half cell lower: close to twice Coulomb's friction
             CHECK(lo > 1.8);
             CHECK(hi < 2.0);
         }

@@ -205,11 +205,11 @@ TEST_CASE(
 TEST_CASE("viscous gravity current: r_N follows Huppert's similarity solution within 2.5%", "[axisym][huppert]") {
     // A cylinder of fluid (radius and height 20 mm, nu = 0.01 m^2/s; Reynolds number ~0.1 in the
     // slump, < 2e-3 from t = 2 s) on the no-slip base slumps and spreads; r_N(t) -> xi_N (g V^3 t
-    // / (3 nu))^(1/8). 2 mm cells: measured 0.988, 1.004, 1.018 of it at t = 2, 4, 8 s (OpenFOAM
-    // on the same mesh 0.988, 1.003, 1.017); at 1 mm 0.990, 1.003, 1.011 (OpenFOAM 0.976, 0.988,
-    // 0.995). The spreading rate d(r_N^8)/dt, which magnifies r_N's errors eightfold, is not
-    // checked here: it is 1.16-1.18 of Huppert's at 1-1.25 mm (air trapped under the advancing
-    // front, lib/axisym/README.md, "Limitations"; measured by bench_huppert).
+    // / (3 nu))^(1/8), checked at t = 2, 4, 8 s on 2 mm cells. The bound, 2.5%, is the 2 mm
+    // mesh's discretisation error (OpenFOAM on the same mesh is as far from Huppert's; the
+    // margins are in tests/README.md). The spreading rate d(r_N^8)/dt, which magnifies r_N's
+    // errors eightfold, is not checked here: it is a known defect (air trapped under the
+    // advancing front, lib/axisym/README.md, "Limitations"; bench_huppert reports it).
     const test::HuppertSpread run = test::huppert_spread(2e-3);
     REQUIRE(run.finite);
     for (std::size_t k = 0; k < run.times.size(); ++k) {
@@ -268,12 +268,11 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
     // it slides (the wall rule, properties.hpp), p = rho_s g h plus the weight of the 20 mm of air
     // above up to the open top (0.14% of it), so away from the sheet's edges u(t) = U0 - mu g
     // (1 + 0.0014) t until it stops at 0.086 s; in simple shear (theta = 0) MC and MN give the same
-    // mu = sin(phi) as DP. 5 mm cells, Courant 0.5, dt <= 2e-4 s: the middle (r in [0.85, 0.90])
-    // measured within 3.7e-4, 9.5e-4 and 1.13e-3 m/s of it (0.07-0.23% of U0) at t = 0.01-0.06 s
-    // with DP, MC and MN, all slower. Without the air's weight in the exact solution these grow
-    // with the air column: DP 8.6e-4, 1.37e-3, 2.6e-3 m/s under 20, 40, 90 mm of air. With the
-    // cell-mean base corners (--wall-viscosity cell-mean, 1.87 times Coulomb's friction in the
-    // collapse) it is up to 0.042 m/s slower: the bound 1.5e-3 m/s fails it.
+    // mu = sin(phi) as DP. 5 mm cells, Courant 0.5, dt <= 2e-4 s; the middle (r in [0.85, 0.90])
+    // at t = 0.01-0.06 s. The bound, 1.5e-3 m/s (0.3% of U0), is the time and space
+    // discretisation's error of the 5 mm cells with some room. The cell-mean base corners
+    // (--wall-viscosity cell-mean) carry about twice Coulomb's friction (the wall-rule test in
+    // test_parts.cpp), so that run must exceed 1e-2 m/s: the test tells the two rules apart.
     struct Run {
         granvisc::rheology::Surface surface;
         WallViscosity wall;
@@ -301,16 +300,17 @@ TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisy
     // As above with the sheet 2 mm thick in 5 mm cells (alpha = 0.4 in the base row, air above):
     // the base's friction is mu times the sheet's weight and the 28 mm of air above it (1% of it;
     // properties.hpp, the wall rule), so the middle decelerates at mu g (1 + 0.0098), as the sand
-    // thrown beyond a collapse's front should when it lands. Measured: within 7.4e-3 m/s (1.5% of
-    // U0), sliding faster than that: the wall rule gives a layer thinner than a cell 0.97-1.0 of Coulomb's
-    // friction (the test "a sand layer thinner than a cell gets the base's Coulomb friction of its
-    // weight"). Counting the fraction twice (the mixture of a viscosity already evaluated at the
-    // fraction's weight) gave about 0.3 mu g.
+    // thrown beyond a collapse's front should when it lands. The bound, 1e-2 m/s (2% of U0), is
+    // looser than the thicker sheet's: the wall rule gives a layer thinner than a cell 0.97-1.0
+    // of Coulomb's friction (the test "a sand layer thinner than a cell gets the base's Coulomb
+    // friction of its weight"), so the sheet slides a little faster. Counting the fraction twice
+    // (the mixture of a viscosity already evaluated at the fraction's weight) would decelerate
+    // it at about 0.3 mu g, far outside the bound.
     SolverOptions o;
     o.max_courant = 0.5;
     o.max_dt = 2e-4;
     const double worst = sliding_sheet_error(test::paper_materials(), o, 0.4 * 5e-3);
     REQUIRE(std::isfinite(worst));
     INFO("largest |u - exact| = " << worst << " m/s");
-    CHECK(worst < 1e-2);  // measured 7.4e-3 m/s (1.5% of U0)
+    CHECK(worst < 1e-2);
 }

@@ -16,7 +16,7 @@ if(NOT GRANVISC_KERNEL_ONLY)
   add_executable(bench_huppert EXCLUDE_FROM_ALL bench_huppert.cpp)
   target_link_libraries(bench_huppert PRIVATE granvisc::axisym granvisc::warnings)
   add_dependencies(benchmarks bench_huppert)
-  # how the collapse's cost grows from 5 to 0.83 mm (about ten CPU minutes): a table on stdout,
+  # how the collapse's cost grows from 5 to 0.83 mm: a table on stdout,
   # the log-log picture in the build tree (tests/bench/README.md)
   add_custom_target(bench_growth
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_growth.py --bench $<TARGET_FILE:bench_collapse>

@@ -1,7 +1,7 @@
 // bench_huppert: Huppert's viscous gravity current (tests/axisym/helpers.hpp, huppert_spread) at
 // each cell size given, for the spreading rate that lib/axisym/README.md ("Limitations") reports:
 // r_N / Huppert's at t = 2, 4, 8 s and d(r_N^8)/dt over 4-8 s / Huppert's, one line per cell.
-//   bench_huppert [cell ...]   (default: 4, 3, 2, 1.5, 1.25, 1 mm; 1 mm takes about a minute)
+//   bench_huppert [cell ...]   (default: 4, 3, 2, 1.5, 1.25, 1 mm)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -24,7 +24,7 @@ endforeach()
 target_link_libraries(test_foam_openfoam PRIVATE granvisc::axisym)
 catch_discover_tests(test_foam_wmake EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 600 LABELS openfoam)
-# TIMEOUT: room for the longest engine run (the Newtonian limit) on a busy machine
+# TIMEOUT: room for the longest engine run (the Newtonian limit) with the cores shared
 catch_discover_tests(test_foam_openfoam EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 300 LABELS openfoam)
 

@@ -423,9 +423,9 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     // written setFieldsDict); the plug-in evaluates nu on the wall faces from the wall's own shear
     // rate and pressure, so the base carries mu p (p of the sheet and of the 40 mm of air above it)
     // and u = U0 - a t, a = mu g (1 + 0.0028) (tests/axisym/helpers.hpp). Courant time stepping,
-    // dt <= 2e-4 s (momentumPredictor no): measured within 3.4e-3 m/s (0.7% of U0, sliding faster)
-    // at t = 0.01-0.06 s (granvisc 3.9e-4 m/s on the same case; the other configurations in
-    // examples/README.md, "accuracy_cost.py").
+    // dt <= 2e-4 s (momentumPredictor no), at t = 0.01-0.06 s: the bound, 5e-3 m/s (1% of U0), is
+    // looser than granvisc's 1.5e-3 for this configuration's time stepping (the margins in
+    // tests/README.md; the other configurations in examples/README.md, "accuracy_cost.py").
     // (At 1.67 mm the same Courant configuration lags by up to 0.022 m/s, and the reference's
     // maxCo 1 by 0.15 m/s: its relaxed viscous term; lib/axisym/README.md, "granvisc and OpenFOAM".)
     ft::require_openfoam();
@@ -555,8 +555,8 @@ TEST_CASE(
     // nu_min = nu_max = 0.01 m^2/s (up to 1e-7): a viscous gravity current, no yield surface, no
     // pressure dependence. OpenFOAM in its accurate configuration (momentum predictor, dt <= 0.5
     // cell^2 / nu = 1.25 ms, ~430 steps) against granvisc at its defaults: the h = 1, 2, 5, 10 and
-    // 20 mm contours within 2% at t = 0.1 and 0.2 s (measured 1.2%: granvisc's 5 ms steps in the
-    // release) and within 1% at 0.5 s (measured 0.03-0.32%). The granular DP case on the same
+    // 20 mm contours within 2% at t = 0.1 and 0.2 s (looser: granvisc's 5 ms steps in the
+    // release) and within 1% at 0.5 s. The granular DP case on the same
     // mesh differs by up to 2.6% at the body (lib/axisym/README.md, "granvisc and OpenFOAM").
     ft::require_openfoam();
     collapse::CollapseCase c = test_case("cylinder-low", "dp");

@@ -268,7 +268,7 @@ TEST_CASE("batch: the laws it does not vectorise put the stress on the yield sur
     const double worst = worst_residual(batch_steep, steep, d, p, [&](double, double) { return std::sin(89.0 * deg); });
     INFO("mn phi 89: worst residual " << worst);
     // I1 I2 / I3 = k with k growing as 1 / (1 - mu^2) when mu -> 1: the relative residual keeps
-    // fewer digits (measured 1.05e-10)
+    // fewer digits, so the bound is looser than the other laws' 1e-12
     CHECK(worst < 5e-10);
 }
 

@@ -88,8 +88,8 @@ inline Bagnold bagnold_exact(const solver1d::LayerParams& prm, double h) {
 
 /// A plane layer (no spreading) at N_z = 1024 is Bagnold's layer at every station: depth H and
 /// basal shear stress rho g sin(zeta) H to 1e-12 (the flux row and the force balance hold
-/// exactly), the surface velocity to 2e-5 (measured 9.5e-6: the error of order N_z^-3/2 of the
-/// profile, du/dz ~ (H - z)^(1/2)) and the mean velocity to 1e-6 (measured 3.0e-7).
+/// exactly), the surface velocity to 2e-5 and the mean velocity to 1e-6 (a few times the error
+/// of order N_z^-3/2 of the profile, du/dz ~ (H - z)^(1/2), at N_z = 1024).
 inline void check_plane_layer_is_bagnold(const solver1d::LayerParams& prm, const solver1d::MarchResult& r) {
     require_finite(r);
     CHECK(r.lode_max == 0.0);

@@ -96,7 +96,7 @@ TEST_CASE("quasi-2D: max|theta| ~ eps^1 for small eps, and the eq. 45 estimate a
         // DP: the inlet is its exact equilibrium, so the error is the leading-order one and
         // vanishes with eps (10x smaller eps: at least 3x smaller). MC and MN adjust from the
         // plane inlet over a relaxation length that does not scale with L; the D_xx of that
-        // adjustment is not in eq. 45, and their error stays ~1% (measured).
+        // adjustment is not in eq. 45, so their error does not vanish with eps.
         if (m == static_cast<int>(rheology::Surface::drucker_prager)) CHECK(e.front() < 0.3 * e.back());
     }
 }

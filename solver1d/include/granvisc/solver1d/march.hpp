@@ -24,12 +24,11 @@
 // downslope march ill-posed (measured, solver1d/README.md):
 //   * the hydrostatic pressure gradient -g cos(zeta) dh/dx (O(eps cot zeta) relative to the
 //     driving force): coupled implicitly, with the flux row, it lets the slow fluid near the bed
-//     carry upstream influence, and even a plane uniform layer departs from its equilibrium
-//     (h grew 8% within H/2);
+//     carry upstream influence, and even a plane uniform layer departs from its equilibrium;
 //   * D_xx in the tensor D_nu the viscosity sees: D_nu = [[0, 0, D_xz], [0, D_yy, 0],
 //     [D_xz, 0, -D_yy]]. D_xx = du/dx is O(eps) relative to D_xz and enters ||D|| and theta at
 //     O(eps^2) except next to the free surface; there, its feedback (implicit through u', or
-//     lagged one station) diverges (the inlet fixed point grew 33 -> 1e6 for MC).
+//     lagged one station) diverges.
 //   The yield surface still sees a three-dimensional D (D_yy != 0, theta != 0), so DP, MC and MN
 //   give different flows; every reported theta, eq. 45 estimate and dissipation uses the full
 //   tensor of the solution, D_xx from u' (IDA's y') included.
@@ -43,7 +42,7 @@
 // IDACalcIC (IDA_YA_YDP_INIT) makes it consistent: u_b, u_s, h algebraic, du/dx differential.
 // The inlet station is left out of the Lode-angle and dissipation statistics: its du/dx is the
 // response to the imposed (plane) profile, not to the spreading, and does not scale with eps
-// (with it, max|theta| at eps = 1e-4 was 0.115 deg instead of the 0.0229 deg of eps^1).
+// (it would hide the eps^1 scaling at small eps).
 // Statistics: max|theta| over the flowing faces (||D|| >= flow_floor max ||D|| at the station)
 // and at the edge of that region, interpolated linearly in sigma between the faces that bracket
 // it (so that the value converges with N_z instead of jumping with the face positions).

@@ -47,7 +47,7 @@
 // quotients plus the analytic mass and omega parts, solved by block forward substitution,
 // transient.cpp), about 1.2 Krylov iterations per Newton iteration. Alternative: IDA's banded
 // direct solver (upper bandwidth m - 1, lower 3m - 1, m = N_z + 3, difference-quotient Jacobian:
-// 4m residuals per Jacobian and a wide band LU): the same state to 1e-7, several times slower
+// 4m residuals per Jacobian and a wide band LU): the same state to 1e-7, at a higher cost
 // (solver1d/README.md).
 // A subcritical inlet (Froude number <= 1, e.g. slope 22 deg: 0.78) is refused before any
 // work; a flow that turns subcritical downstream (a converging channel, width_ratio < 1) is

@@ -1,4 +1,4 @@
-// granvisc axisym: deterministic parallel loops on both cores (OpenMP).
+// granvisc axisym: deterministic parallel loops (OpenMP).
 //
 // OpenMP keeps one pool of threads alive, so the many short loops of a multigrid V-cycle pay
 // no thread start-up; it ships with g++. Results never depend on the number of threads:
