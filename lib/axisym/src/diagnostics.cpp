@@ -7,11 +7,12 @@
 #include <stdexcept>
 
 #include "granvisc/axisym/parallel.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::axisym {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
+constexpr double kDeg = 180.0 / rheology::pi;
 }
 
 DiagnosticSet DiagnosticSet::from_names(const std::vector<std::string>& names) {
@@ -52,7 +53,7 @@ std::vector<std::string> DiagnosticSet::names() const {
 void validate(const DiagnosticParams& d) {
     using rheology::detail::require;
     require(d.shear_band_rate > 0 && std::isfinite(d.shear_band_rate), "shear_band_rate", d.shear_band_rate, "> 0 1/s");
-    require(d.shear_band_lode > 0 && d.shear_band_lode < M_PI / 6, "shear_band_lode", d.shear_band_lode,
+    require(d.shear_band_lode > 0 && d.shear_band_lode < rheology::pi / 6, "shear_band_lode", d.shear_band_lode,
             "in (0, pi/6) rad");
     require(d.lode_bins >= 2 && d.lode_bins % 2 == 0, "lode_bins", d.lode_bins, "an even number >= 2");
     require(d.sand_fraction > 0 && d.sand_fraction < 1, "sand_fraction", d.sand_fraction, "in (0, 1)");
@@ -141,7 +142,7 @@ void DissipationHistogram::accumulate(const Simulation& s, double dt, const Diag
                             const int i = static_cast<int>(k % g.nr);
                             int bin = static_cast<int>(std::floor((inv.theta * kDeg + 30.0) / 60.0 * bins));
                             bin = std::clamp(bin, 0, bins - 1);
-                            part[c][bin] += power * 2.0 * M_PI * g.cell_volume(i) * dt;
+                            part[c][bin] += power * 2.0 * rheology::pi * g.cell_volume(i) * dt;
                         }
                     });
     for (const auto& p : part)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "granvisc/axisym/parallel.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::axisym {
 
@@ -139,7 +140,7 @@ std::string Simulation::dt_limit(double dt_prev) const {
 
 double Simulation::sand_volume() const {
     const Grid& g = g_;
-    return 2.0 * M_PI * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+    return 2.0 * rheology::pi * parallel_sum(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
                return alpha_[k] * g.cell_volume(static_cast<int>(k % g.nr));
            });
 }

@@ -8,6 +8,7 @@
 
 #include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/io/number.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::axisym {
 
@@ -51,7 +52,7 @@ std::string vtk_image_xml(const Simulation& s, double t, const std::vector<doubl
     arrays.push_back({"p", 1, s.p()});
     std::vector<double> nd, th;
     strain_invariants(s, nd, th);
-    for (double& x : th) x *= 180.0 / M_PI;
+    for (double& x : th) x *= 180.0 / rheology::pi;
     arrays.push_back({"normD", 1, std::move(nd)});
     arrays.push_back({"theta_deg", 1, std::move(th)});
     arrays.push_back({"eta", 1, s.properties().eta});

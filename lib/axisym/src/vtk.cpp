@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "granvisc/axisym/diagnostics.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::axisym {
 
@@ -50,7 +51,7 @@ std::string vtk_legacy(const Simulation& s, const std::string& title, const std:
     std::vector<double> nd, th;
     strain_invariants(s, nd, th);
     scalars(out, "normD", nd);
-    for (double& t : th) t *= 180.0 / M_PI;
+    for (double& t : th) t *= 180.0 / rheology::pi;
     scalars(out, "theta_deg", th);
     scalars(out, "eta", s.properties().eta);
     if (ratio_mc_dp) scalars(out, "ratio_mc_dp", *ratio_mc_dp);

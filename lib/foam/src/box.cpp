@@ -5,6 +5,7 @@
 
 #include "format.hpp"
 #include "granvisc/foam/wedge.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::foam {
 
@@ -69,7 +70,7 @@ double sand_volume_in_mesh(const collapse::CollapseCase& c, const OpenfoamOption
         case Domain::quarter: return 0.25 * c.geometry.sand_volume();
         case Domain::slope: {
             const double r0 = c.geometry.r0, h0 = c.geometry.h0;
-            return o.slope.column == ColumnShape::cylinder ? 0.5 * M_PI * r0 * r0 * h0
+            return o.slope.column == ColumnShape::cylinder ? 0.5 * rheology::pi * r0 * r0 * h0
                                                            : 2.0 * r0 * 0.5 * o.slope.column_width * h0;
         }
     }

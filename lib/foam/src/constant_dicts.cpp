@@ -132,7 +132,8 @@ std::string gravity(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
     std::string s = detail::header("uniformDimensionedVectorField", "constant", "g");
     if (o.domain == Domain::slope) {
         const double b = o.slope.slope;
-        s += "// Tilted by the slope " + num(b * 180.0 / M_PI) + " deg: x runs down the plane, z is normal to it.\n";
+        s += "// Tilted by the slope " + num(b * 180.0 / rheology::pi) +
+             " deg: x runs down the plane, z is normal to it.\n";
         s += "dimensions      [0 1 -2 0 0 0 0];\nvalue           " +
              detail::vec(c.gravity * std::sin(b), 0, -c.gravity * std::cos(b)) + ";\n";
     } else {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "format.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::foam {
 
@@ -47,7 +48,7 @@ void validate(const SlopeScene& s, double r0) {
         if (!ok) throw std::invalid_argument(what);
     };
     require(std::isfinite(s.slope) && s.slope >= 0 && s.slope < max_slope,
-            "geometry.slope_deg = " + num(s.slope * 180.0 / M_PI) + " deg: expected a slope in [0, 45) deg");
+            "geometry.slope_deg = " + num(s.slope * 180.0 / rheology::pi) + " deg: expected a slope in [0, 45) deg");
     const double half_across = s.column == ColumnShape::box ? 0.5 * s.column_width : r0;
     if (s.column == ColumnShape::box)
         require(std::isfinite(s.column_width) && s.column_width > 0,

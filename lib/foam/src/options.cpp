@@ -3,6 +3,8 @@
 
 #include <sstream>
 
+#include "granvisc/rheology/constants.hpp"
+
 namespace granvisc::foam {
 
 namespace {
@@ -42,7 +44,7 @@ Decomposition parse_decomposition(const std::string& name) {
 
 void validate(const OpenfoamOptions& o) {
     if (!(std::isfinite(o.wedge_angle) && o.wedge_angle > 0 && o.wedge_angle <= max_wedge_angle * (1 + 1e-12)))
-        throw std::invalid_argument("wedge_angle = " + num(o.wedge_angle * 180.0 / M_PI) +
+        throw std::invalid_argument("wedge_angle = " + num(o.wedge_angle * 180.0 / rheology::pi) +
                                     " deg: expected a wedge opening angle in (0, 10] deg");
     if (o.procs < 1 || o.procs > 4096)
         throw std::invalid_argument("procs = " + std::to_string(o.procs) + ": expected an MPI rank count in [1, 4096]");

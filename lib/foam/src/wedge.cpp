@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "format.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::foam {
 
@@ -24,7 +25,7 @@ std::string block_mesh_dict(const WedgeMesh& m) {
     const double x = m.radius * std::cos(0.5 * m.angle), y = m.radius * std::sin(0.5 * m.angle);
     const double h = m.height;
     std::string s = detail::header("dictionary", "system", "blockMeshDict");
-    s += "// Axisymmetric wedge: r = x, axis along z, opening angle " + num(m.angle * 180.0 / M_PI) +
+    s += "// Axisymmetric wedge: r = x, axis along z, opening angle " + num(m.angle * 180.0 / rheology::pi) +
          " deg,\n// symmetric about the x-z plane; square cells of " + num(m.radius / m.n_r) + " m.\n";
     s += "scale 1;\n\nvertices\n(\n";
     s += "    " + vec(0, 0, 0) + "    // 0 axis, base\n";
@@ -48,7 +49,7 @@ std::string block_mesh_dict(const WedgeMesh& m) {
 }
 
 double sand_volume_in_wedge(const collapse::CollapseCase& c, double angle) {
-    return c.geometry.sand_volume() * angle / (2.0 * M_PI);
+    return c.geometry.sand_volume() * angle / (2.0 * rheology::pi);
 }
 
 }  // namespace granvisc::foam

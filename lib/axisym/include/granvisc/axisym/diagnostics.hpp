@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "granvisc/axisym/solver.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::axisym {
 
@@ -37,10 +38,11 @@ struct DiagnosticSet {
 };
 
 struct DiagnosticParams {
-    double shear_band_rate = 1.0;                 ///< ||D|| above which a cell is in a shear band [1/s]; > 0
-    double shear_band_lode = 5.0 * M_PI / 180.0;  ///< |theta| below which shear counts as isochoric [rad]; (0, pi/6)
-    int lode_bins = 12;                           ///< bins of the dissipation histogram over [-30, 30] deg; >= 2, even
-    double sand_fraction = 0.5;                   ///< alpha at and above which a cell counts as sand; (0, 1)
+    double shear_band_rate = 1.0;  ///< ||D|| above which a cell is in a shear band [1/s]; > 0
+    double shear_band_lode =
+        5.0 * rheology::pi / 180.0;  ///< |theta| below which shear counts as isochoric [rad]; (0, pi/6)
+    int lode_bins = 12;              ///< bins of the dissipation histogram over [-30, 30] deg; >= 2, even
+    double sand_fraction = 0.5;      ///< alpha at and above which a cell counts as sand; (0, 1)
 };
 void validate(const DiagnosticParams& d);
 

@@ -21,6 +21,8 @@
 #include <cmath>
 #include <string>
 
+#include "granvisc/rheology/constants.hpp"
+
 namespace granvisc::foam {
 
 enum class Domain { wedge, quarter, slope };
@@ -36,12 +38,12 @@ const char* column_shape_name(ColumnShape s);
 /// The inverse of column_shape_name; throws std::invalid_argument listing the valid names.
 ColumnShape parse_column_shape(const std::string& name);
 
-constexpr double max_slope = 45.0 * M_PI / 180.0;  ///< slopes accepted: [0, 45) deg [rad]
+constexpr double max_slope = 45.0 * rheology::pi / 180.0;  ///< slopes accepted: [0, 45) deg [rad]
 
 /// The slope scene (Domain::slope); lengths in m, the angle in rad. A length of 0 takes its
 /// default, from the column's r0 (resolve_slope).
 struct SlopeScene {
-    double slope = 15.0 * M_PI / 180.0;  ///< inclination of the base plane [rad]; [0, 45) deg
+    double slope = 15.0 * rheology::pi / 180.0;  ///< inclination of the base plane [rad]; [0, 45) deg
     ColumnShape column = ColumnShape::cylinder;
     double column_width = 0;  ///< box: full width across the slope [m]; 0: 2 r0
     double column_x = 0;      ///< centre of the column from the upslope wall [m]; 0: 1.5 r0

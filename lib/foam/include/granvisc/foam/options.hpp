@@ -16,6 +16,7 @@
 #include <string>
 
 #include "granvisc/foam/domain.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::foam {
 
@@ -57,14 +58,14 @@ const char* decomposition_name(Decomposition d);
 /// The inverse of decomposition_name; throws std::invalid_argument listing the valid names.
 Decomposition parse_decomposition(const std::string& name);
 
-constexpr double max_wedge_angle = 10.0 * M_PI / 180.0;  ///< largest wedge_angle accepted [rad]
+constexpr double max_wedge_angle = 10.0 * rheology::pi / 180.0;  ///< largest wedge_angle accepted [rad]
 
 struct OpenfoamOptions {
-    double wedge_angle = 5.0 * M_PI / 180.0;  ///< total wedge opening angle [rad]; (0, 10 deg]
-    Solver solver = Solver::inter_foam;       ///< the solver Allrun runs
-    int procs = 1;                            ///< MPI ranks (decomposePar + mpirun in Allrun); [1, 4096]
-    int write_precision = 12;                 ///< significant digits of written fields (17: exact doubles); [6, 17]
-    double initial_dt = 1e-6;                 ///< first time step [s], then adjusted (see max_delta_t); > 0
+    double wedge_angle = 5.0 * rheology::pi / 180.0;  ///< total wedge opening angle [rad]; (0, 10 deg]
+    Solver solver = Solver::inter_foam;               ///< the solver Allrun runs
+    int procs = 1;                                    ///< MPI ranks (decomposePar + mpirun in Allrun); [1, 4096]
+    int write_precision = 12;  ///< significant digits of written fields (17: exact doubles); [6, 17]
+    double initial_dt = 1e-6;  ///< first time step [s], then adjusted (see max_delta_t); > 0
     /// Viscous stability number C of the time-step limit dt <= C cell^2 / nu_max [-]; (0, 10];
     /// used with TimeStepping::viscous_limit only.
     /// interFoam and multiphaseInterFoam limit dt by the Courant number only, but treat part of
