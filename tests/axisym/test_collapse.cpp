@@ -81,7 +81,7 @@ TEST_CASE("low cylinder at 5 mm, runout near Lube's law, yield surfaces within 1
     CHECK(std::fabs(runout[2] - runout[0]) < 0.01 * runout[0]);
 }
 
-TEST_CASE("conservative momentum transport: low cylinder at 5 mm, tall cylinder at 10 mm",
+TEST_CASE("conservative momentum transport: runout near Lube's law, MN within 1% of DP, volume conserved",
           "[axisym][collapse][transport]") {
     set_threads(1);
     RunSettings set = quiet();

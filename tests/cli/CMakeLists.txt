@@ -8,7 +8,7 @@ add_dependencies(test_cli granvisc)
 catch_discover_tests(test_cli EXTRA_ARGS --warn NoTests TEST_PREFIX "cli: ")
 
 # What only a process shows (stdout on a full disk, a FIFO, signals, limits, staging folders).
-add_test(NAME "cli: reliability of the process (/dev/full, FIFO, SIGHUP, auto pilot, limits, staging)"
+add_test(NAME "cli: the process keeps its exit codes and leaves nothing half-written (/dev/full, FIFO, SIGHUP, auto pilot, limits, staging)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability.sh $<TARGET_FILE:granvisc> ${CMAKE_CURRENT_BINARY_DIR}/reliability)
 # Ctrl-C and SIGTERM during a collapse: the state written, exit 128 + the signal.
 add_test(NAME "cli: collapse stops cleanly on SIGINT and SIGTERM"

@@ -5,7 +5,7 @@
 
 using granvisc::test::run_cli;
 
-TEST_CASE("granvisc --help and --version", "[cli]") {
+TEST_CASE("granvisc --help and --version exit 0 naming the subcommands, the norm and the version", "[cli]") {
     const auto h = run_cli("--help");
     CHECK(h.code == 0);
     CHECK_THAT(h.out, Catch::Contains("element"));

@@ -73,7 +73,7 @@ TEST_CASE("echoed values are escaped and cut: a message stays one line", "[cli]"
           500);  // CLI11's own messages too
 }
 
-TEST_CASE("scene files: limits, duplicate keys, numbers beyond the double range, what is not a file", "[cli]") {
+TEST_CASE("scene files nested too deep, with a key given twice or a number beyond the double range, or not files, are refused", "[cli]") {
     const Scratch s;
     const std::string deep = s.file(
         "deep.json", "{\"geometry\": {\"tensor\": " + std::string(100000, '[') + std::string(100000, ']') + "}}");
@@ -115,7 +115,7 @@ TEST_CASE("output targets are checked before any work, naming the path as typed"
     CHECK_THAT(refused_in("collapse --openfoam /nonexistent/c"), Catch::Contains("--openfoam '/nonexistent/c'"));
 }
 
-TEST_CASE("bad input that was accepted: refused", "[cli]") {
+TEST_CASE("booleans given other values, contradictory flags and a cylinder's inner radius are refused", "[cli]") {
     CHECK_THAT(refused("element --table1 --json=2"), Catch::Contains("--json '2': expected true or false"));
     CHECK_THAT(refused("element --table1 --dry-run=maybe"), Catch::Contains("--dry-run 'maybe'"));
     CHECK_THAT(refused("collapse --run --diagnostics all,none"), Catch::Contains("'all' with others"));
@@ -130,7 +130,7 @@ TEST_CASE("bad input that was accepted: refused", "[cli]") {
         Catch::Contains("expected 0 for a cylinder"));
 }
 
-TEST_CASE("meaningless runs: physical ranges, a denser sand than air", "[cli]") {
+TEST_CASE("values outside the physical ranges, and sand no denser than the air, are refused", "[cli]") {
     CHECK_THAT(refused("collapse --run --gravity 1e300"),
                Catch::Contains("geometry.gravity: 1e300 m/s^2 is out of range: expected (0, 10000]"));
     CHECK_THAT(refused("collapse --run --gravity 1e9"), Catch::Contains("(0, 10000]"));

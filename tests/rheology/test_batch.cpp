@@ -133,7 +133,7 @@ TEST_CASE("batch: the stress satisfies its own yield condition to 1e-12, theta =
     }
 }
 
-TEST_CASE("batch: exact triaxial compression and extension, plane strain, at rest, extremes and NaN",
+TEST_CASE("batch: equals the scalar kernel at the meridians, in plane strain, at rest, at extreme magnitudes and for NaN",
           "[rheology][batch]") {
     const double s3 = 1.0 / std::sqrt(3.0), nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<Sym3> d = {

@@ -5,8 +5,8 @@
 // h constant; max|theta| ~ eps^1 and eq. 45 approaches it as eps -> 0, the steady flux is the
 // inlet's at every station; eps = 1e-4 and 1 finish
 // without NaN (1 with the shallowness warning); N_x convergence; the Krylov and banded solvers
-// agree; N_z = 1024 ([slow], ~3 s); IDA failures and bad parameters as errors. Small grids: the
-// other cases run in < 1 s together.
+// agree; N_z = 1024 ([slow]); IDA failures and bad parameters as errors. The other cases use
+// small grids.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -220,7 +220,7 @@ TEST_CASE("transient: eps = 1e-4 and eps = 1 finish without NaN, eps = 1 with a 
     });
 }
 
-TEST_CASE("transient: N_x convergence of the outlet depth and of max|theta|", "[solver1d]") {
+TEST_CASE("transient: the outlet depth converges in N_x at second order, and max|theta| converges", "[solver1d]") {
     LayerParams prm;
     SpreadingParams sp;
     std::vector<double> h, lode;
