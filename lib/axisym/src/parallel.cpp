@@ -19,8 +19,8 @@ namespace granvisc::axisym {
 
 /// Cores that other processes keep busy now: reads of /proc/stat's "cpu" line 70 ms apart, while
 /// this process sleeps, so all the busy time is someone else's; the least of six windows, so
-/// that a process starting next to this one (the other end of a pipe: python3 takes ~0.3 s of
-/// CPU to start here) counts less (NaN when /proc/stat can't be read).
+/// that a process starting next to this one (the other end of a pipe: a python3 starting up
+/// keeps a core busy for a moment) counts less (NaN when /proc/stat can't be read).
 double busy_cores_sampled() {
     auto read = [](unsigned long long& busy, unsigned long long& total) {
         std::ifstream f("/proc/stat");
