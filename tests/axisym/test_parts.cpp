@@ -191,7 +191,9 @@ TEST_CASE("multigrid-CG, Jacobi-CG and LDLT give the same pressure", "[axisym][l
     }
 }
 
-TEST_CASE("deposit difference: a cone 2% wider moves each contour by 2%, a bump only the volume, equal deposits nothing", "[axisym][diagnostics]") {
+TEST_CASE(
+    "deposit difference: a cone 2% wider moves each contour by 2%, a bump only the volume, equal deposits nothing",
+    "[axisym][diagnostics]") {
     Grid g{100, 4, 0.005, BaseBoundary::wall};
     const double H = 0.1, R = 0.3;
     std::vector<double> ref(g.nr), wide(g.nr), same(g.nr);
@@ -238,7 +240,8 @@ TEST_CASE("deposit difference: a cone 2% wider moves each contour by 2%, a bump 
     CHECK(std::isnan(e.contours[0]));
 }
 
-TEST_CASE("runout is where h falls below the threshold, a ring's outer front; simple shear dissipates at theta = 0", "[axisym][diagnostics]") {
+TEST_CASE("runout is where h falls below the threshold, a ring's outer front; simple shear dissipates at theta = 0",
+          "[axisym][diagnostics]") {
     Grid g{10, 4, 0.01, BaseBoundary::wall};
     std::vector<double> h = {0.05, 0.05, 0.04, 0.03, 0.02, 0.002, 0.0, 0.0, 0.0, 0.0};
     // h falls below 1 mm between r = 0.055 (2 mm) and r = 0.065 (0)

@@ -73,7 +73,10 @@ TEST_CASE("echoed values are escaped and cut: a message stays one line", "[cli]"
           500);  // CLI11's own messages too
 }
 
-TEST_CASE("scene files nested too deep, with a key given twice or a number beyond the double range, or not files, are refused", "[cli]") {
+TEST_CASE(
+    "scene files nested too deep, with a key given twice or a number beyond the double range, or not files, are "
+    "refused",
+    "[cli]") {
     const Scratch s;
     const std::string deep = s.file(
         "deep.json", "{\"geometry\": {\"tensor\": " + std::string(100000, '[') + std::string(100000, ']') + "}}");

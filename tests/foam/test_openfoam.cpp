@@ -355,7 +355,8 @@ TEST_CASE("ring mn: 10 multiphaseInterFoam steps with FPE trapping, nu = kernel(
     check_run("ring", "mn", foam::Solver::multiphase_inter_foam);
 }
 
-TEST_CASE("cylinder-low dp: Allrun on 2 processes runs with FPE trapping and reconstructs nu on every cell", "[openfoam][run]") {
+TEST_CASE("cylinder-low dp: Allrun on 2 processes runs with FPE trapping and reconstructs nu on every cell",
+          "[openfoam][run]") {
     ft::require_openfoam();
     const collapse::CollapseCase c = test_case("cylinder-low", "dp");
     foam::OpenfoamOptions o;

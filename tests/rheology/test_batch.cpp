@@ -133,8 +133,9 @@ TEST_CASE("batch: the stress satisfies its own yield condition to 1e-12, theta =
     }
 }
 
-TEST_CASE("batch: equals the scalar kernel at the meridians, in plane strain, at rest, at extreme magnitudes and for NaN",
-          "[rheology][batch]") {
+TEST_CASE(
+    "batch: equals the scalar kernel at the meridians, in plane strain, at rest, at extreme magnitudes and for NaN",
+    "[rheology][batch]") {
     const double s3 = 1.0 / std::sqrt(3.0), nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<Sym3> d = {
         Sym3::diagonal(-2 * s3, s3, s3),       // theta = -30 deg exactly

@@ -18,7 +18,8 @@ namespace {
 constexpr double deg = rheology::pi / 180.0;
 }
 
-TEST_CASE("1D: the error against Bagnold's profile falls at the observed order 3/2 for N_z = 16 ... 1024", "[solver1d][slow]") {
+TEST_CASE("1D: the error against Bagnold's profile falls at the observed order 3/2 for N_z = 16 ... 1024",
+          "[solver1d][slow]") {
     LayerParams prm;
     std::vector<double> err;
     const std::vector<int> nz{16, 32, 64, 128, 256, 512, 1024};
