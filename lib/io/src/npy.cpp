@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace granvisc::io {
@@ -9,6 +10,8 @@ namespace granvisc::io {
 namespace {
 
 constexpr char magic[] = "\x93NUMPY";
+/// The most float64 values whose byte count a size_t holds.
+constexpr std::size_t max_values = std::numeric_limits<std::size_t>::max() / sizeof(double);
 
 bool little_endian_host() {
     const std::uint16_t one = 1;
@@ -45,6 +48,7 @@ std::string header_value(const std::string& h, const std::string& key, const std
     while (e < h.size() && h[e] != ',' && h[e] != '}') ++e;
     std::string v = h.substr(i, e - i);
     while (!v.empty() && v.back() == ' ') v.pop_back();
+    if (v.empty()) throw std::invalid_argument(what + ": .npy header entry '" + key + "' has no value");
     return v;
 }
 
@@ -98,8 +102,11 @@ NpyHeader parse_npy_header(std::string_view b, const std::string& what) {
             if (open == std::string::npos) break;
             const std::size_t close = descr.find(')', open);
             const std::string item = descr.substr(open + 1, close - open - 1);
-            const std::size_t q1 = item.find_first_of("'\""), q2 = item.find(item[q1], q1 + 1);
-            const std::size_t comma = item.find(',', q2);
+            const std::size_t q1 = item.find_first_of("'\"");
+            const std::size_t q2 = q1 == std::string::npos ? q1 : item.find(item[q1], q1 + 1);
+            const std::size_t comma = q2 == std::string::npos ? q2 : item.find(',', q2);
+            if (close == std::string::npos || comma == std::string::npos)
+                throw std::invalid_argument(what + ": malformed .npy field (" + item + "): expected ('name', '<f8')");
             std::string type = item.substr(comma + 1);
             while (!type.empty() && type.front() == ' ') type.erase(type.begin());
             while (!type.empty() && type.back() == ' ') type.pop_back();
@@ -121,8 +128,14 @@ NpyHeader parse_npy_header(std::string_view b, const std::string& what) {
     for (std::size_t i = 1; i < shape.size();) {
         if (shape[i] >= '0' && shape[i] <= '9') {
             std::size_t e = i, v = 0;
-            while (e < shape.size() && shape[e] >= '0' && shape[e] <= '9')
-                v = v * 10 + static_cast<std::size_t>(shape[e++] - '0');
+            bool overflow = false;
+            while (e < shape.size() && shape[e] >= '0' && shape[e] <= '9') {
+                const std::size_t digit = static_cast<std::size_t>(shape[e++] - '0');
+                overflow |= v > (max_values - digit) / 10;
+                v = v * 10 + digit;
+            }
+            if (overflow || (v != 0 && count > max_values / v))
+                throw std::invalid_argument(what + ": .npy shape " + shape + " holds too many values");
             a.shape.push_back(v);
             count *= v;
             i = e;
@@ -130,7 +143,11 @@ NpyHeader parse_npy_header(std::string_view b, const std::string& what) {
             ++i;
         }
     }
-    if (!a.fields.empty()) count *= a.fields.size();
+    if (!a.fields.empty()) {
+        if (count > max_values / a.fields.size())
+            throw std::invalid_argument(what + ": .npy shape " + shape + " holds too many values");
+        count *= a.fields.size();
+    }
     const std::size_t bytes = count * sizeof(double);
     if (b.size() - start - len < bytes)
         throw std::invalid_argument(what + ": .npy data truncated: " + std::to_string(b.size() - start - len) +
