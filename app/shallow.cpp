@@ -155,19 +155,24 @@ void setup_shallow(CLI::App& app) {
     using scene::number_key, scene::integer_key, scene::string_key, scene::numbers_key, scene::names_key,
         scene::boolean_key;
     const double inf = std::numeric_limits<double>::infinity();
-    namespace ph = rheology::physical;
     SceneBinder& b = *binder;
     b.bind(string_key("geometry.mode", {},
                       "1d: uniform layer, error against Bagnold; quasi2d: laterally spreading layer, epsilon sweep",
                       "--mode", {"1d", "quasi2d"}),
            &o->mode);
     b.bind(numbers_key("geometry.eps", {}, "", "aspect ratios eps = H/L of the sweep", "--eps", 1e-6, 10), &o->eps);
-    b.bind(number_key("geometry.slope_deg", {}, "deg", "bed inclination zeta", "--slope-deg", 0, 90, true, true),
-           &o->slope_deg);
-    b.bind(number_key("geometry.depth", {}, "m", "layer (inlet) depth H", "--depth", 0, inf, true), &o->layer.depth);
-    b.bind(number_key("geometry.gravity", {}, "m/s^2", "gravitational acceleration g", "--gravity", 0, ph::gravity_max,
-                      true),
-           &o->layer.gravity);
+    // slope, depth and gravity (solver1d::LayerParam), their ranges checked by solver1d::validate_ranges
+    const auto layer_key = [](const char* name) { return scene::param_key(*s1::find_layer_param(name), {}); };
+    b.bind(layer_key("slope"), &o->slope_deg);  // in degrees: run_shallow converts
+    b.bind(layer_key("depth"), &o->layer.depth);
+    b.bind(layer_key("gravity"), &o->layer.gravity);
+    b.add_check([](const nlohmann::json& resolved) {
+        s1::LayerParams l;  // the declared defaults, each in its range, under the scene's values
+        for (const s1::LayerParam* p = s1::layer_params_begin(); p != s1::layer_params_end(); ++p)
+            if (const nlohmann::json* x = scene::value_at(resolved, p->key))
+                s1::set_typed_value(*p, l, x->get<double>());
+        s1::validate_ranges(l);
+    });
     b.bind(string_key("geometry.width_shape", {}, "quasi2d: shape of the channel width b(x)/b(0)", "--width-shape",
                       {"exponential", "linear"}),
            &o->width_shape);

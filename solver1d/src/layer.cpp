@@ -1,11 +1,12 @@
 // granvisc solver1d: layer parameters and the Bagnold solution (equations in layer.hpp).
 #include "granvisc/solver1d/layer.hpp"
 
+#include "granvisc/rheology/material.hpp"
 #include "granvisc/rheology/params.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace granvisc::solver1d {
@@ -21,17 +22,47 @@ rheology::ViscosityParams default_layer_viscosity() {
     return v;
 }
 
+namespace {
+namespace ph = rheology::physical;
+constexpr double inf = std::numeric_limits<double>::infinity();
+// one row per parameter, not reflowed
+// clang-format off
+const LayerParam table[] = {
+    {"slope", "geometry.slope_deg", "--slope-deg", "deg", "bed inclination zeta", 0, 90, true, true, true,
+     &LayerParams::slope},
+    {"depth", "geometry.depth", "--depth", "m", "layer (inlet) depth H", 0, inf, true, false, false,
+     &LayerParams::depth},
+    {"gravity", "geometry.gravity", "--gravity", "m/s^2", "gravitational acceleration g", 0, ph::gravity_max, true,
+     false, false, &LayerParams::gravity},
+};
+// clang-format on
+}  // namespace
+
+const LayerParam* layer_params_begin() { return std::begin(table); }
+const LayerParam* layer_params_end() { return std::end(table); }
+
+const LayerParam* find_layer_param(const std::string& key_or_name) {
+    for (const LayerParam* p = layer_params_begin(); p != layer_params_end(); ++p)
+        if (key_or_name == p->key || key_or_name == p->name) return p;
+    return nullptr;
+}
+
+double typed_value(const LayerParam& row, const LayerParams& p) {
+    const double si = p.*(row.field);
+    return row.degrees ? si * 180.0 / rheology::pi : si;
+}
+
+void set_typed_value(const LayerParam& row, LayerParams& p, double typed) {
+    p.*(row.field) = row.degrees ? typed * rheology::pi / 180.0 : typed;
+}
+
+void validate_ranges(const LayerParams& p) {
+    for (const LayerParam* row = layer_params_begin(); row != layer_params_end(); ++row)
+        rheology::check_range(*row, typed_value(*row, p));
+}
+
 void validate(const LayerParams& p) {
-    auto bad = [](const std::string& field, double v, const std::string& range) {
-        std::ostringstream s;
-        s.precision(12);
-        s << field << " = " << v << ": expected " << range;
-        throw std::invalid_argument(s.str());
-    };
-    if (!(std::isfinite(p.slope) && p.slope > 0 && p.slope < rheology::pi / 2))
-        bad("slope", p.slope * 180.0 / rheology::pi, "deg: a bed inclination in (0, 90) deg");
-    if (!(std::isfinite(p.depth) && p.depth > 0)) bad("depth", p.depth, "> 0 m");
-    if (!rheology::physical::gravity_ok(p.gravity)) bad("gravity", p.gravity, rheology::physical::gravity_range());
+    validate_ranges(p);
     if (p.viscosity.surface == rheology::Surface::von_mises)
         throw std::invalid_argument(
             "surface = vm: expected a pressure-dependent yield surface (dp, mc, mn) for a "

@@ -12,7 +12,8 @@ catch_discover_tests(test_solver1d EXTRA_ARGS --warn NoTests TEST_PREFIX "solver
 
 # The command as a user runs it.
 add_executable(test_shallow_cli test_shallow_cli.cpp)
-target_link_libraries(test_shallow_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json granvisc::warnings)
+target_link_libraries(test_shallow_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json granvisc::warnings
+                      granvisc::solver1d)
 target_compile_definitions(test_shallow_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>")
 add_dependencies(test_shallow_cli granvisc)
 catch_discover_tests(test_shallow_cli EXTRA_ARGS --warn NoTests TEST_PREFIX "solver1d: ")

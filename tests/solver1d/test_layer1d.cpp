@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -142,8 +143,32 @@ TEST_CASE("1D: bad parameters are rejected before any work, naming the field", "
     CHECK_THROWS_WITH(solve_layer1d(prm, opt), Catch::StartsWith("rtol = 0: expected"));
     opt.ida.rtol = 1e-6;
     prm.depth = -1;
-    CHECK_THROWS_WITH(solve_layer1d(prm, opt), Catch::StartsWith("depth = -1: expected"));
+    CHECK_THROWS_WITH(solve_layer1d(prm, opt), "depth = -1 m: expected > 0 m");
     prm.depth = 0.05;
     prm.slope = 95 * deg;
-    CHECK_THROWS_WITH(solve_layer1d(prm, opt), Catch::Contains("slope = 95"));
+    CHECK_THROWS_WITH(solve_layer1d(prm, opt), "slope = 95 deg: expected in (0, 90) deg");
+    prm.slope = 25 * deg;
+    prm.gravity = 2e4;
+    CHECK_THROWS_WITH(solve_layer1d(prm, opt), "gravity = 20000 m/s^2: expected in (0, 10000] m/s^2");
+}
+
+TEST_CASE("layer parameters: each declared range is checked by validate(), the defaults within it", "[solver1d]") {
+    const LayerParams defaults;
+    CHECK_NOTHROW(validate(defaults));
+    for (const LayerParam* row = layer_params_begin(); row != layer_params_end(); ++row) {
+        INFO(row->name);
+        REQUIRE(find_layer_param(row->key) == row);
+        REQUIRE(find_layer_param(row->name) == row);
+        CHECK(granvisc::rheology::in_range(*row, typed_value(*row, defaults)));
+        for (const double typed : {row->lo, row->hi, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+            const bool ok = std::isfinite(typed) && (row->lo_open ? typed > row->lo : typed >= row->lo) &&
+                            (row->hi_open ? typed < row->hi : typed <= row->hi);
+            LayerParams p;
+            set_typed_value(*row, p, typed);
+            INFO(typed);
+            if (ok) CHECK_NOTHROW(validate(p));
+            else CHECK_THROWS_AS(validate(p), granvisc::rheology::ParameterError);
+        }
+    }
+    CHECK(find_layer_param("geometry.eps") == nullptr);
 }

@@ -5,12 +5,16 @@
 // exits 1 naming the flag and the station.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
 #include "../cli/run_cli.hpp"
+#include "granvisc/rheology/material.hpp"
+#include "granvisc/solver1d/layer.hpp"
 
 using granvisc::test::line_count;
 using granvisc::test::run_cli;
@@ -86,6 +90,8 @@ TEST_CASE("shallow CLI: bad input exits 2 with one line and nothing on stdout", 
         {"shallow --width-shape cubic", "geometry.width_shape: \"cubic\" is not one of exponential, linear"},
         {"shallow --mode 3d", "geometry.mode: \"3d\" is not one of 1d, quasi2d"},
         {"shallow --mode 1d --depth -1", "geometry.depth: -1 m is out of range"},
+        {"shallow --gravity 0", "geometry.gravity: 0 m/s^2 is out of range: expected (0, 10000]"},
+        {"shallow --slope-deg 90", "geometry.slope_deg: 90 deg is out of range: expected (0, 90)"},
         {"shallow --mu-2 0.1", "mu_2 = 0.1: expected"},
         {"shallow --slope-deg 22", "expected > 1 (a supercritical inlet)"},
     };
@@ -127,4 +133,27 @@ TEST_CASE("shallow scene: auto gives DP at eps = 0.01 and Matsuoka-Nakai where t
     CHECK(doc["auto"][1]["chosen"] == "mn");
     CHECK(doc["scene"]["effects"]["yield_surface"][0] == "auto");
     CHECK(doc["scene"]["geometry"]["eps"].size() == 2);
+}
+
+TEST_CASE("shallow: the layer's declared parameters are its scene keys, refused in the scene's words",
+          "[solver1d][cli][scene]") {
+    namespace s1 = granvisc::solver1d;
+    const auto keys = run_cli("shallow --scene-keys");
+    REQUIRE(keys.code == 0);
+    for (const s1::LayerParam* p = s1::layer_params_begin(); p != s1::layer_params_end(); ++p) {
+        INFO(p->key);
+        CHECK_THAT(keys.out, Catch::Contains(std::string("| `") + p->key + "` | number | " + p->unit + " | "));
+        CHECK_THAT(keys.out, Catch::Contains(" | " + granvisc::rheology::range_text(*p) + " | `" + p->flag + "` | " +
+                                             p->help + " |"));
+        // refused by the layer's validation, in the scene's words
+        const double bad = std::isfinite(p->hi) ? p->hi * 1.5 + 1 : -1.0;
+        std::ostringstream shown;
+        shown.precision(12);
+        shown << bad;
+        const auto r = run_cli(std::string("shallow ") + p->flag + "=" + shown.str());
+        CHECK(r.code == 2);
+        CHECK(r.out.empty());
+        CHECK_THAT(r.err, Catch::Contains(std::string(p->key) + ": " + shown.str() + " " + p->unit +
+                                          " is out of range: expected " + granvisc::rheology::range_text(*p)));
+    }
 }
