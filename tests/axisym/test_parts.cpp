@@ -240,7 +240,7 @@ TEST_CASE(
     CHECK(std::isnan(e.contours[0]));
 }
 
-TEST_CASE("runout is where h falls below the threshold, a ring's outer front; simple shear dissipates at theta = 0",
+TEST_CASE("runout is where h falls below the threshold, a ring's outer front, and simple shear dissipates at theta = 0",
           "[axisym][diagnostics]") {
     Grid g{10, 4, 0.01, BaseBoundary::wall};
     std::vector<double> h = {0.05, 0.05, 0.04, 0.03, 0.02, 0.002, 0.0, 0.0, 0.0, 0.0};

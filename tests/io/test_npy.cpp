@@ -113,7 +113,7 @@ TEST_CASE("npy: the header is numpy's version 1.0 layout, padded to 64 bytes and
     CHECK(io::npy_bytes({2, 6}, x).find("'shape': (2, 6)") != std::string::npos);
 }
 
-TEST_CASE("npy: a Fortran-order array is read in C order; versions 2.0 and 3.0 are read", "[io][npy]") {
+TEST_CASE("npy: a Fortran-order array is read in C order, and versions 2.0 and 3.0 are read", "[io][npy]") {
     // numpy.asfortranarray([[1, 2, 3], [4, 5, 6]]): the data column after column
     std::string f = with_header("{'descr': '<f8', 'fortran_order': True, 'shape': (2, 3), }", 6);
     const double column_major[6] = {1, 4, 2, 5, 3, 6};
