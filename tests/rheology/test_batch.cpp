@@ -133,8 +133,9 @@ TEST_CASE("batch: the stress satisfies its own yield condition to 1e-12, theta =
     }
 }
 
-TEST_CASE("batch: exact triaxial compression and extension, plane strain, at rest, extremes and NaN",
-          "[rheology][batch]") {
+TEST_CASE(
+    "batch: equals the scalar kernel at the meridians, in plane strain, at rest, at extreme magnitudes and for NaN",
+    "[rheology][batch]") {
     const double s3 = 1.0 / std::sqrt(3.0), nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<Sym3> d = {
         Sym3::diagonal(-2 * s3, s3, s3),       // theta = -30 deg exactly
@@ -268,7 +269,7 @@ TEST_CASE("batch: the laws it does not vectorise put the stress on the yield sur
     const double worst = worst_residual(batch_steep, steep, d, p, [&](double, double) { return std::sin(89.0 * deg); });
     INFO("mn phi 89: worst residual " << worst);
     // I1 I2 / I3 = k with k growing as 1 / (1 - mu^2) when mu -> 1: the relative residual keeps
-    // fewer digits (measured 1.05e-10)
+    // fewer digits, so the bound is looser than the other laws' 1e-12
     CHECK(worst < 5e-10);
 }
 
