@@ -8,6 +8,7 @@
 
 #include "cli_common.hpp"
 #include "collapse_inputs.hpp"
+#include "granvisc/rheology/constants.hpp"
 #include "granvisc/foam/case_report.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "provenance.hpp"
@@ -38,7 +39,7 @@ granvisc::foam::OpenfoamOptions domain_options(const CollapseInputs& in) {
     if (given("geometry.column_width") && fo.slope.column != gf::ColumnShape::box)
         throw UsageError("--column-width " + fmt(in.foam.slope.column_width) +
                          " m: the width of a box column, expected --column box");
-    if (given("geometry.slope_deg")) fo.slope.slope = in.slope_deg * M_PI / 180.0;
+    if (given("geometry.slope_deg")) fo.slope.slope = in.slope_deg * rheology::pi / 180.0;
     fo.decomposition = parse_flag("--decomposition", [&] { return gf::parse_decomposition(in.decomposition); });
     return fo;
 }
@@ -52,7 +53,7 @@ void write_openfoam_case(co::CollapseCase c, const CollapseInputs& in) {
         throw UsageError("--model: " + rh::unknown_name_message("yield surface", in.model, known));
     c.sand.surface = rh::surface_from_name(in.model, true);
     granvisc::foam::OpenfoamOptions fo = domain_options(in);
-    if (SceneBinder::is_set(in.scene, "output.wedge_deg")) fo.wedge_angle = in.wedge_deg * M_PI / 180.0;
+    if (SceneBinder::is_set(in.scene, "output.wedge_deg")) fo.wedge_angle = in.wedge_deg * rheology::pi / 180.0;
     fo.solver = granvisc::foam::parse_solver(in.solver);
     fo.time_stepping = granvisc::foam::parse_time_stepping(in.openfoam_time_step);
     if (in.dry_run) {

@@ -1,3 +1,4 @@
+#include "granvisc/rheology/constants.hpp"
 #include "granvisc/axisym/collapse_auto.hpp"
 
 #include <cmath>
@@ -34,7 +35,7 @@ std::optional<PilotChoice> choose_by_pilot(const co::CollapseCase& c, const RunS
     if (r.status != "completed" || r.dissipation.energy.empty())
         throw std::runtime_error("yield_surface auto: the DP pilot run did not complete (" + r.status + ")");
     std::vector<double> edges;
-    for (double e : r.dissipation.edges_deg) edges.push_back(e * M_PI / 180.0);
+    for (double e : r.dissipation.edges_deg) edges.push_back(e * rheology::pi / 180.0);
     const double q95 = scene::dissipation_quantile(edges, r.dissipation.energy, 0.95);
     PilotChoice p;
     p.choice = scene::choose_surface(q95, std::sin(c.sand.friction.phi), tolerance,

@@ -1,3 +1,4 @@
+#include "granvisc/rheology/constants.hpp"
 #include "granvisc/axisym/collapse_report.hpp"
 
 #include <cmath>
@@ -72,7 +73,7 @@ json case_json(const co::CollapseCase& c) {
             {"domain_z", g.domain_z},
             {"aspect_ratio", g.aspect_ratio()},
             {"sand_volume", g.sand_volume()},
-            {"phi_deg", c.sand.friction.phi * 180.0 / M_PI},
+            {"phi_deg", c.sand.friction.phi * 180.0 / rheology::pi},
             {"friction", friction_json(c.sand.friction)},
             {"rho_sand", c.sand.rho},
             {"nu_min", c.sand.nu_min},

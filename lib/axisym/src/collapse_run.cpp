@@ -1,4 +1,5 @@
 // granvisc axisym: the collapse run driver (see collapse_run.hpp).
+#include "granvisc/rheology/constants.hpp"
 #include "granvisc/axisym/collapse_run.hpp"
 
 #include <algorithm>
@@ -121,7 +122,7 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
             res.lode.theta_deg.assign(g.cells(), std::nan(""));
             for (std::size_t k = 0; k < g.cells(); ++k)
                 if (sim.alpha()[k] >= dpar.sand_fraction && nd[k] > 0.01 * dpar.shear_band_rate)
-                    res.lode.theta_deg[k] = th[k] * 180.0 / M_PI;
+                    res.lode.theta_deg[k] = th[k] * 180.0 / rheology::pi;
             res.lode.h = s.h;
         }
         res.snapshots.push_back(std::move(s));

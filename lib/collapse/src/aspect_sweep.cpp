@@ -1,4 +1,5 @@
 // granvisc collapse: the aspect-ratio sweep (see aspect_sweep.hpp).
+#include "granvisc/rheology/constants.hpp"
 #include "granvisc/collapse/aspect_sweep.hpp"
 
 #include <algorithm>
@@ -75,7 +76,7 @@ CollapseCase aspect_case(const CollapseCase& base, double a, const AspectSweepPa
     require(std::isfinite(a) && a > 0, "aspect ratio a", a, "> 0 (a = h0/r0)");
     CollapseCase c = base;
     const double r0 =
-        p.held == HeldFixed::volume ? std::cbrt(base.geometry.sand_volume() / (M_PI * a)) : base.geometry.r0;
+        p.held == HeldFixed::volume ? std::cbrt(base.geometry.sand_volume() / (rheology::pi * a)) : base.geometry.r0;
     const double h0 = a * r0;
     const double ref = p.along == CellsAlong::h0 ? h0 : p.along == CellsAlong::r0 ? r0 : std::fmin(h0, r0);
     const double cell = ref / p.cells;
@@ -235,13 +236,13 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
         const axisym::RunResult& dp = out.runs[ia * nm].run;
         if (dp.status == "completed" && !dp.dissipation.energy.empty()) {
             std::vector<double> edges;
-            for (double e : dp.dissipation.edges_deg) edges.push_back(e * M_PI / 180.0);
+            for (double e : dp.dissipation.edges_deg) edges.push_back(e * rheology::pi / 180.0);
             const double q95 = scene::dissipation_quantile(edges, dp.dissipation.energy, 0.95);
             const scene::SurfaceChoice ch =
                 scene::choose_surface(q95, std::sin(pt.case_.sand.friction.phi), p.tol,
                                       "95% of the energy dissipated in the DP run", pt.case_.sand.mn_calibration);
             pt.auto_choice = rheology::short_name(ch.surface);
-            pt.auto_lode_bound_deg = ch.theta_max * 180.0 / M_PI;
+            pt.auto_lode_bound_deg = ch.theta_max * 180.0 / rheology::pi;
             if (std::isfinite(pt.shape_difference))
                 pt.auto_agrees = (ch.surface == rheology::Surface::drucker_prager) == !(pt.shape_difference > p.tol);
         }

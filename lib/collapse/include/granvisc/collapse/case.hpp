@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "granvisc/rheology/constants.hpp"
 #include "granvisc/rheology/material.hpp"
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/viscosity.hpp"
@@ -48,7 +49,7 @@ struct Geometry {
     /// Initial sand volume of the full (360 deg) body [m^3].
     double sand_volume() const {
         const double ro = outer_radius(), ri = shape == Shape::ring ? r_inner : 0.0;
-        return M_PI * (ro * ro - ri * ri) * h0;
+        return rheology::pi * (ro * ro - ri * ri) * h0;
     }
 };
 
