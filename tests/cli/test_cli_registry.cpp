@@ -2,21 +2,35 @@
 // shallow, collapse --run (one coarse step) and collapse --openfoam. A surface registered in
 // registry.hpp but missing from one of them fails here, and so does one that reaches the OpenFOAM
 // case writer but has no model in the plug-in (lib/foam/plugin/granularModels.C). An unknown name
-// is refused by each of them, and by the C interface, in the registry's words.
+// is refused by each of them, and by the C interface, in the registry's words. The --json documents
+// of each surface validate against their schemas (app/schemas), which take any registered name.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "granvisc.h"
 #include "granvisc/rheology/registry.hpp"
+#include "json_schema_lite.hpp"
 #include "run_cli.hpp"
 
 using granvisc::test::run_cli;
 using nlohmann::json;
 namespace rh = granvisc::rheology;
+
+namespace {
+
+/// The schema errors of a --json document (none when it validates against app/schemas/NAME).
+std::vector<std::string> schema_errors(const std::string& out, const std::string& name) {
+    const json schema =
+        json::parse(granvisc::test::slurp(std::string(GRANVISC_SOURCE_DIR) + "/app/schemas/" + name + ".schema.json"));
+    return granvisc::test::SchemaValidator(schema).validate(json::parse(out));
+}
+
+}  // namespace
 
 TEST_CASE("registered surfaces: each runs in element, shallow, collapse --run and collapse --openfoam",
           "[cli][registry]") {
@@ -30,7 +44,10 @@ TEST_CASE("registered surfaces: each runs in element, shallow, collapse --run an
         INFO("surface " << name);
         const auto el = run_cli("element --tensor '-2 1 1 0 0 0' --models " + name + " --tau-y 1 --json");
         CHECK(el.code == 0);
-        if (el.code == 0) CHECK(json::parse(el.out)["results"][0]["model"] == name);
+        if (el.code == 0) {
+            CHECK(json::parse(el.out)["results"][0]["model"] == name);
+            CHECK(schema_errors(el.out, "element").empty());
+        }
         if (!e.granular) {  // the solvers and OpenFOAM take pressure-dependent surfaces only
             const auto r = run_cli("collapse --run --models " + name);
             CHECK(r.code == 2);
@@ -40,12 +57,16 @@ TEST_CASE("registered surfaces: each runs in element, shallow, collapse --run an
         }
         const auto sh = run_cli("shallow --eps 0.05 --models dp," + name + " --nz 8 --stations 5 --json");
         CHECK(sh.code == 0);
+        if (sh.code == 0) CHECK(schema_errors(sh.out, "shallow-quasi2d").empty());
         const auto co = run_cli(
             "collapse --run --case cylinder-low --cell 0.02 --t-end 0.002 --max-dt 0.002 --threads 1 "
             "--diagnostics profiles --models " +
             name + " --json");
         CHECK(co.code == 0);
-        if (co.code == 0) CHECK(json::parse(co.out)["runs"][0]["model"] == name);
+        if (co.code == 0) {
+            CHECK(json::parse(co.out)["runs"][0]["model"] == name);
+            CHECK(schema_errors(co.out, "collapse").empty());
+        }
         const auto dir = tmp / ("foam-" + name);
         const auto fo =
             run_cli("collapse --case cylinder-low --cell 0.02 --model " + name + " --openfoam '" + dir.string() + "'");
