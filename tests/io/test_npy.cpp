@@ -37,7 +37,7 @@ std::vector<double> awkward_values(std::size_t n) {
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 /// A version 1.0 file with the header dict `dict` (padded as numpy pads it) and `values` doubles.

@@ -37,7 +37,9 @@ std::vector<double> values() {
             -1e-300};
 }
 
-bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+bool same_bits(const double* a, const double* b, std::size_t n) {
+    return n == 0 || std::memcmp(a, b, n * sizeof(double)) == 0;
+}
 }  // namespace
 
 TEST_CASE("table: what is written in each format reads back with its names and every value's bits", "[io][table]") {
