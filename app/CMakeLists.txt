@@ -21,10 +21,10 @@ target_link_libraries(granvisc_cli PUBLIC
 target_compile_definitions(granvisc_cli PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")
 target_sources(granvisc_cli PRIVATE collapse.cpp collapse_inputs.cpp collapse_keys.cpp collapse_openfoam.cpp
   collapse_sweep.cpp)
-target_link_libraries(granvisc_cli PUBLIC granvisc::axisym granvisc::collapse_sweep)
+target_link_libraries(granvisc_cli PUBLIC granvisc::collapse)
 target_link_libraries(granvisc_cli PUBLIC granvisc::foam)
 target_sources(granvisc_cli PRIVATE shallow.cpp shallow_figure.cpp)
-target_link_libraries(granvisc_cli PUBLIC granvisc::solver1d)
+target_link_libraries(granvisc_cli PUBLIC granvisc::shallow)
 
 add_executable(granvisc main.cpp)
 target_link_libraries(granvisc PRIVATE granvisc_cli granvisc::warnings)

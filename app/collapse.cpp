@@ -1,14 +1,14 @@
 // granvisc collapse: the paper's axisymmetric granular collapses (section 4).
 //
 // Binds the scene keys and flags to a collapse::CollapseCase (every geometric, material and
-// numerical parameter over the --case preset), axisym::RunSettings and foam::OpenfoamOptions
+// numerical parameter over the --case preset), collapse::RunSettings and foam::OpenfoamOptions
 // (collapse_keys.cpp), then
 //   --run            runs granvisc's own axisymmetric solver (granvisc::axisym) for each model
 //                    and writes the outputs into --out DIR (created fresh; --force replaces it);
 //   --openfoam DIR   writes an OpenFOAM case of the same description for one --model
 //                    (collapse_openfoam.cpp, granvisc::foam);
 //   neither          prints the case (text or --json).
-// Text by default, one JSON document with --json (the reports: axisym/collapse_report.hpp);
+// Text by default, one JSON document with --json (the reports: collapse/report.hpp);
 // progress on stderr only when it is a terminal. Ctrl-C (SIGINT), a scheduler's SIGTERM or a
 // closed terminal's SIGHUP ends the run (the auto pilot run included) after the current step,
 // writes the current state and ends by that signal (exit status 130, 143, 129). A blow-up, or
@@ -24,11 +24,11 @@
 
 #include "cli_common.hpp"
 #include "collapse_inputs.hpp"
-#include "granvisc/axisym/collapse_auto.hpp"
-#include "granvisc/axisym/collapse_fields.hpp"
-#include "granvisc/axisym/collapse_figures.hpp"
-#include "granvisc/axisym/collapse_report.hpp"
-#include "granvisc/axisym/collapse_tables.hpp"
+#include "granvisc/collapse/pilot.hpp"
+#include "granvisc/collapse/field_files.hpp"
+#include "granvisc/collapse/figures.hpp"
+#include "granvisc/collapse/report.hpp"
+#include "granvisc/collapse/tables.hpp"
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/quote.hpp"
@@ -48,23 +48,23 @@ using nlohmann::json;
 
 /// Run each model (stopping at the first that does not complete) with its fields written into
 /// `folder`; the runs, and the first failure ("model: status") in `failure`.
-std::vector<ax::RunResult> run_models(const co::CollapseCase& c, const std::vector<rh::Surface>& models,
-                                      const ax::RunSettings& settings, ax::CollapseFieldFiles* fields,
-                                      std::string& failure) {
+std::vector<collapse::RunResult> run_models(const co::CollapseCase& c, const std::vector<rh::Surface>& models,
+                                            const collapse::RunSettings& settings, collapse::CollapseFieldFiles* fields,
+                                            std::string& failure) {
     const bool progress = stderr_is_terminal();
-    std::vector<ax::RunResult> runs;
+    std::vector<collapse::RunResult> runs;
     for (const auto model : models) {
-        ax::RunCallbacks cb;
+        collapse::RunCallbacks cb;
         cb.stop = [] { return stop_signal() != 0; };
         const std::string mname = rh::short_name(model);
         if (progress)
-            cb.progress = [&](const ax::Progress& p) {
-                std::fprintf(stderr, "\r%s", ax::progress_text(mname, runs.size(), models.size(), p).c_str());
+            cb.progress = [&](const collapse::Progress& p) {
+                std::fprintf(stderr, "\r%s", collapse::progress_text(mname, runs.size(), models.size(), p).c_str());
             };
         if (fields)
             cb.on_state = [&](const ax::Simulation& sim, const std::string& label, const std::vector<double>* mc,
                               const std::vector<double>* mn) { fields->write(mname, sim, label, mc, mn); };
-        runs.push_back(ax::run_collapse(c, model, settings, cb));
+        runs.push_back(collapse::run_collapse(c, model, settings, cb));
         if (progress) std::fprintf(stderr, "\n");
         if (runs.back().status != "completed") {
             failure = mname + ": " + runs.back().status;
@@ -83,7 +83,7 @@ void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
     const bool want_auto = std::find(in.models.begin(), in.models.end(), "auto") != in.models.end();
     if (models.empty() && !want_auto) throw UsageError("--models: expected at least one of dp, mc, mn, auto");
     const bool have_out = SceneBinder::is_set(in.scene, "output.folder");
-    const ax::RunSettings settings = make_settings(in, have_out);
+    const collapse::RunSettings settings = make_settings(in, have_out);
     if (sweep_requested(in.scene))
         return run_collapse_sweep(
             c, settings, in.sweep,
@@ -98,8 +98,8 @@ void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
     if (!in.run) {
         if (have_out) throw UsageError("--out " + io::quote(in.out) + ": the output of a run: expected --run as well");
         if (dry_run_stop(in.dry_run)) return;
-        if (in.json) print_json(described(ax::case_json(c), "collapse-case", in.scene));
-        else std::cout << ax::case_json(c).dump(2) << "\n(add --run to simulate it)\n";
+        if (in.json) print_json(described(collapse::case_json(c), "collapse-case", in.scene));
+        else std::cout << collapse::case_json(c).dump(2) << "\n(add --run to simulate it)\n";
         return;
     }
     if (have_out) {
@@ -110,57 +110,58 @@ void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
     ax::set_threads(in.threads);
     const StopSignals stop_signals;  // before the staged folder, so a signal never leaves it behind
     std::unique_ptr<io::StagedFolder> folder;
-    std::unique_ptr<ax::CollapseFieldFiles> fields;
+    std::unique_ptr<collapse::CollapseFieldFiles> fields;
     if (have_out) {
         folder = std::make_unique<io::StagedFolder>(in.out, in.force);
-        fields = std::make_unique<ax::CollapseFieldFiles>(*folder, in.vtk_format, "granvisc collapse " + c.name,
-                                                          settings.diagnostics.vtk, warn);
+        fields = std::make_unique<collapse::CollapseFieldFiles>(*folder, in.vtk_format, "granvisc collapse " + c.name,
+                                                                settings.diagnostics.vtk, warn);
     }
-    const ax::Grid grid = ax::case_grid(c);
-    std::optional<ax::PilotChoice> pilot;
+    const ax::Grid grid = collapse::case_grid(c);
+    std::optional<collapse::PilotChoice> pilot;
     if (want_auto) {
-        pilot = ax::choose_by_pilot(c, settings, in.auto_tolerance, [] { return stop_signal() != 0; });
+        pilot = collapse::choose_by_pilot(c, settings, in.auto_tolerance, [] { return stop_signal() != 0; });
         if (!pilot) {
             fields.reset();
             folder.reset();  // nothing was computed but the pilot: no output
             die_of_signal(stop_signal(), "during the auto pilot run, before any output was written");
         }
-        const scene::SurfaceChoice& ch = pilot->choice;
+        const rheology::SurfaceChoice& ch = pilot->choice;
         if (std::find(models.begin(), models.end(), ch.surface) == models.end()) models.push_back(ch.surface);
         if (!in.json) std::cerr << "granvisc: auto: " << rh::short_name(ch.surface) << ": " << ch.reason << '\n';
     }
     std::string failure;
-    const std::vector<ax::RunResult> runs = run_models(c, models, settings, fields.get(), failure);
+    const std::vector<collapse::RunResult> runs = run_models(c, models, settings, fields.get(), failure);
 
-    const double lube = ax::lube_runout_or_nan(c);  // NaN (null in JSON, not drawn) for a ring
-    const std::vector<double> levels = ax::deposit_levels(c, in.contour_levels);
-    const auto diffs = ax::deposit_differences(runs, grid, c, levels);
-    json summary = ax::summary_json(c, runs, settings, grid, levels, diffs);
-    ax::add_outputs_json(summary, have_out ? in.out : "", in.vtk_format, fields.get(),
-                         pilot ? pilot->record : json(nullptr));
+    const double lube = collapse::lube_runout_or_nan(c);  // NaN (null in JSON, not drawn) for a ring
+    const std::vector<double> levels = collapse::deposit_levels(c, in.contour_levels);
+    const auto diffs = collapse::deposit_differences(runs, grid, c, levels);
+    json summary = collapse::summary_json(c, runs, settings, grid, levels, diffs);
+    collapse::add_outputs_json(summary, have_out ? in.out : "", in.vtk_format, fields.get(),
+                               pilot ? pilot->record : json(nullptr));
     summary = described(summary, "collapse", in.scene);
 
     if (folder) {
         const auto& d = settings.diagnostics;
         io::write_file_atomic(folder->file("summary.json"), summary.dump(2) + "\n");
         if (d.profiles) {
-            io::write_file_atomic(folder->file("profiles.csv"), ax::profiles_csv(runs));
-            io::write_file_atomic(folder->file("profiles.json"), ax::profiles_json(runs).dump(1) + "\n");
+            io::write_file_atomic(folder->file("profiles.csv"), collapse::profiles_csv(runs));
+            io::write_file_atomic(folder->file("profiles.json"), collapse::profiles_json(runs).dump(1) + "\n");
             io::write_file_atomic(folder->file("profiles.svg"),
-                                  ax::profiles_svg(runs, c.name, lube, c.geometry.outer_radius()));
+                                  collapse::profiles_svg(runs, c.name, lube, c.geometry.outer_radius()));
         }
         if (d.dissipation) {
-            io::write_file_atomic(folder->file("dissipation.csv"), ax::dissipation_csv(runs));
-            io::write_file_atomic(folder->file("dissipation.svg"), ax::dissipation_svg(runs, c.name));
+            io::write_file_atomic(folder->file("dissipation.csv"), collapse::dissipation_csv(runs));
+            io::write_file_atomic(folder->file("dissipation.svg"), collapse::dissipation_svg(runs, c.name));
         }
         if (d.lode_field)
             for (const auto& r : runs)
                 if (r.lode.t >= 0)
-                    io::write_file_atomic(folder->file("lode_" + r.model + ".svg"), ax::lode_svg(r, grid, c.name));
+                    io::write_file_atomic(folder->file("lode_" + r.model + ".svg"),
+                                          collapse::lode_svg(r, grid, c.name));
         folder->commit();
     }
     if (in.json) print_json(summary);
-    else std::cout << ax::summary_text(c, runs, settings, have_out ? in.out : "", diffs) << std::flush;
+    else std::cout << collapse::summary_text(c, runs, settings, have_out ? in.out : "", diffs) << std::flush;
     const bool interrupted = !runs.empty() && runs.back().status == "interrupted";
     if (const int sig = stop_signal(); sig != 0 && interrupted)
         die_of_signal(sig, "the state at t = " + fmt(runs.back().t_end_reached) + " s was written" +

@@ -54,8 +54,8 @@ std::vector<rh::Surface> parse_models(const std::vector<std::string>& names) {
     return v;
 }
 
-ax::RunSettings make_settings(const CollapseInputs& in, bool have_out) {
-    ax::RunSettings s = in.settings;
+collapse::RunSettings make_settings(const CollapseInputs& in, bool have_out) {
+    collapse::RunSettings s = in.settings;
     s.air_viscous_stress = !in.inviscid_air;
     s.diagnostics = parse_flag("--diagnostics", [&] { return ax::DiagnosticSet::from_names(in.diagnostics); });
     if (!have_out) s.diagnostics.vtk = false;  // nowhere to write fields: do not compute them
@@ -69,7 +69,7 @@ ax::RunSettings make_settings(const CollapseInputs& in, bool have_out) {
         parse_flag("--wall-viscosity", [&] { return ax::wall_viscosity_from_string(in.wall_viscosity); });
     ax::validate(s.solver.momentum_solver);
     ax::validate(s.solver.pressure_solver);
-    ax::validate(s);
+    co::validate(s);
     if (in.threads < 0) throw UsageError("--threads " + std::to_string(in.threads) + ": expected >= 0 (0: automatic)");
     return s;
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "collapse_sweep.hpp"
-#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/collapse/run.hpp"
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/foam/options.hpp"
 #include "scene_binder.hpp"
@@ -21,7 +21,7 @@ struct CollapseInputs {
     /// its geometry is the preset's
     collapse::CollapseCase c = collapse::preset("cylinder-low");
     collapse::Geometry geometry;  ///< the geometry keys, each over the preset only where given
-    axisym::RunSettings settings;
+    collapse::RunSettings settings;
     foam::OpenfoamOptions foam;  ///< procs and the slope domain's lengths (0: their defaults)
     std::string case_name = "cylinder-low", shape;
     std::string friction = "constant", mn_calibration = "isochoric";
@@ -57,7 +57,7 @@ collapse::CollapseCase make_case(const CollapseInputs& in);
 std::vector<rheology::Surface> parse_models(const std::vector<std::string>& names);
 
 /// The run settings, validated; without an output folder the fields are not computed.
-axisym::RunSettings make_settings(const CollapseInputs& in, bool have_out);
+collapse::RunSettings make_settings(const CollapseInputs& in, bool have_out);
 
 /// Keys that only one way of running uses (--run, --openfoam), refused where they would be
 /// ignored. Throws UsageError.

@@ -55,7 +55,7 @@ void bind_sweep_keys(SceneBinder& b, CollapseSweepOptions& o) {
 
 bool sweep_requested(const json& scene) { return SceneBinder::is_set(scene, "geometry.sweep_aspect"); }
 
-void run_collapse_sweep(const co::CollapseCase& base, const axisym::RunSettings& settings,
+void run_collapse_sweep(const co::CollapseCase& base, const collapse::RunSettings& settings,
                         const CollapseSweepOptions& o, const CollapseSweepContext& ctx) {
     // keys the sweep sets per a itself, or that belong to another way of running
     for (const char* path :

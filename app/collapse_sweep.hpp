@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/collapse/run.hpp"
 #include "granvisc/collapse/case.hpp"
 #include "scene_binder.hpp"
 
@@ -37,7 +37,7 @@ struct CollapseSweepContext {
 };
 
 /// Checks everything, runs the sweep, prints text or JSON, writes --out DIR (sweep.json, sweep.svg).
-void run_collapse_sweep(const collapse::CollapseCase& base, const axisym::RunSettings& settings,
+void run_collapse_sweep(const collapse::CollapseCase& base, const collapse::RunSettings& settings,
                         const CollapseSweepOptions& o, const CollapseSweepContext& ctx);
 
 }  // namespace granvisc::app

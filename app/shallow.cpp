@@ -16,9 +16,9 @@
 #include "granvisc/io/quote.hpp"
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/solver1d/layer1d.hpp"
-#include "granvisc/solver1d/shallow_auto.hpp"
-#include "granvisc/solver1d/shallow_report.hpp"
-#include "granvisc/solver1d/sweep.hpp"
+#include "granvisc/shallow/auto_choice.hpp"
+#include "granvisc/shallow/report.hpp"
+#include "granvisc/shallow/sweep.hpp"
 #include "provenance.hpp"
 #include "scene_binder.hpp"
 #include "scene_cli.hpp"
@@ -47,7 +47,7 @@ struct ShallowOptions {
     s1::SpreadingParams spread;
     s1::MarchOptions march;
     s1::Layer1dOptions one_d;
-    s1::SweepParams sweep;
+    shallow::SweepParams sweep;
     std::string svg;
     bool json = false, force = false;
     bool dry_run = false;  // --dry-run: stop after every check
@@ -67,7 +67,7 @@ std::vector<rh::Surface> named_surfaces(const std::vector<std::string>& names, b
 void run_1d(ShallowOptions& o) {
     bool want_auto = false;
     const std::vector<rh::Surface> named = named_surfaces(o.models, want_auto);
-    const std::vector<rh::Surface> models = s1::layer1d_models(named, want_auto);
+    const std::vector<rh::Surface> models = shallow::layer1d_models(named, want_auto);
     if (models.empty()) throw UsageError("--models: expected at least one of dp, mc, mn, auto");
     for (auto m : models) {  // every parameter checked before any computation
         s1::LayerParams p = o.layer;
@@ -79,7 +79,7 @@ void run_1d(ShallowOptions& o) {
         throw UsageError("--svg " + io::quote(o.svg) + ": the figure is of the quasi2d sweep: expected --mode quasi2d");
     if (dry_run_stop(o.dry_run)) return;
     json runs = json::array();
-    if (!o.json) std::cout << s1::layer1d_text_header(o.layer, o.one_d);
+    if (!o.json) std::cout << shallow::layer1d_text_header(o.layer, o.one_d);
     for (auto m : models) {
         s1::LayerParams p = o.layer;
         p.viscosity.surface = m;
@@ -89,21 +89,22 @@ void run_1d(ShallowOptions& o) {
         } catch (const s1::IdaError& e) {
             throw ComputationError(std::string(rh::short_name(m)) + ": " + e.what());
         }
-        if (!r.steady) warn(s1::layer1d_warning(m, r));
-        runs.push_back(s1::layer1d_run_json(m, r, o.layer, o.one_d));
-        if (!o.json) std::cout << s1::layer1d_text_row(m, r);
+        if (!r.steady) warn(shallow::layer1d_warning(m, r));
+        runs.push_back(shallow::layer1d_run_json(m, r, o.layer, o.one_d));
+        if (!o.json) std::cout << shallow::layer1d_text_row(m, r);
     }
-    if (o.json) print_json(described(s1::layer1d_json(runs, o.layer, o.spread, o.one_d), "shallow-1d", o.scene));
+    if (o.json) print_json(described(shallow::layer1d_json(runs, o.layer, o.spread, o.one_d), "shallow-1d", o.scene));
 }
 
 void run_quasi2d(ShallowOptions& o) {
     o.sweep.eps = o.eps;
     bool want_auto = false;
-    o.sweep.models = s1::sweep_models(named_surfaces(o.models, want_auto));  // DP: the reference (and auto's pilot)
+    o.sweep.models =
+        shallow::sweep_models(named_surfaces(o.models, want_auto));  // DP: the reference (and auto's pilot)
     s1::validate(o.layer);
     s1::validate(o.spread);
     s1::validate(o.march);
-    s1::validate(o.sweep);
+    shallow::validate(o.sweep);
     if (!std::isfinite(s1::bagnold_inertial_number(o.layer)))
         throw UsageError("--slope-deg " + fmt(o.slope_deg) +
                          ": the quasi-2D inlet is the Bagnold profile, which needs mu_s < tan(slope) < mu_2");
@@ -111,19 +112,19 @@ void run_quasi2d(ShallowOptions& o) {
         o.svg = io::check_output_target("--svg", o.svg, io::TargetKind::file, o.force).string();
     if (dry_run_stop(o.dry_run)) return;
 
-    const s1::AutoSweep s = s1::run_sweep_with_auto(o.layer, o.spread, o.march, o.sweep, want_auto);
+    const shallow::AutoSweep s = shallow::run_sweep_with_auto(o.layer, o.spread, o.march, o.sweep, want_auto);
     o.sweep.models = s.models;
     for (const auto& r : s.result.runs)
         if (!r.error.empty())
             throw ComputationError("eps " + fmt(r.eps) + ", " + rh::short_name(r.model) + ": " + r.error);
-    for (const auto& w : s1::sweep_warnings(s.result)) warn(w);
+    for (const auto& w : shallow::sweep_warnings(s.result)) warn(w);
     if (!o.svg.empty()) io::write_file_atomic(o.svg, lode_svg(s.result, o.sweep, o.spread.shallow_eps_max));
     if (o.json) {
-        print_json(
-            described(s1::sweep_json(s, o.layer, o.spread, o.march, o.sweep, o.models), "shallow-quasi2d", o.scene));
+        print_json(described(shallow::sweep_json(s, o.layer, o.spread, o.march, o.sweep, o.models), "shallow-quasi2d",
+                             o.scene));
         return;
     }
-    std::cout << s1::sweep_text(s, o.layer, o.spread, o.march, o.sweep);
+    std::cout << shallow::sweep_text(s, o.layer, o.spread, o.march, o.sweep);
     if (!o.svg.empty()) std::cout << "Wrote " << o.svg << "\n";
 }
 

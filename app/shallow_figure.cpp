@@ -15,7 +15,7 @@ namespace s1 = granvisc::solver1d;
 constexpr double deg = rh::pi / 180.0;
 }  // namespace
 
-std::string lode_svg(const s1::SweepResult& res, const s1::SweepParams& sweep, double shallow_eps_max) {
+std::string lode_svg(const shallow::SweepResult& res, const shallow::SweepParams& sweep, double shallow_eps_max) {
     const double tol = sweep.tol;
     plot::Figure fig;
     fig.title = "Lode angle against shallowness: max|theta| ~ eps^s";

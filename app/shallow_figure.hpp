@@ -3,13 +3,13 @@
 
 #include <string>
 
-#include "granvisc/solver1d/sweep.hpp"
+#include "granvisc/shallow/sweep.hpp"
 
 namespace granvisc::app {
 
 /// max|theta| [deg] of each surface of sweep.models against epsilon (log-log), with the eq. 45
 /// estimate of the DP runs, the fitted exponent, the threshold eps (sweep.tol), the epsilons
 /// above shallow_eps_max shaded and the bound |theta| <= 30 deg.
-std::string lode_svg(const solver1d::SweepResult& res, const solver1d::SweepParams& sweep, double shallow_eps_max);
+std::string lode_svg(const shallow::SweepResult& res, const shallow::SweepParams& sweep, double shallow_eps_max);
 
 }  // namespace granvisc::app

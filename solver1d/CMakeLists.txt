@@ -1,7 +1,7 @@
 # solver1d: the inclined-layer DAE on SUNDIALS IDA (issue 3).
-# granvisc::solver1d - 1D (Bagnold-verified) and quasi-2D (downslope-marching) modes, the
-# epsilon-scaling analysis of the Lode angle, auto's choice of surface, and the report (JSON and
-# text, returned as data: the caller prints).
+# granvisc::solver1d - the solver: 1D (Bagnold-verified) and quasi-2D (transient on N_x stations,
+# or downslope-marching) modes and the per-station statistics of the Lode angle. The study above
+# it (the epsilon sweep, auto, the report) is granvisc::shallow (lib/shallow).
 add_library(granvisc_solver1d STATIC
   src/ida.cpp
   src/layer.cpp
@@ -9,13 +9,11 @@ add_library(granvisc_solver1d STATIC
   src/march.cpp
   src/quasi2d_stats.cpp
   src/transient.cpp
-  src/sweep.cpp
-  src/shallow_auto.cpp
-  src/shallow_report.cpp
+  src/quasi2d.cpp
 )
 target_include_directories(granvisc_solver1d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granvisc_solver1d
-  PUBLIC granvisc::rheology granvisc::scene nlohmann_json::nlohmann_json SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+  PUBLIC granvisc::rheology SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
          SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
          SUNDIALS::sunlinsolspgmr_shared

@@ -34,6 +34,6 @@ add_library(granvisc_foam STATIC
   src/scripts.cpp src/case_writer.cpp src/case_report.cpp ${CMAKE_CURRENT_BINARY_DIR}/plugin_sources.cpp)
 target_include_directories(granvisc_foam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(granvisc_foam PUBLIC granvisc::collapse granvisc::rheology granvisc::io nlohmann_json::nlohmann_json
+target_link_libraries(granvisc_foam PUBLIC granvisc::collapse_case granvisc::rheology granvisc::io nlohmann_json::nlohmann_json
                       PRIVATE granvisc::warnings)
 add_library(granvisc::foam ALIAS granvisc_foam)

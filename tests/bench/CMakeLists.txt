@@ -6,11 +6,11 @@ target_link_libraries(bench_rheology PRIVATE granvisc::rheology granvisc::warnin
 add_dependencies(benchmarks bench_rheology)
 if(NOT GRANVISC_KERNEL_ONLY)
   add_executable(bench_collapse EXCLUDE_FROM_ALL bench_collapse.cpp)
-  target_link_libraries(bench_collapse PRIVATE granvisc::axisym granvisc::warnings OpenMP::OpenMP_CXX)
+  target_link_libraries(bench_collapse PRIVATE granvisc::collapse granvisc::warnings OpenMP::OpenMP_CXX)
   add_dependencies(benchmarks bench_collapse)
   # the sliding sheet (Coulomb's block) for examples/accuracy_cost.py
   add_executable(bench_sliding_sheet EXCLUDE_FROM_ALL bench_sliding_sheet.cpp)
-  target_link_libraries(bench_sliding_sheet PRIVATE granvisc::axisym granvisc::warnings)
+  target_link_libraries(bench_sliding_sheet PRIVATE granvisc::collapse granvisc::warnings)
   add_dependencies(benchmarks bench_sliding_sheet)
   # Huppert's viscous current's spreading rate over the cell size (lib/axisym/README.md)
   add_executable(bench_huppert EXCLUDE_FROM_ALL bench_huppert.cpp)

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/collapse/run.hpp"
 #include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/axisym/threads.hpp"
 
@@ -80,16 +80,16 @@ int main(int argc, char** argv) {
         collapse::CollapseCase c = collapse::preset("cylinder-low");
         c.numerics.cell = cell;
         c.numerics.t_end = t_end;
-        axisym::RunSettings s;
+        collapse::RunSettings s;
         s.solver = solver;
         if (!diagnostics) s.diagnostics = axisym::DiagnosticSet::from_names({"none"});
         s.solver.momentum_transport = form;
         s.solver.wall_viscosity = wall;
-        const axisym::RunResult r = axisym::run_collapse(c, surface, s);
+        const collapse::RunResult r = collapse::run_collapse(c, surface, s);
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);
         const auto& st = r.stage_times;
-        const axisym::Grid g = axisym::case_grid(c);
+        const axisym::Grid g = collapse::case_grid(c);
         // where the final deposit falls below a fraction of h0 (the body; README "Outputs")
         auto contour = [&](double f) { return axisym::runout_radius(g, r.h_final, f * c.geometry.h0, r.r_start); };
         const double cpu = double(ru.ru_utime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec) +

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/collapse/run.hpp"
 #include "granvisc/axisym/solver.hpp"
 #include "granvisc/axisym/threads.hpp"
 
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const int nt = axisym::set_threads(threads);
-    const axisym::Grid g = axisym::case_grid(c);
+    const axisym::Grid g = collapse::case_grid(c);
     axisym::Materials m;  // as run_collapse builds them from the case
     m.sand = c.sand;
     m.rho_air = c.air.rho;
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     o.max_courant = c.numerics.max_courant;
     o.max_dt = c.numerics.max_dt;
     o.gravity = c.gravity;
-    axisym::Simulation s(g, m, o, axisym::initial_alpha(c, g));
+    axisym::Simulation s(g, m, o, collapse::initial_alpha(c, g));
     s.initialise();
     const double u0 = test::sheet_u0, r_a = c.geometry.r_inner, r_b = c.geometry.r_inner + c.geometry.r0,
                  hs = c.geometry.h0;

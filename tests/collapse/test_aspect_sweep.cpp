@@ -79,7 +79,7 @@ TEST_CASE("aspect sweep: a coarse sweep follows Lube et al.'s runout within 30%"
     p.models = {Surface::drucker_prager, Surface::matsuoka_nakai};
     p.cells = 8;
     p.workers = 2;
-    granvisc::axisym::RunSettings s;
+    granvisc::collapse::RunSettings s;
     const co::AspectSweepResult r = co::run_aspect_sweep(co::preset("cylinder-low"), p, s);
     REQUIRE(r.completed());
     REQUIRE(r.runs.size() == 8);
@@ -121,7 +121,7 @@ TEST_CASE("aspect sweep: collapses at a time do not change the runs", "[collapse
     p.aspects = {0.5, 2};
     p.models = {Surface::drucker_prager, Surface::mohr_coulomb};
     p.cells = 5;
-    granvisc::axisym::RunSettings s;
+    granvisc::collapse::RunSettings s;
     p.workers = 1;
     const co::AspectSweepResult one = co::run_aspect_sweep(co::preset("cylinder-low"), p, s);
     p.workers = 2;

@@ -35,12 +35,12 @@ TEST_CASE("auto for a tensor: DP in shear, MN in compression, DP just above MN's
     rq.auto_surface = true;
     CHECK(choose_for(evaluate(shear(), rq.setup), rq).surface == rh::Surface::drucker_prager);
     const Report r = evaluate(txc, rq.setup);
-    const scene::SurfaceChoice c = choose_for(r, rq);
+    const rheology::SurfaceChoice c = choose_for(r, rq);
     CHECK(c.surface == rh::Surface::matsuoka_nakai);
     CHECK(c.theta_max == Approx(rh::pi / 6));
     const double mu = std::sin(rq.setup.viscosity.friction.phi);
-    const double e = std::fmax(scene::stress_difference_vs_dp(rh::Surface::mohr_coulomb, mu, rh::pi / 6),
-                               scene::stress_difference_vs_dp(rh::Surface::matsuoka_nakai, mu, rh::pi / 6));
+    const double e = std::fmax(rheology::stress_difference_vs_dp(rh::Surface::mohr_coulomb, mu, rh::pi / 6),
+                               rheology::stress_difference_vs_dp(rh::Surface::matsuoka_nakai, mu, rh::pi / 6));
     CHECK(e == Approx(0.44).margin(0.01));  // Table 1: MC 1.44 x DP in triaxial compression
     rq.auto_tolerance = 1.001 * e;
     CHECK(choose_for(r, rq).surface == rh::Surface::drucker_prager);

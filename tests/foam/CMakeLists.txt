@@ -21,7 +21,7 @@ foreach(t test_foam_wmake test_foam_openfoam)
   target_compile_definitions(${t} PRIVATE GRANVISC_FOAM_TEST_DIR="${foam_test_dir}")
 endforeach()
 # the Courant-stepping run is compared with granvisc's own module
-target_link_libraries(test_foam_openfoam PRIVATE granvisc::axisym)
+target_link_libraries(test_foam_openfoam PRIVATE granvisc::collapse)
 catch_discover_tests(test_foam_wmake EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_SETUP granvisc_foam_plugin TIMEOUT 600 LABELS openfoam)
 # TIMEOUT: room for the longest engine run (the Newtonian limit) with the cores shared
@@ -30,7 +30,7 @@ catch_discover_tests(test_foam_openfoam EXTRA_ARGS --warn NoTests TEST_PREFIX "f
 
 # The 3D domains and the diagnostics function object, serial and under mpirun -np 2.
 add_executable(test_foam_openfoam_3d test_openfoam_3d.cpp openfoam_helpers.cpp)
-target_link_libraries(test_foam_openfoam_3d PRIVATE granvisc::foam granvisc::axisym granvisc_catch_main granvisc::warnings)
+target_link_libraries(test_foam_openfoam_3d PRIVATE granvisc::foam granvisc::collapse granvisc_catch_main granvisc::warnings)
 target_compile_definitions(test_foam_openfoam_3d PRIVATE GRANVISC_FOAM_TEST_DIR="${foam_test_dir}")
 catch_discover_tests(test_foam_openfoam_3d EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: "
                      PROPERTIES FIXTURES_REQUIRED granvisc_foam_plugin TIMEOUT 600 LABELS openfoam)

@@ -27,7 +27,7 @@
 #include <numeric>
 #include <string>
 
-#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/collapse/run.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "granvisc/foam/dictionaries.hpp"
 #include "granvisc/foam/wedge.hpp"
@@ -536,12 +536,12 @@ TEST_CASE(
     // module's own deposit_profile reads OpenFOAM's alpha. (The 1 mm front is a tenth of a cell
     // here: OpenFOAM's film of sand thinner than a cell puts it about 8% further. Measured with
     // the wall rule: 0.0, +2.4, +4.4, +2.2% at the 2, 5, 10, 20 mm contours.)
-    const axisym::Grid g = axisym::case_grid(c);
+    const axisym::Grid g = collapse::case_grid(c);
     REQUIRE(a1.size() == g.cells());
     const std::vector<double> h_of = axisym::deposit_profile(g, a1);
-    axisym::RunSettings settings;
+    collapse::RunSettings settings;
     settings.diagnostics = axisym::DiagnosticSet::from_names({"profiles"});
-    const axisym::RunResult r = axisym::run_collapse(c, rheology::Surface::drucker_prager, settings);
+    const collapse::RunResult r = collapse::run_collapse(c, rheology::Surface::drucker_prager, settings);
     REQUIRE(r.status == "completed");
     for (double level : {0.002, 0.005, 0.01, 0.02}) {
         const double r_of = axisym::runout_radius(g, h_of, level), r_gv = axisym::runout_radius(g, r.h_final, level);
@@ -570,12 +570,12 @@ TEST_CASE(
     REQUIRE(rc == 0);
     INFO("steps " << count(log, "\nTime = "));
 
-    const axisym::Grid g = axisym::case_grid(c);
-    axisym::RunSettings settings;
+    const axisym::Grid g = collapse::case_grid(c);
+    collapse::RunSettings settings;
     settings.diagnostics = axisym::DiagnosticSet::from_names({"profiles"});
-    const axisym::RunResult r = axisym::run_collapse(c, rheology::Surface::drucker_prager, settings);
+    const collapse::RunResult r = collapse::run_collapse(c, rheology::Surface::drucker_prager, settings);
     REQUIRE(r.status == "completed");
-    for (const axisym::ProfileSnapshot& s : r.snapshots) {
+    for (const collapse::ProfileSnapshot& s : r.snapshots) {
         const std::string time = s.label == "end" ? "0.5" : s.label.substr(2);
         const std::vector<double> a = ft::read_internal_field(dir / time / "alpha.sand", 1, g.cells());
         REQUIRE(a.size() == g.cells());

@@ -13,12 +13,13 @@
 
 #include <granvisc/solver1d/march.hpp>
 #include <granvisc/solver1d/scaling.hpp>
-#include <granvisc/solver1d/sweep.hpp>
+#include <granvisc/shallow/sweep.hpp>
 
 #include "quasi2d_checks.hpp"
 
 using namespace granvisc;
 using namespace granvisc::solver1d;
+using namespace granvisc::shallow;
 
 namespace {
 constexpr double deg = rheology::pi / 180.0;

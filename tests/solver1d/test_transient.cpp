@@ -14,13 +14,14 @@
 #include <vector>
 
 #include <granvisc/solver1d/quasi2d_stats.hpp>
-#include <granvisc/solver1d/sweep.hpp>
+#include <granvisc/shallow/sweep.hpp>
 #include <granvisc/solver1d/transient.hpp>
 
 #include "quasi2d_checks.hpp"
 
 using namespace granvisc;
 using namespace granvisc::solver1d;
+using namespace granvisc::shallow;
 
 namespace {
 

@@ -13,7 +13,7 @@
 
 #include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/axisym/threads.hpp"
-#include "granvisc/scene/auto_surface.hpp"
+#include "granvisc/collapse/pilot.hpp"
 
 namespace granvisc::collapse {
 
@@ -133,13 +133,13 @@ bool AspectSweepResult::completed() const {
     return std::all_of(runs.begin(), runs.end(), [](const AspectRun& r) { return r.run.status == "completed"; });
 }
 
-AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepParams& p,
-                                   const axisym::RunSettings& settings, const std::function<bool()>& stop) {
+AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepParams& p, const RunSettings& settings,
+                                   const std::function<bool()>& stop) {
     validate(p);
     validate(base);
-    axisym::RunSettings rs = settings;
+    RunSettings rs = settings;
     rs.diagnostics = axisym::DiagnosticSet::from_names({"dissipation"});  // the sweep needs only this
-    axisym::validate(rs);
+    validate(rs);
     const auto start = std::chrono::steady_clock::now();
     AspectSweepResult out;
     const std::size_t na = p.aspects.size(), nm = p.models.size();
@@ -162,7 +162,7 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
     };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost(x) > cost(y); });
     std::atomic<std::size_t> next{0};
-    axisym::RunCallbacks cb;
+    RunCallbacks cb;
     cb.stop = stop;
     auto worker = [&] {
         axisym::set_threads(p.threads_per_run);  // this thread's OpenMP team
@@ -171,7 +171,7 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
             AspectRun& r = out.runs[k];
             r.a = p.aspects[k / nm];
             try {
-                r.run = axisym::run_collapse(out.points[k / nm].case_, p.models[k % nm], rs, cb);
+                r.run = run_collapse(out.points[k / nm].case_, p.models[k % nm], rs, cb);
             } catch (const std::exception& e) {
                 r.run.model = rheology::short_name(p.models[k % nm]);
                 r.run.status = std::string("error: ") + e.what();
@@ -195,7 +195,7 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
     std::vector<double> shape(na, nan), runout(na, nan), body(na, nan);
     for (std::size_t ia = 0; ia < na; ++ia) {
         AspectPoint& pt = out.points[ia];
-        const axisym::Grid g = axisym::case_grid(pt.case_);
+        const axisym::Grid g = case_grid(pt.case_);
         std::vector<double> levels;
         for (double f : p.contour_levels) levels.push_back(f * pt.lube_final_height);
         bool all_ok = true;
@@ -233,14 +233,10 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
         runout[ia] = pt.runout_difference;
         body[ia] = pt.body_difference;
         // yield_surface auto's rule on the DP run as its pilot, against what the other surfaces did
-        const axisym::RunResult& dp = out.runs[ia * nm].run;
+        const RunResult& dp = out.runs[ia * nm].run;
         if (dp.status == "completed" && !dp.dissipation.energy.empty()) {
-            std::vector<double> edges;
-            for (double e : dp.dissipation.edges_deg) edges.push_back(e * rheology::pi / 180.0);
-            const double q95 = scene::dissipation_quantile(edges, dp.dissipation.energy, 0.95);
-            const scene::SurfaceChoice ch =
-                scene::choose_surface(q95, std::sin(pt.case_.sand.friction.phi), p.tol,
-                                      "95% of the energy dissipated in the DP run", pt.case_.sand.mn_calibration);
+            const rheology::SurfaceChoice ch =
+                choose_from_run(dp, pt.case_, p.tol, "95% of the energy dissipated in the DP run");
             pt.auto_choice = rheology::short_name(ch.surface);
             pt.auto_lode_bound_deg = ch.theta_max * 180.0 / rheology::pi;
             if (std::isfinite(pt.shape_difference))

@@ -63,7 +63,7 @@ json aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, c
         json runs = json::array();
         for (std::size_t im = 0; im < nm; ++im) {
             const AspectRun& ar = r.runs[ia * nm + im];
-            const axisym::RunResult& run = ar.run;
+            const RunResult& run = ar.run;
             const bool ok = run.status == "completed";
             json contours = json::array();
             for (std::size_t l = 0; l < ar.contours.size(); ++l)
@@ -171,7 +171,7 @@ std::string aspect_sweep_text(const AspectSweepResult& r, const AspectSweepParam
         const double r0 = pt.case_.geometry.r0;
         for (std::size_t im = 0; im < nm; ++im) {
             const AspectRun& ar = r.runs[ia * nm + im];
-            const axisym::RunResult& run = ar.run;
+            const RunResult& run = ar.run;
             const bool ok = run.status == "completed";
             const double nan = std::nan("");
             std::snprintf(line, sizeof line, "%-6s %-5s %-9s %-9s %-9s %-8s %-9s %-8s %-8s %-9s %-9s %-7.1f %s\n",

@@ -12,7 +12,7 @@
 // alike: the runout is where h falls below runout_threshold_fraction x h_inf, the body's contours
 // where it falls below contour_levels x h_inf (for the paper's low cylinder, 1 mm and 5, 10, 20 mm,
 // as in the collapse command). Every (a, model) run is
-// axisym::run_collapse; the runs are independent and are spread over `workers` threads, each run on threads_per_run
+// run_collapse; the runs are independent and are spread over `workers` threads, each run on threads_per_run
 // OpenMP threads; results are stored by index, so they do not depend on either number.
 //
 // Per a: against the first model (DP), each other model's deposit (axisym::deposit_difference:
@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "granvisc/axisym/collapse_run.hpp"
+#include "granvisc/collapse/run.hpp"
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/rheology/rheology.hpp"
 
@@ -76,7 +76,7 @@ double lube_final_height(double h0, double r0);
 
 struct AspectRun {
     double a = 0;
-    axisym::RunResult run;
+    RunResult run;
     std::vector<double> contours;  ///< where the final h falls below contour_levels x h0 [m]
     double runout_at_settle = 0;   ///< the runout at settle_fraction t_end [m]
     /// against the reference model of the same a (the reference itself: none)
@@ -94,7 +94,7 @@ struct AspectPoint {
     std::string shape_difference_model;  ///< which model ("mc", "mn")
     double runout_difference = 0;        ///< the same over the runout alone
     double body_difference = 0;          ///< the same over the contours alone
-    /// yield_surface auto's rule (scene/auto_surface.hpp) with this a's DP run as its pilot: the
+    /// yield_surface auto's rule (pilot.hpp: choose_from_run) with this a's DP run as its pilot: the
     /// surface it picks, the Lode-angle bound it used, and whether it agrees with the sweep
     /// (DP picked exactly when shape_difference <= tol; false when a run failed)
     std::string auto_choice;
@@ -126,7 +126,7 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
 /// Runs the sweep. Throws std::invalid_argument for bad parameters (before any run); a run
 /// that does not complete is reported in its status. `stop` (optional) ends the runs early
 /// (status "interrupted").
-AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepParams& p,
-                                   const axisym::RunSettings& settings, const std::function<bool()>& stop = {});
+AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepParams& p, const RunSettings& settings,
+                                   const std::function<bool()>& stop = {});
 
 }  // namespace granvisc::collapse

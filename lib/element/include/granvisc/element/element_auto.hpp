@@ -1,5 +1,5 @@
 // granvisc element: `effects.yield_surface: auto` for one tensor - the simplest surface accurate
-// enough for its Lode angle (granvisc::scene::choose_surface, with mu = sin(phi) and the
+// enough for its Lode angle (granvisc::rheology::choose_surface, with mu = sin(phi) and the
 // request's tolerance and MN calibration).
 #pragma once
 
@@ -8,17 +8,17 @@
 
 #include "granvisc/element/element.hpp"
 #include "granvisc/element/element_scene.hpp"
-#include "granvisc/scene/auto_surface.hpp"
+#include "granvisc/rheology/surface_choice.hpp"
 
 namespace granvisc::element {
 
 /// auto's choice for the tensor of `r`.
-scene::SurfaceChoice choose_for(const Report& r, const Request& rq);
+rheology::SurfaceChoice choose_for(const Report& r, const Request& rq);
 
 /// A tensor evaluated with auto's choice.
 struct AutoEvaluation {
     Report report;
-    /// null without auto; else the choice's record (scene::to_json of SurfaceChoice: chosen,
+    /// null without auto; else the choice's record (scene::choice_record: chosen,
     /// reason, lode_bound_deg, the stress errors of MC and MN against DP, the tolerance)
     nlohmann::json choice;
 };

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "granvisc/element/element.hpp"
-#include "granvisc/scene/auto_surface.hpp"
+#include "granvisc/rheology/surface_choice.hpp"
 #include "granvisc/scene/scene.hpp"
 
 namespace granvisc::element {

@@ -12,6 +12,7 @@
 #include "principal.hpp"
 #include "registry.hpp"
 #include "stress.hpp"
+#include "surface_choice.hpp"
 #include "tensor.hpp"
 #include "viscosity.hpp"
 #include "well_posedness.hpp"

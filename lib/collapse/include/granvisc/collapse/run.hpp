@@ -1,0 +1,114 @@
+// granvisc collapse: one granular collapse (a CollapseCase) run to its end time with one
+// yield surface, with the diagnostics it asks for.
+//
+// Set-up: the sand fills the cylinder r < r0 or the ring r_inner < r < r_inner + r0 below h0;
+// cells cut by the body get their exact (r-weighted) volume fraction, so the discrete sand
+// volume is the body's pi (r_o^2 - r_i^2) h0. The pressure starts hydrostatic
+// (projection.hpp). Time steps land exactly on the write times (numerics.write_times, and
+// t_end). At each write time: the profile h(r), VTK fields, shear bands and stress ratios
+// (each only when asked for); the Lode-angle map at the write time closest to 0.2 s.
+//
+// Failure handling: a step that ends far above the Courant limit (reject_courant x max_courant)
+// or fails is redone from its start with a smaller dt (at most max_retries times; the velocity
+// can jump within a step when the sand at a corner starts to yield). A step that still has
+// non-finite fields, a Courant number above blowup_courant, or a failed linear solve (residual
+// above failed_residual) is a blow-up:
+// the state before that step is restored, handed to on_state(..., "last_good") and the run
+// returns with status "blow-up: <reason>". A stop request (Ctrl-C: stop() returns true) ends the
+// run after the current step with status "interrupted", the current state handed to on_state.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "granvisc/axisym/diagnostics.hpp"
+#include "granvisc/axisym/solver.hpp"
+#include "granvisc/collapse/case.hpp"
+
+namespace granvisc::collapse {
+
+/// Numerics and effects beyond the CollapseCase (the collapse command's scene keys bind into it).
+struct RunSettings {
+    axisym::SolverOptions solver;       ///< linear solvers etc.; max_courant, max_dt, gravity come from the case
+    bool air_viscous_stress = true;     ///< false: inviscid air (properties.hpp)
+    axisym::DiagnosticSet diagnostics;  ///< which diagnostics to compute
+    axisym::DiagnosticParams diagnostic_params;
+    double lode_field_time = 0.2;   ///< time of the Lode-angle map [s]; > 0
+    double failed_residual = 1e-3;  ///< a linear solve ending above this relative residual fails; (0, 1)
+    /// a step ending with a Courant number above reject_courant x max_courant (or failing) is redone
+    /// from its start with a smaller dt, at most max_retries times; > 1
+    double reject_courant = 2.0;
+    int max_retries = 6;  ///< >= 0
+    /// a run stops (status "step limit ..." / "wall-time limit ...", the last good state kept)
+    /// after this many time steps, or this wall time [s] (0: none); >= 1, >= 0
+    long max_steps = 1000000;
+    double max_wall_s = 0;
+};
+void validate(const RunSettings& s);
+
+struct Progress {
+    long step = 0;
+    double t = 0, dt = 0, t_end = 0, wall_s = 0;
+    double eta_s = 0;  ///< estimated remaining wall time [s]
+};
+
+struct ProfileSnapshot {
+    double t = 0;
+    std::string label;      ///< "t=0.1" or "end"
+    std::vector<double> h;  ///< h(r_i) [m]
+    double runout = 0, final_height = 0;
+    axisym::ShearBands bands;     ///< when axisym::shear_bands is on
+    axisym::StressRatios ratios;  ///< when axisym::stress_ratios is on
+};
+
+struct LodeField {
+    double t = -1;                  ///< < 0: not taken
+    std::vector<double> theta_deg;  ///< NaN outside the sand or where ||D|| <= shear-band rate / 100
+    std::vector<double> h;          ///< the profile at that time (overlay)
+};
+
+struct RunResult {
+    std::string model;                 ///< "dp", "mc", "mn"
+    std::string status = "completed";  ///< "completed", "interrupted", "blow-up: ..."
+    double runout = 0, final_height = 0;
+    double volume_error = 0;         ///< |V_end / V_0 - 1| of the sand
+    double sand_beyond_deposit = 0;  ///< share of the final sand volume beyond the runout (sand_beyond)
+    double max_alpha_excess = 0;     ///< largest clip of alpha outside [0, 1] in any step
+    long steps = 0;
+    long rejected_steps = 0;     ///< steps redone with a smaller dt
+    long transport_limited = 0;  ///< conservative momentum transport: CV velocities limited (all steps)
+    double dt_mean = 0, dt_min = 0, dt_max = 0;
+    std::string dt_limit_mostly;  ///< the limit that set most steps: courant, max_dt, growth
+    double max_courant = 0;
+    double wall_s = 0;
+    long momentum_iterations = 0, pressure_iterations = 0;
+    axisym::StageTimes stage_times;
+    double t_end_reached = 0;
+    std::vector<ProfileSnapshot> snapshots;
+    axisym::DissipationHistogram dissipation;
+    double dissipation_fraction_lode_5deg = 0;
+    LodeField lode;
+    std::vector<double> r;        ///< cell-centre radii of the profiles [m]
+    std::vector<double> h_final;  ///< h(r) at the end [m] (always, whatever the diagnostics)
+    double r_start = 0;           ///< where the runout is measured from: 0, or a ring's inner radius [m]
+};
+
+struct RunCallbacks {
+    std::function<bool()> stop;                     ///< true: stop after this step
+    std::function<void(const Progress&)> progress;  ///< after every step
+    /// A state to keep: at the write times ("t=0.1", ..., "end"), "interrupted" or "last_good".
+    std::function<void(const axisym::Simulation&, const std::string& label, const std::vector<double>* mc_dp,
+                       const std::vector<double>* mn_dp)>
+        on_state;
+};
+
+/// axisym::Grid of the case (validate(case) first).
+axisym::Grid case_grid(const CollapseCase& c);
+/// Initial alpha of the case.
+std::vector<double> initial_alpha(const CollapseCase& c, const axisym::Grid& g);
+
+RunResult run_collapse(const CollapseCase& c, rheology::Surface surface, const RunSettings& settings,
+                       const RunCallbacks& callbacks = {});
+
+}  // namespace granvisc::collapse

@@ -1,0 +1,57 @@
+// granvisc collapse: auto's pilot run (see pilot.hpp).
+#include "granvisc/collapse/pilot.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "granvisc/io/number.hpp"
+#include "granvisc/scene/choice_record.hpp"
+
+namespace granvisc::collapse {
+
+namespace rh = granvisc::rheology;
+
+double pilot_cell(const CollapseCase& c) {
+    CollapseCase pilot = c;
+    pilot.numerics.cell = std::fmax(c.numerics.cell, 0.01);
+    try {
+        validate(pilot);
+    } catch (const std::invalid_argument&) {
+        return c.numerics.cell;
+    }
+    return pilot.numerics.cell;
+}
+
+rh::SurfaceChoice choose_from_run(const RunResult& dp, const CollapseCase& c, double tolerance,
+                                  const std::string& source) {
+    std::vector<double> edges;
+    for (double e : dp.dissipation.edges_deg) edges.push_back(e * rh::pi / 180.0);
+    return rh::choose_surface_by_dissipation(edges, dp.dissipation.energy, std::sin(c.sand.friction.phi), tolerance,
+                                             source, c.sand.mn_calibration);
+}
+
+std::optional<PilotChoice> choose_by_pilot(const CollapseCase& c, const RunSettings& settings, double tolerance,
+                                           const std::function<bool()>& stop) {
+    CollapseCase pilot = c;
+    pilot.numerics.cell = pilot_cell(c);
+    RunSettings ps = settings;
+    ps.diagnostics = axisym::DiagnosticSet::from_names({"dissipation"});
+    RunCallbacks cb;
+    cb.stop = stop;
+    const RunResult r = run_collapse(pilot, rh::Surface::drucker_prager, ps, cb);
+    if (r.status == "interrupted") return std::nullopt;
+    if (r.status != "completed" || r.dissipation.energy.empty())
+        throw std::runtime_error("yield_surface auto: the DP pilot run did not complete (" + r.status + ")");
+    PilotChoice p;
+    p.choice = choose_from_run(r, c, tolerance,
+                               "95% of the energy dissipated in a DP pilot run at " +
+                                   io::significant(pilot.numerics.cell * 1e3, 3) + " mm cells");
+    p.record = scene::choice_record(p.choice);
+    p.record["pilot"] = {{"cell", pilot.numerics.cell},
+                         {"steps", r.steps},
+                         {"wall_s", r.wall_s},
+                         {"dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg}};
+    return p;
+}
+
+}  // namespace granvisc::collapse

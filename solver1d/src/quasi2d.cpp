@@ -1,0 +1,11 @@
+// granvisc solver1d: one quasi-2D run in either formulation (see quasi2d.hpp).
+#include "granvisc/solver1d/quasi2d.hpp"
+
+namespace granvisc::solver1d {
+
+MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
+    return opt.formulation == Formulation::transient ? solve_transient(prm, spread, opt)
+                                                     : solve_march(prm, spread, opt);
+}
+
+}  // namespace granvisc::solver1d
