@@ -66,8 +66,8 @@ std::vector<collapse::RunResult> run_models(const co::CollapseCase& c, const std
                               const std::vector<double>* mn) { fields->write(mname, sim, label, mc, mn); };
         runs.push_back(collapse::run_collapse(c, model, settings, cb));
         if (progress) std::fprintf(stderr, "\n");
-        if (runs.back().status != "completed") {
-            failure = mname + ": " + runs.back().status;
+        if (!runs.back().completed()) {
+            failure = mname + ": " + co::status_text(runs.back());
             break;
         }
     }
@@ -162,7 +162,7 @@ void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
     }
     if (in.json) print_json(summary);
     else std::cout << collapse::summary_text(c, runs, settings, have_out ? in.out : "", diffs) << std::flush;
-    const bool interrupted = !runs.empty() && runs.back().status == "interrupted";
+    const bool interrupted = !runs.empty() && runs.back().status == co::RunStatus::interrupted;
     if (const int sig = stop_signal(); sig != 0 && interrupted)
         die_of_signal(sig, "the state at t = " + fmt(runs.back().t_end_reached) + " s was written" +
                                (have_out ? " to " + io::quote(in.out, 4096) : std::string(" (no --out given)")));

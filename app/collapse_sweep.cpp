@@ -114,8 +114,9 @@ void run_collapse_sweep(const co::CollapseCase& base, const collapse::RunSetting
     if (ctx.json) print_json(doc);
     else std::cout << co::aspect_sweep_text(r, p) << (out.empty() ? "" : "output: " + out + "\n");
     for (const auto& ar : r.runs)
-        if (ar.run.status != "completed")
-            throw ComputationError("--sweep-aspect: a = " + fmt(ar.a) + ", " + ar.run.model + ": " + ar.run.status);
+        if (!ar.run.completed())
+            throw ComputationError("--sweep-aspect: a = " + fmt(ar.a) + ", " + ar.run.model + ": " +
+                                   co::status_text(ar.run));
 }
 
 }  // namespace granvisc::app

@@ -14,6 +14,7 @@ add_library(granvisc_axisym STATIC
   src/momentum.cpp
   src/projection.cpp
   src/solver.cpp
+  src/step_control.cpp
   src/diagnostics.cpp
   src/vtk.cpp
   src/vti.cpp

@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
             cell * 1e3, c.numerics.cells_r(c.geometry) * c.numerics.cells_z(c.geometry), r.steps, r.wall_s,
             cpu - cpu_before, r.runout, r.final_height, r.volume_error, double(r.momentum_iterations) / double(r.steps),
             double(r.pressure_iterations) / double(r.steps), st.interface, st.properties, st.momentum, st.projection,
-            static_cast<double>(ru.ru_maxrss) / 1024.0, contour(0.05), contour(0.1), contour(0.2), r.status.c_str());
+            static_cast<double>(ru.ru_maxrss) / 1024.0, contour(0.05), contour(0.1), contour(0.2),
+            collapse::status_text(r).c_str());
         std::fflush(stdout);
         cpu_before = cpu;
     }

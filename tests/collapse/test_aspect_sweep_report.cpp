@@ -119,7 +119,8 @@ TEST_CASE("aspect sweep text: each column shows the run's value, the threshold a
           "the yield surfaces change the deposit by more than 1% already at the smallest a of the sweep, 0.5");
 
     // a failed run: its numbers are "-", its status shown; auto's disagreement said
-    r.runs[1].run.status = "blow-up: dt below 1e-12 s";
+    r.runs[1].run.status = granvisc::collapse::RunStatus::blow_up;
+    r.runs[1].run.status_message = "blow-up: dt below 1e-12 s";
     r.points[0].auto_agrees = false;
     const std::vector<std::string> failed = lines_of(co::aspect_sweep_text(r, p));
     const std::vector<std::string> w = words_of(failed[3]);

@@ -106,7 +106,8 @@ TEST_CASE("deposits are compared only between completed runs, equal deposits by 
     CHECK(s["runs"][1]["deposit_difference"]["reference"] == "dp");
     CHECK(s["runs"][2]["deposit_difference"]["runout"].get<double>() == Approx(d[2]->runout));
     CHECK(!s["runs"][0].contains("deposit_difference"));
-    runs[2].status = "blow-up: non-finite velocity";
+    runs[2].status = RunStatus::blow_up;
+    runs[2].status_message = "blow-up: non-finite velocity";
     d = deposit_differences(runs, g, c, levels);
     CHECK(!d[2]);
     CHECK(deposit_json(d[2], "dp").is_null());

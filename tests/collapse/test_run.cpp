@@ -62,7 +62,7 @@ TEST_CASE("low cylinder at 5 mm, runout near Lube's law, yield surfaces within 1
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
         const RunResult r = run_collapse(c, s, quiet());
         INFO(r.model << ": runout " << r.runout << " (Lube " << lube << "), steps " << r.steps);
-        REQUIRE(r.status == "completed");
+        REQUIRE(r.completed());
         CHECK(std::fabs(r.runout - lube) < 0.10 * lube);
         CHECK(r.volume_error < 1e-6);
         CHECK(r.max_alpha_excess < 1e-6);
@@ -94,7 +94,7 @@ TEST_CASE("conservative momentum transport: runout near Lube's law, MN within 1%
         const RunResult r = run_collapse(low, s, set);
         INFO(r.model << ": runout " << r.runout << " (Lube " << lube << "), steps " << r.steps << ", limited "
                      << r.transport_limited);
-        REQUIRE(r.status == "completed");
+        REQUIRE(r.completed());
         CHECK(std::fabs(r.runout - lube) < 0.10 * lube);
         CHECK(r.volume_error < 1e-6);
         CHECK(r.max_alpha_excess < 1e-6);
@@ -113,8 +113,8 @@ TEST_CASE("conservative momentum transport: runout near Lube's law, MN within 1%
     CHECK(std::fabs(d.runout) < 0.02);
     const co::CollapseCase tall = coarse("cylinder-tall", 0.01);
     const RunResult r = run_collapse(tall, Surface::drucker_prager, set);
-    INFO("tall: " << r.status << ", runout " << r.runout);
-    REQUIRE(r.status == "completed");
+    INFO("tall: " << status_text(r) << ", runout " << r.runout);
+    REQUIRE(r.completed());
     CHECK(r.volume_error < 1e-6);
     CHECK(r.runout > tall.geometry.outer_radius());
 }
@@ -126,8 +126,8 @@ TEST_CASE("tall cylinder and ring run to the end at 10 mm", "[collapse][tall]") 
         for (Surface s : {Surface::drucker_prager, Surface::matsuoka_nakai}) {
             RunSettings set;  // all diagnostics
             const RunResult r = run_collapse(c, s, set);
-            INFO(name << " " << r.model << ": " << r.status << ", runout " << r.runout);
-            REQUIRE(r.status == "completed");
+            INFO(name << " " << r.model << ": " << status_text(r) << ", runout " << r.runout);
+            REQUIRE(r.completed());
             CHECK(r.volume_error < 1e-6);
             CHECK(r.max_alpha_excess < 1e-6);
             CHECK(std::isfinite(r.runout));
@@ -150,7 +150,7 @@ TEST_CASE("a blow-up hands over the last good state, a stop request ends the run
         c.numerics.max_dt = 0.2;
         RunSettings s = quiet();
         s.solver.blowup_courant = 5.5;
-        s.max_retries = 0;  // no second attempt with a smaller step
+        s.step_control.max_retries = 0;  // no second attempt with a smaller step
         std::string label;
         double t_state = -1;
         RunCallbacks cb;
@@ -160,9 +160,10 @@ TEST_CASE("a blow-up hands over the last good state, a stop request ends the run
             t_state = sim.time();
         };
         const RunResult r = run_collapse(c, Surface::drucker_prager, s, cb);
-        INFO(r.status);
-        REQUIRE(r.status.rfind("blow-up", 0) == 0);
-        CHECK(r.status.find("Courant") != std::string::npos);
+        INFO(status_text(r));
+        REQUIRE(r.status == RunStatus::blow_up);
+        REQUIRE(r.status_message.rfind("blow-up", 0) == 0);
+        CHECK(r.status_message.find("Courant") != std::string::npos);
         CHECK(label == "last_good");
         CHECK(t_state == Approx(r.t_end_reached));
         CHECK(t_state < c.numerics.t_end);
@@ -176,7 +177,7 @@ TEST_CASE("a blow-up hands over the last good state, a stop request ends the run
         cb.on_state = [&](const Simulation&, const std::string& l, const std::vector<double>*,
                           const std::vector<double>*) { label = l; };
         const RunResult r = run_collapse(c, Surface::drucker_prager, quiet(), cb);
-        CHECK(r.status == "interrupted");
+        CHECK(r.status == RunStatus::interrupted);
         CHECK(r.steps == 5);
         CHECK(label == "interrupted");
     }
@@ -199,7 +200,7 @@ TEST_CASE("1 and 2 threads give bitwise the same run", "[collapse][threads]") {
         set_threads(1);
         INFO("variant " << variant << ": runout " << one.runout << " / " << two.runout << ", steps " << one.steps
                         << " / " << two.steps);
-        REQUIRE(one.status == "completed");
+        REQUIRE(one.completed());
         CHECK(one.steps > 5);
         CHECK(two.steps == one.steps);
         CHECK(two.momentum_iterations == one.momentum_iterations);

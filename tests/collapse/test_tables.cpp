@@ -29,7 +29,8 @@ std::vector<std::vector<std::string>> cells_of(const std::string& csv) {
 
 /// Two runs on three radii: dp with snapshots "t=0.1" and "end", mn with "end" only.
 std::vector<RunResult> two_runs() {
-    RunResult dp, mn;
+    std::vector<RunResult> runs(2);
+    RunResult &dp = runs[0], &mn = runs[1];
     dp.model = "dp";
     mn.model = "mn";
     dp.r = mn.r = {0.0025, 0.0075, 1.0 / 3};
@@ -38,7 +39,7 @@ std::vector<RunResult> two_runs() {
     mn.snapshots = {{0.5, "end", {0.08, 0.03, 0.0}, 0.26, 0.08, {}, {}}};
     dp.dissipation.edges_deg = {-30, 0, 30};
     dp.dissipation.energy = {1.5, 0.25};
-    return {dp, mn};
+    return runs;
 }
 }  // namespace
 

@@ -542,7 +542,7 @@ TEST_CASE(
     collapse::RunSettings settings;
     settings.diagnostics = axisym::DiagnosticSet::from_names({"profiles"});
     const collapse::RunResult r = collapse::run_collapse(c, rheology::Surface::drucker_prager, settings);
-    REQUIRE(r.status == "completed");
+    REQUIRE(r.completed());
     for (double level : {0.002, 0.005, 0.01, 0.02}) {
         const double r_of = axisym::runout_radius(g, h_of, level), r_gv = axisym::runout_radius(g, r.h_final, level);
         INFO("contour " << level << " m: OpenFOAM " << r_of << " m, granvisc " << r_gv << " m");
@@ -574,7 +574,7 @@ TEST_CASE(
     collapse::RunSettings settings;
     settings.diagnostics = axisym::DiagnosticSet::from_names({"profiles"});
     const collapse::RunResult r = collapse::run_collapse(c, rheology::Surface::drucker_prager, settings);
-    REQUIRE(r.status == "completed");
+    REQUIRE(r.completed());
     for (const collapse::ProfileSnapshot& s : r.snapshots) {
         const std::string time = s.label == "end" ? "0.5" : s.label.substr(2);
         const std::vector<double> a = ft::read_internal_field(dir / time / "alpha.sand", 1, g.cells());

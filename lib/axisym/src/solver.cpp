@@ -12,6 +12,14 @@ namespace granvisc::axisym {
 
 namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+/// Run one stage of the step, adding its wall time to `total`.
+template <class Stage>
+void timed(double& total, Stage&& stage) {
+    const double t0 = now();
+    stage();
+    total += now() - t0;
+}
 }  // namespace
 
 void validate(const SolverOptions& o) {
@@ -101,24 +109,14 @@ void Simulation::diagnostics(StepReport& rep) const {
 StepReport Simulation::step(double dt) {
     StepReport rep;
     rep.dt = dt;
-    double t0 = now();
-    advect_interface(dt, rep);
-    double t1 = now();
-    times_.interface += t1 - t0;
-    update_properties();
-    t0 = now();
-    times_.properties += t0 - t1;
-    rep.momentum = momentum(dt);
-    t1 = now();
-    times_.momentum += t1 - t0;
-    rep.pressure = projection(dt);
-    t0 = now();
-    times_.projection += t0 - t1;
+    timed(times_.interface, [&] { advect_interface(dt, rep); });
+    timed(times_.properties, [&] { update_properties(); });
+    timed(times_.momentum, [&] { rep.momentum = momentum(dt); });
+    timed(times_.projection, [&] { rep.pressure = projection(dt); });
     t_ += dt;
     ++steps_;
     rep.t = t_;
-    diagnostics(rep);
-    times_.diagnostics += now() - t0;
+    timed(times_.diagnostics, [&] { diagnostics(rep); });
     return rep;
 }
 

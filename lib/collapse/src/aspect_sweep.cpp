@@ -130,7 +130,7 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
 }
 
 bool AspectSweepResult::completed() const {
-    return std::all_of(runs.begin(), runs.end(), [](const AspectRun& r) { return r.run.status == "completed"; });
+    return std::all_of(runs.begin(), runs.end(), [](const AspectRun& r) { return r.run.completed(); });
 }
 
 AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepParams& p, const RunSettings& settings,
@@ -174,7 +174,8 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
                 r.run = run_collapse(out.points[k / nm].case_, p.models[k % nm], rs, cb);
             } catch (const std::exception& e) {
                 r.run.model = rheology::short_name(p.models[k % nm]);
-                r.run.status = std::string("error: ") + e.what();
+                r.run.status = RunStatus::error;
+                r.run.status_message = std::string("error: ") + e.what();
             }
         }
     };
@@ -202,7 +203,7 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
         double worst = 0, worst_runout = 0, worst_body = 0;
         for (std::size_t im = 0; im < nm; ++im) {
             AspectRun& r = out.runs[ia * nm + im];
-            const bool ok = r.run.status == "completed";
+            const bool ok = r.run.completed();
             all_ok = all_ok && ok;
             if (!ok) continue;
             for (double l : levels) r.contours.push_back(axisym::runout_radius(g, r.run.h_final, l, r.run.r_start));
@@ -210,7 +211,7 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
             for (const auto& s : r.run.snapshots)
                 if (s.label != "end") r.runout_at_settle = s.runout;
             const AspectRun& ref = out.runs[ia * nm];
-            if (im == 0 || ref.run.status != "completed") continue;
+            if (im == 0 || !ref.run.completed()) continue;
             r.has_difference = true;
             r.difference = axisym::deposit_difference(g, ref.run.h_final, r.run.h_final, pt.case_.runout_threshold,
                                                       ref.run.r_start, levels);
@@ -234,7 +235,7 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
         body[ia] = pt.body_difference;
         // yield_surface auto's rule on the DP run as its pilot, against what the other surfaces did
         const RunResult& dp = out.runs[ia * nm].run;
-        if (dp.status == "completed" && !dp.dissipation.energy.empty()) {
+        if (dp.completed() && !dp.dissipation.energy.empty()) {
             const rheology::SurfaceChoice ch =
                 choose_from_run(dp, pt.case_, p.tol, "95% of the energy dissipated in the DP run");
             pt.auto_choice = rheology::short_name(ch.surface);
@@ -250,7 +251,7 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
         std::vector<double> xb, yb, xa, ya;
         for (std::size_t ia = 0; ia < na; ++ia) {
             const AspectRun& r = out.runs[ia * nm + im];
-            if (r.run.status != "completed") continue;
+            if (!r.run.completed()) continue;
             const double r0 = out.points[ia].case_.geometry.r0;
             const double y = (r.run.runout - r0) / r0;
             if (r.a < lube_break) {

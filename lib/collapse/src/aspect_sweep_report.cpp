@@ -64,7 +64,7 @@ json aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, c
         for (std::size_t im = 0; im < nm; ++im) {
             const AspectRun& ar = r.runs[ia * nm + im];
             const RunResult& run = ar.run;
-            const bool ok = run.status == "completed";
+            const bool ok = run.completed();
             json contours = json::array();
             for (std::size_t l = 0; l < ar.contours.size(); ++l)
                 contours.push_back({{"h", p.contour_levels[l] * pt.lube_final_height}, {"r", number(ar.contours[l])}});
@@ -81,7 +81,7 @@ json aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, c
             }
             const double nan = std::nan("");
             runs.push_back({{"model", run.model},
-                            {"status", run.status},
+                            {"status", status_text(run)},
                             {"runout", number(ok ? run.runout : nan)},
                             {"relative_runout", number(ok ? (run.runout - g.r0) / g.r0 : nan)},
                             {"runout_vs_lube", number(ok ? (run.runout - g.r0) / (pt.lube_runout - g.r0) - 1 : nan)},
@@ -172,7 +172,7 @@ std::string aspect_sweep_text(const AspectSweepResult& r, const AspectSweepParam
         for (std::size_t im = 0; im < nm; ++im) {
             const AspectRun& ar = r.runs[ia * nm + im];
             const RunResult& run = ar.run;
-            const bool ok = run.status == "completed";
+            const bool ok = run.completed();
             const double nan = std::nan("");
             std::snprintf(line, sizeof line, "%-6s %-5s %-9s %-9s %-9s %-8s %-9s %-8s %-8s %-9s %-9s %-7.1f %s\n",
                           im == 0 ? fixed(pt.a, "%.4g").c_str() : "", run.model.c_str(),
@@ -185,7 +185,7 @@ std::string aspect_sweep_text(const AspectSweepResult& r, const AspectSweepParam
                           percent(ok ? run.runout / ar.runout_at_settle - 1 : nan).c_str(),
                           ar.has_difference ? percent(ar.difference.runout).c_str() : "",
                           ar.has_difference ? percent(largest_contour_change(ar.difference)).c_str() : "", run.wall_s,
-                          run.status.c_str());
+                          status_text(run).c_str());
             o << line;
         }
     }
@@ -252,7 +252,7 @@ std::string aspect_sweep_svg(const AspectSweepResult& r, const AspectSweepParams
         plot::Series sh{name + ": height", {}, {}, col, true, plot::Dash::dashed, marker_of(im), false, 1.2};
         for (std::size_t ia = 0; ia < r.points.size(); ++ia) {
             const AspectRun& ar = r.runs[ia * nm + im];
-            if (ar.run.status != "completed") continue;
+            if (!ar.run.completed()) continue;
             const double r0 = r.points[ia].case_.geometry.r0;
             sr.x.push_back(ar.a);
             sr.y.push_back((ar.run.runout - r0) / r0);

@@ -39,9 +39,9 @@ std::optional<PilotChoice> choose_by_pilot(const CollapseCase& c, const RunSetti
     RunCallbacks cb;
     cb.stop = stop;
     const RunResult r = run_collapse(pilot, rh::Surface::drucker_prager, ps, cb);
-    if (r.status == "interrupted") return std::nullopt;
-    if (r.status != "completed" || r.dissipation.energy.empty())
-        throw std::runtime_error("yield_surface auto: the DP pilot run did not complete (" + r.status + ")");
+    if (r.status == RunStatus::interrupted) return std::nullopt;
+    if (!r.completed() || r.dissipation.energy.empty())
+        throw std::runtime_error("yield_surface auto: the DP pilot run did not complete (" + status_text(r) + ")");
     PilotChoice p;
     p.choice = choose_from_run(r, c, tolerance,
                                "95% of the energy dissipated in a DP pilot run at " +

@@ -105,7 +105,7 @@ json run_json(const RunResult& r, const CollapseCase& c, const axisym::Grid& g, 
         for (double level : levels)
             contours.push_back({{"h", level}, {"r", runout_radius(g, r.h_final, level, r.r_start)}});
     json j = {{"model", r.model},
-              {"status", r.status},
+              {"status", status_text(r)},
               {"runout", r.runout},
               {"final_height", r.final_height},
               {"volume_error", r.volume_error},
@@ -156,7 +156,7 @@ std::vector<std::optional<axisym::DepositDifference>> deposit_differences(const 
                                                                           const std::vector<double>& levels) {
     std::vector<std::optional<axisym::DepositDifference>> d(runs.size());
     for (std::size_t k = 1; k < runs.size(); ++k)
-        if (runs[0].status == "completed" && runs[k].status == "completed")
+        if (runs[0].completed() && runs[k].completed())
             d[k] = deposit_difference(g, runs[0].h_final, runs[k].h_final, c.runout_threshold, runs[0].r_start, levels);
     return d;
 }
@@ -221,7 +221,7 @@ std::string summary_text(const CollapseCase& c, const std::vector<RunResult>& ru
         t += format("%-5s %-10.4f %-10s %-9.4f %-10.2e %-7ld %-10.3g %-8.2f %-9s %s\n", r.model.c_str(), r.runout,
                     vs_lube.c_str(), r.final_height, r.volume_error, r.steps, r.dt_mean, r.wall_s,
                     r.dissipation.energy.empty() ? "-" : fmt(r.dissipation_fraction_lode_5deg, 3).c_str(),
-                    r.status.c_str());
+                    status_text(r).c_str());
     }
     for (const auto& r : runs)
         t += format("%s: %.3g%% of the sand lies beyond the runout\n", r.model.c_str(), 100 * r.sand_beyond_deposit);

@@ -1,23 +1,21 @@
 // granvisc collapse: the collapse run driver (see run.hpp).
-#include "granvisc/rheology/constants.hpp"
 #include "granvisc/collapse/run.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "granvisc/axisym/step_control.hpp"
+#include "granvisc/rheology/constants.hpp"
 
 namespace granvisc::collapse {
 
 namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-std::string time_label(double t) {
-    std::ostringstream s;
-    s << "t=" << t;
-    return s.str();
-}
 /// r-weighted overlap of [a, b] with [lo, hi], as a fraction of int_a^b r dr.
 double radial_fraction(double a, double b, double lo, double hi) {
     const double x = std::max(a, lo), y = std::min(b, hi);
@@ -30,9 +28,7 @@ void validate(const RunSettings& s) {
     validate(s.solver);
     validate(s.diagnostic_params);
     require(s.lode_field_time > 0 && std::isfinite(s.lode_field_time), "lode_field_time", s.lode_field_time, "> 0 s");
-    require(s.failed_residual > 0 && s.failed_residual < 1, "failed_residual", s.failed_residual, "in (0, 1)");
-    require(s.reject_courant > 1 && std::isfinite(s.reject_courant), "reject_courant", s.reject_courant, "> 1");
-    require(s.max_retries >= 0, "max_retries", s.max_retries, ">= 0");
+    validate(s.step_control);
     require(s.max_steps >= 1, "max_steps", static_cast<double>(s.max_steps), ">= 1");
     require(s.max_wall_s >= 0 && std::isfinite(s.max_wall_s), "max_wall_s", s.max_wall_s, ">= 0 s (0: no limit)");
 }
@@ -58,194 +54,273 @@ std::vector<double> initial_alpha(const CollapseCase& c, const axisym::Grid& g) 
     return a;
 }
 
+namespace {
+
+/// The output times the steps land on: the write times before t_end (sorted, each once), then
+/// t_end, labelled "t=0.1", ..., "end".
+class OutputSchedule {
+public:
+    OutputSchedule(const std::vector<double>& write_times, double t_end) {
+        for (double t : write_times)
+            if (t < t_end * (1 - 1e-12)) times_.push_back(t);
+        std::sort(times_.begin(), times_.end());
+        times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
+        times_.push_back(t_end);
+    }
+    bool done() const { return next_ == times_.size(); }
+    double target() const { return times_[next_]; }
+    std::string label() const {
+        if (next_ + 1 == times_.size()) return "end";
+        std::ostringstream s;
+        s << "t=" << target();
+        return s.str();
+    }
+    void advance() { ++next_; }
+    /// The output time nearest to t (the first of two as near).
+    double nearest(double t) const {
+        double best = times_.front();
+        for (double x : times_)
+            if (std::fabs(x - t) < std::fabs(best - t)) best = x;
+        return best;
+    }
+
+private:
+    std::vector<double> times_;
+    std::size_t next_ = 0;
+};
+
+/// A step on the way to an output time `left` seconds ahead: the stable dt, or exactly `left`
+/// when dt reaches it (the step lands), or half of it when dt would leave a sliver.
+struct PlannedStep {
+    double dt = 0;
+    bool lands = false;
+};
+PlannedStep plan_step(double dt, double left) {
+    if (dt >= left * (1 - 1e-9)) return {left, true};
+    if (dt > 0.8 * left) return {0.5 * left, false};  // two even steps rather than a sliver
+    return {dt, false};
+}
+
+/// One run of a case with one surface: its stages between the solver's steps.
+class CollapseRun {
+public:
+    CollapseRun(const CollapseCase& c, rheology::Surface surface, const RunSettings& settings, const RunCallbacks& cb)
+        : c_(c),
+          settings_(settings),
+          cb_(cb),
+          wall0_(now()),
+          g_(case_grid(c)),
+          so_(solver_options(c, settings)),
+          want_(settings.diagnostics),
+          dpar_(settings.diagnostic_params),
+          r_start_(c.geometry.shape == Shape::ring ? c.geometry.r_inner : 0.0),  // a ring's runout: its outer front
+          sim_(g_, materials(c, surface, settings), so_, initial_alpha(c, g_)),
+          schedule_(c.numerics.write_times, c.numerics.t_end) {
+        res_.model = rheology::short_name(surface);
+        sim_.initialise();
+        v0_ = sim_.sand_volume();
+        res_.r.resize(g_.nr);
+        for (int i = 0; i < g_.nr; ++i) res_.r[i] = g_.r_centre(i);
+        if (want_.dissipation) res_.dissipation.reset(dpar_.lode_bins);
+        lode_t_ = schedule_.nearest(settings.lode_field_time);  // the Lode map at the output time nearest to it
+        res_.dt_min = INFINITY;
+    }
+
+    bool done() const { return schedule_.done(); }
+
+    /// A stop request, or the step or wall-time budget spent: the run ends with the current
+    /// (last good) state handed over. False when the run goes on.
+    bool stops() {
+        if (cb_.stop && cb_.stop()) {
+            res_.status = RunStatus::interrupted;
+            sim_.refresh_properties();
+            if (cb_.on_state) cb_.on_state(sim_, "interrupted", nullptr, nullptr);
+            return true;
+        }
+        // a run that cannot reach t_end in its budget stops with its last good state
+        const bool step_limit = sim_.steps() >= settings_.max_steps;
+        if (!step_limit && !(settings_.max_wall_s > 0 && now() - wall0_ >= settings_.max_wall_s)) return false;
+        using rheology::detail::num;
+        res_.status = step_limit ? RunStatus::step_limit : RunStatus::wall_limit;
+        res_.status_message = (step_limit ? "step limit (" + std::to_string(settings_.max_steps) + " steps)"
+                                          : "wall-time limit (" + num(settings_.max_wall_s) + " s)") +
+                              " reached at t = " + num(sim_.time()) + " s of t_end = " + num(c_.numerics.t_end) + " s";
+        sim_.refresh_properties();
+        if (cb_.on_state) cb_.on_state(sim_, "last_good", nullptr, nullptr);
+        return true;
+    }
+
+    /// The next step, towards the next output time, with its retry. False on a blow-up: the
+    /// state before the step is restored and handed over.
+    bool step() {
+        const double dt_stable = sim_.stable_dt(dt_prev_);
+        const std::string limit = sim_.dt_limit(dt_prev_);
+        PlannedStep plan = plan_step(dt_stable, schedule_.target() - sim_.time());
+        ++limits_[plan.lands ? "write_time" : limit];
+        const axisym::StepStart start(sim_);
+        const axisym::StepAttempt a = axisym::step_with_retry(sim_, plan.dt, start, so_, settings_.step_control);
+        res_.rejected_steps += a.redone;
+        if (!a.failure.empty()) {
+            res_.status = RunStatus::blow_up;
+            res_.status_message = "blow-up at t = " + rheology::detail::num(sim_.time()) + " s (step " +
+                                  std::to_string(sim_.steps()) + "): " + a.failure;
+            start.restore(sim_, true);
+            if (cb_.on_state) cb_.on_state(sim_, "last_good", nullptr, nullptr);
+            return false;
+        }
+        lands_ = plan.lands && a.redone == 0;  // a redone step is shorter: it does not land
+        if (lands_) sim_.set_state(sim_.alpha(), sim_.u(), sim_.w(), sim_.p(), schedule_.target());  // exact time
+        record(a.report, a.dt);
+        return true;
+    }
+
+    /// At an output time: the snapshot, then on to the next.
+    void outputs() {
+        if (!lands_) return;
+        snapshot(schedule_.label());
+        schedule_.advance();
+    }
+
+    void progress() const {
+        if (!cb_.progress) return;
+        Progress p;
+        p.step = sim_.steps();
+        p.t = sim_.time();
+        p.dt = dt_;
+        p.t_end = c_.numerics.t_end;
+        p.wall_s = now() - wall0_;
+        p.eta_s = p.t > 0 ? p.wall_s * (p.t_end - p.t) / p.t : 0.0;
+        cb_.progress(p);
+    }
+
+    /// The run's numbers at its end (or where it stopped).
+    RunResult finish() {
+        res_.steps = sim_.steps();
+        res_.t_end_reached = sim_.time();
+        res_.dt_mean = res_.steps > 0 ? dt_sum_ / static_cast<double>(res_.steps) : 0.0;
+        if (res_.steps == 0) res_.dt_min = 0;
+        long best = -1;
+        for (const auto& [k, v] : limits_)
+            if (v > best) {
+                best = v;
+                res_.dt_limit_mostly = k;
+            }
+        res_.volume_error = std::fabs(sim_.sand_volume() / v0_ - 1.0);
+        const auto h = deposit_profile(g_, sim_.alpha());
+        res_.runout = runout_radius(g_, h, c_.runout_threshold, r_start_);
+        res_.final_height = *std::max_element(h.begin(), h.end());
+        res_.sand_beyond_deposit = sand_beyond(g_, h, res_.runout);
+        res_.h_final = h;
+        res_.r_start = r_start_;
+        if (want_.dissipation) res_.dissipation_fraction_lode_5deg = res_.dissipation.fraction_within(5.0);
+        res_.stage_times = sim_.stage_times();
+        res_.wall_s = now() - wall0_;
+        return std::move(res_);
+    }
+
+private:
+    static axisym::Materials materials(const CollapseCase& c, rheology::Surface surface, const RunSettings& s) {
+        axisym::Materials m;
+        m.sand = c.sand;
+        m.sand.surface = surface;
+        m.rho_air = c.air.rho;
+        m.nu_air = c.air.nu;
+        m.air_viscous_stress = s.air_viscous_stress;
+        return m;
+    }
+    static axisym::SolverOptions solver_options(const CollapseCase& c, const RunSettings& s) {
+        axisym::SolverOptions so = s.solver;
+        so.max_courant = c.numerics.max_courant;
+        so.max_dt = c.numerics.max_dt;
+        so.gravity = c.gravity;
+        if (so.blowup_courant <= so.max_courant) so.blowup_courant = 10 * so.max_courant;
+        return so;
+    }
+
+    /// An accepted step of size dt: the statistics of the run.
+    void record(const axisym::StepReport& rep, double dt) {
+        dt_ = dt;
+        dt_prev_ = lands_ && dt < 0.5 * dt_prev_ ? dt_prev_ : dt;  // a short landing step does not shrink the next
+        dt_sum_ += dt;
+        res_.dt_min = std::min(res_.dt_min, dt);
+        res_.dt_max = std::max(res_.dt_max, dt);
+        res_.max_courant = std::max(res_.max_courant, rep.courant);
+        res_.max_alpha_excess = std::max(res_.max_alpha_excess, rep.vof.clipped);
+        res_.momentum_iterations += rep.momentum.iterations;
+        res_.pressure_iterations += rep.pressure.iterations;
+        res_.transport_limited += rep.transport_limited;
+        if (want_.dissipation) res_.dissipation.accumulate(sim_, dt, dpar_);
+    }
+
+    /// The profile, the diagnostics asked for and the state handed over; the Lode map at its time.
+    void snapshot(const std::string& label) {
+        sim_.refresh_properties();
+        ProfileSnapshot s;
+        s.t = sim_.time();
+        s.label = label;
+        s.h = deposit_profile(g_, sim_.alpha());
+        s.runout = runout_radius(g_, s.h, c_.runout_threshold, r_start_);
+        s.final_height = *std::max_element(s.h.begin(), s.h.end());
+        if (want_.shear_bands) s.bands = axisym::shear_bands(sim_, dpar_);
+        std::vector<double> rmc, rmn;
+        if (want_.stress_ratios) s.ratios = axisym::stress_ratios(sim_, dpar_, &rmc, &rmn);
+        if (cb_.on_state)
+            cb_.on_state(sim_, label, want_.stress_ratios ? &rmc : nullptr, want_.stress_ratios ? &rmn : nullptr);
+        if (want_.lode_field && res_.lode.t < 0 && std::fabs(sim_.time() - lode_t_) < 1e-9) {
+            std::vector<double> nd, th;
+            axisym::strain_invariants(sim_, nd, th);
+            res_.lode.t = sim_.time();
+            res_.lode.theta_deg.assign(g_.cells(), std::nan(""));
+            for (std::size_t k = 0; k < g_.cells(); ++k)
+                if (sim_.alpha()[k] >= dpar_.sand_fraction && nd[k] > 0.01 * dpar_.shear_band_rate)
+                    res_.lode.theta_deg[k] = th[k] * 180.0 / rheology::pi;
+            res_.lode.h = s.h;
+        }
+        res_.snapshots.push_back(std::move(s));
+    }
+
+    const CollapseCase& c_;
+    const RunSettings& settings_;
+    const RunCallbacks& cb_;
+    const double wall0_;
+    const axisym::Grid g_;
+    const axisym::SolverOptions so_;
+    const axisym::DiagnosticSet& want_;
+    const axisym::DiagnosticParams& dpar_;
+    const double r_start_;
+    axisym::Simulation sim_;
+    OutputSchedule schedule_;
+    RunResult res_;
+    double v0_ = 0, lode_t_ = 0;
+    double dt_ = 0, dt_prev_ = 0, dt_sum_ = 0;
+    bool lands_ = false;
+    std::map<std::string, long> limits_;  ///< steps per limit that set them
+};
+
+}  // namespace
+
+std::string status_text(const RunResult& r) {
+    switch (r.status) {
+        case RunStatus::completed: return "completed";
+        case RunStatus::interrupted: return "interrupted";
+        default: return r.status_message;
+    }
+}
+
+// The loop, as Basilisk's run.h reads: until the last output time, stop when asked or out of
+// budget, take a step with its retry (a blow-up ends the run), write what an output time asks.
 RunResult run_collapse(const CollapseCase& c, rheology::Surface surface, const RunSettings& settings,
                        const RunCallbacks& cb) {
     validate(c);
     validate(settings);
-    const double wall0 = now();
-    RunResult res;
-    res.model = rheology::short_name(surface);
-    const axisym::Grid g = case_grid(c);
-    axisym::Materials m;
-    m.sand = c.sand;
-    m.sand.surface = surface;
-    m.rho_air = c.air.rho;
-    m.nu_air = c.air.nu;
-    m.air_viscous_stress = settings.air_viscous_stress;
-    axisym::SolverOptions so = settings.solver;
-    so.max_courant = c.numerics.max_courant;
-    so.max_dt = c.numerics.max_dt;
-    so.gravity = c.gravity;
-    if (so.blowup_courant <= so.max_courant) so.blowup_courant = 10 * so.max_courant;
-    const axisym::DiagnosticSet& want = settings.diagnostics;
-    // a ring's runout is its outer front: measured outward from the inner radius
-    const double r_start = c.geometry.shape == Shape::ring ? c.geometry.r_inner : 0.0;
-    const axisym::DiagnosticParams& dpar = settings.diagnostic_params;
-
-    axisym::Simulation sim(g, m, so, initial_alpha(c, g));
-    sim.initialise();
-    const double v0 = sim.sand_volume();
-    res.r.resize(g.nr);
-    for (int i = 0; i < g.nr; ++i) res.r[i] = g.r_centre(i);
-    if (want.dissipation) res.dissipation.reset(dpar.lode_bins);
-
-    // output times: the write times before t_end, then t_end ("end")
-    const double t_end = c.numerics.t_end;
-    std::vector<double> times;
-    for (double t : c.numerics.write_times)
-        if (t < t_end * (1 - 1e-12)) times.push_back(t);
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end()), times.end());
-    times.push_back(t_end);
-    // the Lode map at the output time nearest to lode_field_time
-    double lode_t = times.front();
-    for (double t : times)
-        if (std::fabs(t - settings.lode_field_time) < std::fabs(lode_t - settings.lode_field_time)) lode_t = t;
-
-    auto snapshot = [&](const std::string& label) {
-        sim.refresh_properties();
-        ProfileSnapshot s;
-        s.t = sim.time();
-        s.label = label;
-        s.h = deposit_profile(g, sim.alpha());
-        s.runout = runout_radius(g, s.h, c.runout_threshold, r_start);
-        s.final_height = *std::max_element(s.h.begin(), s.h.end());
-        if (want.shear_bands) s.bands = axisym::shear_bands(sim, dpar);
-        std::vector<double> rmc, rmn;
-        if (want.stress_ratios) s.ratios = axisym::stress_ratios(sim, dpar, &rmc, &rmn);
-        if (cb.on_state)
-            cb.on_state(sim, label, want.stress_ratios ? &rmc : nullptr, want.stress_ratios ? &rmn : nullptr);
-        if (want.lode_field && res.lode.t < 0 && std::fabs(sim.time() - lode_t) < 1e-9) {
-            std::vector<double> nd, th;
-            axisym::strain_invariants(sim, nd, th);
-            res.lode.t = sim.time();
-            res.lode.theta_deg.assign(g.cells(), std::nan(""));
-            for (std::size_t k = 0; k < g.cells(); ++k)
-                if (sim.alpha()[k] >= dpar.sand_fraction && nd[k] > 0.01 * dpar.shear_band_rate)
-                    res.lode.theta_deg[k] = th[k] * 180.0 / rheology::pi;
-            res.lode.h = s.h;
-        }
-        res.snapshots.push_back(std::move(s));
-    };
-
-    std::vector<double> good_alpha, good_u, good_w, good_p;
-    double good_t = 0;
-    double dt_prev = 0, dt_sum = 0;
-    res.dt_min = INFINITY;
-    std::map<std::string, long> limits;
-    std::size_t next = 0;
-    while (next < times.size()) {
-        if (cb.stop && cb.stop()) {
-            res.status = "interrupted";
-            sim.refresh_properties();
-            if (cb.on_state) cb.on_state(sim, "interrupted", nullptr, nullptr);
-            break;
-        }
-        // a run that cannot reach t_end in its budget stops with its last good state
-        const bool step_limit = sim.steps() >= settings.max_steps;
-        if (step_limit || (settings.max_wall_s > 0 && now() - wall0 >= settings.max_wall_s)) {
-            res.status = (step_limit ? "step limit (" + std::to_string(settings.max_steps) + " steps)"
-                                     : "wall-time limit (" + rheology::detail::num(settings.max_wall_s) + " s)") +
-                         " reached at t = " + rheology::detail::num(sim.time()) +
-                         " s of t_end = " + rheology::detail::num(t_end) + " s";
-            sim.refresh_properties();
-            if (cb.on_state) cb.on_state(sim, "last_good", nullptr, nullptr);
-            break;
-        }
-        const double target = times[next];
-        double dt = sim.stable_dt(dt_prev);
-        const std::string limit = sim.dt_limit(dt_prev);
-        const double left = target - sim.time();
-        bool lands = false;
-        if (dt >= left * (1 - 1e-9)) {
-            dt = left;
-            lands = true;
-        } else if (dt > 0.8 * left) dt = 0.5 * left;  // two even steps rather than a sliver
-        ++limits[lands ? "write_time" : limit];
-        good_alpha = sim.alpha();
-        good_u = sim.u();
-        good_w = sim.w();
-        good_p = sim.p();
-        good_t = sim.time();
-        const long good_steps = sim.steps();
-        axisym::StepReport rep;
-        std::string failure;
-        for (int attempt = 0;; ++attempt) {
-            rep = sim.step(dt);
-            failure.clear();
-            if (!rep.finite) failure = "non-finite velocity, pressure or volume fraction";
-            else if (rep.courant > so.blowup_courant)
-                failure = "Courant number " + rheology::detail::num(rep.courant) + " far above max_courant " +
-                          rheology::detail::num(so.max_courant);
-            else if (!rep.momentum.converged && !(rep.momentum.residual < settings.failed_residual))
-                failure =
-                    "momentum solve failed (relative residual " + rheology::detail::num(rep.momentum.residual) + ")";
-            else if (!rep.pressure.converged && !(rep.pressure.residual < settings.failed_residual))
-                failure =
-                    "pressure solve failed (relative residual " + rheology::detail::num(rep.pressure.residual) + ")";
-            const bool too_fast = rep.courant > settings.reject_courant * so.max_courant;
-            if ((failure.empty() && !too_fast) || attempt >= settings.max_retries) break;
-            // reject the step: back to the state before it, with a smaller step
-            sim.set_state(good_alpha, good_u, good_w, good_p, good_t, good_steps);
-            dt *= std::isfinite(rep.courant) && rep.courant > 0 ? std::min(0.5, 0.8 * so.max_courant / rep.courant)
-                                                                : 0.25;
-            lands = false;
-            ++res.rejected_steps;
-        }
-        if (!failure.empty()) {
-            res.status = "blow-up at t = " + rheology::detail::num(sim.time()) + " s (step " +
-                         std::to_string(sim.steps()) + "): " + failure;
-            sim.set_state(good_alpha, good_u, good_w, good_p, good_t);
-            if (cb.on_state) cb.on_state(sim, "last_good", nullptr, nullptr);
-            break;
-        }
-        if (lands) sim.set_state(sim.alpha(), sim.u(), sim.w(), sim.p(), target);  // exact time
-        dt_prev = lands && dt < 0.5 * dt_prev ? dt_prev : dt;  // a short landing step does not shrink the next
-        dt_sum += dt;
-        res.dt_min = std::min(res.dt_min, dt);
-        res.dt_max = std::max(res.dt_max, dt);
-        res.max_courant = std::max(res.max_courant, rep.courant);
-        res.max_alpha_excess = std::max(res.max_alpha_excess, rep.vof.clipped);
-        res.momentum_iterations += rep.momentum.iterations;
-        res.pressure_iterations += rep.pressure.iterations;
-        res.transport_limited += rep.transport_limited;
-        if (want.dissipation) res.dissipation.accumulate(sim, dt, dpar);
-        if (lands) {
-            snapshot(next + 1 == times.size() ? "end" : time_label(target));
-            ++next;
-        }
-        if (cb.progress) {
-            Progress p;
-            p.step = sim.steps();
-            p.t = sim.time();
-            p.dt = dt;
-            p.t_end = t_end;
-            p.wall_s = now() - wall0;
-            p.eta_s = p.t > 0 ? p.wall_s * (t_end - p.t) / p.t : 0.0;
-            cb.progress(p);
-        }
+    CollapseRun run(c, surface, settings, cb);
+    while (!run.done()) {
+        if (run.stops()) break;
+        if (!run.step()) break;
+        run.outputs();
+        run.progress();
     }
-    res.steps = sim.steps();
-    res.t_end_reached = sim.time();
-    res.dt_mean = res.steps > 0 ? dt_sum / static_cast<double>(res.steps) : 0.0;
-    if (res.steps == 0) res.dt_min = 0;
-    long best = -1;
-    for (const auto& [k, v] : limits)
-        if (v > best) {
-            best = v;
-            res.dt_limit_mostly = k;
-        }
-    res.volume_error = std::fabs(sim.sand_volume() / v0 - 1.0);
-    const auto h = deposit_profile(g, sim.alpha());
-    res.runout = runout_radius(g, h, c.runout_threshold, r_start);
-    res.final_height = *std::max_element(h.begin(), h.end());
-    res.sand_beyond_deposit = sand_beyond(g, h, res.runout);
-    res.h_final = h;
-    res.r_start = r_start;
-    if (want.dissipation) res.dissipation_fraction_lode_5deg = res.dissipation.fraction_within(5.0);
-    res.stage_times = sim.stage_times();
-    res.wall_s = now() - wall0;
-    return res;
+    return run.finish();
 }
 
 }  // namespace granvisc::collapse

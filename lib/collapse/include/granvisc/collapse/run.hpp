@@ -4,18 +4,22 @@
 // Set-up: the sand fills the cylinder r < r0 or the ring r_inner < r < r_inner + r0 below h0;
 // cells cut by the body get their exact (r-weighted) volume fraction, so the discrete sand
 // volume is the body's pi (r_o^2 - r_i^2) h0. The pressure starts hydrostatic
-// (projection.hpp). Time steps land exactly on the write times (numerics.write_times, and
-// t_end). At each write time: the profile h(r), VTK fields, shear bands and stress ratios
-// (each only when asked for); the Lode-angle map at the write time closest to 0.2 s.
+// (axisym/projection.hpp).
 //
-// Failure handling: a step that ends far above the Courant limit (reject_courant x max_courant)
-// or fails is redone from its start with a smaller dt (at most max_retries times; the velocity
-// can jump within a step when the sand at a corner starts to yield). A step that still has
-// non-finite fields, a Courant number above blowup_courant, or a failed linear solve (residual
-// above failed_residual) is a blow-up:
-// the state before that step is restored, handed to on_state(..., "last_good") and the run
-// returns with status "blow-up: <reason>". A stop request (Ctrl-C: stop() returns true) ends the
-// run after the current step with status "interrupted", the current state handed to on_state.
+// The loop (run.cpp, as Basilisk's run.h reads), until the last output time:
+//   stops     a stop request (Ctrl-C: stop() returns true) ends the run with status interrupted,
+//             the current state handed to on_state(..., "interrupted"); the step budget
+//             (max_steps) or the wall-time budget (max_wall_s) with status step_limit or
+//             wall_limit, the state handed to on_state(..., "last_good");
+//   step      the solver's stable dt, shortened to land exactly on the next output time (the
+//             write times before t_end, then t_end), taken with its retry
+//             (axisym/step_control.hpp); a step that still fails is a blow-up: the state before
+//             it is restored, handed to on_state(..., "last_good") and the run ends with status
+//             blow_up and the reason;
+//   outputs   at an output time: the profile h(r), VTK fields, shear bands and stress ratios (each
+//             only when asked for); the Lode-angle map at the output time closest to
+//             lode_field_time;
+//   progress  the progress callback.
 #pragma once
 
 #include <functional>
@@ -24,6 +28,7 @@
 
 #include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/axisym/solver.hpp"
+#include "granvisc/axisym/step_control.hpp"
 #include "granvisc/collapse/case.hpp"
 
 namespace granvisc::collapse {
@@ -34,13 +39,9 @@ struct RunSettings {
     bool air_viscous_stress = true;     ///< false: inviscid air (properties.hpp)
     axisym::DiagnosticSet diagnostics;  ///< which diagnostics to compute
     axisym::DiagnosticParams diagnostic_params;
-    double lode_field_time = 0.2;   ///< time of the Lode-angle map [s]; > 0
-    double failed_residual = 1e-3;  ///< a linear solve ending above this relative residual fails; (0, 1)
-    /// a step ending with a Courant number above reject_courant x max_courant (or failing) is redone
-    /// from its start with a smaller dt, at most max_retries times; > 1
-    double reject_courant = 2.0;
-    int max_retries = 6;  ///< >= 0
-    /// a run stops (status "step limit ..." / "wall-time limit ...", the last good state kept)
+    double lode_field_time = 0.2;      ///< time of the Lode-angle map [s]; > 0
+    axisym::StepControl step_control;  ///< the acceptance rule of a step and its retries
+    /// a run stops (status step_limit / wall_limit, the last good state kept)
     /// after this many time steps, or this wall time [s] (0: none); >= 1, >= 0
     long max_steps = 1000000;
     double max_wall_s = 0;
@@ -58,8 +59,8 @@ struct ProfileSnapshot {
     std::string label;      ///< "t=0.1" or "end"
     std::vector<double> h;  ///< h(r_i) [m]
     double runout = 0, final_height = 0;
-    axisym::ShearBands bands;     ///< when axisym::shear_bands is on
-    axisym::StressRatios ratios;  ///< when axisym::stress_ratios is on
+    axisym::ShearBands bands;     ///< when the shear_bands diagnostic is on
+    axisym::StressRatios ratios;  ///< when the stress_ratios diagnostic is on
 };
 
 struct LodeField {
@@ -68,9 +69,24 @@ struct LodeField {
     std::vector<double> h;          ///< the profile at that time (overlay)
 };
 
+/// How a run ended.
+enum class RunStatus {
+    completed,    ///< at t_end
+    interrupted,  ///< a stop request
+    step_limit,   ///< max_steps reached
+    wall_limit,   ///< max_wall_s reached
+    blow_up,      ///< a step failed after its retries
+    error,        ///< an exception (the aspect sweep records it instead of throwing)
+};
+
 struct RunResult {
-    std::string model;                 ///< "dp", "mc", "mn"
-    std::string status = "completed";  ///< "completed", "interrupted", "blow-up: ..."
+    std::string model;  ///< "dp", "mc", "mn"
+    RunStatus status = RunStatus::completed;
+    /// what happened, for every status but completed and interrupted: "step limit (5 steps)
+    /// reached at t = 0.01 s of t_end = 0.5 s", "blow-up at t = ... s (step N): <reason>",
+    /// "error: <what>"
+    std::string status_message;
+    bool completed() const { return status == RunStatus::completed; }
     double runout = 0, final_height = 0;
     double volume_error = 0;         ///< |V_end / V_0 - 1| of the sand
     double sand_beyond_deposit = 0;  ///< share of the final sand volume beyond the runout (sand_beyond)
@@ -103,7 +119,10 @@ struct RunCallbacks {
         on_state;
 };
 
-/// axisym::Grid of the case (validate(case) first).
+/// The status as the reports write it: "completed", "interrupted", or the message.
+std::string status_text(const RunResult& r);
+
+/// The grid of the case (validate(case) first).
 axisym::Grid case_grid(const CollapseCase& c);
 /// Initial alpha of the case.
 std::vector<double> initial_alpha(const CollapseCase& c, const axisym::Grid& g);
