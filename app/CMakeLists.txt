@@ -11,7 +11,6 @@ add_library(granvisc_cli STATIC
   completion.cpp
   element_figure.cpp
   scene_cli.cpp
-  scene_binder.cpp
   stop_signals.cpp
 )
 target_include_directories(granvisc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -19,8 +18,7 @@ target_link_libraries(granvisc_cli PUBLIC
   granvisc::rheology granvisc::element granvisc::plot granvisc::io
   CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE granvisc::warnings)
 target_compile_definitions(granvisc_cli PRIVATE GRANVISC_VERSION="${PROJECT_VERSION}")
-target_sources(granvisc_cli PRIVATE collapse.cpp collapse_inputs.cpp collapse_keys.cpp collapse_openfoam.cpp
-  collapse_sweep.cpp)
+target_sources(granvisc_cli PRIVATE collapse.cpp collapse_openfoam.cpp collapse_sweep.cpp)
 target_link_libraries(granvisc_cli PUBLIC granvisc::collapse)
 target_link_libraries(granvisc_cli PUBLIC granvisc::foam)
 target_sources(granvisc_cli PRIVATE shallow.cpp shallow_figure.cpp)

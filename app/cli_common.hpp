@@ -48,12 +48,6 @@ std::string fmt(double value, int digits = 6);
 /// JSON number, or null for a non-finite value (JSON has no inf or NaN).
 nlohmann::json number_or_null(double v);
 
-/// Split "a,b c" at commas and white space.
-std::vector<std::string> split_list(const std::string& text);
-
-/// Parse a floating-point number; throws UsageError naming `what` when it is not a finite number.
-double parse_finite(const std::string& text, const std::string& what);
-
 /// Print a JSON document on stdout (one document, newline-terminated).
 void print_json(const nlohmann::json& doc);
 

@@ -5,8 +5,9 @@
 // (collapse_keys.cpp), then
 //   --run            runs granvisc's own axisymmetric solver (granvisc::axisym) for each model
 //                    and writes the outputs into --out DIR (created fresh; --force replaces it);
-//   --openfoam DIR   writes an OpenFOAM case of the same description for one --model
-//                    (collapse_openfoam.cpp, granvisc::foam);
+//   --openfoam DIR   writes an OpenFOAM case of the same description for one
+//                    --openfoam-model (collapse_openfoam.cpp, granvisc::foam);
+//   --sweep-aspect   runs the aspect-ratio sweep (collapse_sweep.cpp);
 //   neither          prints the case (text or --json).
 // Text by default, one JSON document with --json (the reports: collapse/report.hpp);
 // progress on stderr only when it is a terminal. Ctrl-C (SIGINT), a scheduler's SIGTERM or a
@@ -23,7 +24,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "collapse_inputs.hpp"
+#include "collapse_command.hpp"
 #include "granvisc/collapse/pilot.hpp"
 #include "granvisc/collapse/field_files.hpp"
 #include "granvisc/collapse/figures.hpp"
@@ -74,39 +75,38 @@ std::vector<collapse::RunResult> run_models(const co::CollapseCase& c, const std
     return runs;
 }
 
-void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
+void run_collapse_command(CollapseCommand& cmd) {
     // everything is checked before any computation
-    refuse_ignored_keys(in, binder);
-    const co::CollapseCase c = make_case(in);
+    collapse::Inputs& in = cmd.study;
+    const scene::Resolution& res = cmd.scene;
+    refuse_ignored_keys(cmd);
+    const co::CollapseCase c = co::make_case(in, res);
     warn_if_low_branch_ill_posed(c.sand.friction);
-    std::vector<rh::Surface> models = parse_models(in.models);
-    const bool want_auto = std::find(in.models.begin(), in.models.end(), "auto") != in.models.end();
-    if (models.empty() && !want_auto) throw UsageError("--models: expected at least one of dp, mc, mn, auto");
-    const bool have_out = SceneBinder::is_set(in.scene, "output.folder");
-    const collapse::RunSettings settings = make_settings(in, have_out);
-    if (sweep_requested(in.scene))
-        return run_collapse_sweep(
-            c, settings, in.sweep,
-            {binder, in.scene, in.models, in.contour_levels, in.out, in.force, in.json, in.dry_run, in.threads});
+    bool want_auto = false;
+    std::vector<rh::Surface> models = co::named_surfaces(in.models, want_auto);
+    const bool have_out = res.set("output.folder");
+    const co::RunSettings settings = co::make_settings(in, have_out);
+    if (res.set("geometry.sweep_aspect")) return run_collapse_sweep(c, settings, cmd);
 
-    if (SceneBinder::is_set(in.scene, "output.openfoam")) {
+    if (res.set("output.openfoam")) {
         if (in.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
-        in.openfoam = io::check_output_target("--openfoam", in.openfoam, io::TargetKind::folder, in.force).string();
-        write_openfoam_case(c, in);
+        cmd.foam.folder =
+            io::check_output_target("--openfoam", cmd.foam.folder, io::TargetKind::folder, in.force).string();
+        write_openfoam_case(c, cmd);
         return;
     }
     if (!in.run) {
         if (have_out) throw UsageError("--out " + io::quote(in.out) + ": the output of a run: expected --run as well");
-        if (dry_run_stop(in.dry_run)) return;
-        if (in.json) print_json(described(collapse::case_json(c), "collapse-case", in.scene));
-        else std::cout << collapse::case_json(c).dump(2) << "\n(add --run to simulate it)\n";
+        if (dry_run_stop(cmd.dry_run)) return;
+        if (in.json) print_json(described(co::case_json(c), "collapse-case", res.scene));
+        else std::cout << co::case_json(c).dump(2) << "\n(add --run to simulate it)\n";
         return;
     }
     if (have_out) {
         in.out = io::check_output_target("--out", in.out, io::TargetKind::folder, in.force).string();
         io::handle_stale_staging_folders(in.out, in.clean_staging, warn);
     }
-    if (dry_run_stop(in.dry_run)) return;
+    if (dry_run_stop(cmd.dry_run)) return;
     ax::set_threads(in.threads);
     const StopSignals stop_signals;  // before the staged folder, so a signal never leaves it behind
     std::unique_ptr<io::StagedFolder> folder;
@@ -138,7 +138,7 @@ void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
     json summary = collapse::summary_json(c, runs, settings, grid, levels, diffs);
     collapse::add_outputs_json(summary, have_out ? in.out : "", in.vtk_format, fields.get(),
                                pilot ? pilot->record : json(nullptr));
-    summary = described(summary, "collapse", in.scene);
+    summary = described(summary, "collapse", res.scene);
 
     if (folder) {
         const auto& d = settings.diagnostics;
@@ -174,7 +174,6 @@ void run_collapse_command(CollapseInputs& in, const SceneBinder& binder) {
 }  // namespace
 
 void setup_collapse(CLI::App& app) {
-    auto in = std::make_shared<CollapseInputs>();
     CLI::App* sub = app.add_subcommand(
         "collapse",
         "Axisymmetric granular collapses (paper section 4): cylinder-low (h0/r0 = 1/2), cylinder-tall (2), ring (1, "
@@ -184,20 +183,25 @@ void setup_collapse(CLI::App& app) {
         "  granvisc collapse --case cylinder-low --run --cell 5e-3 --out low5mm\n"
         "  granvisc collapse --case cylinder-tall --run --models dp,mn --cell 2.5e-3 --json\n"
         "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
-        "  granvisc collapse --case ring --model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
+        "  granvisc collapse --case ring --openfoam-model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
         "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/<model>.pvd\n"
         "(open it in ParaView: the time slider in seconds) with vtk/<model>_NNN_<time>.vti (--vtk-format legacy: "
         "vtk/*.vtk).");
-    auto binder = std::make_shared<SceneBinder>("collapse");
+    auto cmd = std::make_shared<CollapseCommand>();
     auto cli = std::make_shared<SceneCli>();
-    bind_collapse_keys(*binder, *in);
-    bind_sweep_keys(*binder, in->sweep);
-    add_scene_options(sub, binder->schema(), *cli);
-    sub->callback([in, binder, cli] {
-        if (!resolve_into(*binder, *cli, in->scene)) return;
-        in->dry_run = cli->dry_run;
-        run_collapse_command(*in, *binder);
+    add_scene_options(sub, cmd->schema, *cli);
+    sub->callback([cmd, cli] {
+        if (!resolve_into(cmd->schema, *cli, cmd->scene)) return;
+        cmd->dry_run = cli->dry_run;
+        run_collapse_command(*cmd);
     });
+}
+
+CollapseCommand::CollapseCommand() {
+    schema.command = "collapse";
+    schema.add(collapse::parameters(study));
+    schema.add(foam::parameters(foam));
+    schema.add(collapse::sweep_parameters(sweep));
 }
 
 }  // namespace granvisc::app

@@ -1,14 +1,10 @@
-// granvisc collapse --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam).
-#include <algorithm>
-#include <cmath>
+// granvisc collapse --openfoam DIR: the OpenFOAM case of the same description (granvisc::foam),
+// and the keys that only one way of running uses.
 #include <iostream>
-#include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "cli_common.hpp"
-#include "collapse_inputs.hpp"
-#include "granvisc/rheology/constants.hpp"
+#include "collapse_command.hpp"
 #include "granvisc/foam/case_report.hpp"
 #include "granvisc/foam/case_writer.hpp"
 #include "provenance.hpp"
@@ -18,56 +14,68 @@ namespace granvisc::app {
 
 namespace {
 
-namespace co = granvisc::collapse;
-namespace rh = granvisc::rheology;
+namespace gf = granvisc::foam;
 
-/// The OpenFOAM domain and its keys; refuses keys that the chosen domain does not use.
-granvisc::foam::OpenfoamOptions domain_options(const CollapseInputs& in) {
-    namespace gf = granvisc::foam;
-    auto given = [&](const char* path) { return SceneBinder::is_set(in.scene, path); };
-    gf::OpenfoamOptions fo = in.foam;  // procs and the slope lengths, bound to their keys
-    fo.domain = parse_flag("--openfoam-domain", [&] { return gf::parse_domain(in.domain); });
-    if (given("output.wedge_deg") && fo.domain != gf::Domain::wedge)
-        throw UsageError("--wedge-deg " + fmt(in.wedge_deg) + ": the " + gf::domain_name(fo.domain) +
+/// Refuses the keys of the OpenFOAM domains that the chosen domain does not use.
+void refuse_other_domains_keys(const CollapseCommand& cmd) {
+    const scene::Resolution& r = cmd.scene;
+    const gf::OpenfoamOptions& fo = cmd.foam.options;
+    if (r.set("output.wedge_deg") && fo.domain != gf::Domain::wedge)
+        throw UsageError("--wedge-deg " + fmt(r.number("output.wedge_deg")) + ": the " + gf::domain_name(fo.domain) +
                          " domain is 3D, it has no wedge (expected --openfoam-domain wedge)");
     for (const char* key : {"geometry.slope_deg", "geometry.column", "geometry.column_width", "geometry.column_x",
                             "geometry.domain_x", "geometry.domain_y"})
-        if (given(key) && fo.domain != gf::Domain::slope)
+        if (r.set(key) && fo.domain != gf::Domain::slope)
             throw UsageError(std::string(key) + ": a key of the slope domain, expected --openfoam-domain slope (not " +
                              gf::domain_name(fo.domain) + ")");
-    fo.slope.column = parse_flag("--column", [&] { return gf::parse_column_shape(in.column); });
-    if (given("geometry.column_width") && fo.slope.column != gf::ColumnShape::box)
-        throw UsageError("--column-width " + fmt(in.foam.slope.column_width) +
+    if (r.set("geometry.column_width") && fo.slope.column != gf::ColumnShape::box)
+        throw UsageError("--column-width " + fmt(fo.slope.column_width) +
                          " m: the width of a box column, expected --column box");
-    if (given("geometry.slope_deg")) fo.slope.slope = in.slope_deg * rheology::pi / 180.0;
-    fo.decomposition = parse_flag("--decomposition", [&] { return gf::parse_decomposition(in.decomposition); });
-    return fo;
 }
 
 }  // namespace
 
-void write_openfoam_case(co::CollapseCase c, const CollapseInputs& in) {
-    if (in.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
-    const std::vector<std::string> known = rh::openfoam_surface_names();  // the surfaces with a plug-in model
-    if (std::find(known.begin(), known.end(), in.model) == known.end())
-        throw UsageError("--model: " + rh::unknown_name_message("yield surface", in.model, known));
-    c.sand.surface = rh::surface_from_name(in.model, true);
-    granvisc::foam::OpenfoamOptions fo = domain_options(in);
-    if (SceneBinder::is_set(in.scene, "output.wedge_deg")) fo.wedge_angle = in.wedge_deg * rheology::pi / 180.0;
-    fo.solver = granvisc::foam::parse_solver(in.solver);
-    fo.time_stepping = granvisc::foam::parse_time_stepping(in.openfoam_time_step);
-    if (in.dry_run) {
-        granvisc::foam::validate_for_openfoam(c, fo);
+void refuse_ignored_keys(const CollapseCommand& cmd) {
+    const scene::Resolution& r = cmd.scene;
+    if (r.set("output.openfoam")) {
+        for (const char* path : {"effects.yield_surface", "output.folder", "output.clean_staging"})
+            if (r.set(path) && r.changed(path))
+                throw UsageError(flag_and_value(r, path) +
+                                 ": not used by --openfoam (it writes one case: its surface is --openfoam-model, its "
+                                 "folder --openfoam)");
+        return;
+    }
+    if (r.changed("output.openfoam_domain") && cmd.foam.options.domain != gf::Domain::wedge)
+        throw UsageError(
+            "--openfoam-domain " + std::string(gf::domain_name(cmd.foam.options.domain)) +
+            (cmd.study.run ? " with --run" : "") +
+            ": granvisc's own solver is axisymmetric; write the 3D case with --openfoam DIR and run its Allrun");
+    for (const char* path :
+         {"output.openfoam_model", "output.wedge_deg", "output.procs", "output.solver", "output.openfoam_time_step",
+          "output.openfoam_domain", "output.decomposition", "geometry.slope_deg", "geometry.column",
+          "geometry.column_width", "geometry.column_x", "geometry.domain_x", "geometry.domain_y"})
+        if (r.changed(path))
+            throw UsageError(flag_and_value(r, path) + ": an OpenFOAM setting, used only with --openfoam DIR");
+}
+
+void write_openfoam_case(collapse::CollapseCase c, const CollapseCommand& cmd) {
+    const scene::Resolution& r = cmd.scene;
+    if (cmd.study.run) throw UsageError("--openfoam and --run: choose one (the OpenFOAM case runs with its ./Allrun)");
+    c.sand.surface = cmd.foam.model;
+    refuse_other_domains_keys(cmd);
+    gf::OpenfoamOptions fo = cmd.foam.options;
+    if (cmd.dry_run) {
+        gf::validate_for_openfoam(c, fo);
         dry_run_stop(true);
         return;
     }
-    const granvisc::foam::WrittenCase w = granvisc::foam::write_case(
-        c, fo, in.openfoam, in.force,
-        {{"granvisc-scene.json", in.scene.dump(2) + "\n"},
-         {"granvisc.json", described({{"case", c.name}}, "collapse-openfoam", in.scene).dump(2) + "\n"}});
-    fo = granvisc::foam::with_defaults(fo, c);
-    if (in.json) print_json(described(granvisc::foam::case_report_json(c, fo, w), "collapse-openfoam", in.scene));
-    else std::cout << granvisc::foam::case_report_text(c, fo, w);
+    const gf::WrittenCase w =
+        gf::write_case(c, fo, cmd.foam.folder, cmd.study.force,
+                       {{"granvisc-scene.json", r.scene.dump(2) + "\n"},
+                        {"granvisc.json", described({{"case", c.name}}, "collapse-openfoam", r.scene).dump(2) + "\n"}});
+    fo = gf::with_defaults(fo, c);
+    if (cmd.study.json) print_json(described(gf::case_report_json(c, fo, w), "collapse-openfoam", r.scene));
+    else std::cout << gf::case_report_text(c, fo, w);
 }
 
 }  // namespace granvisc::app

@@ -33,6 +33,7 @@ std::string script(const CLI::App& root) {
         subs += (subs.empty() ? "" : " ") + name;
         std::string flags, values;
         for (const CLI::Option* o : sub->get_options()) {
+            if (o->get_group().empty()) continue;  // hidden: a renamed flag's old spelling
             for (const auto& ln : o->get_lnames()) {
                 flags += " --" + ln;
                 if (!o->get_type_name().empty())

@@ -26,15 +26,21 @@ namespace {
 namespace el = granvisc::element;
 using nlohmann::json;
 
-void run_element(SceneCli& cli) {
-    read_actions(cli);
-    if (cli.keys) {  // the schema alone: no scene needed
-        scene_info_requested(el::scene_schema(), cli, nullptr);
-        return;
+/// The command's inputs, bound to its schema (not moved once made).
+struct ElementCommand {
+    el::Inputs in;
+    scene::Schema schema;
+    ElementCommand() {
+        schema.command = "element";
+        schema.add(el::parameters(in));
     }
-    const json sc = resolve_scene(el::scene_schema(), cli);
-    if (scene_info_requested(el::scene_schema(), cli, sc)) return;
-    const el::Request rq = el::request_from_scene(sc);
+};
+
+void run_element(ElementCommand& cmd, SceneCli& cli) {
+    scene::Resolution res;
+    if (!resolve_into(cmd.schema, cli, res)) return;
+    const json& sc = res.scene;
+    const el::Request rq = el::request(cmd.in, res);
     warn_if_low_branch_ill_posed(rq.setup.viscosity.friction);
     {
         el::Setup check = rq.setup;  // "auto" alone: the surfaces are chosen per tensor
@@ -45,13 +51,9 @@ void run_element(SceneCli& cli) {
         run_element_batch(rq, sc);
         return;
     }
-    const bool as_json = scene::at(sc, "output.json").get<bool>();
-    const bool force = scene::at(sc, "output.force").get<bool>();
-    const json& svg_key = scene::at(sc, "output.svg");
+    const bool as_json = rq.json;
     const std::string svg =
-        svg_key.is_null()
-            ? ""
-            : io::check_output_target("--svg", svg_key.get<std::string>(), io::TargetKind::file, force).string();
+        rq.svg ? io::check_output_target("--svg", *rq.svg, io::TargetKind::file, rq.force).string() : "";
     if (dry_run_stop(cli.dry_run)) return;
 
     json doc;
@@ -93,11 +95,12 @@ void run_element(SceneCli& cli) {
 }  // namespace
 
 void setup_element(CLI::App& app) {
+    auto cmd = std::make_shared<ElementCommand>();
     auto cli = std::make_shared<SceneCli>();
     CLI::App* sub = app.add_subcommand(
         "element",
         "Element test (paper section 3): viscosity and stress of each yield surface for a strain-rate tensor.");
-    add_scene_options(sub, el::scene_schema(), *cli);
+    add_scene_options(sub, cmd->schema, *cli);
     sub->footer(
         "Examples:\n"
         "  granvisc element --table1\n"
@@ -108,7 +111,7 @@ void setup_element(CLI::App& app) {
         "  granvisc element --batch tensors.npy --out results.npy   (rows Dxx Dyy Dzz Dxy Dxz Dyz [p])\n"
         "Sign convention: strain rate positive in extension, stress positive in tension, p positive in\n"
         "compression; Lode angle -30 deg in triaxial compression (one negative, two positive rates).");
-    sub->callback([cli] { run_element(*cli); });
+    sub->callback([cmd, cli] { run_element(*cmd, *cli); });
 }
 
 }  // namespace granvisc::app

@@ -24,8 +24,7 @@ namespace el = granvisc::element;
 using nlohmann::json;
 
 void run_element_batch(const el::Request& rq, const json& sc) {
-    const bool as_json = scene::at(sc, "output.json").get<bool>();
-    const bool force = scene::at(sc, "output.force").get<bool>();
+    const bool as_json = rq.json, force = rq.force;
     if (rq.auto_surface)
         throw UsageError("effects.yield_surface: auto chooses per tensor: with --batch give the surfaces (" +
                          rheology::join_names(rheology::surface_names()) + ")");

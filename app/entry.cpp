@@ -10,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "granvisc/io/quote.hpp"
+#include "scene_cli.hpp"
 #include "subcommands.hpp"
 
 namespace granvisc::app {
@@ -50,6 +51,7 @@ int dispatch(int argc, char** argv) {
                  "granvisc"};
     app.set_version_flag("--version", "granvisc " GRANVISC_VERSION);
     app.require_subcommand(1);
+    app.formatter(wrapping_formatter());
     app.footer(
         "Examples:\n"
         "  granvisc element --table1                 the paper's Table 1\n"

@@ -143,7 +143,7 @@ class Foam:
 
     def collapse(self, cell, co, dt):
         name = "collapse-%g-%g-%g" % (cell, co, dt)
-        d, fo = self.write(name, ["--case", "cylinder-low", "--model", "dp", "--cell", repr(MM[cell]),
+        d, fo = self.write(name, ["--case", "cylinder-low", "--openfoam-model", "dp", "--cell", repr(MM[cell]),
                                   "--max-courant", repr(co), "--max-dt", repr(dt), "--t-end", "0.5",
                                   "--write-times", "0.5", "--openfoam-time-step", "courant"])
         self.mesh(d)
@@ -161,7 +161,7 @@ class Foam:
 
     def sheet(self, cell, co, dt, ts):
         name = "sheet-%g-%g-%g-%s" % (cell, co, dt, ts)
-        d, fo = self.write(name, SHEET_CASE + ["--model", "dp", "--cell", repr(MM[cell]), "--max-courant",
+        d, fo = self.write(name, SHEET_CASE + ["--openfoam-model", "dp", "--cell", repr(MM[cell]), "--max-courant",
                                                repr(co), "--max-dt", repr(dt), "--openfoam-time-step", ts])
         path = os.path.join(d, "system", "setFieldsDict")
         with open(path) as f:

@@ -9,7 +9,7 @@ axisymmetric module and in the real OpenFOAM, from the same case description.
                                      [--max-dt S] [--case-args "--mu-s 0.342 --i0 0.069 ..."]
 
 1. granvisc collapse --case cylinder-low --run --models MODEL --cell C --json   (granvisc's module)
-2. granvisc collapse --case cylinder-low --model MODEL --cell C --openfoam DIR, then DIR/Allrun
+2. granvisc collapse --case cylinder-low --openfoam-model MODEL --cell C --openfoam DIR, then DIR/Allrun
    (the plug-in is built first with './Allrun plugin' and not timed)
 3. prints one JSON document: runout, final height, steps and wall time of each, the radii
    where the final h(r) falls below 1, 2, 5, 10 and 20 mm ("contours") and the share of the sand
@@ -94,7 +94,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     case_dir = os.path.join(work, "openfoam-cylinder-low-" + a.model)
     log("granvisc collapse --openfoam %s" % case_dir)
-    fo = run_granvisc(exe, common + ["--model", a.model, "--procs", str(a.procs), "--openfoam", case_dir,
+    fo = run_granvisc(exe, common + ["--openfoam-model", a.model, "--procs", str(a.procs), "--openfoam", case_dir,
                                      "--openfoam-time-step", a.openfoam_time_step, "--force", "--json"])
     env = openfoam_env()
     log("./Allrun plugin (wmake, not timed)")

@@ -15,6 +15,7 @@ add_library(granvisc_axisym STATIC
   src/projection.cpp
   src/solver.cpp
   src/step_control.cpp
+  src/solver_parameters.cpp
   src/diagnostics.cpp
   src/vtk.cpp
   src/vti.cpp

@@ -10,6 +10,7 @@ add_library(granvisc::collapse_case ALIAS granvisc_collapse_case)
 # (SVG) and field files (VTK) of the runs, and the aspect-ratio sweep with its report and figure.
 add_library(granvisc_collapse STATIC
   src/run.cpp
+  src/inputs.cpp
   src/pilot.cpp
   src/report.cpp
   src/tables.cpp
@@ -20,6 +21,6 @@ add_library(granvisc_collapse STATIC
 )
 target_include_directories(granvisc_collapse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granvisc_collapse
-  PUBLIC granvisc::collapse_case granvisc::axisym granvisc::io nlohmann_json::nlohmann_json
-  PRIVATE granvisc::plot granvisc::scene granvisc::warnings Threads::Threads)
+  PUBLIC granvisc::collapse_case granvisc::axisym granvisc::scene granvisc::io nlohmann_json::nlohmann_json
+  PRIVATE granvisc::plot granvisc::warnings Threads::Threads)
 add_library(granvisc::collapse ALIAS granvisc_collapse)

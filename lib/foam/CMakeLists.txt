@@ -2,7 +2,7 @@
 # sources (plugin/, compiled by wmake, not by CMake) embedded into the library at build time.
 set(GRANVISC_FOAM_PLUGIN_FILES
   Make/files Make/options
-  granularViscosity.H granularViscosity.C
+  granularViscosity.H granularViscosity.C granularCoeffs.H
   granularModels.C
   granularDiagnostics.H granularDiagnostics.C)
 set(kernel_dir ${PROJECT_SOURCE_DIR}/lib/rheology/include/granvisc/rheology)
@@ -31,9 +31,9 @@ add_custom_command(
 
 add_library(granvisc_foam STATIC
   src/options.cpp src/domain.cpp src/wedge.cpp src/box.cpp src/system_dicts.cpp src/constant_dicts.cpp src/fields.cpp
-  src/scripts.cpp src/case_writer.cpp src/case_report.cpp ${CMAKE_CURRENT_BINARY_DIR}/plugin_sources.cpp)
+  src/scripts.cpp src/case_writer.cpp src/case_report.cpp src/inputs.cpp ${CMAKE_CURRENT_BINARY_DIR}/plugin_sources.cpp)
 target_include_directories(granvisc_foam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/plugin)
 target_link_libraries(granvisc_foam PUBLIC granvisc::collapse_case granvisc::rheology granvisc::io nlohmann_json::nlohmann_json
                       PRIVATE granvisc::warnings)
 add_library(granvisc::foam ALIAS granvisc_foam)

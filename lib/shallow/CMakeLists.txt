@@ -2,7 +2,7 @@
 # over yield surfaces on worker threads and its analysis (does the yield surface matter for this
 # flow?), auto's choice per epsilon, and the report (JSON and text, returned as data: the caller
 # prints).
-add_library(granvisc_shallow STATIC src/sweep.cpp src/auto_choice.cpp src/report.cpp)
+add_library(granvisc_shallow STATIC src/sweep.cpp src/auto_choice.cpp src/report.cpp src/inputs.cpp)
 target_include_directories(granvisc_shallow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granvisc_shallow
   PUBLIC granvisc::solver1d nlohmann_json::nlohmann_json

@@ -22,43 +22,22 @@ rheology::ViscosityParams default_layer_viscosity() {
     return v;
 }
 
-namespace {
-namespace ph = rheology::physical;
-constexpr double inf = std::numeric_limits<double>::infinity();
-// one row per parameter, not reflowed
-// clang-format off
-const LayerParam table[] = {
-    {"slope", "geometry.slope_deg", "--slope-deg", "deg", "bed inclination zeta", 0, 90, true, true, true,
-     &LayerParams::slope},
-    {"depth", "geometry.depth", "--depth", "m", "layer (inlet) depth H", 0, inf, true, false, false,
-     &LayerParams::depth},
-    {"gravity", "geometry.gravity", "--gravity", "m/s^2", "gravitational acceleration g", 0, ph::gravity_max, true,
-     false, false, &LayerParams::gravity},
-};
-// clang-format on
-}  // namespace
-
-const LayerParam* layer_params_begin() { return std::begin(table); }
-const LayerParam* layer_params_end() { return std::end(table); }
-
-const LayerParam* find_layer_param(const std::string& key_or_name) {
-    for (const LayerParam* p = layer_params_begin(); p != layer_params_end(); ++p)
-        if (key_or_name == p->key || key_or_name == p->name) return p;
-    return nullptr;
-}
-
-double typed_value(const LayerParam& row, const LayerParams& p) {
-    const double si = p.*(row.field);
-    return row.degrees ? si * 180.0 / rheology::pi : si;
-}
-
-void set_typed_value(const LayerParam& row, LayerParams& p, double typed) {
-    p.*(row.field) = row.degrees ? typed * rheology::pi / 180.0 : typed;
+std::vector<rheology::Parameter> layer_parameters(LayerParams& p) {
+    namespace ph = rheology::physical;
+    using rheology::ParamGroup;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {
+        rheology::angle("slope", p.slope, "bed inclination zeta").range(0, 90, true, true).in(ParamGroup::geometry),
+        rheology::number("depth", p.depth, "m", "layer (inlet) depth H").range(0, inf, true).in(ParamGroup::geometry),
+        rheology::number("gravity", p.gravity, "m/s^2", "gravitational acceleration g")
+            .range(0, ph::gravity_max, true)
+            .in(ParamGroup::geometry),
+    };
 }
 
 void validate_ranges(const LayerParams& p) {
-    for (const LayerParam* row = layer_params_begin(); row != layer_params_end(); ++row)
-        rheology::check_range(*row, typed_value(*row, p));
+    LayerParams bound = p;
+    rheology::check_ranges(layer_parameters(bound));
 }
 
 void validate(const LayerParams& p) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -112,11 +113,18 @@ TEST_CASE("collapse --json: one document with the fixed keys, the second model's
     CHECK(c[2]["r"].get<double>() > 0);
 }
 
-TEST_CASE("collapse --contour-levels empty: no contours, the deposits still compared", "[cli][collapse]") {
-    const auto r = run_cli(
-        "collapse --run --cell 0.02 --t-end 0.02 --models dp,mn --threads 1 --diagnostics none "
-        "--contour-levels '' --json");
+TEST_CASE(
+    "collapse: a scene without contour levels: no contours, the deposits still compared (the flag refuses "
+    "an empty list)",
+    "[cli][collapse]") {
+    const auto scene = std::filesystem::temp_directory_path() / ("granvisc-levels-" + std::to_string(::getpid()));
+    std::ofstream(scene) << R"({"command": "collapse", "output": {"contour_levels": []}})";
+    const auto r =
+        run_cli("collapse --run --cell 0.02 --t-end 0.02 --models dp,mn --threads 1 --diagnostics none --scene '" +
+                scene.string() + "' --json");
+    std::filesystem::remove(scene);
     REQUIRE(r.code == 0);
+    CHECK(run_cli("collapse --contour-levels ''").code == 2);
     const json runs = json::parse(r.out)["runs"];
     REQUIRE(runs.size() == 2);
     CHECK(runs[0]["contours"].empty());

@@ -2,8 +2,10 @@
 // exactly the subcommands, flags and choices that --help shows.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "run_cli.hpp"
@@ -13,7 +15,7 @@ using granvisc::test::run_cli;
 TEST_CASE("--help: value types and choices, not TEXT everywhere", "[cli][help]") {
     const auto e = run_cli("element --help");
     REQUIRE(e.code == 0);
-    CHECK_THAT(e.out, Catch::Contains("--phi FLOAT"));
+    CHECK_THAT(e.out, Catch::Contains("--phi-deg FLOAT"));
     CHECK_THAT(e.out, Catch::Contains("--friction {constant,mu_i,mu_i_regularised}"));
     CHECK_THAT(e.out, Catch::Contains("--models {vm,dp,mc,mn,barodesy,auto},..."));
     CHECK_THAT(e.out, Catch::Contains("--lode-sweep INT"));
@@ -29,6 +31,60 @@ TEST_CASE("--help: value types and choices, not TEXT everywhere", "[cli][help]")
         for (std::size_t p = h->out.find(" TEXT"); p != std::string::npos; p = h->out.find(" TEXT", p + 1)) ++n;
         CHECK(n <= 1);
     }
+}
+
+TEST_CASE("--help: the options in their groups, each line within the terminal's width", "[cli][help]") {
+    const auto c = run_cli("collapse --help");
+    REQUIRE(c.code == 0);
+    std::size_t at = 0;
+    for (const char* group :
+         {"Geometry:", "Material:", "Effects:", "Numerics:", "Output:", "OpenFOAM case", "Aspect-ratio sweep"}) {
+        INFO(group);
+        const std::size_t here = c.out.find(std::string("\n") + group);
+        REQUIRE(here != std::string::npos);
+        CHECK(here > at);  // in this order
+        at = here;
+    }
+    CHECK(c.out.find("--h0 FLOAT") < c.out.find("Material:"));
+    CHECK(c.out.find("--openfoam-model") > c.out.find("OpenFOAM case"));
+    CHECK(c.out.find("--rho-air") == std::string::npos);  // an old spelling: accepted, not shown
+    for (const char* sub : {"", "element ", "shallow ", "collapse "}) {
+        const auto h = run_cli(std::string(sub) + "--help");  // not a terminal: 100 columns
+        std::istringstream lines(h.out);
+        for (std::string line; std::getline(lines, line);) {
+            INFO(sub << ": " << line);
+            // a long name alone on its line (its help on the next) is the one exception
+            if (line.find("  --") == 0 && line.find("  ", 4) == std::string::npos) continue;
+            CHECK(line.size() <= 100);
+        }
+    }
+}
+
+TEST_CASE("renamed flags: the old spelling still sets the key, --model warns that it is --openfoam-model now",
+          "[cli][help]") {
+    const auto old = run_cli("element --tensor \"-1 0 1 0 0 0\" --phi 30 --print-scene");
+    REQUIRE(old.code == 0);
+    CHECK_THAT(old.out, Catch::Contains("\"phi_deg\": 30.0"));
+    CHECK(old.err.empty());
+    CHECK(run_cli("collapse --rho-air 2 --print-scene").out.find("\"air_rho\": 2.0") != std::string::npos);
+    const auto model = run_cli("collapse --model mn --print-scene");
+    REQUIRE(model.code == 0);
+    CHECK_THAT(model.out, Catch::Contains("\"openfoam_model\": \"mn\""));
+    CHECK(model.err == "granvisc: warning: --model is deprecated: use --openfoam-model\n");
+    CHECK_THAT(run_cli("collapse --phi nan").err, Catch::Contains("--phi 'nan' is not a number"));
+}
+
+TEST_CASE("an empty list is refused, naming the flag with its dashes", "[cli][help]") {
+    for (const char* flag : {"--write-times", "--contour-levels", "--models", "--diagnostics", "--sweep-aspect"}) {
+        INFO(flag);
+        const auto r = run_cli(std::string("collapse ") + flag + " ''");
+        CHECK(r.code == 2);
+        CHECK(r.out.empty());
+        CHECK_THAT(r.err, Catch::StartsWith(std::string("granvisc: error: ") + flag + " '': expected at least one "));
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+    CHECK_THAT(run_cli("shallow --eps ''").err, Catch::Contains("--eps '': expected at least one number"));
+    CHECK_THAT(run_cli("element --models ,").err, Catch::Contains("--models ',': expected at least one of vm, dp"));
 }
 
 TEST_CASE("completion bash: generated from the options, completes subcommands, flags and choices", "[cli][help]") {

@@ -68,8 +68,8 @@ TEST_CASE("registered surfaces: each runs in element, shallow, collapse --run an
             CHECK(schema_errors(co.out, "collapse").empty());
         }
         const auto dir = tmp / ("foam-" + name);
-        const auto fo =
-            run_cli("collapse --case cylinder-low --cell 0.02 --model " + name + " --openfoam '" + dir.string() + "'");
+        const auto fo = run_cli("collapse --case cylinder-low --cell 0.02 --openfoam-model " + name + " --openfoam '" +
+                                dir.string() + "'");
         CHECK(fo.code == 0);
         // the case names the registry's plug-in model, and the plug-in defines a model of that name
         REQUIRE(std::string(e.openfoam_model) != "");
@@ -97,7 +97,7 @@ TEST_CASE(
     const auto co = run_cli("collapse --run --models xx");
     CHECK(co.code == 2);
     CHECK_THAT(co.err, Catch::Contains("effects.yield_surface[0]: " + words(rh::surface_names(true, {"auto"}))));
-    const auto fo = run_cli("collapse --model xx --openfoam never-written");
+    const auto fo = run_cli("collapse --openfoam-model xx --openfoam never-written");
     CHECK(fo.code == 2);
     CHECK_THAT(fo.err, Catch::Contains("output.openfoam_model: " + words(rh::openfoam_surface_names())));
     granvisc_params prm;

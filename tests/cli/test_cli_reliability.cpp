@@ -126,7 +126,8 @@ TEST_CASE("booleans given other values, contradictory flags and a cylinder's inn
     CHECK_THAT(refused("collapse --run --diagnostics profiles,none"), Catch::Contains("'none' with others"));
     CHECK_THAT(refused("collapse --openfoam c --models dp,mc"),
                Catch::Contains("--models [\"dp\",\"mc\"]: not used by --openfoam"));
-    CHECK_THAT(refused("collapse --run --model mn"), Catch::Contains("--model \"mn\": an OpenFOAM setting"));
+    CHECK_THAT(refused("collapse --run --openfoam-model mn"),
+               Catch::Contains("--openfoam-model \"mn\": an OpenFOAM setting"));
     CHECK_THAT(refused("collapse --case ring --shape cylinder --r-inner 0.25"),
                Catch::Contains("geometry.r_inner = 0.25: expected 0 for a cylinder"));
     CHECK_THAT(
@@ -185,5 +186,6 @@ TEST_CASE("dry run: every check, nothing on stdout, nothing written", "[cli]") {
         CHECK(s.empty());
     }
     CHECK_THAT(refused("collapse --openfoam c --dry-run --wedge-deg 20"), Catch::Contains("output.wedge_deg"));
-    CHECK_THAT(refused("collapse --openfoam c --dry-run --model vm"), Catch::Contains("unknown yield surface 'vm'"));
+    CHECK_THAT(refused("collapse --openfoam c --dry-run --openfoam-model vm"),
+               Catch::Contains("unknown yield surface 'vm'"));
 }

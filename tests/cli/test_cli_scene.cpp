@@ -10,6 +10,7 @@
 
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/rheology/material.hpp"
+#include "granvisc/scene/scene.hpp"
 #include "run_cli.hpp"
 
 using granvisc::test::line_count;
@@ -156,34 +157,39 @@ TEST_CASE("collapse --friction mu_i_regularised: I_1^N computed as element does,
     CHECK_THAT(bad.err, Catch::Contains("mu_d = 0.2"));
 }
 
-TEST_CASE("the declared parameters are scene keys: element every material one, collapse gravity and the air's",
+TEST_CASE("the declared parameters are scene keys: element every material one, collapse the case's own",
           "[cli][scene]") {
-    const auto row = [](const auto& p) { return std::string("| `") + p.key + "` | number | " + p.unit + " | "; };
+    namespace sc = granvisc::scene;
+    const auto row = [](const auto& p) { return "| `" + sc::key_path(p) + "` | number | " + p.unit + " | "; };
     const auto tail = [](const auto& p) {
-        return " | " + granvisc::rheology::range_text(p) + " | `" + p.flag + "` | " + p.help + " |";
+        return " | " + granvisc::rheology::range_text(p) + " | `" + sc::flag(p) + "` | " + p.help + " |";
     };
     const auto element = run_cli("element --scene-keys");
     REQUIRE(element.code == 0);
-    for (const auto* p = granvisc::rheology::material_params_begin(); p != granvisc::rheology::material_params_end();
-         ++p) {
-        INFO(p->key);
-        CHECK_THAT(element.out, Catch::Contains(row(*p)));
-        CHECK_THAT(element.out, Catch::Contains(tail(*p)));
+    granvisc::rheology::ViscosityParams v;
+    for (const auto& p : granvisc::rheology::material_parameters(v)) {
+        INFO(p.name);
+        CHECK_THAT(element.out, Catch::Contains(row(p)));
+        CHECK_THAT(element.out, Catch::Contains(tail(p)));
     }
     const auto collapse = run_cli("collapse --scene-keys");
     REQUIRE(collapse.code == 0);
-    for (const auto* p = granvisc::collapse::case_params_begin(); p != granvisc::collapse::case_params_end(); ++p) {
-        INFO(p->key);
-        CHECK_THAT(collapse.out, Catch::Contains(row(*p)));
-        CHECK_THAT(collapse.out, Catch::Contains(tail(*p)));
-        // refused by the case's validation, in the scene's words
-        const double bad = std::isfinite(p->hi) ? p->hi * 1.5 + 1 : -1.0;
+    granvisc::collapse::CollapseCase c;
+    std::vector<granvisc::rheology::Parameter> rows = granvisc::collapse::air_parameters(c.air);
+    rows.push_back(granvisc::collapse::gravity_parameter(c));
+    rows.push_back(granvisc::collapse::runout_threshold_parameter(c));
+    for (const auto& p : rows) {
+        INFO(p.name);
+        CHECK_THAT(collapse.out, Catch::Contains(row(p)));
+        CHECK_THAT(collapse.out, Catch::Contains(tail(p)));
+        // refused in the scene's words
+        const double bad = std::isfinite(p.hi) ? p.hi * 1.5 + 1 : -1.0;
         std::ostringstream shown;
         shown.precision(12);
         shown << bad;
-        const auto r = run_cli(std::string("collapse ") + p->flag + "=" + shown.str());
+        const auto r = run_cli("collapse " + sc::flag(p) + "=" + shown.str());
         CHECK(r.code == 2);
-        CHECK_THAT(r.err, Catch::Contains(std::string(p->key) + ": " + shown.str() + (*p->unit ? " " : "") + p->unit +
-                                          " is out of range: expected " + granvisc::rheology::range_text(*p)));
+        CHECK_THAT(r.err, Catch::Contains(sc::key_path(p) + ": " + shown.str() + (p.unit.empty() ? "" : " ") + p.unit +
+                                          " is out of range: expected " + granvisc::rheology::range_text(p)));
     }
 }

@@ -13,6 +13,11 @@
 #include <vector>
 
 #include "granvisc/element/element_report.hpp"
+#include "granvisc/element/element_scene.hpp"
+
+#include <map>
+#include <memory>
+#include <tuple>
 
 using namespace granvisc;
 using namespace granvisc::element;
@@ -149,18 +154,23 @@ TEST_CASE("report: the Lode-angle sweep from -30 to 30 deg, null and '-' where n
 }
 
 TEST_CASE("report: the effects as the scene names them, I_1^N only for the regularised law", "[element][report]") {
-    json sc = scene::resolve(scene_schema(), nullptr,
-                             json{{"geometry.table1", true}, {"effects.yield_surface", json{"dp", "auto"}}});
-    Request rq = request_from_scene(sc);
+    // the element command's schema, bound to its inputs
+    const auto resolved = [](const std::map<std::string, scene::FlagText>& flags) {
+        auto in = std::make_unique<Inputs>();
+        scene::Schema s;
+        s.command = "element";
+        s.add(parameters(*in));
+        const scene::Resolution r = scene::resolve(s, nullptr, flags);
+        return std::make_pair(request(*in, r), r.scene);
+    };
+    auto [rq, sc] = resolved({{"geometry.table1", "true"}, {"effects.yield_surface", "dp,auto"}});
     json e = effects_json(rq, sc);
     CHECK(e["models"] == json({"dp", "auto"}));
     CHECK(e["friction_law"] == "constant");
     CHECK(e["mn_calibration"] == "isochoric");
     CHECK(e["viscosity_cap"] == json({rq.setup.viscosity.nu_min, rq.setup.viscosity.nu_max}));
     CHECK(!e.contains("i_1n"));
-    sc = scene::resolve(scene_schema(), nullptr,
-                        json{{"geometry.table1", true}, {"effects.friction", "mu_i_regularised"}});
-    rq = request_from_scene(sc);
+    std::tie(rq, sc) = resolved({{"geometry.table1", "true"}, {"effects.friction", "mu_i_regularised"}});
     e = effects_json(rq, sc);
     CHECK(e["friction_law"] == "mu_i_regularised");
     CHECK(e["i_1n"].get<double>() == rq.setup.viscosity.friction.i_1n);

@@ -6,6 +6,7 @@ target_link_libraries(granvisc_foam_write_case PRIVATE granvisc::foam granvisc::
 # The writer, without OpenFOAM.
 add_executable(test_foam test_writer.cpp test_case_report.cpp)
 target_link_libraries(test_foam PRIVATE granvisc::foam granvisc_catch_main granvisc::warnings)
+target_include_directories(test_foam PRIVATE ${PROJECT_SOURCE_DIR}/lib/foam/plugin)
 target_compile_definitions(test_foam PRIVATE GRANVISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GRANVISC_FOAM_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/writer")
 catch_discover_tests(test_foam EXTRA_ARGS --warn NoTests TEST_PREFIX "foam: ")

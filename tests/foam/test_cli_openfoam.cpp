@@ -75,7 +75,7 @@ TEST_CASE("collapse --openfoam: bad input exits 2 before anything is written", "
     expect_usage_error("--openfoam-time-step fast",
                        "output.openfoam_time_step: unknown openfoam time step 'fast' (known: viscous-limit, courant)");
     expect_usage_error("--cell 4.5e-3", "numerics.cell");
-    expect_usage_error("--model vm", "output.openfoam_model: unknown yield surface 'vm' (known: dp, mc, mn)");
+    expect_usage_error("--openfoam-model vm", "output.openfoam_model: unknown yield surface 'vm' (known: dp, mc, mn)");
     expect_usage_error("--solver simpleFoam",
                        "output.solver: unknown solver 'simpleFoam' (known: interFoam, multiphaseInterFoam)");
     expect_usage_error("--procs 0", "output.procs: 0 is out of range");
@@ -149,7 +149,7 @@ TEST_CASE("collapse --openfoam --json prints one JSON document describing the ca
     const fs::path cwd = scratch("cli-json");
     const Result r =
         granvisc(cwd,
-                 "collapse --case cylinder-tall --model mc --cell 5e-3 --procs 2 --solver multiphaseInterFoam "
+                 "collapse --case cylinder-tall --openfoam-model mc --cell 5e-3 --procs 2 --solver multiphaseInterFoam "
                  "--wedge-deg 4 --openfoam tall --json");
     INFO(r.err);
     REQUIRE(r.code == 0);

@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 
 #include "granvisc/foam/case_writer.hpp"
+#include "granularCoeffs.H"
 #include "granvisc/foam/dictionaries.hpp"
 #include "granvisc/foam/plugin_sources.hpp"
 #include "granvisc/rheology/well_posedness.hpp"
@@ -241,13 +242,13 @@ TEST_CASE("transportProperties: the regularised mu(I) with its coefficients and 
 
 namespace {
 /// "name<padding>[dims] " of a declared entry, as the plug-in's dictionaries align them.
-template <class Param>
-std::string entry_head(const Param& p) {
-    std::string name = p.foam.name;
+/// The head of a parameter's entry: its OpenFOAM name, padded, and its unit's dimensions.
+std::string entry_head(const rheology::Parameter& p, const foam::CoeffEntry& e) {
+    std::string name = e.entry;
     name += std::string(name.size() < 16 ? 16 - name.size() : 1, ' ');
     int dims[7];
-    REQUIRE(rheology::foam_dimensions(p.unit, dims));
-    if (rheology::dimensionless(dims)) return name;
+    REQUIRE(foam::dimensionsOf(p.unit, dims));
+    if (foam::dimensionless(dims)) return name;
     std::string d = "[";
     for (int i = 0; i < 7; ++i) {
         if (i) d += ' ';
@@ -272,34 +273,40 @@ TEST_CASE("transportProperties: every declared entry, with its unit's dimensions
         c.sand.friction.law = law.law;
         c.sand.friction.i_1n = 0.0123;
         const std::string t = foam::transport_properties(c, foam::OpenfoamOptions{});
-        for (const rheology::MaterialParam* p = rheology::material_params_begin(); p != rheology::material_params_end();
-             ++p) {
-            INFO(law.name << ": " << p->name);
-            REQUIRE(p->foam.name != nullptr);  // a row without its OpenFOAM column
-            double v = 0;
-            if (p->foam.read == rheology::FoamRead::none) continue;
-            const auto at = find_entry(t, "        ", entry_head(*p), v);  // in the sand's <model>Coeffs
-            CHECK((at != std::string::npos) == rheology::foam_reads(*p, law.law));
-            if (at != std::string::npos) CHECK(v == rheology::typed_value(*p, c.sand));  // round trip; phi in deg
-        }
+        rheology::ViscosityParams sand = c.sand;
+        const std::vector<rheology::Parameter> rows = rheology::material_parameters(sand);
+        std::set<std::string> entries;
         std::size_t last = 0;  // in the declared order, which the plug-in reads
-        for (const rheology::MaterialParam* p : rheology::foam_entries()) {
-            if (!rheology::foam_reads(*p, law.law)) continue;
-            INFO(law.name << ": " << p->name);
+        for (const foam::CoeffEntry& e : foam::sandCoeffs) {
+            const rheology::Parameter* p = rheology::find_parameter(rows, e.parameter);
+            INFO(law.name << ": " << e.parameter);
+            REQUIRE(p != nullptr);  // every entry is a declared parameter
+            CHECK(entries.insert(e.entry).second);
             double v = 0;
-            const auto at = find_entry(t, "        ", entry_head(*p), v);
+            const auto at = find_entry(t, "        ", entry_head(*p, e), v);  // in the sand's <model>Coeffs
+            CHECK((at != std::string::npos) == foam::reads(e, *p, law.law));
+            if (at == std::string::npos) continue;
+            CHECK(v == p->typed());  // round trip; phi in deg
             CHECK(at > last);
             last = at;
         }
+        // every declared parameter has its entry (tau_y: von Mises, which the plug-in does not offer)
+        for (const rheology::Parameter& p : rows) {
+            const bool has = std::any_of(std::begin(foam::sandCoeffs), std::end(foam::sandCoeffs),
+                                         [&](const foam::CoeffEntry& e) { return p.name == e.parameter; });
+            CHECK(has == (p.name != "tau_y"));
+        }
         // the air phase: the case's declared entries (collapse/case.hpp)
         const std::string air = t.substr(t.find("\nair\n"));
-        for (const collapse::CaseParam* p = collapse::case_params_begin(); p != collapse::case_params_end(); ++p) {
-            INFO(p->name);
-            REQUIRE(p->foam.name != nullptr);
-            if (p->foam.read == rheology::FoamRead::none) continue;
+        collapse::Air a = c.air;
+        const std::vector<rheology::Parameter> air_rows = collapse::air_parameters(a);
+        for (const foam::CoeffEntry& e : foam::airCoeffs) {
+            INFO(e.parameter);
+            const rheology::Parameter* p = rheology::find_parameter(air_rows, e.parameter);
+            REQUIRE(p != nullptr);
             double v = 0;
-            REQUIRE(find_entry(air, "    ", entry_head(*p), v) != std::string::npos);
-            CHECK(v == collapse::field(*p, c));
+            REQUIRE(find_entry(air, "    ", entry_head(*p, e), v) != std::string::npos);
+            CHECK(v == p->typed());
         }
     }
 }

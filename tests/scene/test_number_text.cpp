@@ -48,13 +48,13 @@ TEST_CASE("parse_number_text: anything else is refused with the reason", "[scene
 }
 
 TEST_CASE("integer flags: the range is checked before the conversion, naming the value as typed", "[scene]") {
+    int n = 10;
     sc::Schema s;
     s.command = "t";
-    s.add(sc::integer_key("numerics.n", 10, "count", "--n", 2, 1000));
+    s.add(granvisc::rheology::integer("n", n, "count").range(2, 1000).in(granvisc::rheology::ParamGroup::numerics));
     auto refusal = [&](const std::string& text) -> std::string {
         try {
-            const auto v = sc::parse_flag_value(*s.find("numerics.n"), text);
-            sc::resolve(s, nullptr, {{"numerics.n", v}}, {{"numerics.n", text}});
+            sc::resolve(s, nullptr, {{"numerics.n", text}});
         } catch (const sc::SceneError& e) {
             return e.what();
         }
@@ -66,20 +66,27 @@ TEST_CASE("integer flags: the range is checked before the conversion, naming the
     CHECK(refusal("2.5") == "--n '2.5' is not a whole number");
     CHECK(refusal("0x10") == "--n '0x10' is not a number");
     CHECK(refusal("1e3").empty());
-    const auto v = sc::resolve(s, nullptr, {{"numerics.n", sc::parse_flag_value(*s.find("numerics.n"), "1e3")}});
-    CHECK(sc::at(v, "numerics.n").is_number_integer());
-    CHECK(sc::at(v, "numerics.n").get<long long>() == 1000);
+    const auto v = sc::resolve(s, nullptr, {{"numerics.n", "1e3"}});
+    CHECK(sc::at(v.scene, "numerics.n").is_number_integer());
+    CHECK(sc::at(v.scene, "numerics.n").get<long long>() == 1000);
+    CHECK(n == 1000);  // written into the field
 }
 
 TEST_CASE("parse_flag_value: booleans and strings are checked too", "[scene]") {
-    const sc::Key b = sc::boolean_key("output.json", false, "", "--json");
+    namespace rh = granvisc::rheology;
+    bool json = false;
+    std::string svg;
+    double p = 1.0;
+    const rh::Parameter b = rh::boolean("json", json, "").in(rh::ParamGroup::output);
     CHECK(sc::parse_flag_value(b, "true") == true);
     CHECK(sc::parse_flag_value(b, "off") == false);
     CHECK_THROWS_WITH(sc::parse_flag_value(b, "2"), "--json '2': expected true or false");
-    const sc::Key t = sc::string_key("output.svg", nullptr, "", "--svg");
+    const rh::Parameter t = rh::text("svg", svg, "").optional().in(rh::ParamGroup::output);
     CHECK_THROWS_WITH(sc::parse_flag_value(t, "\xff.svg"), "--svg '\xff.svg': expected UTF-8 text");
-    const sc::Key n = sc::number_key("material.p", 1.0, "Pa", "", "--p", 0, 1e9);
+    const rh::Parameter n = rh::number("p", p, "Pa", "").range(0, 1e9);
     CHECK_THROWS_WITH(sc::parse_flag_value(n, "1\n2"), "--p '1\\n2' is not a number");
     CHECK_THROWS_WITH(sc::parse_flag_value(n, std::string(5000, '9') + "x"),
                       Catch::Contains("(5001 characters)") && Catch::StartsWith("--p '999"));
+    // a renamed flag is named as typed
+    CHECK_THROWS_WITH(sc::parse_flag_value(n, "x", "--old-p"), "--old-p 'x' is not a number");
 }

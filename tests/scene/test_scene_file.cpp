@@ -84,12 +84,13 @@ TEST_CASE("read_scene_file: a number beyond the double range names the key and t
 }
 
 TEST_CASE("scene values in messages are cut and escaped", "[scene]") {
+    double rho = 1.0;
     sc::Schema s;
     s.command = "t";
-    s.add(sc::number_key("material.rho", 1.0, "kg/m^3", "", "--rho", 0, 10));
+    s.add(granvisc::rheology::number("rho", rho, "kg/m^3", "").range(0, 10));
     nlohmann::json file = {{"material", {{"rho", std::string(100000, 'x') + "\n"}}}};
     try {
-        sc::resolve(s, file, nlohmann::json::object());
+        sc::resolve(s, file);
         FAIL("accepted");
     } catch (const sc::SceneError& e) {
         const std::string m = e.what();

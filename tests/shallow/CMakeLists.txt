@@ -7,7 +7,7 @@ catch_discover_tests(test_shallow EXTRA_ARGS --warn NoTests TEST_PREFIX "shallow
 # The command as a user runs it.
 add_executable(test_shallow_cli test_shallow_cli.cpp)
 target_link_libraries(test_shallow_cli PRIVATE granvisc_catch_main nlohmann_json::nlohmann_json granvisc::warnings
-                      granvisc::shallow)
+                      granvisc::shallow granvisc::scene)
 target_compile_definitions(test_shallow_cli PRIVATE GRANVISC_EXE="$<TARGET_FILE:granvisc>")
 add_dependencies(test_shallow_cli granvisc)
 catch_discover_tests(test_shallow_cli EXTRA_ARGS --warn NoTests TEST_PREFIX "shallow: ")

@@ -12,6 +12,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "granvisc/scene/scene.hpp"
 #include "../cli/run_cli.hpp"
 #include "granvisc/rheology/material.hpp"
 #include "granvisc/solver1d/layer.hpp"
@@ -139,22 +140,25 @@ TEST_CASE("shallow scene: auto gives DP at eps = 0.01 and Matsuoka-Nakai where t
 TEST_CASE("shallow: the layer's declared parameters are its scene keys, refused in the scene's words",
           "[solver1d][cli][scene]") {
     namespace s1 = granvisc::solver1d;
+    namespace sc = granvisc::scene;
     const auto keys = run_cli("shallow --scene-keys");
     REQUIRE(keys.code == 0);
-    for (const s1::LayerParam* p = s1::layer_params_begin(); p != s1::layer_params_end(); ++p) {
-        INFO(p->key);
-        CHECK_THAT(keys.out, Catch::Contains(std::string("| `") + p->key + "` | number | " + p->unit + " | "));
-        CHECK_THAT(keys.out, Catch::Contains(" | " + granvisc::rheology::range_text(*p) + " | `" + p->flag + "` | " +
-                                             p->help + " |"));
-        // refused by the layer's validation, in the scene's words
-        const double bad = std::isfinite(p->hi) ? p->hi * 1.5 + 1 : -1.0;
+    s1::LayerParams layer;
+    for (const auto& p : s1::layer_parameters(layer)) {
+        const std::string path = sc::key_path(p), flag = sc::flag(p);
+        INFO(path);
+        CHECK_THAT(keys.out, Catch::Contains("| `" + path + "` | number | " + p.unit + " | "));
+        CHECK_THAT(keys.out,
+                   Catch::Contains(" | " + granvisc::rheology::range_text(p) + " | `" + flag + "` | " + p.help + " |"));
+        // refused in the scene's words
+        const double bad = std::isfinite(p.hi) ? p.hi * 1.5 + 1 : -1.0;
         std::ostringstream shown;
         shown.precision(12);
         shown << bad;
-        const auto r = run_cli(std::string("shallow ") + p->flag + "=" + shown.str());
+        const auto r = run_cli("shallow " + flag + "=" + shown.str());
         CHECK(r.code == 2);
         CHECK(r.out.empty());
-        CHECK_THAT(r.err, Catch::Contains(std::string(p->key) + ": " + shown.str() + " " + p->unit +
-                                          " is out of range: expected " + granvisc::rheology::range_text(*p)));
+        CHECK_THAT(r.err, Catch::Contains(path + ": " + shown.str() + " " + p.unit + " is out of range: expected " +
+                                          granvisc::rheology::range_text(p)));
     }
 }

@@ -153,22 +153,31 @@ TEST_CASE("1D: bad parameters are rejected before any work, naming the field", "
 }
 
 TEST_CASE("layer parameters: each declared range is checked by validate(), the defaults within it", "[solver1d]") {
-    const LayerParams defaults;
+    LayerParams defaults;
     CHECK_NOTHROW(validate(defaults));
-    for (const LayerParam* row = layer_params_begin(); row != layer_params_end(); ++row) {
-        INFO(row->name);
-        REQUIRE(find_layer_param(row->key) == row);
-        REQUIRE(find_layer_param(row->name) == row);
-        CHECK(granvisc::rheology::in_range(*row, typed_value(*row, defaults)));
-        for (const double typed : {row->lo, row->hi, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
-            const bool ok = std::isfinite(typed) && (row->lo_open ? typed > row->lo : typed >= row->lo) &&
-                            (row->hi_open ? typed < row->hi : typed <= row->hi);
+    const std::vector<granvisc::rheology::Parameter> rows = layer_parameters(defaults);
+    REQUIRE(rows.size() == 3);
+    for (const auto& row : rows) {
+        INFO(row.name);
+        CHECK(granvisc::rheology::in_range(row, row.typed()));
+        CHECK(row.default_value.number == row.typed());  // the default is the field's value
+        for (const double typed : {row.lo, row.hi, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+            const bool ok = std::isfinite(typed) && (row.lo_open ? typed > row.lo : typed >= row.lo) &&
+                            (row.hi_open ? typed < row.hi : typed <= row.hi);
             LayerParams p;
-            set_typed_value(*row, p, typed);
+            granvisc::rheology::ParamValue v;
+            v.number = typed;
+            granvisc::rheology::find_parameter(layer_parameters(p), row.name)->set(v);
             INFO(typed);
             if (ok) CHECK_NOTHROW(validate(p));
             else CHECK_THROWS_AS(validate(p), granvisc::rheology::ParameterError);
         }
     }
-    CHECK(find_layer_param("geometry.eps") == nullptr);
+    CHECK(granvisc::rheology::find_parameter(rows, "eps") == nullptr);
+    // the slope is typed in degrees, held in radians
+    LayerParams p;
+    granvisc::rheology::ParamValue v;
+    v.number = 30;
+    granvisc::rheology::find_parameter(layer_parameters(p), "slope")->set(v);
+    CHECK(p.slope == 30 * granvisc::rheology::pi / 180.0);
 }

@@ -28,10 +28,10 @@ rh::MnCalibration calibration_from(const char* s) {
 extern "C" {
 
 void granvisc_default_params(granvisc_params* prm) {
-    const rh::ViscosityParams v;
+    rh::ViscosityParams v;
     prm->abi = GRANVISC_C_ABI;
     prm->surface = "mn";
-    prm->phi_deg = rh::typed_value(*rh::find_material_param("phi"), v);  // the declared default, in degrees
+    prm->phi_deg = rh::find_parameter(rh::material_parameters(v), "phi")->typed();  // the declared default, in degrees
     prm->rho = v.rho;
     prm->nu_min = v.nu_min;
     prm->nu_max = v.nu_max;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -31,6 +32,27 @@ void validate(const RunSettings& s) {
     validate(s.step_control);
     require(s.max_steps >= 1, "max_steps", static_cast<double>(s.max_steps), ">= 1");
     require(s.max_wall_s >= 0 && std::isfinite(s.max_wall_s), "max_wall_s", s.max_wall_s, ">= 0 s (0: no limit)");
+}
+
+std::vector<rheology::Parameter> run_parameters(RunSettings& s) {
+    namespace rh = rheology;
+    using rh::ParamGroup;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {
+        rh::integer("max_steps", s.max_steps,
+                    "time steps per model run at most; a run that reaches it stops (exit 1) with its last good state")
+            .range(1, 1e9)
+            .in(ParamGroup::numerics),
+        rh::number("max_wall_s", s.max_wall_s, "s",
+                   "wall time per model run at most (0: no limit); a run that reaches it stops (exit 1) with its "
+                   "last good state")
+            .range(0, inf)
+            .named_by("--max-wall")
+            .in(ParamGroup::numerics),
+        rh::number("lode_field_time", s.lode_field_time, "s", "time of the Lode-angle map (nearest output time)")
+            .range(0, inf)
+            .in(ParamGroup::output),
+    };
 }
 
 axisym::Grid case_grid(const CollapseCase& c) {

@@ -92,26 +92,27 @@ namespace
 
 //- The value (as typed: phi in degrees) of a parameter's entry in the
 //  coefficients, with the dimensions of its unit; an optional entry that is
-//  not given is the field's default
+//  not given is the parameter's default
 Foam::scalar readEntry
 (
     const Foam::dictionary& coeffs,
-    const granvisc::rheology::MaterialParam& p
+    const granvisc::rheology::Parameter& p,
+    const granvisc::foam::CoeffEntry& e
 )
 {
     using namespace Foam;
-    namespace rh = granvisc::rheology;
     int d[7];
-    if (!rh::foam_dimensions(p.unit, d))
+    if (!granvisc::foam::dimensionsOf(p.unit, d))
     {
         FatalErrorInFunction
-            << "material parameter " << p.name << ": no OpenFOAM dimensions"
-            << " for its unit '" << p.unit << "'" << exit(FatalError);
+            << "material parameter " << p.name.c_str()
+            << ": no OpenFOAM dimensions for its unit '" << p.unit.c_str()
+            << "'" << exit(FatalError);
     }
-    const word name(p.foam.name);
-    const bool optional = p.foam.read == rh::FoamRead::optional;
-    const scalar byDefault = rh::typed_value(p, rh::ViscosityParams());
-    if (rh::dimensionless(d))
+    const word name(e.entry);
+    const bool optional = e.read == granvisc::foam::CoeffRead::optional;
+    const scalar byDefault = p.default_value.number;
+    if (granvisc::foam::dimensionless(d))
     {
         return optional
           ? coeffs.getOrDefault<scalar>(name, byDefault)
@@ -121,6 +122,19 @@ Foam::scalar readEntry
     return optional
       ? dimensionedScalar::getOrDefault(name, coeffs, dims, byDefault).value()
       : dimensionedScalar(name, dims, coeffs).value();
+}
+
+//- Set the parameter's field from its entry
+void readInto
+(
+    const Foam::dictionary& coeffs,
+    const granvisc::rheology::Parameter& p,
+    const granvisc::foam::CoeffEntry& e
+)
+{
+    granvisc::rheology::ParamValue v;
+    v.number = readEntry(coeffs, p, e);
+    p.set(v);
 }
 
 } // End anonymous namespace
@@ -134,17 +148,19 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
     coeffs_ = viscosityProperties.optionalSubDict(modelType_ + "Coeffs");
 
     // The entries every friction law reads, then (below, after the friction
-    // keyword) the law's own: both in the case writer's order, as the
-    // parameter table (granvisc/rheology/material.hpp) declares them
+    // keyword) the law's own: both in the case writer's order
+    // (granularCoeffs.H), each set into the field its parameter is bound to
+    // (granvisc/rheology/material.hpp)
     namespace rh = granvisc::rheology;
-    const std::vector<const rh::MaterialParam*> entries = rh::foam_entries();
+    namespace gf = granvisc::foam;
     rh::ViscosityParams prm;
     prm.surface = surface_;
-    for (const rh::MaterialParam* p : entries)
+    const std::vector<rh::Parameter> rows = rh::material_parameters(prm);
+    for (const gf::CoeffEntry& e : gf::sandCoeffs)
     {
-        if (p->foam.read != rh::FoamRead::by_law)
+        if (e.read != gf::CoeffRead::byLaw)
         {
-            rh::set_typed_value(*p, prm, readEntry(coeffs_, *p));
+            readInto(coeffs_, *rh::find_parameter(rows, e.parameter), e);
         }
     }
     pName_ = coeffs_.getOrDefault<word>("pName", "p");
@@ -198,15 +214,12 @@ void Foam::viscosityModels::granularViscosity::readCoeffs
     // I1N of the regularised mu(I) (Barker & Gray 2017: the mu_inf law above
     // I1N, sqrt(alpha/ln(A/I)) below it; I1N as written by granvisc, the
     // lower root of C(I)); muS, I0, d and rhoS of both, I = 2||D|| d/sqrt(p/rhoS)
-    for (const rh::MaterialParam* p : entries)
+    for (const gf::CoeffEntry& e : gf::sandCoeffs)
     {
-        if
-        (
-            p->foam.read == rh::FoamRead::by_law
-         && rh::foam_reads(*p, prm.friction.law)
-        )
+        const rh::Parameter& p = *rh::find_parameter(rows, e.parameter);
+        if (e.read == gf::CoeffRead::byLaw && gf::reads(e, p, prm.friction.law))
         {
-            rh::set_typed_value(*p, prm, readEntry(coeffs_, *p));
+            readInto(coeffs_, p, e);
         }
     }
     if (surface_ == granvisc::rheology::Surface::matsuoka_nakai)

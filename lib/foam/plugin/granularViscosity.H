@@ -83,6 +83,7 @@ SourceFiles
 #include "volFields.H"
 
 #include "granvisc/rheology/params.hpp"
+#include "granularCoeffs.H"
 #include "granvisc/rheology/registry.hpp"
 #include "granvisc/rheology/viscosity.hpp"
 #include "granvisc/rheology/batch.hpp"

@@ -11,6 +11,7 @@
 #include "granvisc/rheology/constants.hpp"
 #include "granvisc/rheology/material.hpp"
 #include "granvisc/rheology/registry.hpp"
+#include "granularCoeffs.H"
 
 namespace granvisc::foam {
 
@@ -32,16 +33,15 @@ std::string entry_name(const std::string& name) {
     return name + std::string(name.size() < 16 ? 16 - name.size() : 1, ' ');
 }
 
-/// "name  [dimensions] value;  // note" of a declared parameter's entry (rheology::MaterialParam,
-/// collapse::CaseParam), without the newline.
-template <class Param>
-std::string entry(const Param& p, double typed) {
+/// "name  [dimensions] value;  // note" of a parameter's entry (granularCoeffs.H), without the
+/// newline.
+std::string entry(const rheology::Parameter& p, const CoeffEntry& e) {
     int dims[7];
-    if (!rheology::foam_dimensions(p.unit, dims))
-        throw std::logic_error(std::string("material parameter ") + p.name + ": no OpenFOAM dimensions for its unit '" +
-                               p.unit + "' (rheology/material.hpp)");
-    std::string s = entry_name(p.foam.name);
-    if (!rheology::dimensionless(dims)) {
+    if (!dimensionsOf(p.unit, dims))
+        throw std::logic_error("material parameter " + p.name + ": no OpenFOAM dimensions for its unit '" + p.unit +
+                               "' (granularCoeffs.H)");
+    std::string s = entry_name(e.entry);
+    if (!dimensionless(dims)) {
         s += "[";
         for (int i = 0; i < 7; ++i) {
             if (i) s += ' ';
@@ -49,8 +49,8 @@ std::string entry(const Param& p, double typed) {
         }
         s += "] ";
     }
-    s += num(typed) + ";";
-    if (*p.foam.note) s += std::string("  // ") + p.foam.note;
+    s += num(p.typed()) + ";";
+    if (*e.note) s += std::string("  // ") + e.note;
     return s;
 }
 
@@ -62,7 +62,8 @@ std::string friction_note(rheology::FrictionLaw law) {
 }
 
 std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o, const std::string& indent) {
-    const rheology::ViscosityParams& v = c.sand;
+    rheology::ViscosityParams v = c.sand;
+    const std::vector<rheology::Parameter> rows = rheology::material_parameters(v);
     const std::string model = plugin_model_name(v.surface);
     const std::string i2 = indent + "    ", i3 = i2 + "    ";
     std::string s = indent + "sand\n" + indent + "{\n";
@@ -70,14 +71,15 @@ std::string sand_phase(const collapse::CollapseCase& c, const OpenfoamOptions& o
     s += i2 + model + "Coeffs\n" + i2 + "{\n";
     const rheology::FrictionLaw law = v.friction.law;
     bool law_entries = false;  // the law's own entries follow its "friction" line
-    for (const rheology::MaterialParam* p : rheology::foam_entries()) {
-        if (!rheology::foam_reads(*p, law)) continue;
-        if (p->foam.read == rheology::FoamRead::by_law && !law_entries) {
+    for (const CoeffEntry& e : sandCoeffs) {
+        const rheology::Parameter& p = *rheology::find_parameter(rows, e.parameter);
+        if (!reads(e, p, law)) continue;
+        if (e.read == CoeffRead::byLaw && !law_entries) {
             s += i3 + entry_name("friction") + rheology::info(law).openfoam_name + ";  // " + friction_note(law) + "\n";
             law_entries = true;
         }
-        s += i3 + entry(*p, rheology::typed_value(*p, v));
-        if (!rheology::law_uses(*p, law))  // phi, read by the plug-in whatever the law
+        s += i3 + entry(p, e);
+        if (!rheology::law_uses(p, law))  // phi, read by the plug-in whatever the law
             s += " (mu = sin(phi) of the constant law; mu(I) does not use it)";
         s += "\n";
     }
@@ -96,12 +98,9 @@ std::string air_phase(const collapse::CollapseCase& c, const std::string& indent
     const std::string i2 = indent + "    ";
     std::string s = indent + "air\n" + indent + "{\n";
     s += i2 + "transportModel  Newtonian;\n";
-    std::vector<const collapse::CaseParam*> entries;  // the air's (collapse/case.hpp), in their order
-    for (const collapse::CaseParam* p = collapse::case_params_begin(); p != collapse::case_params_end(); ++p)
-        if (p->air_field && p->foam.read != rheology::FoamRead::none) entries.push_back(p);
-    std::sort(entries.begin(), entries.end(),
-              [](const collapse::CaseParam* a, const collapse::CaseParam* b) { return a->foam.order < b->foam.order; });
-    for (const collapse::CaseParam* p : entries) s += i2 + entry(*p, collapse::field(*p, c)) + "\n";
+    collapse::Air air = c.air;
+    const std::vector<rheology::Parameter> rows = collapse::air_parameters(air);
+    for (const CoeffEntry& e : airCoeffs) s += i2 + entry(*rheology::find_parameter(rows, e.parameter), e) + "\n";
     s += indent + "}\n";
     return s;
 }

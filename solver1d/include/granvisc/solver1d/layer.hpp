@@ -21,6 +21,7 @@
 #pragma once
 
 #include <granvisc/rheology/rheology.hpp>
+#include <vector>
 #include <string>
 
 namespace granvisc::solver1d {
@@ -38,34 +39,12 @@ struct LayerParams {
 };
 
 /// The parameters of the layer a user sets besides the material's (rheology/material.hpp):
-/// slope, depth and gravity, declared once, with the material table's columns. Their scene keys
-/// are generated from this table (app/shallow.cpp), their ranges checked by validate_ranges()
-/// (called by validate()) and nowhere else.
-struct LayerParam {
-    const char* name;  ///< the field's name, as the messages name it: "slope"
-    const char* key;   ///< scene key: "geometry.slope_deg"
-    const char* flag;  ///< command-line flag: "--slope-deg"
-    const char* unit;  ///< unit of the value the user types: "deg"
-    const char* help;  ///< one line: meaning
-    double lo, hi;     ///< range of the typed value
-    bool lo_open, hi_open;
-    bool degrees;                ///< typed in degrees, stored in radians
-    double LayerParams::*field;  ///< the field (SI, radians)
-};
+/// slope (typed in degrees), depth and gravity, each bound to its field of p. Their ranges are
+/// checked by validate_ranges() (called by validate()) and nowhere else; the shallow command's
+/// scene keys are made from them.
+std::vector<rheology::Parameter> layer_parameters(LayerParams& p);
 
-/// The table, in the order of the shallow schema.
-const LayerParam* layer_params_begin();
-const LayerParam* layer_params_end();
-
-/// The row of a scene key ("geometry.depth") or name ("depth"); null when there is none.
-const LayerParam* find_layer_param(const std::string& key_or_name);
-
-/// The typed value (degrees for the slope) of the row's field of p.
-double typed_value(const LayerParam& row, const LayerParams& p);
-/// Set the row's field of p from the typed value (degrees to radians for the slope).
-void set_typed_value(const LayerParam& row, LayerParams& p, double typed);
-
-/// Every declared range of the table's fields of p (rheology::ParameterError otherwise:
+/// Every declared range of the layer's own fields (rheology::ParameterError otherwise:
 /// "depth = -1 m: expected > 0 m").
 void validate_ranges(const LayerParams& p);
 

@@ -30,6 +30,7 @@
 
 #include "granvisc/rheology/constants.hpp"
 #include "granvisc/rheology/material.hpp"
+#include "granvisc/rheology/parameter.hpp"
 #include "granvisc/rheology/params.hpp"
 #include "granvisc/rheology/viscosity.hpp"
 
@@ -79,64 +80,89 @@ struct CollapseCase {
     double runout_threshold = 1e-3;  ///< h(r) below which the deposit ends [m]
 };
 
-/// The parameters of a case a user sets besides the sand's (rheology/material.hpp): the air's
-/// and gravity, declared once, with the material table's columns (the field: of Air, or of the
-/// case). Their scene keys are generated from this table (app/collapse_keys.cpp), their ranges
-/// checked by validate_ranges() (called by validate()) and nowhere else, and the OpenFOAM case
-/// writer writes the air phase's entries through the last column.
-struct CaseParam {
-    const char* name;  ///< the field's name, as the messages name it: "air.rho"
-    const char* key;   ///< scene key: "material.air_rho"
-    const char* flag;  ///< command-line flag: "--rho-air"
-    const char* unit;  ///< unit of the value the user types: "kg/m^3"
-    const char* help;  ///< one line: meaning
-    double lo, hi;     ///< range of the typed value
-    bool lo_open, hi_open;
-    bool degrees;                 ///< typed in degrees, stored in radians
-    bool optional;                ///< 0 in the field: not given
-    double Air::*air_field;       ///< the Air field, or null
-    double CollapseCase::*field;  ///< the CollapseCase field, or null for an Air field
-    rheology::FoamEntry foam;     ///< the entry of the OpenFOAM air phase (name "": none)
-};
+/// The parameters of a case a user sets besides the sand's (rheology/material.hpp), each bound
+/// to its field: the geometry (in a scene each optional, null taking the preset's), gravity, the
+/// air's, the numerics and the runout threshold. validate() checks their ranges here and nowhere
+/// else; the collapse command's scene keys are made from them.
+inline const std::vector<std::string>& shape_names() {
+    static const std::vector<std::string> names = {"cylinder", "ring"};
+    return names;
+}
+inline std::string to_string(Shape s) { return s == Shape::ring ? "ring" : "cylinder"; }
+inline Shape shape_from_name(const std::string& n) {
+    if (n == "ring") return Shape::ring;
+    if (n == "cylinder") return Shape::cylinder;
+    throw std::invalid_argument(rheology::unknown_name_message("shape", n, shape_names()));
+}
 
-/// The table, in the order of the collapse schema.
-inline const CaseParam* case_params_begin() {
+inline std::vector<rheology::Parameter> geometry_parameters(Geometry& g) {
+    using rheology::ParamGroup;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const auto geo = [](rheology::Parameter p) {
+        p.in(ParamGroup::geometry);
+        return p.optional();
+    };
+    return {
+        geo(rheology::choice("shape", g.shape, shape_names(), to_string, shape_from_name,
+                             "cylinder or ring (null: the preset's)")),
+        geo(rheology::number("h0", g.h0, "m", "initial height h0 (null: the preset's)").range(0, inf, true)),
+        geo(rheology::number("r0", g.r0, "m", "cylinder radius, or ring width, r0 (null: the preset's)")
+                .range(0, inf, true)),
+        geo(rheology::number("r_inner", g.r_inner, "m", "inner radius of a ring (null: the preset's)").range(0, inf)),
+        geo(rheology::number("domain_r", g.domain_r, "m", "domain radius (null: the preset's)").range(0, inf, true)),
+        geo(rheology::number("domain_z", g.domain_z, "m", "domain height (null: the preset's)").range(0, inf, true)),
+    };
+}
+
+inline rheology::Parameter gravity_parameter(CollapseCase& c) {
+    return rheology::number("gravity", c.gravity, "m/s^2", "|g|, acting in -z")
+        .range(0, rheology::physical::gravity_max, true)
+        .in(rheology::ParamGroup::geometry);
+}
+
+inline std::vector<rheology::Parameter> air_parameters(Air& a) {
     namespace ph = rheology::physical;
     constexpr double inf = std::numeric_limits<double>::infinity();
-    using R = rheology::FoamRead;
-    // one row per parameter, not reflowed
-    // clang-format off
-    static const CaseParam table[] = {
-        {"gravity", "geometry.gravity", "--gravity", "m/s^2", "|g|, acting in -z", 0, ph::gravity_max, true, false,
-         false, false, nullptr, &CollapseCase::gravity, {"", R::none, 0, ""}},
-        {"air.rho", "material.air_rho", "--rho-air", "kg/m^3", "air density", ph::density_min, ph::density_max, false,
-         false, false, false, &Air::rho, nullptr, {"rho", R::always, 1, ""}},
-        {"air.nu", "material.air_nu", "--nu-air", "m^2/s", "air kinematic viscosity", 0, inf, true, false, false, false,
-         &Air::nu, nullptr, {"nu", R::always, 0, ""}},
+    return {
+        rheology::number("air_rho", a.rho, "kg/m^3", "air density").range(ph::density_min, ph::density_max),
+        rheology::number("air_nu", a.nu, "m^2/s", "air kinematic viscosity").range(0, inf, true),
     };
-    // clang-format on
-    return table;
-}
-constexpr std::size_t case_param_count = 3;
-inline const CaseParam* case_params_end() { return case_params_begin() + case_param_count; }
-
-/// The row of a scene key ("material.air_rho") or name ("air.rho"); null when there is none.
-inline const CaseParam* find_case_param(const std::string& key_or_name) {
-    for (const CaseParam* p = case_params_begin(); p != case_params_end(); ++p)
-        if (key_or_name == p->key || key_or_name == p->name) return p;
-    return nullptr;
 }
 
-/// The field of c a row sets (SI; none of them is typed in degrees).
-inline double& field(const CaseParam& p, CollapseCase& c) { return p.field ? c.*(p.field) : c.air.*(p.air_field); }
-inline double field(const CaseParam& p, const CollapseCase& c) { return p.field ? c.*(p.field) : c.air.*(p.air_field); }
+inline std::vector<rheology::Parameter> numerics_parameters(Numerics& n) {
+    using rheology::ParamGroup;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {
+        rheology::number("cell", n.cell, "m",
+                         "cell size (a fraction such as 1/600 on the command line); divides the domain")
+            .range(0, inf, true)
+            .in(ParamGroup::numerics),
+        rheology::number("t_end", n.t_end, "s", "end time").range(0, inf, true).in(ParamGroup::numerics),
+        rheology::number("max_courant", n.max_courant, "", "advective Courant number limiting dt")
+            .range(0, 5, true)
+            .in(ParamGroup::numerics),
+        rheology::number("max_dt", n.max_dt, "s", "largest time step").range(0, inf, true).in(ParamGroup::numerics),
+        rheology::numbers("write_times", n.write_times, "s", "profile/VTK output times (t_end is always added)")
+            .range(0, inf, true)
+            .in(ParamGroup::numerics),
+    };
+}
 
-/// Every declared range of the table's fields of c (rheology::ParameterError otherwise).
+inline rheology::Parameter runout_threshold_parameter(CollapseCase& c) {
+    return rheology::number("runout_threshold", c.runout_threshold, "m", "h(r) below which the deposit ends")
+        .range(0, std::numeric_limits<double>::infinity(), true)
+        .in(rheology::ParamGroup::output);
+}
+
+/// Every declared range of the case's own parameters (rheology::ParameterError otherwise).
 inline void validate_ranges(const CollapseCase& c) {
-    for (const CaseParam* p = case_params_begin(); p != case_params_end(); ++p) {
-        if (p->optional && field(*p, c) == 0.0) continue;
-        rheology::check_range(*p, field(*p, c));
-    }
+    CollapseCase bound = c;
+    std::vector<rheology::Parameter> rows = geometry_parameters(bound.geometry);
+    rows.push_back(gravity_parameter(bound));
+    for (auto& p : air_parameters(bound.air)) rows.push_back(std::move(p));
+    for (auto& p : numerics_parameters(bound.numerics)) rows.push_back(std::move(p));
+    rows.push_back(runout_threshold_parameter(bound));
+    rheology::check_ranges(rows);
 }
 
 /// The three cases of the paper by name: "cylinder-low", "cylinder-tall", "ring".
@@ -166,18 +192,13 @@ inline void validate(const CollapseCase& c) {
     using rheology::detail::require;
     const Geometry& g = c.geometry;
     rheology::validate(c.sand);
-    require(g.h0 > 0 && std::isfinite(g.h0), "geometry.h0", g.h0, "> 0 m");
-    require(g.r0 > 0 && std::isfinite(g.r0), "geometry.r0", g.r0, "> 0 m");
-    if (g.shape == Shape::ring)
-        require(g.r_inner > 0 && std::isfinite(g.r_inner), "geometry.r_inner", g.r_inner, "> 0 m for a ring");
+    validate_ranges(c);  // each parameter's declared range; the conditions between them follow
+    if (g.shape == Shape::ring) require(g.r_inner > 0, "geometry.r_inner", g.r_inner, "> 0 m for a ring");
     else require(g.r_inner == 0, "geometry.r_inner", g.r_inner, "0 for a cylinder (r_inner is a ring's inner radius)");
-    require(std::isfinite(g.domain_z), "geometry.domain_z", g.domain_z, "a finite height in m");
     require(g.domain_z > g.h0, "geometry.h0", g.h0,
             "< geometry.domain_z = " + rheology::detail::num(g.domain_z) + " m");
-    require(g.domain_r > g.outer_radius() && std::isfinite(g.domain_r), "geometry.domain_r", g.domain_r,
-            "> the outer radius of the sand m");
+    require(g.domain_r > g.outer_radius(), "geometry.domain_r", g.domain_r, "> the outer radius of the sand m");
     const Numerics& n = c.numerics;
-    require(n.cell > 0 && std::isfinite(n.cell), "numerics.cell", n.cell, "> 0 m");
     for (double len : {g.domain_r, g.domain_z}) {
         const long k = std::lround(len / n.cell);
         if (k < 4 || std::fabs(len / static_cast<double>(k) - n.cell) > n.cell_tolerance * n.cell)
@@ -185,15 +206,8 @@ inline void validate(const CollapseCase& c) {
                                         " m does not divide the domain length " + rheology::detail::num(len) +
                                         " m into whole cells (at least 4): expected domain/n for a whole n");
     }
-    require(n.t_end > 0 && std::isfinite(n.t_end), "numerics.t_end", n.t_end, "> 0 s");
-    require(n.max_courant > 0 && n.max_courant <= 5, "numerics.max_courant", n.max_courant, "in (0, 5]");
-    require(n.max_dt > 0 && std::isfinite(n.max_dt), "numerics.max_dt", n.max_dt, "> 0 s");
-    for (double t : n.write_times) require(t > 0 && std::isfinite(t), "numerics.write_times", t, "> 0 s");
-    validate_ranges(c);
     require(c.sand.rho > c.air.rho, "material.rho", c.sand.rho,
             "> air.rho = " + rheology::detail::num(c.air.rho) + " kg/m^3 (the sand must be denser than the air)");
-    require(c.runout_threshold > 0 && std::isfinite(c.runout_threshold), "runout_threshold", c.runout_threshold,
-            "> 0 m");
 }
 
 }  // namespace granvisc::collapse

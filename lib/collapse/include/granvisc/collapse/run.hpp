@@ -30,6 +30,7 @@
 #include "granvisc/axisym/solver.hpp"
 #include "granvisc/axisym/step_control.hpp"
 #include "granvisc/collapse/case.hpp"
+#include "granvisc/rheology/parameter.hpp"
 
 namespace granvisc::collapse {
 
@@ -47,6 +48,9 @@ struct RunSettings {
     double max_wall_s = 0;
 };
 void validate(const RunSettings& s);
+/// The settings a user sets (rheology/parameter.hpp), bound to s: the step and wall-time budgets
+/// and the Lode map's time.
+std::vector<rheology::Parameter> run_parameters(RunSettings& s);
 
 struct Progress {
     long step = 0;

@@ -1,23 +1,34 @@
-// granvisc element: its scene keys (granvisc::scene) and the Setup they describe.
+// granvisc element: its scene's parameters (rheology/parameter.hpp), bound to the fields of
+// Inputs, and the Request they describe.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "granvisc/element/element.hpp"
-#include "granvisc/rheology/surface_choice.hpp"
+#include "granvisc/rheology/parameter.hpp"
 #include "granvisc/scene/scene.hpp"
 
 namespace granvisc::element {
 
-/// Every key of an element scene, with its flag, unit, default and range.
-const scene::Schema& scene_schema();
+/// What an element scene sets, field by field.
+struct Inputs {
+    rheology::ViscosityParams viscosity;  ///< the material keys, the friction law, k_MN's calibration
+    std::vector<double> tensor;           ///< geometry.tensor (optional)
+    std::string batch;                    ///< geometry.batch (optional)
+    double p = 1.0;
+    bool table1 = false;
+    int lode_sweep = 0;
+    std::vector<std::string> models;  ///< the names of default_models()
+    double auto_tolerance = 0.01;
+    std::string svg, out;  ///< output.svg, output.out (optional)
+    bool strict = false, json = false, force = false;
+    Inputs();
+};
 
-/// The material keys shared by every subcommand (phi, rho, mu(I), the cap), for reuse.
-void add_material_keys(scene::Schema& schema);
-/// ViscosityParams from a resolved scene's material and effects sections (surface left DP).
-rheology::ViscosityParams viscosity_from_scene(const nlohmann::json& scene);
+/// Every parameter of an element scene, each bound to its field of `in`.
+std::vector<rheology::Parameter> parameters(Inputs& in);
 
 /// What an element scene asks for.
 struct Request {
@@ -30,7 +41,12 @@ struct Request {
     int lode_sweep = 0;
     bool auto_surface = false;  ///< "auto" was among the models
     double auto_tolerance = 0.01;
+    std::optional<std::string> svg;  ///< the figure's file, when asked for
+    bool json = false, force = false;
 };
-Request request_from_scene(const nlohmann::json& scene);
+
+/// The request of resolved inputs (the regularised law's I_1^N when not given); throws
+/// scene::SceneError for a combination the keys do not allow.
+Request request(const Inputs& in, const scene::Resolution& r);
 
 }  // namespace granvisc::element

@@ -11,6 +11,7 @@
 #include "params.hpp"
 #include "principal.hpp"
 #include "registry.hpp"
+#include "parameter.hpp"
 #include "stress.hpp"
 #include "surface_choice.hpp"
 #include "tensor.hpp"

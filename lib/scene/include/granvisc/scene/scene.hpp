@@ -7,23 +7,29 @@
 //   "numerics"  resolution, tolerances, end time, CFL
 //   "effects"   yield surface (dp|mc|mn|vm|auto), friction law, cap, air phase, diagnostics
 //   "output"    folder, formats
-// Each subcommand declares its keys once, in a Schema: path, type, unit, default, range, the
-// command-line flag that overrides it, and a description. From the schema come the command-line
-// options, the validation (unknown keys, wrong types, out-of-range values are refused with the
-// key's path), the fully resolved scene (every default filled in, printed by --print-scene and
-// recorded in every output) and the table of keys in lib/scene/README.md.
-//
-// Resolution order: schema defaults < scene file (--scene FILE) < flags given on the command line.
-// The material keys are declared once, in rheology/material.hpp (material_keys.hpp makes them
-// scene keys); their ranges are checked by the parameter struct's validation, worded here.
+// A subcommand's Schema is the list of its parameters (rheology/parameter.hpp), each declared
+// once next to the field it fills and bound to that field. Each gives its key: the section (the
+// parameter's own, or its group's), a dot and its name, with _deg for degrees
+// ("material.phi_deg"); its flag: "--" and the key's name with dashes ("--phi-deg"), unless the
+// parameter names its own. resolve() takes the defaults (the fields' values), the scene file
+// (--scene FILE) over them and the flags given over both, checks each value once against its
+// parameter (unknown keys, wrong types, out-of-range values, unknown names are refused with the
+// key's path), and writes every value into its field: the subcommand then holds typed structs.
+// It returns the resolved scene (every default filled in: --print-scene, recorded in every
+// output) and which keys were given. The table of keys (lib/scene/README.md, --scene-keys) and
+// the command-line options come from the same schema.
 #pragma once
 
-#include <functional>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "granvisc/rheology/friction.hpp"
+#include "granvisc/rheology/parameter.hpp"
 
 namespace granvisc::scene {
 
@@ -32,93 +38,48 @@ struct SceneError : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
 
-enum class Type { number, integer, boolean, string, number_list, string_list };
+using rheology::Parameter;
+using rheology::ParamKind;
 
-struct Key {
-    std::string path;  ///< "section.name", e.g. "material.phi_deg"
-    Type type = Type::number;
-    nlohmann::json value;  ///< default (null: no default; the key is optional)
-    std::string unit;      ///< "deg", "Pa", "m", "1/s", "" ...
-    std::string help;      ///< one line: meaning, and reference where it has one
-    std::string flag;      ///< command-line flag, e.g. "--phi"; empty: scene file only
-    double min = -std::numeric_limits<double>::infinity();
-    double max = std::numeric_limits<double>::infinity();
-    bool min_open = false, max_open = false;  ///< exclusive bounds
-    std::vector<std::string> choices;         ///< allowed strings (each item, for lists)
-    /// The range is a parameter struct's, checked by its validate() (material_keys.hpp): shown in
-    /// the schema, not checked again by resolve().
-    bool validated = false;
-};
-
-/// Key builders (readable schema tables). Bounds: lo/hi with open (exclusive) flags.
-inline Key number_key(std::string path, nlohmann::json def, std::string unit, std::string help, std::string flag,
-                      double lo, double hi, bool lo_open = false, bool hi_open = false) {
-    Key k;
-    k.path = std::move(path);
-    k.type = Type::number;
-    k.value = std::move(def);
-    k.unit = std::move(unit);
-    k.help = std::move(help);
-    k.flag = std::move(flag);
-    k.min = lo;
-    k.max = hi;
-    k.min_open = lo_open;
-    k.max_open = hi_open;
-    return k;
-}
-inline Key integer_key(std::string path, nlohmann::json def, std::string help, std::string flag, double lo, double hi) {
-    Key k = number_key(std::move(path), std::move(def), "", std::move(help), std::move(flag), lo, hi);
-    k.type = Type::integer;
-    return k;
-}
-inline Key boolean_key(std::string path, bool def, std::string help, std::string flag) {
-    Key k;
-    k.path = std::move(path);
-    k.type = Type::boolean;
-    k.value = def;
-    k.help = std::move(help);
-    k.flag = std::move(flag);
-    return k;
-}
-inline Key string_key(std::string path, nlohmann::json def, std::string help, std::string flag,
-                      std::vector<std::string> choices = {}) {
-    Key k;
-    k.path = std::move(path);
-    k.type = Type::string;
-    k.value = std::move(def);
-    k.help = std::move(help);
-    k.flag = std::move(flag);
-    k.choices = std::move(choices);
-    return k;
-}
-inline Key numbers_key(std::string path, nlohmann::json def, std::string unit, std::string help, std::string flag,
-                       double lo, double hi, bool lo_open = false) {
-    Key k =
-        number_key(std::move(path), std::move(def), std::move(unit), std::move(help), std::move(flag), lo, hi, lo_open);
-    k.type = Type::number_list;
-    return k;
-}
-inline Key names_key(std::string path, nlohmann::json def, std::string help, std::string flag,
-                     std::vector<std::string> choices) {
-    Key k = string_key(std::move(path), std::move(def), std::move(help), std::move(flag), std::move(choices));
-    k.type = Type::string_list;
-    return k;
-}
+/// "phi_deg": the name in the key (and, with dashes, in the flag).
+std::string key_name(const Parameter& p);
+/// "material": the parameter's section, or its group's.
+std::string section(const Parameter& p);
+/// "material.phi_deg".
+std::string key_path(const Parameter& p);
+/// "--phi-deg", or the parameter's own flag.
+std::string flag(const Parameter& p);
 
 struct Schema {
     std::string command;
-    std::vector<Key> keys;
-    /// Range checks of validated keys other than the material ones: each fills its parameter
-    /// struct from the resolved scene and validates its ranges, throwing rheology::ParameterError,
-    /// which resolve() words as a scene refusal (material_keys.hpp: check_material).
-    std::vector<std::function<void(const nlohmann::json& resolved)>> checks;
+    std::vector<Parameter> keys;
 
-    /// Add a key; returns it for chained settings.
-    Key& add(Key k) {
-        keys.push_back(std::move(k));
-        return keys.back();
+    /// Add parameters (bound to their fields), in the order the tables list them.
+    void add(Parameter p) { keys.push_back(std::move(p)); }
+    void add(std::vector<Parameter> ps) {
+        for (auto& p : ps) keys.push_back(std::move(p));
     }
-    const Key* find(const std::string& path) const;
+    /// The parameter of a key path; null when there is none.
+    const Parameter* find(const std::string& path) const;
+};
+
+/// A key's default as the resolved scene writes it (null for an optional key).
+nlohmann::json default_json(const Parameter& p);
+
+/// A resolved scene: every key with its value, and which keys were given.
+struct Resolution {
+    nlohmann::json scene;         ///< every key; recorded in every output, printed by --print-scene
+    std::set<std::string> given;  ///< the paths the scene file or a flag gave a non-null value
+    /// Whether the key holds a value: given, or not optional.
+    bool set(const std::string& path) const;
+    /// Whether the key's value differs from its default (a setting that matters).
+    bool changed(const std::string& path) const;
+    /// The key's value as JSON text, for messages ("10.0", "[\"mc\"]").
+    std::string shown(const std::string& path) const;
+    /// The value of a number key, as typed (degrees for an angle).
+    double number(const std::string& path) const;
+
+    const Schema* schema = nullptr;
 };
 
 /// Limits of a scene file: a scene is sections of keys with values and lists, a few kilobytes.
@@ -131,15 +92,22 @@ constexpr int max_scene_depth = 32;          ///< nesting of objects and lists
 /// object, a number beyond the double range (1e400); and a read error or a syntax error.
 nlohmann::json read_scene_file(const std::string& path);
 
-/// Defaults < file < overrides, validated against the schema. `file` may be null (no scene);
-/// `overrides` maps paths to values (from command-line flags), `typed` paths to the flags' text
-/// (named in a range error as typed). Throws SceneError with the path.
-nlohmann::json resolve(const Schema& schema, const nlohmann::json& file, const nlohmann::json& overrides,
-                       const nlohmann::json& typed = nlohmann::json::object());
+/// A flag given on the command line: its text, and the flag as typed (a renamed flag's old
+/// spelling; "": the parameter's flag).
+struct FlagText {
+    std::string text, flag;
+    FlagText(std::string t = "", std::string f = "") : text(std::move(t)), flag(std::move(f)) {}
+    FlagText(const char* t) : text(t) {}
+};
 
-/// The refusal of a number out of k's range: "material.rho: 0.001 kg/m^3 is out of range: expected
+/// Defaults < file < flags, checked against the schema and written into the parameters'
+/// fields. `file` may be null (no scene); `flags` maps key paths to the flags given (parsed by
+/// parse_flag_value; the text named as typed in a range error). Throws SceneError with the path.
+Resolution resolve(const Schema& schema, const nlohmann::json& file, const std::map<std::string, FlagText>& flags = {});
+
+/// The refusal of a number out of p's range: "material.rho: 0.001 kg/m^3 is out of range: expected
 /// [0.01, 30000]", with `typed` (the flag's text) instead of v when given.
-std::string out_of_range_message(const Key& k, double v, const std::string& where, const std::string& typed = "");
+std::string out_of_range_message(const Parameter& p, double v, const std::string& where, const std::string& typed = "");
 
 /// What the names of a key with choices are called in its refusal, "<path>: unknown <what> 'xx'
 /// (known: a, b)" (rheology::unknown_name_message): the registry's kind for the keys that take
@@ -150,12 +118,29 @@ std::string choice_kind(const std::string& path);
 /// The value at "section.name" of a resolved scene.
 const nlohmann::json& at(const nlohmann::json& scene, const std::string& path);
 
-/// Convert a command-line string to the key's type (lists: separated by commas or white space); numbers
-/// by parse_number_text (number_text.hpp), integers as whole numbers range-checked by resolve()
-/// before they are converted. Throws SceneError naming the flag on a bad value.
-nlohmann::json parse_flag_value(const Key& key, const std::string& text);
+/// Convert a command-line string to the parameter's kind (lists: separated by commas or white
+/// space; at least one item); numbers by parse_number_text (number_text.hpp), integers as whole
+/// numbers range-checked by resolve() before they are converted. Throws SceneError naming the
+/// flag (`typed_flag`, or the parameter's) on a bad value.
+nlohmann::json parse_flag_value(const Parameter& p, const std::string& text, const std::string& typed_flag = "");
 
 /// The schema as a Markdown table (key, type, unit, default, range, flag, meaning).
 std::string markdown_table(const Schema& schema);
+
+/// A flag that was renamed: the old spelling, the key it sets, and whether using it warns (the
+/// old name misleads) or is accepted silently (the new one only spells it out).
+struct RenamedFlag {
+    const char* old_flag;
+    const char* path;
+    bool warns;
+};
+/// Every renamed flag of the subcommands' schemas.
+const std::vector<RenamedFlag>& renamed_flags();
+
+/// The regularised mu(I)'s I_1^N when the scene does not give material.i_1n: the lower root of
+/// Barker & Gray's C(I) (rheology::well_posed_i1n), written into f.i_1n. Only when
+/// mu_d > mu_s (otherwise rheology::validate refuses the pair, naming both values); other laws
+/// are left alone. Throws SceneError ("material.i_1n: not given, and ...") when C(I) has no root.
+void default_i1n(const Resolution& r, rheology::FrictionParams& f);
 
 }  // namespace granvisc::scene

@@ -1,0 +1,44 @@
+// granvisc axisym: the solver's parameters (see solver_parameters.hpp).
+#include "granvisc/axisym/solver_parameters.hpp"
+
+namespace granvisc::axisym {
+
+std::vector<rheology::Parameter> solver_parameters(SolverOptions& o) {
+    namespace rh = granvisc::rheology;
+    using rh::ParamGroup;
+    // one preconditioner for both systems: the row reads the momentum system's, sets both
+    rh::Parameter linear_solver = rh::choice(
+        "linear_solver", o.momentum_solver.preconditioner, {"multigrid", "jacobi", "ldlt"},
+        [](Preconditioner p) { return std::string(to_string(p)); },
+        [](const std::string& s) { return preconditioner_from_string(s); },
+        "CG preconditioner: multigrid, jacobi, or ldlt (direct)");
+    linear_solver.set = [&o](const rh::ParamValue& v) {
+        o.momentum_solver.preconditioner = o.pressure_solver.preconditioner = preconditioner_from_string(v.text);
+    };
+    std::vector<rh::Parameter> rows = {
+        std::move(linear_solver),
+        rh::choice(
+            "advection", o.advection, {"tvd", "upwind"}, [](AdvectionScheme s) { return to_string(s); },
+            [](const std::string& s) { return advection_scheme_from_string(s); },
+            "momentum advection: tvd (van Leer, second order) or upwind (first order)"),
+        rh::choice(
+            "momentum_transport", o.momentum_transport, {"advective", "conservative"},
+            [](MomentumTransportForm f) { return to_string(f); },
+            [](const std::string& s) { return momentum_transport_from_string(s); },
+            "momentum transport form: advective (rho (v . grad) v from u^n) or conservative (rho v moved with the "
+            "VOF's mass fluxes, in its sweeps)"),
+        rh::choice(
+            "wall_viscosity", o.wall_viscosity, {"cell-mean", "wall"}, [](WallViscosity w) { return to_string(w); },
+            [](const std::string& s) { return wall_viscosity_from_string(s); },
+            "viscosity at the corners on the no-slip walls (their friction): cell-mean (the adjacent cells') or wall "
+            "(the kernel at the wall's own shear rate and pressure: Coulomb-consistent)"),
+        rh::number("rel_tol_momentum", o.momentum_solver.rel_tol, "", "relative residual of the momentum solve")
+            .range(0, 1, true, true),
+        rh::number("rel_tol_pressure", o.pressure_solver.rel_tol, "", "relative residual of the pressure solve")
+            .range(0, 1, true, true),
+    };
+    for (auto& p : rows) p.in(ParamGroup::numerics);
+    return rows;
+}
+
+}  // namespace granvisc::axisym
