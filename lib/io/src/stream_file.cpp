@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -49,6 +51,40 @@ InputBytes::InputBytes(const std::string& path) {
     if (fd != 0) ::close(fd);
     data_ = buffer_.data();
     size_ = buffer_.size();
+}
+
+std::string read_small_file(const std::string& path, long max_bytes, const std::string& what,
+                            const std::string& expected, const std::string& limited) {
+    const auto refused = [&](const std::string& why) { return std::invalid_argument(what + ": " + why); };
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) throw refused(std::strerror(errno) + (" (expected " + expected + ")"));
+    if (S_ISDIR(st.st_mode)) throw refused("is a folder: expected " + expected);
+    if (!S_ISREG(st.st_mode)) throw refused("is not a regular file (a FIFO, device or socket): expected " + expected);
+    if (st.st_size > max_bytes)
+        throw refused(std::to_string(st.st_size) + " bytes: expected " + limited + " of at most " +
+                      std::to_string(max_bytes) + " bytes");
+    std::string text;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw refused(std::string("cannot be read (") + std::strerror(errno) + ")");
+    char buf[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int e = errno;
+            ::close(fd);
+            throw refused(std::string("cannot be read (") + std::strerror(e) + ")");
+        }
+        if (n == 0) break;
+        text.append(buf, static_cast<std::size_t>(n));
+        if (text.size() > static_cast<std::size_t>(max_bytes)) {
+            ::close(fd);
+            throw refused("more than " + std::to_string(max_bytes) + " bytes: expected " + limited +
+                          " of at most that size");
+        }
+    }
+    ::close(fd);
+    return text;
 }
 
 InputBytes::~InputBytes() {

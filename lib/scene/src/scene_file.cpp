@@ -1,14 +1,9 @@
-// granvisc scenes: reading a scene file - a regular file of bounded size, parsed with a guard
-// that names the key being read (see read_scene_file in scene.hpp).
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
+// granvisc scenes: reading a scene file - a regular file of bounded size (io::read_small_file),
+// parsed with a guard that names the key being read (see read_scene_file in scene.hpp).
 #include <set>
 
 #include "granvisc/io/quote.hpp"
+#include "granvisc/io/stream_file.hpp"
 #include "granvisc/scene/scene.hpp"
 
 namespace granvisc::scene {
@@ -87,37 +82,11 @@ private:
 
 json read_scene_file(const std::string& path) {
     const std::string named = "--scene " + io::quote(path, 200);
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0)
-        throw SceneError(named + ": " + std::strerror(errno) + " (expected a JSON scene file)");
-    if (S_ISDIR(st.st_mode)) throw SceneError(named + ": is a folder: expected a JSON scene file");
-    if (!S_ISREG(st.st_mode))
-        throw SceneError(named + ": is not a regular file (a FIFO, device or socket): expected a JSON scene file");
-    if (st.st_size > max_scene_bytes)
-        throw SceneError(named + ": " + std::to_string(st.st_size) + " bytes: expected a scene file of at most " +
-                         std::to_string(max_scene_bytes) + " bytes");
     std::string text;
-    {
-        const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-        if (fd < 0) throw SceneError(named + ": cannot be read (" + std::strerror(errno) + ")");
-        char buf[65536];
-        for (;;) {
-            const ssize_t n = ::read(fd, buf, sizeof buf);
-            if (n < 0 && errno == EINTR) continue;
-            if (n < 0) {
-                const int e = errno;
-                ::close(fd);
-                throw SceneError(named + ": cannot be read (" + std::strerror(e) + ")");
-            }
-            if (n == 0) break;
-            text.append(buf, static_cast<std::size_t>(n));
-            if (text.size() > static_cast<std::size_t>(max_scene_bytes)) {
-                ::close(fd);
-                throw SceneError(named + ": more than " + std::to_string(max_scene_bytes) +
-                                 " bytes: expected a scene file of at most that size");
-            }
-        }
-        ::close(fd);
+    try {
+        text = io::read_small_file(path, max_scene_bytes, named, "a JSON scene file", "a scene file");
+    } catch (const std::invalid_argument& e) {
+        throw SceneError(e.what());
     }
     ReadGuard guard(named);
     try {
