@@ -8,6 +8,8 @@ add_library(granvisc_solver1d STATIC
   src/layer1d.cpp
   src/march.cpp
   src/quasi2d_stats.cpp
+  src/transient_residual.cpp
+  src/transient_preconditioner.cpp
   src/transient.cpp
   src/quasi2d.cpp
 )
