@@ -21,13 +21,13 @@ void refuse_other_domains_keys(const CollapseCommand& cmd) {
     const scene::Resolution& r = cmd.scene;
     const gf::OpenfoamOptions& fo = cmd.foam.options;
     if (r.set("output.wedge_deg") && fo.domain != gf::Domain::wedge)
-        throw UsageError("--wedge-deg " + fmt(r.number("output.wedge_deg")) + ": the " + gf::domain_name(fo.domain) +
+        throw UsageError("--wedge-deg " + fmt(r.number("output.wedge_deg")) + ": the " + rheology::name_of(fo.domain) +
                          " domain is 3D, it has no wedge (expected --openfoam-domain wedge)");
     for (const char* key : {"geometry.slope_deg", "geometry.column", "geometry.column_width", "geometry.column_x",
                             "geometry.domain_x", "geometry.domain_y"})
         if (r.set(key) && fo.domain != gf::Domain::slope)
             throw UsageError(std::string(key) + ": a key of the slope domain, expected --openfoam-domain slope (not " +
-                             gf::domain_name(fo.domain) + ")");
+                             rheology::name_of(fo.domain) + ")");
     if (r.set("geometry.column_width") && fo.slope.column != gf::ColumnShape::box)
         throw UsageError("--column-width " + fmt(fo.slope.column_width) +
                          " m: the width of a box column, expected --column box");
@@ -47,7 +47,7 @@ void refuse_ignored_keys(const CollapseCommand& cmd) {
     }
     if (r.changed("output.openfoam_domain") && cmd.foam.options.domain != gf::Domain::wedge)
         throw UsageError(
-            "--openfoam-domain " + std::string(gf::domain_name(cmd.foam.options.domain)) +
+            "--openfoam-domain " + std::string(rheology::name_of(cmd.foam.options.domain)) +
             (cmd.study.run ? " with --run" : "") +
             ": granvisc's own solver is axisymmetric; write the 3D case with --openfoam DIR and run its Allrun");
     for (const char* path :

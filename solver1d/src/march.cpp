@@ -11,28 +11,22 @@
 
 namespace granvisc::solver1d {
 
-const char* to_string(WidthShape s) { return s == WidthShape::exponential ? "exponential" : "linear"; }
-
-WidthShape width_shape_from_string(const std::string& s) {
-    if (s == "exponential" || s == "exp") return WidthShape::exponential;
-    if (s == "linear") return WidthShape::linear;
-    throw std::invalid_argument("width_shape = '" + s + "': expected one of exponential, linear");
+const rheology::NameTable<WidthShape>& name_table(WidthShape) {
+    static const rheology::NameTable<WidthShape> t{
+        "width shape", {{WidthShape::exponential, "exponential"}, {WidthShape::linear, "linear"}}};
+    return t;
 }
 
-const char* to_string(Formulation f) { return f == Formulation::transient ? "transient" : "march"; }
-
-Formulation formulation_from_string(const std::string& s) {
-    if (s == "transient") return Formulation::transient;
-    if (s == "march") return Formulation::march;
-    throw std::invalid_argument("formulation = '" + s + "': expected one of transient, march");
+const rheology::NameTable<Formulation>& name_table(Formulation) {
+    static const rheology::NameTable<Formulation> t{
+        "formulation", {{Formulation::transient, "transient"}, {Formulation::march, "march"}}};
+    return t;
 }
 
-const char* to_string(TransientSolver s) { return s == TransientSolver::spgmr ? "spgmr" : "band"; }
-
-TransientSolver transient_solver_from_string(const std::string& s) {
-    if (s == "spgmr") return TransientSolver::spgmr;
-    if (s == "band") return TransientSolver::band;
-    throw std::invalid_argument("linear_solver = '" + s + "': expected one of spgmr, band");
+const rheology::NameTable<TransientSolver>& name_table(TransientSolver) {
+    static const rheology::NameTable<TransientSolver> t{
+        "linear solver", {{TransientSolver::spgmr, "spgmr"}, {TransientSolver::band, "band"}}};
+    return t;
 }
 
 namespace {

@@ -310,7 +310,7 @@ TEST_CASE("the wall rule gives sliding sand the base's Coulomb friction, the cel
             lo = std::min(lo, tau / coulomb);
             hi = std::max(hi, tau / coulomb);
         }
-        INFO(to_string(rule) << ": base stress / (mu p_wall) in [" << lo << ", " << hi << "]");
+        INFO(granvisc::rheology::name_of(rule) << ": base stress / (mu p_wall) in [" << lo << ", " << hi << "]");
         if (rule == WallViscosity::wall) {
             CHECK(hi <= 1.0 + 1e-12);  // never above the yield stress of the wall's own tensor
             CHECK(lo > 0.99);          // and at it, the hoop rate aside

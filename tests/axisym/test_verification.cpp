@@ -31,7 +31,7 @@ TEST_CASE("hydrostatic column: sand under air at rest stays at rest", "[axisym][
     Grid g{16, 16, 0.01, BaseBoundary::wall};
     for (auto form : {MomentumTransportForm::conservative, MomentumTransportForm::advective})
         for (double interface : {0.08, 0.085}) {  // on a cell face, and through a row of cells
-            INFO(to_string(form) << " momentum transport, interface at z = " << interface);
+            INFO(granvisc::rheology::name_of(form) << " momentum transport, interface at z = " << interface);
             std::vector<double> alpha(g.cells(), 0.0);
             for (int j = 0; j < g.nz; ++j)
                 for (int i = 0; i < g.nr; ++i) alpha[g.c(i, j)] = std::clamp((interface - g.z_face(j)) / g.h, 0.0, 1.0);
@@ -116,8 +116,8 @@ TEST_CASE("Bingham pipe flow from the von Mises surface matches the plug-flow so
         for (int i = 0; i < nr; ++i) err = std::max(err, std::fabs(s.w()[g.w(i, 2)] - exact(g.r_centre(i))));
         for (double a : s.alpha()) alpha_dev = std::max(alpha_dev, std::fabs(a - 0.5));
         const double w_plug = exact(0.0);
-        INFO("wall rule " << to_string(rule) << ": plug velocity " << s.w()[g.w(0, 2)] << " exact " << w_plug
-                          << ", max error " << err << ", largest |alpha - 1/2| " << alpha_dev);
+        INFO("wall rule " << granvisc::rheology::name_of(rule) << ": plug velocity " << s.w()[g.w(0, 2)] << " exact "
+                          << w_plug << ", max error " << err << ", largest |alpha - 1/2| " << alpha_dev);
         CHECK(s.w()[g.w(0, 2)] == Approx(w_plug).epsilon(0.03));
         CHECK(err < 0.03 * std::fabs(w_plug));
         CHECK(alpha_dev < 1e-9);  // the mixture stays uniform
@@ -290,7 +290,7 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
         const double worst = sliding_sheet_error(m, o, 0.01);
         REQUIRE(std::isfinite(worst));
         INFO(granvisc::rheology::long_name(run.surface)
-             << ", " << to_string(run.wall) << ": largest |u - exact| = " << worst << " m/s");
+             << ", " << granvisc::rheology::name_of(run.wall) << ": largest |u - exact| = " << worst << " m/s");
         if (run.wall == WallViscosity::wall) CHECK(worst < 1.5e-3);
         else CHECK(worst > 1e-2);  // the cell mean's excess friction shows
     }

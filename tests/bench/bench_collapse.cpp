@@ -44,8 +44,9 @@ int main(int argc, char** argv) {
         else if (s == "--coarse-scale" && a + 1 < argc) solver.momentum_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--w-cycle") solver.momentum_solver.w_cycle = true;
         else if (s == "--dt-growth" && a + 1 < argc) solver.dt_growth = std::atof(argv[++a]);
-        else if (s == "--momentum-transport" && a + 1 < argc) form = axisym::momentum_transport_from_string(argv[++a]);
-        else if (s == "--wall-viscosity" && a + 1 < argc) wall = axisym::wall_viscosity_from_string(argv[++a]);
+        else if (s == "--momentum-transport" && a + 1 < argc)
+            form = rheology::from_name<axisym::MomentumTransportForm>(argv[++a]);
+        else if (s == "--wall-viscosity" && a + 1 < argc) wall = rheology::from_name<axisym::WallViscosity>(argv[++a]);
         else if (s == "--model" && a + 1 < argc) {
             const std::string m = argv[++a];
             surface = m == "mc"   ? rheology::Surface::mohr_coulomb
@@ -70,8 +71,8 @@ int main(int argc, char** argv) {
     const int nt = axisym::set_threads(threads);
     std::printf(
         "# low cylinder, %s, t_end %.3g s, %d thread(s), diagnostics %s, %s momentum transport, %s wall viscosity\n",
-        rheology::short_name(surface), t_end, nt, diagnostics ? "all" : "none", axisym::to_string(form).c_str(),
-        axisym::to_string(wall).c_str());
+        rheology::short_name(surface), t_end, nt, diagnostics ? "all" : "none", rheology::name_of(form),
+        rheology::name_of(wall));
     std::printf("%-9s %-9s %-6s %-8s %-8s %-10s %-10s %-8s %-7s %-7s %-30s %-8s %s\n", "cell_mm", "cells", "steps",
                 "wall_s", "cpu_s", "runout_m", "h_inf_m", "vol_err", "mom_it", "p_it", "stages vof/prop/mom/proj [s]",
                 "maxrss_MB", "contours 5/10/20 mm [m]");

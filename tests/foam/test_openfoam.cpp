@@ -256,7 +256,7 @@ void check_run(const std::string& name, const std::string& model, foam::Solver s
     o.solver = solver;
     o.write_precision = 17;
     o.write_inputs = true;
-    const std::string solver_name = foam::solver_name(solver);
+    const std::string solver_name = rheology::name_of(solver);
     const path dir =
         prepare(c, o, "run-" + name + "-" + model + "-" + rheology::to_string(friction) + "-" + solver_name);
 

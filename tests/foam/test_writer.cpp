@@ -96,7 +96,8 @@ TEST_CASE("a surface the plug-in does not offer, or a regularised mu(I) without 
     foam::OpenfoamOptions procs;
     procs.procs = 0;
     expect_refused(coarse("ring"), procs, "procs");
-    CHECK_THROWS_WITH(foam::parse_solver("pisoFoam"), Catch::Contains("interFoam or multiphaseInterFoam"));
+    CHECK_THROWS_WITH(rheology::from_name<foam::Solver>("pisoFoam"),
+                      "unknown solver 'pisoFoam' (known: interFoam, multiphaseInterFoam)");
 }
 
 TEST_CASE("an existing non-empty folder is refused without force and left untouched", "[writer]") {
@@ -122,7 +123,7 @@ TEST_CASE("the case is complete: system, constant, 0, Allrun and the plug-in", "
     for (foam::Solver s : {foam::Solver::inter_foam, foam::Solver::multiphase_inter_foam}) {
         foam::OpenfoamOptions o;
         o.solver = s;
-        const fs::path dir = parent / foam::solver_name(s);
+        const fs::path dir = parent / rheology::name_of(s);
         const foam::WrittenCase w = foam::write_case(coarse("ring"), o, dir, false);
         for (const char* f :
              {"system/blockMeshDict", "system/controlDict", "system/fvSchemes", "system/fvSolution",
@@ -137,7 +138,7 @@ TEST_CASE("the case is complete: system, constant, 0, Allrun and the plug-in", "
         CHECK((fs::status(dir / "Allrun").permissions() & fs::perms::owner_exec) != fs::perms::none);
         CHECK(w.cells_r == 120);  // 0.6 m / 5 mm
         CHECK(w.cells_z == 40);   // 0.2 m / 5 mm
-        CHECK(slurp(dir / "system/controlDict").find(std::string("application     ") + foam::solver_name(s)) !=
+        CHECK(slurp(dir / "system/controlDict").find(std::string("application     ") + rheology::name_of(s)) !=
               std::string::npos);
     }
     CHECK(entries(parent) == std::set<std::string>{"interFoam", "multiphaseInterFoam"});
@@ -340,9 +341,9 @@ TEST_CASE("courant time stepping: no momentum predictor and maxDeltaT = max_dt (
     const std::string cd = foam::control_dict(c, o);
     CHECK(cd.find("maxDeltaT       2e-04;") != std::string::npos);
     for (foam::TimeStepping t : {foam::TimeStepping::viscous_limit, foam::TimeStepping::courant})
-        CHECK(foam::parse_time_stepping(foam::time_stepping_name(t)) == t);
-    CHECK_THROWS_WITH(foam::parse_time_stepping("fast"),
-                      Catch::Contains("'fast'") && Catch::Contains("viscous-limit or courant"));
+        CHECK(rheology::from_name<foam::TimeStepping>(rheology::name_of(t)) == t);
+    CHECK_THROWS_WITH(rheology::from_name<foam::TimeStepping>("fast"),
+                      "unknown openfoam time step 'fast' (known: viscous-limit, courant)");
 }
 
 TEST_CASE("3D domains: the quarter and slope boxes, their patches, sand volumes and tilted gravity", "[writer][3d]") {
@@ -419,7 +420,8 @@ TEST_CASE("decomposition: simple cuts the fewest faces, scotch by name, 0.orig, 
     const std::string ds = foam::decompose_par_dict(c, o);
     CHECK(ds.find("method          scotch;") != std::string::npos);
     CHECK(ds.find("numberOfSubdomains 6;") != std::string::npos);
-    CHECK_THROWS_WITH(foam::parse_decomposition("metis"), Catch::Contains("simple or scotch"));
+    CHECK_THROWS_WITH(rheology::from_name<foam::Decomposition>("metis"),
+                      "unknown decomposition 'metis' (known: simple, scotch)");
 
     const fs::path dir = scratch("orig") / "case";
     foam::write_case(c, o, dir, false);

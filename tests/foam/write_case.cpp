@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
         c.sand.surface = rheology::surface_from_name(model, true);
         c.numerics.cell = argc > 4 ? std::stod(argv[4]) : 0.005;
         foam::OpenfoamOptions o;
-        if (argc > 5) o.solver = foam::parse_solver(argv[5]);
+        if (argc > 5) o.solver = rheology::from_name<foam::Solver>(argv[5]);
         if (argc > 6) o.procs = std::stoi(argv[6]);
         o.write_inputs = argc > 7 && std::string(argv[7]) == "1";
         const bool force = argc > 8 && std::string(argv[8]) == "1";

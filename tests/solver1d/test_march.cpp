@@ -165,7 +165,8 @@ TEST_CASE("quasi-2D: bad parameters are rejected before any work, naming the fie
     opt.flow_floor = 0.1;
     prm.slope = 15 * deg;  // below the static angle: no Bagnold inlet
     CHECK_THROWS_WITH(solve_march(prm, sp, opt), Catch::Contains("mu_s < tan(slope) < mu_2"));
-    CHECK_THROWS_WITH(width_shape_from_string("cubic"), Catch::Contains("expected one of exponential, linear"));
+    CHECK_THROWS_WITH(rheology::from_name<WidthShape>("cubic"),
+                      "unknown width shape 'cubic' (known: exponential, linear)");
     SweepParams sw;
     sw.models = {rheology::Surface::mohr_coulomb};
     prm.slope = 25 * deg;

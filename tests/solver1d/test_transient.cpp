@@ -303,6 +303,7 @@ TEST_CASE("transient: bad parameters are rejected before any work, naming the fi
     CHECK(inlet_froude(slow) < 1.0);
     CHECK(inlet_froude(prm) > 1.0);
     CHECK_THROWS_WITH(solve_transient(slow, sp, small()), Catch::Contains("expected > 1 (a supercritical inlet)"));
-    CHECK_THROWS_WITH(formulation_from_string("implicit"), Catch::Contains("expected one of transient, march"));
-    CHECK_THROWS_WITH(transient_solver_from_string("lu"), Catch::Contains("expected one of spgmr, band"));
+    CHECK_THROWS_WITH(rheology::from_name<Formulation>("implicit"),
+                      "unknown formulation 'implicit' (known: transient, march)");
+    CHECK_THROWS_WITH(rheology::from_name<TransientSolver>("lu"), "unknown linear solver 'lu' (known: spgmr, band)");
 }

@@ -9,12 +9,10 @@
 
 namespace granvisc::axisym {
 
-std::string to_string(AdvectionScheme s) { return s == AdvectionScheme::upwind ? "upwind" : "tvd"; }
-
-AdvectionScheme advection_scheme_from_string(const std::string& s) {
-    if (s == "upwind") return AdvectionScheme::upwind;
-    if (s == "tvd") return AdvectionScheme::tvd;
-    throw std::invalid_argument("advection: '" + s + "' is not a scheme (expected upwind or tvd)");
+const rheology::NameTable<AdvectionScheme>& name_table(AdvectionScheme) {
+    static const rheology::NameTable<AdvectionScheme> t{
+        "advection", {{AdvectionScheme::tvd, "tvd"}, {AdvectionScheme::upwind, "upwind"}}};
+    return t;
 }
 
 void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, double dt,

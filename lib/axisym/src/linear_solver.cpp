@@ -18,20 +18,11 @@
 
 namespace granvisc::axisym {
 
-const char* to_string(Preconditioner p) {
-    switch (p) {
-        case Preconditioner::multigrid: return "multigrid";
-        case Preconditioner::jacobi: return "jacobi";
-        case Preconditioner::ldlt: return "ldlt";
-    }
-    return "unknown";
-}
-
-Preconditioner preconditioner_from_string(const std::string& name) {
-    if (name == "multigrid") return Preconditioner::multigrid;
-    if (name == "jacobi") return Preconditioner::jacobi;
-    if (name == "ldlt") return Preconditioner::ldlt;
-    throw std::invalid_argument("linear solver '" + name + "': expected one of multigrid, jacobi, ldlt");
+const rheology::NameTable<Preconditioner>& name_table(Preconditioner) {
+    static const rheology::NameTable<Preconditioner> t{
+        "linear solver",
+        {{Preconditioner::multigrid, "multigrid"}, {Preconditioner::jacobi, "jacobi"}, {Preconditioner::ldlt, "ldlt"}}};
+    return t;
 }
 
 void validate(const LinearSolverOptions& o) {

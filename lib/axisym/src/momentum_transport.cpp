@@ -12,14 +12,11 @@ namespace granvisc::axisym {
 
 using detail::Line;
 
-std::string to_string(MomentumTransportForm f) {
-    return f == MomentumTransportForm::advective ? "advective" : "conservative";
-}
-
-MomentumTransportForm momentum_transport_from_string(const std::string& s) {
-    if (s == "advective") return MomentumTransportForm::advective;
-    if (s == "conservative") return MomentumTransportForm::conservative;
-    throw std::invalid_argument("momentum transport: '" + s + "' is not a form (expected advective or conservative)");
+const rheology::NameTable<MomentumTransportForm>& name_table(MomentumTransportForm) {
+    static const rheology::NameTable<MomentumTransportForm> t{
+        "momentum transport",
+        {{MomentumTransportForm::advective, "advective"}, {MomentumTransportForm::conservative, "conservative"}}};
+    return t;
 }
 
 namespace {

@@ -102,12 +102,10 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
     });
 }
 
-std::string to_string(WallViscosity w) { return w == WallViscosity::cell_mean ? "cell-mean" : "wall"; }
-
-WallViscosity wall_viscosity_from_string(const std::string& s) {
-    if (s == "cell-mean") return WallViscosity::cell_mean;
-    if (s == "wall") return WallViscosity::wall;
-    throw std::invalid_argument("wall viscosity: '" + s + "' is not a rule (expected cell-mean or wall)");
+const rheology::NameTable<WallViscosity>& name_table(WallViscosity) {
+    static const rheology::NameTable<WallViscosity> t{
+        "wall viscosity", {{WallViscosity::cell_mean, "cell-mean"}, {WallViscosity::wall, "wall"}}};
+    return t;
 }
 
 void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const std::vector<double>& p,

@@ -7,29 +7,21 @@ std::vector<rheology::Parameter> solver_parameters(SolverOptions& o) {
     namespace rh = granvisc::rheology;
     using rh::ParamGroup;
     // one preconditioner for both systems: the row reads the momentum system's, sets both
-    rh::Parameter linear_solver = rh::choice(
-        "linear_solver", o.momentum_solver.preconditioner, {"multigrid", "jacobi", "ldlt"},
-        [](Preconditioner p) { return std::string(to_string(p)); },
-        [](const std::string& s) { return preconditioner_from_string(s); },
-        "CG preconditioner: multigrid, jacobi, or ldlt (direct)");
+    rh::Parameter linear_solver = rh::choice("linear_solver", o.momentum_solver.preconditioner,
+                                             "CG preconditioner: multigrid, jacobi, or ldlt (direct)");
     linear_solver.set = [&o](const rh::ParamValue& v) {
-        o.momentum_solver.preconditioner = o.pressure_solver.preconditioner = preconditioner_from_string(v.text);
+        o.momentum_solver.preconditioner = o.pressure_solver.preconditioner = rh::from_name<Preconditioner>(v.text);
     };
     std::vector<rh::Parameter> rows = {
         std::move(linear_solver),
+        rh::choice("advection", o.advection,
+                   "momentum advection: tvd (van Leer, second order) or upwind (first order)"),
         rh::choice(
-            "advection", o.advection, {"tvd", "upwind"}, [](AdvectionScheme s) { return to_string(s); },
-            [](const std::string& s) { return advection_scheme_from_string(s); },
-            "momentum advection: tvd (van Leer, second order) or upwind (first order)"),
-        rh::choice(
-            "momentum_transport", o.momentum_transport, {"advective", "conservative"},
-            [](MomentumTransportForm f) { return to_string(f); },
-            [](const std::string& s) { return momentum_transport_from_string(s); },
+            "momentum_transport", o.momentum_transport,
             "momentum transport form: advective (rho (v . grad) v from u^n) or conservative (rho v moved with the "
             "VOF's mass fluxes, in its sweeps)"),
         rh::choice(
-            "wall_viscosity", o.wall_viscosity, {"cell-mean", "wall"}, [](WallViscosity w) { return to_string(w); },
-            [](const std::string& s) { return wall_viscosity_from_string(s); },
+            "wall_viscosity", o.wall_viscosity,
             "viscosity at the corners on the no-slip walls (their friction): cell-mean (the adjacent cells') or wall "
             "(the kernel at the wall's own shear rate and pressure: Coulomb-consistent)"),
         rh::number("rel_tol_momentum", o.momentum_solver.rel_tol, "", "relative residual of the momentum solve")

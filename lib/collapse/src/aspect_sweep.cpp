@@ -23,19 +23,16 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double lube_break = 1.7;
 }  // namespace
 
-HeldFixed held_fixed_from_string(const std::string& s) {
-    if (s == "volume") return HeldFixed::volume;
-    if (s == "r0") return HeldFixed::r0;
-    throw std::invalid_argument("held fixed '" + s + "': expected volume or r0");
+const rheology::NameTable<HeldFixed>& name_table(HeldFixed) {
+    static const rheology::NameTable<HeldFixed> t{"sweep held fixed",
+                                                  {{HeldFixed::volume, "volume"}, {HeldFixed::r0, "r0"}}};
+    return t;
 }
-CellsAlong cells_along_from_string(const std::string& s) {
-    if (s == "h0") return CellsAlong::h0;
-    if (s == "r0") return CellsAlong::r0;
-    if (s == "shorter") return CellsAlong::shorter;
-    throw std::invalid_argument("cells along '" + s + "': expected h0, r0 or shorter");
+const rheology::NameTable<CellsAlong>& name_table(CellsAlong) {
+    static const rheology::NameTable<CellsAlong> t{
+        "sweep cells along", {{CellsAlong::h0, "h0"}, {CellsAlong::r0, "r0"}, {CellsAlong::shorter, "shorter"}}};
+    return t;
 }
-std::string to_string(HeldFixed h) { return h == HeldFixed::volume ? "volume" : "r0"; }
-std::string to_string(CellsAlong c) { return c == CellsAlong::h0 ? "h0" : c == CellsAlong::r0 ? "r0" : "shorter"; }
 
 void validate(const AspectSweepParams& p) {
     using rheology::detail::require;

@@ -8,6 +8,7 @@
 #include "granvisc/plot/svg.hpp"
 
 namespace granvisc::collapse {
+namespace rh = granvisc::rheology;
 
 namespace {
 
@@ -130,11 +131,11 @@ json aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, c
     json levels = p.contour_levels;
     return {{"mode", "aspect_sweep"},
             {"base_case", base.name},
-            {"held_fixed", to_string(p.held)},
+            {"held_fixed", rh::name_of(p.held)},
             {"base_volume", base.geometry.sand_volume()},
             {"base_r0", base.geometry.r0},
             {"cells", p.cells},
-            {"cells_along", to_string(p.along)},
+            {"cells_along", rh::name_of(p.along)},
             {"tol", p.tol},
             {"t_factor", p.t_factor},
             {"settle_fraction", p.settle_fraction},
@@ -157,8 +158,8 @@ std::string aspect_sweep_text(const AspectSweepResult& r, const AspectSweepParam
     std::ostringstream o;
     const std::size_t nm = p.models.size();
     char line[512];
-    o << "collapse aspect sweep: " << to_string(p.held) << " held fixed, " << fixed(p.cells, "%.4g") << " cells per "
-      << to_string(p.along) << (p.along == CellsAlong::shorter ? " of h0, r0" : "")
+    o << "collapse aspect sweep: " << rh::name_of(p.held) << " held fixed, " << fixed(p.cells, "%.4g") << " cells per "
+      << rh::name_of(p.along) << (p.along == CellsAlong::shorter ? " of h0, r0" : "")
       << ", t_end = " << fixed(p.t_factor, "%.3g")
       << " sqrt(h0/g); Lube et al. (2004): (r_inf - r0)/r0 = 1.24 a (a < 1.7), 1.6 a^(1/2) "
       << "above\n";
@@ -229,8 +230,8 @@ std::string aspect_sweep_svg(const AspectSweepResult& r, const AspectSweepParams
     // panel 1: the laws
     plot::Figure f;
     f.title = "Collapse across the aspect ratio a = h0/r0: runout and final height against Lube et al. (2004)";
-    f.notes = {to_string(p.held) + " held fixed, " + fixed(p.cells, "%.4g") + " cells per " + to_string(p.along) +
-               "; points: granvisc, lines: Lube et al.'s laws"};
+    f.notes = {std::string(rh::name_of(p.held)) + " held fixed, " + fixed(p.cells, "%.4g") + " cells per " +
+               rh::name_of(p.along) + "; points: granvisc, lines: Lube et al.'s laws"};
     f.x = {"a = h0 / r0", true, {}, {}};
     f.y = {"(r_inf - r0) / r0 (solid), h_inf / r0 (dashed)", true, {}, {}};
     f.height = 460;

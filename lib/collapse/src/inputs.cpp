@@ -107,19 +107,14 @@ std::vector<Parameter> sweep_parameters(SweepInputs& in) {
                      .range(0, inf, true)
                      .optional(),
                  ParamGroup::sweep, "geometry"),
-        in_group(rh::choice(
-                     "sweep_held_fixed", p.held, {"volume", "r0"}, [](HeldFixed h) { return to_string(h); },
-                     [](const std::string& s) { return held_fixed_from_string(s); },
-                     "what the sweep keeps of the case: its volume or its r0")
+        in_group(rh::choice("sweep_held_fixed", p.held, "what the sweep keeps of the case: its volume or its r0")
                      .named_by("--sweep-hold"),
                  ParamGroup::sweep, "geometry"),
         in_group(rh::number("sweep_cells", p.cells, "", "sweep: cells per reference length (--sweep-cells-along)")
                      .range(2, 10000),
                  ParamGroup::sweep, "numerics"),
-        in_group(rh::choice(
-                     "sweep_cells_along", p.along, {"h0", "r0", "shorter"}, [](CellsAlong c) { return to_string(c); },
-                     [](const std::string& s) { return cells_along_from_string(s); },
-                     "sweep: the reference length of the cell: h0, r0, or the shorter of the two"),
+        in_group(rh::choice("sweep_cells_along", p.along,
+                            "sweep: the reference length of the cell: h0, r0, or the shorter of the two"),
                  ParamGroup::sweep, "numerics"),
         in_group(
             rh::number("sweep_t_factor", p.t_factor, "", "sweep: t_end = factor x sqrt(h0/g)").range(0, 1000, true),

@@ -188,12 +188,12 @@ json summary_json(const CollapseCase& c, const std::vector<RunResult>& runs, con
                           {"cross_terms", true},
                           {"air_viscous_stress", s.air_viscous_stress},
                           {"momentum_advection", true},
-                          {"momentum_advection_scheme", to_string(s.solver.advection)},
-                          {"momentum_transport", to_string(s.solver.momentum_transport)},
-                          {"wall_viscosity", to_string(s.solver.wall_viscosity)},
+                          {"momentum_advection_scheme", rh::name_of(s.solver.advection)},
+                          {"momentum_transport", rh::name_of(s.solver.momentum_transport)},
+                          {"wall_viscosity", rh::name_of(s.solver.wall_viscosity)},
                           {"friction_law", rh::to_string(c.sand.friction.law)}};
     summary["diagnostics"] = s.diagnostics.names();
-    summary["linear_solver"] = to_string(s.solver.momentum_solver.preconditioner);
+    summary["linear_solver"] = rh::name_of(s.solver.momentum_solver.preconditioner);
     summary["threads"] = axisym::threads();
     return summary;
 }
@@ -209,8 +209,8 @@ std::string summary_text(const CollapseCase& c, const std::vector<RunResult>& ru
     else t += "Lube et al. (2004): a law for cylinders, not compared for a ring (runout = outer front)\n";
     t += std::string("effects: implicit viscous term (complete, hoop term), air viscous stress ") +
          (s.air_viscous_stress ? "on" : "off (inviscid air)") + ", momentum advection on (" +
-         to_string(s.solver.advection) + ", " + to_string(s.solver.momentum_transport) + " form), wall viscosity " +
-         to_string(s.solver.wall_viscosity) + "\n";
+         rh::name_of(s.solver.advection) + ", " + rh::name_of(s.solver.momentum_transport) + " form), wall viscosity " +
+         rh::name_of(s.solver.wall_viscosity) + "\n";
     std::string dn;
     for (const auto& n : s.diagnostics.names()) dn += (dn.empty() ? "" : ", ") + n;
     t += "diagnostics: " + (dn.empty() ? std::string("none") : dn) + "\n\n";

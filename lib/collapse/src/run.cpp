@@ -321,12 +321,19 @@ private:
 
 }  // namespace
 
+const rheology::NameTable<RunStatus>& name_table(RunStatus) {
+    static const rheology::NameTable<RunStatus> t{"run status",
+                                                  {{RunStatus::completed, "completed"},
+                                                   {RunStatus::interrupted, "interrupted"},
+                                                   {RunStatus::step_limit, "step limit"},
+                                                   {RunStatus::wall_limit, "wall-time limit"},
+                                                   {RunStatus::blow_up, "blow-up"},
+                                                   {RunStatus::error, "error"}}};
+    return t;
+}
+
 std::string status_text(const RunResult& r) {
-    switch (r.status) {
-        case RunStatus::completed: return "completed";
-        case RunStatus::interrupted: return "interrupted";
-        default: return r.status_message;
-    }
+    return r.status_message.empty() ? rheology::name_of(r.status) : r.status_message;
 }
 
 // The loop, as Basilisk's run.h reads: until the last output time, stop when asked or out of

@@ -24,11 +24,11 @@ json case_report_json(const collapse::CollapseCase& c, const OpenfoamOptions& o,
               {"friction", rheology::to_string(c.sand.friction.law)},
               {"solver", w.solver},
               {"procs", o.procs},
-              {"decomposition", decomposition_name(o.decomposition)},
+              {"decomposition", rheology::name_of(o.decomposition)},
               {"domain", w.domain},
               {"cells", w.cells},
               {"wedge_deg", wedge ? json(degrees(o.wedge_angle)) : json(nullptr)},
-              {"time_stepping", time_stepping_name(o.time_stepping)},
+              {"time_stepping", rheology::name_of(o.time_stepping)},
               {"cells_r", w.cells_r},
               {"cells_z", w.cells_z},
               {"cell", c.numerics.cell},
@@ -39,7 +39,7 @@ json case_report_json(const collapse::CollapseCase& c, const OpenfoamOptions& o,
               {"files", w.files},
               {"run", "cd " + w.dir.string() + " && ./Allrun"}};
     if (o.domain == Domain::slope)
-        j["slope"] = {{"slope_deg", degrees(o.slope.slope)},  {"column", column_shape_name(o.slope.column)},
+        j["slope"] = {{"slope_deg", degrees(o.slope.slope)},  {"column", rheology::name_of(o.slope.column)},
                       {"column_width", o.slope.column_width}, {"column_x", o.slope.column_x},
                       {"domain_x", o.slope.length},           {"domain_y", o.slope.half_width}};
     if (!wedge) j["cells_xyz"] = {w.cells_x, w.cells_y, w.cells_z};
@@ -54,7 +54,7 @@ std::string case_report_text(const collapse::CollapseCase& c, const OpenfoamOpti
                                        std::to_string(w.cells_y) + " x " + std::to_string(w.cells_z) + " cells";
     return "OpenFOAM case " + w.dir.string() + ": " + c.name + ", " + w.model + " (friction " +
            rheology::to_string(c.sand.friction.law) + "), " + w.solver + " on " + std::to_string(o.procs) +
-           " process(es), " + mesh + ", time step " + time_stepping_name(o.time_stepping) + " (maxDeltaT " +
+           " process(es), " + mesh + ", time step " + rheology::name_of(o.time_stepping) + " (maxDeltaT " +
            io::significant(case_max_delta_t(c, o)) + " s), " + std::to_string(w.files.size()) + " files\nrun it: cd " +
            w.dir.string() + " && ./Allrun\n";
 }

@@ -96,8 +96,8 @@ WrittenCase write_case(const collapse::CollapseCase& c, const OpenfoamOptions& g
 
     out.dir = dir;
     out.model = plugin_model_name(c.sand.surface);
-    out.solver = solver_name(o.solver);
-    out.domain = domain_name(o.domain);
+    out.solver = rheology::name_of(o.solver);
+    out.domain = rheology::name_of(o.domain);
     if (wedge) {
         out.cells_r = mesh.n_r;
         out.cells_z = mesh.n_z;

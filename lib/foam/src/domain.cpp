@@ -10,28 +10,16 @@ namespace granvisc::foam {
 
 using detail::num;
 
-const char* domain_name(Domain d) {
-    switch (d) {
-        case Domain::wedge: return "wedge";
-        case Domain::quarter: return "quarter";
-        case Domain::slope: return "slope";
-    }
-    return "wedge";
+const rheology::NameTable<Domain>& name_table(Domain) {
+    static const rheology::NameTable<Domain> t{
+        "openfoam domain", {{Domain::wedge, "wedge"}, {Domain::quarter, "quarter"}, {Domain::slope, "slope"}}};
+    return t;
 }
 
-Domain parse_domain(const std::string& name) {
-    if (name == "wedge") return Domain::wedge;
-    if (name == "quarter") return Domain::quarter;
-    if (name == "slope") return Domain::slope;
-    throw std::invalid_argument("domain = '" + name + "': expected wedge, quarter or slope");
-}
-
-const char* column_shape_name(ColumnShape s) { return s == ColumnShape::cylinder ? "cylinder" : "box"; }
-
-ColumnShape parse_column_shape(const std::string& name) {
-    if (name == "cylinder") return ColumnShape::cylinder;
-    if (name == "box") return ColumnShape::box;
-    throw std::invalid_argument("column = '" + name + "': expected cylinder or box");
+const rheology::NameTable<ColumnShape>& name_table(ColumnShape) {
+    static const rheology::NameTable<ColumnShape> t{"column",
+                                                    {{ColumnShape::cylinder, "cylinder"}, {ColumnShape::box, "box"}}};
+    return t;
 }
 
 SlopeScene resolve_slope(const SlopeScene& s, double r0) {

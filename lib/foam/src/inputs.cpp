@@ -23,24 +23,17 @@ std::vector<rheology::Parameter> parameters(Inputs& in) {
         rh::angle("wedge", o.wedge_angle, "OpenFOAM wedge opening angle (null: 5 deg; wedge domain only)")
             .range(0, 10, true)
             .optional(),
-        rh::choice(
-            "openfoam_domain", o.domain, {"wedge", "quarter", "slope"},
-            [](Domain d) { return std::string(domain_name(d)); }, [](const std::string& s) { return parse_domain(s); },
-            "OpenFOAM domain: wedge (axisymmetric), quarter (3D quarter of the column, two symmetry planes) or "
-            "slope (3D column on an inclined plane, half domain)"),
-        rh::choice(
-            "decomposition", o.decomposition, {"simple", "scotch"},
-            [](Decomposition d) { return std::string(decomposition_name(d)); },
-            [](const std::string& s) { return parse_decomposition(s); },
-            "decomposePar method for --procs: simple (fewest cut faces) or scotch"),
+        rh::choice("openfoam_domain", o.domain,
+                   "OpenFOAM domain: wedge (axisymmetric), quarter (3D quarter of the column, two symmetry planes) or "
+                   "slope (3D column on an inclined plane, half domain)"),
+        rh::choice("decomposition", o.decomposition,
+                   "decomposePar method for --procs: simple (fewest cut faces) or scotch"),
         rh::angle("slope", sl.slope, "slope domain: inclination of the base plane (null: 15 deg)")
             .range(0, 45, false, true)
             .optional()
             .in(rh::ParamGroup::openfoam, "geometry"),
-        rh::choice(
-            "column", sl.column, {"cylinder", "box"}, [](ColumnShape c) { return std::string(column_shape_name(c)); },
-            [](const std::string& s) { return parse_column_shape(s); },
-            "slope domain: the column, a cylinder of radius r0 or a box 2 r0 long (null: cylinder)")
+        rh::choice("column", sl.column,
+                   "slope domain: the column, a cylinder of radius r0 or a box 2 r0 long (null: cylinder)")
             .optional()
             .in(rh::ParamGroup::openfoam, "geometry"),
         rh::number("column_width", sl.column_width, "m",
@@ -64,14 +57,9 @@ std::vector<rheology::Parameter> parameters(Inputs& in) {
             .optional()
             .in(rh::ParamGroup::openfoam, "geometry"),
         rh::integer("procs", o.procs, "OpenFOAM MPI processes for Allrun (decomposePar + mpirun)").range(1, 4096),
+        rh::choice("solver", o.solver, "OpenFOAM solver"),
         rh::choice(
-            "solver", o.solver, {"interFoam", "multiphaseInterFoam"},
-            [](Solver s) { return std::string(solver_name(s)); }, [](const std::string& s) { return parse_solver(s); },
-            "OpenFOAM solver"),
-        rh::choice(
-            "openfoam_time_step", o.time_stepping, {"viscous-limit", "courant"},
-            [](TimeStepping t) { return std::string(time_stepping_name(t)); },
-            [](const std::string& s) { return parse_time_stepping(s); },
+            "openfoam_time_step", o.time_stepping,
             "OpenFOAM time stepping: viscous-limit (momentum predictor, dt <= min(max_dt, 0.5 cell^2 / nu_max): "
             "robust, tiny steps) or courant (no momentum predictor, dt by the Courant number and max_dt: 70x fewer "
             "steps at 10 mm cells, ~1000x at 1.67 mm)"),

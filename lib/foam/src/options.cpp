@@ -16,30 +16,22 @@ std::string num(double v) {
 }
 }  // namespace
 
-const char* solver_name(Solver s) { return s == Solver::inter_foam ? "interFoam" : "multiphaseInterFoam"; }
-
-Solver parse_solver(const std::string& name) {
-    if (name == "interFoam") return Solver::inter_foam;
-    if (name == "multiphaseInterFoam") return Solver::multiphase_inter_foam;
-    throw std::invalid_argument("solver = '" + name + "': expected interFoam or multiphaseInterFoam");
+const rheology::NameTable<Solver>& name_table(Solver) {
+    static const rheology::NameTable<Solver> t{
+        "solver", {{Solver::inter_foam, "interFoam"}, {Solver::multiphase_inter_foam, "multiphaseInterFoam"}}};
+    return t;
 }
 
-const char* time_stepping_name(TimeStepping t) {
-    return t == TimeStepping::viscous_limit ? "viscous-limit" : "courant";
+const rheology::NameTable<TimeStepping>& name_table(TimeStepping) {
+    static const rheology::NameTable<TimeStepping> t{
+        "openfoam time step", {{TimeStepping::viscous_limit, "viscous-limit"}, {TimeStepping::courant, "courant"}}};
+    return t;
 }
 
-TimeStepping parse_time_stepping(const std::string& name) {
-    if (name == "viscous-limit") return TimeStepping::viscous_limit;
-    if (name == "courant") return TimeStepping::courant;
-    throw std::invalid_argument("time stepping = '" + name + "': expected viscous-limit or courant");
-}
-
-const char* decomposition_name(Decomposition d) { return d == Decomposition::simple ? "simple" : "scotch"; }
-
-Decomposition parse_decomposition(const std::string& name) {
-    if (name == "simple") return Decomposition::simple;
-    if (name == "scotch") return Decomposition::scotch;
-    throw std::invalid_argument("decomposition = '" + name + "': expected simple or scotch");
+const rheology::NameTable<Decomposition>& name_table(Decomposition) {
+    static const rheology::NameTable<Decomposition> t{
+        "decomposition", {{Decomposition::simple, "simple"}, {Decomposition::scotch, "scotch"}}};
+    return t;
 }
 
 void validate(const OpenfoamOptions& o) {

@@ -19,13 +19,13 @@
 namespace granvisc::foam {
 
 std::string allrun(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
-    const std::string solver = solver_name(o.solver);
+    const std::string solver = rheology::name_of(o.solver);
     const std::string n = std::to_string(o.procs);
     std::string s =
         "#!/bin/bash\n"
         "# granvisc collapse case '" +
-        c.name + "', " + domain_name(o.domain) + " domain, sand model " + plugin_model_name(c.sand.surface) +
-        ", solver " + solver + ", decomposed for " + n + " process(es) (" + decomposition_name(o.decomposition) +
+        c.name + "', " + rheology::name_of(o.domain) + " domain, sand model " + plugin_model_name(c.sand.surface) +
+        ", solver " + solver + ", decomposed for " + n + " process(es) (" + rheology::name_of(o.decomposition) +
         ").\n"
         "# Usage: ./Allrun [-np N] [plugin]   (N must be the " +
         n +

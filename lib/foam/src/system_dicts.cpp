@@ -23,7 +23,7 @@ double write_interval(const collapse::Numerics& n) {
 std::string control_dict(const collapse::CollapseCase& c, const OpenfoamOptions& o) {
     const collapse::Numerics& n = c.numerics;
     std::string s = detail::header("dictionary", "system", "controlDict");
-    s += std::string("application     ") + solver_name(o.solver) + ";\n\n";
+    s += std::string("application     ") + rheology::name_of(o.solver) + ";\n\n";
     s += "startFrom       latestTime;\nstartTime       0;\nstopAt          endTime;\n";
     s += "endTime         " + num(n.t_end) + ";\n";
     const double dt_max = max_delta_t(n.cell, c.sand.nu_max, n.max_dt, o);

@@ -37,11 +37,7 @@ std::vector<Parameter> parameters(Inputs& in) {
     };
     for (auto& p : s1::layer_parameters(in.layer)) rows.push_back(std::move(p));
     std::vector<Parameter> more = {
-        in_group(rh::choice(
-                     "width_shape", in.spread.width_shape, {"exponential", "linear"},
-                     [](s1::WidthShape s) { return std::string(s1::to_string(s)); },
-                     [](const std::string& s) { return s1::width_shape_from_string(s); },
-                     "quasi2d: shape of the channel width b(x)/b(0)"),
+        in_group(rh::choice("width_shape", in.spread.width_shape, "quasi2d: shape of the channel width b(x)/b(0)"),
                  G::geometry),
         in_group(rh::number("width_ratio", in.spread.width_ratio, "", "quasi2d: b(x_end)/b(0)").range(0, inf, true),
                  G::geometry),
@@ -71,12 +67,9 @@ std::vector<Parameter> parameters(Inputs& in) {
         in_group(rh::number("atol", m.ida.atol, "", "IDA absolute tolerance (scaled unknowns)").range(0, 1, true, true),
                  G::numerics),
         in_group(rh::integer("max_steps", m.ida.max_steps, "IDA step limit").range(1, 1e9), G::numerics),
-        in_group(rh::choice(
-                     "formulation", m.formulation, {"transient", "march"},
-                     [](s1::Formulation f) { return std::string(s1::to_string(f)); },
-                     [](const std::string& s) { return s1::formulation_from_string(s); },
-                     "quasi2d: transient (time-dependent on N_x stations, full tensor, hydrostatic gradient) or "
-                     "march (fast reduced model: viscosity without D_xx, no hydrostatic gradient)"),
+        in_group(rh::choice("formulation", m.formulation,
+                            "quasi2d: transient (time-dependent on N_x stations, full tensor, hydrostatic gradient) or "
+                            "march (fast reduced model: viscosity without D_xx, no hydrostatic gradient)"),
                  G::numerics),
         in_group(rh::integer("nx", m.nx, "quasi2d transient: stations N_x downstream of the inlet").range(2, 4096),
                  G::numerics),
@@ -88,12 +81,9 @@ std::vector<Parameter> parameters(Inputs& in) {
                             "quasi2d transient: steady when max|dU/dt|, |dh/dt| (scaled by U0, H per L/U0) < this")
                      .range(0, 1, true, true),
                  G::numerics),
-        in_group(rh::choice(
-                     "linear_solver", m.linear_solver, {"spgmr", "band"},
-                     [](s1::TransientSolver s) { return std::string(s1::to_string(s)); },
-                     [](const std::string& s) { return s1::transient_solver_from_string(s); },
-                     "quasi2d transient: spgmr (Krylov, exact block lower-triangular preconditioner) or band "
-                     "(direct)"),
+        in_group(rh::choice("linear_solver", m.linear_solver,
+                            "quasi2d transient: spgmr (Krylov, exact block lower-triangular preconditioner) or band "
+                            "(direct)"),
                  G::numerics),
         in_group(rh::integer("stations", m.stations, "quasi2d march: output stations along x").range(2, 1e6),
                  G::numerics),

@@ -52,7 +52,7 @@ json params_json(const solver1d::LayerParams& layer, const solver1d::SpreadingPa
             {"nu_min", v.nu_min},
             {"nu_max", v.nu_max},
             {"mn_calibration", rh::to_string(v.mn_calibration)},
-            {"width_shape", to_string(spread.width_shape)},
+            {"width_shape", rh::name_of(spread.width_shape)},
             {"width_ratio", spread.width_ratio},
             {"length_factor", spread.length_factor},
             {"shallow_eps_max", spread.shallow_eps_max},
@@ -203,12 +203,12 @@ json sweep_json(const AutoSweep& s, const solver1d::LayerParams& layer, const so
         {"wall_s", res.wall_s},
         {"threads", sweep.threads},
         {"options",
-         {{"formulation", to_string(march.formulation)},
+         {{"formulation", rh::name_of(march.formulation)},
           {"nz", march.nz},
           {"nx", march.nx},
           {"x_stretch", march.x_stretch},
           {"transient_steady_tol", march.steady_tol},
-          {"linear_solver", to_string(march.linear_solver)},
+          {"linear_solver", rh::name_of(march.linear_solver)},
           {"rtol", march.ida.rtol},
           {"atol", march.ida.atol},
           {"max_steps", march.ida.max_steps},
@@ -236,11 +236,11 @@ std::string sweep_text(const AutoSweep& s, const solver1d::LayerParams& layer, c
                     : "marched downslope (reduced: viscosity without D_xx, no hydrostatic gradient)")
       << ", SUNDIALS IDA\n"
       << "  slope " << fmt(layer.slope / deg) << " deg, inlet depth " << fmt(layer.depth) << " m, width "
-      << to_string(spread.width_shape) << " x" << fmt(spread.width_ratio) << " over " << fmt(spread.length_factor)
+      << rh::name_of(spread.width_shape) << " x" << fmt(spread.width_ratio) << " over " << fmt(spread.length_factor)
       << " L, N_z " << march.nz << ", rtol " << fmt(march.ida.rtol) << ", atol " << fmt(march.ida.atol) << ", ";
     if (transient)
         o << "N_x " << march.nx << " (x-stretch " << fmt(march.x_stretch) << "), steady tol " << fmt(march.steady_tol)
-          << ", " << to_string(march.linear_solver) << "\n";
+          << ", " << rh::name_of(march.linear_solver) << "\n";
     else o << march.stations << " stations\n";
     o << "  eps      model  max|theta|  (z/h, x/L)      eq.45   dissip.|theta|<5  du_mean vs dp  dtau_b vs dp  "
          "steps  wall [s]\n";

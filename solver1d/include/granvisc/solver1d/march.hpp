@@ -56,13 +56,13 @@
 
 #include "granvisc/solver1d/ida.hpp"
 #include "granvisc/solver1d/layer.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::solver1d {
 
 enum class WidthShape { exponential, linear };
-const char* to_string(WidthShape s);
-/// "exponential" or "linear"; throws std::invalid_argument listing the valid names.
-WidthShape width_shape_from_string(const std::string& s);
+/// Its names (rheology/names.hpp): exponential, linear.
+const rheology::NameTable<WidthShape>& name_table(WidthShape);
 
 /// The downslope variation of the layer (the width; the depth follows from the flux).
 struct SpreadingParams {
@@ -82,16 +82,14 @@ void width_profile(const SpreadingParams& s, double xs, double& w, double& beta)
 /// full tensor in the viscosity, hydrostatic gradient) or this file's steady downslope march (a
 /// fast reduced model: viscosity without D_xx, no hydrostatic gradient).
 enum class Formulation { transient, march };
-const char* to_string(Formulation f);
-/// "transient" or "march"; throws std::invalid_argument listing the valid names.
-Formulation formulation_from_string(const std::string& s);
+/// Its names (rheology/names.hpp): transient, march.
+const rheology::NameTable<Formulation>& name_table(Formulation);
 
 /// The transient formulation's linear solver: SPGMR with the block lower-triangular
 /// preconditioner (exact up to difference quotients, transient.hpp) or IDA's banded direct solver.
 enum class TransientSolver { spgmr, band };
-const char* to_string(TransientSolver s);
-/// "spgmr" or "band"; throws std::invalid_argument listing the valid names.
-TransientSolver transient_solver_from_string(const std::string& s);
+/// Its names (rheology/names.hpp): spgmr, band.
+const rheology::NameTable<TransientSolver>& name_table(TransientSolver);
 
 /// Options of a quasi-2D run (both formulations; the fields marked transient/march apply to one).
 struct MarchOptions {

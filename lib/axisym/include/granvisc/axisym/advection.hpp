@@ -26,15 +26,14 @@
 #include <vector>
 
 #include "granvisc/axisym/grid.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::axisym {
 
 enum class AdvectionScheme { upwind, tvd };
 
-/// "upwind" / "tvd".
-std::string to_string(AdvectionScheme s);
-/// Parses "upwind" or "tvd"; throws std::invalid_argument naming the value otherwise.
-AdvectionScheme advection_scheme_from_string(const std::string& s);
+/// Its names (rheology/names.hpp): tvd, upwind.
+const rheology::NameTable<AdvectionScheme>& name_table(AdvectionScheme);
 
 namespace detail {
 /// The values of phi along a CV face's normal, in increasing coordinate: l2, l | face | r, r2.

@@ -23,13 +23,13 @@
 #include <vector>
 
 #include "granvisc/axisym/sparse.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::axisym {
 
 enum class Preconditioner { multigrid, jacobi, ldlt };
-const char* to_string(Preconditioner p);
-/// "multigrid", "jacobi" or "ldlt"; throws std::invalid_argument listing them.
-Preconditioner preconditioner_from_string(const std::string& name);
+/// Its names (rheology/names.hpp): multigrid, jacobi, ldlt.
+const rheology::NameTable<Preconditioner>& name_table(Preconditioner);
 
 struct LinearSolverOptions {
     Preconditioner preconditioner = Preconditioner::multigrid;  ///< see above

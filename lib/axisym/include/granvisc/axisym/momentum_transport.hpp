@@ -25,15 +25,14 @@
 #include "granvisc/axisym/advection.hpp"
 #include "granvisc/axisym/grid.hpp"
 #include "granvisc/axisym/vof.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::axisym {
 
 /// How the momentum is advected: advective form (advection.hpp) or moved with the mass fluxes (here).
 enum class MomentumTransportForm { advective, conservative };
-/// "advective" / "conservative".
-std::string to_string(MomentumTransportForm f);
-/// Parses "advective" or "conservative"; throws std::invalid_argument naming the value otherwise.
-MomentumTransportForm momentum_transport_from_string(const std::string& s);
+/// Its names (rheology/names.hpp): advective, conservative.
+const rheology::NameTable<MomentumTransportForm>& name_table(MomentumTransportForm);
 
 class MomentumTransport {
 public:

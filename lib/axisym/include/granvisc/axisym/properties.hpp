@@ -24,6 +24,7 @@
 #include "granvisc/axisym/grid.hpp"
 #include "granvisc/axisym/mixture.hpp"
 #include "granvisc/rheology/rheology.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::axisym {
 
@@ -93,10 +94,8 @@ void compute_density(const Grid& g, const std::vector<double>& alpha, const Mate
 ///              to rest at mu g as a thick one does.
 /// The default is `wall` (SolverOptions): the base of a collapse carries Coulomb friction by construction.
 enum class WallViscosity { cell_mean, wall };
-/// "cell-mean" / "wall".
-std::string to_string(WallViscosity w);
-/// Parses "cell-mean" or "wall"; throws std::invalid_argument naming the value otherwise.
-WallViscosity wall_viscosity_from_string(const std::string& s);
+/// Its names (rheology/names.hpp): cell-mean, wall.
+const rheology::NameTable<WallViscosity>& name_table(WallViscosity);
 
 /// Cell, face and corner viscosities from alpha, the strain rate in pr and the pressure p.
 void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const std::vector<double>& p,

@@ -35,15 +35,16 @@
 #include "granvisc/collapse/run.hpp"
 #include "granvisc/collapse/case.hpp"
 #include "granvisc/rheology/rheology.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::collapse {
 
 enum class HeldFixed { volume, r0 };
 enum class CellsAlong { h0, r0, shorter };
-HeldFixed held_fixed_from_string(const std::string& s);    ///< "volume", "r0"; throws std::invalid_argument
-CellsAlong cells_along_from_string(const std::string& s);  ///< "h0", "r0", "shorter"
-std::string to_string(HeldFixed h);
-std::string to_string(CellsAlong c);
+/// Its names (rheology/names.hpp): volume, r0.
+const rheology::NameTable<HeldFixed>& name_table(HeldFixed);
+/// Its names (rheology/names.hpp): h0, r0, shorter.
+const rheology::NameTable<CellsAlong>& name_table(CellsAlong);
 
 struct AspectSweepParams {
     std::vector<double> aspects{0.25, 0.5, 1, 1.5, 2, 3, 4};  ///< a = h0/r0; each > 0 and finite, increasing

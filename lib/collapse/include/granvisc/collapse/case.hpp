@@ -84,15 +84,10 @@ struct CollapseCase {
 /// to its field: the geometry (in a scene each optional, null taking the preset's), gravity, the
 /// air's, the numerics and the runout threshold. validate() checks their ranges here and nowhere
 /// else; the collapse command's scene keys are made from them.
-inline const std::vector<std::string>& shape_names() {
-    static const std::vector<std::string> names = {"cylinder", "ring"};
-    return names;
-}
-inline std::string to_string(Shape s) { return s == Shape::ring ? "ring" : "cylinder"; }
-inline Shape shape_from_name(const std::string& n) {
-    if (n == "ring") return Shape::ring;
-    if (n == "cylinder") return Shape::cylinder;
-    throw std::invalid_argument(rheology::unknown_name_message("shape", n, shape_names()));
+/// The shapes' names (rheology/names.hpp).
+inline const rheology::NameTable<Shape>& name_table(Shape) {
+    static const rheology::NameTable<Shape> t{"shape", {{Shape::cylinder, "cylinder"}, {Shape::ring, "ring"}}};
+    return t;
 }
 
 inline std::vector<rheology::Parameter> geometry_parameters(Geometry& g) {
@@ -103,8 +98,7 @@ inline std::vector<rheology::Parameter> geometry_parameters(Geometry& g) {
         return p.optional();
     };
     return {
-        geo(rheology::choice("shape", g.shape, shape_names(), to_string, shape_from_name,
-                             "cylinder or ring (null: the preset's)")),
+        geo(rheology::choice("shape", g.shape, "cylinder or ring (null: the preset's)")),
         geo(rheology::number("h0", g.h0, "m", "initial height h0 (null: the preset's)").range(0, inf, true)),
         geo(rheology::number("r0", g.r0, "m", "cylinder radius, or ring width, r0 (null: the preset's)")
                 .range(0, inf, true)),

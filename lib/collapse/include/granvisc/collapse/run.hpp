@@ -30,6 +30,7 @@
 #include "granvisc/axisym/solver.hpp"
 #include "granvisc/axisym/step_control.hpp"
 #include "granvisc/collapse/case.hpp"
+#include "granvisc/rheology/names.hpp"
 #include "granvisc/rheology/parameter.hpp"
 
 namespace granvisc::collapse {
@@ -82,6 +83,8 @@ enum class RunStatus {
     blow_up,      ///< a step failed after its retries
     error,        ///< an exception (the aspect sweep records it instead of throwing)
 };
+/// Its names (rheology/names.hpp): completed, interrupted, step limit, wall-time limit, blow-up, error.
+const rheology::NameTable<RunStatus>& name_table(RunStatus);
 
 struct RunResult {
     std::string model;  ///< "dp", "mc", "mn"
@@ -123,7 +126,7 @@ struct RunCallbacks {
         on_state;
 };
 
-/// The status as the reports write it: "completed", "interrupted", or the message.
+/// The status as the reports write it: its name, or its message where it has one.
 std::string status_text(const RunResult& r);
 
 /// The grid of the case (validate(case) first).

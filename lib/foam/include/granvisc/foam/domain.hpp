@@ -22,21 +22,18 @@
 #include <string>
 
 #include "granvisc/rheology/constants.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::foam {
 
 enum class Domain { wedge, quarter, slope };
 
-/// "wedge", "quarter" or "slope".
-const char* domain_name(Domain d);
-/// The inverse of domain_name; throws std::invalid_argument listing the valid names.
-Domain parse_domain(const std::string& name);
+/// Its names (rheology/names.hpp): wedge, quarter, slope.
+const rheology::NameTable<Domain>& name_table(Domain);
 
 enum class ColumnShape { cylinder, box };
-/// "cylinder" or "box".
-const char* column_shape_name(ColumnShape s);
-/// The inverse of column_shape_name; throws std::invalid_argument listing the valid names.
-ColumnShape parse_column_shape(const std::string& name);
+/// Its names (rheology/names.hpp): cylinder, box.
+const rheology::NameTable<ColumnShape>& name_table(ColumnShape);
 
 constexpr double max_slope = 45.0 * rheology::pi / 180.0;  ///< slopes accepted: [0, 45) deg [rad]
 

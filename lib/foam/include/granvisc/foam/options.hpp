@@ -17,6 +17,7 @@
 
 #include "granvisc/foam/domain.hpp"
 #include "granvisc/rheology/constants.hpp"
+#include "granvisc/rheology/names.hpp"
 
 namespace granvisc::foam {
 
@@ -25,10 +26,8 @@ enum class Solver {
     multiphase_inter_foam  ///< multiphaseInterFoam: phases sand, air with alpha.sand, alpha.air
 };
 
-/// OpenFOAM's name of the solver executable: "interFoam" or "multiphaseInterFoam".
-const char* solver_name(Solver s);
-/// The inverse of solver_name; throws std::invalid_argument listing the valid names.
-Solver parse_solver(const std::string& name);
+/// Its names (rheology/names.hpp): interFoam, multiphaseInterFoam.
+const rheology::NameTable<Solver>& name_table(Solver);
 
 /// How the OpenFOAM case limits its time step and treats the viscous term (their costs and
 /// accuracies on the low cylinder: lib/foam/README.md):
@@ -43,20 +42,16 @@ Solver parse_solver(const std::string& name);
 ///                  sensitive.
 enum class TimeStepping { viscous_limit, courant };
 
-/// "viscous-limit" or "courant".
-const char* time_stepping_name(TimeStepping t);
-/// The inverse of time_stepping_name; throws std::invalid_argument listing the valid names.
-TimeStepping parse_time_stepping(const std::string& name);
+/// Its names (rheology/names.hpp): viscous-limit, courant.
+const rheology::NameTable<TimeStepping>& name_table(TimeStepping);
 
 /// How decomposePar splits the mesh for --procs N: simple (a regular n_x x n_y x n_z split of
 /// the box, the one that cuts the fewest faces; the wedge's single layer is never split) or
 /// scotch (graph partitioning, balanced cells, any shape).
 enum class Decomposition { simple, scotch };
 
-/// "simple" or "scotch".
-const char* decomposition_name(Decomposition d);
-/// The inverse of decomposition_name; throws std::invalid_argument listing the valid names.
-Decomposition parse_decomposition(const std::string& name);
+/// Its names (rheology/names.hpp): simple, scotch.
+const rheology::NameTable<Decomposition>& name_table(Decomposition);
 
 constexpr double max_wedge_angle = 10.0 * rheology::pi / 180.0;  ///< largest wedge_angle accepted [rad]
 

@@ -74,14 +74,9 @@ inline std::vector<Parameter> material_parameters(ViscosityParams& v) {
 inline std::vector<Parameter> effect_parameters(ViscosityParams& v) {
     std::vector<Parameter> rows = {
         choice(
-            "friction", v.friction.law, friction_law_names(), [](FrictionLaw f) { return std::string(to_string(f)); },
-            [](const std::string& s) { return friction_law_from_name(s); },
+            "friction", v.friction.law,
             "friction law: constant (mu = sin phi), mu_i (Jop et al. 2006) or mu_i_regularised (Barker & Gray 2017)"),
-        choice(
-            "mn_calibration", v.mn_calibration, mn_calibration_names(),
-            [](MnCalibration c) { return std::string(to_string(c)); },
-            [](const std::string& s) { return mn_calibration_from_name(s); },
-            "k_MN: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)"),
+        choice("mn_calibration", v.mn_calibration, "k_MN: isochoric (eq. 34) or meridian (MN = MC at +-30 deg)"),
     };
     for (Parameter& p : rows) p.in(ParamGroup::effects);
     return rows;

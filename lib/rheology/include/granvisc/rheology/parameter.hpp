@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "constants.hpp"
+#include "names.hpp"
 
 namespace granvisc {
 namespace rheology {
@@ -183,7 +184,7 @@ inline Parameter text(std::string name, std::string& field, std::string help, st
     p.choices = std::move(choices);
     return p;
 }
-/// A name bound to an enum through its two conversions (the enum's name table).
+/// A name bound to an enum through its two conversions.
 template <class E, class ToName, class FromName>
 Parameter choice(std::string name, E& field, std::vector<std::string> choices, ToName to_name, FromName from_name,
                  std::string help) {
@@ -197,6 +198,13 @@ Parameter choice(std::string name, E& field, std::vector<std::string> choices, T
         [&field, from_name](const ParamValue& v) { field = from_name(v.text); });
     p.choices = std::move(choices);
     return p;
+}
+/// A name bound to an enum through its name table (names.hpp).
+template <class E>
+Parameter choice(std::string name, E& field, std::string help) {
+    return choice(
+        std::move(name), field, names_of<E>(), [](E e) { return std::string(name_of(e)); },
+        [](const std::string& s) { return from_name<E>(s); }, std::move(help));
 }
 inline Parameter numbers(std::string name, std::vector<double>& field, std::string unit, std::string help) {
     return detail::bound_member(std::move(name), std::move(unit), std::move(help), ParamKind::numbers, field,

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "friction.hpp"
+#include "names.hpp"
 #include "yield_surface.hpp"
 
 namespace granvisc {
@@ -128,23 +129,28 @@ inline const char* to_string(MnCalibration c) {
     return "";
 }
 
-/// "a, b, c": a list of names for messages and help texts.
-inline std::string join_names(const std::vector<std::string>& names) {
-    std::string s;
-    for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
-    return s;
+/// The friction laws' and MN calibrations' names as name tables (names.hpp), from their registries.
+inline const NameTable<FrictionLaw>& name_table(FrictionLaw) {
+    static const NameTable<FrictionLaw> t = [] {
+        NameTable<FrictionLaw> n{"friction law", {}};
+        for (const FrictionLawInfo& e : friction_law_registry) n.entries.emplace_back(e.law, e.name);
+        return n;
+    }();
+    return t;
+}
+inline const NameTable<MnCalibration>& name_table(MnCalibration) {
+    static const NameTable<MnCalibration> t = [] {
+        NameTable<MnCalibration> n{"MN calibration", {}};
+        for (const MnCalibrationInfo& e : mn_calibration_registry) n.entries.emplace_back(e.calibration, e.name);
+        return n;
+    }();
+    return t;
 }
 
 /// What each registry's names are called in messages ("unknown yield surface 'xx' ...").
 constexpr const char* surface_kind = "yield surface";
 constexpr const char* friction_law_kind = "friction law";
 constexpr const char* mn_calibration_kind = "MN calibration";
-
-/// The one wording of an unknown name: "unknown yield surface 'xx' (known: dp, mc, mn)".
-inline std::string unknown_name_message(const std::string& kind, const std::string& name,
-                                        const std::vector<std::string>& known) {
-    return "unknown " + kind + " '" + name + "' (known: " + join_names(known) + ")";
-}
 
 /// The surface of a short name; throws std::invalid_argument naming the known ones.
 /// granular_only: only the pressure-dependent surfaces count (solvers, OpenFOAM).

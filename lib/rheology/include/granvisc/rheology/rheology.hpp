@@ -8,6 +8,7 @@
 #include "friction.hpp"
 #include "lode.hpp"
 #include "material.hpp"
+#include "names.hpp"
 #include "params.hpp"
 #include "principal.hpp"
 #include "registry.hpp"
