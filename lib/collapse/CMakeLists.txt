@@ -17,6 +17,8 @@ add_library(granvisc_collapse STATIC
   src/figures.cpp
   src/field_files.cpp
   src/aspect_sweep.cpp
+  src/aspect_pool.cpp
+  src/aspect_analysis.cpp
   src/aspect_sweep_report.cpp
 )
 target_include_directories(granvisc_collapse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,33 +1,24 @@
-// granvisc collapse: the aspect-ratio sweep (see aspect_sweep.hpp).
+// granvisc collapse: the aspect-ratio sweep - its cases and its runs (see aspect_sweep.hpp; the
+// runs on worker threads: aspect_pool.cpp; the analysis of the deposits: aspect_analysis.cpp).
 #include "granvisc/rheology/constants.hpp"
 #include "granvisc/collapse/aspect_sweep.hpp"
 
+#include "aspect_sweep_parts.hpp"
+
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <thread>
-
-#include "granvisc/axisym/diagnostics.hpp"
-#include "granvisc/axisym/threads.hpp"
-#include "granvisc/collapse/pilot.hpp"
 
 namespace granvisc::collapse {
-
-namespace {
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-/// Lube et al.'s change of regime.
-constexpr double lube_break = 1.7;
-}  // namespace
 
 const rheology::NameTable<HeldFixed>& name_table(HeldFixed) {
     static const rheology::NameTable<HeldFixed> t{"sweep held fixed",
                                                   {{HeldFixed::volume, "volume"}, {HeldFixed::r0, "r0"}}};
     return t;
 }
+
 const rheology::NameTable<CellsAlong>& name_table(CellsAlong) {
     static const rheology::NameTable<CellsAlong> t{
         "sweep cells along", {{CellsAlong::h0, "h0"}, {CellsAlong::r0, "r0"}, {CellsAlong::shorter, "shorter"}}};
@@ -97,35 +88,6 @@ CollapseCase aspect_case(const CollapseCase& base, double a, const AspectSweepPa
     return c;
 }
 
-double aspect_threshold(const std::vector<double>& a, const std::vector<double>& d, double tol) {
-    for (std::size_t k = 0; k < a.size() && k < d.size(); ++k) {
-        if (!(d[k] > tol)) continue;
-        if (k == 0 || !(d[k - 1] > 0) || !std::isfinite(d[k - 1])) return a[k];
-        const double t = (std::log(tol) - std::log(d[k - 1])) / (std::log(d[k]) - std::log(d[k - 1]));
-        return std::exp(std::log(a[k - 1]) + t * (std::log(a[k]) - std::log(a[k - 1])));
-    }
-    return nan;
-}
-
-double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
-    std::vector<double> lx, ly;
-    for (std::size_t k = 0; k < x.size() && k < y.size(); ++k)
-        if (x[k] > 0 && y[k] > 0 && std::isfinite(x[k]) && std::isfinite(y[k])) {
-            lx.push_back(std::log(x[k]));
-            ly.push_back(std::log(y[k]));
-        }
-    const std::size_t n = lx.size();
-    if (n < 2) return nan;
-    const double mx = std::accumulate(lx.begin(), lx.end(), 0.0) / static_cast<double>(n);
-    const double my = std::accumulate(ly.begin(), ly.end(), 0.0) / static_cast<double>(n);
-    double sxx = 0, sxy = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        sxx += (lx[k] - mx) * (lx[k] - mx);
-        sxy += (lx[k] - mx) * (ly[k] - my);
-    }
-    return sxx > 0 ? sxy / sxx : nan;
-}
-
 bool AspectSweepResult::completed() const {
     return std::all_of(runs.begin(), runs.end(), [](const AspectRun& r) { return r.run.completed(); });
 }
@@ -158,110 +120,24 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
                std::sqrt(c.gravity * c.geometry.h0) / c.numerics.cell;
     };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost(x) > cost(y); });
-    std::atomic<std::size_t> next{0};
     RunCallbacks cb;
     cb.stop = stop;
-    auto worker = [&] {
-        axisym::set_threads(p.threads_per_run);  // this thread's OpenMP team
-        for (std::size_t i = next++; i < order.size(); i = next++) {
-            const std::size_t k = order[i];
-            AspectRun& r = out.runs[k];
-            r.a = p.aspects[k / nm];
-            try {
-                r.run = run_collapse(out.points[k / nm].case_, p.models[k % nm], rs, cb);
-            } catch (const std::exception& e) {
-                r.run.model = rheology::short_name(p.models[k % nm]);
-                r.run.status = RunStatus::error;
-                r.run.status_message = std::string("error: ") + e.what();
-            }
+    const int workers = run_on_workers(order.size(), p.workers, p.threads_per_run, [&](std::size_t i) {
+        const std::size_t k = order[i];
+        AspectRun& r = out.runs[k];
+        r.a = p.aspects[k / nm];
+        try {
+            r.run = run_collapse(out.points[k / nm].case_, p.models[k % nm], rs, cb);
+        } catch (const std::exception& e) {
+            r.run.model = rheology::short_name(p.models[k % nm]);
+            r.run.status = RunStatus::error;
+            r.run.status_message = std::string("error: ") + e.what();
         }
-    };
-    const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(p.workers), order.size()));
-    if (workers <= 1) {
-        const int before = axisym::threads();
-        worker();
-        axisym::set_threads(before);
-    } else {
-        std::vector<std::thread> pool;
-        for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
-        for (auto& t : pool) t.join();
-    }
+    });
     out.workers = workers;
     out.threads_per_run = p.threads_per_run;
 
-    // per a: contours, the front's settling, the differences against DP
-    std::vector<double> shape(na, nan), runout(na, nan), body(na, nan);
-    for (std::size_t ia = 0; ia < na; ++ia) {
-        AspectPoint& pt = out.points[ia];
-        const axisym::Grid g = case_grid(pt.case_);
-        std::vector<double> levels;
-        for (double f : p.contour_levels) levels.push_back(f * pt.lube_final_height);
-        bool all_ok = true;
-        double worst = 0, worst_runout = 0, worst_body = 0;
-        for (std::size_t im = 0; im < nm; ++im) {
-            AspectRun& r = out.runs[ia * nm + im];
-            const bool ok = r.run.completed();
-            all_ok = all_ok && ok;
-            if (!ok) continue;
-            for (double l : levels) r.contours.push_back(axisym::runout_radius(g, r.run.h_final, l, r.run.r_start));
-            r.runout_at_settle = nan;
-            for (const auto& s : r.run.snapshots)
-                if (s.label != "end") r.runout_at_settle = s.runout;
-            const AspectRun& ref = out.runs[ia * nm];
-            if (im == 0 || !ref.run.completed()) continue;
-            r.has_difference = true;
-            r.difference = axisym::deposit_difference(g, ref.run.h_final, r.run.h_final, pt.case_.runout_threshold,
-                                                      ref.run.r_start, levels);
-            double db = 0;
-            for (double x : r.difference.contours)
-                if (std::isfinite(x)) db = std::fmax(db, std::fabs(x));
-            const double dr = std::fabs(r.difference.runout);
-            worst_runout = std::fmax(worst_runout, dr);
-            worst_body = std::fmax(worst_body, db);
-            const double d = std::fmax(dr, db);
-            if (pt.shape_difference_model.empty() || d > worst) {
-                worst = d;
-                pt.shape_difference_model = r.run.model;
-            }
-        }
-        pt.shape_difference = all_ok && nm > 1 ? worst : nan;
-        pt.runout_difference = all_ok && nm > 1 ? worst_runout : nan;
-        pt.body_difference = all_ok && nm > 1 ? worst_body : nan;
-        shape[ia] = pt.shape_difference;
-        runout[ia] = pt.runout_difference;
-        body[ia] = pt.body_difference;
-        // yield_surface auto's rule on the DP run as its pilot, against what the other surfaces did
-        const RunResult& dp = out.runs[ia * nm].run;
-        if (dp.completed() && !dp.dissipation.energy.empty()) {
-            const rheology::SurfaceChoice ch =
-                choose_from_run(dp, pt.case_, p.tol, "95% of the energy dissipated in the DP run");
-            pt.auto_choice = rheology::short_name(ch.surface);
-            pt.auto_lode_bound_deg = ch.theta_max * 180.0 / rheology::pi;
-            if (std::isfinite(pt.shape_difference))
-                pt.auto_agrees = (ch.surface == rheology::Surface::drucker_prager) == !(pt.shape_difference > p.tol);
-        }
-    }
-    out.a_threshold = aspect_threshold(p.aspects, shape, p.tol);
-    out.a_threshold_runout = aspect_threshold(p.aspects, runout, p.tol);
-    out.a_threshold_body = aspect_threshold(p.aspects, body, p.tol);
-    for (std::size_t im = 0; im < nm; ++im) {
-        std::vector<double> xb, yb, xa, ya;
-        for (std::size_t ia = 0; ia < na; ++ia) {
-            const AspectRun& r = out.runs[ia * nm + im];
-            if (!r.run.completed()) continue;
-            const double r0 = out.points[ia].case_.geometry.r0;
-            const double y = (r.run.runout - r0) / r0;
-            if (r.a < lube_break) {
-                xb.push_back(r.a);
-                yb.push_back(y);
-            } else if (r.a > lube_break) {
-                xa.push_back(r.a);
-                ya.push_back(y);
-            }
-        }
-        out.slope_below.push_back(log_log_slope(xb, yb));
-        out.slope_above.push_back(log_log_slope(xa, ya));
-    }
+    analyse(out, p);
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
