@@ -7,7 +7,7 @@ add_library(granvisc_cli STATIC
   cli_common.cpp
   element.cpp
   element_batch.cpp
-  provenance.cpp
+  document.cpp
   completion.cpp
   element_figure.cpp
   scene_cli.cpp
@@ -27,7 +27,7 @@ target_link_libraries(granvisc_cli PUBLIC granvisc::shallow)
 add_executable(granvisc main.cpp)
 target_link_libraries(granvisc PRIVATE granvisc_cli granvisc::warnings)
 install(TARGETS granvisc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The commit recorded in every output (provenance.cpp), at configure time; a build outside a git
+# The commit recorded in every output (document.cpp), at configure time; a build outside a git
 # checkout records "unknown (not a git checkout)".
 find_package(Git QUIET)
 set(GRANVISC_COMMIT "unknown (not a git checkout)")
@@ -39,4 +39,4 @@ if(GIT_FOUND)
     set(GRANVISC_COMMIT ${granvisc_git_describe})
   endif()
 endif()
-set_source_files_properties(provenance.cpp PROPERTIES COMPILE_DEFINITIONS "GRANVISC_COMMIT=\"${GRANVISC_COMMIT}\"")
+set_source_files_properties(document.cpp PROPERTIES COMPILE_DEFINITIONS "GRANVISC_COMMIT=\"${GRANVISC_COMMIT}\"")

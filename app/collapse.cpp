@@ -33,7 +33,7 @@
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/quote.hpp"
-#include "provenance.hpp"
+#include "document.hpp"
 #include "scene_cli.hpp"
 #include "stop_signals.hpp"
 #include "subcommands.hpp"
@@ -99,7 +99,7 @@ void run_collapse_command(CollapseCommand& cmd) {
         if (have_out) throw UsageError("--out " + io::quote(in.out) + ": the output of a run: expected --run as well");
         if (dry_run_stop(cmd.dry_run)) return;
         if (in.json) print_json(described(co::case_json(c), "collapse-case", res.scene));
-        else std::cout << co::case_json(c).dump(2) << "\n(add --run to simulate it)\n";
+        else std::cout << co::case_json(c).json().dump(2) << "\n(add --run to simulate it)\n";
         return;
     }
     if (have_out) {
@@ -135,10 +135,10 @@ void run_collapse_command(CollapseCommand& cmd) {
     const double lube = collapse::lube_runout_or_nan(c);  // NaN (null in JSON, not drawn) for a ring
     const std::vector<double> levels = collapse::deposit_levels(c, in.contour_levels);
     const auto diffs = collapse::deposit_differences(runs, grid, c, levels);
-    json summary = collapse::summary_json(c, runs, settings, grid, levels, diffs);
-    collapse::add_outputs_json(summary, have_out ? in.out : "", in.vtk_format, fields.get(),
-                               pilot ? pilot->record : json(nullptr));
-    summary = described(summary, "collapse", res.scene);
+    io::Record record = collapse::summary_json(c, runs, settings, grid, levels, diffs);
+    collapse::add_outputs_json(record, have_out ? in.out : "", in.vtk_format, fields.get(),
+                               pilot ? std::optional<io::Record>(pilot->record) : std::nullopt);
+    const json summary = described(record, "collapse", res.scene);
 
     if (folder) {
         const auto& d = settings.diagnostics;

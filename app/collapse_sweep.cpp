@@ -9,7 +9,7 @@
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/collapse/aspect_sweep_report.hpp"
 #include "granvisc/io/files.hpp"
-#include "provenance.hpp"
+#include "document.hpp"
 #include "scene_cli.hpp"
 
 namespace granvisc::app {
@@ -59,9 +59,9 @@ void run_collapse_sweep(const co::CollapseCase& base, const co::RunSettings& set
     std::unique_ptr<io::StagedFolder> folder;
     if (!out.empty()) folder = std::make_unique<io::StagedFolder>(out, in.force);
     const co::AspectSweepResult res = co::run_aspect_sweep(base, p, settings);
-    json doc = co::aspect_sweep_json(res, p, base);
-    doc["output"] = out.empty() ? json(nullptr) : json(out);
-    doc = described(doc, "collapse-sweep", r.scene);
+    io::Record record = co::aspect_sweep_json(res, p, base);
+    record.put("output", out.empty() ? json(nullptr) : json(out));
+    const json doc = described(record, "collapse-sweep", r.scene);
     if (folder) {
         io::write_file_atomic(folder->file("sweep.json"), doc.dump(2) + "\n");
         io::write_file_atomic(folder->file("sweep.svg"), co::aspect_sweep_svg(res, p));

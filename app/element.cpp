@@ -10,7 +10,7 @@
 #include "cli_common.hpp"
 #include "element_batch.hpp"
 #include "element_figure.hpp"
-#include "provenance.hpp"
+#include "document.hpp"
 #include "granvisc/element/element_auto.hpp"
 #include "granvisc/element/element_report.hpp"
 #include "granvisc/element/element_scene.hpp"
@@ -56,7 +56,7 @@ void run_element(ElementCommand& cmd, SceneCli& cli) {
         rq.svg ? io::check_output_target("--svg", *rq.svg, io::TargetKind::file, rq.force).string() : "";
     if (dry_run_stop(cli.dry_run)) return;
 
-    json doc;
+    io::Record doc;
     std::vector<el::Report> reports;
     if (!rq.tensor.empty()) {
         const el::AutoEvaluation e =
@@ -66,14 +66,14 @@ void run_element(ElementCommand& cmd, SceneCli& cli) {
         doc = el::report_json(e.report, e.choice);
         if (!as_json) std::cout << el::report_text(e.report, rq.setup, e.choice);
     } else if (rq.table1) {
-        json rows = json::array();
+        std::vector<io::Record> rows;
         for (const auto& d : el::table1_tensors()) {
             const el::AutoEvaluation e =
                 el::evaluate_with_auto(rq, [&](const el::Setup& s) { return el::evaluate(d, s); });
             reports.push_back(e.report);
             rows.push_back(el::report_json(e.report, e.choice));
         }
-        doc["rows"] = rows;
+        doc.put("rows", rows);
         if (!as_json) std::cout << el::table1_text(reports);
     } else if (rq.lode_sweep > 0) {
         const auto sweep = el::lode_sweep(rq.lode_sweep, rq.setup);
@@ -87,7 +87,7 @@ void run_element(ElementCommand& cmd, SceneCli& cli) {
         if (!as_json) std::cout << "\nWrote " << svg << " (Fig. 3: the yield surfaces in the deviatoric plane)\n";
     }
     if (as_json) {
-        doc["effects"] = el::effects_json(rq, sc);
+        doc.put("effects", el::effects_json(rq, sc));
         print_json(described(doc, "element", sc));
     }
 }

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "provenance.hpp"
+#include "document.hpp"
 #include "granvisc/element/batch_table.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/stream_file.hpp"

@@ -19,7 +19,7 @@
 #include "granvisc/shallow/auto_choice.hpp"
 #include "granvisc/shallow/report.hpp"
 #include "granvisc/shallow/sweep.hpp"
-#include "provenance.hpp"
+#include "document.hpp"
 #include "granvisc/shallow/inputs.hpp"
 #include "scene_cli.hpp"
 #include "shallow_figure.hpp"
@@ -70,7 +70,7 @@ void run_1d(ShallowCommand& cmd) {
     if (cmd.scene.set("output.svg"))
         throw UsageError("--svg " + io::quote(o.svg) + ": the figure is of the quasi2d sweep: expected --mode quasi2d");
     if (dry_run_stop(cmd.dry_run)) return;
-    json runs = json::array();
+    std::vector<io::Record> runs;
     if (!o.json) std::cout << shallow::layer1d_text_header(o.layer, o.one_d);
     for (auto m : models) {
         s1::LayerParams p = o.layer;

@@ -5,6 +5,6 @@
 add_library(granvisc_shallow STATIC src/sweep.cpp src/auto_choice.cpp src/report.cpp src/inputs.cpp)
 target_include_directories(granvisc_shallow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(granvisc_shallow
-  PUBLIC granvisc::solver1d nlohmann_json::nlohmann_json
-  PRIVATE granvisc::io granvisc::scene granvisc::warnings Threads::Threads)
+  PUBLIC granvisc::solver1d granvisc::io nlohmann_json::nlohmann_json
+  PRIVATE granvisc::scene granvisc::warnings Threads::Threads)
 add_library(granvisc::shallow ALIAS granvisc_shallow)

@@ -1,5 +1,6 @@
 // Self-describing results: every --json document validates against its schema in app/schemas,
-// records the build (version, commit), the resolved scene and a unit for every number in it;
+// records the build (version, commit), the resolved scene and a unit for every number in it, and
+// no unit for a number it does not hold;
 // numbers written for OpenFOAM and JSON carry no float noise.
 #include <catch2/catch.hpp>
 
@@ -20,16 +21,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The JSON path of every number in `j` ("[]" for array elements), outside granvisc, units, scene.
-void number_paths(const json& j, const std::string& path, std::set<std::string>& out) {
+/// The JSON path of every number in `j` ("[]" for array elements), outside granvisc, units, scene;
+/// and of every null (a number slot with nothing to say, or another value left out).
+void number_paths(const json& j, const std::string& path, std::set<std::string>& out, std::set<std::string>& nulls) {
     if (j.is_object()) {
         for (const auto& [k, v] : j.items())
             if (!(path.empty() && (k == "granvisc" || k == "units" || k == "scene")))
-                number_paths(v, path.empty() ? k : path + "." + k, out);
+                number_paths(v, path.empty() ? k : path + "." + k, out, nulls);
     } else if (j.is_array()) {
-        for (const auto& v : j) number_paths(v, path + "[]", out);
+        for (const auto& v : j) number_paths(v, path + "[]", out, nulls);
     } else if (j.is_number()) {
         out.insert(path);
+    } else if (j.is_null()) {
+        nulls.insert(path);
     }
 }
 
@@ -42,12 +46,16 @@ void check_document(const json& doc, const std::string& name) {
     const std::string version = run_cli("--version").out;
     CHECK(version == "granvisc " + doc["granvisc"]["version"].get<std::string>() + "\n");
     CHECK_FALSE(doc["granvisc"]["commit"].get<std::string>().empty());
-    std::set<std::string> paths;
-    number_paths(doc, "", paths);
+    std::set<std::string> paths, nulls;
+    number_paths(doc, "", paths, nulls);
     CHECK(paths.size() > 3);
-    for (const auto& p : paths) {
+    for (const auto& p : paths) {  // every number has its unit
         INFO("number at " << p);
         CHECK(doc["units"].contains(p));
+    }
+    for (const auto& [p, unit] : doc["units"].items()) {  // every unit is a number's (or a number slot's, null)
+        INFO("unit at " << p);
+        CHECK((paths.count(p) == 1 || nulls.count(p) == 1));
     }
 }
 

@@ -110,7 +110,7 @@ TEST_CASE("deposits are compared only between completed runs, equal deposits by 
     runs[2].status_message = "blow-up: non-finite velocity";
     d = deposit_differences(runs, g, c, levels);
     CHECK(!d[2]);
-    CHECK(deposit_json(d[2], "dp").is_null());
+    CHECK(!deposit_json(d[2], "dp"));
 }
 
 TEST_CASE("the text report: one row per run, no Lube comparison for a ring, the output folder", "[collapse][report]") {
@@ -132,13 +132,13 @@ TEST_CASE("the text report: one row per run, no Lube comparison for a ring, the 
 
 TEST_CASE("the summary's record of the outputs: the folder or null, the VTK format, auto's choice when given",
           "[collapse]") {
-    nlohmann::json s = nlohmann::json::object();
-    add_outputs_json(s, "", "xml", nullptr, nullptr);
+    granvisc::io::Record s;
+    add_outputs_json(s, "", "xml", nullptr, std::nullopt);
     CHECK(s["output"].is_null());
     CHECK(s["vtk"] == nlohmann::json({{"format", "xml"}, {"nonfinite", nlohmann::json::array()}}));
     CHECK(!s.contains("auto"));
-    nlohmann::json t = nlohmann::json::object();
-    add_outputs_json(t, "low5mm", "legacy", nullptr, {{"chosen", "dp"}});
+    granvisc::io::Record t;
+    add_outputs_json(t, "low5mm", "legacy", nullptr, granvisc::io::Record().put("chosen", "dp"));
     CHECK(t["output"] == "low5mm");
     CHECK(t["vtk"]["format"] == "legacy");
     CHECK(!t["vtk"].contains("collections"));

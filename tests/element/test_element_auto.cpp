@@ -57,7 +57,7 @@ TEST_CASE("auto for a tensor: the choice added once, evaluated again and recorde
     };
     AutoEvaluation a = evaluate_with_auto(rq, eval);  // no auto: as asked, once
     CHECK(calls == 1);
-    CHECK(a.choice.is_null());
+    CHECK(!a.choice);
     CHECK(models_of(a.report) == rq.setup.models);
 
     rq.auto_surface = true;
@@ -68,10 +68,10 @@ TEST_CASE("auto for a tensor: the choice added once, evaluated again and recorde
     CHECK(models_of(a.report) == std::vector<Model>{Model(rh::Surface::drucker_prager),
                                                     Model(rh::Surface::mohr_coulomb),
                                                     Model(rh::Surface::matsuoka_nakai)});
-    CHECK(a.choice["chosen"] == "mn");
-    CHECK(a.choice["lode_bound_deg"].get<double>() == Approx(30));
-    CHECK(a.choice["tolerance"] == rq.auto_tolerance);
-    for (const char* k : {"reason", "stress_error_mc_vs_dp", "stress_error_mn_vs_dp"}) CHECK(a.choice.contains(k));
+    CHECK((*a.choice)["chosen"] == "mn");
+    CHECK((*a.choice)["lode_bound_deg"].get<double>() == Approx(30));
+    CHECK((*a.choice)["tolerance"] == rq.auto_tolerance);
+    for (const char* k : {"reason", "stress_error_mc_vs_dp", "stress_error_mn_vs_dp"}) CHECK(a.choice->contains(k));
 
     rq.setup.models = {Model(rh::Surface::matsuoka_nakai)};  // already there: not twice
     CHECK(models_of(evaluate_with_auto(rq, eval).report) == std::vector<Model>{Model(rh::Surface::matsuoka_nakai)});

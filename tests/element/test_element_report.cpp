@@ -80,7 +80,7 @@ TEST_CASE("report: every key of a tensor's JSON, degrees, T symmetric with tr T 
     CHECK(j["results"][4]["eta"].is_null());  // Barodesy: no viscosity
     CHECK(j["results"][4].contains("mn_yield_residual"));
     CHECK(j["results"][4]["non_alignment_deg"].is_number());
-    CHECK(report_json(evaluate(txc, s), json{{"chosen", "mn"}})["auto"]["chosen"] == "mn");
+    CHECK(report_json(evaluate(txc, s), granvisc::io::Record().put("chosen", "mn"))["auto"]["chosen"] == "mn");
 }
 
 TEST_CASE("report: at rest, null viscosities, and the text says so", "[element][report]") {
@@ -114,7 +114,7 @@ TEST_CASE("report: the text of a tensor: D, its invariants, one row per model, a
     CHECK(t[13] == "Stress T = 2 eta D - p I [Pa] (tension positive):");
     CHECK(!has_line_starting(t, "At rest"));
     CHECK(!has_line_starting(t, "auto:"));
-    t = lines(report_text(r, s, json{{"chosen", "mn"}, {"reason", "why"}}));
+    t = lines(report_text(r, s, granvisc::io::Record().put("chosen", "mn").put("reason", "why")));
     CHECK(t.back() == "auto: mn: why");
 }
 

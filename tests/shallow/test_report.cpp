@@ -95,13 +95,14 @@ TEST_CASE("report: a 1D run against Bagnold, null where there is no Bagnold solu
     r.steady = true;
     r.stats.steps = 10;
     r.wall_s = 0.01;
-    json j = layer1d_run_json(rh::Surface::mohr_coulomb, r, layer, opt);
+    granvisc::io::Record run = layer1d_run_json(rh::Surface::mohr_coulomb, r, layer, opt);
+    json j = run;
     CHECK(j["model"] == "mc");
     CHECK(j["nz"] == 32);
     CHECK(j["lode_max_deg"].get<double>() == Approx(0.01 / deg));
     CHECK(j["surface_velocity_exact"].get<double>() == bagnold_velocity(layer, layer.depth, layer.depth));
     CHECK(j["stats"]["steps"] == 10);
-    const json doc = layer1d_json(json::array({j}), layer, SpreadingParams{}, opt);
+    const json doc = layer1d_json({run}, layer, SpreadingParams{}, opt);
     CHECK(doc["mode"] == "1d");
     CHECK(doc["bagnold_inertial_number"].get<double>() == Approx(bagnold_inertial_number(layer)));
     CHECK(doc["options"]["nz"] == 32);
@@ -113,7 +114,7 @@ TEST_CASE("report: a 1D run against Bagnold, null where there is no Bagnold solu
     j = layer1d_run_json(rh::Surface::drucker_prager, r, layer, opt);
     CHECK(j["error_max_rel"].is_null());
     CHECK(j["surface_velocity_exact"].is_null());
-    CHECK(layer1d_json(json::array(), layer, SpreadingParams{}, opt)["bagnold_inertial_number"].is_null());
+    CHECK(layer1d_json({}, layer, SpreadingParams{}, opt)["bagnold_inertial_number"].is_null());
 }
 
 TEST_CASE("report: the 1D text, its case line, a row, the warning only when not steady", "[solver1d][report]") {

@@ -22,8 +22,6 @@ plot::Marker marker_of(std::size_t model) {
 using nlohmann::json;
 constexpr double lube_break = 1.7;
 
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
 /// "+1.23%" or "-" for NaN.
 std::string percent(double x) {
     if (!std::isfinite(x)) return "-";
@@ -52,106 +50,97 @@ double largest_contour_change(const axisym::DepositDifference& d) {
 }
 }  // namespace
 
-json aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, const CollapseCase& base) {
+io::Record aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, const CollapseCase& base) {
     const std::size_t nm = p.models.size();
     json models = json::array();
     for (auto m : p.models) models.push_back(rheology::short_name(m));
-    json points = json::array();
+    std::vector<io::Record> points;
     bool all_agree = !r.points.empty();
+    const double nan = std::nan("");
     for (std::size_t ia = 0; ia < r.points.size(); ++ia) {
         const AspectPoint& pt = r.points[ia];
         const Geometry& g = pt.case_.geometry;
-        json runs = json::array();
+        std::vector<io::Record> runs;
         for (std::size_t im = 0; im < nm; ++im) {
             const AspectRun& ar = r.runs[ia * nm + im];
             const RunResult& run = ar.run;
             const bool ok = run.completed();
-            json contours = json::array();
+            std::vector<io::Record> contours;
             for (std::size_t l = 0; l < ar.contours.size(); ++l)
-                contours.push_back({{"h", p.contour_levels[l] * pt.lube_final_height}, {"r", number(ar.contours[l])}});
-            json diff = nullptr;
+                contours.push_back(io::Record()
+                                       .put("h", p.contour_levels[l] * pt.lube_final_height, "m")
+                                       .put("r", ar.contours[l], "m"));
+            io::Record j;
+            j.put("model", run.model).put("status", status_text(run));
+            j.put("runout", ok ? run.runout : nan, "m");
+            j.put("relative_runout", ok ? (run.runout - g.r0) / g.r0 : nan, "1");
+            j.put("runout_vs_lube", ok ? (run.runout - g.r0) / (pt.lube_runout - g.r0) - 1 : nan, "1");
+            j.put("final_height", ok ? run.final_height : nan, "m");
+            j.put("final_height_over_r0", ok ? run.final_height / g.r0 : nan, "1");
+            j.put("final_height_vs_lube", ok ? run.final_height / pt.lube_final_height - 1 : nan, "1");
+            j.put("contours", contours);
+            j.put("front_moved_after_settle", ok ? run.runout / ar.runout_at_settle - 1 : nan, "1");
+            j.put("dissipation_fraction_lode_5deg", ok ? run.dissipation_fraction_lode_5deg : nan, "1");
+            j.put("volume_error", ok ? run.volume_error : nan, "1");
+            j.count("steps", run.steps).put("wall_s", run.wall_s, "s");
             if (ar.has_difference) {
-                json dc = json::array();
+                std::vector<io::Record> dc;
                 for (std::size_t l = 0; l < ar.difference.levels.size(); ++l)
-                    dc.push_back({{"h", ar.difference.levels[l]}, {"change", number(ar.difference.contours[l])}});
-                diff = {{"reference", rheology::short_name(p.models.front())},
-                        {"runout", number(ar.difference.runout)},
-                        {"volume", number(ar.difference.volume)},
-                        {"height", number(ar.difference.height)},
-                        {"contours", dc}};
+                    dc.push_back(io::Record()
+                                     .put("h", ar.difference.levels[l], "m")
+                                     .put("change", ar.difference.contours[l], "1"));
+                j.put("deposit_difference", io::Record()
+                                                .put("reference", rheology::short_name(p.models.front()))
+                                                .put("runout", ar.difference.runout, "1")
+                                                .put("volume", ar.difference.volume, "1")
+                                                .put("height", ar.difference.height, "1")
+                                                .put("contours", dc));
+            } else {
+                j.put("deposit_difference", json(nullptr));
             }
-            const double nan = std::nan("");
-            runs.push_back({{"model", run.model},
-                            {"status", status_text(run)},
-                            {"runout", number(ok ? run.runout : nan)},
-                            {"relative_runout", number(ok ? (run.runout - g.r0) / g.r0 : nan)},
-                            {"runout_vs_lube", number(ok ? (run.runout - g.r0) / (pt.lube_runout - g.r0) - 1 : nan)},
-                            {"final_height", number(ok ? run.final_height : nan)},
-                            {"final_height_over_r0", number(ok ? run.final_height / g.r0 : nan)},
-                            {"final_height_vs_lube", number(ok ? run.final_height / pt.lube_final_height - 1 : nan)},
-                            {"contours", contours},
-                            {"front_moved_after_settle", number(ok ? run.runout / ar.runout_at_settle - 1 : nan)},
-                            {"dissipation_fraction_lode_5deg", number(ok ? run.dissipation_fraction_lode_5deg : nan)},
-                            {"volume_error", number(ok ? run.volume_error : nan)},
-                            {"steps", run.steps},
-                            {"wall_s", run.wall_s},
-                            {"deposit_difference", diff}});
+            runs.push_back(j);
         }
         all_agree = all_agree && pt.auto_agrees;
-        points.push_back(
-            {{"a", pt.a},
-             {"h0", g.h0},
-             {"r0", g.r0},
-             {"cell", pt.case_.numerics.cell},
-             {"cells_r", pt.case_.numerics.cells_r(g)},
-             {"cells_z", pt.case_.numerics.cells_z(g)},
-             {"domain_r", g.domain_r},
-             {"domain_z", g.domain_z},
-             {"t_end", pt.case_.numerics.t_end},
-             {"lube_runout", pt.lube_runout},
-             {"lube_relative_runout", (pt.lube_runout - g.r0) / g.r0},
-             {"lube_final_height", pt.lube_final_height},
-             {"shape_difference", number(pt.shape_difference)},
-             {"runout_difference", number(pt.runout_difference)},
-             {"body_difference", number(pt.body_difference)},
-             {"shape_difference_model",
-              pt.shape_difference_model.empty() ? json(nullptr) : json(pt.shape_difference_model)},
-             {"exceeds_tol", std::isfinite(pt.shape_difference) ? json(pt.shape_difference > p.tol) : json(nullptr)},
-             {"auto",
-              {{"chosen", pt.auto_choice.empty() ? json(nullptr) : json(pt.auto_choice)},
-               {"lode_bound_deg", number(pt.auto_choice.empty() ? std::nan("") : pt.auto_lode_bound_deg)},
-               {"agrees", pt.auto_agrees}}},
-             {"runs", runs}});
+        io::Record q;
+        q.put("a", pt.a, "1").put("h0", g.h0, "m").put("r0", g.r0, "m").put("cell", pt.case_.numerics.cell, "m");
+        q.count("cells_r", pt.case_.numerics.cells_r(g)).count("cells_z", pt.case_.numerics.cells_z(g));
+        q.put("domain_r", g.domain_r, "m").put("domain_z", g.domain_z, "m").put("t_end", pt.case_.numerics.t_end, "s");
+        q.put("lube_runout", pt.lube_runout, "m").put("lube_relative_runout", (pt.lube_runout - g.r0) / g.r0, "1");
+        q.put("lube_final_height", pt.lube_final_height, "m");
+        q.put("shape_difference", pt.shape_difference, "1").put("runout_difference", pt.runout_difference, "1");
+        q.put("body_difference", pt.body_difference, "1");
+        q.put("shape_difference_model",
+              pt.shape_difference_model.empty() ? json(nullptr) : json(pt.shape_difference_model));
+        q.put("exceeds_tol", std::isfinite(pt.shape_difference) ? json(pt.shape_difference > p.tol) : json(nullptr));
+        q.put("auto", io::Record()
+                          .put("chosen", pt.auto_choice.empty() ? json(nullptr) : json(pt.auto_choice))
+                          .put("lode_bound_deg", pt.auto_choice.empty() ? nan : pt.auto_lode_bound_deg, "deg")
+                          .put("agrees", pt.auto_agrees));
+        q.put("runs", runs);
+        points.push_back(q);
     }
-    json slopes = json::array();
+    std::vector<io::Record> slopes;
     for (std::size_t im = 0; im < nm; ++im)
-        slopes.push_back({{"model", rheology::short_name(p.models[im])},
-                          {"below", number(r.slope_below[im])},
-                          {"above", number(r.slope_above[im])}});
-    json levels = p.contour_levels;
-    return {{"mode", "aspect_sweep"},
-            {"base_case", base.name},
-            {"held_fixed", rh::name_of(p.held)},
-            {"base_volume", base.geometry.sand_volume()},
-            {"base_r0", base.geometry.r0},
-            {"cells", p.cells},
-            {"cells_along", rh::name_of(p.along)},
-            {"tol", p.tol},
-            {"t_factor", p.t_factor},
-            {"settle_fraction", p.settle_fraction},
-            {"contour_levels", levels},
-            {"models", models},
-            {"points", points},
-            {"a_threshold", number(r.a_threshold)},
-            {"a_threshold_runout", number(r.a_threshold_runout)},
-            {"a_threshold_body", number(r.a_threshold_body)},
-            {"regime",
-             {{"lube_break", lube_break}, {"lube_slope_below", 1.0}, {"lube_slope_above", 0.5}, {"slopes", slopes}}},
-            {"auto_agrees", all_agree},
-            {"completed", r.completed()},
-            {"wall_s", r.wall_s},
-            {"workers", r.workers},
-            {"threads_per_run", r.threads_per_run}};
+        slopes.push_back(io::Record()
+                             .put("model", rheology::short_name(p.models[im]))
+                             .put("below", r.slope_below[im], "1")
+                             .put("above", r.slope_above[im], "1"));
+    io::Record d;
+    d.put("mode", "aspect_sweep").put("base_case", base.name).put("held_fixed", rh::name_of(p.held));
+    d.put("base_volume", base.geometry.sand_volume(), "m^3").put("base_r0", base.geometry.r0, "m");
+    d.put("cells", p.cells, "1").put("cells_along", rh::name_of(p.along)).put("tol", p.tol, "1");
+    d.put("t_factor", p.t_factor, "1").put("settle_fraction", p.settle_fraction, "1");
+    d.put("contour_levels", p.contour_levels, "1").put("models", models).put("points", points);
+    d.put("a_threshold", r.a_threshold, "1").put("a_threshold_runout", r.a_threshold_runout, "1");
+    d.put("a_threshold_body", r.a_threshold_body, "1");
+    d.put("regime", io::Record()
+                        .put("lube_break", lube_break, "1")
+                        .put("lube_slope_below", 1.0, "1")
+                        .put("lube_slope_above", 0.5, "1")
+                        .put("slopes", slopes));
+    d.put("auto_agrees", all_agree).put("completed", r.completed()).put("wall_s", r.wall_s, "s");
+    d.count("workers", r.workers).count("threads_per_run", r.threads_per_run);
+    return d;
 }
 
 std::string aspect_sweep_text(const AspectSweepResult& r, const AspectSweepParams& p) {

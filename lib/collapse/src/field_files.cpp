@@ -38,8 +38,12 @@ void CollapseFieldFiles::write(const std::string& model, const axisym::Simulatio
         if (warn_)
             warn_(model + " at t = " + io::significant(sim.time()) + " s: field " + field + " holds " +
                   std::to_string(count) + " non-finite values (written as they are, in vtk/" + file + ")");
-        nonfinite_.push_back(
-            {{"model", model}, {"t", sim.time()}, {"field", field}, {"cells", count}, {"file", "vtk/" + file}});
+        nonfinite_.push_back(io::Record()
+                                 .put("model", model)
+                                 .put("t", sim.time(), "s")
+                                 .put("field", field)
+                                 .count("cells", static_cast<long long>(count))
+                                 .put("file", "vtk/" + file));
     }
 }
 

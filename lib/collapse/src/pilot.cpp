@@ -47,10 +47,11 @@ std::optional<PilotChoice> choose_by_pilot(const CollapseCase& c, const RunSetti
                                "95% of the energy dissipated in a DP pilot run at " +
                                    io::significant(pilot.numerics.cell * 1e3, 3) + " mm cells");
     p.record = scene::choice_record(p.choice);
-    p.record["pilot"] = {{"cell", pilot.numerics.cell},
-                         {"steps", r.steps},
-                         {"wall_s", r.wall_s},
-                         {"dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg}};
+    p.record.put("pilot", io::Record()
+                              .put("cell", pilot.numerics.cell, "m")
+                              .count("steps", r.steps)
+                              .put("wall_s", r.wall_s, "s")
+                              .put("dissipation_fraction_lode_5deg", r.dissipation_fraction_lode_5deg, "1"));
     return p;
 }
 

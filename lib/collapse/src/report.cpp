@@ -10,12 +10,8 @@
 namespace granvisc::collapse {
 
 namespace rh = granvisc::rheology;
-using nlohmann::json;
 
 namespace {
-
-/// JSON number, or null for a non-finite value (JSON has no inf or NaN).
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 std::string fmt(double x, int digits = 6) { return io::significant(x, digits); }
 
@@ -45,15 +41,21 @@ std::string format(const char* f, Args... args) {
 
 }  // namespace
 
-json friction_json(const rh::FrictionParams& f) {
-    json j = {{"law", rh::to_string(f.law)}};
+io::Record friction_json(const rh::FrictionParams& f) {
+    io::Record j;
+    j.put("law", rh::to_string(f.law));
     if (f.law == rh::FrictionLaw::constant) {
-        j["mu"] = std::sin(f.phi);
+        j.put("mu", std::sin(f.phi), "1");
         return j;
     }
-    j.update({{"mu_s", f.mu_s}, {"i_0", f.i_0}, {"grain_diameter", f.grain_diameter}, {"rho_s", f.rho_s}});
-    if (f.law == rh::FrictionLaw::mu_i) j["mu_2"] = f.mu_2;
-    else j.update({{"mu_d", f.mu_d}, {"mu_inf", f.mu_inf}, {"alpha_reg", f.alpha_reg}, {"i_1n", f.i_1n}});
+    j.put("mu_s", f.mu_s, "1").put("i_0", f.i_0, "1").put("grain_diameter", f.grain_diameter, "m");
+    j.put("rho_s", f.rho_s, "kg/m^3");
+    if (f.law == rh::FrictionLaw::mu_i) j.put("mu_2", f.mu_2, "1");
+    else
+        j.put("mu_d", f.mu_d, "1")
+            .put("mu_inf", f.mu_inf, "1")
+            .put("alpha_reg", f.alpha_reg, "1")
+            .put("i_1n", f.i_1n, "1");
     return j;
 }
 
@@ -61,34 +63,22 @@ double lube_runout_or_nan(const CollapseCase& c) {
     return c.geometry.shape == Shape::cylinder ? lube_runout(c.geometry.h0, c.geometry.r0) : NAN;
 }
 
-json case_json(const CollapseCase& c) {
+io::Record case_json(const CollapseCase& c) {
     const auto& g = c.geometry;
-    return {{"name", c.name},
-            {"shape", g.shape == Shape::ring ? "ring" : "cylinder"},
-            {"h0", g.h0},
-            {"r0", g.r0},
-            {"r_inner", g.r_inner},
-            {"domain_r", g.domain_r},
-            {"domain_z", g.domain_z},
-            {"aspect_ratio", g.aspect_ratio()},
-            {"sand_volume", g.sand_volume()},
-            {"phi_deg", c.sand.friction.phi * 180.0 / rheology::pi},
-            {"friction", friction_json(c.sand.friction)},
-            {"rho_sand", c.sand.rho},
-            {"nu_min", c.sand.nu_min},
-            {"nu_max", c.sand.nu_max},
-            {"rho_air", c.air.rho},
-            {"nu_air", c.air.nu},
-            {"cell", c.numerics.cell},
-            {"cells_r", c.numerics.cells_r(g)},
-            {"cells_z", c.numerics.cells_z(g)},
-            {"t_end", c.numerics.t_end},
-            {"max_courant", c.numerics.max_courant},
-            {"max_dt", c.numerics.max_dt},
-            {"write_times", c.numerics.write_times},
-            {"gravity", c.gravity},
-            {"runout_threshold", c.runout_threshold},
-            {"lube_runout", number_or_null(lube_runout_or_nan(c))}};
+    io::Record j;
+    j.put("name", c.name).put("shape", g.shape == Shape::ring ? "ring" : "cylinder");
+    j.put("h0", g.h0, "m").put("r0", g.r0, "m").put("r_inner", g.r_inner, "m");
+    j.put("domain_r", g.domain_r, "m").put("domain_z", g.domain_z, "m");
+    j.put("aspect_ratio", g.aspect_ratio(), "1").put("sand_volume", g.sand_volume(), "m^3");
+    j.put("phi_deg", c.sand.friction.phi * 180.0 / rheology::pi, "deg").put("friction", friction_json(c.sand.friction));
+    j.put("rho_sand", c.sand.rho, "kg/m^3").put("nu_min", c.sand.nu_min, "m^2/s").put("nu_max", c.sand.nu_max, "m^2/s");
+    j.put("rho_air", c.air.rho, "kg/m^3").put("nu_air", c.air.nu, "m^2/s");
+    j.put("cell", c.numerics.cell, "m").count("cells_r", c.numerics.cells_r(g)).count("cells_z", c.numerics.cells_z(g));
+    j.put("t_end", c.numerics.t_end, "s").put("max_courant", c.numerics.max_courant, "1");
+    j.put("max_dt", c.numerics.max_dt, "s").put("write_times", c.numerics.write_times, "s");
+    j.put("gravity", c.gravity, "m/s^2").put("runout_threshold", c.runout_threshold, "m");
+    j.put("lube_runout", lube_runout_or_nan(c), "m");
+    return j;
 }
 
 std::vector<double> deposit_levels(const CollapseCase& c, const std::vector<double>& fractions) {
@@ -97,57 +87,56 @@ std::vector<double> deposit_levels(const CollapseCase& c, const std::vector<doub
     return levels;
 }
 
-json run_json(const RunResult& r, const CollapseCase& c, const axisym::Grid& g, const std::vector<double>& levels) {
+io::Record run_json(const RunResult& r, const CollapseCase& c, const axisym::Grid& g,
+                    const std::vector<double>& levels) {
     const double r0 = c.geometry.r0;
     // where the final deposit falls below each level (the body; the runout is the front)
-    json contours = json::array();
+    std::vector<io::Record> contours;
     if (!r.h_final.empty())
         for (double level : levels)
-            contours.push_back({{"h", level}, {"r", runout_radius(g, r.h_final, level, r.r_start)}});
-    json j = {{"model", r.model},
-              {"status", status_text(r)},
-              {"runout", r.runout},
-              {"final_height", r.final_height},
-              {"volume_error", r.volume_error},
-              {"sand_beyond_deposit", r.sand_beyond_deposit},
-              {"steps", r.steps},
-              {"rejected_steps", r.rejected_steps},
-              {"transport_limited", r.transport_limited},
-              {"dt_mean", r.dt_mean},
-              {"wall_s", r.wall_s},
-              {"dissipation_fraction_lode_5deg",
-               number_or_null(r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg)},
-              {"relative_runout", (r.runout - r0) / r0},
-              {"contours", contours},
-              {"dt_min", r.dt_min},
-              {"dt_max", r.dt_max},
-              {"dt_limited_by", r.dt_limit_mostly},
-              {"max_courant", r.max_courant},
-              {"max_alpha_excess", r.max_alpha_excess},
-              {"t_reached", r.t_end_reached},
-              {"momentum_iterations_per_step", r.steps ? double(r.momentum_iterations) / double(r.steps) : 0.0},
-              {"pressure_iterations_per_step", r.steps ? double(r.pressure_iterations) / double(r.steps) : 0.0},
-              {"stage_wall_s",
-               {{"interface", r.stage_times.interface},
-                {"properties", r.stage_times.properties},
-                {"momentum", r.stage_times.momentum},
-                {"projection", r.stage_times.projection},
-                {"diagnostics", r.stage_times.diagnostics}}}};
-    json snaps = json::array();
+            contours.push_back(
+                io::Record().put("h", level, "m").put("r", runout_radius(g, r.h_final, level, r.r_start), "m"));
+    io::Record j;
+    j.put("model", r.model).put("status", status_text(r));
+    j.put("runout", r.runout, "m").put("final_height", r.final_height, "m");
+    j.put("volume_error", r.volume_error, "1").put("sand_beyond_deposit", r.sand_beyond_deposit, "1");
+    j.count("steps", r.steps).count("rejected_steps", r.rejected_steps).count("transport_limited", r.transport_limited);
+    j.put("dt_mean", r.dt_mean, "s").put("wall_s", r.wall_s, "s");
+    j.put("dissipation_fraction_lode_5deg", r.dissipation.energy.empty() ? NAN : r.dissipation_fraction_lode_5deg, "1");
+    j.put("relative_runout", (r.runout - r0) / r0, "1").put("contours", contours);
+    j.put("dt_min", r.dt_min, "s").put("dt_max", r.dt_max, "s").put("dt_limited_by", r.dt_limit_mostly);
+    j.put("max_courant", r.max_courant, "1").put("max_alpha_excess", r.max_alpha_excess, "1");
+    j.put("t_reached", r.t_end_reached, "s");
+    j.put("momentum_iterations_per_step", r.steps ? double(r.momentum_iterations) / double(r.steps) : 0.0, "count");
+    j.put("pressure_iterations_per_step", r.steps ? double(r.pressure_iterations) / double(r.steps) : 0.0, "count");
+    io::Record stages;
+    stages.put("interface", r.stage_times.interface, "s").put("properties", r.stage_times.properties, "s");
+    stages.put("momentum", r.stage_times.momentum, "s").put("projection", r.stage_times.projection, "s");
+    stages.put("diagnostics", r.stage_times.diagnostics, "s");
+    j.put("stage_wall_s", stages);
+    std::vector<io::Record> snaps;
     for (const auto& s : r.snapshots) {
-        json sj = {{"label", s.label}, {"t", s.t}, {"runout", s.runout}, {"final_height", s.final_height}};
-        if (s.ratios.mc_dp.cells > 0)
-            sj["stress_ratios"] = {
-                {"mc_dp", {{"max", s.ratios.mc_dp.max}, {"p99", s.ratios.mc_dp.p99}, {"min", s.ratios.mc_dp.min}}},
-                {"mn_dp", {{"max", s.ratios.mn_dp.max}, {"p99", s.ratios.mn_dp.p99}, {"min", s.ratios.mn_dp.min}}},
-                {"cells", s.ratios.mc_dp.cells}};
-        sj["shear_band_area"] = s.bands.isochoric_area;
-        sj["fast_area"] = s.bands.fast_area;
+        io::Record sj;
+        sj.put("label", s.label)
+            .put("t", s.t, "s")
+            .put("runout", s.runout, "m")
+            .put("final_height", s.final_height, "m");
+        if (s.ratios.mc_dp.cells > 0) {
+            const auto stats = [](const axisym::RatioStats& x) {
+                return io::Record().put("max", x.max, "1").put("p99", x.p99, "1").put("min", x.min, "1");
+            };
+            sj.put("stress_ratios", io::Record()
+                                        .put("mc_dp", stats(s.ratios.mc_dp))
+                                        .put("mn_dp", stats(s.ratios.mn_dp))
+                                        .count("cells", static_cast<long long>(s.ratios.mc_dp.cells)));
+        }
+        sj.put("shear_band_area", s.bands.isochoric_area, "m^2").put("fast_area", s.bands.fast_area, "m^2");
         snaps.push_back(sj);
     }
-    j["snapshots"] = snaps;
+    j.put("snapshots", snaps);
     if (!r.dissipation.energy.empty())
-        j["dissipation"] = {{"edges_deg", r.dissipation.edges_deg}, {"energy_J", r.dissipation.energy}};
+        j.put("dissipation",
+              io::Record().put("edges_deg", r.dissipation.edges_deg, "deg").put("energy_J", r.dissipation.energy, "J"));
     return j;
 }
 
@@ -161,40 +150,49 @@ std::vector<std::optional<axisym::DepositDifference>> deposit_differences(const 
     return d;
 }
 
-json deposit_json(const std::optional<axisym::DepositDifference>& diff, const std::string& reference) {
-    if (!diff) return nullptr;  // a run that did not complete
+std::optional<io::Record> deposit_json(const std::optional<axisym::DepositDifference>& diff,
+                                       const std::string& reference) {
+    if (!diff) return std::nullopt;  // a run that did not complete
     const axisym::DepositDifference& d = *diff;
-    json contours = json::array();
+    std::vector<io::Record> contours;
     for (std::size_t k = 0; k < d.levels.size(); ++k)
-        contours.push_back({{"h", d.levels[k]}, {"change", number_or_null(d.contours[k])}});
-    return {{"reference", reference},
-            {"runout", number_or_null(d.runout)},
-            {"volume", number_or_null(d.volume)},
-            {"height", number_or_null(d.height)},
-            {"contours", contours}};
+        contours.push_back(io::Record().put("h", d.levels[k], "m").put("change", d.contours[k], "1"));
+    io::Record j;
+    j.put("reference", reference).put("runout", d.runout, "1").put("volume", d.volume, "1");
+    j.put("height", d.height, "1").put("contours", contours);
+    return j;
 }
 
-json summary_json(const CollapseCase& c, const std::vector<RunResult>& runs, const RunSettings& s,
-                  const axisym::Grid& g, const std::vector<double>& levels,
-                  const std::vector<std::optional<axisym::DepositDifference>>& diffs) {
-    json summary = {{"case", c.name}, {"cell", c.numerics.cell}, {"runs", json::array()}};
-    for (const auto& r : runs) summary["runs"].push_back(run_json(r, c, g, levels));
-    for (std::size_t k = 1; k < runs.size(); ++k)
-        summary["runs"][k]["deposit_difference"] = deposit_json(diffs[k], runs[0].model);
-    summary["lube_runout"] = number_or_null(lube_runout_or_nan(c));
-    summary["case_parameters"] = case_json(c);
-    summary["effects"] = {{"implicit_viscous_term", true},
-                          {"hoop_term", true},
-                          {"cross_terms", true},
-                          {"air_viscous_stress", s.air_viscous_stress},
-                          {"momentum_advection", true},
-                          {"momentum_advection_scheme", rh::name_of(s.solver.advection)},
-                          {"momentum_transport", rh::name_of(s.solver.momentum_transport)},
-                          {"wall_viscosity", rh::name_of(s.solver.wall_viscosity)},
-                          {"friction_law", rh::to_string(c.sand.friction.law)}};
-    summary["diagnostics"] = s.diagnostics.names();
-    summary["linear_solver"] = rh::name_of(s.solver.momentum_solver.preconditioner);
-    summary["threads"] = axisym::threads();
+io::Record summary_json(const CollapseCase& c, const std::vector<RunResult>& runs, const RunSettings& s,
+                        const axisym::Grid& g, const std::vector<double>& levels,
+                        const std::vector<std::optional<axisym::DepositDifference>>& diffs) {
+    io::Record summary;
+    summary.put("case", c.name).put("cell", c.numerics.cell, "m");
+    std::vector<io::Record> rs;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        io::Record r = run_json(runs[k], c, g, levels);
+        if (k > 0) {
+            const std::optional<io::Record> d = deposit_json(diffs[k], runs[0].model);
+            if (d) r.put("deposit_difference", *d);
+            else r.put("deposit_difference", nlohmann::json(nullptr));
+        }
+        rs.push_back(r);
+    }
+    summary.put("runs", rs);
+    summary.put("lube_runout", lube_runout_or_nan(c), "m");
+    summary.put("case_parameters", case_json(c));
+    summary.put("effects", nlohmann::json{{"implicit_viscous_term", true},
+                                          {"hoop_term", true},
+                                          {"cross_terms", true},
+                                          {"air_viscous_stress", s.air_viscous_stress},
+                                          {"momentum_advection", true},
+                                          {"momentum_advection_scheme", rh::name_of(s.solver.advection)},
+                                          {"momentum_transport", rh::name_of(s.solver.momentum_transport)},
+                                          {"wall_viscosity", rh::name_of(s.solver.wall_viscosity)},
+                                          {"friction_law", rh::to_string(c.sand.friction.law)}});
+    summary.put("diagnostics", nlohmann::json(s.diagnostics.names()));
+    summary.put("linear_solver", rh::name_of(s.solver.momentum_solver.preconditioner));
+    summary.count("threads", axisym::threads());
     return summary;
 }
 
@@ -240,14 +238,19 @@ std::string summary_text(const CollapseCase& c, const std::vector<RunResult>& ru
     return t;
 }
 
-void add_outputs_json(nlohmann::json& summary, const std::string& folder, const std::string& vtk_format,
-                      const CollapseFieldFiles* fields, const nlohmann::json& auto_record) {
-    using nlohmann::json;
-    summary["output"] = folder.empty() ? json(nullptr) : json(folder);
-    summary["vtk"] = {{"format", vtk_format}, {"nonfinite", fields ? fields->nonfinite() : json::array()}};
-    if (fields && vtk_format == "xml")
-        for (const auto& [m, file] : fields->collections()) summary["vtk"]["collections"][m] = file;
-    if (!auto_record.is_null()) summary["auto"] = auto_record;
+void add_outputs_json(io::Record& summary, const std::string& folder, const std::string& vtk_format,
+                      const CollapseFieldFiles* fields, const std::optional<io::Record>& auto_record) {
+    summary.put("output", folder.empty() ? nlohmann::json(nullptr) : nlohmann::json(folder));
+    io::Record vtk;
+    vtk.put("format", vtk_format);
+    vtk.put("nonfinite", fields ? fields->nonfinite() : std::vector<io::Record>{});
+    if (fields && vtk_format == "xml") {
+        nlohmann::json collections = nlohmann::json::object();
+        for (const auto& [m, file] : fields->collections()) collections[m] = file;
+        vtk.put("collections", collections);
+    }
+    summary.put("vtk", vtk);
+    if (auto_record) summary.put("auto", *auto_record);
 }
 
 std::string progress_text(const std::string& model, std::size_t k, std::size_t n, const Progress& p) {

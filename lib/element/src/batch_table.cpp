@@ -159,22 +159,23 @@ std::vector<std::string> batch_warnings(const std::string& what, const std::vect
     return out;
 }
 
-json batch_summary_json(const std::string& input, const std::string& output, io::TableFormat format, std::size_t rows,
-                        const std::vector<io::BadRow>& bad, const BatchTableRun& run,
-                        const std::vector<BatchColumn>& columns) {
-    json bad_rows = json::array();
-    for (const auto& b : bad) bad_rows.push_back({{"row", b.row + 1}, {"line", b.line}, {"error", b.error}});
+io::Record batch_summary_json(const std::string& input, const std::string& output, io::TableFormat format,
+                              std::size_t rows, const std::vector<io::BadRow>& bad, const BatchTableRun& run,
+                              const std::vector<BatchColumn>& columns) {
+    std::vector<io::Record> bad_rows;
+    for (const auto& b : bad)
+        bad_rows.push_back(io::Record()
+                               .count("row", static_cast<long long>(b.row + 1))
+                               .count("line", static_cast<long long>(b.line))
+                               .put("error", b.error));
     json cols = json::array();
     for (const auto& c : columns) cols.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
-    return {{"input", input},
-            {"output", output},
-            {"format", io::to_string(format)},
-            {"rows", rows},
-            {"bad_rows", bad_rows},
-            {"rows_with_trace", run.rows_with_trace},
-            {"columns", cols},
-            {"norm", "||A|| = sqrt(tr(A^2)/2) (eq. 8)"},
-            {"vectorised", run.vectorised}};
+    io::Record d;
+    d.put("input", input).put("output", output).put("format", io::to_string(format));
+    d.count("rows", static_cast<long long>(rows)).put("bad_rows", bad_rows);
+    d.count("rows_with_trace", static_cast<long long>(run.rows_with_trace)).put("columns", cols);
+    d.put("norm", "||A|| = sqrt(tr(A^2)/2) (eq. 8)").put("vectorised", run.vectorised);
+    return d;
 }
 
 }  // namespace granvisc::element

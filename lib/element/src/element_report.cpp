@@ -14,9 +14,6 @@ using nlohmann::json;
 
 namespace {
 
-/// JSON number, or null for a non-finite value (JSON has no inf or NaN).
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 std::string fmt(double x, int digits = 6) { return io::significant(x, digits); }
 
 /// The three rows of a tensor, each "[ a b c ]" after `indent`.
@@ -53,51 +50,44 @@ json sym_json(const rh::Sym3& a) {
     return rows;
 }
 
-json report_json(const Report& r, const json& choice) {
+io::Record report_json(const Report& r, const std::optional<io::Record>& choice) {
     const TensorInfo& t = r.tensor;
-    json doc;
-    doc["tensor"] = {{"D", sym_json(t.d)},
-                     {"norm", t.norm},
-                     {"I1", t.i1},
-                     {"I2", t.i2},
-                     {"I3", t.i3},
-                     {"lode_angle_deg", t.theta * 180.0 / rh::pi},
-                     {"deformation", rh::to_string(t.type)},
-                     {"trace_removed", t.trace_removed},
-                     {"skew_norm_removed", t.skew_norm}};
-    doc["phi_deg"] = r.phi * 180.0 / rh::pi;
-    doc["p"] = r.p;
-    doc["at_rest"] = r.at_rest;
-    doc["norm"] = "||A|| = sqrt(tr(A^2)/2) (eq. 8)";
-    json results = json::array();
+    io::Record doc;
+    doc.put("tensor", io::Record()
+                          .put("D", sym_json(t.d), "1/s")
+                          .put("norm", t.norm, "1/s")
+                          .put("I1", t.i1, "1/s")
+                          .put("I2", t.i2, "1/s^2")
+                          .put("I3", t.i3, "1/s^3")
+                          .put("lode_angle_deg", t.theta * 180.0 / rh::pi, "deg")
+                          .put("deformation", rh::to_string(t.type))
+                          .put("trace_removed", t.trace_removed, "1/s")
+                          .put("skew_norm_removed", t.skew_norm, "1/s"));
+    doc.put("phi_deg", r.phi * 180.0 / rh::pi, "deg").put("p", r.p, "Pa").put("at_rest", r.at_rest);
+    doc.put("norm", "||A|| = sqrt(tr(A^2)/2) (eq. 8)");
+    std::vector<io::Record> results;
     for (const auto& m : r.results) {
-        json j = {{"model", name(m.model)},
-                  {"eta", number_or_null(m.eta)},
-                  {"eta_normD_over_p", number_or_null(m.eta_normd_over_p)},
-                  {"tdev_norm_over_p", number_or_null(m.tdev_norm_over_p)},
-                  {"tdev_relative_to_dp", number_or_null(m.tdev_relative_to_dp)},
-                  {"t_norm_over_p", number_or_null(m.t_norm_over_p)},
-                  {"t_table1_over_p", number_or_null(m.t_paper_over_p)},
-                  {"t_table1_relative_to_dp", number_or_null(m.t_paper_relative_to_dp)},
-                  {"T", sym_json(m.t)},
-                  {"yield_residual", number_or_null(m.yield_residual)},
-                  {"nu", number_or_null(m.nu)},
-                  {"nu_clipped", m.nu_clipped},
-                  {"mu", m.mu}};
+        io::Record j;
+        j.put("model", name(m.model)).put("eta", m.eta, "Pa s").put("eta_normD_over_p", m.eta_normd_over_p, "1");
+        j.put("tdev_norm_over_p", m.tdev_norm_over_p, "1").put("tdev_relative_to_dp", m.tdev_relative_to_dp, "1");
+        j.put("t_norm_over_p", m.t_norm_over_p, "1").put("t_table1_over_p", m.t_paper_over_p, "1");
+        j.put("t_table1_relative_to_dp", m.t_paper_relative_to_dp, "1").put("T", sym_json(m.t), "Pa");
+        j.put("yield_residual", m.yield_residual, "1").put("nu", m.nu, "m^2/s").put("nu_clipped", m.nu_clipped);
+        j.put("mu", m.mu, "1");
         if (m.model.is_barodesy()) {
-            j["mn_yield_residual"] = number_or_null(m.mn_residual);
-            j["non_alignment_deg"] = number_or_null(m.non_alignment * 180.0 / rh::pi);
+            j.put("mn_yield_residual", m.mn_residual, "1");
+            j.put("non_alignment_deg", m.non_alignment * 180.0 / rh::pi, "deg");
         } else if (std::isfinite(m.non_alignment)) {
-            j["flow_rule_angle_deg"] = m.non_alignment * 180.0 / rh::pi;
+            j.put("flow_rule_angle_deg", m.non_alignment * 180.0 / rh::pi, "deg");
         }
         results.push_back(j);
     }
-    doc["results"] = results;
-    if (!choice.is_null()) doc["auto"] = choice;
+    doc.put("results", results);
+    if (choice) doc.put("auto", *choice);
     return doc;
 }
 
-std::string report_text(const Report& r, const Setup& s, const json& choice) {
+std::string report_text(const Report& r, const Setup& s, const std::optional<io::Record>& choice) {
     const TensorInfo& t = r.tensor;
     std::ostringstream o;
     o << "Strain rate D [1/s] used (symmetric, deviatoric):\n" << tensor_rows(t.d, "  ");
@@ -128,8 +118,9 @@ std::string report_text(const Report& r, const Setup& s, const json& choice) {
         o << ":\n" << tensor_rows(m.t, "    ");
     }
     if (r.at_rest) o << "\nAt rest: the stress is hydrostatic (inside every yield surface) and nu = nu_max.\n";
-    if (!choice.is_null())
-        o << "\nauto: " << choice["chosen"].get<std::string>() << ": " << choice["reason"].get<std::string>() << "\n";
+    if (choice)
+        o << "\nauto: " << (*choice)["chosen"].get<std::string>() << ": " << (*choice)["reason"].get<std::string>()
+          << "\n";
     return o.str();
 }
 
@@ -165,16 +156,18 @@ std::string table1_text(const std::vector<Report>& rows) {
     return o.str();
 }
 
-json lode_sweep_json(const std::vector<SweepPoint>& sweep, const Setup& s) {
-    json pts = json::array();
+io::Record lode_sweep_json(const std::vector<SweepPoint>& sweep, const Setup& s) {
+    std::vector<io::Record> pts;
     for (const auto& pt : sweep) {
-        json j = {{"theta_deg", pt.theta * 180 / rh::pi}};
-        for (std::size_t k = 0; k < s.models.size(); ++k) j[name(s.models[k])] = number_or_null(pt.radius[k]);
+        io::Record j;
+        j.put("theta_deg", pt.theta * 180 / rh::pi, "deg");
+        for (std::size_t k = 0; k < s.models.size(); ++k) j.put(name(s.models[k]), pt.radius[k], "1");
         pts.push_back(j);
     }
-    return {{"phi_deg", s.viscosity.friction.phi * 180 / rh::pi},
-            {"quantity", "||T_dev||/p at the Lode angle of D (aligned models)"},
-            {"lode_sweep", pts}};
+    io::Record d;
+    d.put("phi_deg", s.viscosity.friction.phi * 180 / rh::pi, "deg");
+    d.put("quantity", "||T_dev||/p at the Lode angle of D (aligned models)").put("lode_sweep", pts);
+    return d;
 }
 
 std::string lode_sweep_text(const std::vector<SweepPoint>& sweep, const Setup& s) {
@@ -195,13 +188,14 @@ std::string lode_sweep_text(const std::vector<SweepPoint>& sweep, const Setup& s
     return o.str();
 }
 
-json effects_json(const Request& rq, const json& sc) {
-    json e = {{"models", scene::at(sc, "effects.yield_surface")},
-              {"friction_law", rh::to_string(rq.setup.viscosity.friction.law)},
-              {"mn_calibration", scene::at(sc, "effects.mn_calibration")},
-              {"viscosity_cap", {rq.setup.viscosity.nu_min, rq.setup.viscosity.nu_max}}};
+io::Record effects_json(const Request& rq, const json& sc) {
+    io::Record e;
+    e.put("models", scene::at(sc, "effects.yield_surface"));
+    e.put("friction_law", rh::to_string(rq.setup.viscosity.friction.law));
+    e.put("mn_calibration", scene::at(sc, "effects.mn_calibration"));
+    e.put("viscosity_cap", json{rq.setup.viscosity.nu_min, rq.setup.viscosity.nu_max}, "m^2/s");
     if (rq.setup.viscosity.friction.law == rh::FrictionLaw::mu_i_regularised)
-        e["i_1n"] = rq.setup.viscosity.friction.i_1n;  // given, or the lower root of C(I)
+        e.put("i_1n", rq.setup.viscosity.friction.i_1n, "1");  // given, or the lower root of C(I)
     return e;
 }
 

@@ -16,33 +16,29 @@ double case_max_delta_t(const collapse::CollapseCase& c, const OpenfoamOptions& 
 }
 }  // namespace
 
-json case_report_json(const collapse::CollapseCase& c, const OpenfoamOptions& o, const WrittenCase& w) {
+io::Record case_report_json(const collapse::CollapseCase& c, const OpenfoamOptions& o, const WrittenCase& w) {
     const bool wedge = o.domain == Domain::wedge;
-    json j = {{"case", c.name},
-              {"dir", w.dir.string()},
-              {"model", w.model},
-              {"friction", rheology::to_string(c.sand.friction.law)},
-              {"solver", w.solver},
-              {"procs", o.procs},
-              {"decomposition", rheology::name_of(o.decomposition)},
-              {"domain", w.domain},
-              {"cells", w.cells},
-              {"wedge_deg", wedge ? json(degrees(o.wedge_angle)) : json(nullptr)},
-              {"time_stepping", rheology::name_of(o.time_stepping)},
-              {"cells_r", w.cells_r},
-              {"cells_z", w.cells_z},
-              {"cell", c.numerics.cell},
-              {"write_interval", w.write_interval},
-              {"max_delta_t", case_max_delta_t(c, o)},
-              {"sand_volume_wedge", w.sand_volume_wedge},
-              {"sand_volume", w.sand_volume},
-              {"files", w.files},
-              {"run", "cd " + w.dir.string() + " && ./Allrun"}};
+    io::Record j;
+    j.put("case", c.name).put("dir", w.dir.string()).put("model", w.model);
+    j.put("friction", rheology::to_string(c.sand.friction.law)).put("solver", w.solver).count("procs", o.procs);
+    j.put("decomposition", rheology::name_of(o.decomposition)).put("domain", w.domain);
+    j.count("cells", static_cast<long long>(w.cells));
+    if (wedge) j.put("wedge_deg", degrees(o.wedge_angle), "deg");
+    else j.put("wedge_deg", json(nullptr));
+    j.put("time_stepping", rheology::name_of(o.time_stepping));
+    j.count("cells_r", w.cells_r).count("cells_z", w.cells_z).put("cell", c.numerics.cell, "m");
+    j.put("write_interval", w.write_interval, "s").put("max_delta_t", case_max_delta_t(c, o), "s");
+    j.put("sand_volume_wedge", w.sand_volume_wedge, "m^3").put("sand_volume", w.sand_volume, "m^3");
+    j.put("files", json(w.files)).put("run", "cd " + w.dir.string() + " && ./Allrun");
     if (o.domain == Domain::slope)
-        j["slope"] = {{"slope_deg", degrees(o.slope.slope)},  {"column", rheology::name_of(o.slope.column)},
-                      {"column_width", o.slope.column_width}, {"column_x", o.slope.column_x},
-                      {"domain_x", o.slope.length},           {"domain_y", o.slope.half_width}};
-    if (!wedge) j["cells_xyz"] = {w.cells_x, w.cells_y, w.cells_z};
+        j.put("slope", io::Record()
+                           .put("slope_deg", degrees(o.slope.slope), "deg")
+                           .put("column", rheology::name_of(o.slope.column))
+                           .put("column_width", o.slope.column_width, "m")
+                           .put("column_x", o.slope.column_x, "m")
+                           .put("domain_x", o.slope.length, "m")
+                           .put("domain_y", o.slope.half_width, "m"));
+    if (!wedge) j.put("cells_xyz", json{w.cells_x, w.cells_y, w.cells_z}, "count");
     return j;
 }
 

@@ -2,10 +2,13 @@
 
 namespace granvisc::scene {
 
-nlohmann::json choice_record(const rheology::SurfaceChoice& ch) {
-    return {{"chosen", rheology::short_name(ch.surface)},          {"reason", ch.reason},
-            {"lode_bound_deg", ch.theta_max * 180 / rheology::pi}, {"stress_error_mc_vs_dp", ch.stress_error_mc},
-            {"stress_error_mn_vs_dp", ch.stress_error_mn},         {"tolerance", ch.tolerance}};
+io::Record choice_record(const rheology::SurfaceChoice& ch) {
+    io::Record r;
+    r.put("chosen", rheology::short_name(ch.surface)).put("reason", ch.reason);
+    r.put("lode_bound_deg", ch.theta_max * 180 / rheology::pi, "deg");
+    r.put("stress_error_mc_vs_dp", ch.stress_error_mc, "1").put("stress_error_mn_vs_dp", ch.stress_error_mn, "1");
+    r.put("tolerance", ch.tolerance, "1");
+    return r;
 }
 
 }  // namespace granvisc::scene

@@ -16,9 +16,6 @@ namespace {
 
 constexpr double deg = rh::pi / 180.0;
 
-/// JSON number, or null for a non-finite value (JSON has no inf or NaN).
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 std::string fmt(double x, int digits = 6) { return io::significant(x, digits); }
 
 /// |eq. 45| [deg] where |theta| is largest.
@@ -26,68 +23,53 @@ double lode_eq45_deg(const solver1d::MarchResult& m) { return std::fabs(m.lode_e
 
 }  // namespace
 
-json stats_json(const solver1d::IdaStats& st) {
-    return {{"steps", st.steps},
-            {"residual_evals", st.residual_evals},
-            {"jacobian_evals", st.jacobian_evals},
-            {"linear_iters", st.linear_iters},
-            {"nonlinear_iters", st.nonlinear_iters},
-            {"nonlinear_conv_fails", st.nonlinear_conv_fails},
-            {"error_test_fails", st.error_test_fails},
-            {"last_order", st.last_order}};
+io::Record stats_json(const solver1d::IdaStats& st) {
+    io::Record j;
+    j.count("steps", st.steps).count("residual_evals", st.residual_evals).count("jacobian_evals", st.jacobian_evals);
+    j.count("linear_iters", st.linear_iters).count("nonlinear_iters", st.nonlinear_iters);
+    j.count("nonlinear_conv_fails", st.nonlinear_conv_fails).count("error_test_fails", st.error_test_fails);
+    j.count("last_order", st.last_order);
+    return j;
 }
 
-json params_json(const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread) {
+io::Record params_json(const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread) {
     const auto& v = layer.viscosity;
     const auto& f = v.friction;
-    return {{"slope_deg", layer.slope / deg},
-            {"depth", layer.depth},
-            {"gravity", layer.gravity},
-            {"rho", v.rho},
-            {"rho_s", f.rho_s},
-            {"grain_diameter", f.grain_diameter},
-            {"mu_s", f.mu_s},
-            {"mu_2", f.mu_2},
-            {"i_0", f.i_0},
-            {"nu_min", v.nu_min},
-            {"nu_max", v.nu_max},
-            {"mn_calibration", rh::to_string(v.mn_calibration)},
-            {"width_shape", rh::name_of(spread.width_shape)},
-            {"width_ratio", spread.width_ratio},
-            {"length_factor", spread.length_factor},
-            {"shallow_eps_max", spread.shallow_eps_max},
-            {"norm", "||A|| = sqrt(tr(A^2)/2) (paper eq. 8)"}};
+    io::Record j;
+    j.put("slope_deg", layer.slope / deg, "deg").put("depth", layer.depth, "m").put("gravity", layer.gravity, "m/s^2");
+    j.put("rho", v.rho, "kg/m^3").put("rho_s", f.rho_s, "kg/m^3").put("grain_diameter", f.grain_diameter, "m");
+    j.put("mu_s", f.mu_s, "1").put("mu_2", f.mu_2, "1").put("i_0", f.i_0, "1");
+    j.put("nu_min", v.nu_min, "m^2/s").put("nu_max", v.nu_max, "m^2/s");
+    j.put("mn_calibration", rh::to_string(v.mn_calibration)).put("width_shape", rh::name_of(spread.width_shape));
+    j.put("width_ratio", spread.width_ratio, "1").put("length_factor", spread.length_factor, "1");
+    j.put("shallow_eps_max", spread.shallow_eps_max, "1").put("norm", "||A|| = sqrt(tr(A^2)/2) (paper eq. 8)");
+    return j;
 }
 
-json layer1d_run_json(rh::Surface m, const solver1d::Layer1dResult& r, const solver1d::LayerParams& layer,
-                      const solver1d::Layer1dOptions& opt) {
-    return {{"model", rh::short_name(m)},
-            {"nz", opt.nz},
-            {"error_max_rel", number_or_null(r.error_max)},
-            {"surface_velocity", r.surface_velocity},
-            {"surface_velocity_exact", number_or_null(bagnold_velocity(layer, layer.depth, layer.depth))},
-            {"basal_shear_stress", r.basal_shear_stress},
-            {"lode_max_deg", r.lode_max / deg},
-            {"capped_faces", r.capped_faces},
-            {"steady", r.steady},
-            {"t_steady", r.t_steady},
-            {"steps", r.stats.steps},
-            {"stats", stats_json(r.stats)},
-            {"wall_s", r.wall_s}};
+io::Record layer1d_run_json(rh::Surface m, const solver1d::Layer1dResult& r, const solver1d::LayerParams& layer,
+                            const solver1d::Layer1dOptions& opt) {
+    io::Record j;
+    j.put("model", rh::short_name(m)).count("nz", opt.nz).put("error_max_rel", r.error_max, "1");
+    j.put("surface_velocity", r.surface_velocity, "m/s");
+    j.put("surface_velocity_exact", bagnold_velocity(layer, layer.depth, layer.depth), "m/s");
+    j.put("basal_shear_stress", r.basal_shear_stress, "Pa").put("lode_max_deg", r.lode_max / deg, "deg");
+    j.count("capped_faces", r.capped_faces).put("steady", r.steady).put("t_steady", r.t_steady, "s");
+    j.count("steps", r.stats.steps).put("stats", stats_json(r.stats)).put("wall_s", r.wall_s, "s");
+    return j;
 }
 
-json layer1d_json(const json& runs, const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread,
-                  const solver1d::Layer1dOptions& opt) {
-    return {{"mode", "1d"},
-            {"bagnold_inertial_number", number_or_null(bagnold_inertial_number(layer))},
-            {"runs", runs},
-            {"options",
-             {{"nz", opt.nz},
-              {"rtol", opt.ida.rtol},
-              {"atol", opt.ida.atol},
-              {"steady_tol", opt.steady_tol},
-              {"max_steps", opt.ida.max_steps}}},
-            {"params", params_json(layer, spread)}};
+io::Record layer1d_json(const std::vector<io::Record>& runs, const solver1d::LayerParams& layer,
+                        const solver1d::SpreadingParams& spread, const solver1d::Layer1dOptions& opt) {
+    io::Record j;
+    j.put("mode", "1d").put("bagnold_inertial_number", bagnold_inertial_number(layer), "1").put("runs", runs);
+    j.put("options", io::Record()
+                         .count("nz", opt.nz)
+                         .put("rtol", opt.ida.rtol, "1")
+                         .put("atol", opt.ida.atol, "1")
+                         .put("steady_tol", opt.steady_tol, "1")
+                         .count("max_steps", opt.ida.max_steps));
+    j.put("params", params_json(layer, spread));
+    return j;
 }
 
 std::string layer1d_text_header(const solver1d::LayerParams& layer, const solver1d::Layer1dOptions& opt) {
@@ -130,100 +112,86 @@ std::vector<std::string> sweep_warnings(const SweepResult& res) {
     return out;
 }
 
-json sweep_run_json(const SweepRun& r, const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread) {
+io::Record sweep_run_json(const SweepRun& r, const solver1d::LayerParams& layer,
+                          const solver1d::SpreadingParams& spread) {
     const auto& m = r.result;
-    json hist = json::array();
+    std::vector<io::Record> hist;
     for (std::size_t b = 0; b < m.power.size(); ++b)
-        hist.push_back({{"theta_lo_deg", m.lode_bin_edges[b] / deg},
-                        {"theta_hi_deg", m.lode_bin_edges[b + 1] / deg},
-                        {"power_W", m.power[b]}});
+        hist.push_back(io::Record()
+                           .put("theta_lo_deg", m.lode_bin_edges[b] / deg, "deg")
+                           .put("theta_hi_deg", m.lode_bin_edges[b + 1] / deg, "deg")
+                           .put("power_W", m.power[b], "W"));
     const auto& out = m.stations.back();
-    json stations = json::array();
+    std::vector<io::Record> stations;
     for (const auto& st : m.stations)
-        stations.push_back({{"x", st.x},
-                            {"depth", st.depth},
-                            {"width_ratio", st.width_ratio},
-                            {"mean_velocity", st.mean_velocity},
-                            {"surface_velocity", st.surface_velocity},
-                            {"basal_shear_stress", st.basal_shear_stress},
-                            {"lode_max_deg", st.lode_max / deg}});
-    return {{"eps", r.eps},
-            {"model", rh::short_name(r.model)},
-            {"lode_max_deg", m.lode_max / deg},
-            {"lode_signed_deg", m.lode_at_max / deg},
-            {"lode_max_at",
-             {{"x", m.lode_max_x}, {"x_over_L", lode_max_x_over_length(r, layer)}, {"z_over_h", m.lode_max_zh}}},
-            {"lode_eq45_deg", lode_eq45_deg(m)},
-            {"lode_eq45_printed_deg", 3.0 * std::fabs(m.lode_eq45_at_max) / deg},
-            {"flux_rel_diff_vs_dp", number_or_null(r.flux_rel_diff_vs_dp)},
-            {"basal_shear_rel_diff_vs_dp", number_or_null(r.basal_shear_rel_diff_vs_dp)},
-            {"dissipation_fraction_lode_5deg", m.power_fraction_5deg},
-            {"dissipation_histogram", hist},
-            {"depth_out", out.depth},
-            {"stations", stations},
-            {"mean_velocity_out", out.mean_velocity},
-            {"basal_shear_stress_out", out.basal_shear_stress},
-            {"froude_inlet", m.froude_inlet},
-            {"froude_outlet", m.froude_outlet},
-            {"steady", m.steady},
-            {"t_steady", m.t_steady},
-            {"steady_rate", m.steady_rate},
-            {"capped_faces", m.capped_faces},
-            {"shallow", r.eps <= spread.shallow_eps_max},
-            {"warnings", m.warnings},
-            {"steps", m.stats.steps},
-            {"stats", stats_json(m.stats)},
-            {"wall_s", m.wall_s}};
+        stations.push_back(io::Record()
+                               .put("x", st.x, "m")
+                               .put("depth", st.depth, "m")
+                               .put("width_ratio", st.width_ratio, "1")
+                               .put("mean_velocity", st.mean_velocity, "m/s")
+                               .put("surface_velocity", st.surface_velocity, "m/s")
+                               .put("basal_shear_stress", st.basal_shear_stress, "Pa")
+                               .put("lode_max_deg", st.lode_max / deg, "deg"));
+    io::Record j;
+    j.put("eps", r.eps, "1").put("model", rh::short_name(r.model)).put("lode_max_deg", m.lode_max / deg, "deg");
+    j.put("lode_signed_deg", m.lode_at_max / deg, "deg");
+    j.put("lode_max_at", io::Record()
+                             .put("x", m.lode_max_x, "m")
+                             .put("x_over_L", lode_max_x_over_length(r, layer), "1")
+                             .put("z_over_h", m.lode_max_zh, "1"));
+    j.put("lode_eq45_deg", lode_eq45_deg(m), "deg");
+    j.put("lode_eq45_printed_deg", 3.0 * std::fabs(m.lode_eq45_at_max) / deg, "deg");
+    j.put("flux_rel_diff_vs_dp", r.flux_rel_diff_vs_dp, "1");
+    j.put("basal_shear_rel_diff_vs_dp", r.basal_shear_rel_diff_vs_dp, "1");
+    j.put("dissipation_fraction_lode_5deg", m.power_fraction_5deg, "1").put("dissipation_histogram", hist);
+    j.put("depth_out", out.depth, "m").put("stations", stations).put("mean_velocity_out", out.mean_velocity, "m/s");
+    j.put("basal_shear_stress_out", out.basal_shear_stress, "Pa");
+    j.put("froude_inlet", m.froude_inlet, "1").put("froude_outlet", m.froude_outlet, "1");
+    j.put("steady", m.steady).put("t_steady", m.t_steady, "s").put("steady_rate", m.steady_rate, "1/s");
+    j.count("capped_faces", m.capped_faces).put("shallow", r.eps <= spread.shallow_eps_max);
+    j.put("warnings", json(m.warnings)).count("steps", m.stats.steps).put("stats", stats_json(m.stats));
+    j.put("wall_s", m.wall_s, "s");
+    return j;
 }
 
-json auto_json(const std::vector<EpsChoice>& choices) {
-    json out = json::array();
-    for (const auto& [eps, ch] : choices) {
-        json record = scene::choice_record(ch);
-        record["eps"] = eps;
-        out.push_back(record);
-    }
+std::vector<io::Record> auto_json(const std::vector<EpsChoice>& choices) {
+    std::vector<io::Record> out;
+    for (const auto& [eps, ch] : choices) out.push_back(scene::choice_record(ch).put("eps", eps, "1"));
     return out;
 }
 
-json sweep_json(const AutoSweep& s, const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread,
-                const solver1d::MarchOptions& march, const SweepParams& sweep,
-                const std::vector<std::string>& model_names) {
+io::Record sweep_json(const AutoSweep& s, const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread,
+                      const solver1d::MarchOptions& march, const SweepParams& sweep,
+                      const std::vector<std::string>& model_names) {
     const SweepResult& res = s.result;
-    json runs = json::array();
+    std::vector<io::Record> runs;
     for (const auto& r : res.runs) runs.push_back(sweep_run_json(r, layer, spread));
-    return {
-        {"mode", "quasi2d"},
-        {"runs", runs},
-        {"lode_exponent", number_or_null(res.lode_exponent)},
-        {"lode_exponent_all_eps", number_or_null(res.lode_exponent_all)},
-        {"eps_threshold", number_or_null(res.eps_threshold)},
-        {"tol", sweep.tol},
-        {"fit_eps_max", sweep.fit_eps_max},
-        {"wall_s", res.wall_s},
-        {"threads", sweep.threads},
-        {"options",
-         {{"formulation", rh::name_of(march.formulation)},
-          {"nz", march.nz},
-          {"nx", march.nx},
-          {"x_stretch", march.x_stretch},
-          {"transient_steady_tol", march.steady_tol},
-          {"linear_solver", rh::name_of(march.linear_solver)},
-          {"rtol", march.ida.rtol},
-          {"atol", march.ida.atol},
-          {"max_steps", march.ida.max_steps},
-          {"stations", march.stations},
-          {"flow_floor", march.flow_floor},
-          {"lode_bin_deg", march.lode_bin_deg}}},
-        {"params", params_json(layer, spread)},
-        {"auto", auto_json(s.choices)},
-        {"effects",
-         {{"yield_surfaces", model_names},
-          {"friction_law", rh::to_string(layer.viscosity.friction.law)},
-          {"viscosity_cap", {layer.viscosity.nu_min, layer.viscosity.nu_max}},
-          {"pressure", "lithostatic"},
-          {"lode_angle_in_viscosity", "MC and MN runs only (DP does not use it)"}}},
-    };
+    io::Record j;
+    j.put("mode", "quasi2d").put("runs", runs).put("lode_exponent", res.lode_exponent, "1");
+    j.put("lode_exponent_all_eps", res.lode_exponent_all, "1").put("eps_threshold", res.eps_threshold, "1");
+    j.put("tol", sweep.tol, "1").put("fit_eps_max", sweep.fit_eps_max, "1").put("wall_s", res.wall_s, "s");
+    j.count("threads", sweep.threads);
+    j.put("options", io::Record()
+                         .put("formulation", rh::name_of(march.formulation))
+                         .count("nz", march.nz)
+                         .count("nx", march.nx)
+                         .put("x_stretch", march.x_stretch, "1")
+                         .put("transient_steady_tol", march.steady_tol, "1")
+                         .put("linear_solver", rh::name_of(march.linear_solver))
+                         .put("rtol", march.ida.rtol, "1")
+                         .put("atol", march.ida.atol, "1")
+                         .count("max_steps", march.ida.max_steps)
+                         .count("stations", march.stations)
+                         .put("flow_floor", march.flow_floor, "1")
+                         .put("lode_bin_deg", march.lode_bin_deg, "deg"));
+    j.put("params", params_json(layer, spread)).put("auto", auto_json(s.choices));
+    j.put("effects", io::Record()
+                         .put("yield_surfaces", json(model_names))
+                         .put("friction_law", rh::to_string(layer.viscosity.friction.law))
+                         .put("viscosity_cap", json{layer.viscosity.nu_min, layer.viscosity.nu_max}, "m^2/s")
+                         .put("pressure", "lithostatic")
+                         .put("lode_angle_in_viscosity", "MC and MN runs only (DP does not use it)"));
+    return j;
 }
 
 std::string sweep_text(const AutoSweep& s, const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread,

@@ -4,7 +4,7 @@
 // MC/MN-vs-DP differences against a).
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include "granvisc/io/record.hpp"
 #include <string>
 
 #include "granvisc/collapse/aspect_sweep.hpp"
@@ -24,7 +24,7 @@ namespace granvisc::collapse {
 /// "lube_slope_above", "slopes":
 /// [{"model", "below", "above"}]}, "auto_agrees", "wall_s", "workers", "threads_per_run"}.
 /// Non-finite numbers are null.
-nlohmann::json aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, const CollapseCase& base);
+io::Record aspect_sweep_json(const AspectSweepResult& r, const AspectSweepParams& p, const CollapseCase& base);
 
 /// A text table: per a and model, the runout against Lube's, the final height, E(|theta| < 5 deg),
 /// the differences against DP; then the threshold, the regime slopes and auto's check.

@@ -18,6 +18,7 @@
 #include "granvisc/axisym/solver.hpp"
 #include "granvisc/axisym/vti.hpp"
 #include "granvisc/io/files.hpp"
+#include "granvisc/io/record.hpp"
 
 namespace granvisc::collapse {
 
@@ -32,7 +33,7 @@ public:
                const std::vector<double>* mc_dp, const std::vector<double>* mn_dp);
 
     /// Fields with non-finite values: model, t, field, cells, file (the summary's vtk.nonfinite).
-    const nlohmann::json& nonfinite() const { return nonfinite_; }
+    const std::vector<io::Record>& nonfinite() const { return nonfinite_; }
     /// Per model, the .pvd file written (xml only).
     std::map<std::string, std::string> collections() const;
 
@@ -42,7 +43,7 @@ private:
     bool vtk_at_write_times_;
     std::function<void(const std::string&)> warn_;
     std::map<std::string, std::vector<axisym::PvdEntry>> pvd_;
-    nlohmann::json nonfinite_ = nlohmann::json::array();
+    std::vector<io::Record> nonfinite_;
 };
 
 }  // namespace granvisc::collapse

@@ -9,11 +9,11 @@
 #pragma once
 
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "granvisc/collapse/run.hpp"
+#include "granvisc/io/record.hpp"
 #include "granvisc/rheology/surface_choice.hpp"
 
 namespace granvisc::collapse {
@@ -22,7 +22,7 @@ struct PilotChoice {
     rheology::SurfaceChoice choice;
     /// the choice's record (scene::choice_record) and the pilot run under "pilot"
     /// (cell, steps, wall time, dissipation share at |theta| < 5 deg): the summary's "auto"
-    nlohmann::json record;
+    io::Record record;
 };
 
 /// The pilot's cell [m]: 10 mm, or the case's cell if that is coarser or 10 mm does not divide

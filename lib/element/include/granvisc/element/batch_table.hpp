@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "granvisc/element/element.hpp"
+#include "granvisc/io/record.hpp"
 #include "granvisc/io/table.hpp"
 
 namespace granvisc::element {
@@ -70,8 +71,8 @@ std::vector<std::string> batch_warnings(const std::string& what, const std::vect
 
 /// The JSON summary of a run: input, output, format, rows, bad_rows, rows_with_trace, columns,
 /// norm, vectorised.
-nlohmann::json batch_summary_json(const std::string& input, const std::string& output, io::TableFormat format,
-                                  std::size_t rows, const std::vector<io::BadRow>& bad, const BatchTableRun& run,
-                                  const std::vector<BatchColumn>& columns);
+io::Record batch_summary_json(const std::string& input, const std::string& output, io::TableFormat format,
+                              std::size_t rows, const std::vector<io::BadRow>& bad, const BatchTableRun& run,
+                              const std::vector<BatchColumn>& columns);
 
 }  // namespace granvisc::element

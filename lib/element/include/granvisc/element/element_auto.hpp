@@ -4,10 +4,11 @@
 #pragma once
 
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "granvisc/element/element.hpp"
 #include "granvisc/element/element_scene.hpp"
+#include "granvisc/io/record.hpp"
 #include "granvisc/rheology/surface_choice.hpp"
 
 namespace granvisc::element {
@@ -18,9 +19,9 @@ rheology::SurfaceChoice choose_for(const Report& r, const Request& rq);
 /// A tensor evaluated with auto's choice.
 struct AutoEvaluation {
     Report report;
-    /// null without auto; else the choice's record (scene::choice_record: chosen,
-    /// reason, lode_bound_deg, the stress errors of MC and MN against DP, the tolerance)
-    nlohmann::json choice;
+    /// without auto none; else the choice's record (scene::choice_record: chosen, reason,
+    /// lode_bound_deg, the stress errors of MC and MN against DP, the tolerance)
+    std::optional<io::Record> choice;
 };
 
 /// Evaluate one tensor with eval(setup) (DP alone when the request names no model but auto);

@@ -8,7 +8,7 @@
 // domain_y) for the slope domain; cells_xyz for a 3D domain. The caller adds provenance.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include "granvisc/io/record.hpp"
 #include <string>
 
 #include "granvisc/collapse/case.hpp"
@@ -18,7 +18,7 @@
 namespace granvisc::foam {
 
 /// The case written by write_case: `o` the options with their defaults filled in (with_defaults).
-nlohmann::json case_report_json(const collapse::CollapseCase& c, const OpenfoamOptions& o, const WrittenCase& w);
+io::Record case_report_json(const collapse::CollapseCase& c, const OpenfoamOptions& o, const WrittenCase& w);
 
 /// The same as text: the folder, the case, the model and friction, the solver and processes, the
 /// mesh, the time stepping and the number of files; then the line that runs it.

@@ -7,7 +7,7 @@
 // sweep) is null in JSON. The norm is ||A|| = sqrt(tr(A^2)/2) (eq. 8).
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include "granvisc/io/record.hpp"
 #include <string>
 #include <vector>
 
@@ -18,18 +18,18 @@
 namespace granvisc::shallow {
 
 /// IDA's counters.
-nlohmann::json stats_json(const solver1d::IdaStats& st);
+io::Record stats_json(const solver1d::IdaStats& st);
 
 /// The layer, its material and the spreading channel (slope in degrees, the norm in words).
-nlohmann::json params_json(const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread);
+io::Record params_json(const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread);
 
 /// 1D: one run of surface `m` against Bagnold's surface velocity.
-nlohmann::json layer1d_run_json(rheology::Surface m, const solver1d::Layer1dResult& r,
-                                const solver1d::LayerParams& layer, const solver1d::Layer1dOptions& opt);
+io::Record layer1d_run_json(rheology::Surface m, const solver1d::Layer1dResult& r, const solver1d::LayerParams& layer,
+                            const solver1d::Layer1dOptions& opt);
 
 /// 1D: the document, of the runs (layer1d_run_json each), Bagnold's I, the options and params_json.
-nlohmann::json layer1d_json(const nlohmann::json& runs, const solver1d::LayerParams& layer,
-                            const solver1d::SpreadingParams& spread, const solver1d::Layer1dOptions& opt);
+io::Record layer1d_json(const std::vector<io::Record>& runs, const solver1d::LayerParams& layer,
+                        const solver1d::SpreadingParams& spread, const solver1d::Layer1dOptions& opt);
 
 /// 1D text: the case, Bagnold's I and u_s, the table's column heads (four lines).
 std::string layer1d_text_header(const solver1d::LayerParams& layer, const solver1d::Layer1dOptions& opt);
@@ -49,18 +49,18 @@ std::vector<std::string> sweep_warnings(const SweepResult& res);
 
 /// Quasi-2D: one run: max|theta| and where, eq. 45, the differences against DP, the dissipation
 /// histogram, the stations, Froude numbers, steady state and IDA's counters.
-nlohmann::json sweep_run_json(const SweepRun& r, const solver1d::LayerParams& layer,
-                              const solver1d::SpreadingParams& spread);
+io::Record sweep_run_json(const SweepRun& r, const solver1d::LayerParams& layer,
+                          const solver1d::SpreadingParams& spread);
 
 /// auto's choices: per epsilon (key eps) the choice's record (scene::choice_record:
 /// the surface, the reason, the Lode-angle bound [deg], the stress errors, the tolerance).
-nlohmann::json auto_json(const std::vector<EpsChoice>& choices);
+std::vector<io::Record> auto_json(const std::vector<EpsChoice>& choices);
 
 /// Quasi-2D: the document: the runs, the exponent fits, the threshold, the options, params_json,
 /// auto's choices and the effects (`model_names`: the surfaces as named, auto included).
-nlohmann::json sweep_json(const AutoSweep& s, const solver1d::LayerParams& layer,
-                          const solver1d::SpreadingParams& spread, const solver1d::MarchOptions& march,
-                          const SweepParams& sweep, const std::vector<std::string>& model_names);
+io::Record sweep_json(const AutoSweep& s, const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread,
+                      const solver1d::MarchOptions& march, const SweepParams& sweep,
+                      const std::vector<std::string>& model_names);
 
 /// Quasi-2D text: the case, one table row per run, the exponent, the threshold, auto's choices
 /// and the total wall time.
