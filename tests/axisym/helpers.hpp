@@ -43,12 +43,20 @@ inline double sand_radial_velocity(const Grid& g, const Simulation& s, double r_
     return sa > 0 ? su / sa : 0.0;
 }
 
-/// Coulomb's sliding block as the model sees it: a sand sheet of thickness h (density rho_s)
-/// under a column `air_above` of air (density rho_a) up to the open top, where p = 0, presses the
-/// base with rho_s g h + rho_a g air_above, so the base's friction mu p decelerates it at
-/// mu g (1 + rho_a air_above / (rho_s h)) [m/s^2].
-inline double sliding_deceleration(double mu, double gravity, double rho_s, double h, double rho_a, double air_above) {
-    return mu * gravity * (1 + rho_a * air_above / (rho_s * h));
+/// Coulomb's sliding block as the model sees it, with the sheet's own plastic work: a sand sheet
+/// of thickness h (density rho_s) under a column `air_above` of air (density rho_a) up to the
+/// open top, where p = 0, presses the base with rho_s g h + rho_a g air_above (q = rho_a air_above /
+/// (rho_s h) of the sheet's weight), and the base's friction mu p takes mu g (1 + q) of its speed
+/// per second. Sliding outward at radius r, the sheet also stretches in the hoop direction at u/r
+/// and thins at the same rate, D = diag(0, u/r, -u/r), ||D|| = u/r (eq. 8): it yields, and its
+/// plastic work per area, int 2 mu p ||D|| dz = 2 mu (u/r) (rho_s g h^2 / 2 + rho_a g air_above h),
+/// takes a further mu g (h/r) (1 + 2 q). So u = U0 - a t with
+///   a = mu g ((1 + q) + (h / r) (1 + 2 q)) [m/s^2]
+/// (1.1% more than the block alone for a 10 mm sheet at r = 0.875 m).
+inline double sliding_deceleration(double mu, double gravity, double rho_s, double h, double rho_a, double air_above,
+                                   double r) {
+    const double q = rho_a * air_above / (rho_s * h);
+    return mu * gravity * ((1 + q) + h / r * (1 + 2 * q));
 }
 
 /// A Newtonian fluid of kinematic viscosity nu in the sand phase: the kernel's von Mises surface

@@ -243,7 +243,7 @@ double sliding_sheet_error(Materials m, SolverOptions o, double hs) {
             if (in_sheet(i - 1) && in_sheet(i)) u[g.u(i, j)] = u0;
     s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
     const double decel = test::sliding_deceleration(std::sin(m.sand.friction.phi), o.gravity, m.sand.rho, hs, m.rho_air,
-                                                    g.nz * cell - hs);
+                                                    g.nz * cell - hs, 0.875);
     double dt = 0, worst = 0;
     for (int k = 1; k <= 6; ++k) {
         const double t_out = 0.01 * k;
@@ -262,17 +262,20 @@ double sliding_sheet_error(Materials m, SolverOptions o, double hs) {
 
 TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb's sliding block), for DP, MC and MN",
           "[axisym][sliding]") {
-    // A sheet 10 mm thick (sliding_sheet_error above). Far from the axis the hoop terms are at most
-    // ~h/(2r) = 0.6% of the friction (the sheet stretches at u/r, while the base's shear rate, U0
-    // over half a cell, dominates ||D|| there). The base carries Coulomb's friction mu p wherever
-    // it slides (the wall rule, properties.hpp), p = rho_s g h plus the weight of the 20 mm of air
-    // above up to the open top (0.14% of it), so away from the sheet's edges u(t) = U0 - mu g
-    // (1 + 0.0014) t until it stops at 0.086 s; in simple shear (theta = 0) MC and MN give the same
-    // mu = sin(phi) as DP. 5 mm cells, Courant 0.5, dt <= 2e-4 s; the middle (r in [0.85, 0.90])
-    // at t = 0.01-0.06 s. The bound, 1.5e-3 m/s (0.3% of U0), is the time and space
-    // discretisation's error of the 5 mm cells with some room. The cell-mean base corners
-    // (--wall-viscosity cell-mean) carry about twice Coulomb's friction (the wall-rule test in
-    // test_parts.cpp), so that run must exceed 1e-2 m/s: the test tells the two rules apart.
+    // A sheet 10 mm thick (sliding_sheet_error above). The base carries Coulomb's friction mu p
+    // wherever it slides (the wall rule, properties.hpp), p = rho_s g h plus the weight of the 20 mm
+    // of air above up to the open top (0.14% of it), and the sheet, sliding outward at r = 0.875 m,
+    // yields as it stretches at u/r (test::sliding_deceleration): so away from the sheet's edges
+    // u(t) = U0 - mu g (1 + 0.0014 + 0.0115) t until it stops at 0.085 s; in simple shear (theta =
+    // 0) MC and MN give the same mu = sin(phi) as DP. 5 mm cells, Courant 0.5, dt <= 2e-4 s; the
+    // middle (r in [0.85, 0.90]) at t = 0.01-0.06 s. The bound, 2.5e-3 m/s (0.5% of U0), is the
+    // discretisation's error of the 5 mm cells with some room: two cells across the sheet resolve
+    // its stretching work to about 80% (2.5 mm cells halve the error), and the first steps after
+    // the impulsive start leave an offset of 3.7e-4 (backward Euler) to 9e-4 m/s (BDF2). The lagged
+    // viscosity alone (viscosity_corrections = 0) is 3.6e-3 m/s off: a sheet that slows down gets
+    // too little friction (solver.hpp). The cell-mean base corners (--wall-viscosity cell-mean)
+    // carry about twice Coulomb's friction (the wall-rule test in test_parts.cpp), so that run must
+    // exceed 1e-2 m/s: the test tells the two rules apart.
     struct Run {
         granvisc::rheology::Surface surface;
         WallViscosity wall;
@@ -291,7 +294,7 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
         REQUIRE(std::isfinite(worst));
         INFO(granvisc::rheology::long_name(run.surface)
              << ", " << to_string(run.wall) << ": largest |u - exact| = " << worst << " m/s");
-        if (run.wall == WallViscosity::wall) CHECK(worst < 1.5e-3);
+        if (run.wall == WallViscosity::wall) CHECK(worst < 2.5e-3);
         else CHECK(worst > 1e-2);  // the cell mean's excess friction shows
     }
 }
@@ -299,7 +302,8 @@ TEST_CASE("a sand sheet sliding on the no-slip base decelerates at mu g (Coulomb
 TEST_CASE("a sand sheet thinner than a cell slides to rest at mu g too", "[axisym][sliding]") {
     // As above with the sheet 2 mm thick in 5 mm cells (alpha = 0.4 in the base row, air above):
     // the base's friction is mu times the sheet's weight and the 28 mm of air above it (1% of it;
-    // properties.hpp, the wall rule), so the middle decelerates at mu g (1 + 0.0098), as the sand
+    // properties.hpp, the wall rule), and its stretching adds 0.25%, so the middle decelerates at
+    // mu g (1 + 0.0098 + 0.0025), as the sand
     // thrown beyond a collapse's front should when it lands. The bound, 1e-2 m/s (2% of U0), is
     // looser than the thicker sheet's: the wall rule gives a layer thinner than a cell 0.97-1.0
     // of Coulomb's friction (the test "a sand layer thinner than a cell gets the base's Coulomb

@@ -27,7 +27,9 @@ using namespace granvisc;
 int main(int argc, char** argv) {
     std::vector<double> cells;
     int threads = 0;
-    double t_end = 0.5;
+    double t_end = 0.5, max_dt = 0, courant = 0;
+    std::string trace;
+    double write_every = 0;
     bool diagnostics = false;
     axisym::MomentumTransportForm form = axisym::SolverOptions{}.momentum_transport;
     axisym::WallViscosity wall = axisym::SolverOptions{}.wall_viscosity;
@@ -44,6 +46,12 @@ int main(int argc, char** argv) {
         else if (s == "--coarse-scale" && a + 1 < argc) solver.momentum_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--w-cycle") solver.momentum_solver.w_cycle = true;
         else if (s == "--dt-growth" && a + 1 < argc) solver.dt_growth = std::atof(argv[++a]);
+        else if (s == "--trace" && a + 1 < argc) trace = argv[++a];
+        else if (s == "--scheme" && a + 1 < argc) solver.time_scheme = axisym::time_scheme_from_string(argv[++a]);
+        else if (s == "--corrections" && a + 1 < argc) solver.viscosity_corrections = std::atoi(argv[++a]);
+        else if (s == "--write-every" && a + 1 < argc) write_every = std::atof(argv[++a]);
+        else if (s == "--max-dt" && a + 1 < argc) max_dt = std::atof(argv[++a]);
+        else if (s == "--courant" && a + 1 < argc) courant = std::atof(argv[++a]);
         else if (s == "--momentum-transport" && a + 1 < argc) form = axisym::momentum_transport_from_string(argv[++a]);
         else if (s == "--wall-viscosity" && a + 1 < argc) wall = axisym::wall_viscosity_from_string(argv[++a]);
         else if (s == "--model" && a + 1 < argc) {
@@ -80,12 +88,22 @@ int main(int argc, char** argv) {
         collapse::CollapseCase c = collapse::preset("cylinder-low");
         c.numerics.cell = cell;
         c.numerics.t_end = t_end;
+        if (max_dt > 0) c.numerics.max_dt = max_dt;
+        if (write_every > 0) {
+            c.numerics.write_times.clear();
+            for (double t = write_every; t < t_end - 1e-9; t += write_every) c.numerics.write_times.push_back(t);
+        }
+        if (courant > 0) c.numerics.max_courant = courant;
         axisym::RunSettings s;
         s.solver = solver;
         if (!diagnostics) s.diagnostics = axisym::DiagnosticSet::from_names({"none"});
         s.solver.momentum_transport = form;
         s.solver.wall_viscosity = wall;
-        const axisym::RunResult r = axisym::run_collapse(c, surface, s);
+        axisym::RunCallbacks cb;
+        FILE* tf = trace.empty() ? nullptr : std::fopen(trace.c_str(), "w");
+        if (tf) cb.progress = [&](const axisym::Progress& p) { std::fprintf(tf, "%ld %.6e %.6e\n", p.step, p.t, p.dt); };
+        const axisym::RunResult r = axisym::run_collapse(c, surface, s, cb);
+        if (tf) std::fclose(tf);
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);
         const auto& st = r.stage_times;
@@ -101,6 +119,11 @@ int main(int argc, char** argv) {
             cpu - cpu_before, r.runout, r.final_height, r.volume_error, double(r.momentum_iterations) / double(r.steps),
             double(r.pressure_iterations) / double(r.steps), st.interface, st.properties, st.momentum, st.projection,
             static_cast<double>(ru.ru_maxrss) / 1024.0, contour(0.05), contour(0.1), contour(0.2), r.status.c_str());
+        for (const auto& sn : r.snapshots)
+            std::printf("#   t=%.3f contours %.5f/%.5f/%.5f front %.5f\n", sn.t,
+                        axisym::runout_radius(g, sn.h, 0.05 * c.geometry.h0, r.r_start),
+                        axisym::runout_radius(g, sn.h, 0.1 * c.geometry.h0, r.r_start),
+                        axisym::runout_radius(g, sn.h, 0.2 * c.geometry.h0, r.r_start), sn.runout);
         std::fflush(stdout);
         cpu_before = cpu;
     }

@@ -128,8 +128,6 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         res.snapshots.push_back(std::move(s));
     };
 
-    std::vector<double> good_alpha, good_u, good_w, good_p;
-    double good_t = 0;
     double dt_prev = 0, dt_sum = 0;
     res.dt_min = INFINITY;
     std::map<std::string, long> limits;
@@ -162,12 +160,7 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
             lands = true;
         } else if (dt > 0.8 * left) dt = 0.5 * left;  // two even steps rather than a sliver
         ++limits[lands ? "write_time" : limit];
-        good_alpha = sim.alpha();
-        good_u = sim.u();
-        good_w = sim.w();
-        good_p = sim.p();
-        good_t = sim.time();
-        const long good_steps = sim.steps();
+        const SolverState good = sim.state();
         StepReport rep;
         std::string failure;
         for (int attempt = 0;; ++attempt) {
@@ -186,7 +179,7 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
             const bool too_fast = rep.courant > settings.reject_courant * so.max_courant;
             if ((failure.empty() && !too_fast) || attempt >= settings.max_retries) break;
             // reject the step: back to the state before it, with a smaller step
-            sim.set_state(good_alpha, good_u, good_w, good_p, good_t, good_steps);
+            sim.restore(good);
             dt *= std::isfinite(rep.courant) && rep.courant > 0 ? std::min(0.5, 0.8 * so.max_courant / rep.courant)
                                                                 : 0.25;
             lands = false;
@@ -195,11 +188,11 @@ RunResult run_collapse(const collapse::CollapseCase& c, rheology::Surface surfac
         if (!failure.empty()) {
             res.status = "blow-up at t = " + rheology::detail::num(sim.time()) + " s (step " +
                          std::to_string(sim.steps()) + "): " + failure;
-            sim.set_state(good_alpha, good_u, good_w, good_p, good_t);
+            sim.restore(good);
             if (cb.on_state) cb.on_state(sim, "last_good", nullptr, nullptr);
             break;
         }
-        if (lands) sim.set_state(sim.alpha(), sim.u(), sim.w(), sim.p(), target);  // exact time
+        if (lands) sim.set_time(target);  // exact time
         dt_prev = lands && dt < 0.5 * dt_prev ? dt_prev : dt;  // a short landing step does not shrink the next
         dt_sum += dt;
         res.dt_min = std::min(res.dt_min, dt);

@@ -169,7 +169,7 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
         x_[id] = w[k];
     });
     // initial guess: u^n + (dt / dt_prev) (u*_prev - u^{n-1}) (the acceleration changes slowly)
-    std::vector<double> start = x_;
+    start_ = x_;
     if (last_dt_ > 0 && last_increment_.size() == x_.size()) {
         const double s = dt / last_dt_;
         parallel_for(static_cast<std::ptrdiff_t>(x_.size()),
@@ -178,13 +178,26 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
     const SolveStats st = solver_->solve(a_, rhs_, x_);
     last_increment_.resize(x_.size());
     parallel_for(static_cast<std::ptrdiff_t>(x_.size()),
-                 [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start[k]; });
+                 [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start_[k]; });
     last_dt_ = dt;
-    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()),
-                 [&](std::ptrdiff_t k) { u[k] = uid_[k] >= 0 ? x_[uid_[k]] : 0.0; });
-    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()),
-                 [&](std::ptrdiff_t k) { w[k] = wid_[k] >= 0 ? x_[wid_[k]] : 0.0; });
+    unpack(u, w);
     return st;
+}
+
+SolveStats Momentum::resolve(const Properties& pr, std::vector<double>& u, std::vector<double>& w) {
+    assemble(pr, last_dt_, true);
+    const SolveStats st = solver_->solve(a_, rhs_, x_);
+    parallel_for(static_cast<std::ptrdiff_t>(x_.size()),
+                 [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start_[k]; });
+    unpack(u, w);
+    return st;
+}
+
+void Momentum::unpack(std::vector<double>& u, std::vector<double>& w) const {
+    parallel_for(static_cast<std::ptrdiff_t>(g_.u_size()),
+                 [&](std::ptrdiff_t k) { u[k] = uid_[k] >= 0 ? x_[uid_[k]] : 0.0; });
+    parallel_for(static_cast<std::ptrdiff_t>(g_.w_size()),
+                 [&](std::ptrdiff_t k) { w[k] = wid_[k] >= 0 ? x_[wid_[k]] : 0.0; });
 }
 
 }  // namespace granvisc::axisym

@@ -39,6 +39,19 @@ public:
                      AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
                      const std::vector<double>* u_transported = nullptr,
                      const std::vector<double>* w_transported = nullptr);
+    /// Solve the last system again with the viscosity in pr (a Picard correction of the lagged
+    /// viscosity): the same right-hand side and dt, from the last solution. u, w: out u*.
+    SolveStats resolve(const Properties& pr, std::vector<double>& u, std::vector<double>& w);
+    /// What a solve carries to the next one: its initial guess (the last step's increment and dt).
+    struct Guess {
+        std::vector<double> increment;
+        double dt = 0;
+    };
+    Guess guess() const { return {last_increment_, last_dt_}; }
+    void set_guess(Guess g) {
+        last_increment_ = std::move(g.increment);
+        last_dt_ = g.dt;
+    }
     /// The viscous matrix alone (Hessian of Q/2) for the eta in pr: for tests.
     const Csr& assemble(const Properties& pr, double dt, bool with_mass);
     int unknowns() const { return a_.n; }
@@ -65,6 +78,9 @@ private:
     // initial guess: u^n plus the last step's increment u* - u^n, scaled by dt / dt_prev
     std::vector<double> last_increment_;
     double last_dt_ = 0;
+    std::vector<double> start_;  // the initial guess of the last solve (its increment's base)
+    /// x_ -> u, w.
+    void unpack(std::vector<double>& u, std::vector<double>& w) const;
 };
 
 }  // namespace granvisc::axisym

@@ -4,17 +4,27 @@
 //   d(alpha)/dt + div(alpha u) = 0,
 //   rho (du/dt + u . grad u) = -grad p + div(2 eta D) - rho g e_z,
 // rho and eta from eqs. 36, 37 (properties.hpp). A time step n -> n+1 is the sequence of named
-// stages (each a member function):
-//   1. advect_interface   alpha^n -> alpha^{n+1} with u^n            (vof.hpp); with the
-//                         conservative momentum transport also rho v, in the same sweeps
-//                         (momentum_transport.hpp)
+// stages (each a member function), in the time scheme's weights (time_scheme.hpp: BDF2 by
+// default, backward Euler on the first step):
+//   1. advect_interface   alpha^n -> alpha^{n+1} with u^{n+1/2} = m0 u^n + m1 u^{n-1} (vof.hpp);
+//                         with the conservative momentum transport (backward Euler only) also
+//                         rho v, in the same sweeps (momentum_transport.hpp)
 //   2. update_properties  rho^{n+1}; D(u^n), eta(D(u^n), p^n, alpha^{n+1})  (properties.hpp)
-//   3. momentum           u* with implicit viscous term               (momentum.hpp)
-//   4. projection         u^{n+1}, p^{n+1}                             (projection.hpp)
+//   3. momentum           u*: rho^{n+1} (a0 u* - a1 u^n + a2 u^{n-1}) / dt = -grad p^n - rho g e_z
+//                         - rho^{n+1} (e0 N(u^n) + e1 N(u^{n-1})) + div(2 eta D(u*)), N = (u . grad) u
+//                         (advection.hpp), the viscous term implicit (momentum.hpp); then, as
+//                         many times as viscosity_corrections says, eta re-evaluated at D(u*) and
+//                         the same system solved again (a Picard correction of the lag)
+//   4. projection         u^{n+1}, p^{n+1} with the step dt / a0           (projection.hpp)
 //   5. diagnostics        Courant number, divergence, NaN check (the caller adds the paper's
 //                         diagnostics, diagnostics.hpp, only when asked for)
-// The viscosity is lagged by one step (as in interFoam); with it implicit the step is limited by
-// advection only: dt = min(max_dt, max_courant h / max_cells(|u| + |w|), dt_growth dt_prev).
+// The lagged viscosity eta(D(u^n)) alone (as in interFoam) is a first-order error in time whatever
+// the scheme: for plastic flow, eta ~ 1/||D||, the stress it gives is mu p ||D^{n+1}|| / ||D^n||,
+// short of the yield stress where the flow slows down and beyond it where it speeds up (a
+// stopping sand runs on). One correction makes that error second order (the Picard map of a
+// plastic viscosity contracts by the lag's own size, ~ dt d ln||D||/dt). With the viscous term
+// implicit the step is limited by advection only: dt = min(max_dt, max_courant h / max_cells(|u| +
+// |w|), dt_growth dt_prev).
 #pragma once
 
 #include <string>
@@ -26,6 +36,7 @@
 #include "granvisc/axisym/momentum_transport.hpp"
 #include "granvisc/axisym/projection.hpp"
 #include "granvisc/axisym/properties.hpp"
+#include "granvisc/axisym/time_scheme.hpp"
 #include "granvisc/axisym/vof.hpp"
 
 namespace granvisc::axisym {
@@ -33,7 +44,7 @@ namespace granvisc::axisym {
 struct SolverOptions {
     double max_courant = 1.0;        ///< advective Courant number dt (|u| + |w|) / h limiting dt; (0, 5]
     double max_dt = 5e-3;            ///< largest time step [s]; > 0
-    double dt_growth = 1.2;          ///< largest ratio dt_{n+1} / dt_n; >= 1
+    double dt_growth = 1.2;          ///< largest ratio dt_{n+1} / dt_n; in [1, 2] (BDF2 is zero-stable below 2.41)
     double max_sweep_courant = 0.5;  ///< per-direction Courant number of a VOF sub-step; (0, 0.5]
     double blowup_courant = 10;      ///< a step whose Courant number exceeds this is a blow-up; > max_courant
     double gravity = 9.81;           ///< |g| [m/s^2] in -z; >= 0
@@ -45,6 +56,14 @@ struct SolverOptions {
     /// the viscosity at the corners on the no-slip walls, i.e. the walls' friction (properties.hpp):
     /// by default the kernel at the wall's own strain rate and pressure (Coulomb-consistent)
     WallViscosity wall_viscosity = WallViscosity::wall;
+    /// the time discretisation (time_scheme.hpp): bdf2 | euler; the conservative momentum
+    /// transport is backward Euler whatever this says
+    TimeScheme time_scheme = TimeScheme::bdf2;
+    /// Picard corrections of the lagged viscosity per step (0: eta(D(u^n)) alone); [0, 5]. Each
+    /// solves the momentum system again, to the same tolerance: a looser first solve (1e-4 to
+    /// 1e-6) perturbs D where the sand is at rest, and so the capped viscosity there (the Bingham
+    /// plug test's plug velocity then moves by up to 60%)
+    int viscosity_corrections = 1;
     /// the coupled viscous system (1e-6 is not enough: the Bingham plug test then misses the plug
     /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast). An over-
     /// scaled coarse correction (1.3) saves 7% of the CG iterations per step but, the steps
@@ -69,6 +88,22 @@ struct StepReport {
     long transport_limited = 0;  ///< conservative transport: CV velocities limited to their stencil
     double max_divergence = 0;   ///< |div u| after the projection [1/s]
     bool finite = true;          ///< no NaN or inf in u, p, alpha
+};
+
+/// Everything a step reads besides the grid, the materials and the options: what a restart, or
+/// the retry of a rejected step, needs to go on bit for bit.
+struct SolverState {
+    std::vector<double> alpha, u, w, p;
+    double t = 0;
+    long steps = 0;
+    /// the time scheme's history: the velocity before the last step, its advection term
+    /// N(u^{n-1}) (the spatial operator, advection.hpp with dt = 0) and that step's size (0: none)
+    std::vector<double> u_prev, w_prev, adv_u_prev, adv_w_prev;
+    double dt_prev = 0;
+    /// u, w came out of a projection (or are the fluid at rest), so that they can serve as the
+    /// next step's u^{n-1}; false for a velocity set by set_state
+    bool projected = true;
+    Momentum::Guess momentum_guess;  ///< the momentum solve's initial guess
 };
 
 class Simulation {
@@ -110,13 +145,24 @@ public:
     /// Largest advective Courant rate max(|u| + |w|) / h [1/s].
     double courant_rate() const;
 
-    /// Overwrite the state (restart, tests).
-    /// steps >= 0 also resets the step counter (a rejected step).
+    /// A new initial state (tests, a prescribed initial velocity): the time scheme starts again.
+    /// The velocity need not be divergence-free, so it is no BDF2 history: the first two steps
+    /// are backward Euler. steps >= 0 also resets the step counter.
     void set_state(std::vector<double> alpha, std::vector<double> u, std::vector<double> w, std::vector<double> p,
                    double t, long steps = -1);
+    /// The whole state, and back to it (a rejected step, a restart).
+    SolverState state() const;
+    void restore(const SolverState& s);
+    /// Set the clock (a step that lands on a write time ends exactly there).
+    void set_time(double t) { t_ = t; }
 
 private:
     bool conservative() const;  ///< the conservative momentum transport is on
+    /// The weights of a step of size dt (time_scheme.hpp).
+    TimeWeights weights(double dt) const;
+    /// BDF2's explicit terms for a step of size dt: N(u^n), the interface's velocity u^{n+1/2} and
+    /// the momentum's transported velocity (a1 u^n - a2 u^{n-1} - dt (e0 N^n + e1 N^{n-1})) / a0.
+    void extrapolate(const TimeWeights& tw, double dt);
     Grid g_;
     Materials m_;
     SolverOptions o_;
@@ -128,6 +174,12 @@ private:
     double t_ = 0;
     long steps_ = 0;
     StageTimes times_;
+    TimeWeights tw_;  // the weights of the step under way
+    // the time scheme's history (SolverState) and the step's extrapolated fields
+    std::vector<double> u_prev_, w_prev_, adv_u_prev_, adv_w_prev_, adv_u_, adv_w_;
+    double dt_prev_ = 0;
+    bool projected_ = true;
+    std::vector<double> u_half_, w_half_, u_tilde_, w_tilde_;
 };
 
 }  // namespace granvisc::axisym
