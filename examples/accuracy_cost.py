@@ -9,8 +9,9 @@
 
 Two problems, each code over its knobs (cell size; Courant number; largest time step):
   sheet     a sand sheet 10 mm thick, r in [0.8, 0.95] m, sliding on the no-slip base at U0 =
-            0.5 m/s (DP; the exact u = U0 - a t until it stops at 0.086 s, a = mu g (1 + 0.0028),
-            the base's friction of the sheet's weight and the air's above it): the error is the
+            0.5 m/s (DP; the exact u = U0 - a t until it stops at 0.085 s, a = mu g (1 + 0.0143),
+            the base's friction of the sheet's weight and the air's above it and the sheet's own
+            plastic work as it stretches): the error is the
             largest |u - (U0 - a t)| / U0 of the middle (r in [0.85, 0.90], sand-weighted) at
             t = 0.01, ..., 0.06 s. The case of tests/axisym/test_verification.cpp and
             tests/foam/test_openfoam.cpp (`collapse --case ring` with a 1 x 0.05 m domain): granvisc
@@ -103,9 +104,12 @@ def run_cpu(cmd, cwd=None, env=None, stdout_path=None):
 
 def sheet_deceleration():
     """The sheet's exact deceleration [m/s^2]: the base's Coulomb friction mu p of the sheet's
-    weight and of the air's above it up to the open top (p = 0 there): mu g (1 + rho_a (H - h) /
-    (rho_s h)), 0.28% above mu g (DP, phi = 36.5 deg, g = 9.81; tests/axisym/helpers.hpp)."""
-    return math.sin(math.radians(36.5)) * 9.81 * (1 + SHEET_RHO_AIR * (SHEET_TOP - SHEET_H) / (SHEET_RHO * SHEET_H))
+    weight and of the air's above it up to the open top (p = 0 there), q = rho_a (H - h) / (rho_s h)
+    of the weight, and the sheet's own plastic work as it stretches at u/r (r = 0.875 m, the
+    middle): mu g ((1 + q) + (h/r) (1 + 2 q)), 1.43% above mu g (DP, phi = 36.5 deg, g = 9.81;
+    tests/axisym/helpers.hpp, sliding_deceleration)."""
+    q = SHEET_RHO_AIR * (SHEET_TOP - SHEET_H) / (SHEET_RHO * SHEET_H)
+    return math.sin(math.radians(36.5)) * 9.81 * ((1 + q) + SHEET_H / 0.875 * (1 + 2 * q))
 
 
 def sheet_error(times_u):
@@ -462,7 +466,7 @@ def main():
               gv_runs_meta["load_average_start"][0], gv_runs_meta["load_average_end"][0], data["command"],
               data["commit"], data["date"], "".join(", resumed %s" % x["date"] for x in data.get("resumed", [])),
               data["load_average_start"][0], of_end[0]))
-    print("### The sliding sheet: largest |u - (U0 - a t)| / U0, a = mu g (1 + 0.0028), at t = 0.01-0.06 s\n")
+    print("### The sliding sheet: largest |u - (U0 - a t)| / U0, a = mu g (1 + 0.0143), at t = 0.01-0.06 s\n")
     table(sheet, "sheet")
     print("### The low cylinder: the 5, 10, 20 mm contours against each code's reference\n")
     print("References: granvisc %s, %s m; OpenFOAM %s, %s m%s. granvisc's reference against OpenFOAM's: %s %%.\n" % (

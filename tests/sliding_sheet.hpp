@@ -4,9 +4,10 @@
 // A DP sand sheet 10 mm thick, r in [0.8, 0.95] m, in a 1 x 0.05 m domain (the ring preset with
 // these lengths), 5 mm cells, Courant 0.5, dt <= 2e-4 s, to t = 0.06 s with outputs every 0.01 s.
 // Set sliding radially at U0 on the no-slip base, it follows u = U0 - a t until it stops at
-// 0.086 s, a = mu g (1 + 0.0028) the base's friction of the sheet's weight and of the 40 mm of air
-// above it (tests/axisym/helpers.hpp, sliding_deceleration); u is measured sand-weighted in the
-// middle, r in (0.85, 0.90) m.
+// 0.085 s, a = mu g (1 + 0.0028 + 0.0115): the base's friction of the sheet's weight and of the
+// 40 mm of air above it, and the sheet's own plastic work as it stretches at u/r
+// (tests/axisym/helpers.hpp, sliding_deceleration); u is measured sand-weighted in the middle, r in
+// (0.85, 0.90) m.
 #pragma once
 
 #include "granvisc/collapse/case.hpp"
