@@ -6,9 +6,10 @@
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
 //                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
 //                  [--momentum-tol TOL] [--pressure-tol TOL] [--sweeps N] [--coarse-scale S] [--w-cycle]
-//                  [--dt-growth G]
-// The five before the last set the linear solvers' options (linear_solver.hpp), the last the
-// largest ratio of two successive time steps (solver.hpp), to measure what they cost.
+//                  [--dt-growth G] [--max-dt S] [--courant C]
+// The five before the last three set the linear solvers' options (linear_solver.hpp), the last
+// three the time step (the largest ratio of two successive steps, solver.hpp; the case's max_dt
+// and max_courant), to measure what they cost.
 // Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
 // 0.2 GB, runout 0.335 m.
 #include <sys/resource.h>
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
     axisym::MomentumTransportForm form = axisym::SolverOptions{}.momentum_transport;
     axisym::WallViscosity wall = axisym::SolverOptions{}.wall_viscosity;
     rheology::Surface surface = rheology::Surface::drucker_prager;
-    axisym::SolverOptions solver;  // the linear solvers' knobs, for measuring what they cost
+    axisym::SolverOptions solver;    // the linear solvers' knobs, for measuring what they cost
+    double max_dt = 0, courant = 0;  // the case's time-step knobs (0: the preset's)
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
         if (s == "--threads" && a + 1 < argc) threads = std::atoi(argv[++a]);
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
         else if (s == "--coarse-scale" && a + 1 < argc) solver.momentum_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--w-cycle") solver.momentum_solver.w_cycle = true;
         else if (s == "--dt-growth" && a + 1 < argc) solver.dt_growth = std::atof(argv[++a]);
+        else if (s == "--max-dt" && a + 1 < argc) max_dt = std::atof(argv[++a]);
+        else if (s == "--courant" && a + 1 < argc) courant = std::atof(argv[++a]);
         else if (s == "--momentum-transport" && a + 1 < argc) form = axisym::momentum_transport_from_string(argv[++a]);
         else if (s == "--wall-viscosity" && a + 1 < argc) wall = axisym::wall_viscosity_from_string(argv[++a]);
         else if (s == "--model" && a + 1 < argc) {
@@ -59,7 +63,8 @@ int main(int argc, char** argv) {
                     stderr,
                     "bench_collapse: '%s': expected a cell size in m (> 0) or one of --threads N, --model dp|mc|mn, "
                     "--t-end T, --diagnostics, --momentum-transport F, --wall-viscosity W, --momentum-tol TOL, "
-                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-cycle, --dt-growth G\n",
+                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-cycle, --dt-growth G, --max-dt S, --courant "
+                    "C\n",
                     s.c_str());
                 return 2;
             }
@@ -80,6 +85,8 @@ int main(int argc, char** argv) {
         collapse::CollapseCase c = collapse::preset("cylinder-low");
         c.numerics.cell = cell;
         c.numerics.t_end = t_end;
+        if (max_dt > 0) c.numerics.max_dt = max_dt;
+        if (courant > 0) c.numerics.max_courant = courant;
         axisym::RunSettings s;
         s.solver = solver;
         if (!diagnostics) s.diagnostics = axisym::DiagnosticSet::from_names({"none"});

@@ -131,9 +131,10 @@ const Csr& Momentum::assemble(const Properties& pr, double dt, bool with_mass) {
     return a_;
 }
 
-SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
-                           bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
-                           const std::vector<double>* u_tr, const std::vector<double>* w_tr) {
+const Csr& Momentum::system(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
+                            bool with_advection, AdvectionScheme scheme, const std::vector<double>& u,
+                            const std::vector<double>& w, const std::vector<double>* u_tr,
+                            const std::vector<double>* w_tr) {
     const Grid& g = g_;
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, ih = 1.0 / h;
@@ -169,16 +170,24 @@ SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, d
         x_[id] = w[k];
     });
     // initial guess: u^n + (dt / dt_prev) (u*_prev - u^{n-1}) (the acceleration changes slowly)
-    std::vector<double> start = x_;
+    start_ = x_;
     if (last_dt_ > 0 && last_increment_.size() == x_.size()) {
         const double s = dt / last_dt_;
         parallel_for(static_cast<std::ptrdiff_t>(x_.size()),
                      [&](std::ptrdiff_t k) { x_[k] += s * last_increment_[k]; });
     }
+    return a_;
+}
+
+SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
+                           bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
+                           const std::vector<double>* u_tr, const std::vector<double>* w_tr) {
+    const Grid& g = g_;
+    system(pr, p, gravity, dt, with_advection, scheme, u, w, u_tr, w_tr);
     const SolveStats st = solver_->solve(a_, rhs_, x_);
     last_increment_.resize(x_.size());
     parallel_for(static_cast<std::ptrdiff_t>(x_.size()),
-                 [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start[k]; });
+                 [&](std::ptrdiff_t k) { last_increment_[k] = x_[k] - start_[k]; });
     last_dt_ = dt;
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()),
                  [&](std::ptrdiff_t k) { u[k] = uid_[k] >= 0 ? x_[uid_[k]] : 0.0; });

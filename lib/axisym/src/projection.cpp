@@ -1,6 +1,7 @@
 // granvisc axisym: the pressure projection (see projection.hpp).
 #include "granvisc/axisym/projection.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "granvisc/axisym/parallel.hpp"
@@ -56,18 +57,25 @@ double divergence(const Grid& g, const std::vector<double>& u, const std::vector
 }
 }  // namespace
 
+const Csr& Projection::system(const Properties& pr, double dt, const std::vector<double>& u,
+                              const std::vector<double>& w) {
+    const Grid& g = g_;
+    assemble(pr, dt);
+    // c_f = r_f dt / rho_f (A_f / d_f = r_f); the rhs is - sum_f A_f u*_f . n = -h sum r u . n
+    parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
+        const int i = static_cast<int>(k % g.nr), j = static_cast<int>(k / g.nr);
+        rhs_[k] = -g.h * divergence(g, u, w, i, j);
+    });
+    return a_;
+}
+
 SolveStats Projection::project(const Properties& pr, double dt, std::vector<double>& u, std::vector<double>& w,
                                std::vector<double>& p) {
     const Grid& g = g_;
     const int nr = g.nr, nz = g.nz;
     const double ih = 1.0 / g.h;
-    assemble(pr, dt);
-    // c_f = r_f dt / rho_f (A_f / d_f = r_f); the rhs is - sum_f A_f u*_f . n = -h sum r u . n
-    parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
-        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
-        rhs_[k] = -g.h * divergence(g, u, w, i, j);
-        phi_[k] = 0.0;
-    });
+    system(pr, dt, u, w);
+    std::fill(phi_.begin(), phi_.end(), 0.0);
     const SolveStats st = solver_->solve(a_, rhs_, phi_);
     parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));

@@ -39,6 +39,14 @@ public:
                      AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
                      const std::vector<double>* u_transported = nullptr,
                      const std::vector<double>* w_transported = nullptr);
+    /// The system solve() solves, without solving it: the matrix (returned), rhs() and the
+    /// initial guess guess() (for benchmarks of the linear solvers; the same arguments as solve()).
+    const Csr& system(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
+                      bool with_advection, AdvectionScheme scheme, const std::vector<double>& u,
+                      const std::vector<double>& w, const std::vector<double>* u_transported = nullptr,
+                      const std::vector<double>* w_transported = nullptr);
+    const std::vector<double>& rhs() const { return rhs_; }
+    const std::vector<double>& guess() const { return x_; }
     /// The viscous matrix alone (Hessian of Q/2) for the eta in pr: for tests.
     const Csr& assemble(const Properties& pr, double dt, bool with_mass);
     int unknowns() const { return a_.n; }
@@ -63,7 +71,7 @@ private:
     std::unique_ptr<LinearSolver> solver_;
     std::vector<double> rhs_, x_, adv_u_, adv_w_;
     // initial guess: u^n plus the last step's increment u* - u^n, scaled by dt / dt_prev
-    std::vector<double> last_increment_;
+    std::vector<double> last_increment_, start_;
     double last_dt_ = 0;
 };
 

@@ -32,6 +32,10 @@ public:
     /// u, w: in u*, out u^{n+1}; p: in p^n, out p^{n+1}.
     SolveStats project(const Properties& pr, double dt, std::vector<double>& u, std::vector<double>& w,
                        std::vector<double>& p);
+    /// The system project() solves for phi (from phi = 0), without solving it: the matrix
+    /// (returned) and rhs() (for benchmarks of the linear solvers).
+    const Csr& system(const Properties& pr, double dt, const std::vector<double>& u, const std::vector<double>& w);
+    const std::vector<double>& rhs() const { return rhs_; }
     /// p of a fluid at rest under gravity for the densities in pr.
     SolveStats hydrostatic(const Properties& pr, double gravity, std::vector<double>& p);
     /// Largest |sum_faces A_f u_f . n| / (V / h) in any cell [1/s x h]: the discrete divergence.
