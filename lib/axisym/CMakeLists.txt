@@ -6,6 +6,7 @@ add_library(granvisc_axisym STATIC
   src/parallel.cpp
   src/sparse.cpp
   src/linear_solver.cpp
+  src/multigrid.cpp
   src/vof.cpp
   src/properties.cpp
   src/advection.cpp

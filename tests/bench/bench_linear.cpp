@@ -6,6 +6,7 @@
 // CPU time of the setup and of the solve (best of --repeat). Not part of ctest
 // (tests/bench/README.md).
 //   bench_linear CELL [--t T] [--courant C] [--max-dt S] [--repeat K] [--method NAME ...]
+//                     [--system momentum|pressure] [--dump FILE] [--load FILE]
 //                     [--momentum-tol TOL] [--pressure-tol TOL] [--p-sweeps N] [--m-sweeps N]
 //                     [--p-scale S] [--m-scale S] [--p-wcycle] [--m-wcycle]
 // The collapse runs with the case's time-step rule (max_courant, max_dt) to time T (default
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -75,6 +77,54 @@ double true_residual(const System& s, const std::vector<double>& x) {
         bb += s.b[i] * s.b[i];
     }
     return std::sqrt(rr / bb);
+}
+
+/// The systems in a binary file (both binaries of a comparison then solve the very same ones).
+void save(const std::string& path, const System& m, const System& p) {
+    FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) throw std::runtime_error("bench_linear: cannot write " + path);
+    auto put = [&](const auto& v) { std::fwrite(v.data(), sizeof(v[0]), v.size(), f); };
+    for (const System* s : {&m, &p}) {
+        const std::int64_t n = s->a.n, nnz = s->a.nnz(), dims[2] = {s->nr, s->nz};
+        std::fwrite(&n, sizeof n, 1, f);
+        std::fwrite(&nnz, sizeof nnz, 1, f);
+        std::fwrite(dims, sizeof dims, 1, f);
+        put(s->a.ptr);
+        put(s->a.col);
+        put(s->a.val);
+        put(s->a.diag);
+        put(s->b);
+        put(s->x0);
+        put(s->keys);
+    }
+    std::fclose(f);
+}
+
+void load(const std::string& path, System& m, System& p) {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw std::runtime_error("bench_linear: cannot read " + path);
+    auto get = [&](auto& v, std::size_t n) {
+        v.resize(n);
+        if (std::fread(v.data(), sizeof(v[0]), n, f) != n) throw std::runtime_error("bench_linear: short file " + path);
+    };
+    for (System* s : {&m, &p}) {
+        std::int64_t n = 0, nnz = 0, dims[2] = {0, 0};
+        if (std::fread(&n, sizeof n, 1, f) != 1 || std::fread(&nnz, sizeof nnz, 1, f) != 1 ||
+            std::fread(dims, sizeof dims, 1, f) != 1)
+            throw std::runtime_error("bench_linear: short file " + path);
+        s->a.n = static_cast<int>(n);
+        s->nr = static_cast<int>(dims[0]);
+        s->nz = static_cast<int>(dims[1]);
+        const auto un = static_cast<std::size_t>(n), unz = static_cast<std::size_t>(nnz);
+        get(s->a.ptr, un + 1);
+        get(s->a.col, unz);
+        get(s->a.val, unz);
+        get(s->a.diag, un);
+        get(s->b, un);
+        get(s->x0, un);
+        get(s->keys, un);
+    }
+    std::fclose(f);
 }
 
 /// The own solver's per-step work: LinearSolver::solve (the preconditioner's update from the new
@@ -327,6 +377,8 @@ int main(int argc, char** argv) {
     double cell = 2.5e-3, t_dump = 0.1, max_dt = 0, courant = 0;
     int repeat = 3;
     std::vector<std::string> methods;
+    std::string only;        // "momentum" or "pressure": that system alone
+    std::string dump, from;  // write the systems to / read them from a file
     axisym::SolverOptions so;
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
@@ -335,6 +387,9 @@ int main(int argc, char** argv) {
         else if (s == "--courant" && a + 1 < argc) courant = std::atof(argv[++a]);
         else if (s == "--repeat" && a + 1 < argc) repeat = std::atoi(argv[++a]);
         else if (s == "--method" && a + 1 < argc) methods.emplace_back(argv[++a]);
+        else if (s == "--system" && a + 1 < argc) only = argv[++a];
+        else if (s == "--dump" && a + 1 < argc) dump = argv[++a];
+        else if (s == "--load" && a + 1 < argc) from = argv[++a];
         else if (s == "--momentum-tol" && a + 1 < argc) so.momentum_solver.rel_tol = std::atof(argv[++a]);
         else if (s == "--pressure-tol" && a + 1 < argc) so.pressure_solver.rel_tol = std::atof(argv[++a]);
         else if ((s == "--p-sweeps" || s == "--m-sweeps") && a + 1 < argc)
@@ -385,59 +440,63 @@ int main(int argc, char** argv) {
     so.max_dt = c.numerics.max_dt;
     so.gravity = c.gravity;
     so.blowup_courant = 10 * so.max_courant;
-    axisym::Simulation sim(g, m, so, axisym::initial_alpha(c, g));
-    sim.initialise();
-    // a shadow momentum stage that sees the last two steps, for the extrapolated initial guess
-    axisym::Momentum shadow(g, so.momentum_solver);
-    axisym::Projection pshadow(g, so.pressure_solver);
-    double dt_prev = 0, t = 0;
-    long steps = 0;
     System mom, pre;
     mom.name = "momentum";
     pre.name = "pressure";
-    for (;;) {
-        const double dt = sim.stable_dt(dt_prev);
-        const bool last = t + dt >= t_dump;
-        if (t + 2 * dt >= t_dump) {  // the last two steps by stages, the shadow beside
-            axisym::StepReport rep;
-            sim.advect_interface(dt, rep);
-            sim.update_properties();
-            std::vector<double> u = sim.u(), w = sim.w();
-            if (last) {
-                mom.a = shadow.system(sim.properties(), sim.p(), so.gravity, dt, true, so.advection, u, w);
-                mom.b = shadow.rhs();
-                mom.x0 = shadow.guess();
-            } else shadow.solve(sim.properties(), sim.p(), so.gravity, dt, true, so.advection, u, w);
-            sim.momentum(dt);
-            if (last) {
-                pre.a = pshadow.system(sim.properties(), dt, sim.u(), sim.w());
-                pre.b = pshadow.rhs();
-                pre.x0.assign(pre.b.size(), 0.0);
-                std::printf("# cell %.4g mm (%d x %d), step %ld at t = %.4g s, dt = %.3g s\n", cell * 1e3, g.nr, g.nz,
-                            steps + 1, t, dt);
-                break;
-            }
-            sim.projection(dt);
-        } else sim.step(dt);
-        t += dt;
-        ++steps;
-        dt_prev = dt;
-    }
-    // keys as the solver stages number them (momentum.cpp, projection.cpp)
-    for (int j = 0; j <= g.nz; ++j)
-        for (int i = 0; i <= g.nr; ++i) {
-            if (j < g.nz && i > 0 && i < g.nr) mom.keys.push_back({0, i, j});
-            if (i < g.nr && g.w_free(j)) mom.keys.push_back({1, i, j});
+    if (from.empty()) {
+        axisym::Simulation sim(g, m, so, axisym::initial_alpha(c, g));
+        sim.initialise();
+        // a shadow momentum stage that sees the last two steps, for the extrapolated initial guess
+        axisym::Momentum shadow(g, so.momentum_solver);
+        axisym::Projection pshadow(g, so.pressure_solver);
+        double dt_prev = 0, t = 0;
+        long steps = 0;
+        for (;;) {
+            const double dt = sim.stable_dt(dt_prev);
+            const bool last = t + dt >= t_dump;
+            if (t + 2 * dt >= t_dump) {  // the last two steps by stages, the shadow beside
+                axisym::StepReport rep;
+                sim.advect_interface(dt, rep);
+                sim.update_properties();
+                std::vector<double> u = sim.u(), w = sim.w();
+                if (last) {
+                    mom.a = shadow.system(sim.properties(), sim.p(), so.gravity, dt, true, so.advection, u, w);
+                    mom.b = shadow.rhs();
+                    mom.x0 = shadow.guess();
+                } else shadow.solve(sim.properties(), sim.p(), so.gravity, dt, true, so.advection, u, w);
+                sim.momentum(dt);
+                if (last) {
+                    pre.a = pshadow.system(sim.properties(), dt, sim.u(), sim.w());
+                    pre.b = pshadow.rhs();
+                    pre.x0.assign(pre.b.size(), 0.0);
+                    std::printf("# cell %.4g mm (%d x %d), step %ld at t = %.4g s, dt = %.3g s\n", cell * 1e3, g.nr,
+                                g.nz, steps + 1, t, dt);
+                    break;
+                }
+                sim.projection(dt);
+            } else sim.step(dt);
+            t += dt;
+            ++steps;
+            dt_prev = dt;
         }
-    for (int j = 0; j < g.nz; ++j)
-        for (int i = 0; i < g.nr; ++i) pre.keys.push_back({0, i, j});
+        // keys as the solver stages number them (momentum.cpp, projection.cpp)
+        for (int j = 0; j <= g.nz; ++j)
+            for (int i = 0; i <= g.nr; ++i) {
+                if (j < g.nz && i > 0 && i < g.nr) mom.keys.push_back({0, i, j});
+                if (i < g.nr && g.w_free(j)) mom.keys.push_back({1, i, j});
+            }
+        for (int j = 0; j < g.nz; ++j)
+            for (int i = 0; i < g.nr; ++i) pre.keys.push_back({0, i, j});
+        pre.nr = mom.nr = g.nr;
+        pre.nz = mom.nz = g.nz;
+        if (!dump.empty()) save(dump, mom, pre);
+    } else load(from, mom, pre);
     mom.options = so.momentum_solver;
     pre.options = so.pressure_solver;
-    pre.nr = mom.nr = g.nr;
-    pre.nz = mom.nz = g.nz;
     std::printf("%-9s %-36s %8s %6s %10s %9s %9s %9s\n", "system", "method", "unknowns", "its", "residual", "setup_ms",
                 "solve_ms", "total_ms");
     for (const System* s : {&mom, &pre}) {
+        if (!only.empty() && only != s->name) continue;
         if (wants("own")) {
             axisym::LinearSolver ls(s->a, s->keys, s->options);
             report(

@@ -51,6 +51,26 @@ double parallel_sum(std::ptrdiff_t n, G&& g) {
     return s;
 }
 
+/// The same sum with eight partial sums per chunk, g(k) for k = k0 + l added to sum l, so that
+/// the compiler vectorises it (results differ from parallel_sum's in the last bits, and depend
+/// on neither the thread count nor the alignment).
+template <class G>
+double parallel_sum_lanes(std::ptrdiff_t n, G&& g) {
+    std::array<double, kReductionChunks> part{};
+    parallel_chunks(n, kReductionChunks, [&](int c, std::ptrdiff_t b, std::ptrdiff_t e) {
+        double acc[8] = {};
+        std::ptrdiff_t k = b;
+        for (; k + 8 <= e; k += 8)
+            for (int l = 0; l < 8; ++l) acc[l] += g(k + l);
+        double s = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+        for (; k < e; ++k) s += g(k);
+        part[c] = s;
+    });
+    double s = 0;
+    for (double v : part) s += v;
+    return s;
+}
+
 /// Deterministic maximum of g(k) over [0, n) (NaN propagates).
 template <class G>
 double parallel_max(std::ptrdiff_t n, G&& g, double init = 0.0) {
