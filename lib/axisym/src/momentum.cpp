@@ -93,6 +93,17 @@ Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
     for (auto& e : elements_)
         for (int a = 0; a < e.n; ++a)
             for (int b = 0; b < e.n; ++b) e.pos[a * e.n + b] = static_cast<std::int32_t>(a_.position(e.id[a], e.id[b]));
+    // each row's elements, in the elements' order: (element << 2) | the row's place a in it
+    row_elements_ptr_.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (const auto& e : elements_)
+        for (int a = 0; a < e.n; ++a) ++row_elements_ptr_[static_cast<std::size_t>(e.id[a]) + 1];
+    for (int r = 0; r < n; ++r) row_elements_ptr_[r + 1] += row_elements_ptr_[r];
+    row_elements_.resize(static_cast<std::size_t>(row_elements_ptr_[n]));
+    std::vector<std::int64_t> fill(row_elements_ptr_.begin(), row_elements_ptr_.end() - 1);
+    for (std::size_t k = 0; k < elements_.size(); ++k)
+        for (int a = 0; a < elements_[k].n; ++a)
+            row_elements_[static_cast<std::size_t>(fill[elements_[k].id[a]]++)] =
+                static_cast<std::uint32_t>(k << 2) | static_cast<std::uint32_t>(a);
     solver_ = std::make_unique<LinearSolver>(a_, std::move(keys), options);
     rhs_.assign(n, 0.0);
     x_.assign(n, 0.0);
@@ -101,32 +112,37 @@ Momentum::Momentum(const Grid& g, const LinearSolverOptions& options) : g_(g) {
 }
 
 const Csr& Momentum::assemble(const Properties& pr, double dt, bool with_mass) {
-    a_.set_zero();
-    for (const auto& e : elements_) {
-        double wgt;
-        switch (e.kind) {
-            case 0: wgt = 2.0 * pr.eta[e.source] * e.volume; break;
-            case 1: wgt = 2.0 * pr.eta_u[e.source] * e.volume; break;
-            default: wgt = pr.eta_corner[e.source] * e.volume; break;
-        }
-        for (int a = 0; a < e.n; ++a) {
+    // row by row (in parallel): each row takes its elements' terms w_e c_a c_b in the elements'
+    // order, the order a loop over the elements would add them in
+    parallel_for(a_.n, [&](std::ptrdiff_t r) {
+        for (std::int64_t k = a_.ptr[r]; k < a_.ptr[r + 1]; ++k) a_.val[k] = 0.0;
+        for (std::int64_t m = row_elements_ptr_[r]; m < row_elements_ptr_[r + 1]; ++m) {
+            const std::uint32_t code = row_elements_[m];
+            const Element& e = elements_[code >> 2];
+            const int a = static_cast<int>(code & 3u);
+            double wgt;
+            switch (e.kind) {
+                case 0: wgt = 2.0 * pr.eta[e.source] * e.volume; break;
+                case 1: wgt = 2.0 * pr.eta_u[e.source] * e.volume; break;
+                default: wgt = pr.eta_corner[e.source] * e.volume; break;
+            }
             const double wa = wgt * e.coef[a];
             for (int b = 0; b < e.n; ++b) a_.val[e.pos[a * e.n + b]] += wa * e.coef[b];
         }
-    }
+    });
     if (with_mass) {
         const Grid& g = g_;
-        for (std::size_t k = 0; k < uid_.size(); ++k)
-            if (uid_[k] >= 0) {
-                const int i = static_cast<int>(k % (g.nr + 1));
-                a_.val[a_.diag[uid_[k]]] += pr.rho_u[k] * g.r_face(i) * g.h * g.h / dt;
-            }
-        for (std::size_t k = 0; k < wid_.size(); ++k)
-            if (wid_[k] >= 0) {
-                const int i = static_cast<int>(k % g.nr), j = static_cast<int>(k / g.nr);
-                const double half = (j == 0 || j == g.nz) ? 0.5 : 1.0;
-                a_.val[a_.diag[wid_[k]]] += pr.rho_w[k] * g.cell_volume(i) * half / dt;
-            }
+        parallel_for(static_cast<std::ptrdiff_t>(uid_.size()), [&](std::ptrdiff_t k) {
+            if (uid_[k] < 0) return;
+            const int i = static_cast<int>(k % (g.nr + 1));
+            a_.val[a_.diag[uid_[k]]] += pr.rho_u[k] * g.r_face(i) * g.h * g.h / dt;
+        });
+        parallel_for(static_cast<std::ptrdiff_t>(wid_.size()), [&](std::ptrdiff_t k) {
+            if (wid_[k] < 0) return;
+            const int i = static_cast<int>(k % g.nr), j = static_cast<int>(k / g.nr);
+            const double half = (j == 0 || j == g.nz) ? 0.5 : 1.0;
+            a_.val[a_.diag[wid_[k]]] += pr.rho_w[k] * g.cell_volume(i) * half / dt;
+        });
     }
     return a_;
 }

@@ -67,6 +67,8 @@ private:
     Grid g_;
     std::vector<int> uid_, wid_;
     std::vector<Element> elements_;
+    std::vector<std::int64_t> row_elements_ptr_;  // row r's elements: [ptr[r], ptr[r + 1]) of row_elements_
+    std::vector<std::uint32_t> row_elements_;     // (element << 2) | a: the row is the element's a-th unknown
     Csr a_;
     std::unique_ptr<LinearSolver> solver_;
     std::vector<double> rhs_, x_, adv_u_, adv_w_;

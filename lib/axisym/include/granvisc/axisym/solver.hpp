@@ -46,13 +46,14 @@ struct SolverOptions {
     /// by default the kernel at the wall's own strain rate and pressure (Coulomb-consistent)
     WallViscosity wall_viscosity = WallViscosity::wall;
     /// the coupled viscous system (1e-6 is not enough: the Bingham plug test then misses the plug
-    /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast). An over-
-    /// scaled coarse correction (1.3) saves 7% of the CG iterations per step but, the steps
-    /// changing, only ~1% of a whole 2.5 mm run: not used.
-    LinearSolverOptions momentum_solver{.rel_tol = 1e-8};
-    /// the pressure equation: 1e-8 keeps div u (and the sand volume) at round-off; the coarse
-    /// correction over-scaled by 1.6 halves the iterations of plain aggregation on the Laplacian
-    LinearSolverOptions pressure_solver{.rel_tol = 1e-8, .coarse_scale = 1.6};
+    /// velocity by 60%, the system being as ill-conditioned as the viscosity contrast); two
+    /// smoothing sweeps and the coarse correction over-scaled by 1.3 take 40-50% fewer CG
+    /// iterations than one sweep unscaled, for 15-25% less work (tests/bench/README.md)
+    LinearSolverOptions momentum_solver{.rel_tol = 1e-8, .smoothing_sweeps = 2, .coarse_scale = 1.3};
+    /// the pressure equation: 1e-8 keeps div u (and the sand volume) at round-off; two sweeps and
+    /// the coarse correction over-scaled by 2 (the Galerkin operator of 2 x 2 piecewise-constant
+    /// aggregates is twice too stiff on the Laplacian) take 8 iterations instead of 14-17
+    LinearSolverOptions pressure_solver{.rel_tol = 1e-8, .smoothing_sweeps = 2, .coarse_scale = 2.0};
 };
 void validate(const SolverOptions& o);
 
