@@ -6,14 +6,14 @@
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
 //                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
 //                  [--momentum-tol TOL] [--pressure-tol TOL] [--sweeps N] [--coarse-scale S] [--w-cycle]
-//                  [--p-sweeps N] [--p-coarse-scale S]
+//                  [--p-sweeps N] [--p-coarse-scale S] [--setup-interval N] [--p-setup-interval N]
+//                  [--setup-growth G]
 //                  [--dt-growth G] [--max-dt S] [--courant C]
-// --sweeps, --coarse-scale and --w-cycle set the momentum solver's multigrid, --p-sweeps and
-// --p-coarse-scale the pressure solver's; these and the tolerances are the linear solvers'
-// options (linear_solver.hpp); the last three the time step (the largest ratio of two successive
-// steps, solver.hpp; the case's max_dt and max_courant), to measure what they cost.
-// Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
-// 0.2 GB, runout 0.335 m.
+// --sweeps, --coarse-scale, --w-cycle and --setup-interval set the momentum solver's multigrid,
+// --p-sweeps, --p-coarse-scale and --p-setup-interval the pressure solver's, --setup-growth both's; these and the
+// tolerances are the linear solvers' options (linear_solver.hpp); the last three the time step (the largest ratio of
+// two successive steps, solver.hpp; the case's max_dt and max_courant), to measure what they cost. Reference
+// (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s, 0.2 GB, runout 0.335 m.
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
         else if (s == "--sweeps" && a + 1 < argc) solver.momentum_solver.smoothing_sweeps = std::atoi(argv[++a]);
         else if (s == "--coarse-scale" && a + 1 < argc) solver.momentum_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--w-cycle") solver.momentum_solver.w_cycle = true;
+        else if (s == "--setup-interval" && a + 1 < argc) solver.momentum_solver.setup_interval = std::atoi(argv[++a]);
+        else if (s == "--p-setup-interval" && a + 1 < argc)
+            solver.pressure_solver.setup_interval = std::atoi(argv[++a]);
+        else if (s == "--setup-growth" && a + 1 < argc)
+            solver.momentum_solver.setup_growth = solver.pressure_solver.setup_growth = std::atof(argv[++a]);
         else if (s == "--p-sweeps" && a + 1 < argc) solver.pressure_solver.smoothing_sweeps = std::atoi(argv[++a]);
         else if (s == "--p-coarse-scale" && a + 1 < argc) solver.pressure_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--dt-growth" && a + 1 < argc) solver.dt_growth = std::atof(argv[++a]);

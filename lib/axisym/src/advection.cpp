@@ -19,6 +19,13 @@ AdvectionScheme advection_scheme_from_string(const std::string& s) {
 
 void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, double dt,
                         AdvectionScheme scheme, std::vector<double>& a_u, std::vector<double>& a_w) {
+    AdvectionWork work;
+    momentum_advection(g, u, w, dt, scheme, a_u, a_w, work);
+}
+
+void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, double dt,
+                        AdvectionScheme scheme, std::vector<double>& a_u, std::vector<double>& a_w,
+                        AdvectionWork& work) {
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, k_dt = dt / h;
     const bool tvd = scheme == AdvectionScheme::tvd;
@@ -27,87 +34,96 @@ void momentum_advection(const Grid& g, const std::vector<double>& u, const std::
     auto face_value = detail::face_value;
     auto U = [&](int i, int j) { return u[g.u(i, j)]; };
     auto W = [&](int i, int j) { return w[g.w(i, j)]; };
-
-    parallel_for(static_cast<std::ptrdiff_t>(g.u_size()), [&](std::ptrdiff_t k) {
-        const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));
-        if (i == 0 || i == nr) {
-            a_u[k] = 0;
-            return;
-        }
-        const double uc = u[k];
-        double sum = 0;
-        {  // east face, at the centre of cell i
-            const double v = 0.5 * (uc + U(i + 1, j));
-            Line s{U(i - 1, j), uc, U(i + 1, j), i + 2 <= nr ? U(i + 2, j) : 0.0, true, i + 2 <= nr};
-            sum += g.r_centre(i) * h * v * (face_value(s, v, k_dt, tvd) - uc);
-        }
-        {  // west face, at the centre of cell i - 1
-            const double v = 0.5 * (U(i - 1, j) + uc);
-            Line s{i >= 2 ? U(i - 2, j) : 0.0, U(i - 1, j), uc, U(i + 1, j), i >= 2, true};
-            sum -= g.r_centre(i - 1) * h * v * (face_value(s, v, k_dt, tvd) - uc);
-        }
-        const double a_z = g.r_face(i) * h;  // area of the CV's horizontal faces
-        {                                    // north face, z = (j + 1) h
-            const double v = 0.5 * (W(i - 1, j + 1) + W(i, j + 1));
-            double f;
-            if (j + 1 == nz) f = v < 0 ? 0.0 : uc;  // open top: u = 0 flows in
-            else {
-                Line s{j >= 1 ? U(i, j - 1) : 0.0, uc, U(i, j + 1), j + 2 < nz ? U(i, j + 2) : 0.0, j >= 1, j + 2 < nz};
-                f = face_value(s, v, k_dt, tvd);
+    // Each face between two CVs is the east (north) face of one and the west (south) face of the
+    // other, with the same line of values and the same flux: its flux F (area times normal
+    // velocity) and carried value phi_f are computed once, and each CV adds F (phi_f - phi_c).
+    const std::size_t faces = static_cast<std::size_t>(nr + 1) * static_cast<std::size_t>(nz + 1);
+    for (auto* v : {&work.f_u_rad, &work.v_u_rad, &work.f_u_ver, &work.v_u_ver, &work.f_w_cen, &work.v_w_cen,
+                    &work.f_w_rad, &work.v_w_rad})
+        v->resize(faces);
+    const auto at = [&](int i, int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nr + 1) + i; };
+    auto rows = [&](int n, auto&& f) {
+        const std::ptrdiff_t work_size = static_cast<std::ptrdiff_t>(n) * nr;
+#pragma omp parallel for schedule(static) if (work_size >= kParallelThreshold)
+        for (int j = 0; j < n; ++j) f(j);
+    };
+    rows(nz + 1, [&](int j) {
+        if (j < nz)  // u: radial faces at the cell centres i = 0..nr-1 of row j
+            for (int i = 0; i < nr; ++i) {
+                const double v = 0.5 * (U(i, j) + U(i + 1, j));
+                Line s{i >= 1 ? U(i - 1, j) : 0.0,      U(i, j), U(i + 1, j),
+                       i + 2 <= nr ? U(i + 2, j) : 0.0, i >= 1,  i + 2 <= nr};
+                work.v_u_rad[at(i, j)] = g.r_centre(i) * h * v;
+                work.f_u_rad[at(i, j)] = face_value(s, v, k_dt, tvd);
             }
-            sum += a_z * v * (f - uc);
-        }
-        {  // south face, z = j h (a wall base has w = 0 there: no flux)
-            const double v = 0.5 * (W(i - 1, j) + W(i, j));
-            double f;
-            if (j == 0) f = (open_base && v > 0) ? 0.0 : uc;  // open base: u = 0 flows in
-            else {
-                Line s{j >= 2 ? U(i, j - 2) : 0.0, U(i, j - 1), uc, j + 1 < nz ? U(i, j + 1) : 0.0, j >= 2, j + 1 < nz};
-                f = face_value(s, v, k_dt, tvd);
+        if (j >= 1 && j < nz)  // u: the faces z = j h between rows j - 1 and j
+            for (int i = 1; i < nr; ++i) {
+                const double v = 0.5 * (W(i - 1, j) + W(i, j));
+                Line s{j >= 2 ? U(i, j - 2) : 0.0,     U(i, j - 1), U(i, j),
+                       j + 1 < nz ? U(i, j + 1) : 0.0, j >= 2,      j + 1 < nz};
+                work.v_u_ver[at(i, j)] = g.r_face(i) * h * v;
+                work.f_u_ver[at(i, j)] = face_value(s, v, k_dt, tvd);
             }
-            sum -= a_z * v * (f - uc);
+        if (j < nz)  // w: the faces at the cell centres of row j, between w rows j and j + 1
+            for (int i = 0; i < nr; ++i) {
+                const double v = 0.5 * (W(i, j) + W(i, j + 1));
+                Line s{j >= 1 ? W(i, j - 1) : 0.0,      W(i, j), W(i, j + 1),
+                       j + 2 <= nz ? W(i, j + 2) : 0.0, j >= 1,  j + 2 <= nz};
+                work.v_w_cen[at(i, j)] = g.r_centre(i) * h * v;
+                work.f_w_cen[at(i, j)] = face_value(s, v, k_dt, tvd);
+            }
+        {  // w: the faces r = m h of w row j, m = 1..nr-1; the radial velocity is the mean of the
+           // two u-faces beside it (the nearest one for a half CV)
+            const double hz = (j == 0 || j == nz) ? 0.5 * h : h;
+            for (int m = 1; m < nr; ++m) {
+                const double v = j == nz ? U(m, nz - 1) : (j == 0 ? U(m, 0) : 0.5 * (U(m, j - 1) + U(m, j)));
+                Line s{m >= 2 ? W(m - 2, j) : 0.0,     W(m - 1, j), W(m, j),
+                       m + 1 < nr ? W(m + 1, j) : 0.0, m >= 2,      m + 1 < nr};
+                work.v_w_rad[at(m, j)] = g.r_face(m) * hz * v;
+                work.f_w_rad[at(m, j)] = face_value(s, v, k_dt, tvd);
+            }
         }
-        a_u[k] = sum / (g.r_face(i) * h * h);
     });
-
-    parallel_for(static_cast<std::ptrdiff_t>(g.w_size()), [&](std::ptrdiff_t k) {
-        const int i = static_cast<int>(k % nr), j = static_cast<int>(k / nr);
-        if (!g.w_free(j)) {
-            a_w[k] = 0;
-            return;
+    const auto &Fr = work.v_u_rad, &fr = work.f_u_rad, &Fv = work.v_u_ver, &fv = work.f_u_ver;
+    rows(nz, [&](int j) {
+        a_u[g.u(0, j)] = 0;
+        a_u[g.u(nr, j)] = 0;
+        for (int i = 1; i < nr; ++i) {
+            const std::size_t k = g.u(i, j);
+            const double uc = u[k];
+            double sum = 0;
+            sum += Fr[at(i, j)] * (fr[at(i, j)] - uc);          // east face, at the centre of cell i
+            sum -= Fr[at(i - 1, j)] * (fr[at(i - 1, j)] - uc);  // west face, at the centre of cell i - 1
+            const double a_z = g.r_face(i) * h;                 // area of the CV's horizontal faces
+            if (j + 1 == nz) {                                  // north face: the open top, u = 0 flows in
+                const double v = 0.5 * (W(i - 1, nz) + W(i, nz));
+                sum += a_z * v * ((v < 0 ? 0.0 : uc) - uc);
+            } else sum += Fv[at(i, j + 1)] * (fv[at(i, j + 1)] - uc);
+            if (j == 0) {  // south face: a wall base has w = 0 there (no flux); an open base lets u = 0 in
+                const double v = 0.5 * (W(i - 1, 0) + W(i, 0));
+                sum -= a_z * v * (((open_base && v > 0) ? 0.0 : uc) - uc);
+            } else sum -= Fv[at(i, j)] * (fv[at(i, j)] - uc);
+            a_u[k] = sum / (g.r_face(i) * h * h);
         }
-        const double wc = w[k];
+    });
+    const auto &Fc = work.v_w_cen, &fc = work.f_w_cen, &Fm = work.v_w_rad, &fm = work.f_w_rad;
+    rows(nz + 1, [&](int j) {
         const bool half = j == 0 || j == nz;  // half CV on the open top (or an open base)
         const double hz = half ? 0.5 * h : h;
-        double sum = 0;
-        if (j < nz) {  // north face, at the centre of cell j (the open top carries wc: no term)
-            const double v = 0.5 * (wc + W(i, j + 1));
-            Line s{j >= 1 ? W(i, j - 1) : 0.0, wc, W(i, j + 1), j + 2 <= nz ? W(i, j + 2) : 0.0, j >= 1, j + 2 <= nz};
-            sum += g.r_centre(i) * h * v * (face_value(s, v, k_dt, tvd) - wc);
+        for (int i = 0; i < nr; ++i) {
+            const std::size_t k = g.w(i, j);
+            if (!g.w_free(j)) {
+                a_w[k] = 0;
+                continue;
+            }
+            const double wc = w[k];
+            double sum = 0;
+            if (j < nz) sum += Fc[at(i, j)] * (fc[at(i, j)] - wc);              // north face (the open top carries wc)
+            if (j > 0) sum -= Fc[at(i, j - 1)] * (fc[at(i, j - 1)] - wc);       // south face (an open base: wc)
+            if (i + 1 < nr) sum += Fm[at(i + 1, j)] * (fm[at(i + 1, j)] - wc);  // east (the outer wall: no flux)
+            if (i > 0) sum -= Fm[at(i, j)] * (fm[at(i, j)] - wc);               // west (the axis has no area)
+            a_w[k] = sum / (g.r_centre(i) * h * hz);
         }
-        if (j > 0) {  // south face, at the centre of cell j - 1 (an open base carries wc: no term)
-            const double v = 0.5 * (W(i, j - 1) + wc);
-            Line s{j >= 2 ? W(i, j - 2) : 0.0, W(i, j - 1), wc, j + 1 <= nz ? W(i, j + 1) : 0.0, j >= 2, j + 1 <= nz};
-            sum -= g.r_centre(i) * h * v * (face_value(s, v, k_dt, tvd) - wc);
-        }
-        // radial velocity on the CV's vertical faces: mean of the two u-faces beside it (the
-        // nearest one for a half CV)
-        auto u_side = [&](int iu) {
-            if (j == nz) return U(iu, nz - 1);
-            if (j == 0) return U(iu, 0);
-            return 0.5 * (U(iu, j - 1) + U(iu, j));
-        };
-        if (i + 1 < nr) {  // east face, r = (i + 1) h (the outer wall has u = 0: no flux)
-            const double v = u_side(i + 1);
-            Line s{i >= 1 ? W(i - 1, j) : 0.0, wc, W(i + 1, j), i + 2 < nr ? W(i + 2, j) : 0.0, i >= 1, i + 2 < nr};
-            sum += g.r_face(i + 1) * hz * v * (face_value(s, v, k_dt, tvd) - wc);
-        }
-        if (i > 0) {  // west face, r = i h (the axis has no area)
-            const double v = u_side(i);
-            Line s{i >= 2 ? W(i - 2, j) : 0.0, W(i - 1, j), wc, i + 1 < nr ? W(i + 1, j) : 0.0, i >= 2, i + 1 < nr};
-            sum -= g.r_face(i) * hz * v * (face_value(s, v, k_dt, tvd) - wc);
-        }
-        a_w[k] = sum / (g.r_centre(i) * h * hz);
     });
 }
 

@@ -41,6 +41,8 @@ void validate(const LinearSolverOptions& o) {
     require(o.smoothing_sweeps >= 1, "smoothing_sweeps", o.smoothing_sweeps, ">= 1");
     require(o.coarse_size >= 4, "coarse_size", o.coarse_size, ">= 4");
     require(o.coarse_scale > 0 && o.coarse_scale < 3, "coarse_scale", o.coarse_scale, "in (0, 3)");
+    require(o.setup_interval >= 1, "setup_interval", o.setup_interval, ">= 1");
+    require(o.setup_growth >= 1 && std::isfinite(o.setup_growth), "setup_growth", o.setup_growth, ">= 1");
 }
 
 namespace {
@@ -83,8 +85,9 @@ double step_x_r(std::ptrdiff_t n, double alpha, double* x, double* r, const doub
 class PreconditionerMethod {
 public:
     virtual ~PreconditionerMethod() = default;
-    /// Take the values of `a` (the pattern given at construction).
-    virtual void update(const Csr& a) = 0;
+    /// Take the values of `a` (the pattern given at construction); without `rebuild` a method may
+    /// keep the preconditioner it built from an earlier matrix (the products use `a`'s values).
+    virtual void update(const Csr& a, bool rebuild) = 0;
     virtual std::size_t size() const = 0;
     virtual void gather(const double* compact, double* v) const = 0;
     virtual void scatter(const double* v, double* compact) const = 0;
@@ -104,7 +107,7 @@ public:
 class JacobiMethod final : public PreconditionerMethod {
 public:
     explicit JacobiMethod(const Csr& pattern) : a_(Ell::from(pattern)), inv_(static_cast<std::size_t>(pattern.n)) {}
-    void update(const Csr& a) override {
+    void update(const Csr& a, bool) override {
         a_.assign_values(a);
         parallel_for(a.n, [&](std::ptrdiff_t i) { inv_[i] = 1.0 / a.val[a.diag[i]]; });
     }
@@ -126,7 +129,7 @@ private:
 class LdltMethod final : public PreconditionerMethod {
 public:
     explicit LdltMethod(const Csr& pattern) : n_(pattern.n) {}
-    void update(const Csr& a) override {
+    void update(const Csr& a, bool) override {
         csr_ = &a;
         Eigen::SparseMatrix<double> s(a.n, a.n);
         std::vector<Eigen::Triplet<double>> t;
@@ -168,7 +171,7 @@ class MultigridMethod final : public PreconditionerMethod {
 public:
     MultigridMethod(const Csr& pattern, const std::vector<UnknownKey>& keys, const LinearSolverOptions& o)
         : mg_(pattern, keys, o) {}
-    void update(const Csr& a) override { mg_.update(a); }
+    void update(const Csr& a, bool rebuild) override { mg_.update(a, rebuild); }
     std::size_t size() const override { return mg_.size(); }
     void gather(const double* c, double* v) const override { mg_.gather(c, v); }
     void scatter(const double* v, double* c) const override { mg_.scatter(v, c); }
@@ -186,6 +189,10 @@ private:
 struct LinearSolver::Impl {
     std::unique_ptr<PreconditionerMethod> method;
     std::vector<double> b, x, r, z, p, q;  // in the method's layout
+    // the preconditioner's age: solves since it was built, the iterations of the first of them
+    // and of the last
+    int age = 0, first_iterations = 0, last_iterations = 0;
+    bool built = false;
 };
 
 LinearSolver::LinearSolver(const Csr& pattern, std::vector<UnknownKey> keys, LinearSolverOptions options)
@@ -219,7 +226,14 @@ SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b_in, st
         st.converged = true;
         return st;
     }
-    pc.update(a);
+    // rebuild the preconditioner when it is setup_interval solves old or the iterations have
+    // grown by setup_growth since it was built
+    const bool rebuild =
+        !m.built || m.age >= o.setup_interval || m.last_iterations > o.setup_growth * std::max(1, m.first_iterations);
+    pc.update(a, rebuild);
+    if (rebuild) m.age = 0;
+    m.built = true;
+    ++m.age;
     std::vector<double>&b = m.b, &x = m.x, &r = m.r, &z = m.z, &p = m.p, &q = m.q;
     pc.gather(b_in.data(), b.data());
     if (pc.exact()) {
@@ -243,6 +257,8 @@ SolveStats LinearSolver::solve(const Csr& a, const std::vector<double>& b_in, st
     st.residual = rn / bn;
     auto done = [&] {
         pc.scatter(x.data(), x_out.data());
+        m.last_iterations = st.iterations;
+        if (m.age == 1) m.first_iterations = st.iterations;
         return st;
     };
     if (rn <= o.rel_tol * bn || rn <= o.abs_tol) {

@@ -155,7 +155,7 @@ const Csr& Momentum::system(const Properties& pr, const std::vector<double>& p, 
     const int nr = g.nr, nz = g.nz;
     const double h = g.h, ih = 1.0 / h;
     assemble(pr, dt, true);
-    if (with_advection && !u_tr) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_);
+    if (with_advection && !u_tr) momentum_advection(g, u, w, dt, scheme, adv_u_, adv_w_, adv_work_);
     else {
         std::fill(adv_u_.begin(), adv_u_.end(), 0.0);
         std::fill(adv_w_.begin(), adv_w_.end(), 0.0);

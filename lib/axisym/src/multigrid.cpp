@@ -421,7 +421,7 @@ void StructuredMultigrid::Impl::smoother_copy(Level& L) {
     });
 }
 
-void StructuredMultigrid::update(const Csr& a) {
+void StructuredMultigrid::update(const Csr& a, bool hierarchy) {
     Impl& m = *impl_;
     Level& f = m.lv[0];
     parallel_for(static_cast<std::ptrdiff_t>(m.csr_dest.size()), [&](std::ptrdiff_t k) {
@@ -429,6 +429,7 @@ void StructuredMultigrid::update(const Csr& a) {
         if (d >= 0) f.a[static_cast<std::size_t>(d)] = a.val[static_cast<std::size_t>(k)];
         else f.diag[static_cast<std::size_t>(-1 - d)] = a.val[static_cast<std::size_t>(k)];
     });
+    if (!hierarchy) return;
     for (std::size_t l = 0; l + 1 < m.lv.size(); ++l) m.galerkin(m.lv[l], m.lv[l + 1]);
     for (auto& L : m.lv) m.smoother_copy(L);
     const Level& c = m.lv.back();

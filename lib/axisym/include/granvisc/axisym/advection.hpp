@@ -59,9 +59,19 @@ inline double face_value(const Line& s, double v, double dt_over_h, bool tvd) {
 }
 }  // namespace detail
 
+/// The faces' fluxes and carried values of one momentum_advection call (kept between calls to
+/// save the allocation).
+struct AdvectionWork {
+    std::vector<double> f_u_rad, v_u_rad, f_u_ver, v_u_ver, f_w_cen, v_w_cen, f_w_rad, v_w_rad;
+};
+
 /// (v . grad) v at the faces [m/s^2] (a_u on u-faces, a_w on w-faces; 0 on Dirichlet faces).
 /// dt [s] enters the tvd scheme's (1 - c) factor only.
 void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, double dt,
                         AdvectionScheme scheme, std::vector<double>& a_u, std::vector<double>& a_w);
+/// The same with the faces' values in `work`.
+void momentum_advection(const Grid& g, const std::vector<double>& u, const std::vector<double>& w, double dt,
+                        AdvectionScheme scheme, std::vector<double>& a_u, std::vector<double>& a_w,
+                        AdvectionWork& work);
 
 }  // namespace granvisc::axisym

@@ -40,6 +40,13 @@ struct LinearSolverOptions {
     int coarse_size = 64;       ///< unknowns at or below which a level is solved directly; >= 4
     bool w_cycle = false;       ///< W-cycle (true) or V-cycle (false)
     double coarse_scale = 1.0;  ///< over-correction factor of the coarse-grid correction; (0, 3)
+    /// multigrid: the preconditioner (coarse levels, smoother copies) is rebuilt from the matrix
+    /// at least every setup_interval solves (1: every solve; CG's products always use the current
+    /// matrix); >= 1
+    int setup_interval = 1;
+    /// ... and as soon as a solve takes more than setup_growth times the CG iterations of the
+    /// first solve with the current preconditioner; >= 1
+    double setup_growth = 1.25;
 };
 void validate(const LinearSolverOptions& o);
 

@@ -72,6 +72,7 @@ private:
     Csr a_;
     std::unique_ptr<LinearSolver> solver_;
     std::vector<double> rhs_, x_, adv_u_, adv_w_;
+    AdvectionWork adv_work_;
     // initial guess: u^n plus the last step's increment u* - u^n, scaled by dt / dt_prev
     std::vector<double> last_increment_, start_;
     double last_dt_ = 0;

@@ -51,9 +51,11 @@ public:
     /// Unknowns in the pattern's numbering -> the grid layout (the rest left as it is) and back.
     void gather(const double* compact, double* v) const;
     void scatter(const double* v, double* compact) const;
-    /// Take the values of `a` (the pattern given at construction): the operator, the Galerkin
-    /// products, the smoother's copies and the coarsest factorisation.
-    void update(const Csr& a);
+    /// Take the values of `a` (the pattern given at construction): the operator and, with
+    /// `hierarchy`, the preconditioner built from it (the Galerkin products, the smoother's
+    /// copies and the coarsest factorisation); without, the preconditioner stays the one built
+    /// from an earlier operator (still symmetric positive definite, so CG still converges).
+    void update(const Csr& a, bool hierarchy = true);
     /// y = A x (double; y's inactive points are 0).
     void multiply(const double* x, double* y) const;
     /// y = A x and returns x . y.
