@@ -6,11 +6,14 @@
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
 //                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
 //                  [--momentum-tol TOL] [--pressure-tol TOL] [--sweeps N] [--coarse-scale S] [--w-cycle]
-//                  [--dt-growth G]
-// The five before the last set the linear solvers' options (linear_solver.hpp), the last the
-// largest ratio of two successive time steps (solver.hpp), to measure what they cost.
-// Reference (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s,
-// 0.2 GB, runout 0.335 m.
+//                  [--p-sweeps N] [--p-coarse-scale S] [--setup-interval N] [--p-setup-interval N]
+//                  [--setup-growth G]
+//                  [--dt-growth G] [--max-dt S] [--courant C]
+// --sweeps, --coarse-scale, --w-cycle and --setup-interval set the momentum solver's multigrid,
+// --p-sweeps, --p-coarse-scale and --p-setup-interval the pressure solver's, --setup-growth both's; these and the
+// tolerances are the linear solvers' options (linear_solver.hpp); the last three the time step (the largest ratio of
+// two successive steps, solver.hpp; the case's max_dt and max_courant), to measure what they cost. Reference
+// (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s, 0.2 GB, runout 0.335 m.
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -34,7 +37,8 @@ int main(int argc, char** argv) {
     axisym::MomentumTransportForm form = axisym::SolverOptions{}.momentum_transport;
     axisym::WallViscosity wall = axisym::SolverOptions{}.wall_viscosity;
     rheology::Surface surface = rheology::Surface::drucker_prager;
-    axisym::SolverOptions solver;  // the linear solvers' knobs, for measuring what they cost
+    axisym::SolverOptions solver;    // the linear solvers' knobs, for measuring what they cost
+    double max_dt = 0, courant = 0;  // the case's time-step knobs (0: the preset's)
     for (int a = 1; a < argc; ++a) {
         const std::string s = argv[a];
         if (s == "--threads" && a + 1 < argc) threads = std::atoi(argv[++a]);
@@ -45,6 +49,13 @@ int main(int argc, char** argv) {
         else if (s == "--sweeps" && a + 1 < argc) solver.momentum_solver.smoothing_sweeps = std::atoi(argv[++a]);
         else if (s == "--coarse-scale" && a + 1 < argc) solver.momentum_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--w-cycle") solver.momentum_solver.w_cycle = true;
+        else if (s == "--setup-interval" && a + 1 < argc) solver.momentum_solver.setup_interval = std::atoi(argv[++a]);
+        else if (s == "--p-setup-interval" && a + 1 < argc)
+            solver.pressure_solver.setup_interval = std::atoi(argv[++a]);
+        else if (s == "--setup-growth" && a + 1 < argc)
+            solver.momentum_solver.setup_growth = solver.pressure_solver.setup_growth = std::atof(argv[++a]);
+        else if (s == "--p-sweeps" && a + 1 < argc) solver.pressure_solver.smoothing_sweeps = std::atoi(argv[++a]);
+        else if (s == "--p-coarse-scale" && a + 1 < argc) solver.pressure_solver.coarse_scale = std::atof(argv[++a]);
         else if (s == "--dt-growth" && a + 1 < argc) solver.dt_growth = std::atof(argv[++a]);
         else if (s == "--trace" && a + 1 < argc) trace = argv[++a];
         else if (s == "--scheme" && a + 1 < argc) solver.time_scheme = axisym::time_scheme_from_string(argv[++a]);
@@ -67,7 +78,8 @@ int main(int argc, char** argv) {
                     stderr,
                     "bench_collapse: '%s': expected a cell size in m (> 0) or one of --threads N, --model dp|mc|mn, "
                     "--t-end T, --diagnostics, --momentum-transport F, --wall-viscosity W, --momentum-tol TOL, "
-                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-cycle, --dt-growth G\n",
+                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-cycle, --dt-growth G, --max-dt S, --courant "
+                    "C\n",
                     s.c_str());
                 return 2;
             }
