@@ -1,21 +1,27 @@
-// Benchmark (not a test): viscosity evaluations per second for each yield surface over 10^6
-// random strain-rate tensors on one core, against a memory-bound loop that reads the same 6
-// doubles (plus p) and writes 1 per cell (and its vectorised twin), through both entry points:
-// ViscosityModel::kinematic_viscosity per cell, and ViscosityBatch (batch.hpp) on each
+// Benchmark (not a test): viscosity evaluations per second for each yield surface and friction
+// law over 10^6 random strain-rate tensors on one core, against a memory-bound loop that reads the
+// same 6 doubles (plus p) and writes 1 per cell (and its vectorised twin), through both entry
+// points: ViscosityModel::kinematic_viscosity per cell, and ViscosityBatch (batch.hpp) on each
 // instruction set the CPU has. Best of several repetitions; prints JSON with --json.
 //
-//   build/tests/bench/bench_rheology [--cells N] [--reps R] [--json]
+//   build/tests/bench/bench_rheology [--cells N] [--reps R] [--only TEXT] [--json]
+//
+// --only runs the rows whose name contains TEXT (the memory loops always run). Each evaluation
+// runs inside evaluate(), never inlined, so that valgrind --tool=callgrind
+// --toggle-collect='evaluate*' counts the instructions of the kernel alone (tests/bench/README.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "granvisc/rheology/batch.hpp"
 #include "granvisc/rheology/viscosity.hpp"
+#include "granvisc/rheology/well_posedness.hpp"
 
 using namespace granvisc::rheology;
 
@@ -48,12 +54,14 @@ Cells make_cells(std::size_t n) {
     return c;
 }
 
-template <class F>
-double best_seconds(int reps, F&& f) {
+/// One evaluation of a kernel over the cells, out of line (callgrind's --toggle-collect).
+__attribute__((noinline)) double evaluate(const std::function<double()>& f) { return f(); }
+
+double best_seconds(int reps, const std::function<double()>& f, double& sink) {
     double best = 1e300;
     for (int r = 0; r < reps; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
-        f();
+        sink += evaluate(f);
         const auto t1 = std::chrono::steady_clock::now();
         best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
     }
@@ -66,56 +74,73 @@ int main(int argc, char** argv) {
     std::size_t n = 1000000;
     int reps = 7;
     bool json = false;
+    std::string only;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--cells") && i + 1 < argc) n = std::stoul(argv[++i]);
         else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::stoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
         else if (!std::strcmp(argv[i], "--json")) json = true;
     }
     Cells c = make_cells(n);
     double sink = 0;
 
     // The memory-bound reference: read 6 doubles and p, write one double per cell.
-    const double t_mem = best_seconds(reps, [&] {
-        for (std::size_t i = 0; i < n; ++i) {
-            const double* d = &c.d[6 * i];
-            c.nu[i] = d[0] + d[1] + d[2] + d[3] + d[4] + d[5] + c.p[i];
-        }
-        sink += c.nu[n / 2];
-    });
+    const double t_mem = best_seconds(
+        reps,
+        [&] {
+            for (std::size_t i = 0; i < n; ++i) {
+                const double* d = &c.d[6 * i];
+                c.nu[i] = d[0] + d[1] + d[2] + d[3] + d[4] + d[5] + c.p[i];
+            }
+            return c.nu[n / 2];
+        },
+        sink);
     // The same traffic without the scalar chain of additions: 8 cells (48 doubles) at a time
     // into 8 independent sums, which the compiler vectorises - the floor of any kernel.
-    const double t_stream = best_seconds(reps, [&] {
-        const double* d = c.d.data();
-        std::size_t i = 0;
-        for (; i + 8 <= n; i += 8) {
-            double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-            for (int m = 0; m < 6; ++m)
-                for (int l = 0; l < 8; ++l) acc[l] += d[6 * i + 8 * m + l];
-            for (int l = 0; l < 8; ++l) c.nu[i + l] = acc[l] + c.p[i + l];
-        }
-        for (; i < n; ++i) c.nu[i] = d[6 * i] + c.p[i];
-        sink += c.nu[n / 2];
-    });
+    const double t_stream = best_seconds(
+        reps,
+        [&] {
+            const double* d = c.d.data();
+            std::size_t i = 0;
+            for (; i + 8 <= n; i += 8) {
+                double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+                for (int m = 0; m < 6; ++m)
+                    for (int l = 0; l < 8; ++l) acc[l] += d[6 * i + 8 * m + l];
+                for (int l = 0; l < 8; ++l) c.nu[i + l] = acc[l] + c.p[i + l];
+            }
+            for (; i < n; ++i) c.nu[i] = d[6 * i] + c.p[i];
+            return c.nu[n / 2];
+        },
+        sink);
 
-    // Rows: a name, the seconds, and the DP row of the same entry point it is compared with.
+    // Rows: a name, the seconds, the DP row of the same entry point and the row of the same
+    // surface with constant friction, which it is compared with.
     struct Row {
         std::string name;
         double seconds;
-        std::size_t dp;
+        std::size_t dp, constant;
     };
-    std::vector<Row> rows = {{"memory-bound loop (read 6+1, write 1)", t_mem, 2},
-                             {"memory-bound loop, vectorised", t_stream, 2}};
-    // The kernels: each surface with sin(phi), and DP with mu(I) (the inertial number per cell).
-    std::vector<std::pair<std::string, ViscosityParams>> kernels;
+    std::vector<Row> rows = {{"memory-bound loop (read 6+1, write 1)", t_mem, 0, 0},
+                             {"memory-bound loop, vectorised", t_stream, 0, 0}};
+    // The kernels: each surface with sin(phi), with Jop et al.'s mu(I) and with Barker & Gray's
+    // regularised mu(I) (the default coefficients, I_1^N from well_posed_i1n), the inertial
+    // number per cell (d = 0.5 mm, rho_s = 2500 kg/m^3: I from 3e-4 to 4e-2 here).
+    struct Kernel {
+        std::string name;
+        ViscosityParams prm;
+    };
+    std::vector<Kernel> kernels;
+    FrictionParams regularised;
+    regularised.law = FrictionLaw::mu_i_regularised;
+    regularised.i_1n = well_posed_i1n(regularised);
     for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
         ViscosityParams prm;
         prm.surface = s;
-        kernels.emplace_back(long_name(s), prm);
-    }
-    {
-        ViscosityParams prm;
+        kernels.push_back({long_name(s), prm});
         prm.friction.law = FrictionLaw::mu_i;
-        kernels.emplace_back("Drucker-Prager with mu(I)", prm);
+        kernels.push_back({std::string(long_name(s)) + " with mu(I)", prm});
+        prm.friction = regularised;
+        kernels.push_back({std::string(long_name(s)) + " with regularised mu(I)", prm});
     }
     // Every cell within 1e-3 deg of theta = +-30 deg: the worst case of MC (the discriminant).
     Cells tri = make_cells(n);
@@ -127,16 +152,28 @@ int main(int argc, char** argv) {
         d[2] = -d[0] - d[1];
         d[3] = d[4] = d[5] = 0.0;
     }
-    auto add_rows = [&](const std::string& entry, auto&& run_kernel) {
-        const std::size_t dp = rows.size();
-        for (const auto& [name, prm] : kernels) {
-            const double t = best_seconds(reps, [&] { sink += run_kernel(prm, c); });
-            rows.push_back({name + ", " + entry, t, dp});
+    using RunKernel = std::function<double(const ViscosityParams&, Cells&)>;
+    auto add_rows = [&](const std::string& entry, const RunKernel& run_kernel) {
+        const std::size_t first = rows.size();
+        std::size_t constant = first;
+        for (const Kernel& k : kernels) {
+            const std::string name = k.name + ", " + entry;
+            if (k.prm.friction.law == FrictionLaw::constant) constant = rows.size();
+            if (name.find(only) == std::string::npos) {
+                rows.push_back({name, -1.0, first, constant});  // not run
+                continue;
+            }
+            const double t = best_seconds(
+                reps, [&] { return run_kernel(k.prm, c); }, sink);
+            rows.push_back({name, t, first, constant});
         }
         ViscosityParams mc;
         mc.surface = Surface::mohr_coulomb;
-        const double t = best_seconds(reps, [&] { sink += run_kernel(mc, tri); });
-        rows.push_back({"Mohr-Coulomb at theta = +-30 deg, " + entry, t, dp});
+        const std::string name = "Mohr-Coulomb at theta = +-30 deg, " + entry;
+        const double t = name.find(only) == std::string::npos ? -1.0
+                                                              : best_seconds(
+                                                                    reps, [&] { return run_kernel(mc, tri); }, sink);
+        rows.push_back({name, t, first, first + 3});
     };
     // The per-cell entry point every solver calls: ViscosityModel::kinematic_viscosity.
     add_rows("per cell", [&](const ViscosityParams& prm, Cells& cc) {
@@ -148,31 +185,52 @@ int main(int argc, char** argv) {
         return cc.nu[n / 2];
     });
     // The same models through ViscosityBatch (batch.hpp), on each instruction set this CPU has.
-    std::string isas_run;
     for (BatchIsa isa : {BatchIsa::baseline, BatchIsa::avx2, BatchIsa::avx512}) {
         if (ViscosityBatch(ViscosityModel(ViscosityParams{}), isa).isa() != isa) continue;  // not on this CPU
-        add_rows(std::string("batch ") + to_string(isa), [&](const ViscosityParams& prm, Cells& cc) {
+        add_rows(std::string("batch ") + to_string(isa), [&, isa](const ViscosityParams& prm, Cells& cc) {
             const ViscosityBatch batch(ViscosityModel(prm), isa);
             batch(reinterpret_cast<const Sym3*>(cc.d.data()), cc.p.data(), cc.nu.data(), n);
             return cc.nu[n / 2];
         });
     }
+    double below = 0;  // the share of cells on the regularised law's low branch
+    for (std::size_t i = 0; i < n; ++i) {
+        const double* d = &c.d[6 * i];
+        const double i_num =
+            inertial_number(norm(deviator(Sym3{d[0], d[1], d[2], d[3], d[4], d[5]})), c.p[i], regularised);
+        below += i_num < regularised.i_1n ? 1.0 : 0.0;
+    }
     const double cells = static_cast<double>(n);
+    auto ratio = [&](const Row& r, std::size_t ref) {
+        return r.seconds > 0 && rows[ref].seconds > 0 ? r.seconds / rows[ref].seconds : 0.0;
+    };
     if (json) {
-        std::printf("{\"cells\": %zu, \"reps\": %d, \"results\": [", n, reps);
-        for (std::size_t k = 0; k < rows.size(); ++k)
+        std::printf("{\"cells\": %zu, \"reps\": %d, \"i_1n\": %.6g, \"share_below_i_1n\": %.4g, \"results\": [", n,
+                    reps, regularised.i_1n, below / cells);
+        bool first = true;
+        for (const Row& r : rows) {
+            if (!(r.seconds > 0)) continue;
             std::printf(
                 "%s{\"name\": \"%s\", \"seconds\": %.6g, \"evals_per_s\": %.6g, \"ns_per_eval\": %.4g, "
-                "\"relative_to_dp\": %.4g, \"relative_to_memory_bound\": %.4g}",
-                k ? ", " : "", rows[k].name.c_str(), rows[k].seconds, cells / rows[k].seconds,
-                1e9 * rows[k].seconds / cells, rows[k].seconds / rows[rows[k].dp].seconds, rows[k].seconds / t_mem);
+                "\"relative_to_dp\": %.4g, \"relative_to_constant_friction\": %.4g, \"relative_to_memory_bound\": "
+                "%.4g}",
+                first ? "" : ", ", r.name.c_str(), r.seconds, cells / r.seconds, 1e9 * r.seconds / cells,
+                ratio(r, r.dp), ratio(r, r.constant), r.seconds / t_mem);
+            first = false;
+        }
         std::printf("], \"checksum\": %.17g}\n", sink);
     } else {
-        std::printf("%zu cells, best of %d, one core; vs DP: against DP through the same entry point\n", n, reps);
-        std::printf("%-52s %12s %10s %8s %8s\n", "kernel", "evals/s", "ns/eval", "vs DP", "vs mem");
-        for (const auto& r : rows)
-            std::printf("%-52s %12.4g %10.3f %8.2f %8.2f\n", r.name.c_str(), cells / r.seconds, 1e9 * r.seconds / cells,
-                        r.seconds / rows[r.dp].seconds, r.seconds / t_mem);
+        std::printf(
+            "%zu cells, best of %d, one core; vs DP, vs constant: against DP, and against the same surface with\n"
+            "constant friction, through the same entry point; regularised mu(I): I_1^N = %.4g, %.0f%% of the "
+            "cells below it\n",
+            n, reps, regularised.i_1n, 100.0 * below / cells);
+        std::printf("%-62s %12s %10s %8s %8s %8s\n", "kernel", "evals/s", "ns/eval", "vs DP", "vs const", "vs mem");
+        for (const Row& r : rows) {
+            if (!(r.seconds > 0)) continue;
+            std::printf("%-62s %12.4g %10.3f %8.2f %8.2f %8.2f\n", r.name.c_str(), cells / r.seconds,
+                        1e9 * r.seconds / cells, ratio(r, r.dp), ratio(r, r.constant), r.seconds / t_mem);
+        }
         std::printf("(checksum %.6g)\n", sink);
     }
     return 0;

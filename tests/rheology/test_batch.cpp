@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "granvisc/rheology/rheology.hpp"
-#include "random_tensors.hpp"
+#include "batch_helpers.hpp"
 
 using namespace granvisc::rheology;
 
@@ -29,41 +29,10 @@ ViscosityParams params(Surface s, double phi_deg, MnCalibration c = MnCalibratio
     return p;
 }
 
-/// The instruction sets this CPU runs (baseline always).
-std::vector<BatchIsa> isas() {
-    std::vector<BatchIsa> out;
-    for (BatchIsa i : {BatchIsa::baseline, BatchIsa::avx2, BatchIsa::avx512}) {
-        const ViscosityBatch b(ViscosityModel(params(Surface::drucker_prager, 30)), i);
-        if (b.isa() == i) out.push_back(i);
-    }
-    return out;
-}
+using granvisc::test::random_cells;
+using granvisc::test::worst_difference;
 
-/// Largest relative difference between the batch and the scalar kernel over the cells.
-double worst_difference(const ViscosityBatch& batch, const ViscosityModel& model, const std::vector<Sym3>& d,
-                        const std::vector<double>& p) {
-    std::vector<double> nu(d.size(), -1.0);
-    batch(d.data(), p.data(), nu.data(), d.size());
-    double worst = 0;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-        const double ref = model.kinematic_viscosity(d[i], p[i]);
-        const double e = std::fabs(nu[i] - ref) / ref;
-        if (!(e <= worst)) worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
-    }
-    return worst;
-}
-
-std::vector<Sym3> random_cells(std::size_t n, unsigned seed, std::vector<double>& p) {
-    std::mt19937_64 g(seed);
-    std::uniform_real_distribution<double> lp(-3, 5), scale(-3, 3);
-    std::vector<Sym3> d(n);
-    p.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        d[i] = std::pow(10.0, scale(g)) * granvisc::test::random_deviatoric(g);
-        p[i] = std::pow(10.0, lp(g));
-    }
-    return d;
-}
+std::vector<BatchIsa> isas() { return granvisc::test::batch_isas(); }
 
 struct Case {
     Surface surface;
@@ -217,49 +186,14 @@ TEST_CASE("batch: any length gives the scalar kernel's values", "[rheology][batc
     CHECK(ViscosityBatch(ViscosityModel(params(Surface::matsuoka_nakai, 36.5))).mn_steps() == 2);
 }
 
-namespace {
-/// The largest yield residual of the batch's stresses, with the friction coefficient of each
-/// cell from mu_of(||D||, p); ||D|| = sqrt(tr(D^2)/2) (eq. 8) written out here.
-template <class Mu>
-double worst_residual(const ViscosityBatch& batch, const ViscosityParams& prm, const std::vector<Sym3>& d,
-                      const std::vector<double>& p, Mu&& mu_of) {
-    std::vector<double> nu(d.size());
-    batch(d.data(), p.data(), nu.data(), d.size());
-    double worst = 0;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-        const Sym3& e = d[i];
-        const double norm =
-            std::sqrt(0.5 * (e.xx * e.xx + e.yy * e.yy + e.zz * e.zz + 2 * (e.xy * e.xy + e.xz * e.xz + e.yz * e.yz)));
-        const Sym3 t = aligned_stress(prm.rho * nu[i], e, p[i]);
-        const double r = std::fabs(yield_residual(prm.surface, t, mu_of(norm, p[i]), prm.tau_y, prm.mn_calibration));
-        if (!(r <= worst)) worst = r;
-    }
-    return worst;
-}
-}  // namespace
+using granvisc::test::worst_residual;
 
-TEST_CASE("batch: the laws it does not vectorise put the stress on the yield surface of their own mu",
+TEST_CASE("batch: Matsuoka-Nakai with mu -> 1, which it does not vectorise, puts the stress on the yield surface",
           "[rheology][batch]") {
-    // These cells take the scalar kernel; the reference is the yield condition (eqs. 23, 26, 29
-    // on Jacobi principal stresses) with mu computed here from its definition.
+    // These cells take the scalar kernel; the reference is the yield condition (eq. 29 on Jacobi
+    // principal stresses). (The mu(I) laws: test_batch_laws.cpp.)
     std::vector<double> p;
     const std::vector<Sym3> d = random_cells(2000, 5, p);
-    // mu(I) (Jop et al. 2006): the inertial number per cell, I = 2 ||D|| d / sqrt(p / rho_s)
-    for (Surface s : {Surface::drucker_prager, Surface::mohr_coulomb, Surface::matsuoka_nakai}) {
-        ViscosityParams mui = params(s, 36.5);
-        mui.friction.law = FrictionLaw::mu_i;
-        mui.nu_min = 0;  // no cap: every cell on the yield surface
-        mui.nu_max = 1e300;
-        const ViscosityBatch batch(ViscosityModel{mui});
-        CHECK_FALSE(batch.vectorised());
-        const FrictionParams& f = mui.friction;
-        const double worst = worst_residual(batch, mui, d, p, [&](double norm, double pi_) {
-            const double i = 2 * norm * f.grain_diameter / std::sqrt(pi_ / f.rho_s);
-            return f.mu_s + (f.mu_2 - f.mu_s) / (f.i_0 / i + 1);
-        });
-        INFO(short_name(s) << " mu(I): worst residual " << worst);
-        CHECK(worst < 1e-12);
-    }
     // Matsuoka-Nakai with mu -> 1 (phi = 89 deg): the Halley steps would not converge in 4
     ViscosityParams steep = params(Surface::matsuoka_nakai, 89.0);
     steep.nu_min = 0;

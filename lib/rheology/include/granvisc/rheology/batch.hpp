@@ -24,17 +24,28 @@
 //                    ~1e-17 after one step); sin(theta) = sin(3 theta) / (4 c^2 - 1), and
 //                    eq. 28 on the two fractions, so the step and y share one division.
 //                    Two sqrt and three divisions.
-//   Matsuoka-Nakai   j = I3(S^) (eq. 29 with 30-34, yield_surface.hpp), z = 1/y the root of
-//                    (k - 9) z^3 - (k - 3) z - k j = 0: a start that interpolates z(j) at the
-//                    Chebyshev nodes of [-j_max, j_max] (degree 5, built once per model) and a
-//                    fixed number of Halley steps, chosen once per model by checking the result
-//                    against the scalar root at 257 values of j (phi = 36.5 deg: 2 steps). A
-//                    friction coefficient for which 4 steps do not reach 1e-14 (mu -> 1) leaves
-//                    Matsuoka-Nakai to the scalar kernel. One sqrt and 2 + steps divisions.
+//   Matsuoka-Nakai   j = I3(S^) (eq. 29 with 30-34, yield_surface.hpp), zeta = mu / y the root of
+//                    a zeta^3 - b zeta - q = 0 (q = k j): a start zeta0 = P2(mu^2) W(q P1(mu^2))
+//                    (W of degree 5 through the root of w^3 - w = x at the Chebyshev nodes of the
+//                    model's range of x, P1 and P2 of degree 2 over its range of mu^2, built once
+//                    per model; with constant friction P1 and P2 are numbers) and a fixed number
+//                    of Halley steps, chosen once per model by checking the result against the
+//                    scalar root at 257 values of j (and, under mu(I), 17 values of mu):
+//                    phi = 36.5 deg: 2 steps. A friction coefficient for which 4 steps do not
+//                    reach 1e-14 (mu -> 1) leaves Matsuoka-Nakai to the scalar kernel.
+//                    One sqrt and 2 + steps divisions.
+// Friction laws (friction.hpp), each as its fraction mu = num / den of I = g / s with g = k ||D||
+// and s = sqrt(p) (no division for I):
+//   mu(I)            one sqrt (s); DP joins 1/||D|| and den in one division, MC puts num / den
+//                    into eq. 28's one division, MN divides once (its cubic needs mu itself).
+//   regularised      both branches in every cell, then a select: the low branch's
+//                    L = ln(I_1^N s / g) from batch_log_ratio (one division, no library call)
+//                    and one sqrt; plus the mu(I) costs above.
+// Cells with p or k ||D|| outside [1e-50, 1e50] (p = 0 excepted: nu = nu_min), and under MN a mu
+// above the range its start was checked on (batch_mn_mu_max = 0.8 at most), take the scalar
+// kernel; so do laws whose coefficients lie outside [1e-20, 1e20] (no vector loop then).
 // A surface without a vector loop here (has_vector_loop) goes through the scalar kernel cell by
-// cell, so a new surface needs no change in this file. Only a constant friction coefficient (mu = sin phi) is
-// vectorised; mu(I) laws go through the scalar kernel cell by cell (their inertial number needs the pressure and ||D||
-// per cell, and the solvers that use them evaluate one face at a time).
+// cell, so a new surface needs no change in this file.
 //
 // Instruction sets: on x86-64 with GCC, the loop is compiled three times (baseline SSE2, AVX2 +
 // FMA, AVX-512) and the widest one the running CPU supports is chosen at run time, so a binary
@@ -46,9 +57,12 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "constants.hpp"
+#include "friction.hpp"
 #include "lode.hpp"
 #include "viscosity.hpp"
 #include "yield_surface.hpp"
@@ -74,16 +88,48 @@ inline const char* to_string(BatchIsa i) {
 
 namespace detail {
 
+/// The range of p [Pa] and of g = k ||D|| (friction.hpp) in which the vector loop evaluates a
+/// mu(I) law's fractions: with coefficients in [batch_law_coefficient_lo, _hi] no product in them
+/// over- or underflows there. A cell outside it (p = 0 excepted) takes the scalar kernel.
+constexpr double batch_law_lo = 1e-50, batch_law_hi = 1e50;
+/// The range of a mu(I) law's coefficients (mu_s, mu_2, mu_d, mu_inf unless 0, I_0, I_1^N, alpha,
+/// beta, k, rho) for which the vector loop takes the law; outside it the scalar kernel does.
+constexpr double batch_law_coefficient_lo = 1e-20, batch_law_coefficient_hi = 1e20;
+/// Matsuoka-Nakai under a mu(I) law: the largest friction coefficient the vector loop takes (its
+/// start and steps are checked up to it; towards mu = 1 the cubic's root nears a double root and
+/// needs more steps). Cells with a larger mu take the scalar kernel.
+constexpr double batch_mn_mu_max = 0.8;
+
+/// The start of the MN iteration, zeta0 = P2(mu^2) W(q P1(mu^2)) (batch.hpp's header).
+struct MnStart {
+    double w[6] = {0, 0, 0, 0, 0, 0};  ///< W(u) = sum w_i u^i, u = q P1
+    double p1[3] = {0, 0, 0};          ///< P1(m2) = sum p1_i m2^i ~ 1 / (a x_max beta^(3/2))
+    double p2[3] = {0, 0, 0};          ///< P2(m2) ~ sqrt(beta), beta = b / a
+};
+
+/// zeta0 for the cubic's q = k j and mu^2.
+GRANVISC_BATCH_INLINE double mn_start_value(const MnStart& s, double q, double m2) {
+    const double p1 = s.p1[0] + m2 * (s.p1[1] + m2 * s.p1[2]), p2 = s.p2[0] + m2 * (s.p2[1] + m2 * s.p2[2]);
+    const double u = q * p1, *w = s.w;
+    return p2 * (w[0] + u * (w[1] + u * (w[2] + u * (w[3] + u * (w[4] + u * w[5])))));
+}
+
 /// Per-model constants of the vectorised loop.
 struct BatchConstants {
     Surface surface = Surface::drucker_prager;
-    double mu = 0;     ///< MC, MN: mu limited to mu_limit (DP's is in c_eta)
-    double c_eta = 0;  ///< DP: mu / (2 rho); von Mises: tau_y / (2 rho); MC, MN: 1 / (2 rho)
+    FrictionLaw law = FrictionLaw::constant;  ///< constant for von Mises (no friction)
+    double mu = 0;     ///< MC, MN with constant friction: mu limited to mu_limit (DP's is in c_eta)
+    double c_eta = 0;  ///< DP (constant friction): mu / (2 rho); von Mises: tau_y / (2 rho); else 1 / (2 rho)
     double nu_min = 0, nu_max = 0, p_min = 0, floor = 0;
     double n2_lo = cubic_safe_norm2_lo, n2_hi = cubic_safe_norm2_hi;  ///< ||D||^2 range of the vector path
-    MatsuokaNakaiCubic mn;                                            ///< MN cubic (a = k - 9, b = k - 3, k)
-    double mn_start[6] = {0, 0, 0, 0, 0, 0};                          ///< MN: z(j) ~ sum c_i t^i, t = j / j_max
-    int mn_steps = 0;                                                 ///< MN: Halley steps after the start
+    MnCalibration calibration = MnCalibration::isochoric;
+    MatsuokaNakaiCubic mn;    ///< MN cubic for constant friction
+    MnStart mn_start;         ///< MN: the start of the Halley steps
+    int mn_steps = 0;         ///< MN: Halley steps after the start
+    FrictionParams friction;  ///< mu(I) laws: the coefficients
+    double i_scale = 0;       ///< mu(I) laws: k of I = k ||D|| / sqrt(p)
+    double low_offset = 0;    ///< regularised: beta = alpha / mu(I_1^N)^2
+    double mu_max = 0;        ///< MN under mu(I): the largest mu of the vector path
 };
 
 /// |tr D| / ||dev D|| above which a cell takes the scalar path. The batch computes the mean normal
@@ -112,14 +158,61 @@ GRANVISC_BATCH_INLINE double batch_norm2_lo(const BatchConstants& c, double tr) 
     return t2 > c.n2_lo ? t2 : c.n2_lo;
 }
 
-/// Does the cell need the scalar path (||D|| too small or too large, 0, NaN, a large trace)?
+/// Whether p and g = k ||D|| lie where the vector loop evaluates a mu(I) law (batch_law_lo).
+GRANVISC_BATCH_INLINE bool batch_law_range(double p, double g) {
+    return p >= batch_law_lo && p <= batch_law_hi && g >= batch_law_lo && g <= batch_law_hi;
+}
+
+/// ln(a / b) for positive normal a and b, branch-free and without a library call, so that it
+/// vectorises: a / b = 2^e (m_a / m_b) with the mantissas m in [1, 2) and m_a / m_b brought into
+/// [1/sqrt2, sqrt2); then ln(m_a / m_b) = 2 atanh(s), s = (m_a - m_b) / (m_a + m_b), |s| <= 0.1716,
+/// with fdlibm's e_log.c polynomial for 2 atanh(s) - 2 s (error below 2^-58.45), and e ln 2 in
+/// two parts. Within 2 ulp of std::log(a / b) (tested), also where a / b would over- or underflow.
+GRANVISC_BATCH_INLINE double batch_log_ratio(double a, double b) {
+    std::uint64_t ia, ib;
+    std::memcpy(&ia, &a, sizeof a);
+    std::memcpy(&ib, &b, sizeof b);
+    const std::uint64_t mantissa = 0x000fffffffffffffULL, one = 0x3ff0000000000000ULL;
+    const std::uint64_t ma_bits = (ia & mantissa) | one, mb_bits = (ib & mantissa) | one;
+    // the exponents' difference as a double: added to the mantissa of 2^52 + 2^51, then removed
+    const std::uint64_t e_bits = (ia >> 52) - (ib >> 52) + 0x4338000000000000ULL;
+    double ma, mb, e;
+    std::memcpy(&ma, &ma_bits, sizeof ma);
+    std::memcpy(&mb, &mb_bits, sizeof mb);
+    std::memcpy(&e, &e_bits, sizeof e);
+    e -= 6755399441055744.0;
+    const bool above = ma > sqrt2 * mb, below = sqrt2 * ma < mb;
+    ma = above ? 0.5 * ma : (below ? 2.0 * ma : ma);
+    e = above ? e + 1.0 : (below ? e - 1.0 : e);
+    const double s = (ma - mb) / (ma + mb), z = s * s;
+    const double r = z * (6.666666666666735130e-01 +
+                          z * (3.999999999940941908e-01 +
+                               z * (2.857142874366239149e-01 +
+                                    z * (2.222219843214978396e-01 +
+                                         z * (1.818357216161805012e-01 +
+                                              z * (1.531383769920937332e-01 + z * 1.479819860511658591e-01))))));
+    const double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+    return e * ln2_hi + ((2.0 * s + s * r) + e * ln2_lo);
+}
+
+/// Does the cell need the scalar path (||D|| too small or too large, 0, NaN, a large trace; under
+/// a mu(I) law p or k ||D|| outside batch_law_lo ... _hi, or under MN a mu above mu_max)?
 /// Evaluated after the vector loop for the cells of a block in which the loop found any; with a
-/// margin of 1e-12 at the bounds, so that a cell the loop left out is never kept because a few
-/// ulp of ||dev D||^2 differ here (FMA contraction in the loop).
-inline bool needs_scalar(const BatchConstants& c, const double* d) {
+/// margin of 1e-12 at the bounds of computed values, so that a cell the loop left out is never
+/// kept because a few ulp differ here (FMA contraction in the loop).
+inline bool needs_scalar(const BatchConstants& c, const double* d, double p) {
     double tr, n2;
     batch_deviator(d[0], d[1], d[2], d[3], d[4], d[5], tr, n2);
-    return !(n2 > (1.0 + 1e-12) * batch_norm2_lo(c, tr) && n2 < (1.0 - 1e-12) * c.n2_hi);
+    if (!(n2 > (1.0 + 1e-12) * batch_norm2_lo(c, tr) && n2 < (1.0 - 1e-12) * c.n2_hi)) return true;
+    if (c.law == FrictionLaw::constant) return false;
+    const double pp = p > c.p_min ? p : c.p_min;
+    if (!(pp > 0.0)) return false;  // no pressure: nu = nu_min on the vector path too
+    const double g = c.i_scale * std::sqrt(n2), m = 1e-12;
+    if (!batch_law_range(pp, g) || !batch_law_range(pp, g * (1.0 + m)) || !batch_law_range(pp, g * (1.0 - m)))
+        return true;
+    if (c.surface != Surface::matsuoka_nakai) return false;
+    const double i = g / std::sqrt(pp);
+    return !(friction_coefficient(c.friction, i) < (1.0 - m) * c.mu_max);
 }
 
 /// Cells per call of the vector loops (their buffers live on the stack, in L1).
@@ -128,18 +221,25 @@ constexpr std::size_t batch_block = 128;
 /// The per-block buffers between the stages.
 struct BatchBuffers {
     double c[6][batch_block];   ///< the cells' components (structure of arrays)
-    double scale[batch_block];  ///< nu / y: p / (2 rho ||D||) (DP, vM: nu itself); +inf at rest
+    double scale[batch_block];  ///< nu / y: p / (2 rho ||D||) (DP, vM: nu itself; DP under mu(I): p / (2 rho)); +inf at
+                                ///< rest
     double ir[batch_block];     ///< 1 / ||D||
     double j[batch_block];      ///< I3(D^) of the unit-norm deviator, in [-j_max, j_max]
     double c3[batch_block];     ///< cos(3 theta) (MC)
-    double ct[batch_block];     ///< MC: the start of cos(theta); MN: z before its last Halley step
+    double ct[batch_block];     ///< MC: the start of cos(theta); MN: zeta before its last Halley step
+    double r[batch_block];      ///< mu(I) laws: ||D||
+    double pp[batch_block];     ///< mu(I) laws: the pressure after the floor
+    double mn[batch_block];     ///< mu(I) laws: mu's numerator (MN: mu itself)
+    double md[batch_block];     ///< mu(I) laws: mu's denominator
 };
 
 /// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
 /// cells that must take the scalar path (returns whether there are any).
-template <Surface S>
+template <Surface S, FrictionLaw L>
 GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, const double* __restrict p,
                                       std::size_t n) {
+    const bool lode = S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai;
+    const bool fused = S == Surface::drucker_prager && L != FrictionLaw::constant;  // 1 / r joins mu's division
     unsigned any = 0;
     const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
@@ -149,16 +249,64 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, 
         any |= ok ? 0u : 1u;
         const double r = std::sqrt(ok ? n2 : 1.0);
         const double pp = p[i] > c.p_min ? p[i] : c.p_min;
-        const double ir = 1.0 / r;
-        double scale = (S == Surface::von_mises ? 1.0 : pp) * c.c_eta * ir;
+        double scale;
+        if (fused) {
+            scale = pp * c.c_eta;
+        } else {
+            const double ir = 1.0 / r;
+            scale = (S == Surface::von_mises ? 1.0 : pp) * c.c_eta * ir;
+            if (lode) b.ir[i] = ir;
+        }
         scale = r <= c.floor ? inf : scale;  // at rest by the strain-rate floor: nu_max
         b.scale[i] = scale;
-        if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) {
-            b.ir[i] = ir;
+        if (L != FrictionLaw::constant) {
+            b.r[i] = r;
+            b.pp[i] = pp;
+        }
+        if (lode) {
             b.c[0][i] = sd.xx;  // the deviator, for stage 2
             b.c[1][i] = sd.yy;
             b.c[2][i] = sd.zz;
         }
+    }
+    return any != 0;
+}
+
+/// Stage 1b, the mu(I) laws: mu = num / den of each cell at I = g / s, g = k ||D||, s = sqrt(p)
+/// (friction.hpp); for the regularised law both branches and a select. MC: mu limited to
+/// mu_limit; MN: mu itself (one division), limited to mu_max. Cells outside the law's range, or
+/// (MN) with mu > mu_max, are flagged (returns whether there are any) and computed at g = s = 1.
+template <Surface S, FrictionLaw L>
+GRANVISC_BATCH_INLINE bool stage_friction(const BatchConstants& c, BatchBuffers& b, std::size_t n) {
+    if (L == FrictionLaw::constant) return false;
+    const FrictionParams& f = c.friction;
+    unsigned any = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double pp = b.pp[i], g0 = c.i_scale * b.r[i];
+        const bool in = batch_law_range(pp, g0);
+        double flag = in ? 0.0 : pp;  // > 0: the scalar path (p = 0: nu = nu_min whatever mu)
+        const double g = in ? g0 : 1.0, s = std::sqrt(in ? pp : 1.0);
+        MuFraction m;
+        if (L == FrictionLaw::mu_i) {
+            m = mu_i_fraction(f, g, s);
+        } else {
+            const bool upper = regularised_upper(f, g, s);
+            const MuFraction hi = regularised_upper_fraction(f, g, s);
+            const double l = batch_log_ratio(f.i_1n * s, g);  // ln(I_1^N / I), > 0 below I_1^N
+            const MuFraction lo = regularised_low_fraction(f, c.low_offset, upper ? 0.0 : l);
+            m.num = upper ? hi.num : lo.num;
+            m.den = upper ? hi.den : lo.den;
+        }
+        if (S == Surface::matsuoka_nakai) {
+            const double mu = m.num / m.den;
+            flag = in ? mu - c.mu_max : flag;
+            b.mn[i] = mu < c.mu_max ? mu : c.mu_max;
+        } else {
+            const double lim = mu_limit * m.den;  // lode_surface_mu (MC)
+            b.mn[i] = S == Surface::mohr_coulomb && m.num > lim ? lim : m.num;
+            b.md[i] = m.den;
+        }
+        any |= flag > 0.0 ? 1u : 0u;  // one reduction of one value per cell: vectorises
     }
     return any != 0;
 }
@@ -197,37 +345,57 @@ GRANVISC_BATCH_INLINE void stage_invariants(BatchBuffers& bf, std::size_t n) {
     }
 }
 
+/// The MN cubic of cell i: that of the cell's mu under a mu(I) law, the model's (a reference:
+/// no copy in the loop) with constant friction.
+template <FrictionLaw L>
+struct BatchMnCubic {
+    GRANVISC_BATCH_INLINE static MatsuokaNakaiCubic at(const BatchConstants& c, const BatchBuffers& b, std::size_t i) {
+        return MatsuokaNakaiCubic(b.mn[i], c.calibration);
+    }
+};
+template <>
+struct BatchMnCubic<FrictionLaw::constant> {
+    GRANVISC_BATCH_INLINE static const MatsuokaNakaiCubic& at(const BatchConstants& c, const BatchBuffers&,
+                                                              std::size_t) {
+        return c.mn;
+    }
+};
+
 /// Stage 3: y(theta, mu) and the cap, nu = clamp(scale y, nu_min, nu_max). For MC and MN the
 /// start of the iteration is a loop of its own (shorter loops overlap more cells); the last step
 /// and y share one division.
-template <Surface S, int MnSteps>
+template <Surface S, FrictionLaw L, int MnSteps>
 GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& c, BatchBuffers& b, double* __restrict nu,
                                         std::size_t n) {
     if (S == Surface::mohr_coulomb)
         for (std::size_t i = 0; i < n; ++i) b.ct[i] = lode_cos_start(1.0 - b.c3[i]);
     if (S == Surface::matsuoka_nakai)
         for (std::size_t i = 0; i < n; ++i) {
-            const double j = b.j[i], tt = j * (1.0 / j_max);
-            const double* s = c.mn_start;
-            const double zz = s[0] + tt * (s[1] + tt * (s[2] + tt * (s[3] + tt * (s[4] + tt * s[5]))));
-            b.ct[i] = mn_halley(c.mn, c.mn.k * j, zz, MnSteps - 1);  // the last step is below
+            const MatsuokaNakaiCubic& m = BatchMnCubic<L>::at(c, b, i);
+            const double q = m.k * b.j[i];
+            b.ct[i] = mn_halley(m, q, mn_start_value(c.mn_start, q, m.mu * m.mu), MnSteps - 1);  // the last: below
         }
     for (std::size_t i = 0; i < n; ++i) {
         double v;
-        if (S == Surface::drucker_prager || S == Surface::von_mises) {
+        if (S == Surface::von_mises || (S == Surface::drucker_prager && L == FrictionLaw::constant)) {
             v = b.scale[i];
+        } else if (S == Surface::drucker_prager) {  // mu(I): p mu / (2 rho ||D||), one division
+            v = b.scale[i] * b.mn[i] / (b.r[i] * b.md[i]);
         } else if (S == Surface::matsuoka_nakai) {
-            // the last Halley step and y = 1 / z share one division: y = den / (z den - num)
+            // the last Halley step and y = mu / zeta share one division: y = mu den / (zeta den - num)
+            const MatsuokaNakaiCubic& m = BatchMnCubic<L>::at(c, b, i);
             const double z = b.ct[i];
-            const HalleyStep h = mn_halley_step(c.mn, c.mn.k * b.j[i], z);
-            v = b.scale[i] * h.den / (z * h.den - h.num);
+            const HalleyStep h = mn_halley_step(m, m.k * b.j[i], z);
+            v = b.scale[i] * (m.mu * h.den / (z * h.den - h.num));
         } else {  // Mohr-Coulomb
             // lode_cos_sin's start and one Newton step, c = N / F with F = 12 c0^2 - 3 in [6, 9],
             // N = c0 F - f(c0); then sin(theta) = s3 F^2 / W, W = 4 N^2 - F^2 >= 2 F^2, and eq. 28
-            // on the two fractions: the step and y share one division.
+            // on the three fractions: the step, mu and y share one division.
             const double s3 = b.j[i] * (1.0 / j_max), c0 = b.ct[i];
             const double F = lode_cos_cubic_slope(c0), N = c0 * F - lode_cos_cubic(c0, b.c3[i]);
-            v = b.scale[i] * mohr_coulomb_radius(c.mu, s3 * (F * F), lode_sin_den(N, F), N, F);
+            const double mu_num = L == FrictionLaw::constant ? c.mu : b.mn[i];
+            const double mu_den = L == FrictionLaw::constant ? 1.0 : b.md[i];
+            v = b.scale[i] * mohr_coulomb_radius(mu_num, mu_den, s3 * (F * F), lode_sin_den(N, F), N, F);
         }
         nu[i] = viscosity_cap(v, c.nu_min, c.nu_max);
     }
@@ -266,7 +434,7 @@ __attribute__((target("avx2"))) inline void batch_transpose_avx2(const double* _
 /// One block of at most batch_block cells through the stages; returns whether any cell needs
 /// the scalar path. Separate loops, each short, let the processor overlap many cells' long
 /// chains of square roots and divisions (one fused loop is latency-bound).
-template <Surface S, int MnSteps, bool Avx2>
+template <Surface S, FrictionLaw L, int MnSteps, bool Avx2>
 GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& c_in, const double* __restrict d,
                                       const double* __restrict p, double* __restrict nu, std::size_t n) {
     const BatchConstants c = c_in;  // a local copy: the stores cannot alias the constants
@@ -277,9 +445,10 @@ GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& c_in, const double* 
 #else
     batch_transpose(d, b, n);
 #endif
-    const bool any = stage_norm<S>(c, b, p, n);
+    bool any = stage_norm<S, L>(c, b, p, n);
+    any = stage_friction<S, L>(c, b, n) || any;
     if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) stage_invariants<S>(b, n);
-    stage_radius<S, MnSteps>(c, b, nu, n);
+    stage_radius<S, L, MnSteps>(c, b, nu, n);
     return any;
 }
 
@@ -293,28 +462,73 @@ constexpr bool has_vector_loop(Surface s) {
            s == Surface::matsuoka_nakai;
 }
 
-template <Surface S, int MnSteps, bool Avx2>
-GRANVISC_BATCH_INLINE BatchRest batch_block_rest(const BatchConstants& c, const double* d, const double* p, double* nu,
-                                                 std::size_t n) {
-    return batch_loop<S, MnSteps, Avx2>(c, d, p, nu, n) ? BatchRest::flagged : BatchRest::none;
+/// The law a surface's loop is instantiated for: von Mises has none (its constants say constant).
+constexpr FrictionLaw batch_law(Surface s, FrictionLaw l) {
+    return s == Surface::von_mises ? FrictionLaw::constant : l;
 }
 
-/// One block through the vector loop of c.surface. A surface without one (has_vector_loop) gets
-/// NaN and BatchRest::all: the caller evaluates every cell with the scalar kernel.
-template <bool Avx2>
-GRANVISC_BATCH_INLINE BatchRest batch_any_surface(const BatchConstants& c, const double* d, const double* p, double* nu,
-                                                  std::size_t n) {
+/// Each loop (surface, law, Halley steps) once per instruction set, out of line: one function per
+/// loop keeps each within the compiler's inlining limits, so that every primitive is inlined and
+/// the loops vectorise.
+struct BatchBaseline {
+    template <Surface S, FrictionLaw L, int MnSteps>
+    __attribute__((noinline)) static bool loop(const BatchConstants& c, const double* d, const double* p, double* nu,
+                                               std::size_t n) {
+        return batch_loop<S, L, MnSteps, false>(c, d, p, nu, n);
+    }
+};
+#if GRANVISC_BATCH_DISPATCH
+struct BatchAvx2 {
+    template <Surface S, FrictionLaw L, int MnSteps>
+    __attribute__((noinline, target("avx2,fma"))) static bool loop(const BatchConstants& c, const double* d,
+                                                                   const double* p, double* nu, std::size_t n) {
+        return batch_loop<S, L, MnSteps, true>(c, d, p, nu, n);
+    }
+};
+struct BatchAvx512 {
+    template <Surface S, FrictionLaw L, int MnSteps>
+    __attribute__((noinline, target("avx512f,avx512dq,avx512vl,fma"))) static bool loop(const BatchConstants& c,
+                                                                                        const double* d,
+                                                                                        const double* p, double* nu,
+                                                                                        std::size_t n) {
+        return batch_loop<S, L, MnSteps, true>(c, d, p, nu, n);
+    }
+};
+#endif
+
+template <class Isa, Surface S, int MnSteps>
+inline BatchRest batch_block_rest(const BatchConstants& c, const double* d, const double* p, double* nu,
+                                  std::size_t n) {
+    bool any = false;
+    switch (c.law) {
+        case FrictionLaw::constant: any = Isa::template loop<S, FrictionLaw::constant, MnSteps>(c, d, p, nu, n); break;
+        case FrictionLaw::mu_i:
+            any = Isa::template loop<S, batch_law(S, FrictionLaw::mu_i), MnSteps>(c, d, p, nu, n);
+            break;
+        case FrictionLaw::mu_i_regularised:
+            any = Isa::template loop<S, batch_law(S, FrictionLaw::mu_i_regularised), MnSteps>(c, d, p, nu, n);
+            break;
+    }
+    return any ? BatchRest::flagged : BatchRest::none;
+}
+
+/// One block through the vector loop of c.surface and c.law on instruction set Isa. A surface
+/// without one (has_vector_loop) gets NaN and BatchRest::all: the caller evaluates every cell
+/// with the scalar kernel.
+template <class Isa>
+inline BatchRest batch_any_surface(const BatchConstants& c, const double* d, const double* p, double* nu,
+                                   std::size_t n) {
     switch (c.surface) {
-        case Surface::drucker_prager: return batch_block_rest<Surface::drucker_prager, 0, Avx2>(c, d, p, nu, n);
-        case Surface::mohr_coulomb: return batch_block_rest<Surface::mohr_coulomb, 0, Avx2>(c, d, p, nu, n);
+        case Surface::drucker_prager: return batch_block_rest<Isa, Surface::drucker_prager, 0>(c, d, p, nu, n);
+        case Surface::mohr_coulomb: return batch_block_rest<Isa, Surface::mohr_coulomb, 0>(c, d, p, nu, n);
         case Surface::matsuoka_nakai:  // the Halley steps as a constant: no inner loop
             switch (c.mn_steps) {
-                case 1: return batch_block_rest<Surface::matsuoka_nakai, 1, Avx2>(c, d, p, nu, n);
-                case 2: return batch_block_rest<Surface::matsuoka_nakai, 2, Avx2>(c, d, p, nu, n);
-                case 3: return batch_block_rest<Surface::matsuoka_nakai, 3, Avx2>(c, d, p, nu, n);
-                default: return batch_block_rest<Surface::matsuoka_nakai, 4, Avx2>(c, d, p, nu, n);
+                case 1: return batch_block_rest<Isa, Surface::matsuoka_nakai, 1>(c, d, p, nu, n);
+                case 2: return batch_block_rest<Isa, Surface::matsuoka_nakai, 2>(c, d, p, nu, n);
+                case 3: return batch_block_rest<Isa, Surface::matsuoka_nakai, 3>(c, d, p, nu, n);
+                default: return batch_block_rest<Isa, Surface::matsuoka_nakai, 4>(c, d, p, nu, n);
             }
-        case Surface::von_mises: return batch_block_rest<Surface::von_mises, 0, Avx2>(c, d, p, nu, n);
+        case Surface::von_mises: return batch_block_rest<Isa, Surface::von_mises, 0>(c, d, p, nu, n);
         default: break;  // a surface without a vector loop
     }
     for (std::size_t i = 0; i < n; ++i) nu[i] = std::numeric_limits<double>::quiet_NaN();
@@ -322,19 +536,29 @@ GRANVISC_BATCH_INLINE BatchRest batch_any_surface(const BatchConstants& c, const
 }
 
 inline BatchRest batch_baseline(const BatchConstants& c, const double* d, const double* p, double* nu, std::size_t n) {
-    return batch_any_surface<false>(c, d, p, nu, n);
+    return batch_any_surface<BatchBaseline>(c, d, p, nu, n);
 }
 #if GRANVISC_BATCH_DISPATCH
-__attribute__((target("avx2,fma"))) inline BatchRest batch_avx2(const BatchConstants& c, const double* d,
-                                                                const double* p, double* nu, std::size_t n) {
-    return batch_any_surface<true>(c, d, p, nu, n);
+inline BatchRest batch_avx2(const BatchConstants& c, const double* d, const double* p, double* nu, std::size_t n) {
+    return batch_any_surface<BatchAvx2>(c, d, p, nu, n);
 }
-__attribute__((target("avx512f,avx512dq,avx512vl,fma"))) inline BatchRest batch_avx512(const BatchConstants& c,
-                                                                                       const double* d, const double* p,
-                                                                                       double* nu, std::size_t n) {
-    return batch_any_surface<true>(c, d, p, nu, n);
+inline BatchRest batch_avx512(const BatchConstants& c, const double* d, const double* p, double* nu, std::size_t n) {
+    return batch_any_surface<BatchAvx512>(c, d, p, nu, n);
 }
 #endif
+
+/// Whether the vector loop takes this friction law: every coefficient within
+/// [batch_law_coefficient_lo, _hi] (mu_inf may be 0), so that its fractions stay in range.
+inline bool batch_law_coefficients_ok(const ViscosityParams& prm) {
+    const FrictionParams& f = prm.friction;
+    auto in = [](double v) { return v >= batch_law_coefficient_lo && v <= batch_law_coefficient_hi; };
+    bool ok = in(f.mu_s) && in(f.i_0) && in(inertial_number_scale(f)) && in(prm.rho);
+    if (f.law == FrictionLaw::mu_i) ok = ok && in(f.mu_2);
+    if (f.law == FrictionLaw::mu_i_regularised)
+        ok = ok && in(f.mu_d) && (f.mu_inf == 0.0 || in(f.mu_inf)) && in(f.alpha_reg) && in(f.i_1n) &&
+             in(regularised_low_offset(f));
+    return ok;
+}
 
 inline BatchIsa best_batch_isa() {
 #if GRANVISC_BATCH_DISPATCH
@@ -359,23 +583,32 @@ public:
         const BatchIsa best = detail::best_batch_isa();
         isa_ = static_cast<int>(isa) <= static_cast<int>(best) ? isa : best;
         const ViscosityParams& prm = model.params();
-        consts_.surface = prm.surface;
-        consts_.nu_min = prm.nu_min;
-        consts_.nu_max = prm.nu_max;
-        consts_.p_min = prm.p_min;
-        consts_.floor = prm.strain_rate_floor;
+        const FrictionParams& f = prm.friction;
+        detail::BatchConstants& c = consts_;
+        c.surface = prm.surface;
+        c.law = prm.surface == Surface::von_mises ? FrictionLaw::constant : f.law;
+        c.nu_min = prm.nu_min;
+        c.nu_max = prm.nu_max;
+        c.p_min = prm.p_min;
+        c.floor = prm.strain_rate_floor;
+        c.calibration = prm.mn_calibration;
+        c.friction = f;
+        if (c.law != FrictionLaw::constant) c.i_scale = inertial_number_scale(f);
+        if (c.law == FrictionLaw::mu_i_regularised) c.low_offset = regularised_low_offset(f);
         const double mu = model.constant_mu();
         if (prm.surface == Surface::drucker_prager || prm.surface == Surface::von_mises) {
-            consts_.c_eta = (prm.surface == Surface::von_mises ? prm.tau_y : mu) / (2.0 * prm.rho);
-            consts_.n2_lo = quadratic_safe_norm2_lo;  // no cubic invariant: the scalar kernel's own range
-            consts_.n2_hi = quadratic_safe_norm2_hi;
+            const double y =
+                prm.surface == Surface::von_mises ? prm.tau_y : (c.law == FrictionLaw::constant ? mu : 1.0);
+            c.c_eta = y / (2.0 * prm.rho);
+            c.n2_lo = quadratic_safe_norm2_lo;  // no cubic invariant: the scalar kernel's own range
+            c.n2_hi = quadratic_safe_norm2_hi;
         } else {
-            consts_.mu = lode_surface_mu(mu);
-            consts_.c_eta = 1.0 / (2.0 * prm.rho);
+            c.mu = lode_surface_mu(mu);
+            c.c_eta = 1.0 / (2.0 * prm.rho);
         }
-        // a surface without a vector loop, and mu(I) laws (vM has no friction law), take the scalar kernel
-        vector_ =
-            detail::has_vector_loop(prm.surface) && (prm.surface == Surface::von_mises || model.constant_friction());
+        // a surface without a vector loop, and a law with extreme coefficients, take the scalar kernel
+        vector_ = detail::has_vector_loop(prm.surface) &&
+                  (c.law == FrictionLaw::constant || detail::batch_law_coefficients_ok(prm));
         if (prm.surface == Surface::matsuoka_nakai && vector_) vector_ = build_mn_start();
     }
 
@@ -393,18 +626,22 @@ public:
             const detail::BatchRest rest = run(dd + 6 * i0, p + i0, nu + i0, m);
             if (rest == detail::BatchRest::none) continue;
             for (std::size_t i = i0; i < i0 + m; ++i)
-                if (rest == detail::BatchRest::all || detail::needs_scalar(consts_, dd + 6 * i))
+                if (rest == detail::BatchRest::all || detail::needs_scalar(consts_, dd + 6 * i, p[i]))
                     nu[i] = model_.kinematic_viscosity(d[i], p[i]);
         }
     }
 
     /// The instruction set the loop runs on.
     BatchIsa isa() const { return isa_; }
-    /// Whether the cells go through the vectorised loop (false: mu(I) laws, MN with mu -> 1, or a
-    /// surface without a vector loop: has_vector_loop).
+    /// Whether the cells go through the vectorised loop (false: MN with mu -> 1, a mu(I) law with
+    /// coefficients outside [1e-20, 1e20], or a surface without a vector loop: has_vector_loop).
     bool vectorised() const { return vector_; }
     /// MN: the Halley steps after the start (0 for the other surfaces).
     int mn_steps() const { return consts_.mn_steps; }
+    /// MN under a mu(I) law: the largest friction coefficient of the vector path (0 otherwise).
+    double mn_mu_max() const { return consts_.mu_max; }
+    /// The constants of the vector loop (for tests that run detail::batch_baseline and its kin).
+    const detail::BatchConstants& constants() const { return consts_; }
 
 private:
     detail::BatchRest run(const double* d, const double* p, double* nu, std::size_t n) const {
@@ -415,42 +652,91 @@ private:
         return detail::batch_baseline(consts_, d, p, nu, n);
     }
 
-    /// The MN start: the degree-5 polynomial in t = j / j_max through z(j) at the 6 Chebyshev
-    /// nodes, and the fewest Halley steps (1-4) that reach 1e-14 of the scalar root at 257 values
-    /// of t in [-1, 1]. Returns false when 4 steps are not enough.
-    bool build_mn_start() {
-        consts_.mn = model_.mn_cubic();
-        const int n = 6;
-        double tn[n], zn[n];
-        for (int i = 0; i < n; ++i) {
-            tn[i] = std::cos(pi * (i + 0.5) / n);
-            zn[i] = 1.0 / matsuoka_nakai_radius(consts_.mn, tn[i] * j_max);
-        }
-        // Newton's divided differences, then expanded to monomials in t.
-        double dd[n];
-        for (int i = 0; i < n; ++i) dd[i] = zn[i];
+    /// The coefficients c of the polynomial sum c_i x^i of degree n - 1 through (x_i, y_i):
+    /// Newton's divided differences, then expanded to monomials.
+    static void interpolate(const double* x, const double* y, int n, double* c) {
+        double dd[6];
+        for (int i = 0; i < n; ++i) dd[i] = y[i];
         for (int l = 1; l < n; ++l)
-            for (int i = n - 1; i >= l; --i) dd[i] = (dd[i] - dd[i - 1]) / (tn[i] - tn[i - l]);
-        double c[n] = {0, 0, 0, 0, 0, 0};
+            for (int i = n - 1; i >= l; --i) dd[i] = (dd[i] - dd[i - 1]) / (x[i] - x[i - l]);
+        for (int i = 0; i < n; ++i) c[i] = 0.0;
         c[0] = dd[n - 1];
-        for (int i = n - 2; i >= 0; --i) {  // c(t) <- c(t) (t - tn[i]) + dd[i]
-            for (int l = n - 1; l >= 1; --l) c[l] = c[l - 1] - tn[i] * c[l];
-            c[0] = -tn[i] * c[0] + dd[i];
+        for (int i = n - 2; i >= 0; --i) {  // c(x) <- c(x) (x - x_i) + dd_i
+            for (int l = n - 1; l >= 1; --l) c[l] = c[l - 1] - x[i] * c[l];
+            c[0] = -x[i] * c[0] + dd[i];
         }
-        for (int i = 0; i < n; ++i) consts_.mn_start[i] = c[i];
+    }
+
+    /// The MN start over the model's range of mu (one value with constant friction; mu(I):
+    /// [mu_s, mu_2] or, regularised, [0, ...], at most batch_mn_mu_max): W through the root of
+    /// w^3 - w = x (the one near 1) at the 6 Chebyshev nodes of [-x_max, x_max], x = q / (a
+    /// beta^(3/2)), beta = b / a; P1 = 1 / (a beta^(3/2) x_max) and P2 = sqrt(beta) through 3
+    /// Chebyshev nodes of the range of mu^2; then the fewest Halley steps (1-4) that reach 1e-14
+    /// of the scalar root at 257 values of t = j / j_max in [-1, 1] (and 17 of mu). Returns false
+    /// when 4 steps are not enough.
+    bool build_mn_start() {
+        detail::BatchConstants& c = consts_;
+        const FrictionParams& f = model_.params().friction;
+        double mu_lo, mu_hi;
+        if (c.law == FrictionLaw::constant) {
+            c.mn = model_.mn_cubic();
+            mu_lo = mu_hi = c.mn.mu;
+        } else {
+            mu_lo = c.law == FrictionLaw::mu_i ? f.mu_s : 0.0;
+            mu_hi = c.law == FrictionLaw::mu_i && f.mu_2 < detail::batch_mn_mu_max ? f.mu_2 : detail::batch_mn_mu_max;
+            if (!(mu_lo < mu_hi)) return false;
+            c.mu_max = mu_hi;
+        }
+        const int n_mu = mu_lo < mu_hi ? 17 : 1;
+        auto mu_at = [&](int k) { return n_mu == 1 ? mu_lo : mu_lo + (mu_hi - mu_lo) * k / (n_mu - 1); };
+        auto cubic = [&](double m) { return MatsuokaNakaiCubic(m, c.calibration); };
+        auto beta_of = [&](const MatsuokaNakaiCubic& m) { return m.b / m.a; };
+        double x_max = 0;  // the largest |x| of the range
+        for (int k = 0; k < n_mu; ++k) {
+            const MatsuokaNakaiCubic m = cubic(mu_at(k));
+            const double beta = beta_of(m), x = m.k * j_max / (m.a * beta * std::sqrt(beta));
+            x_max = x > x_max ? x : x_max;
+        }
+        double un[6], wn[6];
+        for (int i = 0; i < 6; ++i) {
+            un[i] = std::cos(pi * (i + 0.5) / 6);
+            const double x = un[i] * x_max;
+            double w = 1.0;  // Newton on w^3 - w - x from w = 1 (convex there, x > -j_max)
+            for (int it = 0; it < 100; ++it) {
+                const double dw = (w * w * w - w - x) / (3.0 * w * w - 1.0);
+                w -= dw;
+                if (std::fabs(dw) <= 1e-17) break;
+            }
+            wn[i] = w;
+        }
+        interpolate(un, wn, 6, c.mn_start.w);
+        double m2n[3], p1n[3], p2n[3];
+        const int n_m = n_mu == 1 ? 1 : 3;
+        for (int i = 0; i < n_m; ++i) {
+            const double t = n_m == 1 ? 0.0 : std::cos(pi * (i + 0.5) / 3);
+            m2n[i] = 0.5 * (mu_lo * mu_lo + mu_hi * mu_hi) + 0.5 * (mu_hi * mu_hi - mu_lo * mu_lo) * t;
+            const MatsuokaNakaiCubic m = cubic(std::sqrt(m2n[i]));
+            const double beta = beta_of(m);
+            p1n[i] = 1.0 / (m.a * beta * std::sqrt(beta) * x_max);
+            p2n[i] = std::sqrt(beta);
+        }
+        interpolate(m2n, p1n, n_m, c.mn_start.p1);
+        interpolate(m2n, p2n, n_m, c.mn_start.p2);
         for (int steps = 1; steps <= 4; ++steps) {
             double worst = 0;
-            for (int i = 0; i <= 256; ++i) {
-                const double t = -1.0 + i / 128.0, j = t * j_max;
-                const double z0 = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
-                const double z = mn_halley(consts_.mn, consts_.mn.k * j, z0, steps);
-                const double ref = 1.0 / matsuoka_nakai_radius(consts_.mn, j);
-                const double e = std::fabs(z - ref) / ref;
-                worst = e > worst ? e : worst;
-                if (!(worst <= 1e-14)) break;
+            for (int k = 0; k < n_mu && worst <= 1e-14; ++k) {
+                const MatsuokaNakaiCubic m = cubic(mu_at(k));
+                for (int i = 0; i <= 256; ++i) {
+                    const double j = (-1.0 + i / 128.0) * j_max, q = m.k * j;
+                    const double z = mn_halley(m, q, detail::mn_start_value(c.mn_start, q, m.mu * m.mu), steps);
+                    const double ref = matsuoka_nakai_zeta(m, j);
+                    const double e = std::fabs(z - ref) / ref;
+                    worst = e > worst ? e : worst;
+                    if (!(worst <= 1e-14)) break;
+                }
             }
             if (worst <= 1e-14) {
-                consts_.mn_steps = steps;
+                c.mn_steps = steps;
                 return true;
             }
         }

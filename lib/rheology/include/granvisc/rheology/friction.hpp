@@ -14,6 +14,16 @@
 // Limits: I = 0 (||D|| = 0) gives mu_s (mu(I)) or 0 (regularised: mu -> 0 as I -> 0, the
 // regularisation's defining property); p = 0 with ||D|| > 0 gives I = inf and mu -> mu_2
 // (mu(I)) or mu_inf-dominated growth (regularised), but the viscosity mu p / (2||D||) is 0 there.
+//
+// Each law is written once, as a fraction mu = num / den of I = g / s (g, s > 0), so that the
+// per-cell kernel (g = I, s = 1) and the batch's vector loop (g = k ||D||, s = sqrt(p), k from
+// inertial_number_scale: no division for I) evaluate the same expressions, and a caller can fold
+// the division into its own:
+//   mu(I):        num = mu_s I_0 s + mu_2 g,                    den = I_0 s + g
+//   upper branch: num = mu_s I_0 s^2 + mu_d g s + mu_inf g^2,    den = I_0 s^2 + g s
+//   low branch:   num = sqrt(alpha (beta + L)),  den = beta + L,  L = ln(I_1^N / I) = ln(I_1^N s / g),
+//                 beta = alpha / mu(I_1^N)^2 (regularised_low_offset), so mu = sqrt(alpha / (beta + L))
+// and the switch I >= I_1^N is g >= I_1^N s.
 #ifndef GRANVISC_RHEOLOGY_FRICTION_HPP
 #define GRANVISC_RHEOLOGY_FRICTION_HPP
 
@@ -46,35 +56,69 @@ struct FrictionParams {
     double rho_s = 2500.0;           ///< intrinsic grain density rho_s [kg/m^3] in I; > 0
 };
 
-/// I = 2 ||D|| d / sqrt(p / rho_s). Returns +inf for p <= 0 with ||D|| > 0, and 0 at rest.
+/// k in I = k ||D|| / sqrt(p): k = 2 d sqrt(rho_s) [kg^(1/2) m^(-1/2)], so that
+/// I = 2 ||D|| d / sqrt(p / rho_s).
+inline double inertial_number_scale(const FrictionParams& f) { return 2.0 * f.grain_diameter * std::sqrt(f.rho_s); }
+
+/// I = 2 ||D|| d / sqrt(p / rho_s) = k ||D|| / sqrt(p). Returns +inf for p <= 0 with ||D|| > 0, and 0 at rest.
 inline double inertial_number(double norm_d, double p, const FrictionParams& f) {
     if (!(norm_d > 0.0)) return 0.0;
     if (!(p > 0.0)) return std::numeric_limits<double>::infinity();
-    return 2.0 * norm_d * f.grain_diameter / std::sqrt(p / f.rho_s);
+    return inertial_number_scale(f) * norm_d / std::sqrt(p);
 }
 
-namespace detail {
-inline double mu_barker_gray_upper(double i, const FrictionParams& f) {
-    return (f.mu_s * f.i_0 + f.mu_d * i + f.mu_inf * i * i) / (f.i_0 + i);
+/// A friction coefficient as the fraction num / den (den > 0).
+struct MuFraction {
+    double num, den;
+};
+
+/// mu(I) of Jop et al. at I = g / s: mu_s + (mu_2 - mu_s) I / (I_0 + I) = (mu_s I_0 + mu_2 I) / (I_0 + I).
+inline MuFraction mu_i_fraction(const FrictionParams& f, double g, double s) {
+    return {f.mu_s * f.i_0 * s + f.mu_2 * g, f.i_0 * s + g};
 }
-}  // namespace detail
+
+/// Barker & Gray's branch for I >= I_1^N at I = g / s: (mu_s I_0 + mu_d I + mu_inf I^2) / (I_0 + I).
+inline MuFraction regularised_upper_fraction(const FrictionParams& f, double g, double s) {
+    const double s2 = s * s;
+    return {f.mu_s * f.i_0 * s2 + f.mu_d * g * s + f.mu_inf * g * g, f.i_0 * s2 + g * s};
+}
+
+/// beta = alpha / mu(I_1^N)^2 of the low branch, mu = sqrt(alpha / (beta + ln(I_1^N / I))): it
+/// makes mu continuous at I_1^N, since ln(A_minus / I) = beta + ln(I_1^N / I).
+inline double regularised_low_offset(const FrictionParams& f) {
+    const MuFraction m = regularised_upper_fraction(f, f.i_1n, 1.0);
+    const double m1 = m.num / m.den;
+    return f.alpha_reg / (m1 * m1);
+}
+
+/// The branch for I < I_1^N, mu = sqrt(alpha / (beta + L)), for L = ln(I_1^N / I) > 0 and
+/// beta = regularised_low_offset(f).
+inline MuFraction regularised_low_fraction(const FrictionParams& f, double beta, double l) {
+    return {std::sqrt(f.alpha_reg * (beta + l)), beta + l};
+}
+
+/// Whether I = g / s takes the regularised law's upper branch (I >= I_1^N).
+inline bool regularised_upper(const FrictionParams& f, double g, double s) { return g >= f.i_1n * s; }
 
 /// mu(I) of the law; I >= 0 (+inf allowed).
 inline double friction_coefficient(const FrictionParams& f, double i) {
     switch (f.law) {
         case FrictionLaw::constant: return std::sin(f.phi);
-        case FrictionLaw::mu_i:
+        case FrictionLaw::mu_i: {
             if (std::isinf(i)) return f.mu_2;
-            return f.mu_s + (f.mu_2 - f.mu_s) * i / (f.i_0 + i);
+            if (!(i > 0.0)) return f.mu_s;
+            const MuFraction m = mu_i_fraction(f, i, 1.0);
+            return m.num / m.den;
+        }
         case FrictionLaw::mu_i_regularised: {
-            if (i >= f.i_1n) {
+            if (regularised_upper(f, i, 1.0)) {
                 if (std::isinf(i)) return std::numeric_limits<double>::infinity();
-                return detail::mu_barker_gray_upper(i, f);
+                const MuFraction m = regularised_upper_fraction(f, i, 1.0);
+                return m.num / m.den;
             }
             if (!(i > 0.0)) return 0.0;
-            const double m1 = detail::mu_barker_gray_upper(f.i_1n, f);
-            // ln(A_minus / I) = alpha / mu(I_1^N)^2 + ln(I_1^N / I) > alpha / mu1^2 > 0
-            return std::sqrt(f.alpha_reg / (f.alpha_reg / (m1 * m1) + std::log(f.i_1n / i)));
+            const MuFraction m = regularised_low_fraction(f, regularised_low_offset(f), std::log(f.i_1n / i));
+            return m.num / m.den;
         }
     }
     return std::sin(f.phi);

@@ -9,8 +9,12 @@
 //   Matsuoka-Nakai (eqs. 29-34):  y solves  k j y^3 + (k - 3) y^2 - (k - 9) = 0,
 //       j = I3(D) / ||D||^3 = (2 / (3 sqrt 3)) sin(3 theta), obtained by inserting
 //       T_i = -p + 2 eta d_i into I1(T) I2(T) / I3(T) = k (eq. 29); with z = 1/y this is the
-//       depressed cubic (k - 9) z^3 - (k - 3) z - k j = 0, convex for z > 0, solved by Halley's
-//       method from the theta = 0 root z0 = sqrt((k - 3)/(k - 9)).
+//       depressed cubic (k - 9) z^3 - (k - 3) z - k j = 0. With k = (9 - c mu^2) / (1 - mu^2)
+//       (c = 3 or 1, below) and zeta = mu z = mu / y, times (1 - mu^2) / mu^2:
+//           a zeta^3 - b zeta - q = 0,   a = 9 - c,  b = 6 + (3 - c) mu^2,  q = (9 - c mu^2) mu j,
+//       coefficients without a division (so that a friction coefficient that changes from cell
+//       to cell costs none), convex for zeta > 0, with the theta = 0 root zeta0 = sqrt(b / a)
+//       (1 for eq. 34: MN = DP there), solved by Halley's method from zeta0; y = mu / zeta.
 //       (The paper's closed form, eqs. 30-33, prints the theta = 0 branch as
 //       (9 - k)/sqrt(3 - k), which is imaginary; sqrt((9 - k)/(3 - k)) = sin(phi) is meant.
 //       Table 1 and the yield condition are what granvisc is tested against.)
@@ -45,25 +49,29 @@ enum class MnCalibration {
     meridian    ///< MN = MC at theta = +-30 deg (common in soil mechanics)
 };
 
+/// c in k_MN = (9 - c mu^2) / (1 - mu^2): 3 for eq. 34, 1 for the meridian calibration.
+inline double matsuoka_nakai_c(MnCalibration c) { return c == MnCalibration::isochoric ? 3.0 : 1.0; }
+
 /// k_MN of eq. 29 for friction coefficient mu (= sin(phi)) and the chosen calibration.
 inline double matsuoka_nakai_k(double mu, MnCalibration c) {
     const double m2 = mu * mu;
-    return c == MnCalibration::isochoric ? (9.0 - 3.0 * m2) / (1.0 - m2) : (9.0 - m2) / (1.0 - m2);
+    return (9.0 - matsuoka_nakai_c(c) * m2) / (1.0 - m2);
 }
 
-/// The constants of the Matsuoka-Nakai cubic for one friction coefficient, so that a hot loop
-/// with constant friction computes them once.
+/// The Matsuoka-Nakai cubic in zeta = mu / y for one friction coefficient (see the file header),
+/// so that a hot loop with constant friction computes it once.
 struct MatsuokaNakaiCubic {
-    double a = 0, b = 0, k = 0, z0 = 0;  ///< a = k - 9, b = k - 3, z0 = sqrt(b/a) (theta = 0 root)
+    double a = 0, b = 0, k = 0, mu = 0, z0 = 0;  ///< a = 9 - c, b = 6 + (3 - c) mu^2, q = k j, z0 = sqrt(b/a)
     MatsuokaNakaiCubic() = default;
-    MatsuokaNakaiCubic(double mu, MnCalibration c)
-        : a(matsuoka_nakai_k(mu, c) - 9.0),
-          b(matsuoka_nakai_k(mu, c) - 3.0),
-          k(matsuoka_nakai_k(mu, c)),
+    MatsuokaNakaiCubic(double mu_in, MnCalibration cal)
+        : a(9.0 - matsuoka_nakai_c(cal)),
+          b(6.0 + (3.0 - matsuoka_nakai_c(cal)) * (mu_in * mu_in)),
+          k((9.0 - matsuoka_nakai_c(cal) * (mu_in * mu_in)) * mu_in),
+          mu(mu_in),
           z0(std::sqrt(b / a)) {}
 };
 
-/// One Halley step on the MN cubic g(z) = a z^3 - b z - q (q = k j) at z: the step is
+/// One Halley step on the MN cubic g(z) = a z^3 - b z - q (q = k j) at z = zeta: the step is
 /// dz = num / den, num = 2 g g', den = 2 g'^2 - g g''. Returned as the fraction so that a caller
 /// that wants 1 / (z - dz) = den / (z den - num) spends one division.
 struct HalleyStep {
@@ -84,9 +92,9 @@ inline double mn_halley(const MatsuokaNakaiCubic& m, double q, double z, int ste
     return z;
 }
 
-/// y = ||T_dev||/p of Matsuoka-Nakai for j = I3(D)/||D||^3, by Halley's method on the convex
-/// cubic in z = 1/y (see the file header), from the theta = 0 root.
-inline double matsuoka_nakai_radius(const MatsuokaNakaiCubic& m, double j) {
+/// zeta = mu / y of Matsuoka-Nakai for j = I3(D)/||D||^3: the root of the convex cubic (see the
+/// file header) by Halley's method from the theta = 0 root.
+inline double matsuoka_nakai_zeta(const MatsuokaNakaiCubic& m, double j) {
     const double q = m.k * j;
     double z = m.z0;
     // Cubic convergence: 2-4 steps. Stop once a step is below 1e-6 z: the error left after it
@@ -97,19 +105,30 @@ inline double matsuoka_nakai_radius(const MatsuokaNakaiCubic& m, double j) {
         z -= dz;
         if (std::fabs(dz) <= 1e-6 * z) break;
     }
-    return 1.0 / z;
+    return z;
 }
+
+/// y = ||T_dev||/p of Matsuoka-Nakai for j = I3(D)/||D||^3: mu / zeta.
+inline double matsuoka_nakai_radius(const MatsuokaNakaiCubic& m, double j) { return m.mu / matsuoka_nakai_zeta(m, j); }
 
 /// The same for a given mu (0 < mu <= mu_limit) and calibration.
 inline double matsuoka_nakai_radius(double mu, double j, MnCalibration c) {
     return matsuoka_nakai_radius(MatsuokaNakaiCubic(mu, c), j);
 }
 
-/// y = ||T_dev||/p of Mohr-Coulomb (eq. 28 times 2||D||/p) for cos(theta) = c_num / c_den and
-/// sin(theta) = s_num / s_den, multiplied out so that the whole needs one division:
-///     y = sqrt3 mu / (sqrt3 cos + mu sin) = sqrt3 mu c_den s_den / (sqrt3 c_num s_den + mu s_num c_den).
+/// y = ||T_dev||/p of Mohr-Coulomb (eq. 28 times 2||D||/p) for mu = mu_num / mu_den,
+/// cos(theta) = c_num / c_den and sin(theta) = s_num / s_den, multiplied out so that the whole
+/// needs one division:
+///     y = sqrt3 mu / (sqrt3 cos + mu sin) = sqrt3 mu_num c_den s_den / (sqrt3 c_num s_den mu_den + mu_num s_num
+///     c_den).
+inline double mohr_coulomb_radius(double mu_num, double mu_den, double s_num, double s_den, double c_num,
+                                  double c_den) {
+    return sqrt3 * mu_num * c_den * s_den / (sqrt3 * c_num * s_den * mu_den + mu_num * s_num * c_den);
+}
+
+/// The same for mu itself (mu_den = 1).
 inline double mohr_coulomb_radius(double mu, double s_num, double s_den, double c_num, double c_den) {
-    return sqrt3 * mu * c_den * s_den / (sqrt3 * c_num * s_den + mu * s_num * c_den);
+    return mohr_coulomb_radius(mu, 1.0, s_num, s_den, c_num, c_den);
 }
 
 /// y = ||T_dev||/p of Mohr-Coulomb at Lode angle theta (eq. 28 times 2||D||/p).
