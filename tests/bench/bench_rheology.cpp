@@ -4,7 +4,7 @@
 // points: ViscosityModel::kinematic_viscosity per cell, and ViscosityBatch (batch.hpp) on each
 // instruction set the CPU has. Best of several repetitions; prints JSON with --json.
 //
-//   build/tests/bench/bench_rheology [--cells N] [--reps R] [--only TEXT] [--json]
+//   build/tests/bench/bench_rheology [--cells N] [--reps R] [--only TEXT] [--cpu-time] [--json]
 //
 // --only runs the rows whose name contains TEXT (the memory loops always run). Each evaluation
 // runs inside evaluate(), never inlined, so that valgrind --tool=callgrind
@@ -17,6 +17,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <time.h>
 #include <vector>
 
 #include "granvisc/rheology/batch.hpp"
@@ -57,13 +58,22 @@ Cells make_cells(std::size_t n) {
 /// One evaluation of a kernel over the cells, out of line (callgrind's --toggle-collect).
 __attribute__((noinline)) double evaluate(const std::function<double()>& f) { return f(); }
 
+/// Wall-clock seconds, or with --cpu-time the thread's CPU seconds (not counting the time the
+/// scheduler gives other processes: steadier on a loaded machine).
+bool cpu_time = false;
+double now() {
+    if (!cpu_time) return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double best_seconds(int reps, const std::function<double()>& f, double& sink) {
     double best = 1e300;
     for (int r = 0; r < reps; ++r) {
-        const auto t0 = std::chrono::steady_clock::now();
+        const double t0 = now();
         sink += evaluate(f);
-        const auto t1 = std::chrono::steady_clock::now();
-        best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
+        best = std::min(best, now() - t0);
     }
     return best;
 }
@@ -80,38 +90,45 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::stoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
         else if (!std::strcmp(argv[i], "--json")) json = true;
+        else if (!std::strcmp(argv[i], "--cpu-time")) cpu_time = true;
     }
     Cells c = make_cells(n);
     double sink = 0;
 
+    auto wanted = [&](const std::string& name) { return name.find(only) != std::string::npos; };
+    const std::string mem_name = "memory-bound loop (read 6+1, write 1)", stream_name = "memory-bound loop, vectorised";
     // The memory-bound reference: read 6 doubles and p, write one double per cell.
-    const double t_mem = best_seconds(
-        reps,
-        [&] {
-            for (std::size_t i = 0; i < n; ++i) {
-                const double* d = &c.d[6 * i];
-                c.nu[i] = d[0] + d[1] + d[2] + d[3] + d[4] + d[5] + c.p[i];
-            }
-            return c.nu[n / 2];
-        },
-        sink);
+    const double t_mem = !wanted(mem_name) ? -1.0
+                                           : best_seconds(
+                                                 reps,
+                                                 [&] {
+                                                     for (std::size_t i = 0; i < n; ++i) {
+                                                         const double* d = &c.d[6 * i];
+                                                         c.nu[i] = d[0] + d[1] + d[2] + d[3] + d[4] + d[5] + c.p[i];
+                                                     }
+                                                     return c.nu[n / 2];
+                                                 },
+                                                 sink);
     // The same traffic without the scalar chain of additions: 8 cells (48 doubles) at a time
     // into 8 independent sums, which the compiler vectorises - the floor of any kernel.
-    const double t_stream = best_seconds(
-        reps,
-        [&] {
-            const double* d = c.d.data();
-            std::size_t i = 0;
-            for (; i + 8 <= n; i += 8) {
-                double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-                for (int m = 0; m < 6; ++m)
-                    for (int l = 0; l < 8; ++l) acc[l] += d[6 * i + 8 * m + l];
-                for (int l = 0; l < 8; ++l) c.nu[i + l] = acc[l] + c.p[i + l];
-            }
-            for (; i < n; ++i) c.nu[i] = d[6 * i] + c.p[i];
-            return c.nu[n / 2];
-        },
-        sink);
+    const double t_stream = !wanted(stream_name) ? -1.0
+                                                 : best_seconds(
+                                                       reps,
+                                                       [&] {
+                                                           const double* d = c.d.data();
+                                                           std::size_t i = 0;
+                                                           for (; i + 8 <= n; i += 8) {
+                                                               double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+                                                               for (int m = 0; m < 6; ++m)
+                                                                   for (int l = 0; l < 8; ++l)
+                                                                       acc[l] += d[6 * i + 8 * m + l];
+                                                               for (int l = 0; l < 8; ++l)
+                                                                   c.nu[i + l] = acc[l] + c.p[i + l];
+                                                           }
+                                                           for (; i < n; ++i) c.nu[i] = d[6 * i] + c.p[i];
+                                                           return c.nu[n / 2];
+                                                       },
+                                                       sink);
 
     // Rows: a name, the seconds, the DP row of the same entry point and the row of the same
     // surface with constant friction, which it is compared with.
@@ -120,8 +137,7 @@ int main(int argc, char** argv) {
         double seconds;
         std::size_t dp, constant;
     };
-    std::vector<Row> rows = {{"memory-bound loop (read 6+1, write 1)", t_mem, 0, 0},
-                             {"memory-bound loop, vectorised", t_stream, 0, 0}};
+    std::vector<Row> rows = {{mem_name, t_mem, 0, 0}, {stream_name, t_stream, 0, 0}};
     // The kernels: each surface with sin(phi), with Jop et al.'s mu(I) and with Barker & Gray's
     // regularised mu(I) (the default coefficients, I_1^N from well_posed_i1n), the inertial
     // number per cell (d = 0.5 mm, rho_s = 2500 kg/m^3: I from 3e-4 to 4e-2 here).
@@ -159,7 +175,7 @@ int main(int argc, char** argv) {
         for (const Kernel& k : kernels) {
             const std::string name = k.name + ", " + entry;
             if (k.prm.friction.law == FrictionLaw::constant) constant = rows.size();
-            if (name.find(only) == std::string::npos) {
+            if (!wanted(name)) {
                 rows.push_back({name, -1.0, first, constant});  // not run
                 continue;
             }
@@ -229,7 +245,7 @@ int main(int argc, char** argv) {
         for (const Row& r : rows) {
             if (!(r.seconds > 0)) continue;
             std::printf("%-62s %12.4g %10.3f %8.2f %8.2f %8.2f\n", r.name.c_str(), cells / r.seconds,
-                        1e9 * r.seconds / cells, ratio(r, r.dp), ratio(r, r.constant), r.seconds / t_mem);
+                        1e9 * r.seconds / cells, ratio(r, r.dp), ratio(r, r.constant), ratio(r, 0));
         }
         std::printf("(checksum %.6g)\n", sink);
     }

@@ -116,12 +116,29 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
     const double eta_air = m.air_viscous_stress ? m.rho_air * m.nu_air : 0.0;
     const double rs = m.sand.rho;
     const rheology::ViscosityModel sand(m.sand);  // sin(phi), the MN cubic: once, not per cell
-    parallel_for(static_cast<std::ptrdiff_t>(g.cells()), [&](std::ptrdiff_t k) {
-        const double a = alpha[k];
-        double es = 0;
-        if (a > 0) es = rs * sand.kinematic_viscosity(cell_strain_rate(pr, k), p[k]);
-        pr.eta_sand[k] = es;
-        pr.eta[k] = mixture(a, es, eta_air);
+    // The sand cells through the kernel's vector loop (batch.hpp: sand.kinematic_viscosity's values,
+    // several cells per instruction, mu(I) included), gathered block by block.
+    const rheology::ViscosityBatch sand_cells(sand);
+    const std::ptrdiff_t n_cells = static_cast<std::ptrdiff_t>(g.cells());
+    constexpr std::ptrdiff_t block = 256;
+    parallel_chunks(n_cells, 64, [&](int, std::ptrdiff_t begin, std::ptrdiff_t end) {
+        rheology::Sym3 d[block];
+        double pk[block], nu[block];
+        std::ptrdiff_t at[block];
+        for (std::ptrdiff_t k0 = begin; k0 < end; k0 += block) {
+            const std::ptrdiff_t k1 = std::min(k0 + block, end);
+            std::size_t n = 0;
+            for (std::ptrdiff_t k = k0; k < k1; ++k) {
+                pr.eta_sand[k] = 0.0;
+                if (!(alpha[k] > 0)) continue;
+                d[n] = cell_strain_rate(pr, static_cast<std::size_t>(k));
+                pk[n] = p[k];
+                at[n++] = k;
+            }
+            sand_cells(d, pk, nu, n);
+            for (std::size_t i = 0; i < n; ++i) pr.eta_sand[at[i]] = rs * nu[i];
+            for (std::ptrdiff_t k = k0; k < k1; ++k) pr.eta[k] = mixture(alpha[k], pr.eta_sand[k], eta_air);
+        }
     });
     parallel_for(static_cast<std::ptrdiff_t>(pr.eta_corner.size()), [&](std::ptrdiff_t k) {
         const int i = static_cast<int>(k % (nr + 1)), j = static_cast<int>(k / (nr + 1));

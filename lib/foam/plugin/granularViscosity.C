@@ -1,8 +1,8 @@
 /*---------------------------------------------------------------------------*\
   granvisc OpenFOAM plug-in: the shared base of the granular viscosity models.
   See granularViscosity.H for the equations, the coefficients and the handling
-  of the pressure.  All rheology is granvisc::rheology::kinematic_viscosity
-  (for the cells through its vector loop, ViscosityBatch).
+  of the pressure.  All rheology is granvisc::rheology::kinematic_viscosity,
+  for the cells and boundary faces through its vector loop, ViscosityBatch.
 \*---------------------------------------------------------------------------*/
 
 #include "granularViscosity.H"
@@ -317,19 +317,26 @@ void Foam::viscosityModels::granularViscosity::calcNu
     // One model per update: sin(phi) and the MN cubic once, not per cell
     const granvisc::rheology::ViscosityModel model(prm_);
 
-    // Cells: the kernel's vector loop (batch.hpp: the same values as
-    // model.kinematic_viscosity, several cells per instruction) on the cells'
-    // strain rates in granvisc's component order
-    scalarField& nuI = nu_.primitiveFieldRef();
-    const symmTensorField& DI = D.primitiveField();
-    const scalarField& pI = p.primitiveField();
-    std::vector<granvisc::rheology::Sym3> Dcells(DI.size());
-    forAll(DI, celli)
-    {
-        Dcells[celli] = toGranvisc(DI[celli]);
-    }
+    // Cells and boundary faces: the kernel's vector loop (batch.hpp: the same
+    // values as model.kinematic_viscosity, several cells per instruction,
+    // every friction law) on the strain rates in granvisc's component order
     const granvisc::rheology::ViscosityBatch batch(model);
-    batch(Dcells.data(), pI.cdata(), nuI.data(), Dcells.size());
+    std::vector<granvisc::rheology::Sym3> Dg;
+    auto evaluate = [&]
+    (
+        const symmTensorField& Df,
+        const scalarField& pf,
+        scalarField& nuf
+    )
+    {
+        Dg.resize(Df.size());
+        forAll(Df, i)
+        {
+            Dg[i] = toGranvisc(Df[i]);
+        }
+        batch(Dg.data(), pf.cdata(), nuf.data(), Dg.size());
+    };
+    evaluate(D.primitiveField(), p.primitiveField(), nu_.primitiveFieldRef());
 
     // Boundary faces of non-constraint patches, from the boundary values of
     // D and p; constraint (wedge, empty, symmetry) and coupled (processor)
@@ -341,14 +348,12 @@ void Foam::viscosityModels::granularViscosity::calcNu
         {
             continue;
         }
-        const symmTensorField& Dp = D.boundaryField()[patchi];
-        const scalarField& pp = p.boundaryField()[patchi];
-        scalarField& nup = nuB[patchi];
-        forAll(nup, facei)
-        {
-            nup[facei] =
-                model.kinematic_viscosity(toGranvisc(Dp[facei]), pp[facei]);
-        }
+        evaluate
+        (
+            D.boundaryField()[patchi],
+            p.boundaryField()[patchi],
+            nuB[patchi]
+        );
     }
     nu_.correctBoundaryConditions();
 }

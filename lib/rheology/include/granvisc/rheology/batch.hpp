@@ -30,7 +30,7 @@
 //                    model's range of x, P1 and P2 of degree 2 over its range of mu^2, built once
 //                    per model; with constant friction P1 and P2 are numbers) and a fixed number
 //                    of Halley steps, chosen once per model by checking the result against the
-//                    scalar root at 257 values of j (and, under mu(I), 17 values of mu):
+//                    scalar root at 257 values of j (under mu(I): 33 of j and 5 of mu):
 //                    phi = 36.5 deg: 2 steps. A friction coefficient for which 4 steps do not
 //                    reach 1e-14 (mu -> 1) leaves Matsuoka-Nakai to the scalar kernel.
 //                    One sqrt and 2 + steps divisions.
@@ -158,11 +158,6 @@ GRANVISC_BATCH_INLINE double batch_norm2_lo(const BatchConstants& c, double tr) 
     return t2 > c.n2_lo ? t2 : c.n2_lo;
 }
 
-/// Whether p and g = k ||D|| lie where the vector loop evaluates a mu(I) law (batch_law_lo).
-GRANVISC_BATCH_INLINE bool batch_law_range(double p, double g) {
-    return p >= batch_law_lo && p <= batch_law_hi && g >= batch_law_lo && g <= batch_law_hi;
-}
-
 /// ln(a / b) for positive normal a and b, branch-free and without a library call, so that it
 /// vectorises: a / b = 2^e (m_a / m_b) with the mantissas m in [1, 2) and m_a / m_b brought into
 /// [1/sqrt2, sqrt2); then ln(m_a / m_b) = 2 atanh(s), s = (m_a - m_b) / (m_a + m_b), |s| <= 0.1716,
@@ -206,13 +201,11 @@ inline bool needs_scalar(const BatchConstants& c, const double* d, double p) {
     if (!(n2 > (1.0 + 1e-12) * batch_norm2_lo(c, tr) && n2 < (1.0 - 1e-12) * c.n2_hi)) return true;
     if (c.law == FrictionLaw::constant) return false;
     const double pp = p > c.p_min ? p : c.p_min;
-    if (!(pp > 0.0)) return false;  // no pressure: nu = nu_min on the vector path too
-    const double g = c.i_scale * std::sqrt(n2), m = 1e-12;
-    if (!batch_law_range(pp, g) || !batch_law_range(pp, g * (1.0 + m)) || !batch_law_range(pp, g * (1.0 - m)))
-        return true;
+    if (!(pp > 0.0)) return false;                                 // no pressure: nu = nu_min on the vector path too
+    if (!(pp >= batch_law_lo && pp <= batch_law_hi)) return true;  // k ||D|| is in range by n2_lo, n2_hi
     if (c.surface != Surface::matsuoka_nakai) return false;
-    const double i = g / std::sqrt(pp);
-    return !(friction_coefficient(c.friction, i) < (1.0 - m) * c.mu_max);
+    const double i = c.i_scale * std::sqrt(n2) / std::sqrt(pp);
+    return !(friction_coefficient(c.friction, i) < (1.0 - 1e-12) * c.mu_max);
 }
 
 /// Cells per call of the vector loops (their buffers live on the stack, in L1).
@@ -272,41 +265,55 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, 
     return any != 0;
 }
 
+/// x limited to [batch_law_lo, batch_law_hi].
+GRANVISC_BATCH_INLINE double batch_law_clamp(double x) {
+    const double y = x > batch_law_lo ? x : batch_law_lo;
+    return y < batch_law_hi ? y : batch_law_hi;
+}
+
 /// Stage 1b, the mu(I) laws: mu = num / den of each cell at I = g / s, g = k ||D||, s = sqrt(p)
 /// (friction.hpp); for the regularised law both branches and a select. MC: mu limited to
-/// mu_limit; MN: mu itself (one division), limited to mu_max. Cells outside the law's range, or
-/// (MN) with mu > mu_max, are flagged (returns whether there are any) and computed at g = s = 1.
+/// mu_limit; MN: mu itself (one division), limited to mu_max. p is limited to the law's range
+/// (g lies in it by the model's range of ||D||), so that every fraction stays finite; a cell
+/// whose p was outside it, or (MN) whose mu exceeds mu_max, is flagged (returns whether there are
+/// any) - p = 0 excepted, whose nu is nu_min whatever mu.
 template <Surface S, FrictionLaw L>
 GRANVISC_BATCH_INLINE bool stage_friction(const BatchConstants& c, BatchBuffers& b, std::size_t n) {
     if (L == FrictionLaw::constant) return false;
     const FrictionParams& f = c.friction;
-    unsigned any = 0;
+    std::uint64_t any = 0;  // 64 bits, as the masks of doubles: no packing of masks
     for (std::size_t i = 0; i < n; ++i) {
-        const double pp = b.pp[i], g0 = c.i_scale * b.r[i];
-        const bool in = batch_law_range(pp, g0);
-        double flag = in ? 0.0 : pp;  // > 0: the scalar path (p = 0: nu = nu_min whatever mu)
-        const double g = in ? g0 : 1.0, s = std::sqrt(in ? pp : 1.0);
+        // g = k ||D|| is in range (the model's ||D||^2 range says so, and a cell outside it has
+        // ||D|| = 1 here, k in range); p is limited to the range, and the cell flagged if it was outside
+        const double pp = b.pp[i], g = c.i_scale * b.r[i], pc = batch_law_clamp(pp);
+        double flag = pc == pp ? 0.0 : pp;  // > 0: outside the range, and p > 0
         MuFraction m;
         if (L == FrictionLaw::mu_i) {
-            m = mu_i_fraction(f, g, s);
+            m = mu_i_fraction(f, g, std::sqrt(pc));
         } else {
-            const bool upper = regularised_upper(f, g, s);
-            const MuFraction hi = regularised_upper_fraction(f, g, s);
-            const double l = batch_log_ratio(f.i_1n * s, g);  // ln(I_1^N / I), > 0 below I_1^N
-            const MuFraction lo = regularised_low_fraction(f, c.low_offset, upper ? 0.0 : l);
-            m.num = upper ? hi.num : lo.num;
-            m.den = upper ? hi.den : lo.den;
+            // the branch from squares (s^2 = p), both branches' coefficients selected, then one sqrt:
+            // s on the upper branch, the low one's numerator sqrt(alpha (beta + L)), which is
+            // num = 0 + 1 t, den = (beta + L) + 0 t. (No condition after the sqrt: GCC would
+            // otherwise thread the selects through it and take two.)
+            const double g2 = g * g, a = f.i_1n * f.i_1n * pc;
+            const bool upper = regularised_upper(f, g2, pc);
+            const double l = 0.5 * batch_log_ratio(a, g2);  // ln(I_1^N / I), > 0 below I_1^N
+            const MuFraction lo = regularised_low_fraction_squared(f, c.low_offset, upper ? 0.0 : l);
+            const MuAffine hi = regularised_upper_affine(f, g, pc);
+            const MuAffine sel = {upper ? hi.a : 0.0, upper ? hi.b : 1.0, upper ? hi.c : lo.den, upper ? hi.d : 0.0};
+            m = at(sel, std::sqrt(upper ? pc : lo.num));
         }
         if (S == Surface::matsuoka_nakai) {
-            const double mu = m.num / m.den;
-            flag = in ? mu - c.mu_max : flag;
+            // mu above mu_max flags the cell, p = 0 excepted (p < pc only for p below the range)
+            const double mu = m.num / m.den, excess = (mu - c.mu_max) * (pp < pc ? pp : pc);
+            flag = excess > flag ? excess : flag;
             b.mn[i] = mu < c.mu_max ? mu : c.mu_max;
         } else {
             const double lim = mu_limit * m.den;  // lode_surface_mu (MC)
             b.mn[i] = S == Surface::mohr_coulomb && m.num > lim ? lim : m.num;
             b.md[i] = m.den;
         }
-        any |= flag > 0.0 ? 1u : 0u;  // one reduction of one value per cell: vectorises
+        any |= flag > 0.0 ? 1u : 0u;
     }
     return any != 0;
 }
@@ -606,6 +613,11 @@ public:
             c.mu = lode_surface_mu(mu);
             c.c_eta = 1.0 / (2.0 * prm.rho);
         }
+        if (c.law != FrictionLaw::constant) {  // g = k ||D|| within [batch_law_lo, batch_law_hi]
+            const double lo = detail::batch_law_lo / c.i_scale, hi = detail::batch_law_hi / c.i_scale;
+            c.n2_lo = lo * lo > c.n2_lo ? lo * lo : c.n2_lo;
+            c.n2_hi = hi * hi < c.n2_hi ? hi * hi : c.n2_hi;
+        }
         // a surface without a vector loop, and a law with extreme coefficients, take the scalar kernel
         vector_ = detail::has_vector_loop(prm.surface) &&
                   (c.law == FrictionLaw::constant || detail::batch_law_coefficients_ok(prm));
@@ -655,7 +667,7 @@ private:
     /// The coefficients c of the polynomial sum c_i x^i of degree n - 1 through (x_i, y_i):
     /// Newton's divided differences, then expanded to monomials.
     static void interpolate(const double* x, const double* y, int n, double* c) {
-        double dd[6];
+        double dd[6] = {0, 0, 0, 0, 0, 0};
         for (int i = 0; i < n; ++i) dd[i] = y[i];
         for (int l = 1; l < n; ++l)
             for (int i = n - 1; i >= l; --i) dd[i] = (dd[i] - dd[i - 1]) / (x[i] - x[i - l]);
@@ -672,7 +684,7 @@ private:
     /// w^3 - w = x (the one near 1) at the 6 Chebyshev nodes of [-x_max, x_max], x = q / (a
     /// beta^(3/2)), beta = b / a; P1 = 1 / (a beta^(3/2) x_max) and P2 = sqrt(beta) through 3
     /// Chebyshev nodes of the range of mu^2; then the fewest Halley steps (1-4) that reach 1e-14
-    /// of the scalar root at 257 values of t = j / j_max in [-1, 1] (and 17 of mu). Returns false
+    /// of the scalar root at 257 values of t = j / j_max in [-1, 1] (mu(I): 33, and 5 of mu). Returns false
     /// when 4 steps are not enough.
     bool build_mn_start() {
         detail::BatchConstants& c = consts_;
@@ -687,7 +699,9 @@ private:
             if (!(mu_lo < mu_hi)) return false;
             c.mu_max = mu_hi;
         }
-        const int n_mu = mu_lo < mu_hi ? 17 : 1;
+        // the largest start error lies at the ends of the range (mu_hi, j = +-j_max): 5 values of mu
+        // and 33 of j find the maximum of a 129 x 1025 grid
+        const int n_mu = mu_lo < mu_hi ? 5 : 1;
         auto mu_at = [&](int k) { return n_mu == 1 ? mu_lo : mu_lo + (mu_hi - mu_lo) * k / (n_mu - 1); };
         auto cubic = [&](double m) { return MatsuokaNakaiCubic(m, c.calibration); };
         auto beta_of = [&](const MatsuokaNakaiCubic& m) { return m.b / m.a; };
@@ -722,24 +736,28 @@ private:
         }
         interpolate(m2n, p1n, n_m, c.mn_start.p1);
         interpolate(m2n, p2n, n_m, c.mn_start.p2);
-        for (int steps = 1; steps <= 4; ++steps) {
-            double worst = 0;
-            for (int k = 0; k < n_mu && worst <= 1e-14; ++k) {
-                const MatsuokaNakaiCubic m = cubic(mu_at(k));
-                for (int i = 0; i <= 256; ++i) {
-                    const double j = (-1.0 + i / 128.0) * j_max, q = m.k * j;
-                    const double z = mn_halley(m, q, detail::mn_start_value(c.mn_start, q, m.mu * m.mu), steps);
-                    const double ref = matsuoka_nakai_zeta(m, j);
+        // the error after 1 ... 4 steps at each point, against the scalar root computed once there
+        const int n_t = n_mu == 1 ? 257 : 33;
+        double worst[5] = {0, 0, 0, 0, 0};
+        for (int k = 0; k < n_mu; ++k) {
+            const MatsuokaNakaiCubic m = cubic(mu_at(k));
+            for (int i = 0; i < n_t; ++i) {
+                const double j = (-1.0 + 2.0 * i / (n_t - 1)) * j_max, q = m.k * j;
+                const double ref = matsuoka_nakai_zeta(m, j);
+                double z = detail::mn_start_value(c.mn_start, q, m.mu * m.mu);
+                for (int steps = 1; steps <= 4; ++steps) {
+                    z = mn_halley(m, q, z, 1);
                     const double e = std::fabs(z - ref) / ref;
-                    worst = e > worst ? e : worst;
-                    if (!(worst <= 1e-14)) break;
+                    worst[steps] = e > worst[steps] || !(e == e) ? e : worst[steps];
+                    if (e <= 1e-16) break;  // converged: further steps keep it there
                 }
             }
-            if (worst <= 1e-14) {
+        }
+        for (int steps = 1; steps <= 4; ++steps)
+            if (worst[steps] <= 1e-14) {
                 c.mn_steps = steps;
                 return true;
             }
-        }
         return false;
     }
 

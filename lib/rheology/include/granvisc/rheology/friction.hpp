@@ -23,7 +23,8 @@
 //   upper branch: num = mu_s I_0 s^2 + mu_d g s + mu_inf g^2,    den = I_0 s^2 + g s
 //   low branch:   num = sqrt(alpha (beta + L)),  den = beta + L,  L = ln(I_1^N / I) = ln(I_1^N s / g),
 //                 beta = alpha / mu(I_1^N)^2 (regularised_low_offset), so mu = sqrt(alpha / (beta + L))
-// and the switch I >= I_1^N is g >= I_1^N s.
+// and the switch I >= I_1^N is g^2 >= (I_1^N)^2 s^2 (squares: the batch has g and s^2 = p, and
+// takes s or num from one square root).
 #ifndef GRANVISC_RHEOLOGY_FRICTION_HPP
 #define GRANVISC_RHEOLOGY_FRICTION_HPP
 
@@ -60,11 +61,17 @@ struct FrictionParams {
 /// I = 2 ||D|| d / sqrt(p / rho_s).
 inline double inertial_number_scale(const FrictionParams& f) { return 2.0 * f.grain_diameter * std::sqrt(f.rho_s); }
 
-/// I = 2 ||D|| d / sqrt(p / rho_s) = k ||D|| / sqrt(p). Returns +inf for p <= 0 with ||D|| > 0, and 0 at rest.
-inline double inertial_number(double norm_d, double p, const FrictionParams& f) {
+/// I = k ||D|| / sqrt(p) for k = inertial_number_scale(f) (a hot loop computes k once). Returns
+/// +inf for p <= 0 with ||D|| > 0, and 0 at rest.
+inline double inertial_number_of_scale(double k, double norm_d, double p) {
     if (!(norm_d > 0.0)) return 0.0;
     if (!(p > 0.0)) return std::numeric_limits<double>::infinity();
-    return inertial_number_scale(f) * norm_d / std::sqrt(p);
+    return k * norm_d / std::sqrt(p);
+}
+
+/// I = 2 ||D|| d / sqrt(p / rho_s) = k ||D|| / sqrt(p). Returns +inf for p <= 0 with ||D|| > 0, and 0 at rest.
+inline double inertial_number(double norm_d, double p, const FrictionParams& f) {
+    return inertial_number_of_scale(inertial_number_scale(f), norm_d, p);
 }
 
 /// A friction coefficient as the fraction num / den (den > 0).
@@ -72,15 +79,25 @@ struct MuFraction {
     double num, den;
 };
 
-/// mu(I) of Jop et al. at I = g / s: mu_s + (mu_2 - mu_s) I / (I_0 + I) = (mu_s I_0 + mu_2 I) / (I_0 + I).
-inline MuFraction mu_i_fraction(const FrictionParams& f, double g, double s) {
-    return {f.mu_s * f.i_0 * s + f.mu_2 * g, f.i_0 * s + g};
-}
+/// A fraction affine in s, num = a + b s and den = c + d s: a law at I = g / s for given g and
+/// s^2, so that a caller choosing between branches selects the coefficients before it takes s
+/// (the batch: one square root for either branch).
+struct MuAffine {
+    double a, b, c, d;
+};
+inline MuFraction at(const MuAffine& m, double s) { return {m.a + m.b * s, m.c + m.d * s}; }
 
-/// Barker & Gray's branch for I >= I_1^N at I = g / s: (mu_s I_0 + mu_d I + mu_inf I^2) / (I_0 + I).
+/// mu(I) of Jop et al. at I = g / s: mu_s + (mu_2 - mu_s) I / (I_0 + I) = (mu_2 I + mu_s I_0) / (I + I_0).
+inline MuAffine mu_i_affine(const FrictionParams& f, double g) { return {f.mu_2 * g, f.mu_s * f.i_0, g, f.i_0}; }
+inline MuFraction mu_i_fraction(const FrictionParams& f, double g, double s) { return at(mu_i_affine(f, g), s); }
+
+/// Barker & Gray's branch for I >= I_1^N at I = g / s, for s2 = s^2:
+/// (mu_s I_0 + mu_d I + mu_inf I^2) / (I_0 + I) = (mu_s I_0 s^2 + mu_inf g^2 + mu_d g s) / (I_0 s^2 + g s).
+inline MuAffine regularised_upper_affine(const FrictionParams& f, double g, double s2) {
+    return {f.mu_s * f.i_0 * s2 + f.mu_inf * g * g, f.mu_d * g, f.i_0 * s2, g};
+}
 inline MuFraction regularised_upper_fraction(const FrictionParams& f, double g, double s) {
-    const double s2 = s * s;
-    return {f.mu_s * f.i_0 * s2 + f.mu_d * g * s + f.mu_inf * g * g, f.i_0 * s2 + g * s};
+    return at(regularised_upper_affine(f, g, s * s), s);
 }
 
 /// beta = alpha / mu(I_1^N)^2 of the low branch, mu = sqrt(alpha / (beta + ln(I_1^N / I))): it
@@ -91,14 +108,14 @@ inline double regularised_low_offset(const FrictionParams& f) {
     return f.alpha_reg / (m1 * m1);
 }
 
-/// The branch for I < I_1^N, mu = sqrt(alpha / (beta + L)), for L = ln(I_1^N / I) > 0 and
-/// beta = regularised_low_offset(f).
-inline MuFraction regularised_low_fraction(const FrictionParams& f, double beta, double l) {
-    return {std::sqrt(f.alpha_reg * (beta + l)), beta + l};
+/// The branch for I < I_1^N, mu = sqrt(alpha / (beta + L)) = sqrt(num2) / den, for L = ln(I_1^N / I)
+/// > 0 and beta = regularised_low_offset(f), as num2 = alpha (beta + L) and den = beta + L.
+inline MuFraction regularised_low_fraction_squared(const FrictionParams& f, double beta, double l) {
+    return {f.alpha_reg * (beta + l), beta + l};
 }
 
-/// Whether I = g / s takes the regularised law's upper branch (I >= I_1^N).
-inline bool regularised_upper(const FrictionParams& f, double g, double s) { return g >= f.i_1n * s; }
+/// Whether I = g / s takes the regularised law's upper branch (I >= I_1^N), from g^2 and s^2.
+inline bool regularised_upper(const FrictionParams& f, double g2, double s2) { return g2 >= f.i_1n * f.i_1n * s2; }
 
 /// mu(I) of the law; I >= 0 (+inf allowed).
 inline double friction_coefficient(const FrictionParams& f, double i) {
@@ -111,14 +128,14 @@ inline double friction_coefficient(const FrictionParams& f, double i) {
             return m.num / m.den;
         }
         case FrictionLaw::mu_i_regularised: {
-            if (regularised_upper(f, i, 1.0)) {
+            if (regularised_upper(f, i * i, 1.0)) {
                 if (std::isinf(i)) return std::numeric_limits<double>::infinity();
                 const MuFraction m = regularised_upper_fraction(f, i, 1.0);
                 return m.num / m.den;
             }
             if (!(i > 0.0)) return 0.0;
-            const MuFraction m = regularised_low_fraction(f, regularised_low_offset(f), std::log(f.i_1n / i));
-            return m.num / m.den;
+            const MuFraction m = regularised_low_fraction_squared(f, regularised_low_offset(f), std::log(f.i_1n / i));
+            return std::sqrt(m.num) / m.den;
         }
     }
     return std::sin(f.phi);

@@ -71,6 +71,7 @@ public:
         : prm_(prm),
           mu_const_(std::sin(prm.friction.phi)),
           mn_const_(lode_surface_mu(mu_const_), prm.mn_calibration),
+          i_scale_(inertial_number_scale(prm.friction)),
           constant_friction_(!needs_inertial_number(prm.friction)) {}
 
     const ViscosityParams& params() const { return prm_; }
@@ -122,7 +123,7 @@ private:
             result = at_rest ? inf : prm_.tau_y / (2.0 * r);
             radius = p > 0 ? prm_.tau_y / p : 0.0;
         } else {
-            if (!constant_friction_) i_num = at_rest ? 0.0 : inertial_number(r, p, prm_.friction);
+            if (!constant_friction_) i_num = at_rest ? 0.0 : inertial_number_of_scale(i_scale_, r, p);
             if (p > 0.0 || at_rest) {  // no pressure (and moving): no friction, eta = 0
                 mu = constant_friction_ ? mu_const_ : friction_coefficient(prm_.friction, i_num);
                 if (at_rest) {
@@ -148,6 +149,7 @@ private:
     ViscosityParams prm_;
     double mu_const_;
     MatsuokaNakaiCubic mn_const_;
+    double i_scale_;  ///< k of I = k ||D|| / sqrt(p) (friction.hpp)
     bool constant_friction_;
 };
 
