@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "barker_gray.hpp"
 #include "batch_helpers.hpp"
 #include "granvisc/rheology/rheology.hpp"
 
@@ -38,13 +39,7 @@ std::vector<Law> laws() {
     jop.law = FrictionLaw::mu_i;
     FrictionParams steep = jop;
     steep.mu_2 = 0.9;
-    FrictionParams bg;
-    bg.law = FrictionLaw::mu_i_regularised;
-    bg.mu_s = 0.342;
-    bg.mu_d = 0.557;
-    bg.mu_inf = 0.05;
-    bg.i_0 = 0.069;
-    bg.alpha_reg = 1.9;
+    FrictionParams bg = granvisc::test::barker_gray();
     bg.i_1n = well_posed_i1n(bg);
     FrictionParams bg0 = bg;
     bg0.mu_inf = 0.0;

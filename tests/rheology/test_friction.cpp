@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "barker_gray.hpp"
 #include "granvisc/rheology/rheology.hpp"
 
 using namespace granvisc::rheology;
@@ -36,16 +37,7 @@ TEST_CASE("inertial number I = 2||D|| d / sqrt(p / rho_s) with ||D|| of eq. 8", 
 }
 
 namespace {
-FrictionParams barker_gray() {  // their glass beads (Barker & Gray 2017)
-    FrictionParams f;
-    f.law = FrictionLaw::mu_i_regularised;
-    f.mu_s = 0.342;
-    f.mu_d = 0.557;
-    f.mu_inf = 0.05;
-    f.i_0 = 0.069;
-    f.alpha_reg = 1.9;
-    return f;
-}
+using granvisc::test::barker_gray;  // their glass beads (Barker & Gray 2017)
 /// C(I) from a central difference of the law's own mu(I) (not the closed-form slope).
 double c_numeric(const FrictionParams& f, double i) {
     const double h = 1e-6 * i, mu = friction_coefficient(f, i);

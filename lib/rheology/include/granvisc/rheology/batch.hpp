@@ -38,12 +38,15 @@
 // and s = sqrt(p) (no division for I):
 //   mu(I)            one sqrt (s); DP joins 1/||D|| and den in one division, MC puts num / den
 //                    into eq. 28's one division, MN divides once (its cubic needs mu itself).
-//   regularised      both branches in every cell, then a select: the low branch's
-//                    L = ln(I_1^N s / g) from batch_log_ratio (one division, no library call)
-//                    and one sqrt; plus the mu(I) costs above.
+//   regularised      the branch from g^2 >= (I_1^N)^2 p; both branches' coefficients in every
+//                    cell, selected, then one sqrt: s on the upper branch, sqrt(alpha (beta + L))
+//                    on the low one, L = ln(I_1^N / I) = ln((I_1^N)^2 p / g^2) / 2 from
+//                    batch_log_ratio (one division, no library call); otherwise as mu(I).
 // Cells with p or k ||D|| outside [1e-50, 1e50] (p = 0 excepted: nu = nu_min), and under MN a mu
 // above the range its start was checked on (batch_mn_mu_max = 0.8 at most), take the scalar
-// kernel; so do laws whose coefficients lie outside [1e-20, 1e20] (no vector loop then).
+// kernel; so do laws whose coefficients lie outside [1e-20, 1e20] (no vector loop then). Every
+// lane computes with p limited to that range and k ||D|| in it, so that no lane divides by zero,
+// takes the root of a negative number or overflows (OpenFOAM traps them).
 // A surface without a vector loop here (has_vector_loop) goes through the scalar kernel cell by
 // cell, so a new surface needs no change in this file.
 //
@@ -295,10 +298,11 @@ GRANVISC_BATCH_INLINE bool stage_friction(const BatchConstants& c, BatchBuffers&
             // s on the upper branch, the low one's numerator sqrt(alpha (beta + L)), which is
             // num = 0 + 1 t, den = (beta + L) + 0 t. (No condition after the sqrt: GCC would
             // otherwise thread the selects through it and take two.)
+            // (on the upper branch L < 0 may make lo negative: it is not the value taken to sqrt there)
             const double g2 = g * g, a = f.i_1n * f.i_1n * pc;
             const bool upper = regularised_upper(f, g2, pc);
             const double l = 0.5 * batch_log_ratio(a, g2);  // ln(I_1^N / I), > 0 below I_1^N
-            const MuFraction lo = regularised_low_fraction_squared(f, c.low_offset, upper ? 0.0 : l);
+            const MuFraction lo = regularised_low_fraction_squared(f, c.low_offset, l);
             const MuAffine hi = regularised_upper_affine(f, g, pc);
             const MuAffine sel = {upper ? hi.a : 0.0, upper ? hi.b : 1.0, upper ? hi.c : lo.den, upper ? hi.d : 0.0};
             m = at(sel, std::sqrt(upper ? pc : lo.num));
