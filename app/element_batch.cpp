@@ -48,9 +48,8 @@ void run_element_batch(const el::Request& rq, const json& sc) {
         throw UsageError("output.out: a .npy result is binary: give --out FILE or redirect stdout");
 
     // Every row checked before anything is written (--strict leaves no output).
-    const std::vector<io::BadRow> bad = el::batch_bad_rows(t, rq.setup, surfaces);
-    if (rq.strict && !bad.empty())
-        throw UsageError(what + ": " + el::row_place(bad.front()) + ": " + bad.front().error + " (--strict)");
+    const std::vector<el::BatchBadRow> bad = el::batch_bad_rows(t, rq.setup, surfaces);
+    if (rq.strict && !bad.empty()) throw UsageError(el::batch_strict_message(what, bad.front()));
 
     const std::vector<el::BatchColumn> columns = el::batch_columns(rq.setup.models);
     const std::vector<std::string> names = el::column_names(columns);

@@ -1,5 +1,5 @@
 // granvisc element --batch from the outside: the same numbers as element --tensor for every
-// row, in CSV, JSON lines and .npy; bad rows reported by number while the others are computed;
+// row, in CSV, JSON lines and .npy; bad rows reported by kind and number while the others are computed;
 // --strict stops; the .npy result read back field by field.
 #include <catch2/catch.hpp>
 
@@ -170,7 +170,8 @@ TEST_CASE("element --batch: CSV, JSON lines and .npy give the same numbers, in t
     }
 }
 
-TEST_CASE("element --batch: bad rows reported by number, the others computed, --strict stops", "[cli][batch]") {
+TEST_CASE("element --batch: bad rows reported by kind and number, the others computed, --strict stops",
+          "[cli][batch]") {
     const fs::path in = scratch("bad.csv"), out = scratch("bad-out.csv");
     write(in,
           "# strain rates\nDxx,Dyy,Dzz,Dxy,Dxz,Dyz\n-1,0,1,0,0,0\n1,2,nan,0,0,0\n1,2\n\n-1,0,1,0,x,0\n-2,1,1,0,0,0\n");
@@ -178,8 +179,9 @@ TEST_CASE("element --batch: bad rows reported by number, the others computed, --
     INFO(r.err);
     REQUIRE(r.code == 0);
     CHECK_THAT(r.err, Catch::Contains("row 2 (line 4): Dzz = nan"));
-    CHECK_THAT(r.err, Catch::Contains("row 3 (line 5): 2 values: expected 6"));
-    CHECK_THAT(r.err, Catch::Contains("row 4 (line 7): 'x' is not a number"));
+    CHECK_THAT(r.err, Catch::Contains("2 unreadable rows (row 3 (line 5), row 4 (line 7)): their results are NaN; "
+                                      "the first: 2 values: expected 6"));
+    CHECK(granvisc::test::line_count(r.err) == 2);  // one warning per kind of bad row
     const io::Table t = io::read_table(r.out, "stdout", {5}, {});
     REQUIRE(t.rows == 5);
     CHECK(std::isfinite(t.values[0 * 5 + 1]));

@@ -46,12 +46,14 @@ TEST_CASE("batch table: each good row gives element::evaluate's numbers, each ba
     setup.models = {rh::Surface::drucker_prager, rh::Surface::mohr_coulomb, rh::Surface::matsuoka_nakai,
                     rh::Surface::von_mises};
     const std::vector<rh::Surface> surfaces = batch_surfaces(setup.models);
-    const std::vector<io::BadRow> bad = batch_bad_rows(t, setup, surfaces);
+    const std::vector<BatchBadRow> bad = batch_bad_rows(t, setup, surfaces);
     REQUIRE(bad.size() == 2);
     CHECK(bad[0].row == 2);
     CHECK(bad[0].error == "Dyy = nan: expected a finite strain rate [1/s]");
+    CHECK(bad[0].kind == BadRowKind::strain_rate);
     CHECK(bad[1].row == 3);
     CHECK(bad[1].error == "p = -5: expected a finite pressure >= 0 Pa");
+    CHECK(bad[1].kind == BadRowKind::pressure);
     CHECK(row_place(bad[1]) == "row 4 (line 5)");
 
     const std::vector<BatchColumn> columns = batch_columns(setup.models);
@@ -140,4 +142,67 @@ TEST_CASE("batch table: a header must name the columns in granvisc's order", "[e
     t.header = {"Dyy", "Dxx", "Dzz", "Dxy", "Dxz", "Dyz"};
     CHECK_THROWS_WITH(check_batch_header(t, "in.csv"),
                       "in.csv: columns 'Dyy,Dxx,Dzz,Dxy,Dxz,Dyz': expected 'Dxx,Dyy,Dzz,Dxy,Dxz,Dyz'");
+}
+
+TEST_CASE("batch table: one warning per kind of bad row, in the order of their first rows", "[element][batch]") {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<std::vector<double>> rows;
+    for (int i = 0; i < 8; ++i) rows.push_back({1, 0, -1, 0, 0, 0, i == 1 || i == 6 ? -1.0 : 2.0});  // p < 0
+    for (int i = 0; i < 7; ++i) rows.push_back({1, 0, -1, inf, 0, 0, 1});                            // 7 x inf
+    rows.push_back({0, 0, 0, 0, 0, 0, not_a_number});                                                // p = NaN
+    const io::Table t = table_of(rows);
+    Setup setup;
+    const auto surfaces = batch_surfaces(setup.models);
+    const std::vector<BatchBadRow> bad = batch_bad_rows(t, setup, surfaces);
+    REQUIRE(bad.size() == 10);
+    BatchTableRun run;
+    const std::vector<std::string> w = batch_warnings("in.csv", bad, run, t.rows);
+    REQUIRE(w.size() == 2);
+    CHECK(w[0] ==
+          "in.csv: 3 rows with a pressure that is not finite and >= 0 (row 2 (line 3), row 7 (line 8), row 16 (line "
+          "17)): their results are NaN; the first: p = -1: expected a finite pressure >= 0 Pa");
+    CHECK(w[1] ==
+          "in.csv: 7 rows with a non-finite strain rate (row 9 (line 10), row 10 (line 11), row 11 (line 12), row 12 "
+          "(line 13), row 13 (line 14), ... and 2 more): their results are NaN; the first: Dxy = inf: expected a "
+          "finite strain rate [1/s]");
+    // another place, and --strict's refusal of the first
+    auto index = [](const io::BadRow& b) { return "index " + std::to_string(b.row); };
+    CHECK(batch_warnings("tensors", {bad[0]}, run, t.rows, index)[0] ==
+          "tensors: index 1: p = -1: expected a finite pressure >= 0 Pa: its results are NaN");
+    CHECK(batch_strict_message("in.csv", bad[0]) ==
+          "in.csv: row 2 (line 3): p = -1: expected a finite pressure >= 0 Pa (--strict)");
+    CHECK(batch_strict_message("tensors", bad[0], index, "strict") ==
+          "tensors: index 1: p = -1: expected a finite pressure >= 0 Pa (strict)");
+}
+
+TEST_CASE("batch table: the one-pass check of a chunk passes only good rows, traces counted as row by row",
+          "[element][batch]") {
+    const double inf = std::numeric_limits<double>::infinity(), big = 1e308;
+    const std::vector<std::vector<double>> rows = {
+        {big, big, -big, big, big, big, 1},  // finite, though its sum overflows
+        {inf, -inf, 0, 0, 0, 0, 1},          // inf - inf: NaN
+        {0, 0, 0, 0, 0, not_a_number, 1},   {1, 2, 3, 0, 0, 0, -0.0}, {1, 2, 3, 0, 0, 0, 0},
+        {1, 0, -1, 0, 0, 0, inf},           {-1, 0, 1, 0, 0, 0, 5},
+    };
+    for (const bool p_per_row : {false, true})
+        for (const bool vm_needs_p : {false, true})
+            for (std::size_t i = 0; i < rows.size(); ++i) {
+                INFO("row " << i << " p_per_row " << p_per_row << " vm_needs_p " << vm_needs_p);
+                const double* d = rows[i].data();
+                BatchBadRow b;
+                const bool bad = batch_row_problem(d, d[6], p_per_row, vm_needs_p, b);
+                CHECK(batch_row_ok(d, d[6], p_per_row, vm_needs_p) == !bad);
+                std::size_t traces = 0;  // the fast path: true only for good rows; row 0's sum overflows
+                CHECK(batch_rows_ok(d, d + 6, 0, 1, p_per_row, vm_needs_p, traces) == (!bad && i != 0));
+                if (!bad && i != 0) {
+                    BatchTableRun one, chunk;
+                    const rh::Sym3 s{d[0], d[1], d[2], d[3], d[4], d[5]};
+                    one.note_trace(s, 3);
+                    chunk.note_traces(&s, 1, 3, traces);
+                    CHECK(one.rows_with_trace == chunk.rows_with_trace);
+                    CHECK(one.first_with_trace == chunk.first_with_trace);
+                }
+            }
+    CHECK_FALSE(batch_row_ok(rows[0].data(), -1.0, true, false));
+    CHECK(batch_row_ok(rows[0].data(), 1.0, true, true));
 }

@@ -50,34 +50,48 @@ std::string row_place(const io::BadRow& b) {
     return s;
 }
 
-namespace {
-/// The checks on a row that was read; what is wrong, or an empty string.
-std::string row_problem(const double* v, std::size_t w, double p_default, bool vm_needs_p) {
-    for (std::size_t k = 0; k < 6; ++k)
-        if (!std::isfinite(v[k]))
-            return batch_input_columns()[k] + " = " + io::significant(v[k]) + ": expected a finite strain rate [1/s]";
-    const double p = w == 7 ? v[6] : p_default;
-    if (w == 7 && !(std::isfinite(p) && p >= 0))
-        return "p = " + io::significant(p) + ": expected a finite pressure >= 0 Pa";
-    if (vm_needs_p && !(p > 0)) return "von Mises needs a yield stress > 0: p > 0 or --tau-y";
-    return {};
+bool batch_vm_needs_p(const std::vector<rh::Surface>& surfaces, double tau_y) {
+    return tau_y < 0 && std::find(surfaces.begin(), surfaces.end(), rh::Surface::von_mises) != surfaces.end();
 }
-}  // namespace
 
-std::vector<io::BadRow> batch_bad_rows(const io::Table& t, const Setup& setup,
-                                       const std::vector<rh::Surface>& surfaces) {
-    bool has_vm = false;
-    for (auto s : surfaces) has_vm |= s == rh::Surface::von_mises;
-    const bool vm_needs_p = has_vm && setup.tau_y < 0;
-    std::vector<io::BadRow> bad;
+bool batch_row_problem(const double* d, double p, bool p_per_row, bool vm_needs_p, BatchBadRow& out) {
+    if (batch_row_ok(d, p, p_per_row, vm_needs_p)) return false;
+    for (std::size_t k = 0; k < 6; ++k)
+        if (!std::isfinite(d[k])) {
+            out.kind = BadRowKind::strain_rate;
+            out.error =
+                batch_input_columns()[k] + " = " + io::significant(d[k]) + ": expected a finite strain rate [1/s]";
+            return true;
+        }
+    if (p_per_row && !(std::isfinite(p) && p >= 0)) {
+        out.kind = BadRowKind::pressure;
+        out.error = "p = " + io::significant(p) + ": expected a finite pressure >= 0 Pa";
+        return true;
+    }
+    if (vm_needs_p && !(p > 0)) {
+        out.kind = BadRowKind::yield_stress;
+        out.error = "von Mises needs a yield stress > 0: p > 0 or --tau-y";
+        return true;
+    }
+    return false;
+}
+
+std::vector<BatchBadRow> batch_bad_rows(const io::Table& t, const Setup& setup,
+                                        const std::vector<rh::Surface>& surfaces) {
+    const bool vm_needs_p = batch_vm_needs_p(surfaces, setup.tau_y), p_per_row = t.width == 7;
+    std::vector<BatchBadRow> bad;
     std::size_t next = 0;  // t.bad is in row order
     for (std::size_t i = 0; i < t.rows; ++i) {
+        BatchBadRow b;
+        b.row = i;
+        b.line = t.line.empty() ? 0 : t.line[i];
         if (next < t.bad.size() && t.bad[next].row == i) {
-            bad.push_back(t.bad[next++]);
+            static_cast<io::BadRow&>(b) = t.bad[next++];
+            bad.push_back(std::move(b));
             continue;
         }
-        std::string e = row_problem(t.values + i * t.width, t.width, setup.p, vm_needs_p);
-        if (!e.empty()) bad.push_back({i, t.line.empty() ? 0 : t.line[i], std::move(e)});
+        const double* v = t.values + i * t.width;
+        if (batch_row_problem(v, p_per_row ? v[6] : setup.p, p_per_row, vm_needs_p, b)) bad.push_back(std::move(b));
     }
     return bad;
 }
@@ -103,7 +117,7 @@ std::vector<std::string> column_names(const std::vector<BatchColumn>& columns) {
     return out;
 }
 
-BatchTableRun evaluate_batch_table(const io::Table& t, const std::vector<io::BadRow>& bad, const Setup& setup,
+BatchTableRun evaluate_batch_table(const io::Table& t, const std::vector<BatchBadRow>& bad, const Setup& setup,
                                    const std::vector<rh::Surface>& surfaces,
                                    const std::function<void(const double*, std::size_t)>& sink, std::size_t chunk) {
     // Chunk by chunk: the rows as tensors and pressures (a bad row evaluated as D = 0, p = 1 and
@@ -134,7 +148,7 @@ BatchTableRun evaluate_batch_table(const io::Table& t, const std::vector<io::Bad
             }
             d[i] = rh::Sym3{v[0], v[1], v[2], v[3], v[4], v[5]};
             p[i] = w == 7 ? v[6] : setup.p;
-            if (rh::trace(d[i]) != 0.0 && run.rows_with_trace++ == 0) run.first_with_trace = i0 + i;
+            run.note_trace(d[i], i0 + i);
         }
         eval(d.data(), p.data(), 1, m, so.data(), out.data(), cols);
         for (std::size_t i = 0; i < m; ++i) out[i * cols] *= 180.0 / rh::pi;
@@ -144,23 +158,59 @@ BatchTableRun evaluate_batch_table(const io::Table& t, const std::vector<io::Bad
     return run;
 }
 
-std::vector<std::string> batch_warnings(const std::string& what, const std::vector<io::BadRow>& bad,
-                                        const BatchTableRun& run, std::size_t rows) {
+namespace {
+/// How batch_warnings names several rows of a kind: "7 rows with a non-finite strain rate".
+const char* kind_rows(BadRowKind k) {
+    switch (k) {
+        case BadRowKind::unreadable: return "unreadable rows";
+        case BadRowKind::strain_rate: return "rows with a non-finite strain rate";
+        case BadRowKind::pressure: return "rows with a pressure that is not finite and >= 0";
+        case BadRowKind::yield_stress: return "rows without a von Mises yield stress";
+    }
+    return "bad rows";
+}
+}  // namespace
+
+std::vector<std::string> batch_warnings(const std::string& what, const std::vector<BatchBadRow>& bad,
+                                        const BatchTableRun& run, std::size_t rows,
+                                        const std::function<std::string(const io::BadRow&)>& place) {
+    constexpr std::size_t shown = 5;  // places named per kind
     std::vector<std::string> out;
-    for (std::size_t b = 0; b < bad.size() && b < 20; ++b)
-        out.push_back(what + ": " + row_place(bad[b]) + ": " + bad[b].error + ": its results are NaN");
-    if (bad.size() > 20)
-        out.push_back(what + ": " + std::to_string(bad.size() - 20) + " more bad rows (" + std::to_string(bad.size()) +
-                      " in all)");
-    if (run.rows_with_trace > 0)
+    std::vector<BadRowKind> kinds;  // in the order of their first rows
+    for (const auto& b : bad)
+        if (std::find(kinds.begin(), kinds.end(), b.kind) == kinds.end()) kinds.push_back(b.kind);
+    for (BadRowKind kind : kinds) {
+        std::vector<const BatchBadRow*> of;
+        for (const auto& b : bad)
+            if (b.kind == kind) of.push_back(&b);
+        if (of.size() == 1) {
+            out.push_back(what + ": " + place(*of[0]) + ": " + of[0]->error + ": its results are NaN");
+            continue;
+        }
+        std::string places;
+        for (std::size_t i = 0; i < of.size() && i < shown; ++i) places += (i ? ", " : "") + place(*of[i]);
+        if (of.size() > shown) places += ", ... and " + std::to_string(of.size() - shown) + " more";
+        out.push_back(what + ": " + std::to_string(of.size()) + " " + kind_rows(kind) + " (" + places +
+                      "): their results are NaN; the first: " + of[0]->error);
+    }
+    if (run.rows_with_trace > 0) {
+        io::BadRow first;
+        first.row = run.first_with_trace;
         out.push_back(what + ": " + std::to_string(run.rows_with_trace) + " of " + std::to_string(rows) +
-                      " tensors have a trace (the first: row " + std::to_string(run.first_with_trace + 1) +
+                      " tensors have a trace (the first: " + place(first) +
                       "): their deviator is used (incompressible flow, tr D = 0)");
+    }
     return out;
 }
 
+std::string batch_strict_message(const std::string& what, const BatchBadRow& first,
+                                 const std::function<std::string(const io::BadRow&)>& place,
+                                 const std::string& strict) {
+    return what + ": " + place(first) + ": " + first.error + " (" + strict + ")";
+}
+
 json batch_summary_json(const std::string& input, const std::string& output, io::TableFormat format, std::size_t rows,
-                        const std::vector<io::BadRow>& bad, const BatchTableRun& run,
+                        const std::vector<BatchBadRow>& bad, const BatchTableRun& run,
                         const std::vector<BatchColumn>& columns) {
     json bad_rows = json::array();
     for (const auto& b : bad) bad_rows.push_back({{"row", b.row + 1}, {"line", b.line}, {"error", b.error}});
