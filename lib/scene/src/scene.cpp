@@ -144,7 +144,9 @@ std::string out_of_range_message(const Key& k, double v, const std::string& wher
     o << where << ": ";
     if (typed.empty()) o << v;
     else o << io::shown(typed);
-    o << (k.unit.empty() ? "" : " " + k.unit) << " is out of range: expected " << range_text(k);
+    const std::string range = range_text(k);  // empty: any finite number
+    o << (k.unit.empty() ? "" : " " + k.unit) << " is out of range: expected "
+      << (range.empty() ? "a finite number" : range);
     return o.str();
 }
 
