@@ -15,9 +15,8 @@ namespace granvisc::app {
 void warn(const std::string& message) { std::cerr << "granvisc: warning: " << message << '\n'; }
 
 void warn_if_low_branch_ill_posed(const rheology::FrictionParams& f) {
-    if (rheology::low_branch_well_posed(f)) return;
-    warn("alpha_reg = " + fmt(f.alpha_reg) + ": the regularised mu(I) is ill-posed (C(I) > 0) below I_1^N = " +
-         fmt(f.i_1n) + "; a well-posed low-I branch needs alpha_reg < 2 (Barker & Gray: 1.9)");
+    const std::string w = rheology::low_branch_warning(f);
+    if (!w.empty()) warn(w);
 }
 
 std::string fmt(double value, int digits) { return io::significant(value, digits); }

@@ -109,6 +109,16 @@ inline bool low_branch_well_posed(const FrictionParams& f) {
     return well_posedness_coefficient(f, f.i_1n * (1 - 1e-9)) < 0;
 }
 
+/// The warning every consumer gives for a regularised law whose low-I branch is ill-posed
+/// (low_branch_well_posed false; the run goes on); "" when it is well-posed.
+inline std::string low_branch_warning(const FrictionParams& f) {
+    if (low_branch_well_posed(f)) return std::string();
+    std::ostringstream o;  // 6 significant digits (%g)
+    o << "alpha_reg = " << f.alpha_reg << ": the regularised mu(I) is ill-posed (C(I) > 0) below I_1^N = " << f.i_1n
+      << "; a well-posed low-I branch needs alpha_reg < 2 (Barker & Gray: 1.9)";
+    return o.str();
+}
+
 }  // namespace rheology
 }  // namespace granvisc
 
