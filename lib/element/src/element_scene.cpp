@@ -1,6 +1,7 @@
 #include "granvisc/element/element_scene.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -36,13 +37,33 @@ rheology::ViscosityParams viscosity_from_scene(const json& sc) {
     return v;
 }
 
+namespace {
+scene::Key tau_y_key() { return scene::material_key(scene::material_param("tau_y"), rheology::ViscosityParams{}); }
+scene::Key pressure_key() {
+    return scene::number_key("geometry.p", 1.0, "Pa", "pressure p", "--p", 0, std::numeric_limits<double>::infinity(),
+                             false, false);
+}
+}  // namespace
+
+const scene::Schema& viscosity_schema() {
+    static const scene::Schema schema = [] {
+        scene::Schema s;
+        s.command = "element";
+        add_material_keys(s);
+        s.add(tau_y_key());
+        s.add(pressure_key());
+        return s;
+    }();
+    return schema;
+}
+
 const scene::Schema& scene_schema() {
     static const scene::Schema schema = [] {
         const double inf = std::numeric_limits<double>::infinity();
         scene::Schema s;
         s.command = "element";
         add_material_keys(s);
-        s.add(scene::material_key(scene::material_param("tau_y"), rheology::ViscosityParams{}));
+        s.add(tau_y_key());
         s.add(scene::numbers_key("geometry.tensor", nullptr, "1/s",
                                  "strain rate D: Dxx Dyy Dzz Dxy Dxz Dyz, or 9 components row-major", "--tensor", -inf,
                                  inf));
@@ -50,7 +71,7 @@ const scene::Schema& scene_schema() {
             "geometry.batch", nullptr,
             "many tensors from this file ('-': stdin): CSV, JSON lines or .npy, rows Dxx Dyy Dzz Dxy Dxz Dyz [p]",
             "--batch"));
-        s.add(scene::number_key("geometry.p", 1.0, "Pa", "pressure p", "--p", 0, inf, false, false));
+        s.add(pressure_key());
         s.add(scene::boolean_key("geometry.table1", false, "the paper's Table 1 (three tensors)", "--table1"));
         s.add(scene::integer_key("geometry.lode_sweep", 0, "N Lode angles from -30 to 30 deg (Fig. 3 data); 0: none",
                                  "--lode-sweep", 0, 1000000));

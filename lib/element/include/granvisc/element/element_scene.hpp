@@ -14,6 +14,11 @@ namespace granvisc::element {
 /// Every key of an element scene, with its flag, unit, default and range.
 const scene::Schema& scene_schema();
 
+/// The keys of a viscosity evaluated on its own, from the C interface (lib/capi), as `--batch`
+/// evaluates it: the material keys (add_material_keys), material.tau_y, and geometry.p (the
+/// pressure of every tensor, when the tensors have none of their own); those of scene_schema().
+const scene::Schema& viscosity_schema();
+
 /// The material keys shared by every subcommand (phi, rho, mu(I), the cap), for reuse.
 void add_material_keys(scene::Schema& schema);
 /// ViscosityParams from a resolved scene's material and effects sections (surface left DP).
