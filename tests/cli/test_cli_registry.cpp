@@ -100,10 +100,8 @@ TEST_CASE(
     const auto fo = run_cli("collapse --model xx --openfoam never-written");
     CHECK(fo.code == 2);
     CHECK_THAT(fo.err, Catch::Contains("output.openfoam_model: " + words(rh::openfoam_surface_names())));
-    granvisc_params prm;
-    granvisc_default_params(&prm);
-    prm.surface = "xx";
-    CHECK(granvisc_evaluate(&prm, 0, nullptr, nullptr, 0, nullptr, nullptr, nullptr, nullptr, nullptr) == 2);
+    CHECK(granvisc_evaluate(nullptr, "xx", 0, 0, nullptr, nullptr, 0, nullptr, nullptr, nullptr, nullptr, nullptr) ==
+          2);
     CHECK(std::string(granvisc_last_error()) == words(rh::surface_names()));
     CHECK(std::string(granvisc_surface_names()) == rh::join_names(rh::surface_names()));
 }

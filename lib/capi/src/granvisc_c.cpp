@@ -1,80 +1,150 @@
-// granvisc C interface (granvisc.h): parameters checked by rheology::validate, tensors through
-// element::BatchEvaluator (the vectorised kernel), exceptions turned into return codes.
-#include "granvisc.h"
-
+// granvisc C interface (granvisc.h): the parameter sets, the keys they take (the element
+// scene's, lib/element element_scene.hpp), the names, the version, the per-thread error and
+// warnings. The evaluations are in evaluate.cpp and element.cpp.
 #include <cmath>
-#include <cstring>
-#include <stdexcept>
+#include <limits>
 #include <string>
-#include <vector>
 
-#include "granvisc/element/batch_eval.hpp"
+#include "capi_state.hpp"
+#include "granvisc/element/element_scene.hpp"
 #include "granvisc/rheology/registry.hpp"
-
-namespace {
+#include "granvisc/rheology/viscosity.hpp"
 
 namespace rh = granvisc::rheology;
+namespace sc = granvisc::scene;
+using nlohmann::json;
 
-thread_local std::string last_error;
-
-/// The registry's names (registry.hpp), refused in its words; a null calibration: the default.
-rh::Surface surface_from(const char* s) { return rh::surface_from_name(s ? s : ""); }
-rh::MnCalibration calibration_from(const char* s) {
-    return s ? rh::mn_calibration_from_name(s) : rh::ViscosityParams{}.mn_calibration;
+void granvisc_params::set(Entry e) {
+    for (Entry& x : entries)
+        if (x.key == e.key) {
+            x = std::move(e);
+            return;
+        }
+    entries.push_back(std::move(e));
 }
 
+namespace granvisc::capi {
+
+ThreadState& state() {
+    thread_local ThreadState s;
+    return s;
+}
+
+void warn(const std::string& w) { state().warnings += w + "\n"; }
+
+bool is_parameter(const sc::Schema& schema, const std::string& path) {
+    return schema.find(path) && (path.rfind("material.", 0) == 0 || path.rfind("effects.", 0) == 0);
+}
+
+json overrides(const granvisc_params* prm, const sc::Schema& schema, json& typed) {
+    json out = json::object();
+    if (!prm) return out;
+    for (const auto& e : prm->entries) {
+        const sc::Key* k = schema.find(e.key);
+        if (k && !is_parameter(schema, e.key))
+            throw sc::SceneError(e.key + ": not a parameter: the tensors and p are the call's arguments");
+        if (!e.is_text) {
+            out[e.key] = e.number;
+        } else if (k) {
+            out[e.key] = sc::parse_flag_value(*k, e.text);
+            typed[e.key] = e.text;
+        } else {
+            out[e.key] = e.text;  // unknown: scene::resolve refuses it in its words
+        }
+    }
+    return out;
+}
+
+namespace {
+/// The parameter keys of `schema` as granvisc_keys describes them.
+std::string keys_json(const sc::Schema& schema) {
+    auto bound = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+    auto type = [](sc::Type t) {
+        switch (t) {
+            case sc::Type::number: return "number";
+            case sc::Type::integer: return "integer";
+            case sc::Type::boolean: return "boolean";
+            case sc::Type::string: return "string";
+            case sc::Type::number_list: return "number_list";
+            case sc::Type::string_list: return "string_list";
+        }
+        return "";
+    };
+    json out = json::array();
+    for (const sc::Key& k : schema.keys) {
+        if (!is_parameter(schema, k.path)) continue;
+        const bool numeric =
+            k.type == sc::Type::number || k.type == sc::Type::integer || k.type == sc::Type::number_list;
+        out.push_back({{"key", k.path},
+                       {"name", k.path.substr(k.path.find('.') + 1)},
+                       {"type", type(k.type)},
+                       {"unit", k.unit},
+                       {"default", k.value},
+                       {"min", numeric ? bound(k.min) : json(nullptr)},
+                       {"max", numeric ? bound(k.max) : json(nullptr)},
+                       {"min_open", k.min_open},
+                       {"max_open", k.max_open},
+                       {"choices", k.choices},
+                       {"flag", k.flag},
+                       {"help", k.help}});
+    }
+    return out.dump();
+}
 }  // namespace
+
+}  // namespace granvisc::capi
+
+using namespace granvisc::capi;
 
 extern "C" {
 
-void granvisc_default_params(granvisc_params* prm) {
-    const rh::ViscosityParams v;
-    prm->abi = GRANVISC_C_ABI;
-    prm->surface = "mn";
-    prm->phi_deg = rh::typed_value(*rh::find_material_param("phi"), v);  // the declared default, in degrees
-    prm->rho = v.rho;
-    prm->nu_min = v.nu_min;
-    prm->nu_max = v.nu_max;
-    prm->tau_y = -1.0;
-    prm->strain_rate_floor = v.strain_rate_floor;
-    prm->p_min = v.p_min;
-    prm->mn_calibration = "isochoric";
-}
+int granvisc_abi(void) { return GRANVISC_C_ABI; }
 
-int granvisc_evaluate(const granvisc_params* prm, size_t n, const double* d, const double* p, size_t p_stride,
-                      double* eta, double* nu, double* radius, double* ratio, double* theta) {
+granvisc_params* granvisc_params_new(void) {
     try {
-        if (!prm) throw std::invalid_argument("params: NULL");
-        if (prm->abi != GRANVISC_C_ABI)
-            throw std::invalid_argument("params.abi = " + std::to_string(prm->abi) + ": expected " +
-                                        std::to_string(GRANVISC_C_ABI) + " (call granvisc_default_params)");
-        if (n > 0 && (!d || !p)) throw std::invalid_argument("d, p: NULL");
-        rh::ViscosityParams v;
-        v.surface = surface_from(prm->surface);
-        v.friction.phi = prm->phi_deg * rh::pi / 180.0;
-        v.rho = prm->rho;
-        v.nu_min = prm->nu_min;
-        v.nu_max = prm->nu_max;
-        v.strain_rate_floor = prm->strain_rate_floor;
-        v.p_min = prm->p_min;
-        v.mn_calibration = calibration_from(prm->mn_calibration);
-        v.tau_y = prm->tau_y >= 0 ? prm->tau_y : 1.0;  // checked here only when given
-        if (v.surface == rh::Surface::von_mises && prm->tau_y >= 0 && !(prm->tau_y > 0))
-            throw std::invalid_argument("tau_y = 0 Pa: expected > 0 for von Mises");
-        rh::validate(v);
-        if (!std::isfinite(prm->tau_y)) throw std::invalid_argument("tau_y: expected a finite yield stress or < 0");
-        const granvisc::element::BatchEvaluator eval({v.surface}, v, prm->tau_y);
-        granvisc::element::BatchSurfaceOut out{eta, nu, radius, ratio, 1};
-        eval(reinterpret_cast<const rh::Sym3*>(d), p, p_stride, n, &out, theta, 1);
-        last_error.clear();
-        return 0;
-    } catch (const std::exception& e) {
-        last_error = e.what();
-        return 2;
+        return new granvisc_params();
+    } catch (...) {
+        state().error = "granvisc_params_new: out of memory";
+        return nullptr;
     }
 }
 
-const char* granvisc_last_error(void) { return last_error.c_str(); }
+void granvisc_params_free(granvisc_params* prm) { delete prm; }
+
+// Setting a key leaves the last evaluation's warnings alone: no guarded() here.
+int granvisc_params_set(granvisc_params* prm, const char* key, double value) {
+    if (!prm || !key) {
+        state().error = "granvisc_params_set: NULL argument";
+        return 2;
+    }
+    prm->set({key, false, value, {}});
+    return 0;
+}
+
+int granvisc_params_set_text(granvisc_params* prm, const char* key, const char* text) {
+    if (!prm || !key || !text) {
+        state().error = "granvisc_params_set_text: NULL argument";
+        return 2;
+    }
+    prm->set({key, true, 0.0, text});
+    return 0;
+}
+
+const char* granvisc_keys(const char* call) {
+    static const std::string viscosity = keys_json(granvisc::element::viscosity_schema());
+    static const std::string element = keys_json(granvisc::element::scene_schema());
+    const std::string c = call ? call : "";
+    if (c == "viscosity") return viscosity.c_str();
+    if (c == "element") return element.c_str();
+    state().error = "granvisc_keys: unknown call '" + c + "' (known: viscosity, element)";
+    return nullptr;
+}
+
+const char* granvisc_default_surface(void) { return rh::short_name(rh::ViscosityParams{}.surface); }
+
+const char* granvisc_warnings(void) { return state().warnings.c_str(); }
+
+const char* granvisc_last_error(void) { return state().error.c_str(); }
 
 const char* granvisc_version(void) { return GRANVISC_VERSION; }
 

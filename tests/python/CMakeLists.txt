@@ -1,0 +1,25 @@
+# The Python package (lib/capi) against the command line: a pytest suite run by Debian's
+# python3 (python3-numpy, python3-pytest; python3-venv and python3-pip for the install tests).
+# Without a python3 that has numpy and pytest the tests are not registered, and CMake says so.
+set(GRANVISC_TEST_PYTHON "")
+foreach(py ${Python3_EXECUTABLE} /usr/bin/python3)
+  if(py AND NOT GRANVISC_TEST_PYTHON)
+    execute_process(COMMAND ${py} -c "import numpy, pytest" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(GRANVISC_TEST_PYTHON ${py})
+    endif()
+  endif()
+endforeach()
+if(NOT GRANVISC_TEST_PYTHON)
+  message(STATUS "granvisc: no python3 with numpy and pytest: the Python tests are not registered")
+  return()
+endif()
+
+set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/lib/capi/python" "PYTHONDONTWRITEBYTECODE=1"
+        "GRANVISC_EXE=$<TARGET_FILE:granvisc>" "GRANVISC_BUILD_DIR=${PROJECT_BINARY_DIR}"
+        "GRANVISC_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "GRANVISC_PYTHON=${GRANVISC_TEST_PYTHON}")
+set(pytest ${GRANVISC_TEST_PYTHON} -m pytest -q -p no:cacheprovider)
+set(t_numbers "python: viscosity, evaluate and element give the command line's numbers and refusals")
+add_test(NAME "${t_numbers}" COMMAND ${pytest} --basetemp=${CMAKE_CURRENT_BINARY_DIR}/work -m "not install"
+                                     ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties("${t_numbers}" PROPERTIES ENVIRONMENT "${env}" LABELS python)
