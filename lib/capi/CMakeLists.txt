@@ -27,3 +27,8 @@ endforeach()
 
 install(TARGETS granvisc_c LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/granvisc.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The Python package, where the install prefix's python3 finds it (install_python.cmake).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+install(CODE "set(GRANVISC_PYTHON_PACKAGE \"${GRANVISC_PYTHON_BUILD_DIR}\")
+              set(GRANVISC_PYTHON3 \"${Python3_EXECUTABLE}\")
+              include(\"${CMAKE_CURRENT_SOURCE_DIR}/install_python.cmake\")")

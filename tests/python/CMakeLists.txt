@@ -20,6 +20,13 @@ set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/lib/capi/python" "PYTHONDONTWRITEBYTEC
         "GRANVISC_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "GRANVISC_PYTHON=${GRANVISC_TEST_PYTHON}")
 set(pytest ${GRANVISC_TEST_PYTHON} -m pytest -q -p no:cacheprovider)
 set(t_numbers "python: viscosity, evaluate and element give the command line's numbers and refusals")
+set(t_pip "python: pip install . into a venv, offline, and import it")
+set(t_cmake "python: cmake --install puts the package where the prefix's python3 finds it")
 add_test(NAME "${t_numbers}" COMMAND ${pytest} --basetemp=${CMAKE_CURRENT_BINARY_DIR}/work -m "not install"
                                      ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties("${t_numbers}" PROPERTIES ENVIRONMENT "${env}" LABELS python)
+add_test(NAME "${t_pip}" COMMAND ${pytest} --basetemp=${CMAKE_CURRENT_BINARY_DIR}/work-pip
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py -k pip)
+add_test(NAME "${t_cmake}" COMMAND ${pytest} --basetemp=${CMAKE_CURRENT_BINARY_DIR}/work-cmake
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py -k cmake_install)
+set_tests_properties("${t_numbers}" "${t_pip}" "${t_cmake}" PROPERTIES ENVIRONMENT "${env}" LABELS python)
+set_tests_properties("${t_pip}" "${t_cmake}" PROPERTIES TIMEOUT 600)
