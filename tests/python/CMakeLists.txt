@@ -1,6 +1,7 @@
 # The Python package (lib/capi) against the command line: a pytest suite run by Debian's
 # python3 (python3-numpy, python3-pytest; python3-venv and python3-pip for the install tests).
 # Without a python3 that has numpy and pytest the tests are not registered, and CMake says so.
+find_package(Python3 COMPONENTS Interpreter QUIET)
 set(GRANVISC_TEST_PYTHON "")
 foreach(py ${Python3_EXECUTABLE} /usr/bin/python3)
   if(py AND NOT GRANVISC_TEST_PYTHON)
