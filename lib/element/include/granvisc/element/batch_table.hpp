@@ -57,15 +57,10 @@ bool batch_vm_needs_p(const std::vector<rheology::Surface>& surfaces, double tau
 
 /// Whether a row can be evaluated: D = d[0..5] [1/s] finite, at pressure p [Pa], the row's own
 /// when p_per_row (then finite and >= 0), else the run's (checked once, by Setup::validate);
-/// p > 0 when vm_needs_p. Inline: the C interface calls it for every tensor.
+/// p > 0 when vm_needs_p.
 inline bool batch_row_ok(const double* d, double p, bool p_per_row, bool vm_needs_p) {
-    // The sum is finite only when every component is (NaN and inf propagate); a finite row whose
-    // sum overflows is checked component by component.
-    bool ok = std::isfinite(d[0] + d[1] + d[2] + d[3] + d[4] + d[5]);
-    if (!ok) {
-        ok = true;
-        for (std::size_t k = 0; k < 6; ++k) ok = ok && std::isfinite(d[k]);
-    }
+    bool ok = true;
+    for (std::size_t k = 0; k < 6; ++k) ok = ok && std::isfinite(d[k]);
     if (p_per_row) ok = ok && std::isfinite(p) && p >= 0;
     return ok && (!vm_needs_p || p > 0);
 }
