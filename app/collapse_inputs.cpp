@@ -67,6 +67,7 @@ ax::RunSettings make_settings(const CollapseInputs& in, bool have_out) {
         parse_flag("--momentum-transport", [&] { return ax::momentum_transport_from_string(in.momentum_transport); });
     s.solver.wall_viscosity =
         parse_flag("--wall-viscosity", [&] { return ax::wall_viscosity_from_string(in.wall_viscosity); });
+    s.solver.time_scheme = parse_flag("--time-scheme", [&] { return ax::time_scheme_from_string(in.time_scheme); });
     ax::validate(s.solver.momentum_solver);
     ax::validate(s.solver.pressure_solver);
     ax::validate(s);

@@ -30,7 +30,7 @@ struct CollapseInputs {
     std::vector<std::string> diagnostics = {"all"};
     bool inviscid_air = false;
     std::string linear_solver = "multigrid", advection = "tvd", momentum_transport = "advective",
-                wall_viscosity = "wall";
+                wall_viscosity = "wall", time_scheme = "bdf2";
     int threads = 0;
     std::vector<double> contour_levels = {0.05, 0.1, 0.2};  // fractions of h0
     std::string vtk_format = "xml";                         // xml: .vti + .pvd per model; legacy: ASCII .vtk

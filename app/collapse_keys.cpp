@@ -96,6 +96,16 @@ void bind_collapse_keys(SceneBinder& b, CollapseInputs& in) {
                    "wall (the kernel at the wall's own shear rate and pressure: Coulomb-consistent)",
                    "--wall-viscosity", {"cell-mean", "wall"}),
         &in.wall_viscosity);
+    b.bind(string_key("numerics.time_scheme", {},
+                      "time discretisation: bdf2 (second order, variable step; the first step and the conservative "
+                      "momentum transport's own moves are backward Euler) or euler (backward Euler)",
+                      "--time-scheme", {"bdf2", "euler"}),
+           &in.time_scheme);
+    b.bind(integer_key("numerics.viscosity_corrections", {},
+                       "Picard corrections of the lagged viscosity per step: eta re-evaluated at the step's new "
+                       "velocity and the momentum system solved again",
+                       "--viscosity-corrections", 0, 5),
+           &in.settings.solver.viscosity_corrections);
     b.bind(number_key("numerics.rel_tol_momentum", {}, "", "relative residual of the momentum solve",
                       "--rel-tol-momentum", 0, 1, true, true),
            &in.settings.solver.momentum_solver.rel_tol);

@@ -8,11 +8,14 @@
 //                  [--momentum-tol TOL] [--pressure-tol TOL] [--sweeps N] [--coarse-scale S] [--w-cycle]
 //                  [--p-sweeps N] [--p-coarse-scale S] [--setup-interval N] [--p-setup-interval N]
 //                  [--setup-growth G]
-//                  [--dt-growth G] [--max-dt S] [--courant C]
+//                  [--dt-growth G] [--max-dt S] [--courant C] [--scheme bdf2|euler] [--corrections N]
+//                  [--trace FILE] [--write-every T]
 // --sweeps, --coarse-scale, --w-cycle and --setup-interval set the momentum solver's multigrid,
 // --p-sweeps, --p-coarse-scale and --p-setup-interval the pressure solver's, --setup-growth both's; these and the
 // tolerances are the linear solvers' options (linear_solver.hpp); the last three the time step (the largest ratio of
-// two successive steps, solver.hpp; the case's max_dt and max_courant), to measure what they cost. Reference
+// two successive steps, solver.hpp; the case's max_dt and max_courant), to measure what they cost; --scheme and
+// --corrections the time scheme and the viscosity's Picard corrections per step. --trace writes each step's t, dt
+// and iterations to FILE; --write-every prints the contours every T seconds. Reference
 // (axisym-notes.md): serial OpenFOAM interFoam, plain DP, 1.67 mm: 278 steps, 104 s, 0.2 GB, runout 0.335 m.
 #include <sys/resource.h>
 
@@ -30,7 +33,7 @@ using namespace granvisc;
 int main(int argc, char** argv) {
     std::vector<double> cells;
     int threads = 0;
-    double t_end = 0.5, max_dt = 0, courant = 0;
+    double t_end = 0.5;
     std::string trace;
     double write_every = 0;
     bool diagnostics = false;

@@ -41,6 +41,8 @@ TEST_CASE("collapse: each bad flag exits 2 before any work, one line on stderr n
         {"--run --momentum-transport lagrangian",
          "numerics.momentum_transport: unknown momentum transport 'lagrangian'"},
         {"--run --wall-viscosity slip", "numerics.wall_viscosity: unknown wall viscosity 'slip'"},
+        {"--run --time-scheme crank", "numerics.time_scheme: unknown time scheme 'crank' (known: bdf2, euler)"},
+        {"--run --viscosity-corrections 6", "numerics.viscosity_corrections: 6 is out of range: expected [0, 5]"},
         {"--run --max-courant 0", "numerics.max_courant: 0 is out of range"},
         {"--run --contour-levels 0.1,1.5", "output.contour_levels[1]: 1.5 is out of range"},
         {"--sweep-aspect 0", "geometry.sweep_aspect[0]: 0 is out of range: expected > 0"},

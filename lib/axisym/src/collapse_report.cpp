@@ -194,6 +194,8 @@ json summary_json(const co::CollapseCase& c, const std::vector<RunResult>& runs,
                           {"friction_law", rh::to_string(c.sand.friction.law)}};
     summary["diagnostics"] = s.diagnostics.names();
     summary["linear_solver"] = to_string(s.solver.momentum_solver.preconditioner);
+    summary["time_scheme"] = to_string(s.solver.time_scheme);
+    summary["viscosity_corrections"] = s.solver.viscosity_corrections;
     summary["threads"] = threads();
     return summary;
 }
@@ -211,6 +213,8 @@ std::string summary_text(const co::CollapseCase& c, const std::vector<RunResult>
          (s.air_viscous_stress ? "on" : "off (inviscid air)") + ", momentum advection on (" +
          to_string(s.solver.advection) + ", " + to_string(s.solver.momentum_transport) + " form), wall viscosity " +
          to_string(s.solver.wall_viscosity) + "\n";
+    t += "time steps: " + to_string(s.solver.time_scheme) + ", " + std::to_string(s.solver.viscosity_corrections) +
+         " viscosity correction" + (s.solver.viscosity_corrections == 1 ? "" : "s") + " per step\n";
     std::string dn;
     for (const auto& n : s.diagnostics.names()) dn += (dn.empty() ? "" : ", ") + n;
     t += "diagnostics: " + (dn.empty() ? std::string("none") : dn) + "\n\n";

@@ -198,7 +198,6 @@ const Csr& Momentum::system(const Properties& pr, const std::vector<double>& p, 
 SolveStats Momentum::solve(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
                            bool with_advection, AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
                            const std::vector<double>* u_tr, const std::vector<double>* w_tr) {
-    const Grid& g = g_;
     system(pr, p, gravity, dt, with_advection, scheme, u, w, u_tr, w_tr);
     const SolveStats st = solver_->solve(a_, rhs_, x_);
     last_increment_.resize(x_.size());
