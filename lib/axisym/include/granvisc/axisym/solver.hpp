@@ -42,7 +42,7 @@
 namespace granvisc::axisym {
 
 struct SolverOptions {
-    double max_courant = 1.0;        ///< advective Courant number dt (|u| + |w|) / h limiting dt; (0, 5]
+    double max_courant = 0.5;        ///< advective Courant number dt (|u| + |w|) / h limiting dt; (0, 5]
     double max_dt = 5e-3;            ///< largest time step [s]; > 0
     double dt_growth = 1.2;          ///< largest ratio dt_{n+1} / dt_n; in [1, 2] (BDF2 is zero-stable below 2.41)
     double max_sweep_courant = 0.5;  ///< per-direction Courant number of a VOF sub-step; (0, 0.5]
