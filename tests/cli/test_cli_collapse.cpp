@@ -139,7 +139,7 @@ TEST_CASE("collapse: the text summary of a ring (no Lube et al. runout) prints n
     CHECK(lower.find("nan") == std::string::npos);
 }
 
-TEST_CASE("examples/collapse_accuracy.py --quick writes its six tables from this binary, without nan",
+TEST_CASE("examples/collapse_accuracy.py --quick writes its seven tables from this binary, without nan",
           "[cli][collapse]") {
     const auto dir = fresh_dir("accuracy");
     const auto md = dir / "accuracy.md";
@@ -158,8 +158,8 @@ TEST_CASE("examples/collapse_accuracy.py --quick writes its six tables from this
         if (end == std::string::npos) break;
         start = end + 1;
     }
-    CHECK(headers == 6);
-    CHECK(rows == 23);
+    CHECK(headers == 7);
+    CHECK(rows == 27);
     CHECK(text.find("nan") == std::string::npos);
     CHECK(text.find("NaN") == std::string::npos);
     std::filesystem::remove_all(dir);
