@@ -42,6 +42,8 @@ TEST_CASE("collapse: each bad flag exits 2 before any work, one line on stderr n
         {"--run --momentum-transport lagrangian",
          "numerics.momentum_transport: unknown momentum transport 'lagrangian'"},
         {"--run --wall-viscosity slip", "numerics.wall_viscosity: unknown wall viscosity 'slip'"},
+        {"--run --time-scheme crank", "numerics.time_scheme: unknown time scheme 'crank' (known: bdf2, euler)"},
+        {"--run --viscosity-corrections 6", "numerics.viscosity_corrections: 6 is out of range: expected [0, 5]"},
         {"--run --max-courant 0", "numerics.max_courant: 0 is out of range"},
         {"--run --contour-levels 0.1,1.5", "output.contour_levels[1]: 1.5 is out of range"},
         {"--sweep-aspect 0", "geometry.sweep_aspect[0]: 0 is out of range: expected > 0"},
@@ -145,7 +147,7 @@ TEST_CASE("collapse: the text summary of a ring (no Lube et al. runout) prints n
     CHECK(lower.find("nan") == std::string::npos);
 }
 
-TEST_CASE("examples/collapse_accuracy.py --quick writes its six tables from this binary, without nan",
+TEST_CASE("examples/collapse_accuracy.py --quick writes its seven tables from this binary, without nan",
           "[cli][collapse]") {
     const auto dir = fresh_dir("accuracy");
     const auto md = dir / "accuracy.md";
@@ -164,8 +166,8 @@ TEST_CASE("examples/collapse_accuracy.py --quick writes its six tables from this
         if (end == std::string::npos) break;
         start = end + 1;
     }
-    CHECK(headers == 6);
-    CHECK(rows == 23);
+    CHECK(headers == 7);
+    CHECK(rows == 27);
     CHECK(text.find("nan") == std::string::npos);
     CHECK(text.find("NaN") == std::string::npos);
     std::filesystem::remove_all(dir);

@@ -24,6 +24,13 @@ std::vector<rheology::Parameter> solver_parameters(SolverOptions& o) {
             "wall_viscosity", o.wall_viscosity,
             "viscosity at the corners on the no-slip walls (their friction): cell-mean (the adjacent cells') or wall "
             "(the kernel at the wall's own shear rate and pressure: Coulomb-consistent)"),
+        rh::choice("time_scheme", o.time_scheme,
+                   "time discretisation: bdf2 (second order, variable step; the first step and the conservative "
+                   "momentum transport's own moves are backward Euler) or euler (backward Euler)"),
+        rh::integer("viscosity_corrections", o.viscosity_corrections,
+                    "Picard corrections of the lagged viscosity per step: eta re-evaluated at the step's new "
+                    "velocity and the momentum system solved again")
+            .range(0, 5),
         rh::number("rel_tol_momentum", o.momentum_solver.rel_tol, "", "relative residual of the momentum solve")
             .range(0, 1, true, true),
         rh::number("rel_tol_pressure", o.pressure_solver.rel_tol, "", "relative residual of the pressure solve")

@@ -34,14 +34,6 @@ StepVerdict judge_step(const StepReport& rep, double dt, const SolverOptions& so
     return v;
 }
 
-StepStart::StepStart(const Simulation& sim)
-    : alpha(sim.alpha()), u(sim.u()), w(sim.w()), p(sim.p()), t(sim.time()), steps(sim.steps()) {}
-
-void StepStart::restore(Simulation& sim, bool count_step) const {
-    if (count_step) sim.set_state(alpha, u, w, p, t);
-    else sim.set_state(alpha, u, w, p, t, steps);
-}
-
 StepAttempt step_with_retry(Simulation& sim, double dt, const StepStart& start, const SolverOptions& so,
                             const StepControl& c) {
     StepAttempt a;
@@ -51,7 +43,7 @@ StepAttempt step_with_retry(Simulation& sim, double dt, const StepStart& start, 
         const StepVerdict v = judge_step(a.report, dt, so, c);
         a.failure = v.failure;
         if (!v.redo || attempt >= c.max_retries) return a;
-        start.restore(sim, false);  // back to the state before the step, with a smaller step
+        start.restore(sim);  // back to the state before the step, with a smaller step
         dt = v.retry_dt;
         ++a.redone;
     }

@@ -192,6 +192,8 @@ io::Record summary_json(const CollapseCase& c, const std::vector<RunResult>& run
                                           {"friction_law", rh::to_string(c.sand.friction.law)}});
     summary.put("diagnostics", nlohmann::json(s.diagnostics.names()));
     summary.put("linear_solver", rh::name_of(s.solver.momentum_solver.preconditioner));
+    summary.put("time_scheme", rh::name_of(s.solver.time_scheme));
+    summary.count("viscosity_corrections", s.solver.viscosity_corrections);
     summary.count("threads", axisym::threads());
     return summary;
 }
@@ -209,6 +211,9 @@ std::string summary_text(const CollapseCase& c, const std::vector<RunResult>& ru
          (s.air_viscous_stress ? "on" : "off (inviscid air)") + ", momentum advection on (" +
          rh::name_of(s.solver.advection) + ", " + rh::name_of(s.solver.momentum_transport) + " form), wall viscosity " +
          rh::name_of(s.solver.wall_viscosity) + "\n";
+    t += "time steps: " + std::string(rh::name_of(s.solver.time_scheme)) + ", " +
+         std::to_string(s.solver.viscosity_corrections) + " viscosity correction" +
+         (s.solver.viscosity_corrections == 1 ? "" : "s") + " per step\n";
     std::string dn;
     for (const auto& n : s.diagnostics.names()) dn += (dn.empty() ? "" : ", ") + n;
     t += "diagnostics: " + (dn.empty() ? std::string("none") : dn) + "\n\n";

@@ -186,12 +186,12 @@ public:
             res_.status = RunStatus::blow_up;
             res_.status_message = "blow-up at t = " + rheology::detail::num(sim_.time()) + " s (step " +
                                   std::to_string(sim_.steps()) + "): " + a.failure;
-            start.restore(sim_, true);
+            start.restore(sim_);
             if (cb_.on_state) cb_.on_state(sim_, "last_good", nullptr, nullptr);
             return false;
         }
-        lands_ = plan.lands && a.redone == 0;  // a redone step is shorter: it does not land
-        if (lands_) sim_.set_state(sim_.alpha(), sim_.u(), sim_.w(), sim_.p(), schedule_.target());  // exact time
+        lands_ = plan.lands && a.redone == 0;           // a redone step is shorter: it does not land
+        if (lands_) sim_.set_time(schedule_.target());  // exact time
         record(a.report, a.dt);
         return true;
     }

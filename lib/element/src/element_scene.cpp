@@ -2,6 +2,7 @@
 #include "granvisc/element/element_scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,17 @@ std::vector<Parameter> parameters(Inputs& in) {
         at(rh::boolean("force", in.force, "overwrite an existing output file"), ParamGroup::output),
     };
     for (auto& p : more) rows.push_back(std::move(p));
+    return rows;
+}
+
+std::vector<Parameter> viscosity_parameters(Inputs& in) {
+    std::vector<Parameter> rows;
+    for (auto& p : parameters(in)) {
+        const std::string path = scene::key_path(p);
+        if (scene::section(p) == "material" || path == "effects.friction" || path == "effects.mn_calibration" ||
+            path == "geometry.p")
+            rows.push_back(std::move(p));
+    }
     return rows;
 }
 

@@ -83,8 +83,9 @@ std::string out_of_range_message(const Parameter& p, double v, const std::string
     if (typed.empty()) o << v;
     else o << io::shown(typed);
     o << (p.unit.empty() ? "" : " " + p.unit) << " is out of range: expected ";
-    if (p.choices.empty()) o << rheology::range_text(p);
-    else o << rheology::join_names(p.choices);
+    const std::string range = rheology::range_text(p);  // empty: any finite number
+    if (!p.choices.empty()) o << rheology::join_names(p.choices);
+    else o << (range.empty() ? "a finite number" : range);
     return o.str();
 }
 

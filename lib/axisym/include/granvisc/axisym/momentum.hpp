@@ -39,6 +39,27 @@ public:
                      AdvectionScheme scheme, std::vector<double>& u, std::vector<double>& w,
                      const std::vector<double>* u_transported = nullptr,
                      const std::vector<double>* w_transported = nullptr);
+    /// Solve the last system again with the viscosity in pr (a Picard correction of the lagged
+    /// viscosity): the same right-hand side and dt, from the last solution. u, w: out u*.
+    SolveStats resolve(const Properties& pr, std::vector<double>& u, std::vector<double>& w);
+    /// What a solve carries to the next one: its initial guess (the last step's increment and dt).
+    struct Guess {
+        std::vector<double> increment;
+        double dt = 0;
+    };
+    Guess guess() const { return {last_increment_, last_dt_}; }
+    void set_guess(Guess g) {
+        last_increment_ = std::move(g.increment);
+        last_dt_ = g.dt;
+    }
+    /// The system solve() solves, without solving it: the matrix (returned), rhs() and the
+    /// initial guess initial_guess() (for benchmarks of the linear solvers; the same arguments as solve()).
+    const Csr& system(const Properties& pr, const std::vector<double>& p, double gravity, double dt,
+                      bool with_advection, AdvectionScheme scheme, const std::vector<double>& u,
+                      const std::vector<double>& w, const std::vector<double>* u_transported = nullptr,
+                      const std::vector<double>* w_transported = nullptr);
+    const std::vector<double>& rhs() const { return rhs_; }
+    const std::vector<double>& initial_guess() const { return x_; }
     /// The viscous matrix alone (Hessian of Q/2) for the eta in pr: for tests.
     const Csr& assemble(const Properties& pr, double dt, bool with_mass);
     int unknowns() const { return a_.n; }
@@ -59,12 +80,18 @@ private:
     Grid g_;
     std::vector<int> uid_, wid_;
     std::vector<Element> elements_;
+    std::vector<std::int64_t> row_elements_ptr_;  // row r's elements: [ptr[r], ptr[r + 1]) of row_elements_
+    std::vector<std::uint32_t> row_elements_;     // (element << 2) | a: the row is the element's a-th unknown
     Csr a_;
     std::unique_ptr<LinearSolver> solver_;
     std::vector<double> rhs_, x_, adv_u_, adv_w_;
+    AdvectionWork adv_work_;
     // initial guess: u^n plus the last step's increment u* - u^n, scaled by dt / dt_prev
     std::vector<double> last_increment_;
     double last_dt_ = 0;
+    std::vector<double> start_;  // the initial guess of the last solve (its increment's base)
+    /// x_ -> u, w.
+    void unpack(std::vector<double>& u, std::vector<double>& w) const;
 };
 
 }  // namespace granvisc::axisym

@@ -38,14 +38,13 @@ struct StepVerdict {
 /// The acceptance rule above, for a step of size dt that gave `rep`.
 StepVerdict judge_step(const StepReport& rep, double dt, const SolverOptions& so, const StepControl& c);
 
-/// The state a step starts from (the fields, the time and the step count), to go back to.
+/// The state a step starts from (Simulation::state: the fields, the time, the step count and
+/// the time scheme's history), to go back to.
 struct StepStart {
-    std::vector<double> alpha, u, w, p;
-    double t = 0;
-    long steps = 0;
-    explicit StepStart(const Simulation& sim);
-    /// Back to this state; `count_step` false also resets the step counter (a redone step).
-    void restore(Simulation& sim, bool count_step) const;
+    SolverState state;
+    explicit StepStart(const Simulation& sim) : state(sim.state()) {}
+    /// Back to this state, bit for bit.
+    void restore(Simulation& sim) const { sim.restore(state); }
 };
 
 /// A step taken with its retries.

@@ -30,6 +30,12 @@ struct Inputs {
 /// Every parameter of an element scene, each bound to its field of `in`.
 std::vector<rheology::Parameter> parameters(Inputs& in);
 
+/// The parameters of a viscosity evaluated on its own, from the C interface (lib/capi), as
+/// `--batch` evaluates it: those of parameters(in) in the material section, the friction law,
+/// k_MN's calibration and geometry.p (the pressure of every tensor, when the tensors have none of
+/// their own).
+std::vector<rheology::Parameter> viscosity_parameters(Inputs& in);
+
 /// What an element scene asks for.
 struct Request {
     Setup setup;
