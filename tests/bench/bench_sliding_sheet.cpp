@@ -82,9 +82,9 @@ int main(int argc, char** argv) {
         for (int i = 1; i < g.nr; ++i)
             if (g.z_centre(j) < hs && g.r_centre(i - 1) > r_a && g.r_centre(i) < r_b) u[g.u(i, j)] = u0;
     s.set_state(s.alpha(), u, s.w(), s.p(), 0.0, 0);
-    const double decel =
-        axisym::test::sliding_deceleration(std::sin(c.sand.friction.phi), c.gravity, c.sand.rho, hs, c.air.rho,
-                                           c.geometry.domain_z - hs, 0.5 * (test::sheet_middle_lo + test::sheet_middle_hi));
+    const double decel = axisym::test::sliding_deceleration(std::sin(c.sand.friction.phi), c.gravity, c.sand.rho, hs,
+                                                            c.air.rho, c.geometry.domain_z - hs,
+                                                            0.5 * (test::sheet_middle_lo + test::sheet_middle_hi));
     std::printf(
         "{\"cell\": %.17g, \"cells\": [%d, %d], \"max_courant\": %.17g, \"max_dt\": %.17g, \"threads\": %d, "
         "\"u0\": %.17g, \"deceleration\": %.17g, \"samples\": [",

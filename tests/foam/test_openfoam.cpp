@@ -472,10 +472,9 @@ TEST_CASE("a sand sheet sliding on the base decelerates at mu g in OpenFOAM too 
     const std::vector<path> times = ft::time_dirs(dir);
     REQUIRE(times.size() == 6);
     const foam::WedgeMesh m = foam::wedge_mesh(c, o);
-    const double decel =
-        granvisc::axisym::test::sliding_deceleration(
-            std::sin(c.sand.friction.phi), c.gravity, c.sand.rho, c.geometry.h0, c.air.rho,
-            c.geometry.domain_z - c.geometry.h0, 0.5 * (granvisc::test::sheet_middle_lo + granvisc::test::sheet_middle_hi));
+    const double decel = granvisc::axisym::test::sliding_deceleration(
+        std::sin(c.sand.friction.phi), c.gravity, c.sand.rho, c.geometry.h0, c.air.rho,
+        c.geometry.domain_z - c.geometry.h0, 0.5 * (granvisc::test::sheet_middle_lo + granvisc::test::sheet_middle_hi));
     double worst = 0;
     for (const path& t : times) {
         const std::vector<double> a = ft::read_internal_field(t / "alpha.sand", 1);

@@ -60,10 +60,10 @@ struct Air {
 };
 
 struct Numerics {
-    double cell = 1.0 / 600.0;                          ///< cell size [m] (square cells); divides the domain
-    double t_end = 0.5;                                 ///< end time [s]; > 0
-    double max_courant = 0.5;  ///< advective Courant number dt (|u| + |w|) / h limiting the time step; (0, 5]
-    double max_dt = 5e-3;                               ///< upper bound of the time step [s]; > 0
+    double cell = 1.0 / 600.0;  ///< cell size [m] (square cells); divides the domain
+    double t_end = 0.5;         ///< end time [s]; > 0
+    double max_courant = 0.5;   ///< advective Courant number dt (|u| + |w|) / h limiting the time step; (0, 5]
+    double max_dt = 5e-3;       ///< upper bound of the time step [s]; > 0
     std::vector<double> write_times = {0.1, 0.2, 0.5};  ///< profile/VTK output times [s]
     double cell_tolerance = 5e-3;                       ///< relative mismatch allowed between cell and domain/n
     int cells_r(const Geometry& g) const { return static_cast<int>(std::lround(g.domain_r / cell)); }
