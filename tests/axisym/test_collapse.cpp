@@ -77,9 +77,9 @@ TEST_CASE("low cylinder at 5 mm, runout near Lube's law, the yield surfaces' run
         CHECK(r.sand_beyond_deposit < 0.016);
         runout[k++] = r.runout;
     }
-    // the paper: the surfaces change the low cylinder's runout by under 1%. granvisc's MC runs 1.0%
-    // (MN 0.6%) short of DP here and 1.3% at 1.67 mm (lib/axisym/README.md, "Validation"); the bound,
-    // 1.5%, holds those. (The body's 5-20 mm contours are no measure at 5 mm: one to four cells high.)
+    // the paper: the surfaces change the low cylinder's runout by under 1%. granvisc's MC runs 1.3%
+    // (MN 1.2%) short of DP here and 0.8% (MN 1.3%) at 1.67 mm (lib/axisym/README.md, "Validation");
+    // the bound, 1.5%, holds those. (The body's 5-20 mm contours are no measure at 5 mm: one to four cells high.)
     for (int m = 1; m < 3; ++m) {
         INFO("surface " << m << ": runout " << runout[m] << " against DP's " << runout[0]);
         CHECK(std::fabs(runout[m] - runout[0]) < 0.015 * runout[0]);
