@@ -507,6 +507,9 @@ TEST_CASE(
     ft::require_openfoam();
     collapse::CollapseCase c = test_case("cylinder-low", "dp");
     c.numerics.cell = 0.01;
+    // maxCo 1 (the OpenFOAM case's Courant number is per face, granvisc's the sum over the
+    // components): the configuration whose sand conservation and deposit the bounds below measure
+    c.numerics.max_courant = 1.0;
     foam::OpenfoamOptions o;
     o.time_stepping = foam::TimeStepping::courant;
     const path dir = prepare(c, o, "courant-cylinder-low-dp");

@@ -357,6 +357,7 @@ TEST_CASE("3D quarter against the wedge, low cylinder dp at 10 mm to the end: ru
     const char* cell = std::getenv("GRANVISC_QUARTER_WEDGE_CELL");
     c.numerics.cell = cell && *cell ? std::stod(cell) : 0.01;
     c.numerics.write_times = {0.5};
+    c.numerics.max_courant = 1.0;  // maxCo 1, the wedge test's configuration (the bound's margin)
     foam::OpenfoamOptions ow, oq;
     ow.time_stepping = oq.time_stepping = foam::TimeStepping::courant;
     oq.domain = foam::Domain::quarter;
