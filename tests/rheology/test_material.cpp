@@ -191,7 +191,8 @@ TEST_CASE("material: every field a friction law names is a row, used by that law
 
 TEST_CASE("material: tau_y is declared, optional, and required of von Mises only", "[material]") {
     rh::ViscosityParams v;
-    const rh::Parameter& tau = *rh::find_parameter(rh::material_parameters(v), "tau_y");
+    const std::vector<rh::Parameter> rows = rh::material_parameters(v);  // kept: tau points into it
+    const rh::Parameter& tau = *rh::find_parameter(rows, "tau_y");
     CHECK(tau.zero_unset);
     CHECK(tau.nullable);
     CHECK_NOTHROW(rh::validate(v));  // 0: not given, and DP does not use it
