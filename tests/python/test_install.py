@@ -57,7 +57,9 @@ def untracked():
                        capture_output=True, text=True)
     if r.returncode != 0:
         return None
-    return sorted(x for x in r.stdout.splitlines() if x.startswith(("??", "!!")) and not x[3:].startswith("build"))
+    # git quotes a path with spaces ("build/... launcher manifest.xml"): strip the quote first
+    return sorted(x for x in r.stdout.splitlines()
+                  if x.startswith(("??", "!!")) and not x[3:].lstrip('"').startswith("build"))
 
 
 def venv(path):
