@@ -271,6 +271,20 @@ def collapse_errors(runs, ref):
         r["error"] = max(abs(e) for e in r["contour_errors"])
 
 
+def spatial_convergence(runs):
+    """Each mesh's finest time setting (the least max_dt, then Courant number), coarse to fine, and each one's
+    change of the 5, 10, 20 mm contours against the next coarser mesh: how far the code's own reference is
+    from its mesh limit. The last change is a lower bound of the reference's spatial error unless the
+    changes shrink by a steady factor (the refinement ratios here are 1.25-2)."""
+    by_cell = {}
+    for r in runs:
+        c = round(r["cell_mm"], 3)
+        if c not in by_cell or (r["max_dt"], r["max_courant"]) < (by_cell[c]["max_dt"], by_cell[c]["max_courant"]):
+            by_cell[c] = r
+    seq = [by_cell[c] for c in sorted(by_cell, reverse=True)]
+    return [(b, [100 * (x / y - 1) for x, y in zip(b["contours"], a["contours"])]) for a, b in zip(seq, seq[1:])]
+
+
 def front(runs):
     """The runs no other run beats in both error and CPU time, by CPU time."""
     pts = sorted(runs, key=lambda r: (r["cpu_s"], r["error"]))
@@ -530,6 +544,24 @@ def main():
                                                       zip(refs[c]["contours"], gv_ref["contours"])))
                   for c in CODES if c != "granvisc")))
     table(collapse + list(refs.values()), "collapse")
+    print("### How far each reference is from its mesh limit\n")
+    print("Each mesh's finest time setting against the next coarser mesh's (the change of the 5, 10, 20 mm "
+          "contours when the cells shrink; the last row is the reference's own change):\n")
+    print("| code | mesh (finest time setting) | change of the 5, 10, 20 mm contours [%] | largest [%] |")
+    print("|---|---|---|---:|")
+    floor = {}
+    for code in CODES:
+        steps = spatial_convergence([r for r in collapse + list(refs.values()) if r["code"] == code])
+        for r, d in steps:
+            print("| %s | %s | %s | %.2f |" % (code, label(r), ", ".join("%+.2f" % x for x in d),
+                                              max(abs(x) for x in d)))
+        if steps:
+            floor[code] = max(abs(x) for x in steps[-1][1])
+    print()
+    print("The last refinement moved each reference's largest contour by %s. The changes do not shrink from "
+          "mesh to mesh, so no reference is closer to its mesh limit than about that, and errors below it are not "
+          "measured by these references.\n" % ", ".join(
+              "%.2f%% (%s)" % (floor[c], NAMES[c]) for c in CODES if c in floor))
     print("### CPU time for a given error (the least of the runs within it; in brackets the front's log-log "
           "interpolation)\n")
     print("| problem, error | granvisc | Basilisk | OpenFOAM | Basilisk / granvisc |")
