@@ -3,6 +3,8 @@
 //   - the viscous matrix is symmetric, and zero for rigid vertical translation away from walls;
 //   - the fixed-width (ELL) copy of a matrix gives the CSR's products bit for bit;
 //   - multigrid-CG, Jacobi-CG and the direct LDLT solve give the same pressure;
+//   - the multigrid's cycle (V, W on the finest levels, W) is a symmetric preconditioner, and each
+//     level of W takes CG no more iterations to the same solution;
 //   - runout of a synthetic profile, the sand beyond it; dissipation of simple shear lies at theta = 0;
 //   - deposit differences of cones whose radius differs by 2%, and of a local bump;
 //   - the busy-core sample behind --threads 0 sees a thread that spins; parallel_for runs on
@@ -20,7 +22,9 @@
 #include <vector>
 
 #include "granvisc/axisym/diagnostics.hpp"
+#include "granvisc/axisym/linear_solver.hpp"
 #include "granvisc/axisym/momentum.hpp"
+#include "granvisc/axisym/multigrid.hpp"
 #include "granvisc/axisym/parallel.hpp"
 #include "granvisc/axisym/projection.hpp"
 #include "granvisc/axisym/threads.hpp"
@@ -189,6 +193,68 @@ TEST_CASE("multigrid-CG, Jacobi-CG and LDLT give the same pressure", "[axisym][l
         CHECK(std::fabs(p[0][k] - p[2][k]) < 1e-8 * pmax);
         CHECK(std::fabs(p[1][k] - p[2][k]) < 1e-8 * pmax);
     }
+}
+
+TEST_CASE("the multigrid cycle is symmetric, and W on more levels takes no more CG iterations", "[axisym][linear]") {
+    // the coupled viscous system of random sand and air under 800 Pa: viscosity jumps of many
+    // decades, the system the W levels are for
+    set_threads(1);
+    RandomMomentum rm(Grid{64, 48, 0.005, BaseBoundary::wall}, 3, 800.0);
+    const Grid& g = rm.g;
+    const Csr& a = rm.mom.assemble(rm.pr, 1.0, true);  // a long step: the viscous part dominates
+    std::vector<UnknownKey> keys(a.n);
+    for (std::size_t k = 0; k < g.u_size(); ++k)
+        if (rm.mom.u_id()[k] >= 0)
+            keys[rm.mom.u_id()[k]] = {0, static_cast<int>(k % (g.nr + 1)), static_cast<int>(k / (g.nr + 1))};
+    for (std::size_t k = 0; k < g.w_size(); ++k)
+        if (rm.mom.w_id()[k] >= 0) keys[rm.mom.w_id()[k]] = {1, static_cast<int>(k % g.nr), static_cast<int>(k / g.nr)};
+    std::vector<double> b(a.n), r1(a.n), r2(a.n);
+    for (double& v : b) v = rm.centred();
+    for (double& v : r1) v = rm.centred();
+    for (double& v : r2) v = rm.centred();
+    std::vector<double> x_ref;
+    int last_iterations = 1 << 30, levels = 0;
+    for (int w_levels : {0, 1, 2, 99}) {
+        LinearSolverOptions o;
+        o.w_levels = w_levels;
+        o.smoothing_sweeps = 2;
+        o.coarse_scale = 1.3;
+        StructuredMultigrid mg(a, keys, o);
+        mg.update(a);
+        levels = mg.levels();
+        // symmetric: r2 . M^-1 r1 = r1 . M^-1 r2, in the grid layout
+        std::vector<double> v1(mg.size(), 0.0), v2(mg.size(), 0.0), z1(mg.size()), z2(mg.size());
+        mg.gather(r1.data(), v1.data());
+        mg.gather(r2.data(), v2.data());
+        mg.apply(v1.data(), z1.data());
+        mg.apply(v2.data(), z2.data());
+        double d12 = 0, d21 = 0, d11 = 0, d22 = 0;
+        for (std::size_t k = 0; k < mg.size(); ++k) {
+            d12 += v2[k] * z1[k];
+            d21 += v1[k] * z2[k];
+            d11 += v1[k] * z1[k];
+            d22 += v2[k] * z2[k];
+        }
+        CHECK(d11 > 0);
+        CHECK(d22 > 0);
+        CHECK(std::fabs(d12 - d21) <= 1e-5 * std::sqrt(d11 * d22));  // up to the smoother's float copies
+        // CG to 1e-10: the same solution, and no more iterations for more W levels
+        o.rel_tol = 1e-10;
+        LinearSolver cg(a, keys, o);
+        std::vector<double> x(a.n, 0.0);
+        const SolveStats st = cg.solve(a, b, x);
+        REQUIRE(st.converged);
+        CHECK(st.iterations <= last_iterations);
+        last_iterations = st.iterations;
+        if (x_ref.empty()) x_ref = x;
+        double dx = 0, xm = 0;
+        for (int k = 0; k < a.n; ++k) {
+            dx = std::max(dx, std::fabs(x[k] - x_ref[k]));
+            xm = std::max(xm, std::fabs(x_ref[k]));
+        }
+        CHECK(dx <= 1e-6 * xm);
+    }
+    CHECK(levels >= 4);  // W on 1, 2 and all levels differ
 }
 
 TEST_CASE(

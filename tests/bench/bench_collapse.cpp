@@ -5,12 +5,12 @@
 // thread counts. Not part of ctest (numbers go in tests/bench/README.md with the machine).
 //   bench_collapse [cell ...] [--threads N] [--model dp|mc|mn] [--t-end T] [--diagnostics]
 //                  [--momentum-transport advective|conservative] [--wall-viscosity cell-mean|wall]
-//                  [--momentum-tol TOL] [--pressure-tol TOL] [--sweeps N] [--coarse-scale S] [--w-cycle]
+//                  [--momentum-tol TOL] [--pressure-tol TOL] [--sweeps N] [--coarse-scale S] [--w-levels N]
 //                  [--p-sweeps N] [--p-coarse-scale S] [--setup-interval N] [--p-setup-interval N]
 //                  [--setup-growth G]
 //                  [--dt-growth G] [--max-dt S] [--courant C] [--scheme bdf2|euler] [--corrections N]
 //                  [--trace FILE] [--write-every T]
-// --sweeps, --coarse-scale, --w-cycle and --setup-interval set the momentum solver's multigrid,
+// --sweeps, --coarse-scale, --w-levels and --setup-interval set the momentum solver's multigrid,
 // --p-sweeps, --p-coarse-scale and --p-setup-interval the pressure solver's, --setup-growth both's; these and the
 // tolerances are the linear solvers' options (linear_solver.hpp); the last three the time step (the largest ratio of
 // two successive steps, solver.hpp; the case's max_dt and max_courant), to measure what they cost; --scheme and
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         else if (s == "--pressure-tol" && a + 1 < argc) solver.pressure_solver.rel_tol = std::atof(argv[++a]);
         else if (s == "--sweeps" && a + 1 < argc) solver.momentum_solver.smoothing_sweeps = std::atoi(argv[++a]);
         else if (s == "--coarse-scale" && a + 1 < argc) solver.momentum_solver.coarse_scale = std::atof(argv[++a]);
-        else if (s == "--w-cycle") solver.momentum_solver.w_cycle = true;
+        else if (s == "--w-levels" && a + 1 < argc) solver.momentum_solver.w_levels = std::atoi(argv[++a]);
         else if (s == "--setup-interval" && a + 1 < argc) solver.momentum_solver.setup_interval = std::atoi(argv[++a]);
         else if (s == "--p-setup-interval" && a + 1 < argc)
             solver.pressure_solver.setup_interval = std::atoi(argv[++a]);
@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
                     stderr,
                     "bench_collapse: '%s': expected a cell size in m (> 0) or one of --threads N, --model dp|mc|mn, "
                     "--t-end T, --diagnostics, --momentum-transport F, --wall-viscosity W, --momentum-tol TOL, "
-                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-cycle, --dt-growth G, --max-dt S, --courant "
+                    "--pressure-tol TOL, --sweeps N, --coarse-scale S, --w-levels N, --dt-growth G, --max-dt S, "
+                    "--courant "
                     "C\n",
                     s.c_str());
                 return 2;

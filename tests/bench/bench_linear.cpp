@@ -8,7 +8,7 @@
 //   bench_linear CELL [--t T] [--courant C] [--max-dt S] [--repeat K] [--method NAME ...]
 //                     [--system momentum|pressure] [--dump FILE] [--load FILE]
 //                     [--momentum-tol TOL] [--pressure-tol TOL] [--p-sweeps N] [--m-sweeps N]
-//                     [--p-scale S] [--m-scale S] [--p-wcycle] [--m-wcycle]
+//                     [--p-scale S] [--m-scale S] [--p-wlevels N] [--m-wlevels N]
 // The collapse runs with the case's time-step rule (max_courant, max_dt) to time T (default
 // 0.1 s, no write times); the systems are those of the next step. A method runs inside a
 // function named solve_<method> (for valgrind --toggle-collect).
@@ -396,8 +396,8 @@ int main(int argc, char** argv) {
             (s[2] == 'p' ? so.pressure_solver : so.momentum_solver).smoothing_sweeps = std::atoi(argv[++a]);
         else if ((s == "--p-scale" || s == "--m-scale") && a + 1 < argc)
             (s[2] == 'p' ? so.pressure_solver : so.momentum_solver).coarse_scale = std::atof(argv[++a]);
-        else if (s == "--p-wcycle" || s == "--m-wcycle")
-            (s[2] == 'p' ? so.pressure_solver : so.momentum_solver).w_cycle = true;
+        else if ((s == "--p-wlevels" || s == "--m-wlevels") && a + 1 < argc)
+            (s[2] == 'p' ? so.pressure_solver : so.momentum_solver).w_levels = std::atoi(argv[++a]);
         else if (std::atof(s.c_str()) > 0) cell = std::atof(s.c_str());
         else {
             std::fprintf(stderr, "bench_linear: '%s': expected a cell size in m or an option (see the source)\n",

@@ -31,6 +31,7 @@ void validate(const LinearSolverOptions& o) {
     require(o.max_iterations >= 1, "max_iterations", o.max_iterations, ">= 1");
     require(o.smoothing_sweeps >= 1, "smoothing_sweeps", o.smoothing_sweeps, ">= 1");
     require(o.coarse_size >= 4, "coarse_size", o.coarse_size, ">= 4");
+    require(o.w_levels >= 0, "w_levels", o.w_levels, ">= 0");
     require(o.coarse_scale > 0 && o.coarse_scale < 3, "coarse_scale", o.coarse_scale, "in (0, 3)");
     require(o.setup_interval >= 1, "setup_interval", o.setup_interval, ">= 1");
     require(o.setup_growth >= 1 && std::isfinite(o.setup_growth), "setup_growth", o.setup_growth, ">= 1");

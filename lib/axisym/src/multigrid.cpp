@@ -586,7 +586,7 @@ void StructuredMultigrid::Impl::cycle(std::size_t l, const double* b, double* x)
     Level& C = lv[l + 1];
     restrict_to(L, C, L.r.data(), C.b.data());
     cycle(l + 1, C.b.data(), C.x.data());
-    if (o.w_cycle && l + 2 < lv.size()) {
+    if (static_cast<int>(l) < o.w_levels && l + 2 < lv.size()) {  // the W part: a second visit on the residual
         residual(C, C.b.data(), C.x.data(), C.b2.data());
         cycle(l + 1, C.b2.data(), C.x2.data());
         parallel_for(static_cast<std::ptrdiff_t>(C.lay.size()), [&](std::ptrdiff_t k) { C.x[k] += C.x2[k]; });

@@ -7,7 +7,8 @@
 //              block Gauss-Seidel smoother in two colours of fixed blocks (forward before,
 //              backward after the coarse correction; unknowns numbered by grid position so the
 //              matrix is banded; the result does not depend on the thread count)
-//              and a dense Cholesky solve on the coarsest level. A V- or W-cycle.
+//              and a dense Cholesky solve on the coarsest level. A V-cycle, or a W-cycle on
+//              the finest w_levels levels and a V-cycle below them.
 //              The sweeps and products run over a fixed-width (ELL) copy of each level's
 //              matrix, and each thread advances two blocks of one colour in lockstep (a sweep
 //              is a chain of dependent operations; two independent chains keep a core busy):
@@ -34,11 +35,13 @@ const rheology::NameTable<Preconditioner>& name_table(Preconditioner);
 struct LinearSolverOptions {
     Preconditioner preconditioner = Preconditioner::multigrid;  ///< see above
     double rel_tol = 1e-8;                                      ///< relative residual ||r|| / ||b|| to reach; (0, 1)
-    double abs_tol = 1e-300;    ///< absolute residual that also counts as converged; >= 0
-    int max_iterations = 500;   ///< CG iterations before the solve counts as failed; >= 1
-    int smoothing_sweeps = 1;   ///< Gauss-Seidel sweeps before and after the coarse correction; >= 1
-    int coarse_size = 64;       ///< unknowns at or below which a level is solved directly; >= 4
-    bool w_cycle = false;       ///< W-cycle (true) or V-cycle (false)
+    double abs_tol = 1e-300;   ///< absolute residual that also counts as converged; >= 0
+    int max_iterations = 500;  ///< CG iterations before the solve counts as failed; >= 1
+    int smoothing_sweeps = 1;  ///< Gauss-Seidel sweeps before and after the coarse correction; >= 1
+    int coarse_size = 64;      ///< unknowns at or below which a level is solved directly; >= 4
+    /// the finest levels whose coarse correction is made twice: a W-cycle on them, a V-cycle below
+    /// (0: a V-cycle; at least the number of levels: a W-cycle); >= 0
+    int w_levels = 0;
     double coarse_scale = 1.0;  ///< over-correction factor of the coarse-grid correction; (0, 3)
     /// multigrid: the preconditioner (coarse levels, smoother copies) is rebuilt from the matrix
     /// at least every setup_interval solves (1: every solve; CG's products always use the current

@@ -60,7 +60,7 @@ public:
     void multiply(const double* x, double* y) const;
     /// y = A x and returns x . y.
     double multiply_dot(const double* x, double* y) const;
-    /// z = M^{-1} r: one V- or W-cycle from z = 0.
+    /// z = M^{-1} r: one cycle (a W-cycle on the finest w_levels levels, a V-cycle below) from z = 0.
     void apply(const double* r, double* z);
     int levels() const;
 
