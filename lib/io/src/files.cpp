@@ -137,12 +137,28 @@ std::vector<fs::path> stale_staging_folders(const fs::path& target) {
 
 StagedFolder::StagedFolder(fs::path target, bool force)
     : target_(check_output_target("output folder", target.string(), TargetKind::folder, force)), force_(force) {
-    const fs::path abs = fs::absolute(target_);
+    staging_ = staging_name(target_);
+    fs::create_directory(staging_);
+}
+
+StagedFolder::StagedFolder(fs::path target, const fs::path& existing) : kept_(true) {
+    std::string t = target.string();
+    while (t.size() > 1 && t.back() == '/') t.pop_back();
+    target_ = t;
+    staging_ = staging_name(target_);
+    std::error_code ec;
+    fs::rename(existing, staging_, ec);
+    if (ec)
+        throw std::runtime_error("cannot move " + quote(existing.string(), 4096) + " to " +
+                                 quote(staging_.string(), 4096) + ": " + ec.message());
+}
+
+fs::path StagedFolder::staging_name(const fs::path& target) {
+    const fs::path abs = fs::absolute(target);
     std::string name = ".";  // built by append: g++ 12 warns falsely (-Wrestrict) on "." + string
     name += abs.filename().string();
     name += unique_suffix();
-    staging_ = abs.parent_path() / name;
-    fs::create_directory(staging_);
+    return abs.parent_path() / name;
 }
 
 StagedFolder::~StagedFolder() {

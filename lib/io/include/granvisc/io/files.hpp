@@ -57,6 +57,10 @@ void handle_stale_staging_folders(const std::filesystem::path& target, bool remo
 class StagedFolder {
 public:
     StagedFolder(std::filesystem::path target, bool force);
+    /// Go on with `existing` (the target itself, or a killed run's staging folder of it: a resumed
+    /// run): it is renamed to a new staging folder, committed to `target` as any, and kept (never
+    /// removed) when not committed.
+    StagedFolder(std::filesystem::path target, const std::filesystem::path& existing);
     ~StagedFolder();
     StagedFolder(const StagedFolder&) = delete;
     StagedFolder& operator=(const StagedFolder&) = delete;
@@ -71,6 +75,8 @@ public:
 private:
     std::filesystem::path target_, staging_;
     bool force_ = false, committed_ = false, kept_ = false;
+    /// a new staging folder's name beside the target
+    static std::filesystem::path staging_name(const std::filesystem::path& target);
 };
 
 }  // namespace granvisc::io
