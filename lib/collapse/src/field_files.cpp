@@ -56,4 +56,25 @@ std::map<std::string, std::string> CollapseFieldFiles::collections() const {
     return c;
 }
 
+nlohmann::json CollapseFieldFiles::nonfinite_json() const {
+    nlohmann::json j = nlohmann::json::array();
+    for (const io::Record& r : nonfinite_) j.push_back(r.json());
+    return j;
+}
+
+void CollapseFieldFiles::restore(const std::map<std::string, std::vector<axisym::PvdEntry>>& series,
+                                 const nlohmann::json& nonfinite) {
+    pvd_ = series;
+    for (const auto& [model, entries] : pvd_)
+        io::write_file_atomic(folder_.file("vtk/" + model + ".pvd"), axisym::pvd_collection(entries));
+    nonfinite_.clear();
+    for (const auto& r : nonfinite)
+        nonfinite_.push_back(io::Record()
+                                 .put("model", r.at("model").get<std::string>())
+                                 .put("t", r.at("t").get<double>(), "s")
+                                 .put("field", r.at("field").get<std::string>())
+                                 .count("cells", r.at("cells").get<long long>())
+                                 .put("file", r.at("file").get<std::string>()));
+}
+
 }  // namespace granvisc::collapse

@@ -68,7 +68,7 @@ std::vector<Parameter> parameters(Inputs& in) {
                      .range(0, 256),
                  ParamGroup::numerics));
     const std::vector<Parameter> run = run_parameters(in.settings);
-    append(rows, rh::select_parameters(run, {"max_steps", "max_wall_s"}));
+    append(rows, rh::select_parameters(run, {"max_steps", "max_wall_s", "checkpoint_every_s"}));
     rows.push_back(runout_threshold_parameter(in.c));
     rows.push_back(in_group(rh::numbers("contour_levels", in.contour_levels, "",
                                         "deposit contours reported per run and compared between models, as fractions "

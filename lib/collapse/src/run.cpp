@@ -32,6 +32,8 @@ void validate(const RunSettings& s) {
     validate(s.step_control);
     require(s.max_steps >= 1, "max_steps", static_cast<double>(s.max_steps), ">= 1");
     require(s.max_wall_s >= 0 && std::isfinite(s.max_wall_s), "max_wall_s", s.max_wall_s, ">= 0 s (0: no limit)");
+    require(s.checkpoint_every_s >= 0 && std::isfinite(s.checkpoint_every_s), "checkpoint_every_s",
+            s.checkpoint_every_s, ">= 0 s (0: only at the output times and stops)");
 }
 
 std::vector<rheology::Parameter> run_parameters(RunSettings& s) {
@@ -48,6 +50,12 @@ std::vector<rheology::Parameter> run_parameters(RunSettings& s) {
                    "last good state")
             .range(0, inf)
             .named_by("--max-wall")
+            .in(ParamGroup::numerics),
+        rh::number("checkpoint_every_s", s.checkpoint_every_s, "s",
+                   "wall time between two restart states of a run with --out (0: only at the output times and "
+                   "where it stops); a SIGKILL loses at most this much (granvisc collapse --resume DIR)")
+            .range(0, inf)
+            .named_by("--checkpoint-every")
             .in(ParamGroup::numerics),
         rh::number("lode_field_time", s.lode_field_time, "s", "time of the Lode-angle map (nearest output time)")
             .range(0, inf)
@@ -98,6 +106,8 @@ public:
         return s.str();
     }
     void advance() { ++next_; }
+    std::size_t next() const { return next_; }
+    void set_next(std::size_t n) { next_ = std::min(n, times_.size()); }
     /// The output time nearest to t (the first of two as near).
     double nearest(double t) const {
         double best = times_.front();
@@ -146,6 +156,46 @@ public:
         if (want_.dissipation) res_.dissipation.reset(dpar_.lode_bins);
         lode_t_ = schedule_.nearest(settings.lode_field_time);  // the Lode map at the output time nearest to it
         res_.dt_min = INFINITY;
+        last_checkpoint_ = wall0_;
+    }
+
+    /// Go on from a checkpoint of the same case, surface and settings.
+    void resume(const RunState& s) {
+        sim_.restore(s.solver);
+        res_ = s.result;
+        res_.status = RunStatus::completed;  // a stopped run's state says why it stopped: it goes on
+        res_.status_message.clear();
+        schedule_.set_next(static_cast<std::size_t>(s.next_output));
+        dt_ = s.dt;
+        dt_prev_ = s.dt_prev;
+        dt_sum_ = s.dt_sum;
+        v0_ = s.v0;
+        lands_ = s.lands;
+        limits_ = s.limits;
+        wall_before_ = s.wall_s;
+    }
+
+    /// The whole state, to the checkpoint callback.
+    void checkpoint() {
+        last_checkpoint_ = now();
+        if (!cb_.checkpoint) return;
+        RunState s;
+        s.solver = sim_.state();
+        s.result = res_;
+        s.next_output = static_cast<long>(schedule_.next());
+        s.dt = dt_;
+        s.dt_prev = dt_prev_;
+        s.dt_sum = dt_sum_;
+        s.v0 = v0_;
+        s.lands = lands_;
+        s.limits = limits_;
+        s.wall_s = wall_before_ + now() - wall0_;
+        cb_.checkpoint(s);
+    }
+
+    /// A checkpoint when checkpoint_every_s of wall time have passed since the last.
+    void checkpoint_when_due() {
+        if (settings_.checkpoint_every_s > 0 && now() - last_checkpoint_ >= settings_.checkpoint_every_s) checkpoint();
     }
 
     bool done() const { return schedule_.done(); }
@@ -155,6 +205,7 @@ public:
     bool stops() {
         if (cb_.stop && cb_.stop()) {
             res_.status = RunStatus::interrupted;
+            checkpoint();
             sim_.refresh_properties();
             if (cb_.on_state) cb_.on_state(sim_, "interrupted", nullptr, nullptr);
             return true;
@@ -167,6 +218,7 @@ public:
         res_.status_message = (step_limit ? "step limit (" + std::to_string(settings_.max_steps) + " steps)"
                                           : "wall-time limit (" + num(settings_.max_wall_s) + " s)") +
                               " reached at t = " + num(sim_.time()) + " s of t_end = " + num(c_.numerics.t_end) + " s";
+        checkpoint();
         sim_.refresh_properties();
         if (cb_.on_state) cb_.on_state(sim_, "last_good", nullptr, nullptr);
         return true;
@@ -201,6 +253,7 @@ public:
         if (!lands_) return;
         snapshot(schedule_.label());
         schedule_.advance();
+        if (!schedule_.done()) checkpoint();
     }
 
     /// Before the first step: the initial state, when t = 0 is an output time.
@@ -243,7 +296,7 @@ public:
         res_.r_start = r_start_;
         if (want_.dissipation) res_.dissipation_fraction_lode_5deg = res_.dissipation.fraction_within(5.0);
         res_.stage_times = sim_.stage_times();
-        res_.wall_s = now() - wall0_;
+        res_.wall_s = wall_before_ + now() - wall0_;
         return std::move(res_);
     }
 
@@ -325,6 +378,7 @@ private:
     RunResult res_;
     double v0_ = 0, lode_t_ = 0;
     double dt_ = 0, dt_prev_ = 0, dt_sum_ = 0;
+    double wall_before_ = 0, last_checkpoint_ = 0;  ///< wall time before a resume; of the last checkpoint
     bool lands_ = false;
     std::map<std::string, long> limits_;  ///< steps per limit that set them
 };
@@ -350,15 +404,17 @@ std::string status_text(const RunResult& r) {
 // the last output time, stop when asked or out of budget, take a step with its retry (a blow-up
 // ends the run), write what an output time asks.
 RunResult run_collapse(const CollapseCase& c, rheology::Surface surface, const RunSettings& settings,
-                       const RunCallbacks& cb) {
+                       const RunCallbacks& cb, const RunState* resume) {
     validate(c);
     validate(settings);
     CollapseRun run(c, surface, settings, cb);
-    run.initial_output();
+    if (resume) run.resume(*resume);
+    else run.initial_output();
     while (!run.done()) {
         if (run.stops()) break;
         if (!run.step()) break;
         run.outputs();
+        run.checkpoint_when_due();
         run.progress();
     }
     return run.finish();

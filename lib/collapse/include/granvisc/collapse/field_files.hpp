@@ -39,6 +39,12 @@ public:
     /// Per model, the .pvd file written (xml only).
     std::map<std::string, std::string> collections() const;
 
+    /// The bookkeeping a restart state keeps: each model's .pvd entries, the non-finite records.
+    const std::map<std::string, std::vector<axisym::PvdEntry>>& series() const { return pvd_; }
+    nlohmann::json nonfinite_json() const;
+    /// Back to a restart state's bookkeeping (a resumed run), each .pvd file rewritten from it.
+    void restore(const std::map<std::string, std::vector<axisym::PvdEntry>>& series, const nlohmann::json& nonfinite);
+
 private:
     io::StagedFolder& folder_;
     std::string format_, title_;

@@ -20,9 +20,14 @@
 //             only when asked for); the Lode-angle map at the output time closest to
 //             lode_field_time;
 //   progress  the progress callback.
+// Checkpoints: the run hands its whole state (RunState: the solver's, its accumulators, where it
+// is in its schedule) to RunCallbacks::checkpoint after each output time, every
+// checkpoint_every_s of wall time, and before it hands over a stopped state; run_collapse from
+// such a state goes on as the run would have, bit for bit (restart.hpp writes it to disk).
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,10 +52,13 @@ struct RunSettings {
     /// after this many time steps, or this wall time [s] (0: none); >= 1, >= 0
     long max_steps = 1000000;
     double max_wall_s = 0;
+    /// wall time between two checkpoints [s] (0: only at the output times and where the run
+    /// stops); >= 0
+    double checkpoint_every_s = 300;
 };
 void validate(const RunSettings& s);
-/// The settings a user sets (rheology/parameter.hpp), bound to s: the step and wall-time budgets
-/// and the Lode map's time.
+/// The settings a user sets (rheology/parameter.hpp), bound to s: the step and wall-time budgets,
+/// the checkpoint interval and the Lode map's time.
 std::vector<rheology::Parameter> run_parameters(RunSettings& s);
 
 struct Progress {
@@ -118,6 +126,21 @@ struct RunResult {
     double r_start = 0;           ///< where the runout is measured from: 0, or a ring's inner radius [m]
 };
 
+/// Everything a run carries from one step to the next besides its case and settings: what a
+/// checkpoint holds, and what run_collapse resumes from.
+struct RunState {
+    axisym::SolverState solver;          ///< the fields, the clock, the time scheme's history, the momentum guess
+    RunResult result;                    ///< the run's numbers so far (counters, snapshots, histogram, Lode map)
+    long next_output = 0;                ///< the output times already written
+    double dt = 0;                       ///< the last step's size [s]
+    double dt_prev = 0;                  ///< the step-size controller's memory [s] (a short landing step left out)
+    double dt_sum = 0;                   ///< the sum of the steps' sizes [s]
+    double v0 = 0;                       ///< the initial sand volume [m^3]
+    bool lands = false;                  ///< the last step landed on an output time
+    std::map<std::string, long> limits;  ///< steps per limit that set them
+    double wall_s = 0;                   ///< wall time spent so far [s] (timing only)
+};
+
 struct RunCallbacks {
     std::function<bool()> stop;                     ///< true: stop after this step
     std::function<void(const Progress&)> progress;  ///< after every step
@@ -125,6 +148,8 @@ struct RunCallbacks {
     std::function<void(const axisym::Simulation&, const std::string& label, const std::vector<double>* mc_dp,
                        const std::vector<double>* mn_dp)>
         on_state;
+    /// The run's state at a checkpoint (see above); before on_state for a stopped run.
+    std::function<void(const RunState&)> checkpoint;
 };
 
 /// The status as the reports write it: its name, or its message where it has one.
@@ -135,7 +160,9 @@ axisym::Grid case_grid(const CollapseCase& c);
 /// Initial alpha of the case.
 std::vector<double> initial_alpha(const CollapseCase& c, const axisym::Grid& g);
 
+/// The run of `c` with `surface`; from `resume` (a checkpoint of the same case, surface and
+/// settings) when given.
 RunResult run_collapse(const CollapseCase& c, rheology::Surface surface, const RunSettings& settings,
-                       const RunCallbacks& callbacks = {});
+                       const RunCallbacks& callbacks = {}, const RunState* resume = nullptr);
 
 }  // namespace granvisc::collapse
