@@ -12,6 +12,7 @@ add_library(granvisc::collapse_case ALIAS granvisc_collapse_case)
 add_library(granvisc_collapse STATIC
   src/run.cpp
   src/study.cpp
+  src/restart.cpp
   src/inputs.cpp
   src/pilot.cpp
   src/report.cpp
