@@ -8,6 +8,7 @@
 #include "granvisc/collapse/figures.hpp"
 #include "granvisc/collapse/pilot.hpp"
 #include "granvisc/collapse/report.hpp"
+#include "granvisc/collapse/restart.hpp"
 #include "granvisc/collapse/tables.hpp"
 #include "granvisc/io/document.hpp"
 #include "granvisc/io/files.hpp"
@@ -19,12 +20,34 @@ namespace rh = granvisc::rheology;
 
 namespace {
 
-/// Each model run (stopping at the first that does not complete), its states into `fields`.
+/// Where a study keeps its restart state: the output folder, the scene, the field files.
+struct Checkpoints {
+    io::StagedFolder* folder = nullptr;  ///< null: no output folder, no state
+    const nlohmann::json* scene = nullptr;
+    CollapseFieldFiles* fields = nullptr;
+    /// The state with the runs finished and the one in progress (null: the next not started).
+    void write(const std::vector<RunResult>& finished, const RunState* current) const {
+        if (!folder) return;
+        StudyState st;
+        st.scene = *scene;
+        st.finished = finished;
+        if (current) st.current = *current;
+        st.series = fields->series();
+        st.nonfinite = fields->nonfinite_json();
+        st.files = folder_files(folder->staging());
+        write_state(folder->staging(), st);
+    }
+};
+
+/// Each model run (stopping at the first that does not complete), its states into `fields`,
+/// from the runs of `resume` when given: its finished runs kept, its run in progress resumed.
 std::vector<RunResult> run_models(const CollapseCase& c, const std::vector<rh::Surface>& models,
                                   const RunSettings& settings, CollapseFieldFiles* fields, const StudyHooks& hooks,
-                                  std::string& failure) {
+                                  const Checkpoints& checkpoints, const StudyState* resume, std::string& failure) {
     std::vector<RunResult> runs;
-    for (const auto model : models) {
+    if (resume) runs = resume->finished;
+    for (std::size_t k = runs.size(); k < models.size(); ++k) {
+        const auto model = models[k];
         const std::string mname = rh::short_name(model);
         RunCallbacks cb;
         cb.stop = hooks.stop;
@@ -36,8 +59,11 @@ std::vector<RunResult> run_models(const CollapseCase& c, const std::vector<rh::S
                 if (fields) fields->write(mname, sim, label, mc, mn);
                 if (hooks.on_state) hooks.on_state(mname, sim, label);
             };
-        runs.push_back(run_collapse(c, model, settings, cb));
+        cb.checkpoint = [&](const RunState& st) { checkpoints.write(runs, &st); };
+        const RunState* from = resume && k == resume->finished.size() && resume->current ? &*resume->current : nullptr;
+        runs.push_back(run_collapse(c, model, settings, cb, from));
         if (hooks.run_done) hooks.run_done(runs.back());
+        if (runs.back().completed() && k + 1 < models.size()) checkpoints.write(runs, nullptr);
         if (!runs.back().completed()) {
             failure = mname + ": " + status_text(runs.back());
             break;
@@ -70,18 +96,26 @@ void write_folder(io::StagedFolder& folder, const StudyOutput& s, const Collapse
 }  // namespace
 
 StudyOutput run_study(const CollapseCase& c, const Inputs& in, const scene::Resolution& res,
-                      const RunSettings& settings, const std::string& out, const StudyHooks& hooks) {
+                      const RunSettings& settings, const std::string& out, const StudyHooks& hooks,
+                      const StudyResume* resume) {
     StudyOutput s;
     bool want_auto = false;
     std::vector<rh::Surface> models = named_surfaces(in.models, want_auto);
     std::unique_ptr<io::StagedFolder> folder;
     std::unique_ptr<CollapseFieldFiles> fields;
     if (!out.empty()) {
-        folder = std::make_unique<io::StagedFolder>(out, in.force);
+        folder = resume ? std::make_unique<io::StagedFolder>(out, resume->folder)
+                        : std::make_unique<io::StagedFolder>(out, in.force);
         fields = std::make_unique<CollapseFieldFiles>(*folder, in.vtk_format, "granvisc collapse " + c.name,
                                                       settings.diagnostics.vtk,
                                                       settings.diagnostic_params.sand_fraction, hooks.warn);
+        if (resume) {
+            keep_only(folder->staging(), resume->state.files);  // what the run wrote after its state
+            fields->restore(resume->state.series, resume->state.nonfinite);
+        }
     }
+    Checkpoints checkpoints;
+    if (folder) checkpoints = {folder.get(), &res.scene, fields.get()};
     const axisym::Grid grid = case_grid(c);
     std::optional<PilotChoice> pilot;
     if (want_auto) {
@@ -94,7 +128,8 @@ StudyOutput run_study(const CollapseCase& c, const Inputs& in, const scene::Reso
         if (std::find(models.begin(), models.end(), ch.surface) == models.end()) models.push_back(ch.surface);
         if (hooks.note) hooks.note(std::string("auto: ") + rh::short_name(ch.surface) + ": " + ch.reason);
     }
-    s.runs = run_models(c, models, settings, fields.get(), hooks, s.failure);
+    s.runs =
+        run_models(c, models, settings, fields.get(), hooks, checkpoints, resume ? &resume->state : nullptr, s.failure);
     if (!s.failure.empty() && !out.empty()) s.failure += "; the last good state is in " + io::quote(out + "/vtk", 4096);
 
     const std::vector<double> levels = deposit_levels(c, in.contour_levels);
@@ -106,6 +141,11 @@ StudyOutput run_study(const CollapseCase& c, const Inputs& in, const scene::Reso
     if (folder) {
         write_folder(*folder, s, c, settings, grid);
         folder->commit();
+        // a finished study (all completed, or a blow-up) keeps no state; removed only once
+        // committed, so that a kill before leaves the state with the staging folder
+        const RunStatus last = s.runs.empty() ? RunStatus::completed : s.runs.back().status;
+        if (last == RunStatus::completed || last == RunStatus::blow_up || last == RunStatus::error)
+            remove_state(folder->target());
     }
     return s;
 }

@@ -6,7 +6,11 @@
 //             what `--json` prints and summary.json holds;
 //   folder    with an output folder: summary.json, profiles.csv/json/svg, dissipation.csv/svg,
 //             lode_<model>.svg and vtk/ (field_files.hpp), staged and committed at the end; a
-//             pilot stopped before any run leaves nothing behind.
+//             pilot stopped before any run leaves nothing behind;
+//   restart   with an output folder, the restart state (restart.hpp) at each checkpoint of a run
+//             and after each model run but the last; removed when the study is finished (every
+//             run completed, or one blew up); a study resumed from it keeps its finished runs,
+//             resumes the one in progress and runs the rest, and ends as it would have.
 // Stop requests, progress, the states of the runs, warnings and notes go through StudyHooks.
 #pragma once
 
@@ -18,6 +22,7 @@
 
 #include "granvisc/axisym/diagnostics.hpp"
 #include "granvisc/collapse/inputs.hpp"
+#include "granvisc/collapse/restart.hpp"
 #include "granvisc/collapse/run.hpp"
 #include "granvisc/scene/scene.hpp"
 
@@ -46,10 +51,18 @@ struct StudyOutput {
     bool interrupted() const { return !runs.empty() && runs.back().status == RunStatus::interrupted; }
 };
 
+/// A study to go on with: the folder it goes on in (resumable_folder) and its state there.
+struct StudyResume {
+    std::filesystem::path folder;
+    StudyState state;
+};
+
 /// The study of the checked case `c` (make_case) with `settings` (make_settings) and the models,
 /// contour levels and VTK format of `in`; `out`: the output folder, checked by the caller
-/// (io::check_output_target; "": none), replaced when in.force.
+/// (io::check_output_target; "": none), replaced when in.force; `resume`: go on from its state
+/// (the case, settings and models those of its scene), in its folder, committed to `out`.
 StudyOutput run_study(const CollapseCase& c, const Inputs& in, const scene::Resolution& res,
-                      const RunSettings& settings, const std::string& out, const StudyHooks& hooks);
+                      const RunSettings& settings, const std::string& out, const StudyHooks& hooks,
+                      const StudyResume* resume = nullptr);
 
 }  // namespace granvisc::collapse
