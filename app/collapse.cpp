@@ -9,7 +9,10 @@
 //   --openfoam DIR   writes an OpenFOAM case of the same description for one
 //                    --openfoam-model (collapse_openfoam.cpp, granvisc::foam);
 //   --sweep-aspect   runs the aspect-ratio sweep (collapse_sweep.cpp);
-//   neither          prints the case (text or --json).
+//   --resume DIR     goes on with the run whose folder is DIR (or, killed, its staging folder):
+//                    its scene from its restart state (collapse/restart.hpp), only run-control
+//                    flags allowed, refused (exit 2) without a state;
+//   none of these    prints the case (text or --json).
 // Text by default, one JSON document with --json (the reports: collapse/report.hpp);
 // progress on stderr only when it is a terminal. Ctrl-C (SIGINT), a scheduler's SIGTERM or a
 // closed terminal's SIGHUP ends the run (the auto pilot run included) after the current step,
@@ -45,6 +48,73 @@ namespace co = granvisc::collapse;
 namespace rh = granvisc::rheology;
 using nlohmann::json;
 
+/// The flags a resumed run takes: those that do not change its result (the threads: results do
+/// not depend on them).
+const std::vector<std::string>& resume_keys() {
+    static const std::vector<std::string> k = {
+        "numerics.max_steps", "numerics.max_wall_s", "numerics.checkpoint_every_s",
+        "numerics.threads",   "output.json",         "output.run"};
+    return k;
+}
+
+/// --run with its folder checked (or a resumed run's): the study, its report, its exit.
+void run_and_report(CollapseCommand& cmd, const co::CollapseCase& c, const co::RunSettings& settings, bool have_out,
+                    const co::StudyResume* resume) {
+    collapse::Inputs& in = cmd.study;
+    const scene::Resolution& res = cmd.scene;
+    ax::set_threads(in.threads);
+    const StopSignals stop_signals;  // before the staged folder, so a signal never leaves it behind
+    const bool progress = stderr_is_terminal();
+    co::StudyHooks hooks;
+    hooks.stop = [] { return stop_signal() != 0; };
+    if (progress) {
+        hooks.progress = [](const std::string& model, std::size_t k, std::size_t n, const co::Progress& p) {
+            std::fprintf(stderr, "\r%s", co::progress_text(model, k, n, p).c_str());
+        };
+        hooks.run_done = [](const co::RunResult&) { std::fprintf(stderr, "\n"); };
+    }
+    hooks.warn = warn;
+    if (!in.json) hooks.note = [](const std::string& n) { std::cerr << "granvisc: " << n << '\n'; };
+    const co::StudyOutput study = co::run_study(c, in, res, settings, have_out ? in.out : "", hooks, resume);
+    if (study.pilot_stopped) die_of_signal(stop_signal(), "during the auto pilot run, before any output was written");
+    const std::vector<co::RunResult>& runs = study.runs;
+    if (in.json) print_json(study.summary);
+    else std::cout << co::summary_text(c, runs, settings, have_out ? in.out : "", study.diffs) << std::flush;
+    if (const int sig = stop_signal(); sig != 0 && study.interrupted())
+        die_of_signal(sig, "the state at t = " + fmt(runs.back().t_end_reached) + " s was written" +
+                               (have_out ? " to " + io::quote(in.out, 4096) : std::string(" (no --out given)")));
+    if (!study.failure.empty()) throw ComputationError(study.failure);
+}
+
+/// --resume DIR: the run's folder and state found and read, its scene resolved with the
+/// run-control flags given, then on as --run.
+void resume_collapse_command(CollapseCommand& cmd, SceneCli& cli) {
+    const std::string& dir = cmd.resume;
+    const std::string named = "--resume " + io::quote(dir) + ": ";
+    if (cli.scene_option && cli.scene_option->count() > 0)
+        throw UsageError(named + "--scene cannot be given: the scene comes from the run's restart state");
+    co::StudyResume r;
+    r.folder = co::resumable_folder(dir);
+    r.state = co::read_state(r.folder, dir);
+    if (!resolve_into(cmd.schema, cli, cmd.scene, &r.state.scene)) return;
+    const auto& allowed = resume_keys();
+    for (const std::string& path : cmd.scene.flagged)
+        if (std::find(allowed.begin(), allowed.end(), path) == allowed.end())
+            throw UsageError(named + scene::flag(*cmd.schema.find(path)) +
+                             " cannot be given: the scene comes from the run's restart state (expected only "
+                             "--max-steps, --max-wall, --checkpoint-every, --threads, --json)");
+    if (cmd.scene.set("geometry.sweep_aspect"))
+        throw UsageError(named + "an aspect sweep's state: expected a single collapse study (a sweep is run again)");
+    collapse::Inputs& in = cmd.study;
+    in.out = dir;
+    while (in.out.size() > 1 && in.out.back() == '/') in.out.pop_back();
+    in.force = false;
+    const co::CollapseCase c = co::make_case(in, cmd.scene);
+    const co::RunSettings settings = co::make_settings(in, true);
+    if (dry_run_stop(cli.dry_run)) return;
+    run_and_report(cmd, c, settings, true, &r);
+}
+
 void run_collapse_command(CollapseCommand& cmd) {
     // everything is checked before any computation
     collapse::Inputs& in = cmd.study;
@@ -77,28 +147,7 @@ void run_collapse_command(CollapseCommand& cmd) {
         io::handle_stale_staging_folders(in.out, in.clean_staging, warn);
     }
     if (dry_run_stop(cmd.dry_run)) return;
-    ax::set_threads(in.threads);
-    const StopSignals stop_signals;  // before the staged folder, so a signal never leaves it behind
-    const bool progress = stderr_is_terminal();
-    co::StudyHooks hooks;
-    hooks.stop = [] { return stop_signal() != 0; };
-    if (progress) {
-        hooks.progress = [](const std::string& model, std::size_t k, std::size_t n, const co::Progress& p) {
-            std::fprintf(stderr, "\r%s", co::progress_text(model, k, n, p).c_str());
-        };
-        hooks.run_done = [](const co::RunResult&) { std::fprintf(stderr, "\n"); };
-    }
-    hooks.warn = warn;
-    if (!in.json) hooks.note = [](const std::string& n) { std::cerr << "granvisc: " << n << '\n'; };
-    const co::StudyOutput study = co::run_study(c, in, res, settings, have_out ? in.out : "", hooks);
-    if (study.pilot_stopped) die_of_signal(stop_signal(), "during the auto pilot run, before any output was written");
-    const std::vector<co::RunResult>& runs = study.runs;
-    if (in.json) print_json(study.summary);
-    else std::cout << co::summary_text(c, runs, settings, have_out ? in.out : "", study.diffs) << std::flush;
-    if (const int sig = stop_signal(); sig != 0 && study.interrupted())
-        die_of_signal(sig, "the state at t = " + fmt(runs.back().t_end_reached) + " s was written" +
-                               (have_out ? " to " + io::quote(in.out, 4096) : std::string(" (no --out given)")));
-    if (!study.failure.empty()) throw ComputationError(study.failure);
+    run_and_report(cmd, c, settings, have_out, nullptr);
 }
 
 }  // namespace
@@ -114,13 +163,24 @@ void setup_collapse(CLI::App& app) {
         "  granvisc collapse --case cylinder-tall --run --models dp,mn --cell 2.5e-3 --json\n"
         "  granvisc collapse --case ring --run --out ring --diagnostics profiles,dissipation\n"
         "  granvisc collapse --case ring --openfoam-model mn --openfoam ring-mn --procs 2   (then ring-mn/Allrun)\n"
+        "  granvisc collapse --resume low5mm --max-steps 2000000   (a run stopped, or killed, before its end)\n"
         "Outputs in DIR: summary.json, profiles.csv/json/svg, dissipation.csv/svg, lode_<model>.svg, vtk/<model>.pvd\n"
         "(open it in ParaView: the time slider in seconds) with vtk/<model>_NNN_<time>.vti (--vtk-format legacy: "
         "vtk/*.vtk).");
     auto cmd = std::make_shared<CollapseCommand>();
     auto cli = std::make_shared<SceneCli>();
     add_scene_options(sub, cmd->schema, *cli);
+    sub->add_option("--resume", cmd->resume,
+                    "go on with the run whose --out folder is DIR (stopped by a signal, --max-steps or --max-wall, "
+                    "or killed: then its staging folder .DIR.tmp-PID-N); its scene comes from its restart state, "
+                    "only --max-steps, --max-wall, --checkpoint-every, --threads and --json may be given")
+        ->type_name("DIR")
+        ->group("Output");
     sub->callback([cmd, cli] {
+        if (!cmd->resume.empty()) {
+            resume_collapse_command(*cmd, *cli);
+            return;
+        }
         if (!resolve_into(cmd->schema, *cli, cmd->scene)) return;
         cmd->dry_run = cli->dry_run;
         run_collapse_command(*cmd);

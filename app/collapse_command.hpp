@@ -19,6 +19,7 @@ struct CollapseCommand {
     scene::Schema schema;  ///< bound to the three above (the command is not moved once made)
     scene::Resolution scene;
     bool dry_run = false;
+    std::string resume;  ///< --resume DIR ("": a new run)
 
     CollapseCommand();
     CollapseCommand(const CollapseCommand&) = delete;

@@ -174,14 +174,14 @@ void read_actions(SceneCli& cli) {
 
 }  // namespace
 
-bool resolve_into(const scene::Schema& schema, SceneCli& cli, scene::Resolution& out) {
+bool resolve_into(const scene::Schema& schema, SceneCli& cli, scene::Resolution& out, const nlohmann::json* base) {
     read_actions(cli);
     if (cli.keys) {  // the schema alone: no scene needed
         std::cout << scene::markdown_table(schema);
         return false;
     }
-    nlohmann::json file = nullptr;
-    if (cli.scene_option && cli.scene_option->count() > 0) {
+    nlohmann::json file = base ? *base : nullptr;
+    if (!base && cli.scene_option && cli.scene_option->count() > 0) {
         if (cli.file.empty()) throw scene::SceneError("--scene '': expected a JSON scene file");
         file = scene::read_scene_file(cli.file);
     }

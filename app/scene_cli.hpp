@@ -41,8 +41,10 @@ void add_scene_options(CLI::App* sub, const scene::Schema& schema, SceneCli& cli
 
 /// The callback's first half for a subcommand: handle --scene-keys and --print-scene (printing,
 /// returning false), or resolve the scene into the parameters' fields, put the resolution in
-/// `out` and return true: the subcommand then runs. Throws scene::SceneError (exit 2).
-bool resolve_into(const scene::Schema& schema, SceneCli& cli, scene::Resolution& out);
+/// `out` and return true: the subcommand then runs. `base`: a scene that takes --scene's place
+/// (a resumed run's). Throws scene::SceneError (exit 2).
+bool resolve_into(const scene::Schema& schema, SceneCli& cli, scene::Resolution& out,
+                  const nlohmann::json* base = nullptr);
 
 /// --dry-run: say on stderr that everything was checked, and return true (the caller then stops
 /// before any computation).
