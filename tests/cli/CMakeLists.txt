@@ -13,3 +13,7 @@ add_test(NAME "cli: the process keeps its exit codes and leaves nothing half-wri
 # Ctrl-C and SIGTERM during a collapse: the state written, exit 128 + the signal.
 add_test(NAME "cli: collapse stops cleanly on SIGINT and SIGTERM"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/collapse_signals.sh $<TARGET_FILE:granvisc> ${CMAKE_CURRENT_BINARY_DIR}/signals)
+# A collapse stopped (--max-steps, SIGINT) or killed (SIGKILL, at several points) and resumed: the
+# uninterrupted run's output, bitwise; --resume's refusals.
+add_test(NAME "cli: collapse resumed after --max-steps, SIGINT and SIGKILL ends bitwise as the run never stopped"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/collapse_resume.sh $<TARGET_FILE:granvisc> ${CMAKE_CURRENT_BINARY_DIR}/resume)

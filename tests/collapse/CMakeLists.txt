@@ -1,9 +1,10 @@
 # granvisc collapse tests (lib/collapse): the case's own keys, one run (coarse collapses, failure
 # handling, threads), auto's pilot, the report, tables and figures, the aspect-ratio sweep on
-# coarse grids and its text report.
+# coarse grids and its text report; the restart state and a run resumed from it.
 add_executable(test_collapse
   test_case_params.cpp
   test_run.cpp
+  test_restart.cpp
   test_pilot.cpp
   test_report.cpp
   test_tables.cpp
