@@ -9,9 +9,9 @@
 //   --openfoam DIR   writes an OpenFOAM case of the same description for one
 //                    --openfoam-model (collapse_openfoam.cpp, granvisc::foam);
 //   --sweep-aspect   runs the aspect-ratio sweep (collapse_sweep.cpp);
-//   --resume DIR     goes on with the run whose folder is DIR (or, killed, its staging folder):
-//                    its scene from its restart state (collapse/restart.hpp), only run-control
-//                    flags allowed, refused (exit 2) without a state;
+//   --resume DIR     goes on with the run or sweep whose folder is DIR (or, killed, its staging
+//                    folder): its scene from its restart state (collapse/restart.hpp), only
+//                    run-control flags allowed, refused (exit 2) without a state;
 //   none of these    prints the case (text or --json).
 // Text by default, one JSON document with --json (the reports: collapse/report.hpp);
 // progress on stderr only when it is a terminal. Ctrl-C (SIGINT), a scheduler's SIGTERM or a
@@ -95,7 +95,7 @@ void resume_collapse_command(CollapseCommand& cmd, SceneCli& cli) {
         throw UsageError(named + "--scene cannot be given: the scene comes from the run's restart state");
     co::StudyResume r;
     r.folder = co::resumable_folder(dir);
-    r.state = co::read_state(r.folder, dir);
+    r.state = co::read_state(co::state_folder(r.folder), dir);
     if (!resolve_into(cmd.schema, cli, cmd.scene, &r.state.scene)) return;
     const auto& allowed = resume_keys();
     for (const std::string& path : cmd.scene.flagged)
@@ -103,15 +103,15 @@ void resume_collapse_command(CollapseCommand& cmd, SceneCli& cli) {
             throw UsageError(named + scene::flag(*cmd.schema.find(path)) +
                              " cannot be given: the scene comes from the run's restart state (expected only "
                              "--max-steps, --max-wall, --checkpoint-every, --threads, --json)");
-    if (cmd.scene.set("geometry.sweep_aspect"))
-        throw UsageError(named + "an aspect sweep's state: expected a single collapse study (a sweep is run again)");
     collapse::Inputs& in = cmd.study;
     in.out = dir;
     while (in.out.size() > 1 && in.out.back() == '/') in.out.pop_back();
     in.force = false;
+    cmd.dry_run = cli.dry_run;
     const co::CollapseCase c = co::make_case(in, cmd.scene);
     const co::RunSettings settings = co::make_settings(in, true);
-    if (dry_run_stop(cli.dry_run)) return;
+    if (cmd.scene.set("geometry.sweep_aspect")) return run_collapse_sweep(c, settings, cmd, &r);
+    if (dry_run_stop(cmd.dry_run)) return;
     run_and_report(cmd, c, settings, true, &r);
 }
 
@@ -172,8 +172,9 @@ void setup_collapse(CLI::App& app) {
     add_scene_options(sub, cmd->schema, *cli);
     sub->add_option("--resume", cmd->resume,
                     "go on with the run whose --out folder is DIR (stopped by a signal, --max-steps or --max-wall, "
-                    "or killed: then its staging folder .DIR.tmp-PID-N); its scene comes from its restart state, "
-                    "only --max-steps, --max-wall, --checkpoint-every, --threads and --json may be given")
+                    "or killed: then its staging folder .DIR.tmp-PID-N), an aspect sweep's too (its finished "
+                    "collapses kept); its scene comes from its restart state, only --max-steps, --max-wall, "
+                    "--checkpoint-every, --threads and --json may be given")
         ->type_name("DIR")
         ->group("Output");
     sub->callback([cmd, cli] {

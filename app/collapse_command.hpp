@@ -7,6 +7,7 @@
 #include <string>
 
 #include "granvisc/collapse/inputs.hpp"
+#include "granvisc/collapse/study.hpp"
 #include "granvisc/foam/inputs.hpp"
 #include "granvisc/scene/scene.hpp"
 
@@ -35,8 +36,9 @@ void refuse_ignored_keys(const CollapseCommand& cmd);
 void write_openfoam_case(collapse::CollapseCase c, const CollapseCommand& cmd);
 
 /// --sweep-aspect: checks everything, runs the sweep, prints text or JSON, writes --out DIR
-/// (sweep.json, sweep.svg, sweep.txt).
+/// (sweep.json, sweep.svg, sweep.txt) with the runs' restart states while it runs; `resume`:
+/// go on with the sweep in its folder (its finished runs kept, the others resumed or run).
 void run_collapse_sweep(const collapse::CollapseCase& base, const collapse::RunSettings& settings,
-                        const CollapseCommand& cmd);
+                        const CollapseCommand& cmd, const collapse::StudyResume* resume = nullptr);
 
 }  // namespace granvisc::app

@@ -8,6 +8,8 @@
 #include "collapse_command.hpp"
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/collapse/aspect_sweep_report.hpp"
+#include "granvisc/collapse/restart.hpp"
+#include "granvisc/collapse/study.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/document.hpp"
 #include "granvisc/io/quote.hpp"
@@ -18,8 +20,10 @@ namespace granvisc::app {
 namespace co = granvisc::collapse;
 namespace rh = granvisc::rheology;
 using nlohmann::json;
+namespace fs = std::filesystem;
 
-void run_collapse_sweep(const co::CollapseCase& base, const co::RunSettings& settings, const CollapseCommand& cmd) {
+void run_collapse_sweep(const co::CollapseCase& base, const co::RunSettings& settings, const CollapseCommand& cmd,
+                        const co::StudyResume* resume) {
     const scene::Resolution& r = cmd.scene;
     const co::Inputs& in = cmd.study;
     // keys the sweep sets per a itself, or that belong to another way of running
@@ -52,15 +56,25 @@ void run_collapse_sweep(const co::CollapseCase& base, const co::RunSettings& set
         throw UsageError(what.rfind("--", 0) == 0 ? what : "--sweep-aspect: " + what);
     }
     std::string out = in.out;
-    if (!out.empty()) out = io::check_output_target("--out", out, io::TargetKind::folder, in.force).string();
+    if (!out.empty() && !resume) out = io::check_output_target("--out", out, io::TargetKind::folder, in.force).string();
     if (dry_run_stop(cmd.dry_run)) return;
     const std::size_t runs = p.aspects.size() * p.models.size();
     p.threads_per_run = std::max(1, in.threads);
     p.workers = cmd.sweep.workers > 0 ? cmd.sweep.workers : std::max(1, axisym::set_threads(0) / p.threads_per_run);
     p.workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(p.workers), runs));
+    // with a folder, the runs' restart states in it (a resumed sweep: its finished runs kept)
     std::unique_ptr<io::StagedFolder> folder;
-    if (!out.empty()) folder = std::make_unique<io::StagedFolder>(out, in.force);
-    const co::AspectSweepResult res = co::run_aspect_sweep(base, p, settings);
+    if (resume) {
+        folder = std::make_unique<io::StagedFolder>(out, resume->folder);
+        co::keep_only(folder->staging(), {});  // a sweep writes its files at the end only
+    } else if (!out.empty()) {
+        folder = std::make_unique<io::StagedFolder>(out, in.force);
+        co::StudyState top;  // the scene, for --resume
+        top.scene = r.scene;
+        co::write_state(co::state_folder(folder->staging()), top);
+    }
+    const co::AspectSweepResult res =
+        co::run_aspect_sweep(base, p, settings, {}, folder ? co::state_folder(folder->staging()) : fs::path());
     io::Record record = co::aspect_sweep_json(res, p, base);
     record.put("output", out.empty() ? json(nullptr) : json(out));
     const json doc = io::described(record, "collapse-sweep", r.scene);
@@ -69,6 +83,11 @@ void run_collapse_sweep(const co::CollapseCase& base, const co::RunSettings& set
         io::write_file_atomic(folder->file("sweep.svg"), co::aspect_sweep_svg(res, p));
         io::write_file_atomic(folder->file("sweep.txt"), co::aspect_sweep_text(res, p));
         folder->commit();
+        // every run finished (completed or blown up): no state; else a larger budget goes on
+        if (std::all_of(res.runs.begin(), res.runs.end(), [](const co::AspectRun& ar) {
+                return ar.run.completed() || ar.run.status == co::RunStatus::blow_up;
+            }))
+            co::remove_state(folder->target());
     }
     if (in.json) print_json(doc);
     else std::cout << co::aspect_sweep_text(res, p) << (out.empty() ? "" : "output: " + io::shell_quote(out) + "\n");

@@ -111,11 +111,11 @@ void check_resume_is_bitwise(const co::CollapseCase& c, RunSettings s, long k, c
         StudyState study;
         study.scene = {{"case", "test"}};
         study.current = st;
-        write_state(dir, study);
+        write_state(state_folder(dir), study);
     };
     const RunResult first = run_collapse(c, Surface::matsuoka_nakai, stopped, cb);
     REQUIRE(first.status == RunStatus::step_limit);
-    const StudyState back = read_state(dir, dir.string());
+    const StudyState back = read_state(state_folder(dir), dir.string());
     REQUIRE(back.current);
     CHECK(back.current->solver.steps == k);
     fields.at.erase("last_good");
@@ -175,12 +175,12 @@ TEST_CASE("a restart state reads back bit for bit, NaN and infinity included", "
     s.current = cur;
     s.series["dp"] = {{0.1, "dp_000_t_0.1.vti"}};
     s.files = {"vtk/dp.pvd"};
-    write_state(dir, s);
-    write_state(dir, s);  // the older binary removed
+    write_state(state_folder(dir), s);
+    write_state(state_folder(dir), s);  // the older binary removed
     int bins = 0;
     for (const auto& e : fs::directory_iterator(dir / "restart")) bins += e.path().extension() == ".bin";
     CHECK(bins == 1);
-    const StudyState b = read_state(dir, "x");
+    const StudyState b = read_state(state_folder(dir), "x");
     CHECK(b.scene == s.scene);
     REQUIRE(b.finished.size() == 1);
     const RunResult& q = b.finished[0];
@@ -206,13 +206,13 @@ TEST_CASE("a restart state reads back bit for bit, NaN and infinity included", "
 TEST_CASE("a restart state of another version, a damaged one or none is refused, naming the folder",
           "[collapse][restart]") {
     const fs::path dir = fresh_folder("refused");
-    CHECK_THROWS_WITH(read_state(dir, "run1"), Catch::Contains("--resume 'run1': no restart state"));
+    CHECK_THROWS_WITH(read_state(state_folder(dir), "run1"), Catch::Contains("--resume 'run1': no restart state"));
     StudyState s;
     s.scene = nlohmann::json::object();
     RunState cur;
     cur.solver.alpha = {0.5, 0.25};
     s.current = cur;
-    write_state(dir, s);
+    write_state(state_folder(dir), s);
     const fs::path head = dir / "restart" / "state.json";
     nlohmann::json j;
     std::ifstream(head) >> j;
@@ -221,15 +221,16 @@ TEST_CASE("a restart state of another version, a damaged one or none is refused,
     j["version"] = state_format_version + 1;
     std::ofstream(head) << j.dump();
     CHECK_THROWS_WITH(
-        read_state(dir, "run1"),
+        read_state(state_folder(dir), "run1"),
         Catch::Contains("format version " + std::to_string(state_format_version + 1) + ": expected version"));
     j = good;
     j["binary"]["fnv1a64"] = "0";
     std::ofstream(head) << j.dump();
-    CHECK_THROWS_WITH(read_state(dir, "run1"), Catch::Contains("damaged"));
+    CHECK_THROWS_WITH(read_state(state_folder(dir), "run1"), Catch::Contains("damaged"));
     j = good;
     j["format"] = "something-else";
     std::ofstream(head) << j.dump();
-    CHECK_THROWS_WITH(read_state(dir, "run1"), Catch::Contains("expected a collapse run's restart state"));
+    CHECK_THROWS_WITH(read_state(state_folder(dir), "run1"),
+                      Catch::Contains("expected a collapse run's restart state"));
     fs::remove_all(dir);
 }

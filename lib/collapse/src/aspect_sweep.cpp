@@ -4,11 +4,13 @@
 #include "granvisc/collapse/aspect_sweep.hpp"
 
 #include "aspect_sweep_parts.hpp"
+#include "granvisc/collapse/restart.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 namespace granvisc::collapse {
@@ -96,7 +98,7 @@ bool AspectSweepResult::completed() const {
 }
 
 AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepParams& p, const RunSettings& settings,
-                                   const std::function<bool()>& stop) {
+                                   const std::function<bool()>& stop, const std::filesystem::path& restart) {
     validate(p);
     validate(base);
     RunSettings rs = settings;
@@ -123,14 +125,38 @@ AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepPa
                std::sqrt(c.gravity * c.geometry.h0) / c.numerics.cell;
     };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost(x) > cost(y); });
+    // the runs' restart states, read before any run (a damaged one is refused)
+    auto run_dir = [&](std::size_t k) { return restart.empty() ? restart : restart / ("run-" + std::to_string(k)); };
+    std::vector<std::optional<StudyState>> states(na * nm);
+    for (std::size_t k = 0; k < states.size() && !restart.empty(); ++k)
+        if (std::filesystem::exists(run_dir(k) / "state.json")) states[k] = read_state(run_dir(k), run_dir(k).string());
     RunCallbacks cb;
     cb.stop = stop;
     const int workers = run_on_workers(order.size(), p.workers, p.threads_per_run, [&](std::size_t i) {
         const std::size_t k = order[i];
         AspectRun& r = out.runs[k];
         r.a = p.aspects[k / nm];
+        const std::filesystem::path dir = run_dir(k);
+        const std::optional<StudyState>& before = states[k];
+        if (before && !before->finished.empty()) {  // finished before: not run again
+            r.run = before->finished.front();
+            return;
+        }
+        RunCallbacks run_cb = cb;
+        if (!dir.empty())
+            run_cb.checkpoint = [&dir](const RunState& st) {
+                StudyState s;
+                s.current = st;
+                write_state(dir, s);
+            };
         try {
-            r.run = run_collapse(out.points[k / nm].case_, p.models[k % nm], rs, cb);
+            r.run = run_collapse(out.points[k / nm].case_, p.models[k % nm], rs, run_cb,
+                                 before && before->current ? &*before->current : nullptr);
+            if (!dir.empty() && (r.run.completed() || r.run.status == RunStatus::blow_up)) {
+                StudyState s;  // finished: a resumed sweep takes it as it is
+                s.finished = {r.run};
+                write_state(dir, s);
+            }
         } catch (const std::exception& e) {
             r.run.model = rheology::short_name(p.models[k % nm]);
             r.run.status = RunStatus::error;

@@ -280,9 +280,8 @@ std::string bin_name() {
 
 }  // namespace
 
-void write_state(const fs::path& folder, const StudyState& s_in) {
+void write_state(const fs::path& dir, const StudyState& s_in) {
     StudyState s = s_in;  // the visitors take references
-    const fs::path dir = folder / "restart";
     fs::create_directories(dir);
     json study = json::object();
     std::string bin;
@@ -308,13 +307,13 @@ void write_state(const fs::path& folder, const StudyState& s_in) {
     io::write_file_atomic(dir / "state.json", head.dump(1) + "\n");
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string f = it->path().filename().string();
-        if (f != name && f != "state.json") fs::remove(it->path(), ec);
+        const std::string f = it->path().filename().string();  // older binaries, a killed write's temporaries
+        if (f != name && f != "state.json" && f.rfind("state", 0) == 0 && it->is_regular_file())
+            fs::remove(it->path(), ec);
     }
 }
 
-StudyState read_state(const fs::path& folder, const std::string& shown) {
-    const fs::path dir = folder / "restart";
+StudyState read_state(const fs::path& dir, const std::string& shown) {
     const std::string named = "--resume " + io::quote(shown) + ": ";
     const std::string text = read_bytes(dir / "state.json");
     if (text.empty())
@@ -363,9 +362,11 @@ StudyState read_state(const fs::path& folder, const std::string& shown) {
     }
 }
 
+fs::path state_folder(const fs::path& folder) { return folder / "restart"; }
+
 void remove_state(const fs::path& folder) {
     std::error_code ec;
-    fs::remove_all(folder / "restart", ec);
+    fs::remove_all(state_folder(folder), ec);
 }
 
 std::vector<std::string> folder_files(const fs::path& folder) {

@@ -35,7 +35,7 @@ struct Checkpoints {
         st.series = fields->series();
         st.nonfinite = fields->nonfinite_json();
         st.files = folder_files(folder->staging());
-        write_state(folder->staging(), st);
+        write_state(state_folder(folder->staging()), st);
     }
 };
 

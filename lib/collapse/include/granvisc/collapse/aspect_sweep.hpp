@@ -28,6 +28,7 @@
 // cross at a = 0.86; h_inf <= h0 holds either way).
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -126,8 +127,12 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
 
 /// Runs the sweep. Throws std::invalid_argument for bad parameters (before any run); a run
 /// that does not complete is reported in its status. `stop` (optional) ends the runs early
-/// (status "interrupted").
+/// (status "interrupted"). With `restart` (a folder, restart.hpp) each run keeps its restart
+/// state in restart/run-K (K its index, a-major, models in their order) at its checkpoints and
+/// once it has finished (completed or blown up); a run whose state is there already goes
+/// on from it: a finished one is not run again, one in progress resumes, bitwise as if it had not
+/// stopped.
 AspectSweepResult run_aspect_sweep(const CollapseCase& base, const AspectSweepParams& p, const RunSettings& settings,
-                                   const std::function<bool()>& stop = {});
+                                   const std::function<bool()>& stop = {}, const std::filesystem::path& restart = {});
 
 }  // namespace granvisc::collapse

@@ -16,7 +16,8 @@
 // The folder: a study stopped by a signal, --max-steps or --max-wall is committed to DIR with
 // its state; a study killed (SIGKILL, a power cut) leaves its staging folder .DIR.tmp-PID-N
 // beside DIR, with the last state. resumable_folder(DIR) finds either; a finished study (every
-// model run to t_end, or a blow-up) has no state.
+// model run to t_end, or a blow-up) has no state. An aspect sweep (aspect_sweep.hpp) keeps its
+// scene in DIR/restart/state.json and each of its runs' states in DIR/restart/run-K/.
 #pragma once
 
 #include <filesystem>
@@ -46,15 +47,19 @@ struct StudyState {
     std::vector<std::string> files;  ///< the folder's files when written (relative; restart/ left out)
 };
 
-/// Write `s` into folder/restart/ (see above). Throws std::runtime_error on a failed write.
-void write_state(const std::filesystem::path& folder, const StudyState& s);
+/// Where an output folder keeps its state: folder/restart.
+std::filesystem::path state_folder(const std::filesystem::path& folder);
 
-/// The state in folder/restart/. Throws std::invalid_argument naming `shown` (the folder as the
+/// Write `s` into `dir` (state_folder(DIR), or an aspect sweep's run's folder in it: see above;
+/// created when missing). Throws std::runtime_error on a failed write.
+void write_state(const std::filesystem::path& dir, const StudyState& s);
+
+/// The state in `dir`. Throws std::invalid_argument naming `shown` (the folder as the
 /// user typed it) and what was expected: no state, another format or version, a binary missing,
 /// short or with another checksum.
 StudyState read_state(const std::filesystem::path& folder, const std::string& shown);
 
-/// Remove folder/restart/ (a finished study).
+/// Remove state_folder(folder) (a finished study).
 void remove_state(const std::filesystem::path& folder);
 
 /// The files of `folder`, relative, sorted, restart/ left out.
