@@ -17,3 +17,7 @@ add_test(NAME "cli: collapse stops cleanly on SIGINT and SIGTERM"
 # uninterrupted run's output, bitwise; --resume's refusals.
 add_test(NAME "cli: collapse resumed after --max-steps, SIGINT and SIGKILL ends bitwise as the run never stopped"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/collapse_resume.sh $<TARGET_FILE:granvisc> ${CMAKE_CURRENT_BINARY_DIR}/resume)
+# An aspect sweep stopped (--max-steps) or killed and resumed: its finished runs kept, its report
+# as the uninterrupted sweep's.
+add_test(NAME "cli: a resumed aspect sweep skips its finished collapses and ends as the sweep never stopped"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/collapse_resume_sweep.sh $<TARGET_FILE:granvisc> ${CMAKE_CURRENT_BINARY_DIR}/resume_sweep)
