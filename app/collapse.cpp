@@ -96,6 +96,9 @@ void resume_collapse_command(CollapseCommand& cmd, SceneCli& cli) {
     co::StudyResume r;
     r.folder = co::resumable_folder(dir);
     r.state = co::read_state(co::state_folder(r.folder), dir);
+    if (r.state.written_by != io::provenance())  // bitwise only within one build
+        warn(named + "the state was written by granvisc " + r.state.written_by.dump() + ", this is " +
+             io::provenance().dump() + ": the run may differ from one never interrupted");
     if (!resolve_into(cmd.schema, cli, cmd.scene, &r.state.scene)) return;
     const auto& allowed = resume_keys();
     for (const std::string& path : cmd.scene.flagged)

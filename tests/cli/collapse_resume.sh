@@ -3,7 +3,8 @@
 # points, resumed and killed again) and resumed ends bitwise as the same run never interrupted:
 # every file of the output folder byte for byte, summary.json and the --json document but for the
 # wall times (runs[].wall_s, runs[].stage_wall_s). The refusals: no such run, a finished run, a
-# folder without a state, another format version, a physics flag, --scene.
+# folder without a state, another format version, a physics flag, --scene; another build's state
+# warned about.
 # Usage: collapse_resume.sh GRANVISC WORKDIR
 set -u
 G=$1
@@ -132,4 +133,11 @@ refused "another format version" "format version 99: expected version 1" collaps
 refused "a physics flag" "--resume 'other': --cell cannot be given" collapse --resume other --cell 0.02
 refused "--scene" "--resume 'other': --scene cannot be given" collapse --resume other --scene x.json
 [ -s other/restart/state.json ] || fail "a refused resume touched the run"
+# a state of another build: resumed, with a warning (here at once stopped again by its budget)
+python3 -c 'import json, sys; p = sys.argv[1]; j = json.load(open(p)); j["granvisc"]["commit"] = "x"; json.dump(j, open(p, "w"))' \
+    other/restart/state.json
+"$G" collapse --resume other --max-steps 3 > other.out 2> other.err
+[ $? -eq 1 ] || fail "another build's state, --max-steps 3: expected exit 1 (the budget spent)"
+grep -q "warning: --resume 'other': the state was written by granvisc .*\"commit\":\"x\"" other.err ||
+    fail "another build's state: no warning: $(cat other.err)"
 echo "--max-steps, SIGINT and $kills SIGKILLs resumed: bitwise the uninterrupted run; refusals: exit 2"

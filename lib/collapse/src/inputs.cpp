@@ -91,7 +91,8 @@ std::vector<Parameter> parameters(Inputs& in) {
     rows.push_back(in_group(rh::boolean("force", in.force, "replace an existing output folder"), ParamGroup::output));
     rows.push_back(in_group(rh::boolean("clean_staging", in.clean_staging,
                                         "remove the staging folders (.NAME.tmp-PID-N beside --out) of runs that were "
-                                        "killed; without it they are named in a warning"),
+                                        "killed, with the restart states --resume goes on from; without it they are "
+                                        "named in a warning"),
                             ParamGroup::output));
     rows.push_back(
         in_group(rh::boolean("json", in.json, "print one JSON summary on stdout instead of text"), ParamGroup::output));

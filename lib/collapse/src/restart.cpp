@@ -355,6 +355,7 @@ StudyState read_state(const fs::path& dir, const std::string& shown) {
         }
         s.nonfinite = study.at("nonfinite");
         s.files = study.at("files").get<std::vector<std::string>>();
+        s.written_by = head.at("granvisc");
         return s;
     } catch (const std::exception& e) {
         throw std::invalid_argument(named + "the restart state in " + io::quote(dir.string(), 4096) + " is damaged (" +

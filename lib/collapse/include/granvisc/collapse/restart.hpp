@@ -45,6 +45,7 @@ struct StudyState {
     std::map<std::string, std::vector<axisym::PvdEntry>> series;
     nlohmann::json nonfinite = nlohmann::json::array();
     std::vector<std::string> files;  ///< the folder's files when written (relative; restart/ left out)
+    nlohmann::json written_by;       ///< read_state: the granvisc (version, commit) that wrote it
 };
 
 /// Where an output folder keeps its state: folder/restart.
