@@ -68,7 +68,7 @@ std::vector<Parameter> parameters(Inputs& in) {
                      .range(0, 256),
                  ParamGroup::numerics));
     const std::vector<Parameter> run = run_parameters(in.settings);
-    append(rows, rh::select_parameters(run, {"max_steps", "max_wall_s"}));
+    append(rows, rh::select_parameters(run, {"max_steps", "max_wall_s", "checkpoint_every_s"}));
     rows.push_back(runout_threshold_parameter(in.c));
     rows.push_back(in_group(rh::numbers("contour_levels", in.contour_levels, "",
                                         "deposit contours reported per run and compared between models, as fractions "
@@ -91,7 +91,8 @@ std::vector<Parameter> parameters(Inputs& in) {
     rows.push_back(in_group(rh::boolean("force", in.force, "replace an existing output folder"), ParamGroup::output));
     rows.push_back(in_group(rh::boolean("clean_staging", in.clean_staging,
                                         "remove the staging folders (.NAME.tmp-PID-N beside --out) of runs that were "
-                                        "killed; without it they are named in a warning"),
+                                        "killed, with the restart states --resume goes on from; without it they are "
+                                        "named in a warning"),
                             ParamGroup::output));
     rows.push_back(
         in_group(rh::boolean("json", in.json, "print one JSON summary on stdout instead of text"), ParamGroup::output));
