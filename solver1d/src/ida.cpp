@@ -93,6 +93,29 @@ void Ida::check(int flag, const char* function, double reached) const {
     throw IdaError(s.str(), function, name, reached);
 }
 
+bool Ida::advance(double tout, double& t, N_Vector y, N_Vector yp, const StepHook& stop, double scale,
+                  long max_steps) const {
+    double tn = 0;
+    check(IDAGetCurrentTime(mem_, &tn), "IDAGetCurrentTime", t * scale);
+    for (long steps = 0; tn < tout; ++steps) {
+        if (steps >= max_steps) {
+            std::ostringstream s;
+            s.precision(6);
+            s << "IDA/IDASolve: at " << independent_ << " = " << tn * scale << ", mxstep = " << max_steps
+              << " steps taken before reaching tout = " << tout * scale;
+            *message_ = s.str();
+            check(IDA_TOO_MUCH_WORK, "IDASolve", tn * scale);
+        }
+        if (stop && stop()) return false;
+        check(IDASolve(mem_, tout, &t, y, yp, IDA_ONE_STEP), "IDASolve", t * scale);  // t: where IDA stopped
+        tn = t;
+    }
+    check(IDAGetDky(mem_, tout, 0, y), "IDAGetDky", tn * scale);
+    check(IDAGetDky(mem_, tout, 1, yp), "IDAGetDky", tn * scale);
+    t = tout;
+    return true;
+}
+
 IdaStats Ida::stats() const {
     IdaStats st;
     long nre_ls = 0;

@@ -66,4 +66,29 @@ double bagnold_velocity(const LayerParams& p, double h, double z) {
     return c * (h * std::sqrt(h) - s * std::sqrt(s));
 }
 
+std::vector<double> face_velocities(const double* u, int nz, double scale) {
+    std::vector<double> out(nz + 1);
+    out[0] = scale * u[0];
+    for (int f = 1; f < nz; ++f) out[f] = scale * 0.5 * (u[f] + u[f + 1]);
+    out[nz] = scale * u[nz + 1];
+    return out;
+}
+
+void set_depth_profile(Station& st, const std::vector<FaceSample>& faces, double rho) {
+    const std::size_t n = faces.size();
+    for (auto* v : {&st.theta, &st.norm_d, &st.tau_xx, &st.tau_yy, &st.tau_zz, &st.tau_xz, &st.p}) v->resize(n);
+    for (std::size_t f = 0; f < n; ++f) {
+        const FaceSample& fs = faces[f];
+        const auto inv = rheology::deviatoric_invariants(fs.d);
+        st.theta[f] = inv.theta;
+        st.norm_d[f] = inv.norm;
+        const double two_eta = 2.0 * rho * fs.nu;
+        st.tau_xx[f] = two_eta * fs.d.xx;
+        st.tau_yy[f] = two_eta * fs.d.yy;
+        st.tau_zz[f] = two_eta * fs.d.zz;
+        st.tau_xz[f] = two_eta * fs.d.xz;
+        st.p[f] = fs.p;
+    }
+}
+
 }  // namespace granvisc::solver1d

@@ -38,6 +38,7 @@ struct Face {
     double nu = 0;            ///< [m^2/s]
     double eta_over_rho = 0;  ///< uncapped [m^2/s]
     double theta = 0;
+    double p = 0;  ///< lithostatic pressure [Pa]
 };
 
 Face face_state(const Problem1d& pb, const double* y, int f, bool full) {
@@ -48,12 +49,13 @@ Face face_state(const Problem1d& pb, const double* y, int f, bool full) {
     rheology::Sym3 d;
     d.xz = 0.5 * out.grad;
     const double z = f * pb.dz;
-    const double p = pb.prm->viscosity.rho * pb.g_cos * (pb.prm->depth - z);
+    const double p = std::fmax(pb.prm->viscosity.rho * pb.g_cos * (pb.prm->depth - z), 0.0);
     if (!full) {
-        out.nu = rheology::kinematic_viscosity(pb.prm->viscosity, d, std::fmax(p, 0.0));
+        out.nu = rheology::kinematic_viscosity(pb.prm->viscosity, d, p);
         return out;
     }
-    const auto yv = rheology::yield_viscosity(pb.prm->viscosity, d, std::fmax(p, 0.0));
+    out.p = p;
+    const auto yv = rheology::yield_viscosity(pb.prm->viscosity, d, p);
     out.eta_over_rho = yv.eta / pb.prm->viscosity.rho;
     out.nu = rheology::capped_kinematic_viscosity(pb.prm->viscosity, yv.eta);
     out.theta = rheology::deviatoric_invariants(d).theta;
@@ -87,7 +89,7 @@ int residual(double, N_Vector yy, N_Vector yp, N_Vector rr, void* user) {
 
 }  // namespace
 
-Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt) {
+Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt, const StepHook& stop) {
     validate(prm);
     validate(opt);
     const auto start = std::chrono::steady_clock::now();
@@ -124,8 +126,10 @@ Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt) {
     Layer1dResult res;
     double t = 0, tout = 1.0;
     while (true) {
-        const int flag = IDASolve(mem, tout, &t, y.get(), yp.get(), IDA_NORMAL);
-        ida.check(flag, "IDASolve", t * t_ref);  // t: where IDA stopped
+        if (!ida.advance(tout, t, y.get(), yp.get(), stop, t_ref, opt.ida.max_steps)) {
+            res.stopped = true;
+            break;
+        }
         double rate = 0;
         for (long i = 1; i < m - 1; ++i) rate = std::fmax(rate, std::fabs(yp[i]));
         if (rate < opt.steady_tol) {
@@ -137,6 +141,7 @@ Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt) {
     }
     res.t_steady = t * t_ref;
     res.stats = ida.stats();
+    if (res.stopped) return res;
 
     const double us_exact = bagnold_velocity(prm, prm.depth, prm.depth);
     const double* yv = y.data();
@@ -150,13 +155,27 @@ Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt) {
             res.error_max = std::fmax(res.error_max, std::fabs(res.u.back() - res.u_exact.back()) / us_exact);
     }
     res.surface_velocity = pb.u_ref * yv[opt.nz + 1];
+    Station& st = res.profile;
+    st.depth = prm.depth;
+    st.surface_velocity = res.surface_velocity;
+    st.u = face_velocities(yv, opt.nz, pb.u_ref);
+    std::vector<FaceSample> faces(opt.nz + 1);
+    double sum = 0;
+    for (double v : res.u) sum += v;
+    st.mean_velocity = sum / opt.nz;
     for (int f = 0; f <= opt.nz; ++f) {
         const Face fs = face_state(pb, yv, f, true);
+        faces[f].d.xz = 0.5 * fs.grad;
+        faces[f].p = fs.p;
+        faces[f].nu = fs.nu;
         if (!(fs.eta_over_rho >= prm.viscosity.nu_min && fs.eta_over_rho <= prm.viscosity.nu_max)) ++res.capped_faces;
         res.nu_max_used = std::fmax(res.nu_max_used, fs.nu);
         res.lode_max = std::fmax(res.lode_max, std::fabs(fs.theta));
         if (f == 0) res.basal_shear_stress = prm.viscosity.rho * fs.nu * fs.grad;
     }
+    set_depth_profile(st, faces, prm.viscosity.rho);
+    st.basal_shear_stress = res.basal_shear_stress;
+    st.lode_max = res.lode_max;
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return res;
 }

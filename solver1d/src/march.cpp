@@ -219,7 +219,8 @@ void add_shallowness_warning(const SpreadingParams& spread, std::vector<std::str
     warnings.push_back(s.str());
 }
 
-MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
+MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                        const StepHook& stop) {
     validate_quasi2d(prm, spread, opt);
     const auto start = std::chrono::steady_clock::now();
     const int n = opt.nz;
@@ -317,6 +318,7 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
         st.width_ratio = w;
         st.mean_velocity = pb.q * pb.U0 / (w * y[n + 2]);
         st.surface_velocity = y[n + 1] * pb.U0;
+        st.u = face_velocities(y.data(), n, pb.U0);
         st.basal_shear_stress = prm.viscosity.rho * ws.face[0].nu * ws.face[0].dudz;
         for (int f = 0; f <= n; ++f) faces[f] = FaceSample{ws.face[f].d, ws.face[f].p, ws.face[f].nu};
         // the inlet's du/dx is IDACalcIC's response to the imposed profile, not the march's:
@@ -328,8 +330,14 @@ MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, c
     double xs = 0;
     for (int s = 1; s <= opt.stations; ++s) {
         const double xout = pb.x_end * s / opt.stations;
-        const int flag = IDASolve(mem, xout, &xs, y.get(), yp.get(), IDA_NORMAL);
-        ida.check(flag, "IDASolve", xs * pb.L);  // xs: where IDA stopped
+        if (!ida.advance(xout, xs, y.get(), yp.get(), stop, pb.L, opt.ida.max_steps)) {  // asked to stop: no stations
+            MarchResult stopped;
+            stopped.formulation = Formulation::march;
+            stopped.stopped = true;
+            stopped.stats = ida.stats();
+            stopped.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            return stopped;
+        }
         sample(xs, s);
     }
     statistics.finish();

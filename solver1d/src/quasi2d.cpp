@@ -3,9 +3,10 @@
 
 namespace granvisc::solver1d {
 
-MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
-    return opt.formulation == Formulation::transient ? solve_transient(prm, spread, opt)
-                                                     : solve_march(prm, spread, opt);
+MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                          const StepHook& stop) {
+    return opt.formulation == Formulation::transient ? solve_transient(prm, spread, opt, stop)
+                                                     : solve_march(prm, spread, opt, stop);
 }
 
 }  // namespace granvisc::solver1d

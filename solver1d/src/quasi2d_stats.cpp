@@ -39,17 +39,10 @@ void Quasi2dStatistics::add(Station st, const std::vector<FaceSample>& faces, do
     const double g = prm_.gravity, eps = spread_.eps;
     double dmax = 0;
     std::vector<rheology::DeviatoricInvariants> inv(n + 1);
-    st.theta.resize(n + 1);
-    st.norm_d.resize(n + 1);
-    st.tau_xz.resize(n + 1);
-    st.p.resize(n + 1);
+    set_depth_profile(st, faces, prm_.viscosity.rho);
     for (int f = 0; f <= n; ++f) {
         inv[f] = rheology::deviatoric_invariants(faces[f].d);
         dmax = std::fmax(dmax, inv[f].norm);
-        st.theta[f] = inv[f].theta;
-        st.norm_d[f] = inv[f].norm;
-        st.tau_xz[f] = 2.0 * prm_.viscosity.rho * faces[f].nu * faces[f].d.xz;
-        st.p[f] = faces[f].p;
     }
     for (int f = 0; f <= n; ++f) {
         const FaceSample& fs = faces[f];

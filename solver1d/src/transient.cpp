@@ -76,16 +76,18 @@ void initial_state(const Problem& pb, double* y, double* id, double* constraints
 }
 
 /// Integrates with output times doubling from 1/4 L/U0 until the largest |y'| of the
-/// differential unknowns falls below opt.steady_tol, or t_max. Sets steady, steady_rate and
-/// t_steady.
+/// differential unknowns falls below opt.steady_tol, or t_max, or `stop` asks (before a step).
+/// Sets steady, steady_rate, t_steady (the time reached) and stopped.
 void integrate_to_steady(Ida& ida, const Problem& pb, const MarchOptions& opt, Vector& y, Vector& yp, const Vector& id,
-                         MarchResult& res) {
+                         const StepHook& stop, MarchResult& res) {
     const double t_ref = pb.L / pb.U0;  // [s] per unit of scaled time
     const long size = static_cast<long>(pb.nx) * pb.m;
     double t = 0, tout = 0.25;
     while (true) {
-        const int flag = IDASolve(ida.get(), tout, &t, y.get(), yp.get(), IDA_NORMAL);
-        ida.check(flag, "IDASolve", t * t_ref);  // t: where IDA stopped
+        if (!ida.advance(tout, t, y.get(), yp.get(), stop, t_ref, opt.ida.max_steps)) {
+            res.stopped = true;
+            break;
+        }
         double rate = 0;
         for (long j = 0; j < size; ++j)
             if (id[j] > 0) rate = std::fmax(rate, std::fabs(yp[j]));
@@ -136,6 +138,7 @@ void final_statistics(const Problem& pb, const LayerParams& prm, const Spreading
         st.width_ratio = pb.w[i];
         st.mean_velocity = pb.U0 * su * pb.dsigma;
         st.surface_velocity = pb.U0 * yi[n + 1];
+        st.u = face_velocities(yi, n, pb.U0);
         for (int f = 0; f <= n; ++f) {
             const double p = std::fmax(prm.viscosity.rho * pb.g_cos * pb.H * h * (1.0 - f * pb.dsigma), 0.0);
             faces[f] = FaceSample{ws.d[f], p, model.kinematic_viscosity(ws.d[f], p)};
@@ -183,12 +186,13 @@ void require_supercritical_inlet(const LayerParams& prm) {
     throw std::invalid_argument(s.str());
 }
 
-MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt) {
-    return solve_transient(prm, spread, opt, nullptr);
+MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                            const StepHook& stop) {
+    return solve_transient(prm, spread, opt, nullptr, stop);
 }
 
 MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
-                            TransientState* state) {
+                            TransientState* state, const StepHook& stop) {
     validate_quasi2d(prm, spread, opt);
     require_supercritical_inlet(prm);
     const auto start = std::chrono::steady_clock::now();
@@ -234,8 +238,14 @@ MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& sprea
 
     MarchResult res;
     res.formulation = Formulation::transient;
-    integrate_to_steady(ida, pb, opt, y, yp, id, res);
+    integrate_to_steady(ida, pb, opt, y, yp, id, stop, res);
     res.froude_inlet = pb.froude_inlet();
+    if (res.stopped) {  // asked to stop: no statistics of a state on its way
+        res.stats = ida.stats();
+        res.stats.residual_evals += pre.residual_evals;
+        res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return res;
+    }
     add_shallowness_warning(spread, res.warnings);
     if (!res.steady) {
         std::ostringstream s;

@@ -30,8 +30,18 @@ SweepRun hand_run(double eps, rh::Surface model) {
     r.eps = eps;
     r.model = model;
     MarchResult& m = r.result;
-    m.stations = {Station{0, 0.05, 1, 2, 3, 4, 0, {}, {}, {}, {}},
-                  Station{1, 0.04, 2, 1.5, 2.5, 3.5, 0.1, {}, {}, {}, {}}};
+    auto station = [](double x, double depth, double width, double mean, double surface, double basal, double lode) {
+        Station s;
+        s.x = x;
+        s.depth = depth;
+        s.width_ratio = width;
+        s.mean_velocity = mean;
+        s.surface_velocity = surface;
+        s.basal_shear_stress = basal;
+        s.lode_max = lode;
+        return s;
+    };
+    m.stations = {station(0, 0.05, 1, 2, 3, 4, 0), station(1, 0.04, 2, 1.5, 2.5, 3.5, 0.1)};
     m.lode_max = 0.1;
     m.lode_max_x = 0.5;
     m.lode_max_zh = 0.9;

@@ -10,6 +10,7 @@
 // captured here and returned as data).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -109,6 +110,10 @@ private:
     SUNLinearSolver ls_ = nullptr;
 };
 
+/// Asked before every IDA step; true stops the integration there (a sweep's worker threads each
+/// ask theirs, so a hook shared between threads must be thread-safe).
+using StepHook = std::function<bool()>;
+
 /// The IDA memory, with its last error message captured (IDASetErrHandlerFn).
 class Ida {
 public:
@@ -121,6 +126,14 @@ public:
     /// Throws IdaError when flag < 0, naming `function`, the flag and `reached`.
     void check(int flag, const char* function, double reached) const;
     IdaStats stats() const;
+    /// Integrates to tout step by step (IDA_ONE_STEP), asking `stop` (may be empty) before each
+    /// step: the steps IDA_NORMAL takes, then y, y' interpolated at tout (IDAGetDky) and t = tout.
+    /// Returns false when `stop` asked: t, y, y' are then those of the last step. `scale`: the
+    /// independent variable's unit in messages (t [s] per scaled unit, say). More than
+    /// `max_steps` steps on the way to tout fail as IDA_NORMAL fails (IDA_TOO_MUCH_WORK, which
+    /// IDA itself counts per call, so one step at a time it never would). Throws IdaError.
+    bool advance(double tout, double& t, N_Vector y, N_Vector yp, const StepHook& stop, double scale,
+                 long max_steps) const;
     const std::string& last_message() const { return *message_; }
 
 private:

@@ -21,8 +21,8 @@
 #pragma once
 
 #include <granvisc/rheology/rheology.hpp>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace granvisc::solver1d {
 
@@ -58,5 +58,43 @@ double bagnold_inertial_number(const LayerParams& p);
 /// The Bagnold velocity u(z) [m/s] at height z in [0, h] of a layer of depth h (NaN when there
 /// is no Bagnold solution).
 double bagnold_velocity(const LayerParams& p, double h, double z);
+
+/// One face of a station: the full strain-rate tensor of the solution, the pressure and the
+/// viscosity used.
+struct FaceSample {
+    rheology::Sym3 d;  ///< strain rate [1/s]
+    double p = 0;      ///< pressure [Pa]
+    double nu = 0;     ///< capped kinematic viscosity [m^2/s]
+};
+
+/// One output station of a run (the 1D mode's one station, x = 0; the quasi-2D stations).
+struct Station {
+    double x = 0;                   ///< [m]
+    double depth = 0;               ///< h [m]
+    double width_ratio = 1;         ///< b(x) / b(0) [-]
+    double mean_velocity = 0;       ///< Q / (b h) [m/s]
+    double surface_velocity = 0;    ///< u_s [m/s]
+    double basal_shear_stress = 0;  ///< tau_xz at the bed [Pa]
+    double lode_max = 0;            ///< max |theta| over its flowing faces [rad]
+    /// the depth profile at the faces z / h = f / N_z, f = 0 (the bed) .. N_z (the surface):
+    std::vector<double> u;       ///< downslope velocity [m/s] (face_velocities)
+    std::vector<double> theta;   ///< Lode angle of D [rad]
+    std::vector<double> norm_d;  ///< ||D|| = sqrt(tr(D^2)/2) [1/s] (eq. 8)
+    std::vector<double> tau_xx, tau_yy, tau_zz,
+        tau_xz;             ///< deviatoric stress 2 rho nu D [Pa] (tau_xy = tau_yz = 0: plane shear, or the axis)
+    std::vector<double> p;  ///< pressure [Pa]; the stress is -p I + tau (positive in tension)
+};
+
+/// The velocity at the N_z + 1 faces of a column whose solver keeps u at the cell centres:
+/// `u` holds N_z + 2 values (u_b at the bed, the N_z cell centres, u_s at the surface), times
+/// `scale` [m/s]. Face 0 is u_b, face N_z is u_s, an interior face the mean of its two cells:
+/// the piecewise-linear profile through the centres whose slope at each face is the solver's
+/// two-point face gradient (the du/dz in D_xz, ||D|| and tau_xz), so its depth integral by the
+/// trapezoidal rule differs from the solver's midpoint flux by dsigma u_1 / 2 = O(dz^2).
+std::vector<double> face_velocities(const double* u, int nz, double scale);
+
+/// The depth profile of `st` from its N_z + 1 faces (u is not touched): theta, ||D||, tau = 2 rho
+/// nu D (rho: the mixture density [kg/m^3]) and p.
+void set_depth_profile(Station& st, const std::vector<FaceSample>& faces, double rho);
 
 }  // namespace granvisc::solver1d

@@ -55,12 +55,14 @@ struct Layer1dResult {
     int capped_faces = 0;           ///< faces where eta/rho is outside [nu_min, nu_max] (top face included)
     double nu_max_used = 0;         ///< largest nu over the faces [m^2/s]
     double basal_shear_stress = 0;  ///< tau_xz(0) [Pa]
+    Station profile;                ///< the layer as one station (x = 0): u and the tensor fields at the faces
+    bool stopped = false;           ///< the step hook asked to stop: only t_steady (the time reached) and stats set
     IdaStats stats;
     double wall_s = 0;  ///< wall time of the solve [s]
 };
 
-/// Runs the 1D mode. Throws std::invalid_argument for bad parameters (before any work) and
-/// IdaError when IDA fails.
-Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt);
+/// Runs the 1D mode; `stop` is asked before every IDA step (ida.hpp). Throws
+/// std::invalid_argument for bad parameters (before any work) and IdaError when IDA fails.
+Layer1dResult solve_layer1d(const LayerParams& prm, const Layer1dOptions& opt, const StepHook& stop = {});
 
 }  // namespace granvisc::solver1d

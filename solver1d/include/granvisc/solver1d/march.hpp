@@ -133,22 +133,6 @@ void add_shallowness_warning(const SpreadingParams& spread, std::vector<std::str
 /// std::invalid_argument naming the field.
 void validate_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
 
-/// One output station.
-struct Station {
-    double x = 0;                   ///< [m]
-    double depth = 0;               ///< h [m]
-    double width_ratio = 1;         ///< b(x) / b(0) [-]
-    double mean_velocity = 0;       ///< Q / (b h) [m/s]
-    double surface_velocity = 0;    ///< u_s [m/s]
-    double basal_shear_stress = 0;  ///< tau_xz at the bed [Pa]
-    double lode_max = 0;            ///< max |theta| over its flowing faces [rad]
-    /// the depth profile at the faces z / h = f / N_z, f = 0 (the bed) .. N_z (the surface):
-    std::vector<double> theta;   ///< Lode angle of D [rad]
-    std::vector<double> norm_d;  ///< ||D|| = sqrt(tr(D^2)/2) [1/s] (eq. 8)
-    std::vector<double> tau_xz;  ///< shear stress 2 rho nu D_xz [Pa]
-    std::vector<double> p;       ///< pressure [Pa]
-};
-
 struct MarchResult {
     std::vector<Station> stations;       ///< the inlet (x = 0) first
     double lode_max = 0;                 ///< max |theta| over the flowing region [rad]
@@ -163,6 +147,7 @@ struct MarchResult {
     double froude_inlet = 0;             ///< mean velocity / sqrt(g H cos zeta) at the inlet [-]
     double froude_outlet = 0;            ///< the same at the last station, with its depth [-]
     Formulation formulation = Formulation::march;  ///< which solver produced it
+    bool stopped = false;    ///< the step hook asked to stop: stations and statistics are empty, stats those reached
     bool steady = true;      ///< transient: the steady criterion held before t_max (march: steady by construction)
     double t_steady = 0;     ///< transient: time at which it held [s]
     double steady_rate = 0;  ///< transient: max |dU/dt|, |dh/dt| (scaled) at the end [-]
@@ -172,8 +157,10 @@ struct MarchResult {
     double wall_s = 0;
 };
 
-/// Runs the quasi-2D mode. Throws std::invalid_argument for bad parameters (before any work)
-/// and IdaError when IDA fails (naming the station x [m] reached).
-MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
+/// Runs the quasi-2D mode; `stop` is asked before every step (ida.hpp). Throws
+/// std::invalid_argument for bad parameters (before any work) and IdaError when IDA fails
+/// (naming the station x [m] reached).
+MarchResult solve_march(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                        const StepHook& stop = {});
 
 }  // namespace granvisc::solver1d

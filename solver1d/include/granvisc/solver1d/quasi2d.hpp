@@ -8,7 +8,8 @@
 
 namespace granvisc::solver1d {
 
-/// One quasi-2D run in the formulation opt.formulation selects.
-MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
+/// One quasi-2D run in the formulation opt.formulation selects; `stop` asked before every step.
+MarchResult solve_quasi2d(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                          const StepHook& stop = {});
 
 }  // namespace granvisc::solver1d

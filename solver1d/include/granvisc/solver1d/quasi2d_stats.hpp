@@ -11,7 +11,7 @@
 //   * the dissipated power 4 rho nu ||D||^2 dV (b(0) = 1 m), binned over theta, and its share at
 //     |theta| < 5 deg; a station carries the length dx it is given (right-endpoint rule);
 //   * faces where the uncapped eta / rho lies outside [nu_min, nu_max] (every station);
-//   * the station's depth profile at its faces: theta, ||D||, tau_xz = 2 rho nu D_xz, p.
+//   * the station's depth profile at its faces (set_depth_profile, layer.hpp).
 // A station given dx = 0 (the inlet: an imposed plane profile) sets only its own lode_max and
 // is left out of the other statistics.
 #pragma once
@@ -22,13 +22,6 @@
 
 namespace granvisc::solver1d {
 
-/// One face of a station: the full tensor of the solution, pressure and the viscosity used.
-struct FaceSample {
-    rheology::Sym3 d;  ///< strain rate [1/s]
-    double p = 0;      ///< pressure [Pa]
-    double nu = 0;     ///< capped kinematic viscosity [m^2/s]
-};
-
 class Quasi2dStatistics {
 public:
     /// `length`: L = H / eps [m] (for eq. 45). Sets the bins of res. The parameters are copied
@@ -36,8 +29,8 @@ public:
     Quasi2dStatistics(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt, double length,
                       MarchResult& res);
     Quasi2dStatistics(const LayerParams&, const SpreadingParams&, const MarchOptions&, double, MarchResult&&) = delete;
-    /// Adds station st (x, depth, width_ratio set) with its N_z + 1 faces; dx [m] is the length it
-    /// stands for (0: the inlet). Sets st.lode_max and appends st to the result's stations.
+    /// Adds station st (x, depth, width_ratio and the velocity profile u set) with its N_z + 1 faces; dx [m] is the
+    /// length it stands for (0: the inlet). Sets st.lode_max and appends st to the result's stations.
     void add(Station st, const std::vector<FaceSample>& faces, double dx);
     /// Sets the power fraction at |theta| < 5 deg.
     void finish();

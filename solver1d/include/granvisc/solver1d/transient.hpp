@@ -103,10 +103,12 @@ double inlet_froude(const LayerParams& prm);
 void require_supercritical_inlet(const LayerParams& prm);
 
 /// Runs the transient quasi-2D formulation (opt.nx, opt.steady_tol, opt.t_max; opt.stations
-/// is not used: the output stations are the N_x + 1 grid stations). Throws
-/// std::invalid_argument for bad parameters and a subcritical inlet (before any work) and
+/// is not used: the output stations are the N_x + 1 grid stations). `stop` is asked before every
+/// IDA step (ida.hpp); when it asks, the run ends there with `stopped` set and no stations.
+/// Throws std::invalid_argument for bad parameters and a subcritical inlet (before any work) and
 /// IdaError when IDA fails (naming the time t [s] reached).
-MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt);
+MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
+                            const StepHook& stop = {});
 
 /// The final state of a transient run, for checks: u (scaled by U0, station-major, N_z + 2
 /// values per station, inlet first) and h [m] per station, and the scales.
@@ -120,6 +122,6 @@ struct TransientState {
 };
 /// As solve_transient, also returning the final state.
 MarchResult solve_transient(const LayerParams& prm, const SpreadingParams& spread, const MarchOptions& opt,
-                            TransientState* state);
+                            TransientState* state, const StepHook& stop = {});
 
 }  // namespace granvisc::solver1d
