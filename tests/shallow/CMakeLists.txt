@@ -1,6 +1,6 @@
 # tests/shallow: the inclined-layer study (lib/shallow): auto's choice per epsilon and the report,
 # and the `granvisc shallow` command (run as a built binary).
-add_executable(test_shallow test_auto_choice.cpp test_report.cpp)
+add_executable(test_shallow test_auto_choice.cpp test_report.cpp test_sweep.cpp)
 target_link_libraries(test_shallow PRIVATE granvisc_catch_main granvisc::shallow granvisc::warnings)
 catch_discover_tests(test_shallow EXTRA_ARGS --warn NoTests TEST_PREFIX "shallow: ")
 

@@ -37,16 +37,17 @@ std::vector<EpsChoice> choose_per_eps(const SweepResult& res, const solver1d::La
 }
 
 AutoSweep run_sweep_with_auto(const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread,
-                              const solver1d::MarchOptions& march, const SweepParams& sweep, bool want_auto) {
-    AutoSweep out{run_sweep(layer, spread, march, sweep), sweep.models, {}};
-    if (!want_auto) return out;
+                              const solver1d::MarchOptions& march, const SweepParams& sweep, bool want_auto,
+                              const SweepStop& stop) {
+    AutoSweep out{run_sweep(layer, spread, march, sweep, stop), sweep.models, {}};
+    if (!want_auto || out.result.stopped) return out;
     out.choices = choose_per_eps(out.result, layer, sweep.tol);
     bool need_mn = false;
     for (const auto& c : out.choices) need_mn |= c.choice.surface != rh::Surface::drucker_prager;
     if (need_mn && !contains(out.models, rh::Surface::matsuoka_nakai)) {
         SweepParams with_mn = sweep;
         with_mn.models.push_back(rh::Surface::matsuoka_nakai);
-        out.result = run_sweep(layer, spread, march, with_mn);
+        out.result = run_sweep(layer, spread, march, with_mn, stop);
         out.models = with_mn.models;
     }
     return out;

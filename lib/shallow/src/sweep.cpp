@@ -5,7 +5,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -71,10 +73,74 @@ double extreme_rel_diff(const std::vector<solver1d::Station>& a, const std::vect
     return out;
 }
 
+/// The runs of `out` on `threads` workers; with `stop`, all of them on pool threads while the
+/// calling thread asks `stop` after every step (see sweep.hpp).
+void run_all(std::vector<SweepRun>& runs, const solver1d::LayerParams& prm, const solver1d::SpreadingParams& spread,
+             const solver1d::MarchOptions& opt, int threads, const SweepStop& stop, SweepResult& out) {
+    std::atomic<std::size_t> next{0}, done{0};
+    std::atomic<long> steps{0};
+    std::atomic<bool> stopping{false};
+    std::atomic<int> working{0};
+    std::mutex mu;
+    std::condition_variable woke;
+    const solver1d::StepHook step = [&] {
+        if (stopping.load()) return true;
+        steps.fetch_add(1);
+        woke.notify_one();
+        return false;
+    };
+    auto worker = [&]() {
+        for (std::size_t i = next++; i < runs.size(); i = next++) {
+            SweepRun& r = runs[i];
+            if (stopping.load()) {
+                r.stopped = true;
+                continue;
+            }
+            solver1d::LayerParams p = prm;
+            p.viscosity.surface = r.model;
+            solver1d::SpreadingParams sp = spread;
+            sp.eps = r.eps;
+            try {
+                r.result = solver1d::solve_quasi2d(p, sp, opt, stop ? step : solver1d::StepHook{});
+                r.stopped = r.result.stopped;
+            } catch (const std::exception& e) {
+                r.error = e.what();
+            }
+            if (!r.stopped) done.fetch_add(1);
+        }
+        working.fetch_sub(1);
+        woke.notify_one();
+    };
+    const int nt = std::min<int>(threads, static_cast<int>(runs.size()));
+    working.store(nt);
+    std::vector<std::thread> pool;
+    for (int t = stop ? 0 : 1; t < nt; ++t) pool.emplace_back(worker);
+    if (!stop) {
+        worker();
+    } else {
+        long seen = -1;
+        while (working.load() > 0) {
+            {
+                std::unique_lock<std::mutex> lock(mu);
+                woke.wait_for(lock, std::chrono::milliseconds(50),
+                              [&] { return steps.load() != seen || working.load() == 0; });
+            }
+            seen = steps.load();
+            if (!stopping.load() && stop(SweepProgress{done.load(), runs.size(), seen})) {
+                stopping.store(true);
+                out.stopped = true;
+                out.steps_at_stop = steps.load();
+            }
+        }
+    }
+    for (auto& t : pool) t.join();
+    out.runs_done = done.load();
+}
+
 }  // namespace
 
 SweepResult run_sweep(const solver1d::LayerParams& prm, const solver1d::SpreadingParams& spread,
-                      const solver1d::MarchOptions& opt, const SweepParams& sweep) {
+                      const solver1d::MarchOptions& opt, const SweepParams& sweep, const SweepStop& stop) {
     validate(prm);
     validate(spread);
     validate(opt);
@@ -99,26 +165,11 @@ SweepResult run_sweep(const solver1d::LayerParams& prm, const solver1d::Spreadin
             r.model = m;
             out.runs.push_back(r);
         }
-    std::atomic<std::size_t> next{0};
-    auto worker = [&]() {
-        for (std::size_t i = next++; i < out.runs.size(); i = next++) {
-            SweepRun& r = out.runs[i];
-            solver1d::LayerParams p = prm;
-            p.viscosity.surface = r.model;
-            solver1d::SpreadingParams sp = spread;
-            sp.eps = r.eps;
-            try {
-                r.result = solver1d::solve_quasi2d(p, sp, opt);
-            } catch (const std::exception& e) {
-                r.error = e.what();
-            }
-        }
-    };
-    const int nt = std::min<int>(sweep.threads, static_cast<int>(out.runs.size()));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < nt; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+    run_all(out.runs, prm, spread, opt, sweep.threads, stop, out);
+    if (out.stopped) {
+        out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return out;
+    }
 
     const std::size_t nm = sweep.models.size();
     const std::size_t idp = static_cast<std::size_t>(

@@ -41,8 +41,9 @@ struct AutoSweep {
 };
 
 /// run_sweep; with `want_auto`, auto's choices (sweep.tol its tolerance), and the sweep again
-/// with MN when an epsilon needs it and sweep.models lacks it.
+/// with MN when an epsilon needs it and sweep.models lacks it (not after a stopped sweep).
 AutoSweep run_sweep_with_auto(const solver1d::LayerParams& layer, const solver1d::SpreadingParams& spread,
-                              const solver1d::MarchOptions& march, const SweepParams& sweep, bool want_auto);
+                              const solver1d::MarchOptions& march, const SweepParams& sweep, bool want_auto,
+                              const SweepStop& stop = {});
 
 }  // namespace granvisc::shallow

@@ -14,8 +14,13 @@
 //   * the threshold: the smallest epsilon at which MC or MN differs from DP by more than tol in
 //     either quantity, interpolated log-linearly between the sweep's epsilons; NaN (JSON null)
 //     when no epsilon of the sweep exceeds it, the smallest epsilon when all do.
+// Stopping: with a stop hook the runs go to worker threads and the calling thread watches them,
+// asking the hook after every IDA step any worker takes (and at least every 50 ms); once it asks,
+// every worker stops before its next step (each takes at most the step it is in), no further run
+// starts, and the result is `stopped`, without analysis.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,6 +46,7 @@ struct SweepRun {
     double flux_rel_diff_vs_dp = 0;         ///< mean velocity relative difference vs DP (extreme, signed) [-]
     double basal_shear_rel_diff_vs_dp = 0;  ///< basal shear stress relative difference vs DP [-]
     std::string error;                      ///< non-empty when the run failed (an solver1d::IdaError message)
+    bool stopped = false;                   ///< stopped by the stop hook, or never started because of it
 };
 
 struct SweepResult {
@@ -49,11 +55,22 @@ struct SweepResult {
     double lode_exponent_all = 0;  ///< the same fit over every epsilon of the sweep
     double eps_threshold = 0;      ///< see above; NaN when no epsilon exceeds tol
     double wall_s = 0;
+    bool stopped = false;       ///< the stop hook asked: the runs are incomplete, the fields above unset
+    long steps_at_stop = 0;     ///< IDA steps begun by all workers when the stop took effect
+    std::size_t runs_done = 0;  ///< runs completed (not stopped)
 };
+
+/// Where a sweep is, for its stop hook.
+struct SweepProgress {
+    std::size_t runs_done = 0, runs = 0;  ///< completed runs, of all
+    long steps = 0;                       ///< IDA steps begun by all workers
+};
+/// Asked from the calling thread only (the hook may call into an interpreter); true stops the sweep.
+using SweepStop = std::function<bool(const SweepProgress&)>;
 
 /// Runs the sweep. prm.viscosity.surface is overridden per run. Throws std::invalid_argument
 /// for bad parameters (before any run); a failed run is reported in its `error`, not thrown.
 SweepResult run_sweep(const solver1d::LayerParams& prm, const solver1d::SpreadingParams& spread,
-                      const solver1d::MarchOptions& opt, const SweepParams& sweep);
+                      const solver1d::MarchOptions& opt, const SweepParams& sweep, const SweepStop& stop = {});
 
 }  // namespace granvisc::shallow
