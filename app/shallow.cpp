@@ -3,7 +3,10 @@
 //
 // Parses options into the solver1d parameter structs, runs the study (shallow/study.hpp, on
 // granvisc::solver1d), prints text (default) or one JSON document (--json), draws max|theta|
-// against epsilon with --svg. No physics here. Angles in degrees at the command line only (_deg), radians inside.
+// against epsilon with --svg, writes the depth profiles and their figures with --out DIR
+// (shallow/outputs.hpp). Ctrl-C (SIGINT), SIGTERM or SIGHUP stop the runs within a step and end
+// by that signal (exit status 130, 143, 129) before any file is written. No physics here. Angles in degrees at the
+// command line only (_deg), radians inside.
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -21,8 +24,10 @@
 #include "granvisc/shallow/study.hpp"
 #include "granvisc/shallow/sweep.hpp"
 #include "granvisc/shallow/inputs.hpp"
+#include "granvisc/shallow/outputs.hpp"
 #include "scene_cli.hpp"
 #include "shallow_figure.hpp"
+#include "stop_signals.hpp"
 #include "subcommands.hpp"
 
 namespace granvisc::app {
@@ -45,16 +50,46 @@ struct ShallowCommand {
     }
 };
 
+/// --out checked before any work; true when given.
+bool check_out(ShallowCommand& cmd) {
+    if (!cmd.scene.set("output.folder")) return false;
+    cmd.in.out = io::check_output_target("--out", cmd.in.out, io::TargetKind::folder, cmd.in.force).string();
+    return true;
+}
+
+/// The --out folder of the runs (the document gets its "output"), or nothing without --out.
+void write_out(ShallowCommand& cmd, json& doc, const std::vector<shallow::ProfileRun>& runs,
+               const shallow::OutputContext& ctx) {
+    shallow::add_output(doc, cmd.in.out, runs);
+    shallow::write_output_folder(cmd.in.out, cmd.in.force, doc, runs, ctx, cmd.scene);
+}
+
 void run_1d(ShallowCommand& cmd) {
     const shallow::Inputs& o = cmd.in;
     const std::vector<rh::Surface> models = shallow::check_1d(o, cmd.scene);
+    const bool have_out = check_out(cmd);
     if (dry_run_stop(cmd.dry_run)) return;
+    const StopSignals stop_signals;
     if (!o.json) std::cout << shallow::layer1d_text_header(o.layer, o.one_d);
-    const auto runs = shallow::run_1d(o, models, [&](const shallow::Layer1dRun& r) {
-        if (const std::string w = shallow::layer1d_warning(r.model, r.result); !w.empty()) warn(w);
-        if (!o.json) std::cout << shallow::layer1d_text_row(r.model, r.result);
-    });
-    if (o.json) print_json(shallow::layer1d_document(runs, o, cmd.scene));
+    const auto runs = shallow::run_1d(
+        o, models,
+        [&](const shallow::Layer1dRun& r) {
+            if (const std::string w = shallow::layer1d_warning(r.model, r.result); !w.empty()) warn(w);
+            if (!o.json) std::cout << shallow::layer1d_text_row(r.model, r.result);
+        },
+        [] { return stop_signal() != 0; });
+    if (runs.size() < models.size())
+        die_of_signal(stop_signal(), "after " + std::to_string(runs.size()) + " of " + std::to_string(models.size()) +
+                                         " runs, before any file was written");
+    json doc = shallow::layer1d_document(runs, o, cmd.scene);
+    if (have_out) {
+        shallow::OutputContext ctx;
+        ctx.layer = &o.layer;
+        for (const auto& r : runs) ctx.error_max.push_back(r.result.error_max);
+        write_out(cmd, doc, shallow::profile_runs(runs), ctx);
+    }
+    if (o.json) print_json(doc);
+    else if (have_out) std::cout << "Wrote " << io::shell_quote(o.out) << "\n";
 }
 
 void run_quasi2d(ShallowCommand& cmd) {
@@ -62,17 +97,30 @@ void run_quasi2d(ShallowCommand& cmd) {
     const bool want_auto = shallow::check_quasi2d(o, cmd.scene);
     if (cmd.scene.set("output.svg"))
         o.svg = io::check_output_target("--svg", o.svg, io::TargetKind::file, o.force).string();
+    const bool have_out = check_out(cmd);
     if (dry_run_stop(cmd.dry_run)) return;
 
-    const shallow::AutoSweep s = shallow::run_quasi2d(o, want_auto);
+    const StopSignals stop_signals;
+    const shallow::AutoSweep s =
+        shallow::run_quasi2d(o, want_auto, [](const shallow::SweepProgress&) { return stop_signal() != 0; });
+    if (s.result.stopped)
+        die_of_signal(stop_signal(), shallow::stopped_sweep_text(s) + ", before any file was written");
     for (const auto& w : shallow::sweep_warnings(s.result)) warn(w);
     if (!o.svg.empty()) io::write_file_atomic(o.svg, lode_svg(s.result, o.sweep, o.spread.shallow_eps_max));
+    json doc = shallow::quasi2d_document(s, o, cmd.scene);
+    if (have_out) {
+        shallow::OutputContext ctx;
+        ctx.layer = &o.layer;
+        ctx.flow_floor = o.march.flow_floor;
+        write_out(cmd, doc, shallow::profile_runs(s.result), ctx);
+    }
     if (o.json) {
-        print_json(shallow::quasi2d_document(s, o, cmd.scene));
+        print_json(doc);
         return;
     }
     std::cout << shallow::sweep_text(s, o.layer, o.spread, o.march, o.sweep);
     if (!o.svg.empty()) std::cout << "Wrote " << io::shell_quote(o.svg) << "\n";
+    if (have_out) std::cout << "Wrote " << io::shell_quote(o.out) << "\n";
 }
 
 void run_shallow(ShallowCommand& cmd) {
@@ -97,6 +145,7 @@ void setup_shallow(CLI::App& app) {
         "  granvisc shallow                                  the 7-eps sweep, DP/MC/MN, N_z = 64\n"
         "  granvisc shallow --eps 0.01,0.1 --svg lode.svg --json\n"
         "  granvisc shallow --mode 1d --nz 256               error against the Bagnold profile\n"
+        "  granvisc shallow --eps 0.01,0.1 --out layer       depth profiles (CSV, JSON) and theta(x, z) maps (SVG)\n"
         "Norm ||A|| = sqrt(tr(A^2)/2) (eq. 8); simple shear has ||D|| = |du/dz|/2. Lode angle < 0 in\n"
         "compression (one negative, two positive principal rates).");
     sub->callback([cmd, cli] {

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <vector>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -162,4 +164,111 @@ TEST_CASE("shallow: the layer's declared parameters are its scene keys, refused 
         CHECK_THAT(r.err, Catch::Contains(path + ": " + shown.str() + " " + p.unit + " is out of range: expected " +
                                           granvisc::rheology::range_text(p)));
     }
+}
+
+namespace {
+
+/// The numbers of a CSV file by column name (its '#' line skipped).
+std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& p) {
+    std::istringstream in(granvisc::test::slurp(p));
+    std::string line;
+    std::vector<std::string> names;
+    std::map<std::string, std::vector<double>> cols;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream cells(line);
+        std::string cell;
+        std::size_t k = 0;
+        if (names.empty()) {
+            while (std::getline(cells, cell, ',')) names.push_back(cell);
+            continue;
+        }
+        while (std::getline(cells, cell, ',')) cols[names.at(k++)].push_back(std::stod(cell));
+    }
+    return cols;
+}
+
+}  // namespace
+
+TEST_CASE("shallow CLI: --out writes the 1D profiles, whose CSV and JSON are the --json numbers", "[solver1d][cli]") {
+    const auto dir = granvisc::test::fresh_dir("shallow", "out1d") / "layer";
+    const auto r = run_cli("shallow --mode 1d --nz 32 --models dp,mn --json --out '" + dir.string() + "'");
+    REQUIRE(r.code == 0);
+    const json d = json::parse(r.out);
+    REQUIRE(d["output"]["folder"] == dir.string());
+    for (const auto& f : d["output"]["files"]) CHECK(std::filesystem::exists(dir / f.get<std::string>()));
+    CHECK(json::parse(granvisc::test::slurp(dir / "summary.json")) == d);
+    const json prof = json::parse(granvisc::test::slurp(dir / "profiles.json"));
+    CHECK(prof["units"]["runs[].stations[].u[]"] == "m/s");
+    CHECK(prof["scene"] == d["scene"]);
+    for (std::size_t k = 0; k < 2; ++k) {
+        const json& run = d["runs"][k];
+        const std::string model = run["model"];
+        INFO(model);
+        auto cols = read_csv(dir / ("profiles_" + model + ".csv"));
+        REQUIRE(cols["u_m_per_s"].size() == 33);
+        CHECK(cols["u_m_per_s"].back() == Approx(run["surface_velocity"].get<double>()).epsilon(1e-14));
+        CHECK(cols["tau_xz_Pa"].front() == Approx(run["basal_shear_stress"].get<double>()).epsilon(1e-14));
+        // below the surface, the faces' u against Bagnold's to twice the run's own (cell-centre) error
+        double e = 0;
+        for (std::size_t f = 0; f < 32; ++f)
+            e = std::fmax(e, std::fabs(cols["u_m_per_s"][f] - cols["u_exact_m_per_s"][f]));
+        CHECK(e / run["surface_velocity_exact"].get<double>() <= 2 * run["error_max_rel"].get<double>());
+        CHECK(cols["u_exact_m_per_s"].back() == Approx(run["surface_velocity_exact"].get<double>()).epsilon(1e-14));
+        const json& js = prof["runs"][k]["stations"][0];
+        for (const char* key : {"u", "tau_xz", "p", "normD"})
+            for (std::size_t f = 0; f < 33; ++f) {
+                const std::string c = key == std::string("normD") ? "normD_per_s"
+                                      : key == std::string("u")   ? "u_m_per_s"
+                                      : key == std::string("p")   ? "p_Pa"
+                                                                  : "tau_xz_Pa";
+                CHECK(js[key][f].get<double>() == Approx(cols[c][f]).epsilon(1e-14));
+            }
+    }
+    CHECK(granvisc::test::slurp(dir / "velocity.svg").find("Bagnold") != std::string::npos);
+    // an existing folder: refused without --force (exit 2, one line, untouched), replaced with it
+    const auto again = run_cli("shallow --mode 1d --nz 16 --models dp --out '" + dir.string() + "'");
+    CHECK(again.code == 2);
+    CHECK(line_count(again.err) == 1);
+    CHECK_THAT(again.err, Catch::Contains(dir.string()));
+    CHECK(std::filesystem::exists(dir / "profiles_mn.csv"));
+    const auto forced = run_cli("shallow --mode 1d --nz 16 --models dp --force --out '" + dir.string() + "'");
+    CHECK(forced.code == 0);
+    CHECK_THAT(forced.out, Catch::Contains("Wrote"));
+    CHECK_FALSE(std::filesystem::exists(dir / "profiles_mn.csv"));
+    std::filesystem::remove_all(dir.parent_path());
+}
+
+TEST_CASE("shallow CLI: --out writes the quasi-2D profiles and maps, a failed run writes nothing", "[solver1d][cli]") {
+    const auto dir = granvisc::test::fresh_dir("shallow", "out2d") / "sweep";
+    const auto r = run_cli("shallow --eps 0.05 --models dp,mn --nz 8 --nx 4 --json --out '" + dir.string() + "'");
+    REQUIRE(r.code == 0);
+    const json d = json::parse(r.out);
+    REQUIRE(d["runs"].size() == 2);
+    for (const auto& run : d["runs"]) {
+        const std::string model = run["model"];
+        INFO(model);
+        auto cols = read_csv(dir / ("profiles_" + model + "_eps0.05.csv"));
+        const json& stations = run["stations"];
+        REQUIRE(cols["u_m_per_s"].size() == stations.size() * 9);
+        for (std::size_t i = 0; i < stations.size(); ++i) {
+            CHECK(cols["depth_m"][i * 9] == Approx(stations[i]["depth"].get<double>()).epsilon(1e-14));
+            CHECK(cols["u_m_per_s"][i * 9 + 8] == Approx(stations[i]["surface_velocity"].get<double>()).epsilon(1e-14));
+            CHECK(cols["tau_xz_Pa"][i * 9] == Approx(stations[i]["basal_shear_stress"].get<double>()).epsilon(1e-14));
+            CHECK(std::fabs(cols["u_m_per_s"][i * 9]) <= 1e-12 * cols["u_m_per_s"][i * 9 + 8]);  // no slip
+        }
+        CHECK(std::filesystem::exists(dir / ("theta_" + model + "_eps0.05.svg")));
+    }
+    const auto text = run_cli("shallow --eps 0.05 --models dp --nz 8 --nx 4 --out '" + dir.string() + "' --force");
+    CHECK(text.code == 0);
+    CHECK_THAT(text.out, Catch::Contains("Wrote ") && Catch::Contains(dir.string()));
+    // a failed computation (IDA's step limit) and a refusal leave no folder
+    const auto failed = dir.parent_path() / "failed";
+    CHECK(run_cli("shallow --eps 0.05 --models dp --max-steps 3 --out '" + failed.string() + "'").code == 1);
+    CHECK(run_cli("shallow --eps 0.05 --models xx --out '" + failed.string() + "'").code == 2);
+    CHECK_FALSE(std::filesystem::exists(failed));
+    const auto bad = run_cli("shallow --eps 0.05 --out ''");
+    CHECK(bad.code == 2);
+    CHECK(line_count(bad.err) == 1);
+    std::filesystem::remove_all(dir.parent_path());
 }

@@ -111,8 +111,14 @@ std::vector<Parameter> parameters(Inputs& in) {
         in_group(rh::text("svg", in.svg, "quasi2d: write max|theta| against eps (log-log, with eq. 45) to this file")
                      .optional(),
                  G::output),
+        in_group(rh::text("folder", in.out,
+                          "write the depth profiles (CSV, JSON) and their figures (SVG) to this folder (created "
+                          "fresh; refused if it exists, unless --force)")
+                     .optional()
+                     .named_by("--out"),
+                 G::output),
         in_group(rh::boolean("json", in.json, "print one JSON document on stdout"), G::output),
-        in_group(rh::boolean("force", in.force, "overwrite an existing --svg file"), G::output),
+        in_group(rh::boolean("force", in.force, "overwrite an existing --svg file or --out folder"), G::output),
     };
     for (auto& p : more) rows.push_back(std::move(p));
     return rows;

@@ -2,6 +2,7 @@
 #include "granvisc/shallow/study.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "granvisc/io/document.hpp"
@@ -57,10 +58,11 @@ std::vector<Layer1dRun> run_1d(const Inputs& in, const std::vector<rh::Surface>&
         p.viscosity.surface = m;
         Layer1dRun run{m, {}};
         try {
-            run.result = s1::solve_layer1d(p, in.one_d);
+            run.result = s1::solve_layer1d(p, in.one_d, stop);
         } catch (const s1::IdaError& e) {
             throw std::runtime_error(std::string(rh::short_name(m)) + ": " + e.what());
         }
+        if (run.result.stopped) break;
         runs.push_back(std::move(run));
         if (each) each(runs.back());
     }
@@ -88,14 +90,33 @@ bool check_quasi2d(Inputs& in, const scene::Resolution& r) {
     return want_auto;
 }
 
-AutoSweep run_quasi2d(Inputs& in, bool want_auto) {
-    AutoSweep s = run_sweep_with_auto(in.layer, in.spread, in.march, in.sweep, want_auto);
+AutoSweep run_quasi2d(Inputs& in, bool want_auto, const SweepStop& stop) {
+    AutoSweep s = run_sweep_with_auto(in.layer, in.spread, in.march, in.sweep, want_auto, stop);
     in.sweep.models = s.models;
+    if (s.result.stopped) return s;
     for (const auto& run : s.result.runs)
         if (!run.error.empty())
             throw std::runtime_error("eps " + io::significant(run.eps) + ", " + rh::short_name(run.model) + ": " +
                                      run.error);
     return s;
+}
+
+std::vector<ProfileRun> profile_runs(const std::vector<Layer1dRun>& runs) {
+    std::vector<ProfileRun> out;
+    for (const auto& run : runs)
+        out.push_back({run.model, std::numeric_limits<double>::quiet_NaN(), {run.result.profile}});
+    return out;
+}
+
+std::vector<ProfileRun> profile_runs(const SweepResult& res) {
+    std::vector<ProfileRun> out;
+    for (const auto& run : res.runs) out.push_back({run.model, run.eps, run.result.stations});
+    return out;
+}
+
+std::string stopped_sweep_text(const AutoSweep& s) {
+    return "after " + std::to_string(s.result.runs_done) + " of " + std::to_string(s.result.runs.size()) +
+           " runs of the sweep (" + std::to_string(s.result.steps_at_stop) + " IDA steps)";
 }
 
 nlohmann::json quasi2d_document(const AutoSweep& s, const Inputs& in, const scene::Resolution& r) {

@@ -26,6 +26,7 @@ struct Inputs {
     solver1d::Layer1dOptions one_d;
     SweepParams sweep;
     std::string svg;  ///< the quasi-2D figure ("": none)
+    std::string out;  ///< the output folder of the depth profiles (outputs.hpp; "": none)
     bool json = false, force = false;
 };
 

@@ -17,6 +17,7 @@
 #include "granvisc/scene/scene.hpp"
 #include "granvisc/shallow/auto_choice.hpp"
 #include "granvisc/shallow/inputs.hpp"
+#include "granvisc/shallow/profiles.hpp"
 #include "granvisc/solver1d/layer1d.hpp"
 
 namespace granvisc::shallow {
@@ -34,9 +35,9 @@ struct Layer1dRun {
     solver1d::Layer1dResult result;
 };
 
-/// 1D: one run per surface, `each` called after each (the text row); `stop` returning true
-/// ends the study before the next run. A failed run throws std::runtime_error "dp: <IDA's
-/// message>".
+/// 1D: one run per surface, `each` called after each (the text row); `stop`, asked before
+/// every IDA step, ends the study there (the stopped run is not kept: fewer runs than models).
+/// A failed run throws std::runtime_error "dp: <IDA's message>".
 std::vector<Layer1dRun> run_1d(const Inputs& in, const std::vector<rheology::Surface>& models,
                                const std::function<void(const Layer1dRun&)>& each = {},
                                const std::function<bool()>& stop = {});
@@ -48,9 +49,18 @@ nlohmann::json layer1d_document(const std::vector<Layer1dRun>& runs, const Input
 /// returns whether auto is asked for.
 bool check_quasi2d(Inputs& in, const scene::Resolution& r);
 
-/// Quasi-2D: the sweep with auto's choices (in.sweep.models becomes the surfaces run). A failed
+/// Quasi-2D: the sweep with auto's choices (in.sweep.models becomes the surfaces run); `stop`
+/// as for run_sweep (a stopped sweep returns with result.stopped, nothing thrown). A failed
 /// run throws std::runtime_error "eps 0.01, mc: <message>".
-AutoSweep run_quasi2d(Inputs& in, bool want_auto);
+AutoSweep run_quasi2d(Inputs& in, bool want_auto, const SweepStop& stop = {});
+
+/// Quasi-2D: what a stopped sweep did: "after 3 of 21 runs of the sweep (1234 IDA steps)".
+std::string stopped_sweep_text(const AutoSweep& s);
+
+/// The runs' stations for the output folder (profiles.hpp): 1D, each run's one station (eps NaN).
+std::vector<ProfileRun> profile_runs(const std::vector<Layer1dRun>& runs);
+/// Quasi-2D: each run of the sweep, in the document's order.
+std::vector<ProfileRun> profile_runs(const SweepResult& res);
 
 /// Quasi-2D: the document "shallow-quasi2d".
 nlohmann::json quasi2d_document(const AutoSweep& s, const Inputs& in, const scene::Resolution& r);
