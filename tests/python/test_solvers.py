@@ -295,3 +295,54 @@ def test_shallow_quasi2d_gives_depth_profiles_that_agree_with_its_stations():
         largest = np.where(flowing, th, 0).max(axis=1)
         assert np.all(largest <= np.array([s["lode_max_deg"] for s in st]) * (1 + 1e-12) + 1e-12)
         assert np.any(largest > 0)
+
+
+def test_shallow_quasi2d_gives_u_of_z_consistent_with_the_stations_flux_and_surface_velocity():
+    run = granvisc.shallow(SHALLOW_Q2D, progress=False)
+    doc = run["document"]
+    nz = SHALLOW_Q2D["numerics"]["nz"]
+    assert run["units"]["u"] == "m/s" and run["units"]["z"] == "m"
+    for k, r in enumerate(doc["runs"]):
+        st = r["stations"]
+        u, z = run["u"][k], run["z"][k]
+        assert u.shape == z.shape == (len(st), nz + 1)
+        np.testing.assert_allclose(run["depth"][k], [s["depth"] for s in st], rtol=1e-12)
+        np.testing.assert_allclose(z, run["depth"][k][:, None] * run["sigma"][None, :], rtol=1e-14)
+        assert np.all(np.abs(u[:, 0]) <= 1e-12 * u[:, -1])  # no slip (an algebraic row, to IDA's tolerance)
+        np.testing.assert_allclose(u[:, -1], [s["surface_velocity"] for s in st], rtol=1e-12)
+        assert np.all(np.diff(u, axis=1) >= 0)  # faster towards the surface
+        # the flux per unit width: the faces' trapezoidal rule against the solver's midpoint
+        # sum, whose difference is O(dz^2) (half a cell at the bed)
+        trapezoid = np.trapz(u, z, axis=1) / run["depth"][k]
+        mean = np.array([s["mean_velocity"] for s in st])
+        gap = mean - trapezoid
+        assert np.all(gap >= 0) and np.all(gap <= u[:, 1] / nz)
+
+
+def test_a_stop_from_the_callback_ends_a_quasi2d_sweep_within_a_step():
+    calls = []
+
+    def progress(fraction, time):
+        calls.append(fraction)
+        return len(calls) >= 20
+
+    scene = dict(SHALLOW_Q2D, geometry={"eps": [0.01, 0.02, 0.05]})
+    run = granvisc.shallow(scene, progress=progress)
+    assert run["document"] == {}  # a stopped sweep gives no document
+    assert len(calls) == 20  # not asked again once it said stop
+    assert all(f < 1 for f in calls)
+
+
+def test_ctrl_c_stops_a_quasi2d_sweep_and_raises_keyboard_interrupt():
+    calls = []
+
+    def progress(fraction, time):
+        calls.append(fraction)
+        if len(calls) == 10:
+            signal.raise_signal(signal.SIGINT)
+
+    scene = dict(SHALLOW_Q2D, geometry={"eps": [0.01, 0.02, 0.05]})
+    with pytest.raises(KeyboardInterrupt, match="runs of the sweep"):
+        granvisc.shallow(scene, progress=progress)
+    assert len(calls) <= 11  # at this call or the next
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

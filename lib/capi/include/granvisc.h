@@ -101,9 +101,11 @@ typedef struct granvisc_result granvisc_result;
 
 /** granvisc_run's progress: `fraction` [0, 1] of the whole study done, `time` [s] the simulated
  *  time of the current collapse run (0 for the shallow solver), `user` as given to granvisc_run.
- *  Called before every time step of a collapse (the auto pilot's included) and before each run
- *  of the shallow solver; a nonzero return asks the study to stop cleanly: the current run ends
- *  after its step with the state it reached (GRANVISC_STOPPED). It must not throw or longjmp. */
+ *  Called before every time step of a collapse (the auto pilot's included) and of a 1D shallow
+ *  run, and after every IDA step of a quasi-2D shallow sweep (from the calling thread, while the
+ *  sweep's workers run; at least every 50 ms); a nonzero return asks the study to stop cleanly:
+ *  the current run ends after its step with the state it reached (GRANVISC_STOPPED; a stopped
+ *  shallow study gives no document). It must not throw or longjmp. */
 typedef int (*granvisc_progress)(double fraction, double time, void* user);
 
 /** granvisc_result_status: completed; a failed computation (the command line's exit code 1: a
@@ -133,9 +135,10 @@ typedef int (*granvisc_progress)(double fraction, double time, void* user);
  *              eq. 8), "M/theta_deg" [deg] (Lode angle, 0 at rest), "M/eta" [Pa s];
  *    shallow   mode 1d: per model "M/z" (n_z) [m], "M/u" and "M/u_exact" (n_z) [m/s] (Bagnold;
  *              NaN when none); mode quasi2d, over the document's runs and their stations:
- *              "eps" (n_run) [1], "x" (n_run, n_station) [m], "sigma" (n_face) [1] (z / h of
- *              the faces), and (n_run, n_station, n_face) "theta_deg" [deg], "normD" [1/s],
- *              "tau_xz" [Pa] (2 rho nu D_xz), "p" [Pa].
+ *              "eps" (n_run) [1], "x" and "depth" (n_run, n_station) [m], "sigma" (n_face) [1]
+ *              (z / h of the faces), and (n_run, n_station, n_face) "z" [m], "u" [m/s] (from
+ *              the solver's cell centres, solver1d/README.md), "theta_deg" [deg], "normD"
+ *              [1/s], "tau_xx", "tau_yy", "tau_zz", "tau_xz" [Pa] (2 rho nu D), "p" [Pa].
  *  Returns NULL only when out of memory; never throws. */
 GRANVISC_C_API granvisc_result* granvisc_run(const char* command, const char* scene_file, const char* scene_json,
                                              granvisc_progress progress, void* user);

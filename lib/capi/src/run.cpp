@@ -5,7 +5,7 @@
 // app/shallow.cpp), so a key or value is refused in its words - and run through the library
 // study the command line runs (collapse/study.hpp, shallow/study.hpp), which gives the document.
 // The fields are taken from the states the runs hand over (collapse) or from the results
-// (shallow 1D). Every exception ends here: a refusal (std::invalid_argument) is
+// (shallow). Every exception ends here: a refusal (std::invalid_argument) is
 // GRANVISC_REFUSED, any other GRANVISC_FAILED.
 #include <cstddef>
 #include <exception>
@@ -14,6 +14,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "capi_state.hpp"
@@ -227,10 +228,11 @@ void run_collapse(granvisc_result& res, const json& file, UserProgress& progress
     }
 }
 
-/// The quasi-2D runs' depth profiles (march.hpp, Station), stacked over the runs (the
-/// document's order) and their stations: "x" (runs, stations) [m], "sigma" (faces) [1] the faces'
-/// z / h, and (runs, stations, faces) "theta_deg" [deg], "normD" [1/s], "tau_xz" [Pa], "p" [Pa].
-/// None when the runs differ in their stations or faces.
+/// The quasi-2D runs' depth profiles (layer.hpp, Station), stacked over the runs (the
+/// document's order) and their stations: "x", "depth" (runs, stations) [m], "sigma" (faces) [1]
+/// the faces' z / h, and (runs, stations, faces) "z" [m], "u" [m/s] (face_velocities: from the
+/// solver's cell centres), "theta_deg" [deg], "normD" [1/s], "tau_xx", "tau_yy", "tau_zz",
+/// "tau_xz" [Pa] (2 rho nu D), "p" [Pa]. None when the runs differ in their stations or faces.
 void add_station_profiles(granvisc_result& res, const sh::SweepResult& sweep) {
     const auto& runs = sweep.runs;
     if (runs.empty() || runs.front().result.stations.empty()) return;
@@ -241,26 +243,40 @@ void add_station_profiles(granvisc_result& res, const sh::SweepResult& sweep) {
         for (const auto& st : run.result.stations)
             if (st.theta.size() != nf) return;
     }
-    std::vector<double> eps, x, sigma(nf), theta, norm_d, tau, p;
+    std::vector<double> eps, x, depth, sigma(nf), z, theta;
     for (std::size_t f = 0; f < nf; ++f) sigma[f] = static_cast<double>(f) / static_cast<double>(nf - 1);
+    using Field = std::vector<double> granvisc::solver1d::Station::*;
+    const std::vector<std::tuple<const char*, const char*, Field>> fields = {
+        {"u", "m/s", &granvisc::solver1d::Station::u},
+        {"normD", "1/s", &granvisc::solver1d::Station::norm_d},
+        {"tau_xx", "Pa", &granvisc::solver1d::Station::tau_xx},
+        {"tau_yy", "Pa", &granvisc::solver1d::Station::tau_yy},
+        {"tau_zz", "Pa", &granvisc::solver1d::Station::tau_zz},
+        {"tau_xz", "Pa", &granvisc::solver1d::Station::tau_xz},
+        {"p", "Pa", &granvisc::solver1d::Station::p}};
+    std::vector<std::vector<double>> values(fields.size());
     for (const auto& run : runs) {
         eps.push_back(run.eps);
         for (const auto& st : run.result.stations) {
             x.push_back(st.x);
+            depth.push_back(st.depth);
+            for (double s : sigma) z.push_back(s * st.depth);
             for (double t : st.theta) theta.push_back(t * 180.0 / granvisc::rheology::pi);
-            norm_d.insert(norm_d.end(), st.norm_d.begin(), st.norm_d.end());
-            tau.insert(tau.end(), st.tau_xz.begin(), st.tau_xz.end());
-            p.insert(p.end(), st.p.begin(), st.p.end());
+            for (std::size_t k = 0; k < fields.size(); ++k) {
+                const std::vector<double>& v = st.*std::get<2>(fields[k]);
+                values[k].insert(values[k].end(), v.begin(), v.end());
+            }
         }
     }
     const std::size_t n = runs.size();
     res.add("eps", "1", {n}, eps);
     res.add("x", "m", {n, nst}, x);
+    res.add("depth", "m", {n, nst}, depth);
     res.add("sigma", "1", {nf}, sigma);
+    res.add("z", "m", {n, nst, nf}, z);
     res.add("theta_deg", "deg", {n, nst, nf}, theta);
-    res.add("normD", "1/s", {n, nst, nf}, norm_d);
-    res.add("tau_xz", "Pa", {n, nst, nf}, tau);
-    res.add("p", "Pa", {n, nst, nf}, p);
+    for (std::size_t k = 0; k < fields.size(); ++k)
+        res.add(std::get<0>(fields[k]), std::get<1>(fields[k]), {n, nst, nf}, std::move(values[k]));
 }
 
 void run_shallow(granvisc_result& res, const json& file, UserProgress& progress) {
@@ -301,7 +317,15 @@ void run_shallow(granvisc_result& res, const json& file, UserProgress& progress)
         res.message = "stopped before the sweep";
         return;
     }
-    const sh::AutoSweep s = sh::run_quasi2d(in, want_auto);
+    const sh::AutoSweep s = sh::run_quasi2d(in, want_auto, [&](const sh::SweepProgress& p) {
+        progress.fraction = static_cast<double>(p.runs_done) / static_cast<double>(p.runs);
+        return progress.stop();
+    });
+    if (s.result.stopped) {
+        res.status = GRANVISC_STOPPED;
+        res.message = "stopped " + sh::stopped_sweep_text(s) + ", before any document";
+        return;
+    }
     for (const auto& w : sh::sweep_warnings(s.result)) res.warn(w);
     res.document = sh::quasi2d_document(s, in, r).dump(2);
     add_station_profiles(res, s.result);

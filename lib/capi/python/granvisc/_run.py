@@ -204,19 +204,23 @@ def shallow(scene: Scene = None, *, progress: Union[None, bool, ProgressCallback
 
     scene and keys: as for collapse (`granvisc shallow --print-scene` lists the keys), e.g.
     ``geometry={"mode": "1d"}, numerics={"nz": 128}``; a bad key or value raises ValueError
-    in the command line's words. progress: as for collapse (called before each 1D run; the
-    quasi-2D sweep runs to its end). A failed IDA solve raises RunError.
+    in the command line's words. progress: as for collapse (called before every IDA step of a 1D
+    run; in quasi-2D after every step any of the sweep's worker threads takes, from this thread);
+    returning True stops within a step (each worker ends the step it is in), and a stopped study
+    returns an empty "document" and no arrays; Ctrl-C does the same and raises KeyboardInterrupt.
+    A failed IDA solve raises RunError.
 
     Returns a dict: "document" the --json document ("shallow-1d" or "shallow-quasi2d"), "units"
     the unit of each array, and
       1d: "model" (names), "z" (n_z,) [m] (cell centres), "u" and "u_exact" (n_model, n_z)
         [m/s] (the steady velocity and Bagnold's, NaN when there is none);
       quasi2d: per run of the document's "runs" (eps-major): "eps" (n_run,), "model" (names),
-        "x" (n_run, n_station) [m], "sigma" (n_face,) the faces' z / h (0: the bed, 1: the
-        surface), and the depth profile at every station (n_run, n_station, n_face):
-        "theta_deg" [deg] (Lode angle), "normD" [1/s] (||D|| = sqrt(tr(D^2)/2), eq. 8),
-        "tau_xz" [Pa] (shear stress 2 rho nu D_xz), "p" [Pa]. (The velocity lives at the cell
-        centres of the solver and is not kept per station.)"""
+        "x" and "depth" (n_run, n_station) [m], "sigma" (n_face,) the faces' z / h (0: the bed,
+        1: the surface), and the depth profile at every station (n_run, n_station, n_face):
+        "z" [m] (sigma times the depth), "u" [m/s] (the velocity at the faces, from the
+        solver's cell centres: solver1d/README.md), "theta_deg" [deg] (Lode angle), "normD"
+        [1/s] (||D|| = sqrt(tr(D^2)/2), eq. 8), "tau_xx", "tau_yy", "tau_zz", "tau_xz" [Pa]
+        (the deviatoric stress 2 rho nu D; the stress is -p I + tau), "p" [Pa]."""
     status, message, doc, arrays = run("shallow", "shallow", scene, keys, progress)
     out: Fields = {"document": doc, "units": {}}
     models: List[str] = [name[:-2] for name in arrays if name.endswith("/z")]
