@@ -24,7 +24,6 @@
 #include "granvisc/shallow/study.hpp"
 #include "granvisc/shallow/sweep.hpp"
 #include "granvisc/shallow/inputs.hpp"
-#include "granvisc/shallow/outputs.hpp"
 #include "scene_cli.hpp"
 #include "shallow_figure.hpp"
 #include "stop_signals.hpp"
@@ -50,24 +49,10 @@ struct ShallowCommand {
     }
 };
 
-/// --out checked before any work; true when given.
-bool check_out(ShallowCommand& cmd) {
-    if (!cmd.scene.set("output.folder")) return false;
-    cmd.in.out = io::check_output_target("--out", cmd.in.out, io::TargetKind::folder, cmd.in.force).string();
-    return true;
-}
-
-/// The --out folder of the runs (the document gets its "output"), or nothing without --out.
-void write_out(ShallowCommand& cmd, json& doc, const std::vector<shallow::ProfileRun>& runs,
-               const shallow::OutputContext& ctx) {
-    shallow::add_output(doc, cmd.in.out, runs);
-    shallow::write_output_folder(cmd.in.out, cmd.in.force, doc, runs, ctx, cmd.scene);
-}
-
 void run_1d(ShallowCommand& cmd) {
     const shallow::Inputs& o = cmd.in;
     const std::vector<rh::Surface> models = shallow::check_1d(o, cmd.scene);
-    const bool have_out = check_out(cmd);
+    const bool have_out = shallow::check_out(cmd.in, cmd.scene);
     if (dry_run_stop(cmd.dry_run)) return;
     const StopSignals stop_signals;
     if (!o.json) std::cout << shallow::layer1d_text_header(o.layer, o.one_d);
@@ -82,12 +67,7 @@ void run_1d(ShallowCommand& cmd) {
         die_of_signal(stop_signal(), "after " + std::to_string(runs.size()) + " of " + std::to_string(models.size()) +
                                          " runs, before any file was written");
     json doc = shallow::layer1d_document(runs, o, cmd.scene);
-    if (have_out) {
-        shallow::OutputContext ctx;
-        ctx.layer = &o.layer;
-        for (const auto& r : runs) ctx.error_max.push_back(r.result.error_max);
-        write_out(cmd, doc, shallow::profile_runs(runs), ctx);
-    }
+    if (have_out) shallow::write_out(o, runs, doc, cmd.scene);
     if (o.json) print_json(doc);
     else if (have_out) std::cout << "Wrote " << io::shell_quote(o.out) << "\n";
 }
@@ -97,7 +77,7 @@ void run_quasi2d(ShallowCommand& cmd) {
     const bool want_auto = shallow::check_quasi2d(o, cmd.scene);
     if (cmd.scene.set("output.svg"))
         o.svg = io::check_output_target("--svg", o.svg, io::TargetKind::file, o.force).string();
-    const bool have_out = check_out(cmd);
+    const bool have_out = shallow::check_out(cmd.in, cmd.scene);
     if (dry_run_stop(cmd.dry_run)) return;
 
     const StopSignals stop_signals;
@@ -108,12 +88,7 @@ void run_quasi2d(ShallowCommand& cmd) {
     for (const auto& w : shallow::sweep_warnings(s.result)) warn(w);
     if (!o.svg.empty()) io::write_file_atomic(o.svg, lode_svg(s.result, o.sweep, o.spread.shallow_eps_max));
     json doc = shallow::quasi2d_document(s, o, cmd.scene);
-    if (have_out) {
-        shallow::OutputContext ctx;
-        ctx.layer = &o.layer;
-        ctx.flow_floor = o.march.flow_floor;
-        write_out(cmd, doc, shallow::profile_runs(s.result), ctx);
-    }
+    if (have_out) shallow::write_out(o, s, doc, cmd.scene);
     if (o.json) {
         print_json(doc);
         return;

@@ -346,3 +346,14 @@ def test_ctrl_c_stops_a_quasi2d_sweep_and_raises_keyboard_interrupt():
         granvisc.shallow(scene, progress=progress)
     assert len(calls) <= 11  # at this call or the next
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_shallow_output_folder_writes_what_out_writes(tmp_path):
+    folder = tmp_path / "layer"
+    run = granvisc.shallow(SHALLOW_Q2D, progress=False, output={"folder": str(folder)})
+    out = run["document"]["output"]
+    assert out["folder"] == str(folder)
+    assert sorted(p.name for p in folder.iterdir()) == sorted(out["files"])
+    assert json.loads((folder / "summary.json").read_text()) == run["document"]
+    with pytest.raises(ValueError, match="exists"):  # refused without force, as --out refuses it
+        granvisc.shallow(SHALLOW_Q2D, progress=False, output={"folder": str(folder)})

@@ -105,7 +105,8 @@ typedef struct granvisc_result granvisc_result;
  *  run, and after every IDA step of a quasi-2D shallow sweep (from the calling thread, while the
  *  sweep's workers run; at least every 50 ms); a nonzero return asks the study to stop cleanly:
  *  the current run ends after its step with the state it reached (GRANVISC_STOPPED; a stopped
- *  shallow study gives no document). It must not throw or longjmp. */
+ *  quasi-2D sweep gives no document, a stopped 1D study that of its completed runs). It must
+ *  not throw or longjmp. */
 typedef int (*granvisc_progress)(double fraction, double time, void* user);
 
 /** granvisc_result_status: completed; a failed computation (the command line's exit code 1: a

@@ -288,6 +288,7 @@ void run_shallow(granvisc_result& res, const json& file, UserProgress& progress)
     sh::finish(in);
     if (in.mode == "1d") {
         const std::vector<granvisc::rheology::Surface> models = sh::check_1d(in, r);
+        const bool have_out = sh::check_out(in, r);
         std::size_t done = 0;
         const auto runs = sh::run_1d(
             in, models,
@@ -296,7 +297,9 @@ void run_shallow(granvisc_result& res, const json& file, UserProgress& progress)
                 if (const std::string w = sh::layer1d_warning(run.model, run.result); !w.empty()) res.warn(w);
             },
             [&] { return progress.stop(); });
-        res.document = sh::layer1d_document(runs, in, r).dump(2);
+        json doc = sh::layer1d_document(runs, in, r);
+        if (have_out && runs.size() == models.size()) sh::write_out(in, runs, doc, r);
+        res.document = doc.dump(2);
         for (const auto& run : runs) {
             const std::string m = granvisc::rheology::short_name(run.model);
             const std::size_t n = run.result.z.size();
@@ -312,6 +315,7 @@ void run_shallow(granvisc_result& res, const json& file, UserProgress& progress)
         return;
     }
     const bool want_auto = sh::check_quasi2d(in, r);
+    const bool have_out = sh::check_out(in, r);
     if (progress.stop()) {
         res.status = GRANVISC_STOPPED;
         res.message = "stopped before the sweep";
@@ -327,7 +331,9 @@ void run_shallow(granvisc_result& res, const json& file, UserProgress& progress)
         return;
     }
     for (const auto& w : sh::sweep_warnings(s.result)) res.warn(w);
-    res.document = sh::quasi2d_document(s, in, r).dump(2);
+    json doc = sh::quasi2d_document(s, in, r);
+    if (have_out) sh::write_out(in, s, doc, r);
+    res.document = doc.dump(2);
     add_station_profiles(res, s.result);
     progress.fraction = 1;
     progress.stop();

@@ -6,9 +6,11 @@
 #include <stdexcept>
 
 #include "granvisc/io/document.hpp"
+#include "granvisc/io/files.hpp"
 #include "granvisc/io/number.hpp"
 #include "granvisc/io/quote.hpp"
 #include "granvisc/rheology/registry.hpp"
+#include "granvisc/shallow/outputs.hpp"
 #include "granvisc/shallow/report.hpp"
 
 namespace granvisc::shallow {
@@ -112,6 +114,30 @@ std::vector<ProfileRun> profile_runs(const SweepResult& res) {
     std::vector<ProfileRun> out;
     for (const auto& run : res.runs) out.push_back({run.model, run.eps, run.result.stations});
     return out;
+}
+
+bool check_out(Inputs& in, const scene::Resolution& r) {
+    if (!r.set("output.folder")) return false;
+    in.out = io::check_output_target("--out", in.out, io::TargetKind::folder, in.force).string();
+    return true;
+}
+
+void write_out(const Inputs& in, const std::vector<Layer1dRun>& runs, nlohmann::json& doc, const scene::Resolution& r) {
+    OutputContext ctx;
+    ctx.layer = &in.layer;
+    for (const auto& run : runs) ctx.error_max.push_back(run.result.error_max);
+    const std::vector<ProfileRun> profiles = profile_runs(runs);
+    add_output(doc, in.out, profiles);
+    write_output_folder(in.out, in.force, doc, profiles, ctx, r);
+}
+
+void write_out(const Inputs& in, const AutoSweep& s, nlohmann::json& doc, const scene::Resolution& r) {
+    OutputContext ctx;
+    ctx.layer = &in.layer;
+    ctx.flow_floor = in.march.flow_floor;
+    const std::vector<ProfileRun> profiles = profile_runs(s.result);
+    add_output(doc, in.out, profiles);
+    write_output_folder(in.out, in.force, doc, profiles, ctx, r);
 }
 
 std::string stopped_sweep_text(const AutoSweep& s) {

@@ -207,7 +207,9 @@ def shallow(scene: Scene = None, *, progress: Union[None, bool, ProgressCallback
     in the command line's words. progress: as for collapse (called before every IDA step of a 1D
     run; in quasi-2D after every step any of the sweep's worker threads takes, from this thread);
     returning True stops within a step (each worker ends the step it is in), and a stopped study
-    returns an empty "document" and no arrays; Ctrl-C does the same and raises KeyboardInterrupt.
+    returns an empty "document" and no arrays in quasi-2D (1D: the runs completed); Ctrl-C stops
+    the same way and raises KeyboardInterrupt. output={"folder": DIR} writes the folder --out
+    writes.
     A failed IDA solve raises RunError.
 
     Returns a dict: "document" the --json document ("shallow-1d" or "shallow-quasi2d"), "units"

@@ -62,6 +62,15 @@ std::vector<ProfileRun> profile_runs(const std::vector<Layer1dRun>& runs);
 /// Quasi-2D: each run of the sweep, in the document's order.
 std::vector<ProfileRun> profile_runs(const SweepResult& res);
 
+/// --out (output.folder): checked before any work (io::check_output_target, in.out made the path
+/// to write); false when not given.
+bool check_out(Inputs& in, const scene::Resolution& r);
+
+/// The --out folder of the 1D runs (outputs.hpp), `doc` (their document) given its "output".
+void write_out(const Inputs& in, const std::vector<Layer1dRun>& runs, nlohmann::json& doc, const scene::Resolution& r);
+/// The --out folder of the sweep, `doc` given its "output".
+void write_out(const Inputs& in, const AutoSweep& s, nlohmann::json& doc, const scene::Resolution& r);
+
 /// Quasi-2D: the document "shallow-quasi2d".
 nlohmann::json quasi2d_document(const AutoSweep& s, const Inputs& in, const scene::Resolution& r);
 
