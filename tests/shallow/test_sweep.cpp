@@ -11,12 +11,21 @@
 using namespace granvisc;
 using namespace granvisc::shallow;
 
+namespace {
+
+solver1d::MarchOptions small(int nz, int nx) {
+    solver1d::MarchOptions o;
+    o.nz = nz;
+    o.nx = nx;
+    return o;
+}
+
+}  // namespace
+
 TEST_CASE("sweep: a stop request ends every run within the step it is in, from the calling thread", "[shallow]") {
     solver1d::LayerParams prm;
     solver1d::SpreadingParams sp;
-    solver1d::MarchOptions opt;
-    opt.nz = 16;
-    opt.nx = 6;
+    const solver1d::MarchOptions opt = small(16, 6);
     SweepParams sweep;
     sweep.eps = {0.01, 0.05};
     sweep.threads = 2;
@@ -49,9 +58,7 @@ TEST_CASE("sweep: a stop request ends every run within the step it is in, from t
 TEST_CASE("sweep: with a stop hook that never asks, the sweep is the one without it", "[shallow]") {
     solver1d::LayerParams prm;
     solver1d::SpreadingParams sp;
-    solver1d::MarchOptions opt;
-    opt.nz = 8;
-    opt.nx = 4;
+    const solver1d::MarchOptions opt = small(8, 4);
     SweepParams sweep;
     sweep.eps = {0.01, 0.1};
     sweep.models = {rheology::Surface::drucker_prager, rheology::Surface::matsuoka_nakai};
