@@ -19,7 +19,7 @@ namespace granvisc::io {
 nlohmann::json provenance();
 
 /// `doc` with "granvisc" (provenance), "document" (its name: "element", "element-batch",
-/// "shallow-1d", "shallow-quasi2d", "collapse", "collapse-case", "collapse-openfoam",
+/// "shallow-1d", "shallow-quasi2d", "shallow-profiles", "collapse", "collapse-case", "collapse-openfoam",
 /// "collapse-sweep"), "units" and, when given, "scene" added, every number denoised: what a
 /// subcommand prints with --json or writes as summary.json.
 nlohmann::json described(const Record& doc, const std::string& document, const nlohmann::json& scene = nullptr);
