@@ -147,7 +147,8 @@ void run_collapse_command(CollapseCommand& cmd) {
     }
     if (have_out) {
         in.out = io::check_output_target("--out", in.out, io::TargetKind::folder, in.force).string();
-        io::handle_stale_staging_folders(in.out, in.clean_staging, warn);
+        io::handle_stale_staging_folders(in.out, in.clean_staging, warn,
+                                         ", or go on with it: granvisc collapse --resume " + io::shell_quote(in.out));
     }
     if (dry_run_stop(cmd.dry_run)) return;
     run_and_report(cmd, c, settings, have_out, nullptr);

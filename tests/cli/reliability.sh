@@ -50,6 +50,7 @@ mkdir -p .st.tmp-4194305-0/vtk
 $G $RUN --t-end 0.01 --out st > out.txt 2> err.txt || fail "stale staging: exit $?"
 grep -q "a staging folder of a run that was killed is left: '.*/\.st\.tmp-4194305-0'" err.txt || fail "stale staging: not named"
 [ -d .st.tmp-4194305-0 ] || fail "stale staging: removed without --clean-staging"
+grep -q "or go on with it: granvisc collapse --resume " err.txt || fail "stale staging: --resume not offered"
 $G $RUN --t-end 0.01 --out st --force --clean-staging > out.txt 2> err.txt || fail "--clean-staging: exit $?"
 grep -q "removed the staging folder of a run that was killed: " err.txt || fail "--clean-staging: not said"
 no_staging

@@ -211,11 +211,11 @@ void StagedFolder::commit() {
 }
 
 void handle_stale_staging_folders(const std::filesystem::path& target, bool remove,
-                                  const std::function<void(const std::string&)>& warn) {
+                                  const std::function<void(const std::string&)>& warn, const std::string& keep_hint) {
     for (const auto& stale : stale_staging_folders(target)) {
         if (!remove) {
             warn("a staging folder of a run that was killed is left: " + quote(stale.string(), 4096) +
-                 " (its partial output; remove it, or add --clean-staging)");
+                 " (its partial output; remove it, or add --clean-staging" + keep_hint + ")");
             continue;
         }
         std::error_code ec;

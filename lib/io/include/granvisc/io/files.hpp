@@ -46,9 +46,11 @@ void check_output_target(const std::filesystem::path& path, bool force);
 std::vector<std::filesystem::path> stale_staging_folders(const std::filesystem::path& target);
 
 /// The stale staging folders of `target`: with `remove`, removed (std::runtime_error when one
-/// cannot be), each named through `warn` either way.
+/// cannot be), each named through `warn` either way; `keep_hint` ends the warning for a kept one
+/// (", or ..." : what else the caller's command can do with it).
 void handle_stale_staging_folders(const std::filesystem::path& target, bool remove,
-                                  const std::function<void(const std::string&)>& warn);
+                                  const std::function<void(const std::string&)>& warn,
+                                  const std::string& keep_hint = "");
 
 /// An output folder under construction: files go into staging(); commit() renames it to the
 /// target (replacing an existing one only when force was given). If never committed, the
