@@ -4,6 +4,8 @@
 //   - the fixed-width (ELL) copy of a matrix gives the CSR's products bit for bit;
 //   - multigrid-CG, Jacobi-CG and the direct LDLT solve give the same pressure;
 //   - runout of a synthetic profile, the sand beyond it; dissipation of simple shear lies at theta = 0;
+//   - the well-posedness shares of cells with known inertial numbers (Jop et al.'s mu(I), the
+//     regularised law, a law ill-posed at every I);
 //   - deposit differences of cones whose radius differs by 2%, and of a local bump;
 //   - the busy-core sample behind --threads 0 sees a thread that spins; parallel_for runs on
 //     the threads set_threads asks for;
@@ -25,6 +27,7 @@
 #include "granvisc/axisym/projection.hpp"
 #include "granvisc/axisym/threads.hpp"
 #include "granvisc/axisym/vof.hpp"
+#include "granvisc/rheology/well_posedness.hpp"
 #include "helpers.hpp"
 
 using namespace granvisc::axisym;
@@ -238,6 +241,64 @@ TEST_CASE(
     CHECK(std::isnan(e.volume));
     CHECK(std::isnan(e.height));
     CHECK(std::isnan(e.contours[0]));
+}
+
+TEST_CASE("the well-posedness shares count the sand cells by their known inertial numbers", "[axisym][diagnostics]") {
+    namespace rh = granvisc::rheology;
+    rh::ViscosityParams sand;                   // nu_max 1 m^2/s, rho 1430: the cap at eta = 1430 Pa s
+    sand.friction.law = rh::FrictionLaw::mu_i;  // Jop et al.: well-posed for 0.0198 < I < 0.852
+    sand.friction.grain_diameter = 0.5e-3;
+    sand.friction.rho_s = 2500.0;  // I = 2 ||D|| d / sqrt(p / rho_s) = 0.05 ||D|| / sqrt(p)
+    const double i1 = rh::well_posed_i1n(sand.friction), i2 = rh::well_posed_i2n(sand.friction);
+    CHECK(std::fabs(rh::well_posedness_coefficient(sand.friction, i2)) < 1e-9);  // a root of C
+    CHECK(rh::well_posedness_coefficient(sand.friction, 0.99 * i2) < 0);
+    CHECK(rh::well_posedness_coefficient(sand.friction, 1.01 * i2) > 0);
+    REQUIRE(i1 == Approx(0.0198).epsilon(0.02));
+    REQUIRE(i2 == Approx(0.852).epsilon(0.01));
+    // p = 100 Pa: I = 0.005 ||D||. Cells: air; at rest (||D|| = 0, and at the cap); I = 1e-3
+    // (ill-posed, below I_1^N), 0.1 and 0.3 (well-posed), 5 (ill-posed, above I_2^N); and
+    // ||D|| > 0 at p = 0, I = inf (ill-posed, above)
+    const std::vector<double> alpha = {0.2, 1, 0.9, 1, 1, 1, 0.6, 1};
+    const std::vector<double> norm_d = {20, 0, 1e-3, 0.2, 20, 60, 1000, 5};
+    const std::vector<double> p = {100, 100, 100, 100, 100, 100, 100, 0};
+    const std::vector<double> eta = {1, 1430, 1430, 1, 1, 1, 1, 0};
+    const WellPosedShares w = well_posed_shares(sand, alpha, norm_d, p, eta, 0.5);
+    CHECK(w.sand_cells == 7);
+    CHECK(w.at_rest == Approx(2.0 / 7));
+    CHECK(w.well_posed == Approx(2.0 / 7));
+    CHECK(w.ill_posed == Approx(3.0 / 7));
+    CHECK(w.ill_posed_low == Approx(1.0 / 7));
+    CHECK(w.ill_posed_high == Approx(2.0 / 7));
+    CHECK(w.below_i1n == Approx(1.0 / 7));
+    CHECK(w.i_1n == i1);
+    CHECK(w.i_2n == i2);
+    CHECK(w.i_median == Approx(0.3));  // of 1e-3, 0.1, 0.3, 5, inf
+
+    // the regularised law: below I_1^N its low branch is well-posed (alpha = 1.9), so the cell at
+    // I = 1e-3 lies below I_1^N but is not ill-posed
+    rh::ViscosityParams reg = sand;
+    reg.friction.law = rh::FrictionLaw::mu_i_regularised;
+    reg.friction.i_1n = rh::well_posed_i1n(reg.friction);
+    const WellPosedShares wr = well_posed_shares(reg, alpha, norm_d, p, eta, 0.5);
+    CHECK(wr.below_i1n == Approx(1.0 / 7));
+    CHECK(wr.ill_posed_low == 0.0);
+    CHECK(wr.at_rest == Approx(2.0 / 7));
+    CHECK(wr.ill_posed == Approx(wr.ill_posed_high));
+
+    // the paper's mu_s = sin 36.5 deg with Jop et al.'s mu_2 - mu_s: C > 0 at every I, so every
+    // flowing cell is ill-posed and there is no range to split by
+    rh::ViscosityParams steep = sand;
+    steep.friction.mu_s = std::sin(36.5 * rh::pi / 180);
+    steep.friction.mu_2 = steep.friction.mu_s + (0.643 - 0.382);
+    const WellPosedShares ws = well_posed_shares(steep, alpha, norm_d, p, eta, 0.5);
+    CHECK(ws.ill_posed == Approx(5.0 / 7));
+    CHECK(ws.well_posed == Approx(0.0).margin(1e-15));
+    CHECK(std::isnan(ws.i_1n));
+    CHECK(std::isnan(ws.ill_posed_low));
+
+    rh::ViscosityParams constant = sand;
+    constant.friction.law = rh::FrictionLaw::constant;
+    CHECK_THROWS_WITH(well_posed_shares(constant, alpha, norm_d, p, eta, 0.5), Catch::Contains("constant"));
 }
 
 TEST_CASE("runout is where h falls below the threshold, a ring's outer front, and simple shear dissipates at theta = 0",

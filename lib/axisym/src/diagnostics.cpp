@@ -8,6 +8,7 @@
 
 #include "granvisc/axisym/parallel.hpp"
 #include "granvisc/rheology/constants.hpp"
+#include "granvisc/rheology/well_posedness.hpp"
 
 namespace granvisc::axisym {
 
@@ -19,22 +20,24 @@ DiagnosticSet DiagnosticSet::from_names(const std::vector<std::string>& names) {
     DiagnosticSet s{false, false, false, false, false, false};
     for (const auto& n : names)
         if ((n == "all" || n == "none") && names.size() > 1)
-            throw std::invalid_argument("diagnostic '" + n +
-                                        "' with others: expected all or none alone, or a list of "
-                                        "profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios");
+            throw std::invalid_argument(
+                "diagnostic '" + n +
+                "' with others: expected all or none alone, or a list of "
+                "profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios, well_posedness");
     for (const auto& n : names) {
         if (n == "all") s = DiagnosticSet{};
-        else if (n == "none") s = DiagnosticSet{false, false, false, false, false, false};
+        else if (n == "none") s = DiagnosticSet{false, false, false, false, false, false, false};
         else if (n == "profiles") s.profiles = true;
         else if (n == "vtk") s.vtk = true;
         else if (n == "lode_field") s.lode_field = true;
         else if (n == "dissipation") s.dissipation = true;
         else if (n == "shear_bands") s.shear_bands = true;
         else if (n == "stress_ratios") s.stress_ratios = true;
+        else if (n == "well_posedness") s.well_posedness = true;
         else
             throw std::invalid_argument("diagnostic '" + n +
                                         "': expected all, none or a list of profiles, vtk, lode_field, "
-                                        "dissipation, shear_bands, stress_ratios");
+                                        "dissipation, shear_bands, stress_ratios, well_posedness");
     }
     return s;
 }
@@ -47,6 +50,7 @@ std::vector<std::string> DiagnosticSet::names() const {
     if (dissipation) v.push_back("dissipation");
     if (shear_bands) v.push_back("shear_bands");
     if (stress_ratios) v.push_back("stress_ratios");
+    if (well_posedness) v.push_back("well_posedness");
     return v;
 }
 
@@ -229,6 +233,72 @@ StressRatios stress_ratios(const Simulation& s, const DiagnosticParams& d, std::
     if (mc_dp) *mc_dp = std::move(rmc);
     if (mn_dp) *mn_dp = std::move(rmn);
     return out;
+}
+
+WellPosedShares well_posed_shares(const rheology::ViscosityParams& sand, const std::vector<double>& alpha,
+                                  const std::vector<double>& norm_d, const std::vector<double>& p,
+                                  const std::vector<double>& eta_sand, double sand_fraction) {
+    const rheology::FrictionParams& f = sand.friction;
+    if (!rheology::needs_inertial_number(f))
+        throw std::invalid_argument("well_posed_shares: friction law constant: expected mu_i or mu_i_regularised");
+    const std::size_t n = alpha.size();
+    if (norm_d.size() != n || p.size() != n || eta_sand.size() != n)
+        throw std::invalid_argument("well_posed_shares: alpha, ||D||, p and eta_sand need one value per cell");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    WellPosedShares out;
+    bool has_range = true;
+    try {
+        out.i_1n = rheology::well_posed_i1n(f);
+        out.i_2n = rheology::well_posed_i2n(f);
+    } catch (const std::invalid_argument&) {  // ill-posed at every I: no range to split by
+        has_range = false;
+        out.i_1n = out.i_2n = nan;
+    }
+    const double eta_cap = sand.rho * sand.nu_max * (1 - 1e-12);
+    long rest = 0, ill = 0, low = 0, high = 0, below = 0;
+    std::vector<double> flowing_i;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!(alpha[k] >= sand_fraction)) continue;
+        ++out.sand_cells;
+        if (norm_d[k] <= sand.strain_rate_floor || !(norm_d[k] > 0) || eta_sand[k] >= eta_cap) {
+            ++rest;
+            continue;
+        }
+        const double i = rheology::inertial_number(norm_d[k], std::max(p[k], sand.p_min), f);
+        flowing_i.push_back(i);
+        const bool below_range = has_range && i < out.i_1n;
+        below += below_range;
+        if (rheology::well_posedness_coefficient(f, i) > 0) {
+            ++ill;
+            low += below_range;
+            high += has_range && i > out.i_2n;
+        }
+    }
+    const double cells = static_cast<double>(out.sand_cells);
+    auto share = [&](long m) { return out.sand_cells > 0 ? static_cast<double>(m) / cells : nan; };
+    out.at_rest = share(rest);
+    out.ill_posed = share(ill);
+    out.well_posed = share(out.sand_cells - rest - ill);
+    out.ill_posed_low = has_range ? share(low) : nan;
+    out.ill_posed_high = has_range ? share(high) : nan;
+    out.below_i1n = has_range ? share(below) : nan;
+    out.i_median = out.i_p99 = nan;
+    if (!flowing_i.empty()) {
+        std::sort(flowing_i.begin(), flowing_i.end());
+        const auto at = [&](double q) {
+            const std::size_t m = static_cast<std::size_t>(std::ceil(q * static_cast<double>(flowing_i.size()))) - 1;
+            return flowing_i[std::min(m, flowing_i.size() - 1)];
+        };
+        out.i_median = at(0.5);
+        out.i_p99 = at(0.99);
+    }
+    return out;
+}
+
+WellPosedShares well_posed_shares(const Simulation& s, const DiagnosticParams& d) {
+    std::vector<double> norm_d, theta;
+    strain_invariants(s, norm_d, theta);
+    return well_posed_shares(s.materials().sand, s.alpha(), norm_d, s.p(), s.properties().eta_sand, d.sand_fraction);
 }
 
 void strain_invariants(const Simulation& s, std::vector<double>& norm_d, std::vector<double>& theta,

@@ -55,11 +55,11 @@ std::vector<Parameter> parameters(Inputs& in) {
     rows.push_back(
         in_group(rh::boolean("inviscid_air", in.inviscid_air, "neglect the air's viscous stress (eta_air = 0)"),
                  ParamGroup::effects));
-    rows.push_back(in_group(
-        rh::names("diagnostics", in.diagnostics,
-                  {"all", "none", "profiles", "vtk", "lode_field", "dissipation", "shear_bands", "stress_ratios"},
-                  "diagnostics to compute (the others are not)"),
-        ParamGroup::effects));
+    rows.push_back(in_group(rh::names("diagnostics", in.diagnostics,
+                                      {"all", "none", "profiles", "vtk", "lode_field", "dissipation", "shear_bands",
+                                       "stress_ratios", "well_posedness"},
+                                      "diagnostics to compute (the others are not)"),
+                            ParamGroup::effects));
     append(rows, numerics_parameters(in.c.numerics));
     append(rows, axisym::solver_parameters(in.settings.solver));
     rows.push_back(

@@ -132,6 +132,21 @@ io::Record run_json(const RunResult& r, const CollapseCase& c, const axisym::Gri
                                         .count("cells", static_cast<long long>(s.ratios.mc_dp.cells)));
         }
         sj.put("shear_band_area", s.bands.isochoric_area, "m^2").put("fast_area", s.bands.fast_area, "m^2");
+        if (s.well_posed) {
+            const axisym::WellPosedShares& w = *s.well_posed;
+            sj.put("well_posedness", io::Record()
+                                         .count("sand_cells", static_cast<long long>(w.sand_cells))
+                                         .put("at_rest", w.at_rest, "1")
+                                         .put("well_posed", w.well_posed, "1")
+                                         .put("ill_posed", w.ill_posed, "1")
+                                         .put("ill_posed_low", w.ill_posed_low, "1")
+                                         .put("ill_posed_high", w.ill_posed_high, "1")
+                                         .put("below_i1n", w.below_i1n, "1")
+                                         .put("i_1n", w.i_1n, "1")
+                                         .put("i_2n", w.i_2n, "1")
+                                         .put("i_median", w.i_median, "1")
+                                         .put("i_p99", w.i_p99, "1"));
+        }
         snaps.push_back(sj);
     }
     j.put("snapshots", snaps);
@@ -229,6 +244,17 @@ std::string summary_text(const CollapseCase& c, const std::vector<RunResult>& ru
     }
     for (const auto& r : runs)
         t += format("%s: %.3g%% of the sand lies beyond the runout\n", r.model.c_str(), 100 * r.sand_beyond_deposit);
+    for (const auto& r : runs) {
+        if (r.snapshots.empty() || !r.snapshots.back().well_posed) continue;
+        const axisym::WellPosedShares& w = *r.snapshots.back().well_posed;
+        t += format(
+            "%s at %s: of the sand, %s at rest, %s flowing where mu(I) is ill-posed (C(I) > 0; I < I_1^N "
+            "%s, I > I_2^N %s; I_1^N %s, I_2^N %s), median I %s\n",
+            r.model.c_str(), r.snapshots.back().label.c_str(), percent(w.at_rest, false).c_str(),
+            percent(w.ill_posed, false).c_str(), percent(w.ill_posed_low, false).c_str(),
+            percent(w.ill_posed_high, false).c_str(), number_or_dash(w.i_1n, "%.3g").c_str(),
+            number_or_dash(w.i_2n, "%.3g").c_str(), number_or_dash(w.i_median, "%.3g").c_str());
+    }
     for (std::size_t k = 1; k < runs.size(); ++k) {
         if (!diffs[k]) continue;
         const axisym::DepositDifference& d = *diffs[k];

@@ -291,6 +291,8 @@ private:
         s.runout = runout_radius(g_, s.h, c_.runout_threshold, r_start_);
         s.final_height = *std::max_element(s.h.begin(), s.h.end());
         if (want_.shear_bands) s.bands = axisym::shear_bands(sim_, dpar_);
+        if (want_.well_posedness && rheology::needs_inertial_number(sim_.materials().sand.friction))
+            s.well_posed = axisym::well_posed_shares(sim_, dpar_);
         std::vector<double> rmc, rmn;
         if (want_.stress_ratios) s.ratios = axisym::stress_ratios(sim_, dpar_, &rmc, &rmn);
         if (cb_.on_state)

@@ -13,7 +13,14 @@
 //                     |theta| < 5 deg, and of all sand cells with ||D|| > 1 1/s (Fig. 16);
 //   stress ratios     ||T_dev|| of MC and of MN over that of DP for the same D and p, i.e. the
 //                     ratio of the (uncapped) yield-surface radii at the flow's Lode angle, in
-//                     sand cells that deform (||D|| > 0) and carry pressure (Figs. 8, 11, 15).
+//                     sand cells that deform (||D|| > 0) and carry pressure (Figs. 8, 11, 15);
+//   well-posedness    for the mu(I) laws, the shares of the sand cells (alpha >= sand_fraction)
+//                     at rest (the viscosity at the cap nu_max: ||D|| below the strain rate where
+//                     the yield viscosity reaches the cap, or at most strain_rate_floor) and, of
+//                     the others, those whose inertial number I = 2 ||D|| d / sqrt(p / rho_s)
+//                     (||D|| of eq. 8, p floored at p_min) lies where the law is ill-posed, C(I) > 0
+//                     (Barker et al. 2015; Barker & Gray 2017, eq. 3.9), split into I < I_1^N and
+//                     I > I_2^N (rheology/well_posedness.hpp).
 // Only the diagnostics a run asks for are computed (DiagnosticSet).
 #pragma once
 
@@ -26,13 +33,15 @@
 namespace granvisc::axisym {
 
 struct DiagnosticSet {
-    bool profiles = true;       ///< h(r), runout and final height at the write times
-    bool vtk = true;            ///< field files at the write times
-    bool lode_field = true;     ///< the Lode-angle map at t = 0.2 s
-    bool dissipation = true;    ///< energy histogram over theta
-    bool shear_bands = true;    ///< shear-band areas at the write times
-    bool stress_ratios = true;  ///< MC/DP and MN/DP stress ratios at the write times
-    /// Names: profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios; "all", "none".
+    bool profiles = true;        ///< h(r), runout and final height at the write times
+    bool vtk = true;             ///< field files at the write times
+    bool lode_field = true;      ///< the Lode-angle map at t = 0.2 s
+    bool dissipation = true;     ///< energy histogram over theta
+    bool shear_bands = true;     ///< shear-band areas at the write times
+    bool stress_ratios = true;   ///< MC/DP and MN/DP stress ratios at the write times
+    bool well_posedness = true;  ///< mu(I) laws: the shares of the sand at rest and ill-posed, at the write times
+    /// Names: profiles, vtk, lode_field, dissipation, shear_bands, stress_ratios, well_posedness;
+    /// "all", "none".
     static DiagnosticSet from_names(const std::vector<std::string>& names);
     std::vector<std::string> names() const;
 };
@@ -104,6 +113,29 @@ struct StressRatios {
 /// Per-cell ratios (NaN where undefined: in the air, at rest) and their statistics.
 StressRatios stress_ratios(const Simulation& s, const DiagnosticParams& d, std::vector<double>* mc_dp = nullptr,
                            std::vector<double>* mn_dp = nullptr);
+
+/// Where the sand's inertial number lies against the well-posed range of its mu(I) law (the
+/// well-posedness diagnostic). Shares are of `sand_cells` and add up: at_rest + well_posed +
+/// ill_posed = 1.
+struct WellPosedShares {
+    long sand_cells = 0;        ///< cells with alpha >= sand_fraction
+    double at_rest = 0;         ///< viscosity at the cap nu_max (or ||D|| <= strain_rate_floor) [-]
+    double well_posed = 0;      ///< flowing with C(I) <= 0 [-]
+    double ill_posed = 0;       ///< flowing with C(I) > 0 [-]
+    double ill_posed_low = 0;   ///< of those, I < I_1^N [-] (NaN when the law has no I_1^N)
+    double ill_posed_high = 0;  ///< of those, I > I_2^N [-] (NaN when the law has no I_1^N)
+    double below_i1n = 0;       ///< flowing with I < I_1^N (the regularised law: its low-I branch) [-]
+    double i_1n = 0, i_2n = 0;  ///< the upper branch's well-posed range [I_1^N, I_2^N] (NaN: none; I_2^N may be +inf)
+    double i_median = 0, i_p99 = 0;  ///< median and 99th percentile of I over the flowing cells (NaN: none)
+};
+/// From cell fields: alpha, ||D|| [1/s] (eq. 8), p [Pa] and the sand's capped dynamic viscosity
+/// eta_sand [Pa s] (at rest where it reaches sand.rho nu_max), for the law sand.friction (mu_i or
+/// mu_i_regularised; the constant law is refused: it is ill-posed at every I).
+WellPosedShares well_posed_shares(const rheology::ViscosityParams& sand, const std::vector<double>& alpha,
+                                  const std::vector<double>& norm_d, const std::vector<double>& p,
+                                  const std::vector<double>& eta_sand, double sand_fraction);
+/// The same for the simulation's current state (its D, p and sand viscosity).
+WellPosedShares well_posed_shares(const Simulation& s, const DiagnosticParams& d);
 
 /// ||D|| in every cell, and theta [rad] (0 at rest) in every cell with sand: NaN where alpha is
 /// below `sand_fraction` (DiagnosticParams::sand_fraction; 0: every cell has its theta), as the

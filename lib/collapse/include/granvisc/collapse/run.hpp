@@ -23,6 +23,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,8 @@ struct ProfileSnapshot {
     double runout = 0, final_height = 0;
     axisym::ShearBands bands;     ///< when the shear_bands diagnostic is on
     axisym::StressRatios ratios;  ///< when the stress_ratios diagnostic is on
+    /// when the well_posedness diagnostic is on and the friction law is a mu(I) law
+    std::optional<axisym::WellPosedShares> well_posed;
 };
 
 struct LodeField {

@@ -97,6 +97,29 @@ inline double well_posed_i1n(FrictionParams f) {
     throw std::invalid_argument(msg.str());
 }
 
+/// I_2^N: the smallest I above I_1^N at which the law's upper branch becomes ill-posed again (C
+/// changes sign from - to +), to a relative 1e-12, over the scan of well_posed_i1n up to 1e3; +inf
+/// when C stays < 0 up to there. Jop et al.'s mu(I) has one (at I -> inf, C -> mu_2^2 > 0), and so
+/// does the regularised law with mu_inf > 0. Throws as well_posed_i1n when there is no I_1^N.
+inline double well_posed_i2n(FrictionParams f) {
+    const double i1n = well_posed_i1n(f);
+    if (f.law == FrictionLaw::mu_i_regularised) f.i_1n = 0.0;  // the upper branch everywhere
+    auto c = [&](double i) { return well_posedness_coefficient(f, i); };
+    const double step = std::pow(10.0, 1.0 / 40.0);  // the scan's 40 points per decade
+    for (double lo = i1n * (1 + 1e-9); lo < 1e3; lo *= step) {
+        const double hi = lo * step;
+        if (c(lo) <= 0 && c(hi) > 0) {
+            double a = lo, b = hi;  // c(a) <= 0 < c(b): bisection in log I
+            while (b / a - 1.0 > 1e-12) {
+                const double m = std::sqrt(a * b);
+                (c(m) > 0 ? b : a) = m;
+            }
+            return std::sqrt(a * b);
+        }
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
 /// Whether the regularised law's low-I branch is well-posed: C < 0 at 40 points per decade from
 /// 1e-12 up to I_1^N. Barker & Gray's alpha (1.9) makes it so; on that branch
 /// C = nu (4 nu - 4 + 2 alpha (1 - nu/2)^2) with nu = mu^2 / (2 alpha), so alpha >= 2 does not.
