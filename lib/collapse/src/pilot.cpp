@@ -22,12 +22,21 @@ double pilot_cell(const CollapseCase& c) {
     return pilot.numerics.cell;
 }
 
+double rule_friction(const rh::FrictionParams& f) { return rh::needs_inertial_number(f) ? f.mu_s : std::sin(f.phi); }
+
 rh::SurfaceChoice choose_from_run(const RunResult& dp, const CollapseCase& c, double tolerance,
                                   const std::string& source) {
     std::vector<double> edges;
     for (double e : dp.dissipation.edges_deg) edges.push_back(e * rh::pi / 180.0);
-    return rh::choose_surface_by_dissipation(edges, dp.dissipation.energy, std::sin(c.sand.friction.phi), tolerance,
-                                             source, c.sand.mn_calibration);
+    const rh::FrictionParams& f = c.sand.friction;
+    rh::SurfaceChoice ch = rh::choose_surface_by_dissipation(edges, dp.dissipation.energy, rule_friction(f), tolerance,
+                                                             source, c.sand.mn_calibration);
+    if (rh::needs_inertial_number(f))
+        ch.reason +=
+            std::string(" (friction ") + rh::to_string(f.law) +
+            ": the same rule, on the DP run with that law, at its quasi-static mu_s = " + io::significant(f.mu_s, 4) +
+            ")";
+    return ch;
 }
 
 std::optional<PilotChoice> choose_by_pilot(const CollapseCase& c, const RunSettings& settings, double tolerance,

@@ -29,8 +29,13 @@ struct PilotChoice {
 /// the domain.
 double pilot_cell(const CollapseCase& c);
 
-/// auto's rule on the dissipation histogram of a completed DP run `dp` of `c` (mu = sin phi and
-/// the MN calibration of its sand); `source` says where the run came from in the reason.
+/// The friction coefficient auto's rule evaluates the surfaces at: sin(phi) for constant friction,
+/// the quasi-static mu_s of a mu(I) law (where the deposit comes to rest).
+double rule_friction(const rheology::FrictionParams& f);
+
+/// auto's rule on the dissipation histogram of a completed DP run `dp` of `c` (mu =
+/// rule_friction of its law and the MN calibration of its sand; under a mu(I) law the reason
+/// says so); `source` says where the run came from in the reason.
 rheology::SurfaceChoice choose_from_run(const RunResult& dp, const CollapseCase& c, double tolerance,
                                         const std::string& source);
 
