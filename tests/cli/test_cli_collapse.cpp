@@ -231,3 +231,19 @@ TEST_CASE("examples/collapse_sweep_accuracy.py --quick writes its two tables fro
     CHECK(text.find("NaN") == std::string::npos);
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("examples/collapse_mu_i.py --quick writes its three tables from this binary, without nan",
+          "[cli][collapse]") {
+    const auto dir = fresh_dir("mu-i");
+    const auto md = dir / "mu_i.md";
+    const std::string cmd = "python3 '" + std::string(GRANVISC_SOURCE_DIR) +
+                            "/examples/collapse_mu_i.py' --quick --granvisc '" + GRANVISC_EXE + "' > '" + md.string() +
+                            "' 2> /dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const std::string text = granvisc::test::slurp(md);
+    CHECK(count_prefixed(text, "#### ") == 3);  // the body, against constant friction, the ill-posed shares
+    CHECK(count_prefixed(text, "| ") == 11);    // each table its header and rows: 3, 3, 2
+    CHECK(text.find("nan") == std::string::npos);
+    CHECK(text.find("NaN") == std::string::npos);
+    std::filesystem::remove_all(dir);
+}

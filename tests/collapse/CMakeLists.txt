@@ -1,6 +1,6 @@
 # granvisc collapse tests (lib/collapse): the case's own keys, one run (coarse collapses, failure
 # handling, threads), auto's pilot, the report, tables and figures, the aspect-ratio sweep on
-# coarse grids and its text report.
+# coarse grids and its text report, the low cylinder with mu(I).
 add_executable(test_collapse
   test_case_params.cpp
   test_run.cpp
@@ -9,7 +9,8 @@ add_executable(test_collapse
   test_tables.cpp
   test_figures.cpp
   test_aspect_sweep.cpp
-  test_aspect_sweep_report.cpp)
+  test_aspect_sweep_report.cpp
+  test_mu_i.cpp)
 target_link_libraries(test_collapse PRIVATE granvisc::collapse granvisc::scene granvisc_catch_main granvisc::warnings)
 catch_discover_tests(test_collapse EXTRA_ARGS --warn NoTests TEST_PREFIX "collapse: "
                      PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
