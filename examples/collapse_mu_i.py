@@ -10,7 +10,8 @@ regularised law's mu_d shifted by the same mu_s, rho_s = 2650 kg/m^3 (quartz). T
 sweep with mu(I) at one d. Prints Markdown tables: the 5/10/20 mm contours; MC and MN against DP
 (the body: the largest contour change); mu(I) against constant friction; against Lube et al.'s
 runout law; the mesh dependence; the shares of the sand where the law is ill-posed (the
-`well_posedness` diagnostic at t = 0.1 s, while the sand flows, and at the end); the cost.
+`well_posedness` diagnostic at t = 0.1 s, while the sand flows, and at the end); the cost; a
+run that fails (a blow-up) is listed, and the study goes on.
 
 Runs the built binary with --json (python3 standard library only); each granvisc process runs
 the three surfaces of one (case, mesh, law, d) on one thread.
@@ -50,11 +51,11 @@ def law_flags(law, d):
     return common + ["--mu-d", "%.6g" % (MU_S + BG["mu_d"] - BG["mu_s"]), "--mu-inf", "%g" % BG["mu_inf"]]
 
 
-def collapse(exe, case, cell, law, d):
+def collapse(exe, case, cell, law, d, failures):
     args = ["collapse", "--case", case, "--run", "--models", "dp,mc,mn", "--cell", "%g" % cell, "--threads", "1",
             "--diagnostics", "dissipation,well_posedness", "--write-times", "0.1"] + law_flags(law, d) + ["--json"]
     t0 = time.monotonic()
-    doc = run_granvisc(exe, args)
+    doc = run_granvisc(exe, args, failures)  # a blow-up is a result: kept, and the study goes on
     log("%s %g mm %s%s: %.0f s wall" % (case, cell * 1e3, law, "" if law == "constant" else " d %g mm" % (d * 1e3),
                                         time.monotonic() - t0))
     return {"case": case, "cell": cell, "law": law, "d": None if law == "constant" else d, "doc": doc}
@@ -120,14 +121,15 @@ def main():
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
     with ThreadPoolExecutor(max_workers=2 if o.parallel else 1) as pool:
-        res = list(pool.map(lambda j: collapse(exe, *j), jobs))
+        failures = []
+        res = [r for r in pool.map(lambda j: collapse(exe, *j, failures), jobs) if r["doc"] is not None]
     sw = None if o.no_sweep else sweep(exe, o.sweep_aspect, o.sweep_cells, o.sweep_d, 2 if o.parallel else 1)
     wall = time.monotonic() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     if o.save:
         with open(o.save, "w") as f:
-            json.dump({"runs": res, "sweep": sw, "wall_s": wall, "cpu_s": cpu}, f)
+            json.dump({"runs": res, "sweep": sw, "wall_s": wall, "cpu_s": cpu, "failures": failures}, f)
 
     def find(case, cell, law, d):
         for r in res:
@@ -220,6 +222,10 @@ def main():
             sw["a_threshold"], sw["a_threshold_runout"], sw["a_threshold_body"],
             sum(bool(p["auto"]["agrees"]) for p in sw["points"]), len(sw["points"])))
 
+    if failures:
+        print("\n#### Failed runs (not in the tables)\n")
+        for m in failures:
+            print("- " + m)
     load = os.getloadavg()
     print("\n%d collapse commands%s: %.0f s wall, %.0f s CPU; load average %.1f, %.1f, %.1f; %s" % (
         len(res), "" if sw is None else " and one aspect sweep", wall, cpu, load[0], load[1], load[2],

@@ -41,11 +41,17 @@ def find_granvisc(path):
     return exe
 
 
-def run_granvisc(exe, args):
-    """Run granvisc with args (which end in --json) and return its JSON document; stop on failure."""
+def run_granvisc(exe, args, failures=None):
+    """Run granvisc with args (which end in --json) and return its JSON document; stop on failure,
+    or, given a list `failures`, append the failure's message to it and return None."""
     out = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if out.returncode != 0:
-        fail("granvisc %s failed (exit %d): %s" % (" ".join(args), out.returncode, out.stderr.strip()))
+        msg = "granvisc %s failed (exit %d): %s" % (" ".join(args), out.returncode, out.stderr.strip())
+        if failures is None:
+            fail(msg)
+        failures.append(msg)
+        log(msg)
+        return None
     return json.loads(out.stdout)
 
 
