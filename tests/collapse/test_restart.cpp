@@ -2,7 +2,7 @@
 //   - a run stopped at its step budget, its state written to disk and read back, resumed: it ends
 //     bitwise as the same run never stopped (fields at every output time, every number but the
 //     wall times), from a state at a write time and from one between them, with BDF2 and with
-//     the conservative momentum transport;
+//     the conservative momentum transport, and under mu(I) (its well-posedness shares);
 //   - the state reads back bit for bit, NaN and infinity included;
 //   - a state of another format version, a damaged binary, no state: refused, naming the folder.
 #include <catch2/catch.hpp>
@@ -91,6 +91,13 @@ void check_same(const RunResult& a, const RunResult& b) {
         CHECK(a.snapshots[k].h == b.snapshots[k].h);
         CHECK(a.snapshots[k].bands.fast_area == b.snapshots[k].bands.fast_area);
         CHECK(a.snapshots[k].ratios.mn_dp.p99 == b.snapshots[k].ratios.mn_dp.p99);
+        REQUIRE(a.snapshots[k].well_posed.has_value() == b.snapshots[k].well_posed.has_value());
+        if (a.snapshots[k].well_posed) {
+            CHECK(a.snapshots[k].well_posed->sand_cells == b.snapshots[k].well_posed->sand_cells);
+            CHECK(a.snapshots[k].well_posed->ill_posed == b.snapshots[k].well_posed->ill_posed);
+            CHECK(a.snapshots[k].well_posed->at_rest == b.snapshots[k].well_posed->at_rest);
+            CHECK(a.snapshots[k].well_posed->i_median == b.snapshots[k].well_posed->i_median);
+        }
     }
 }
 
@@ -143,6 +150,11 @@ TEST_CASE("a run resumed from its restart state on disk ends bitwise as the run 
         run_collapse(c, Surface::matsuoka_nakai, s, cb);
         REQUIRE(landing > 0);
         check_resume_is_bitwise(c, s, landing, "at_write_time");
+    }
+    SECTION("under mu(I), its well-posedness shares kept") {
+        co::CollapseCase cm = c;
+        cm.sand.friction.law = granvisc::rheology::FrictionLaw::mu_i;
+        check_resume_is_bitwise(cm, s, 6, "mu_i");
     }
     SECTION("conservative momentum transport (backward Euler)") {
         RunSettings sc = s;

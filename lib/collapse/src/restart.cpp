@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -109,6 +110,20 @@ void visit(A& a, axisym::StressRatios& r) {
     a("mn_dp", r.mn_dp);
 }
 template <class A>
+void visit(A& a, axisym::WellPosedShares& w) {
+    a("sand_cells", w.sand_cells);
+    a("at_rest", w.at_rest);
+    a("well_posed", w.well_posed);
+    a("ill_posed", w.ill_posed);
+    a("ill_posed_low", w.ill_posed_low);
+    a("ill_posed_high", w.ill_posed_high);
+    a("below_i1n", w.below_i1n);
+    a("i_1n", w.i_1n);
+    a("i_2n", w.i_2n);
+    a("i_median", w.i_median);
+    a("i_p99", w.i_p99);
+}
+template <class A>
 void visit(A& a, axisym::DissipationHistogram& h) {
     a("edges_deg", h.edges_deg);
     a("energy", h.energy);
@@ -122,6 +137,7 @@ void visit(A& a, ProfileSnapshot& s) {
     a("final_height", s.final_height);
     a("bands", s.bands);
     a("ratios", s.ratios);
+    a("well_posed", s.well_posed);
 }
 template <class A>
 void visit(A& a, LodeField& l) {
@@ -200,6 +216,11 @@ public:
         (*this)(k, d);
     }
     template <class T>
+    void operator()(const char* k, std::optional<T>& v) {
+        if (!v) node_[k] = nullptr;
+        else (*this)(k, *v);
+    }
+    template <class T>
     void operator()(const char* k, std::vector<T>& v) {
         json& list = node_[k] = json::array();
         for (T& x : v) {
@@ -244,6 +265,11 @@ public:
         std::vector<double> d;
         (*this)(k, d);
         v.assign(d.begin(), d.end());
+    }
+    template <class T>
+    void operator()(const char* k, std::optional<T>& v) {
+        if (node_.at(k).is_null()) v.reset();
+        else (*this)(k, v.emplace());
     }
     template <class T>
     void operator()(const char* k, std::vector<T>& v) {
