@@ -6,9 +6,8 @@
 // with mu from the laws' definitions written out here.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -218,8 +217,9 @@ TEST_CASE(
 
 TEST_CASE("batch, regularised mu(I): each branch is its definition, and the law is continuous at I_1^N",
           "[rheology][batch][friction]") {
-    // Drucker-Prager without the cap: y = 2 rho nu ||D|| / p is mu itself. I from 1e-12 I_1^N to
-    // 1e3 I_1^N, and within 1e-15 ... 1e-3 of I_1^N on either side.
+    // Drucker-Prager without the cap: y = 2 rho nu ||D|| / p is mu itself. I from 1e-20 I_1^N
+    // (L = ln(I_1^N / I) = 46, p up to 1e44 Pa) to 1e3 I_1^N, and within 1e-15 ... 1e-3 of I_1^N on
+    // either side, every cell on the vector path.
     std::mt19937_64 g(29);
     const Sym3 unit = granvisc::test::random_deviatoric(g);
     const double r = norm(unit);
@@ -230,7 +230,7 @@ TEST_CASE("batch, regularised mu(I): each branch is its definition, and the law 
         prm.nu_min = 0;
         prm.nu_max = 1e300;
         std::vector<double> ratio;  // I / I_1^N
-        for (double e = -12; e <= 3; e += 0.25) ratio.push_back(std::pow(10.0, e));
+        for (double e = -20; e <= 3; e += 0.25) ratio.push_back(std::pow(10.0, e));
         for (double e : {1e-3, 1e-6, 1e-9, 1e-12, 1e-15}) {
             ratio.push_back(1 - e);
             ratio.push_back(1 + e);
@@ -255,8 +255,12 @@ TEST_CASE("batch, regularised mu(I): each branch is its definition, and the law 
                 (i_num < f.i_1n ? below : above) += 1;
             }
             CHECK(worst < 1e-13);
-            CHECK(below > 40);
+            CHECK(below > 70);
             CHECK(above > 10);
+            std::size_t scalar = 0;  // cells the vector loop leaves to the scalar kernel
+            for (std::size_t i = 0; i < d.size(); ++i)
+                scalar += detail::needs_scalar(batch.constants(), reinterpret_cast<const double*>(&d[i]), p[i]) ? 1 : 0;
+            CHECK(scalar == 0);
             // continuity: within 1e-12 of I_1^N on either side mu differs by less than its slope allows
             const std::size_t lo = ratio.size() - 4, hi = ratio.size() - 3;  // I_1^N (1 -+ 1e-12)
             const double y_lo = 2 * prm.rho * nu[lo] * r / p[lo], y_hi = 2 * prm.rho * nu[hi] * r / p[hi];
@@ -335,36 +339,46 @@ TEST_CASE("batch under mu(I) laws: coefficients outside [1e-20, 1e20] take the s
     }
 }
 
-TEST_CASE("batch_log_ratio(a, b) is within 2 ulp of ln(a / b) for every exponent", "[rheology][batch]") {
-    // reference in long double: log1p((a - b) / b) near a = b, log(a / b) elsewhere
+TEST_CASE("batch_half_log_ratio(a, b, c) is within 2 ulp of c + ln(a / b) / 2 over 2^-1000 ... 2^1000",
+          "[rheology][batch]") {
+    // reference in long double: log1p((a - b) / b) near a = b, log(a / b) elsewhere; every
+    // exponent of the domain, near a = b, and around k = +-1 (a / b near 2^-+0.59, where the
+    // bit patterns' k and ln z cancel most)
     std::mt19937_64 g(31);
     auto reference = [](double a, double b) {
         const long double q = static_cast<long double>(a) / b;
-        return q > 0.5L && q < 2.0L ? std::log1p((static_cast<long double>(a) - b) / b) : std::log(q);
+        return 0.5L * (q > 0.5L && q < 2.0L ? std::log1p((static_cast<long double>(a) - b) / b) : std::log(q));
     };
-    double worst = 0;
+    const double lo = std::ldexp(1.0, -1000), hi = std::ldexp(1.0, 1000);
+    double worst = 0, worst_c = 0;
     long n = 0;
     auto check = [&](double a, double b) {
-        if (!(std::isnormal(a) && std::isnormal(b) && a > 0 && b > 0)) return;
+        if (!(a >= lo && a <= hi && b >= lo && b <= hi)) return;
         ++n;
         const long double ref = reference(a, b);
         if (ref == 0) {
-            CHECK(detail::batch_log_ratio(a, b) == 0.0);
+            CHECK(detail::batch_half_log_ratio(a, b, 0.0) == 0.0);
             return;
         }
-        const double e = static_cast<double>(std::fabs((detail::batch_log_ratio(a, b) - ref) / ref));
+        const double e = static_cast<double>(std::fabs((detail::batch_half_log_ratio(a, b, 0.0) - ref) / ref));
         worst = e > worst ? e : worst;
+        // with an offset (beta of the regularised law): a few ulp of the larger term
+        const double c = 12.5;
+        const double ec = static_cast<double>(std::fabs(detail::batch_half_log_ratio(a, b, c) - (c + ref)) /
+                                              std::max<long double>(c, std::fabs(ref)));
+        worst_c = ec > worst_c ? ec : worst_c;
     };
+    std::uniform_int_distribution<int> ex(-1000, 999);
+    std::uniform_real_distribution<double> m(1, 2), t(-0.6, 0.6);
     for (int i = 0; i < 300000; ++i) {
-        std::uint64_t ba = g() >> 1, bb = g() >> 1;  // positive, any exponent
-        double a, b;
-        std::memcpy(&a, &ba, sizeof a);
-        std::memcpy(&b, &bb, sizeof b);
+        const double a = std::ldexp(m(g), ex(g)), b = std::ldexp(m(g), ex(g));
         check(a, b);
         check(a, a * (1 + 1e-10 * static_cast<double>(i % 100)));  // near 1
         check(a, std::nextafter(a, 2 * a));
+        check(a, a * std::exp2((i % 2 ? 1 : -1) + t(g)));  // k = +-1
     }
-    CHECK(n > 800000);
-    INFO("worst relative error " << worst);
+    CHECK(n > 1100000);
+    INFO("worst relative error " << worst << ", with c = 12.5 " << worst_c);
     CHECK(worst <= 2 * std::numeric_limits<double>::epsilon());
+    CHECK(worst_c <= 2 * std::numeric_limits<double>::epsilon());
 }

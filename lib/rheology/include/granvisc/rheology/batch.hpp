@@ -34,14 +34,15 @@
 //                    phi = 36.5 deg: 2 steps. A friction coefficient for which 4 steps do not
 //                    reach 1e-14 (mu -> 1) leaves Matsuoka-Nakai to the scalar kernel.
 //                    One sqrt and 2 + steps divisions.
-// Friction laws (friction.hpp), each as its fraction mu = num / den of I = g / s with g = k ||D||
-// and s = sqrt(p) (no division for I):
-//   mu(I)            one sqrt (s); DP joins 1/||D|| and den in one division, MC puts num / den
-//                    into eq. 28's one division, MN divides once (its cubic needs mu itself).
-//   regularised      the branch from g^2 >= (I_1^N)^2 p; both branches' coefficients in every
-//                    cell, selected, then one sqrt: s on the upper branch, sqrt(alpha (beta + L))
-//                    on the low one, L = ln(I_1^N / I) = ln((I_1^N)^2 p / g^2) / 2 from
-//                    batch_log_ratio (one division, no library call); otherwise as mu(I).
+// Friction laws (friction.hpp), each as its fraction mu = num / den of x = ||D||^2 and y = p
+// (I = k sqrt(x / y), no division for I), evaluated in the norm stage's loop:
+//   mu(I)            one sqrt, w = sqrt(x y); DP joins the fraction and 1/||D|| in one division
+//                    (nu = p num / (||D|| den), 1 / (2 rho) in num), MC puts num / den into
+//                    eq. 28's one division, MN divides once (its cubic needs mu itself).
+//   regularised      the branch from x >= (I_1^N / k)^2 y; beta + L, L = ln(I_1^N / I) =
+//                    ln((I_1^N / k)^2 y / x) / 2, from batch_half_log_ratio (one division, no
+//                    library call); then one sqrt for either branch, w = sqrt(x y) on the upper
+//                    one, den = sqrt(alpha (beta + L)) on the low one; otherwise as mu(I).
 // Cells with p or k ||D|| outside [1e-50, 1e50] (p = 0 excepted: nu = nu_min), and under MN a mu
 // above the range its start was checked on (batch_mn_mu_max = 0.8 at most), take the scalar
 // kernel; so do laws whose coefficients lie outside [1e-20, 1e20] (no vector loop then). Every
@@ -131,8 +132,12 @@ struct BatchConstants {
     int mn_steps = 0;         ///< MN: Halley steps after the start
     FrictionParams friction;  ///< mu(I) laws: the coefficients
     double i_scale = 0;       ///< mu(I) laws: k of I = k ||D|| / sqrt(p)
+    MuRational rational{};    ///< mu(I) laws: R(I) at x = ||D||^2, y = p (DP: num times 1 / (2 rho))
+    double mu_scale = 0;      ///< mu(I) laws: the factor c on num (DP 1 / (2 rho), else 1)
+    double switch_scale = 0;  ///< regularised: (I_1^N / k)^2 (regularised_switch_scale)
     double low_offset = 0;    ///< regularised: beta = alpha / mu(I_1^N)^2
     double mu_max = 0;        ///< MN under mu(I): the largest mu of the vector path
+    double law_lo = batch_law_lo, law_hi = batch_law_hi;  ///< the law's range of p, as members (batch_clamp)
 };
 
 /// |tr D| / ||dev D|| above which a cell takes the scalar path. The batch computes the mean normal
@@ -161,36 +166,35 @@ GRANVISC_BATCH_INLINE double batch_norm2_lo(const BatchConstants& c, double tr) 
     return t2 > c.n2_lo ? t2 : c.n2_lo;
 }
 
-/// ln(a / b) for positive normal a and b, branch-free and without a library call, so that it
-/// vectorises: a / b = 2^e (m_a / m_b) with the mantissas m in [1, 2) and m_a / m_b brought into
-/// [1/sqrt2, sqrt2); then ln(m_a / m_b) = 2 atanh(s), s = (m_a - m_b) / (m_a + m_b), |s| <= 0.1716,
-/// with fdlibm's e_log.c polynomial for 2 atanh(s) - 2 s (error below 2^-58.45), and e ln 2 in
-/// two parts. Within 2 ulp of std::log(a / b) (tested), also where a / b would over- or underflow.
-GRANVISC_BATCH_INLINE double batch_log_ratio(double a, double b) {
+/// c + ln(a / b) / 2 for a and b in [2^-1000, 2^1000], branch-free and without a library call,
+/// so that it vectorises. a / b = 2^k z, with k the integer nearest to log2(a / b) as the bit
+/// patterns approximate it, ((bits(a) - bits(b)) + 2^51) >> 52 (a pattern's mantissa m stands for
+/// log2(1 + m), within 0.0861), so that z lies in [0.666, 1.502]; ln z = 2 atanh(s) with
+/// s = (a 2^-k - b) / (a 2^-k + b) (its numerator exact), |s| <= 0.2004, and atanh(s) = s + s^3 Q(s^2),
+/// Q of degree 6 from the Chebyshev fit on [0, 0.0402] (relative error below 6e-17); k ln2 / 2 in
+/// two parts (fdlibm's ln 2, halved: k times the upper part is exact). For c = 0 within 2 ulp of
+/// ln(a / b) / 2 (tested, measured 1.7); otherwise within 2 ulp of the larger of |c| and the logarithm.
+GRANVISC_BATCH_INLINE double batch_half_log_ratio(double a, double b, double c) {
     std::uint64_t ia, ib;
     std::memcpy(&ia, &a, sizeof a);
     std::memcpy(&ib, &b, sizeof b);
-    const std::uint64_t mantissa = 0x000fffffffffffffULL, one = 0x3ff0000000000000ULL;
-    const std::uint64_t ma_bits = (ia & mantissa) | one, mb_bits = (ib & mantissa) | one;
-    // the exponents' difference as a double: added to the mantissa of 2^52 + 2^51, then removed
-    const std::uint64_t e_bits = (ia >> 52) - (ib >> 52) + 0x4338000000000000ULL;
-    double ma, mb, e;
-    std::memcpy(&ma, &ma_bits, sizeof ma);
-    std::memcpy(&mb, &mb_bits, sizeof mb);
+    // the top 12 bits of kb: k + 2048 (the offset 2^63 makes them non-negative); ia - kb is then
+    // the pattern of -(a 2^-k), and (kb >> 52) in the mantissa of 2^52 gives 2^52 + 2048 + k
+    const std::uint64_t kb = ((ia + 0x8008000000000000ULL) - ib) & 0xfff0000000000000ULL;
+    const std::uint64_t zn_bits = ia - kb, e_bits = (kb >> 52) | 0x4330000000000000ULL;
+    double zn, e;
+    std::memcpy(&zn, &zn_bits, sizeof zn);
     std::memcpy(&e, &e_bits, sizeof e);
-    e -= 6755399441055744.0;
-    const bool above = ma > sqrt2 * mb, below = sqrt2 * ma < mb;
-    ma = above ? 0.5 * ma : (below ? 2.0 * ma : ma);
-    e = above ? e + 1.0 : (below ? e - 1.0 : e);
-    const double s = (ma - mb) / (ma + mb), z = s * s;
-    const double r = z * (6.666666666666735130e-01 +
-                          z * (3.999999999940941908e-01 +
-                               z * (2.857142874366239149e-01 +
-                                    z * (2.222219843214978396e-01 +
-                                         z * (1.818357216161805012e-01 +
-                                              z * (1.531383769920937332e-01 + z * 1.479819860511658591e-01))))));
-    const double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
-    return e * ln2_hi + ((2.0 * s + s * r) + e * ln2_lo);
+    e -= 4503599627372544.0;
+    const double s = (zn + b) / (zn - b), z = s * s;
+    const double q =
+        3.333333333333347e-01 +
+        z * (1.9999999999662668e-01 +
+             z * (1.4285714419723206e-01 +
+                  z * (1.1111091184738706e-01 +
+                       z * (9.092316002711916e-02 + z * (7.641586660148864e-02 + z * 7.561647604307051e-02)))));
+    const double h_hi = 3.46573590184561908245e-01, h_lo = 9.54107464635293850011e-11;
+    return (e * h_hi + s) + ((s * z) * q + (e * h_lo + c));
 }
 
 /// Does the cell need the scalar path (||D|| too small or too large, 0, NaN, a large trace; under
@@ -217,109 +221,94 @@ constexpr std::size_t batch_block = 128;
 /// The per-block buffers between the stages.
 struct BatchBuffers {
     double c[6][batch_block];   ///< the cells' components (structure of arrays)
-    double scale[batch_block];  ///< nu / y: p / (2 rho ||D||) (DP, vM: nu itself; DP under mu(I): p / (2 rho)); +inf at
-                                ///< rest
+    double scale[batch_block];  ///< nu / y: p / (2 rho ||D||) (DP, vM: nu itself); +inf at rest
     double ir[batch_block];     ///< 1 / ||D||
     double j[batch_block];      ///< I3(D^) of the unit-norm deviator, in [-j_max, j_max]
     double c3[batch_block];     ///< cos(3 theta) (MC)
     double ct[batch_block];     ///< MC: the start of cos(theta); MN: zeta before its last Halley step
-    double r[batch_block];      ///< mu(I) laws: ||D||
-    double pp[batch_block];     ///< mu(I) laws: the pressure after the floor
     double mn[batch_block];     ///< mu(I) laws: mu's numerator (MN: mu itself)
     double md[batch_block];     ///< mu(I) laws: mu's denominator
 };
 
-/// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, and the
-/// cells that must take the scalar path (returns whether there are any).
+/// x limited to [lo, hi] (NaN gives lo): one max and one min for bounds the compiler does not
+/// know (constant bounds GCC folds into compares and blends).
+GRANVISC_BATCH_INLINE double batch_clamp(double x, double lo, double hi) {
+    const double y = x > lo ? x : lo;
+    return y < hi ? y : hi;
+}
+
+/// A mu(I) law's fraction mu = num / den (friction.hpp) at x = ||D||^2 and y = p, both within the
+/// law's range: w = sqrt(x y); for the regularised law the branch from x >= (I_1^N / k)^2 y, beta + L
+/// from batch_half_log_ratio, and one square root for either branch (w above I_1^N, the low
+/// branch's den below; the other branch's values are computed and not taken: there L < 0 may make
+/// den2 negative).
+template <FrictionLaw L>
+GRANVISC_BATCH_INLINE MuFraction batch_mu(const BatchConstants& c, double x, double y) {
+    if (L == FrictionLaw::mu_i) return fraction_at<false>(c.rational, x, y, std::sqrt(x * y));
+    const double a = c.switch_scale * y;  // (I_1^N / k)^2 y: I < I_1^N where a > x
+    const bool upper = regularised_upper(x, a);
+    const MuLowBranch lo = regularised_low(c.friction, batch_half_log_ratio(a, x, c.low_offset), c.i_scale, c.mu_scale);
+    const double w = std::sqrt(upper ? x * y : lo.den2);
+    const MuFraction hi = fraction_at<true>(c.rational, x, y, w);
+    return {upper ? hi.num : lo.num, upper ? hi.den : w};
+}
+
+/// Stage 1, every surface: ||D|| (eq. 8), the pressure floor, the strain-rate floor, the cells
+/// that must take the scalar path (returns whether there are any), and under a mu(I) law the
+/// friction coefficient (batch_mu): DP its viscosity, nu = p num / (||D|| den); MC mu's fraction,
+/// mu limited to mu_limit; MN mu itself (one division), limited to mu_max. Under a law p is limited
+/// to the law's range (||D|| lies in it by the model's range of ||D||^2, and a cell outside that
+/// has ||D|| = 1 here, k in range), so that every fraction stays finite; a cell whose p was outside
+/// it, or (MN) whose mu exceeds mu_max, is flagged - p = 0 excepted, whose nu is nu_min whatever mu.
 template <Surface S, FrictionLaw L>
 GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, const double* __restrict p,
                                       std::size_t n) {
     const bool lode = S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai;
-    const bool fused = S == Surface::drucker_prager && L != FrictionLaw::constant;  // 1 / r joins mu's division
-    unsigned any = 0;
+    const bool law = L != FrictionLaw::constant;
+    double any = 0.0;  // 1 once a cell is flagged (a double: SSE2 vectorises the loop with it)
     const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
         double tr, n2;
         const Sym3 sd = batch_deviator(b.c[0][i], b.c[1][i], b.c[2][i], b.c[3][i], b.c[4][i], b.c[5][i], tr, n2);
         const bool ok = n2 > batch_norm2_lo(c, tr) && n2 < c.n2_hi;  // false for NaN too
-        any |= ok ? 0u : 1u;
-        const double r = std::sqrt(ok ? n2 : 1.0);
+        bool keep = ok;
+        // ||D||^2 where ok, else a value in range (under a law limited to [n2_lo, n2_hi]: a select
+        // on ok would reach the logarithm's integer operations, which SSE2 then does not vectorise)
+        const double x = law ? batch_clamp(n2, c.n2_lo, c.n2_hi) : (ok ? n2 : 1.0), r = std::sqrt(x);
         const double pp = p[i] > c.p_min ? p[i] : c.p_min;
-        double scale;
-        if (fused) {
-            scale = pp * c.c_eta;
-        } else {
+        double scale = 0.0;
+        if (law) {
+            const double y = batch_clamp(pp, c.law_lo, c.law_hi);  // p within the law's range
+            bool in_range = y == pp;
+            const MuFraction m = batch_mu<L>(c, x, y);
+            if (S == Surface::drucker_prager) {
+                scale = pp * m.num / (r * m.den);  // 1 / (2 rho) is in num
+            } else if (S == Surface::matsuoka_nakai) {
+                const double mu = m.num / m.den;
+                in_range = in_range & !(mu > c.mu_max);
+                b.mn[i] = mu < c.mu_max ? mu : c.mu_max;
+            } else {
+                const double lim = mu_limit * m.den;  // lode_surface_mu (MC)
+                b.mn[i] = m.num > lim ? lim : m.num;
+                b.md[i] = m.den;
+            }
+            keep = keep & (in_range | (pp == 0.0));  // p = 0: nu = nu_min whatever mu
+        }
+        if (!law || S != Surface::drucker_prager) {
             const double ir = 1.0 / r;
             scale = (S == Surface::von_mises ? 1.0 : pp) * c.c_eta * ir;
             if (lode) b.ir[i] = ir;
         }
         scale = r <= c.floor ? inf : scale;  // at rest by the strain-rate floor: nu_max
         b.scale[i] = scale;
-        if (L != FrictionLaw::constant) {
-            b.r[i] = r;
-            b.pp[i] = pp;
-        }
+        any = keep ? any : 1.0;
         if (lode) {
             b.c[0][i] = sd.xx;  // the deviator, for stage 2
             b.c[1][i] = sd.yy;
             b.c[2][i] = sd.zz;
         }
     }
-    return any != 0;
-}
-
-/// x limited to [batch_law_lo, batch_law_hi].
-GRANVISC_BATCH_INLINE double batch_law_clamp(double x) {
-    const double y = x > batch_law_lo ? x : batch_law_lo;
-    return y < batch_law_hi ? y : batch_law_hi;
-}
-
-/// Stage 1b, the mu(I) laws: mu = num / den of each cell at I = g / s, g = k ||D||, s = sqrt(p)
-/// (friction.hpp); for the regularised law both branches and a select. MC: mu limited to
-/// mu_limit; MN: mu itself (one division), limited to mu_max. p is limited to the law's range
-/// (g lies in it by the model's range of ||D||), so that every fraction stays finite; a cell
-/// whose p was outside it, or (MN) whose mu exceeds mu_max, is flagged (returns whether there are
-/// any) - p = 0 excepted, whose nu is nu_min whatever mu.
-template <Surface S, FrictionLaw L>
-GRANVISC_BATCH_INLINE bool stage_friction(const BatchConstants& c, BatchBuffers& b, std::size_t n) {
-    if (L == FrictionLaw::constant) return false;
-    const FrictionParams& f = c.friction;
-    std::uint64_t any = 0;  // 64 bits, as the masks of doubles: no packing of masks
-    for (std::size_t i = 0; i < n; ++i) {
-        // g = k ||D|| is in range (the model's ||D||^2 range says so, and a cell outside it has
-        // ||D|| = 1 here, k in range); p is limited to the range, and the cell flagged if it was outside
-        const double pp = b.pp[i], g = c.i_scale * b.r[i], pc = batch_law_clamp(pp);
-        double flag = pc == pp ? 0.0 : pp;  // > 0: outside the range, and p > 0
-        MuFraction m;
-        if (L == FrictionLaw::mu_i) {
-            m = mu_i_fraction(f, g, std::sqrt(pc));
-        } else {
-            // the branch from squares (s^2 = p), both branches' coefficients selected, then one sqrt:
-            // s on the upper branch, the low one's numerator sqrt(alpha (beta + L)), which is
-            // num = 0 + 1 t, den = (beta + L) + 0 t. (No condition after the sqrt: GCC would
-            // otherwise thread the selects through it and take two.)
-            // (on the upper branch L < 0 may make lo negative: it is not the value taken to sqrt there)
-            const double g2 = g * g, a = f.i_1n * f.i_1n * pc;
-            const bool upper = regularised_upper(f, g2, pc);
-            const double l = 0.5 * batch_log_ratio(a, g2);  // ln(I_1^N / I), > 0 below I_1^N
-            const MuFraction lo = regularised_low_fraction_squared(f, c.low_offset, l);
-            const MuAffine hi = regularised_upper_affine(f, g, pc);
-            const MuAffine sel = {upper ? hi.a : 0.0, upper ? hi.b : 1.0, upper ? hi.c : lo.den, upper ? hi.d : 0.0};
-            m = at(sel, std::sqrt(upper ? pc : lo.num));
-        }
-        if (S == Surface::matsuoka_nakai) {
-            // mu above mu_max flags the cell, p = 0 excepted (p < pc only for p below the range)
-            const double mu = m.num / m.den, excess = (mu - c.mu_max) * (pp < pc ? pp : pc);
-            flag = excess > flag ? excess : flag;
-            b.mn[i] = mu < c.mu_max ? mu : c.mu_max;
-        } else {
-            const double lim = mu_limit * m.den;  // lode_surface_mu (MC)
-            b.mn[i] = S == Surface::mohr_coulomb && m.num > lim ? lim : m.num;
-            b.md[i] = m.den;
-        }
-        any |= flag > 0.0 ? 1u : 0u;
-    }
-    return any != 0;
+    return any != 0.0;
 }
 
 /// The unit-norm deviator S^ = S / ||S|| of cell i of the block.
@@ -388,10 +377,8 @@ GRANVISC_BATCH_INLINE void stage_radius(const BatchConstants& c, BatchBuffers& b
         }
     for (std::size_t i = 0; i < n; ++i) {
         double v;
-        if (S == Surface::von_mises || (S == Surface::drucker_prager && L == FrictionLaw::constant)) {
+        if (S == Surface::von_mises || S == Surface::drucker_prager) {
             v = b.scale[i];
-        } else if (S == Surface::drucker_prager) {  // mu(I): p mu / (2 rho ||D||), one division
-            v = b.scale[i] * b.mn[i] / (b.r[i] * b.md[i]);
         } else if (S == Surface::matsuoka_nakai) {
             // the last Halley step and y = mu / zeta share one division: y = mu den / (zeta den - num)
             const MatsuokaNakaiCubic& m = BatchMnCubic<L>::at(c, b, i);
@@ -456,8 +443,7 @@ GRANVISC_BATCH_INLINE bool batch_loop(const BatchConstants& c_in, const double* 
 #else
     batch_transpose(d, b, n);
 #endif
-    bool any = stage_norm<S, L>(c, b, p, n);
-    any = stage_friction<S, L>(c, b, n) || any;
+    const bool any = stage_norm<S, L>(c, b, p, n);
     if (S == Surface::mohr_coulomb || S == Surface::matsuoka_nakai) stage_invariants<S>(b, n);
     stage_radius<S, L, MnSteps>(c, b, nu, n);
     return any;
@@ -604,8 +590,15 @@ public:
         c.floor = prm.strain_rate_floor;
         c.calibration = prm.mn_calibration;
         c.friction = f;
-        if (c.law != FrictionLaw::constant) c.i_scale = inertial_number_scale(f);
-        if (c.law == FrictionLaw::mu_i_regularised) c.low_offset = regularised_low_offset(f);
+        if (c.law != FrictionLaw::constant) {
+            c.i_scale = inertial_number_scale(f);
+            c.mu_scale = prm.surface == Surface::drucker_prager ? 1.0 / (2.0 * prm.rho) : 1.0;
+            c.rational = mu_rational(f, c.i_scale, c.mu_scale);
+        }
+        if (c.law == FrictionLaw::mu_i_regularised) {
+            c.switch_scale = regularised_switch_scale(f, c.i_scale);
+            c.low_offset = regularised_low_offset(f);
+        }
         const double mu = model.constant_mu();
         if (prm.surface == Surface::drucker_prager || prm.surface == Surface::von_mises) {
             const double y =

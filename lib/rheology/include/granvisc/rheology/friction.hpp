@@ -15,16 +15,20 @@
 // regularisation's defining property); p = 0 with ||D|| > 0 gives I = inf and mu -> mu_2
 // (mu(I)) or mu_inf-dominated growth (regularised), but the viscosity mu p / (2||D||) is 0 there.
 //
-// Each law is written once, as a fraction mu = num / den of I = g / s (g, s > 0), so that the
-// per-cell kernel (g = I, s = 1) and the batch's vector loop (g = k ||D||, s = sqrt(p), k from
-// inertial_number_scale: no division for I) evaluate the same expressions, and a caller can fold
-// the division into its own:
-//   mu(I):        num = mu_s I_0 s + mu_2 g,                    den = I_0 s + g
-//   upper branch: num = mu_s I_0 s^2 + mu_d g s + mu_inf g^2,    den = I_0 s^2 + g s
-//   low branch:   num = sqrt(alpha (beta + L)),  den = beta + L,  L = ln(I_1^N / I) = ln(I_1^N s / g),
-//                 beta = alpha / mu(I_1^N)^2 (regularised_low_offset), so mu = sqrt(alpha / (beta + L))
-// and the switch I >= I_1^N is g^2 >= (I_1^N)^2 s^2 (squares: the batch has g and s^2 = p, and
-// takes s or num from one square root).
+// Each law is written once, as a fraction mu = num / den, so that the per-cell kernel and the
+// batch's vector loop evaluate the same expressions and a caller can fold the division into its
+// own. Both laws' rational part is
+//   R(I) = (m_0 I_0 + m_1 I + m_2 I^2) / (I_0 + I):  Jop et al. (m_0, m_1, m_2) = (mu_s, mu_2, 0),
+//                                                     Barker & Gray above I_1^N (mu_s, mu_d, mu_inf),
+// written for I = k sqrt(x / y) (x, y > 0) with w = sqrt(x y), so that I = k w / y, times
+// y / (k y) (MuRational):
+//   num = c (m_0 (I_0 / k) y + m_2 k x + m_1 w),  den = (I_0 / k) y + w     (c scales mu)
+// The per-cell kernel evaluates it at k = 1, x = I^2, y = 1, w = I; the batch at x = ||D||^2,
+// y = p, w = sqrt(x y) and k from inertial_number_scale: no division for I, one square root.
+// The low branch, mu = sqrt(alpha / (beta + L)) with L = ln(I_1^N / I) and beta = alpha /
+// mu(I_1^N)^2 (regularised_low_offset, continuity at I_1^N), is num = c alpha / k over
+// den = sqrt((alpha / k^2) (beta + L)) (MuLowBranch holds num and den^2), so that the batch
+// takes w or den from one square root. The switch I >= I_1^N is k^2 x >= (I_1^N)^2 y.
 #ifndef GRANVISC_RHEOLOGY_FRICTION_HPP
 #define GRANVISC_RHEOLOGY_FRICTION_HPP
 
@@ -79,43 +83,63 @@ struct MuFraction {
     double num, den;
 };
 
-/// A fraction affine in s, num = a + b s and den = c + d s: a law at I = g / s for given g and
-/// s^2, so that a caller choosing between branches selects the coefficients before it takes s
-/// (the batch: one square root for either branch).
-struct MuAffine {
-    double a, b, c, d;
+/// The rational part R(I) of both laws as a fraction of x, y and w = sqrt(x y) for
+/// I = k sqrt(x / y) (the header): num = a_y y + a_x x + b w, den = c_y y + w.
+struct MuRational {
+    double a_y, a_x, b, c_y;
 };
-inline MuFraction at(const MuAffine& m, double s) { return {m.a + m.b * s, m.c + m.d * s}; }
 
-/// mu(I) of Jop et al. at I = g / s: mu_s + (mu_2 - mu_s) I / (I_0 + I) = (mu_2 I + mu_s I_0) / (I + I_0).
-inline MuAffine mu_i_affine(const FrictionParams& f, double g) { return {f.mu_2 * g, f.mu_s * f.i_0, g, f.i_0}; }
-inline MuFraction mu_i_fraction(const FrictionParams& f, double g, double s) { return at(mu_i_affine(f, g), s); }
-
-/// Barker & Gray's branch for I >= I_1^N at I = g / s, for s2 = s^2:
-/// (mu_s I_0 + mu_d I + mu_inf I^2) / (I_0 + I) = (mu_s I_0 s^2 + mu_inf g^2 + mu_d g s) / (I_0 s^2 + g s).
-inline MuAffine regularised_upper_affine(const FrictionParams& f, double g, double s2) {
-    return {f.mu_s * f.i_0 * s2 + f.mu_inf * g * g, f.mu_d * g, f.i_0 * s2, g};
+/// R(I) of the law (Jop et al.'s mu(I), or Barker & Gray's branch above I_1^N) for
+/// I = k sqrt(x / y), its numerator times c: a_y = c mu_s I_0 / k, a_x = c m_2 k, b = c m_1,
+/// c_y = I_0 / k.
+inline MuRational mu_rational(const FrictionParams& f, double k, double c) {
+    const bool reg = f.law == FrictionLaw::mu_i_regularised;
+    const double m1 = reg ? f.mu_d : f.mu_2, m2 = reg ? f.mu_inf : 0.0, i0k = f.i_0 / k;
+    return {c * f.mu_s * i0k, c * m2 * k, c * m1, i0k};
 }
-inline MuFraction regularised_upper_fraction(const FrictionParams& f, double g, double s) {
-    return at(regularised_upper_affine(f, g, s * s), s);
+
+/// R as num / den at x, y and w = sqrt(x y); Quadratic false drops the I^2 term (Jop et al.'s
+/// law, whose m_2 is 0).
+template <bool Quadratic>
+inline MuFraction fraction_at(const MuRational& m, double x, double y, double w) {
+    const double a = Quadratic ? m.a_y * y + m.a_x * x : m.a_y * y;
+    return {a + m.b * w, m.c_y * y + w};
+}
+
+/// R(I) itself (k = 1, x = I^2, y = 1, w = I) for finite I >= 0.
+template <bool Quadratic>
+inline double mu_rational_at(const FrictionParams& f, double i) {
+    const MuFraction m = fraction_at<Quadratic>(mu_rational(f, 1.0, 1.0), i * i, 1.0, i);
+    return m.num / m.den;
 }
 
 /// beta = alpha / mu(I_1^N)^2 of the low branch, mu = sqrt(alpha / (beta + ln(I_1^N / I))): it
 /// makes mu continuous at I_1^N, since ln(A_minus / I) = beta + ln(I_1^N / I).
 inline double regularised_low_offset(const FrictionParams& f) {
-    const MuFraction m = regularised_upper_fraction(f, f.i_1n, 1.0);
-    const double m1 = m.num / m.den;
+    const double m1 = mu_rational_at<true>(f, f.i_1n);
     return f.alpha_reg / (m1 * m1);
 }
 
-/// The branch for I < I_1^N, mu = sqrt(alpha / (beta + L)) = sqrt(num2) / den, for L = ln(I_1^N / I)
-/// > 0 and beta = regularised_low_offset(f), as num2 = alpha (beta + L) and den = beta + L.
-inline MuFraction regularised_low_fraction_squared(const FrictionParams& f, double beta, double l) {
-    return {f.alpha_reg * (beta + l), beta + l};
+/// The low branch I < I_1^N, mu = sqrt(alpha / (beta + L)) = (c alpha / k) / sqrt((alpha / k^2)
+/// (beta + L)), for bl = beta + L (L = ln(I_1^N / I) > 0, beta = regularised_low_offset(f)) and
+/// the k of MuRational: num = c alpha / k and den2 = (alpha / k^2) bl, the square of den.
+struct MuLowBranch {
+    double num, den2;
+};
+inline MuLowBranch regularised_low(const FrictionParams& f, double bl, double k, double c) {
+    return {c * f.alpha_reg / k, f.alpha_reg / (k * k) * bl};
 }
 
-/// Whether I = g / s takes the regularised law's upper branch (I >= I_1^N), from g^2 and s^2.
-inline bool regularised_upper(const FrictionParams& f, double g2, double s2) { return g2 >= f.i_1n * f.i_1n * s2; }
+/// (I_1^N / k)^2, for I = k sqrt(x / y): the upper branch is I >= I_1^N, x >= (I_1^N / k)^2 y
+/// (regularised_upper), and ln(I_1^N / I) = ln((I_1^N / k)^2 y / x) / 2.
+inline double regularised_switch_scale(const FrictionParams& f, double k) {
+    const double q = f.i_1n / k;
+    return q * q;
+}
+
+/// Whether I = k sqrt(x / y) takes the regularised law's upper branch (I >= I_1^N), from x and
+/// a = regularised_switch_scale(f, k) y.
+inline bool regularised_upper(double x, double a) { return x >= a; }
 
 /// mu(I) of the law; I >= 0 (+inf allowed).
 inline double friction_coefficient(const FrictionParams& f, double i) {
@@ -124,18 +148,16 @@ inline double friction_coefficient(const FrictionParams& f, double i) {
         case FrictionLaw::mu_i: {
             if (std::isinf(i)) return f.mu_2;
             if (!(i > 0.0)) return f.mu_s;
-            const MuFraction m = mu_i_fraction(f, i, 1.0);
-            return m.num / m.den;
+            return mu_rational_at<false>(f, i);
         }
         case FrictionLaw::mu_i_regularised: {
-            if (regularised_upper(f, i * i, 1.0)) {
+            if (regularised_upper(i * i, regularised_switch_scale(f, 1.0))) {
                 if (std::isinf(i)) return std::numeric_limits<double>::infinity();
-                const MuFraction m = regularised_upper_fraction(f, i, 1.0);
-                return m.num / m.den;
+                return mu_rational_at<true>(f, i);
             }
             if (!(i > 0.0)) return 0.0;
-            const MuFraction m = regularised_low_fraction_squared(f, regularised_low_offset(f), std::log(f.i_1n / i));
-            return std::sqrt(m.num) / m.den;
+            const MuLowBranch m = regularised_low(f, regularised_low_offset(f) + std::log(f.i_1n / i), 1.0, 1.0);
+            return m.num / std::sqrt(m.den2);
         }
     }
     return std::sin(f.phi);
