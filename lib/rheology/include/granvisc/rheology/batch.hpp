@@ -138,6 +138,9 @@ struct BatchConstants {
     double low_offset = 0;    ///< regularised: beta = alpha / mu(I_1^N)^2
     double mu_max = 0;        ///< MN under mu(I): the largest mu of the vector path
     double law_lo = batch_law_lo, law_hi = batch_law_hi;  ///< the law's range of p, as members (batch_clamp)
+    /// n2_lo 2^-60, added to every ||D||^2 before it is limited to [n2_lo, n2_hi] (stage_norm): it
+    /// leaves a ||D||^2 above n2_lo unchanged (less than half an ulp) and makes 0 (at rest) positive
+    double n2_eps = cubic_safe_norm2_lo / 1152921504606846976.0;
 };
 
 /// |tr D| / ||dev D|| above which a cell takes the scalar path. The batch computes the mean normal
@@ -240,14 +243,17 @@ GRANVISC_BATCH_INLINE double batch_clamp(double x, double lo, double hi) {
 /// A mu(I) law's fraction mu = num / den (friction.hpp) at x = ||D||^2 and y = p, both within the
 /// law's range: w = sqrt(x y); for the regularised law the branch from x >= (I_1^N / k)^2 y, beta + L
 /// from batch_half_log_ratio, and one square root for either branch (w above I_1^N, the low
-/// branch's den below; the other branch's values are computed and not taken: there L < 0 may make
-/// den2 negative).
+/// branch's den below). Every lane computes both branches, and GCC may take the square root of
+/// each before it selects (it did so for AVX-512): so the logarithm's argument is max(a, x), which
+/// keeps L >= 0 and den2 > 0 on the upper branch too, where its value is not taken.
 template <FrictionLaw L>
 GRANVISC_BATCH_INLINE MuFraction batch_mu(const BatchConstants& c, double x, double y) {
     if (L == FrictionLaw::mu_i) return fraction_at<false>(c.rational, x, y, std::sqrt(x * y));
     const double a = c.switch_scale * y;  // (I_1^N / k)^2 y: I < I_1^N where a > x
     const bool upper = regularised_upper(x, a);
-    const MuLowBranch lo = regularised_low(c.friction, batch_half_log_ratio(a, x, c.low_offset), c.i_scale, c.mu_scale);
+    const double a_low = a > x ? a : x;  // a on the low branch; on the upper one L = 0
+    const MuLowBranch lo =
+        regularised_low(c.friction, batch_half_log_ratio(a_low, x, c.low_offset), c.i_scale, c.mu_scale);
     const double w = std::sqrt(upper ? x * y : lo.den2);
     const MuFraction hi = fraction_at<true>(c.rational, x, y, w);
     return {upper ? hi.num : lo.num, upper ? hi.den : w};
@@ -257,9 +263,16 @@ GRANVISC_BATCH_INLINE MuFraction batch_mu(const BatchConstants& c, double x, dou
 /// that must take the scalar path (returns whether there are any), and under a mu(I) law the
 /// friction coefficient (batch_mu): DP its viscosity, nu = p num / (||D|| den); MC mu's fraction,
 /// mu limited to mu_limit; MN mu itself (one division), limited to mu_max. Under a law p is limited
-/// to the law's range (||D|| lies in it by the model's range of ||D||^2, and a cell outside that
-/// has ||D|| = 1 here, k in range), so that every fraction stays finite; a cell whose p was outside
+/// to the law's range (||D|| lies in it by the model's range of ||D||^2, to which a cell outside
+/// it is limited here, k in range), so that every fraction stays finite; a cell whose p was outside
 /// it, or (MN) whose mu exceeds mu_max, is flagged - p = 0 excepted, whose nu is nu_min whatever mu.
+/// Every lane computes from safe values, whichever side of a select it stands on: OpenFOAM traps
+/// invalid operations, division by zero and overflow, and GCC (-fno-trapping-math) may evaluate an
+/// operation on each candidate of a select and choose afterwards. So ||D||^2 + n2_eps > 0 before
+/// it is limited to the vector path's range, p limited to [0, law_hi] in nu's product under a law
+/// (law_lo, law_hi in the law itself), and 1 / ||D|| stored as 0 for a cell off the vector path
+/// (a zero unit deviator: no cube of a huge one in stage 2). For finite D and p up to 1e150 Pa no
+/// lane raises an exception (tests/rheology/test_batch_fpe.cpp).
 template <Surface S, FrictionLaw L>
 GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, const double* __restrict p,
                                       std::size_t n) {
@@ -270,19 +283,24 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, 
     for (std::size_t i = 0; i < n; ++i) {
         double tr, n2;
         const Sym3 sd = batch_deviator(b.c[0][i], b.c[1][i], b.c[2][i], b.c[3][i], b.c[4][i], b.c[5][i], tr, n2);
-        const bool ok = n2 > batch_norm2_lo(c, tr) && n2 < c.n2_hi;  // false for NaN too
+        // ||D||^2 + n2_eps: the same value above n2_lo (the bounds say the same of it), and > 0
+        const double x0 = n2 + c.n2_eps;
+        const bool ok = x0 > batch_norm2_lo(c, tr) && x0 < c.n2_hi;  // false for NaN too
         bool keep = ok;
-        // ||D||^2 where ok, else a value in range (under a law limited to [n2_lo, n2_hi]: a select
-        // on ok would reach the logarithm's integer operations, which SSE2 then does not vectorise)
-        const double x = law ? batch_clamp(n2, c.n2_lo, c.n2_hi) : (ok ? n2 : 1.0), r = std::sqrt(x);
+        // ||D||^2 where ok, else limited to [n2_lo, n2_hi]; no value the limits choose between is
+        // 0 (GCC may take the root and 1 / r of each before it chooses)
+        const double x = batch_clamp(x0, c.n2_lo, c.n2_hi), r = std::sqrt(x);
         const double pp = p[i] > c.p_min ? p[i] : c.p_min;
+        // the pressure in nu's product: pp itself on the vector path; under a law limited to
+        // [0, law_hi], so that a flagged cell (p above the range, ||D|| below it) cannot overflow
+        const double pv = law ? batch_clamp(pp, 0.0, c.law_hi) : pp;
         double scale = 0.0;
         if (law) {
-            const double y = batch_clamp(pp, c.law_lo, c.law_hi);  // p within the law's range
+            const double y = pv > c.law_lo ? pv : c.law_lo;  // p limited to the law's range
             bool in_range = y == pp;
             const MuFraction m = batch_mu<L>(c, x, y);
             if (S == Surface::drucker_prager) {
-                scale = pp * m.num / (r * m.den);  // 1 / (2 rho) is in num
+                scale = pv * m.num / (r * m.den);  // 1 / (2 rho) is in num
             } else if (S == Surface::matsuoka_nakai) {
                 const double mu = m.num / m.den;
                 in_range = in_range & !(mu > c.mu_max);
@@ -296,8 +314,8 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, 
         }
         if (!law || S != Surface::drucker_prager) {
             const double ir = 1.0 / r;
-            scale = (S == Surface::von_mises ? 1.0 : pp) * c.c_eta * ir;
-            if (lode) b.ir[i] = ir;
+            scale = (S == Surface::von_mises ? 1.0 : pv) * c.c_eta * ir;
+            if (lode) b.ir[i] = ok ? ir : 0.0;  // off the path: S^ = 0, no cube of a huge S
         }
         scale = r <= c.floor ? inf : scale;  // at rest by the strain-rate floor: nu_max
         b.scale[i] = scale;
@@ -615,6 +633,7 @@ public:
             c.n2_lo = lo * lo > c.n2_lo ? lo * lo : c.n2_lo;
             c.n2_hi = hi * hi < c.n2_hi ? hi * hi : c.n2_hi;
         }
+        c.n2_eps = c.n2_lo / 1152921504606846976.0;  // 2^-60
         // a surface without a vector loop, and a law with extreme coefficients, take the scalar kernel
         vector_ = detail::has_vector_loop(prm.surface) &&
                   (c.law == FrictionLaw::constant || detail::batch_law_coefficients_ok(prm));

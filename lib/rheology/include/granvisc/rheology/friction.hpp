@@ -106,10 +106,13 @@ inline MuFraction fraction_at(const MuRational& m, double x, double y, double w)
     return {a + m.b * w, m.c_y * y + w};
 }
 
-/// R(I) itself (k = 1, x = I^2, y = 1, w = I) for finite I >= 0.
+/// R(I) itself (k = 1, x = I^2, y = 1, w = I) for finite I >= 0. Above I = 1e150, where I^2
+/// would overflow, at x = I, y = 1 / I, w = 1 (num and den are both linear in x, y and w).
 template <bool Quadratic>
 inline double mu_rational_at(const FrictionParams& f, double i) {
-    const MuFraction m = fraction_at<Quadratic>(mu_rational(f, 1.0, 1.0), i * i, 1.0, i);
+    const MuRational r = mu_rational(f, 1.0, 1.0);
+    const MuFraction m =
+        i > 1e150 ? fraction_at<Quadratic>(r, i, 1.0 / i, 1.0) : fraction_at<Quadratic>(r, i * i, 1.0, i);
     return m.num / m.den;
 }
 
@@ -151,7 +154,7 @@ inline double friction_coefficient(const FrictionParams& f, double i) {
             return mu_rational_at<false>(f, i);
         }
         case FrictionLaw::mu_i_regularised: {
-            if (regularised_upper(i * i, regularised_switch_scale(f, 1.0))) {
+            if (i >= f.i_1n) {  // regularised_upper(I^2, (I_1^N)^2), without the squares
                 if (std::isinf(i)) return std::numeric_limits<double>::infinity();
                 return mu_rational_at<true>(f, i);
             }

@@ -97,7 +97,9 @@ inline double lode_cos3_from_discriminant(double delta, double norm3) {
 }
 
 /// cos(3 theta) >= 0 from sin(3 theta) where |sin(3 theta)| < discriminant_from (a few ulp there).
-inline double lode_cos3_from_sin3(double s3) { return std::sqrt((1.0 - s3) * (1.0 + s3)); }
+/// The absolute value changes nothing for |s3| <= 1; it keeps the root real where s3 = j / j_max
+/// rounds above 1 (at +-30 deg), in a batch lane that takes the discriminant's value instead.
+inline double lode_cos3_from_sin3(double s3) { return std::sqrt(std::fabs((1.0 - s3) * (1.0 + s3))); }
 
 /// j = I3(S) / ||S||^3 for n2 = ||S||^2, ns = ||S||, limited to [-j_max, j_max] (eq. 12).
 inline double lode_j(const Sym3& s, double n2, double ns) {
