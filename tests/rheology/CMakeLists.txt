@@ -8,6 +8,7 @@ add_executable(test_rheology
   test_barodesy.cpp
   test_batch.cpp
   test_batch_laws.cpp
+  test_batch_fpe.cpp
   test_material.cpp)
 target_link_libraries(test_rheology PRIVATE granvisc::rheology granvisc_catch_main granvisc::warnings)
 if(NOT GRANVISC_KERNEL_ONLY)
