@@ -138,8 +138,8 @@ struct BatchConstants {
     double low_offset = 0;    ///< regularised: beta = alpha / mu(I_1^N)^2
     double mu_max = 0;        ///< MN under mu(I): the largest mu of the vector path
     double law_lo = batch_law_lo, law_hi = batch_law_hi;  ///< the law's range of p, as members (batch_clamp)
-    /// n2_lo 2^-60, added to every ||D||^2 before it is limited to [n2_lo, n2_hi] (stage_norm): it
-    /// leaves a ||D||^2 above n2_lo unchanged (less than half an ulp) and makes 0 (at rest) positive
+    /// n2_lo 2^-60, added to every ||D||^2 before its root is taken (stage_norm): it leaves a
+    /// ||D||^2 above n2_lo unchanged (less than half an ulp) and makes 0 (at rest) positive
     double n2_eps = cubic_safe_norm2_lo / 1152921504606846976.0;
 };
 
@@ -268,11 +268,11 @@ GRANVISC_BATCH_INLINE MuFraction batch_mu(const BatchConstants& c, double x, dou
 /// it, or (MN) whose mu exceeds mu_max, is flagged - p = 0 excepted, whose nu is nu_min whatever mu.
 /// Every lane computes from safe values, whichever side of a select it stands on: OpenFOAM traps
 /// invalid operations, division by zero and overflow, and GCC (-fno-trapping-math) may evaluate an
-/// operation on each candidate of a select and choose afterwards. So ||D||^2 + n2_eps > 0 before
-/// it is limited to the vector path's range, p limited to [0, law_hi] in nu's product under a law
-/// (law_lo, law_hi in the law itself), and 1 / ||D|| stored as 0 for a cell off the vector path
-/// (a zero unit deviator: no cube of a huge one in stage 2). For finite D and p up to 1e150 Pa no
-/// lane raises an exception (tests/rheology/test_batch_fpe.cpp).
+/// operation on each candidate of a select and choose afterwards. So r = sqrt(||D||^2 + n2_eps) > 0
+/// (the same value above n2_lo), and the unit deviator S / r of stage 2 has a norm of at most 1 in
+/// every lane (no cube of a huge one); the law takes ||D||^2 limited to [n2_lo, n2_hi] and p to
+/// [law_lo, law_hi], and nu's product p limited to [0, law_hi]. For finite D and p up to 1e150 Pa
+/// no lane raises an exception (tests/rheology/test_batch_fpe.cpp).
 template <Surface S, FrictionLaw L>
 GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, const double* __restrict p,
                                       std::size_t n) {
@@ -287,9 +287,11 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, 
         const double x0 = n2 + c.n2_eps;
         const bool ok = x0 > batch_norm2_lo(c, tr) && x0 < c.n2_hi;  // false for NaN too
         bool keep = ok;
-        // ||D||^2 where ok, else limited to [n2_lo, n2_hi]; no value the limits choose between is
-        // 0 (GCC may take the root and 1 / r of each before it chooses)
-        const double x = batch_clamp(x0, c.n2_lo, c.n2_hi), r = std::sqrt(x);
+        const double kept = ok ? 1.0 : 0.0;  // constant friction: `any` from a double (GCC 12 vectorises MN so)
+        // r = ||D|| where ok; in every lane r > 0 and S / r has a norm of at most 1, with no select
+        // (GCC may evaluate an operation on each candidate of a select); the law takes ||D||^2
+        // limited to [n2_lo, n2_hi]
+        const double r = std::sqrt(x0), xl = batch_clamp(x0, c.n2_lo, c.n2_hi);
         const double pp = p[i] > c.p_min ? p[i] : c.p_min;
         // the pressure in nu's product: pp itself on the vector path; under a law limited to
         // [0, law_hi], so that a flagged cell (p above the range, ||D|| below it) cannot overflow
@@ -298,7 +300,7 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, 
         if (law) {
             const double y = pv > c.law_lo ? pv : c.law_lo;  // p limited to the law's range
             bool in_range = y == pp;
-            const MuFraction m = batch_mu<L>(c, x, y);
+            const MuFraction m = batch_mu<L>(c, xl, y);
             if (S == Surface::drucker_prager) {
                 scale = pv * m.num / (r * m.den);  // 1 / (2 rho) is in num
             } else if (S == Surface::matsuoka_nakai) {
@@ -315,11 +317,11 @@ GRANVISC_BATCH_INLINE bool stage_norm(const BatchConstants& c, BatchBuffers& b, 
         if (!law || S != Surface::drucker_prager) {
             const double ir = 1.0 / r;
             scale = (S == Surface::von_mises ? 1.0 : pv) * c.c_eta * ir;
-            if (lode) b.ir[i] = ok ? ir : 0.0;  // off the path: S^ = 0, no cube of a huge S
+            if (lode) b.ir[i] = ir;
         }
         scale = r <= c.floor ? inf : scale;  // at rest by the strain-rate floor: nu_max
         b.scale[i] = scale;
-        any = keep ? any : 1.0;
+        any = law ? (keep ? any : 1.0) : (kept != 0.0 ? any : 1.0);
         if (lode) {
             b.c[0][i] = sd.xx;  // the deviator, for stage 2
             b.c[1][i] = sd.yy;
