@@ -1,16 +1,19 @@
-// What the batch tests share: the instruction sets this CPU runs, random cells, and the batch's
-// largest difference from the scalar kernel, through the public entry point and through the
-// vector loop alone.
+// What the batch tests share: the instruction sets this CPU runs, the mu(I) coefficient sets,
+// random cells, and the batch's largest difference from the scalar kernel, through the public
+// entry point and through the vector loop alone.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "barker_gray.hpp"
 #include "granvisc/rheology/batch.hpp"
 #include "granvisc/rheology/stress.hpp"
+#include "granvisc/rheology/well_posedness.hpp"
 #include "random_tensors.hpp"
 
 namespace granvisc::test {
@@ -24,6 +27,48 @@ inline std::vector<rheology::BatchIsa> batch_isas() {
         if (b.isa() == i) out.push_back(i);
     }
     return out;
+}
+
+/// A friction law's coefficients and a name for the test's messages.
+struct Law {
+    std::string name;
+    rheology::FrictionParams f;
+};
+
+/// Jop et al.'s glass beads; the same with mu_2 = 0.9 (above the MN loop's mu range); Barker &
+/// Gray's coefficients, with and without mu_inf; granvisc's defaults for the regularised law.
+inline std::vector<Law> mu_i_laws() {
+    using rheology::FrictionLaw;
+    rheology::FrictionParams jop;
+    jop.law = FrictionLaw::mu_i;
+    rheology::FrictionParams steep = jop;
+    steep.mu_2 = 0.9;
+    rheology::FrictionParams bg = barker_gray();
+    bg.i_1n = rheology::well_posed_i1n(bg);
+    rheology::FrictionParams bg0 = bg;
+    bg0.mu_inf = 0.0;
+    bg0.i_1n = rheology::well_posed_i1n(bg0);
+    rheology::FrictionParams reg;
+    reg.law = FrictionLaw::mu_i_regularised;
+    reg.i_1n = rheology::well_posed_i1n(reg);
+    return {{"mu(I)", jop},
+            {"mu(I), mu_2 0.9", steep},
+            {"regularised, Barker-Gray", bg},
+            {"regularised, mu_inf 0", bg0},
+            {"regularised, defaults", reg}};
+}
+
+/// The hard unit-norm shapes: theta = -30 deg and +30 deg exactly, within 1e-5 deg of -30, theta
+/// = 0, simple shear, and one random deviator (random_deviatoric from g).
+inline std::vector<rheology::Sym3> hard_shapes(std::mt19937_64& g) {
+    using rheology::Sym3;
+    const double s3 = 1.0 / std::sqrt(3.0);
+    return {Sym3::diagonal(-2 * s3, s3, s3),
+            Sym3::diagonal(2 * s3, -s3, -s3),
+            Sym3::diagonal(-2 * s3, s3 * (1 + 1e-7), s3 * (1 - 1e-7)),
+            Sym3::diagonal(1, 0, -1),
+            Sym3{0, 0, 0, 0.5, 0, 0},
+            random_deviatoric(g)};
 }
 
 /// Relative difference of nu from the scalar kernel's ref; infinite where one is NaN and the other not.

@@ -17,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include "barker_gray.hpp"
 #include "batch_helpers.hpp"
 #include "granvisc/rheology/rheology.hpp"
 
@@ -75,19 +74,11 @@ struct Cells {
 
 /// Shapes x scales x pressures within the domain (the file's header).
 Cells hard_cells() {
-    const double s3 = 1.0 / std::sqrt(3.0);
     std::mt19937_64 g(41);
-    const Sym3 shapes[] = {
-        Sym3::diagonal(-2 * s3, s3, s3),                            // theta = -30 deg exactly
-        Sym3::diagonal(2 * s3, -s3, -s3),                           // +30 deg
-        Sym3::diagonal(-2 * s3, s3 * (1 + 1e-7), s3 * (1 - 1e-7)),  // within 1e-5 deg of -30
-        Sym3::diagonal(1, 0, -1),                                   // theta = 0
-        Sym3{0, 0, 0, 0.5, 0, 0},                                   // simple shear
-        granvisc::test::random_deviatoric(g),
-        Sym3{0.3, 0.1, 0.2, 0.01, 0, 0},  // |tr D| above 16 ||dev D||
-        Sym3::diagonal(1, 1, 1),          // isotropic: ||dev D|| = 0, tr D = 3
-        Sym3{},                           // at rest
-    };
+    std::vector<Sym3> shapes = granvisc::test::hard_shapes(g);  // +-30 deg, 0, shear, random
+    shapes.push_back(Sym3{0.3, 0.1, 0.2, 0.01, 0, 0});          // |tr D| above 16 ||dev D||
+    shapes.push_back(Sym3::diagonal(1, 1, 1));                  // isotropic: ||dev D|| = 0, tr D = 3
+    shapes.push_back(Sym3{});                                   // at rest
     // the vector path's bounds on ||D||^2 (1e+-200, 1e+-290) and on k ||D|| (k = 0.05 here:
     // 1e-50 ... 1e50) on either side; 1e-300: ||D||^2 underflows to 0
     const double scales[] = {1e-300, 1e-200, 1e-140, 1e-100, 1e-60, 1e-49, 1e-48, 1e-20, 1e-5,
@@ -106,30 +97,13 @@ Cells hard_cells() {
     return c;
 }
 
-struct Law {
-    std::string name;
-    FrictionParams f;
-};
+using granvisc::test::Law;
 
-/// Constant friction; Jop et al.'s mu(I), also with mu_2 = 0.9 (above MN's vector range);
-/// Barker & Gray's regularised mu(I), also without mu_inf, and granvisc's defaults.
+/// Constant friction and the mu(I) coefficient sets of batch_helpers.hpp.
 std::vector<Law> laws() {
-    FrictionParams constant;
-    FrictionParams jop;
-    jop.law = FrictionLaw::mu_i;
-    FrictionParams steep = jop;
-    steep.mu_2 = 0.9;
-    FrictionParams bg = granvisc::test::barker_gray();
-    bg.i_1n = well_posed_i1n(bg);
-    FrictionParams bg0 = bg;
-    bg0.mu_inf = 0.0;
-    bg0.i_1n = well_posed_i1n(bg0);
-    FrictionParams reg;
-    reg.law = FrictionLaw::mu_i_regularised;
-    reg.i_1n = well_posed_i1n(reg);
-    return {{"constant", constant},        {"mu(I)", jop},
-            {"mu(I) mu_2 0.9", steep},     {"regularised Barker-Gray", bg},
-            {"regularised mu_inf 0", bg0}, {"regularised defaults", reg}};
+    std::vector<Law> out{{"constant", FrictionParams{}}};
+    for (const Law& l : granvisc::test::mu_i_laws()) out.push_back(l);
+    return out;
 }
 
 struct SurfaceCase {

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "barker_gray.hpp"
 #include "batch_helpers.hpp"
 #include "granvisc/rheology/rheology.hpp"
 
@@ -26,32 +25,8 @@ using granvisc::test::worst_vector_difference;
 
 namespace {
 
-struct Law {
-    std::string name;
-    FrictionParams f;
-};
-
-/// Jop et al.'s glass beads; the same with mu_2 = 0.9 (above the MN loop's mu range); Barker &
-/// Gray's coefficients, with and without mu_inf; granvisc's defaults for the regularised law.
-std::vector<Law> laws() {
-    FrictionParams jop;
-    jop.law = FrictionLaw::mu_i;
-    FrictionParams steep = jop;
-    steep.mu_2 = 0.9;
-    FrictionParams bg = granvisc::test::barker_gray();
-    bg.i_1n = well_posed_i1n(bg);
-    FrictionParams bg0 = bg;
-    bg0.mu_inf = 0.0;
-    bg0.i_1n = well_posed_i1n(bg0);
-    FrictionParams reg;
-    reg.law = FrictionLaw::mu_i_regularised;
-    reg.i_1n = well_posed_i1n(reg);
-    return {{"mu(I)", jop},
-            {"mu(I), mu_2 0.9", steep},
-            {"regularised, Barker-Gray", bg},
-            {"regularised, mu_inf 0", bg0},
-            {"regularised, defaults", reg}};
-}
+using granvisc::test::Law;
+const auto laws = granvisc::test::mu_i_laws;
 
 struct SurfaceCase {
     Surface surface;
@@ -145,17 +120,10 @@ TEST_CASE(
     "batch under mu(I) laws: equals the scalar kernel at ||D|| -> 0, p -> 0, p = 0, I near 0 and large, at the "
     "edges of the vector path, at extreme magnitudes and for NaN",
     "[rheology][batch][friction][hard]") {
-    const double s3 = 1.0 / std::sqrt(3.0), inf = std::numeric_limits<double>::infinity();
+    const double inf = std::numeric_limits<double>::infinity();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::mt19937_64 g(23);
-    const Sym3 shapes[] = {
-        Sym3::diagonal(-2 * s3, s3, s3),                            // theta = -30 deg exactly
-        Sym3::diagonal(2 * s3, -s3, -s3),                           // +30 deg
-        Sym3::diagonal(-2 * s3, s3 * (1 + 1e-7), s3 * (1 - 1e-7)),  // within 1e-5 deg of -30
-        Sym3::diagonal(1, 0, -1),                                   // theta = 0
-        Sym3{0, 0, 0, 0.5, 0, 0},                                   // simple shear
-        granvisc::test::random_deviatoric(g),
-    };
+    const std::vector<Sym3> shapes = granvisc::test::hard_shapes(g);  // +-30 deg, 0, shear, random
     // ||D|| from 1e-140 (DP's range only) to 1e140; the vector path's bounds on p and k ||D||
     // (batch_law_lo, _hi = 1e-50, 1e50; k = 0.05 for d = 0.5 mm, rho_s = 2500) on either side
     const double scales[] = {1e-140, 1e-95, 1e-49, 1e-48, 1e-20, 1e-5, 1, 1e5, 1e20, 1e51, 1e52, 1e95, 1e140};
