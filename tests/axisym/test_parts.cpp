@@ -11,7 +11,8 @@
 //   - deposit differences of cones whose radius differs by 2%, and of a local bump;
 //   - the busy-core sample behind --threads 0 sees a thread that spins; parallel_for runs on
 //     the threads set_threads asks for;
-//   - a layer thinner than a cell gets the base friction mu rho_s g s of its own weight;
+//   - a layer thinner than a cell gets the base friction mu rho_s g s of its own weight; a trace
+//     of sand (alpha subnormal) a finite corner viscosity under every friction law;
 //   - the base's shear stress of sliding sand: Coulomb's mu p_wall with the "wall" rule, up to
 //     2x that with "cell-mean".
 #include <catch2/catch.hpp>
@@ -484,6 +485,42 @@ TEST_CASE("a sand layer thinner than a cell gets the base's Coulomb friction of 
         INFO("alpha " << a << ": base stress / (mu rho_s g a h) in [" << lo << ", " << hi << "]");
         CHECK(lo > 0.97);  // the air's weight in p_0 adds (rho_a / (a rho_s)) / 2, the hoop rate takes
         CHECK(hi < 1.01);
+    }
+}
+
+TEST_CASE("a trace of sand at the wall (alpha subnormal) gives a finite corner viscosity under every law",
+          "[axisym][properties][wall]") {
+    // the base row holds a trace of sand under a pressure of 0.56 Pa, sheared at the base: the
+    // wall rule's sand pressure p_wall / alpha overflows for a subnormal alpha. The corner's
+    // viscosity must stay finite, within alpha rho_s nu_max of the air's, for every friction law
+    // (mu(I) at an infinite pressure is 0 inf in the kernel; the regularised law blew up so)
+    using granvisc::rheology::FrictionLaw;
+    const Grid g{12, 4, 0.01, BaseBoundary::wall};
+    for (FrictionLaw law : {FrictionLaw::constant, FrictionLaw::mu_i, FrictionLaw::mu_i_regularised}) {
+        Materials m = test::paper_materials();
+        m.sand.friction.law = law;
+        if (law == FrictionLaw::mu_i_regularised)
+            m.sand.friction.i_1n = granvisc::rheology::well_posed_i1n(m.sand.friction);
+        const double eta_air = m.rho_air * m.nu_air;
+        for (double a : {1.5e-309, 4.9e-324, 1e-300, 1e-12}) {
+            std::vector<double> alpha(g.cells(), 0.0), p(g.cells(), 0.0), u(g.u_size(), 0.0), w(g.w_size(), 0.0);
+            for (int i = 0; i < g.nr; ++i) {
+                alpha[g.c(i, 0)] = a;
+                p[g.c(i, 0)] = 0.56;
+                if (i > 0) u[g.u(i, 0)] = 0.5;
+            }
+            Properties pr;
+            pr.resize(g);
+            compute_strain_rate(g, u, w, pr);
+            compute_viscosity(g, alpha, p, m, pr, WallViscosity::wall);
+            for (int i = 1; i <= g.nr; ++i) {
+                const double e = pr.eta_corner[corner_index(g, i, 0)];
+                INFO(granvisc::rheology::name_of(law) << ", alpha " << a << ", corner " << i << ": eta " << e);
+                REQUIRE(std::isfinite(e));
+                CHECK(e >= 0.0);
+                CHECK(e <= eta_air + a * m.sand.rho * m.sand.nu_max * (1 + 1e-12));
+            }
+        }
     }
 }
 

@@ -187,7 +187,13 @@ void compute_viscosity(const Grid& g, const std::vector<double>& alpha, const st
             // shape in the cell (a layer of thickness a h on the base, or a column over a of it).
             // eta_s(pw) would count the fraction twice: a layer of thickness a h would slide at
             // a mu g.
-            const double es = a > 0 ? rs * sand.kinematic_viscosity(d, pw / a) : 0.0;
+            // Where a is a trace (subnormal: the VOF's remainder) pw / a overflows: the sand's
+            // pressure is then beyond every finite one, its viscosity the cap, and a eta_s
+            // vanishes with a (the kernel's mu(I) at p = inf would be 0 inf, NaN).
+            const double ps = pw / a;
+            const double es = !(a > 0)            ? 0.0
+                              : std::isfinite(ps) ? rs * sand.kinematic_viscosity(d, ps)
+                                                  : rs * m.sand.nu_max;
             pr.eta_corner[k] = mixture(a, es, eta_air);
         };
         if (!g.w_free(0))  // the base: corners (i, 0), i = 1..nr
