@@ -78,7 +78,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/granvisc-config.cmake
         DESTINATION ${GRANVISC_CMAKE_DIR})
 install(FILES LICENSE README.md CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The modules' READMEs, in the source tree's layout (so the README's links to them hold).
-file(GLOB granvisc_module_readmes RELATIVE ${PROJECT_SOURCE_DIR} lib/*/README.md solver1d/README.md)
+file(GLOB granvisc_module_readmes RELATIVE ${PROJECT_SOURCE_DIR} lib/README.md lib/*/README.md solver1d/README.md)
 foreach(readme ${granvisc_module_readmes})
   get_filename_component(module_dir ${readme} DIRECTORY)
   install(FILES ${readme} DESTINATION ${CMAKE_INSTALL_DOCDIR}/${module_dir})

@@ -25,7 +25,7 @@ src_top=$(cd "$src/../../.." && pwd)
 for f in "$src_top"/app/schemas/*.json; do
   cmp -s "$f" "$prefix/share/granvisc/schemas/${f##*/}" || { echo "not installed: share/granvisc/schemas/${f##*/}"; exit 1; }
 done
-for f in "$src_top"/lib/*/README.md; do
+for f in "$src_top"/lib/README.md "$src_top"/lib/*/README.md; do
   m=${f#"$src_top"/}
   cmp -s "$f" "$prefix/share/doc/granvisc/$m" || { echo "not installed: share/doc/granvisc/$m"; exit 1; }
 done
