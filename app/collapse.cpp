@@ -48,15 +48,6 @@ namespace co = granvisc::collapse;
 namespace rh = granvisc::rheology;
 using nlohmann::json;
 
-/// The flags a resumed run takes: those that do not change its result (the threads: results do
-/// not depend on them).
-const std::vector<std::string>& resume_keys() {
-    static const std::vector<std::string> k = {
-        "numerics.max_steps", "numerics.max_wall_s", "numerics.checkpoint_every_s",
-        "numerics.threads",   "output.json",         "output.run"};
-    return k;
-}
-
 /// --run with its folder checked (or a resumed run's): the study, its report, its exit.
 void run_and_report(CollapseCommand& cmd, const co::CollapseCase& c, const co::RunSettings& settings, bool have_out,
                     const co::StudyResume* resume) {
@@ -93,14 +84,11 @@ void resume_collapse_command(CollapseCommand& cmd, SceneCli& cli) {
     const std::string named = "--resume " + io::quote(dir) + ": ";
     if (cli.scene_option && cli.scene_option->count() > 0)
         throw UsageError(named + "--scene cannot be given: the scene comes from the run's restart state");
-    co::StudyResume r;
-    r.folder = co::resumable_folder(dir);
-    r.state = co::read_state(co::state_folder(r.folder), dir);
-    if (r.state.written_by != io::provenance())  // bitwise only within one build
-        warn(named + "the state was written by granvisc " + r.state.written_by.dump() + ", this is " +
-             io::provenance().dump() + ": the run may differ from one never interrupted");
+    std::string other_build;
+    co::StudyResume r = co::open_resume(dir, other_build);
+    if (!other_build.empty()) warn(other_build);
     if (!resolve_into(cmd.schema, cli, cmd.scene, &r.state.scene)) return;
-    const auto& allowed = resume_keys();
+    const auto& allowed = co::resume_keys();
     for (const std::string& path : cmd.scene.flagged)
         if (std::find(allowed.begin(), allowed.end(), path) == allowed.end())
             throw UsageError(named + scene::flag(*cmd.schema.find(path)) +

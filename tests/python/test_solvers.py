@@ -205,6 +205,70 @@ def test_a_failed_collapse_raises_run_error_with_the_command_lines_message(cli, 
     same_document(json.loads(out), e.value.result["document"])
 
 
+def files_of(folder):
+    """The files of an output folder, relative, with their bytes (restart/ left out)."""
+    out = {}
+    for f in sorted(folder.rglob("*")):
+        rel = f.relative_to(folder)
+        if f.is_file() and rel.parts[0] != "restart":
+            out[str(rel)] = f.read_bytes()
+    return out
+
+
+def without_folder(doc):
+    """The document with its output folder's name taken out (two runs in two folders)."""
+    d = json.loads(json.dumps(doc))
+    d["output"] = None
+    d["scene"]["output"]["folder"] = None
+    return d
+
+
+@pytest.mark.parametrize("stop_at", [0.3, 0.7], ids=["in-the-first-model", "in-the-second-model"])
+def test_a_run_stopped_from_python_resumes_and_ends_as_the_run_never_stopped(tmp_path, stop_at):
+    whole = granvisc.collapse(COLLAPSE, progress=False, output={"folder": str(tmp_path / "whole")})
+    part = tmp_path / "part"
+    stopped = granvisc.collapse(COLLAPSE, progress=lambda f, t: f > stop_at, output={"folder": str(part)})
+    assert [r["status"] for r in stopped["document"]["runs"]][-1] == "interrupted"
+    assert (part / "restart" / "state.json").is_file()
+    calls = []
+    resumed = granvisc.collapse(resume=part, progress=lambda f, t: calls.append(f))
+    assert calls == sorted(calls) and calls[0] >= stop_at - 0.05  # it went on, not from the start
+    same_document(without_folder(whole["document"]), without_folder(resumed["document"]), rtol=0)
+    assert not (part / "restart").exists()  # a finished study keeps no state
+    a, b = files_of(tmp_path / "whole"), files_of(part)
+    assert sorted(a) == sorted(b)
+    for name in a:
+        if name != "summary.json":  # its wall times differ; its numbers are the document's
+            assert a[name] == b[name], name
+    # the fields of this call's runs (a model finished before the stop is not run again), from
+    # where they went on, ending at the whole run's final state
+    assert resumed["model"] == whole["model"][-len(resumed["model"]):]
+    assert resumed["time"][-1] == whole["time"][-1]
+    for k, m in enumerate(resumed["model"]):
+        assert np.array_equal(resumed["h"][k, -1], whole["h"][whole["model"].index(m), -1]), m
+
+
+def test_resume_takes_only_run_control_and_refuses_what_the_command_line_refuses(tmp_path, cli):
+    part = tmp_path / "part"
+    with pytest.raises(granvisc.RunError):
+        granvisc.collapse(COLLAPSE, progress=False, output={"folder": str(part)}, numerics={"cell": 0.01, "max_steps": 5})
+    with pytest.raises(ValueError, match=r"^--resume '.*: numerics.cell cannot be given: the scene comes from "
+                                         r"the run's restart state"):
+        granvisc.collapse(resume=part, numerics={"cell": 0.005}, progress=False)
+    with pytest.raises(TypeError, match="scene and resume"):
+        granvisc.collapse(COLLAPSE, resume=part, progress=False)
+    with pytest.raises(granvisc.RunError, match="step limit"):  # its max_steps still 5: stopped again, at once
+        granvisc.collapse(resume=part, progress=False)
+    done = granvisc.collapse(resume=part, progress=False, numerics={"max_steps": 100000, "threads": 1})
+    assert [r["status"] for r in done["document"]["runs"]] == ["completed", "completed"]
+    for folder in (part, tmp_path / "nothere"):  # finished; none: the command line's words
+        code, out, err = cli.run("collapse", "--resume", str(folder))
+        assert code == 2 and out == "" and err[-1].startswith(ERROR)
+        with pytest.raises(ValueError) as e:
+            granvisc.collapse(resume=folder, progress=False)
+        assert ERROR + str(e.value) == err[-1]
+
+
 SHALLOW_1D = {"geometry": {"mode": "1d"}, "numerics": {"nz": 32}}
 SHALLOW_Q2D = {"geometry": {"eps": [0.02]}, "effects": {"yield_surface": ["dp", "mn"]}, "numerics": {"nz": 16}}
 

@@ -43,7 +43,7 @@ extern "C" {
 #endif
 
 /** The version of this interface; granvisc_abi() returns the library's. */
-#define GRANVISC_C_ABI 3
+#define GRANVISC_C_ABI 4
 
 /** GRANVISC_C_ABI of the loaded library (a caller checks it against its own). */
 GRANVISC_C_API int granvisc_abi(void);
@@ -143,6 +143,20 @@ typedef int (*granvisc_progress)(double fraction, double time, void* user);
  *  Returns NULL only when out of memory; never throws. */
 GRANVISC_C_API granvisc_result* granvisc_run(const char* command, const char* scene_file, const char* scene_json,
                                              granvisc_progress progress, void* user);
+
+/** Go on with the collapse run whose output folder is `folder`, stopped (by the progress
+ *  callback, a signal, numerics.max_steps or max_wall_s) or killed: what `granvisc collapse
+ *  --resume folder` does. The run's scene comes from its restart state (folder/restart, or the
+ *  staging folder a killed run left); `scene_json` (NULL: none) may set only the run-control keys
+ *  numerics.max_steps, max_wall_s, checkpoint_every_s and threads, any other key is refused.
+ *  The study ends in `folder` as it would have never interrupted: its finished models kept, the
+ *  one in progress resumed from its state, the others run; the result as granvisc_run's for
+ *  "collapse" (the arrays hold the states of this call's runs: the resumed model's from where it
+ *  went on). Refused: no run in `folder`, a finished run, a state of another format version or
+ *  damaged, an aspect sweep's folder (resumed by the command line only). A state written by
+ *  another build gives a warning. Returns NULL only when out of memory; never throws. */
+GRANVISC_C_API granvisc_result* granvisc_resume(const char* folder, const char* scene_json, granvisc_progress progress,
+                                                void* user);
 
 /** GRANVISC_COMPLETED, GRANVISC_FAILED, GRANVISC_REFUSED or GRANVISC_STOPPED. */
 GRANVISC_C_API int granvisc_result_status(const granvisc_result* r);

@@ -7,6 +7,7 @@
 // The fields are taken from the states the runs hand over (collapse) or from the results
 // (shallow). Every exception ends here: a refusal (std::invalid_argument) is
 // GRANVISC_REFUSED, any other GRANVISC_FAILED.
+#include <algorithm>
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -26,6 +27,7 @@
 #include "granvisc/foam/inputs.hpp"
 #include "granvisc/io/files.hpp"
 #include "granvisc/io/number.hpp"
+#include "granvisc/io/quote.hpp"
 #include "granvisc/rheology/constants.hpp"
 #include "granvisc/rheology/well_posedness.hpp"
 #include "granvisc/shallow/report.hpp"
@@ -153,31 +155,34 @@ void refuse_other_ways(const sc::Resolution& r, const std::vector<sc::Parameter>
     }
 }
 
-void run_collapse(granvisc_result& res, const json& file, UserProgress& progress) {
-    co::Inputs study;
-    granvisc::foam::Inputs foam;
-    co::SweepInputs sweep;
-    sc::Schema schema;  // the command line's (app/collapse_command.hpp)
+/// The collapse command's schema (app/collapse_command.hpp's), its parameters bound to `study`,
+/// `foam` and `sweep`; the OpenFOAM keys in `foam_keys`.
+sc::Schema collapse_schema(co::Inputs& study, granvisc::foam::Inputs& foam, co::SweepInputs& sweep,
+                           std::vector<sc::Parameter>& foam_keys) {
+    sc::Schema schema;
     schema.command = "collapse";
     schema.add(co::parameters(study));
-    const std::vector<sc::Parameter> foam_keys = granvisc::foam::parameters(foam);
+    foam_keys = granvisc::foam::parameters(foam);
     schema.add(foam_keys);
     schema.add(co::sweep_parameters(sweep));
-    const sc::Resolution r = sc::resolve(schema, file, as_run_with_json(schema));
-    refuse_other_ways(r, foam_keys);
+    return schema;
+}
+
+/// The study of the resolved scene `r` (its fields in `study`), in the folder `out` ("": none),
+/// going on from `resume` when given; its document, its arrays and its status into `res`.
+void run_collapse_study(granvisc_result& res, co::Inputs& study, const sc::Resolution& r, const std::string& out,
+                        const co::StudyResume* resume, UserProgress& progress) {
     const co::CollapseCase c = co::make_case(study, r);
     if (const std::string w = granvisc::rheology::low_branch_warning(c.sand.friction); !w.empty()) res.warn(w);
     bool want_auto = false;
-    co::named_surfaces(study.models, want_auto);
-    const bool have_out = r.set("output.folder");
-    const co::RunSettings settings = co::make_settings(study, have_out);
-    std::string out;
-    auto warn = [&res](const std::string& w) { res.warn(w); };
-    if (have_out) {
-        out = granvisc::io::check_output_target("--out", study.out, granvisc::io::TargetKind::folder, study.force)
-                  .string();
-        granvisc::io::handle_stale_staging_folders(out, study.clean_staging, warn);
+    const std::size_t n_models = co::named_surfaces(study.models, want_auto).size();
+    if (resume && !want_auto && n_models > 0) {  // the first report: where the study goes on
+        const double t = resume->state.current ? resume->state.current->solver.t : 0.0;
+        progress.time = t;
+        progress.fraction =
+            (static_cast<double>(resume->state.finished.size()) + t / c.numerics.t_end) / static_cast<double>(n_models);
     }
+    const co::RunSettings settings = co::make_settings(study, !out.empty());
     granvisc::axisym::set_threads(study.threads);
 
     std::map<std::string, ModelFields> states;
@@ -192,9 +197,9 @@ void run_collapse(granvisc_result& res, const json& file, UserProgress& progress
         if (!states.count(model)) order.push_back(model);
         keep_state(states[model], sim, settings.diagnostic_params.sand_fraction);
     };
-    hooks.warn = warn;
-    hooks.note = warn;
-    const co::StudyOutput s = co::run_study(c, study, r, settings, out, hooks);
+    hooks.warn = [&res](const std::string& w) { res.warn(w); };
+    hooks.note = hooks.warn;
+    const co::StudyOutput s = co::run_study(c, study, r, settings, out, hooks, resume);
     if (s.pilot_stopped) {
         res.status = GRANVISC_STOPPED;
         res.message = "stopped during the auto pilot run, before any output";
@@ -226,6 +231,69 @@ void run_collapse(granvisc_result& res, const json& file, UserProgress& progress
         res.status = GRANVISC_FAILED;
         res.message = s.failure;
     }
+}
+
+void run_collapse(granvisc_result& res, const json& file, UserProgress& progress) {
+    co::Inputs study;
+    granvisc::foam::Inputs foam;
+    co::SweepInputs sweep;
+    std::vector<sc::Parameter> foam_keys;
+    const sc::Schema schema = collapse_schema(study, foam, sweep, foam_keys);
+    const sc::Resolution r = sc::resolve(schema, file, as_run_with_json(schema));
+    refuse_other_ways(r, foam_keys);
+    std::string out;
+    if (r.set("output.folder")) {
+        out = granvisc::io::check_output_target("--out", study.out, granvisc::io::TargetKind::folder, study.force)
+                  .string();
+        granvisc::io::handle_stale_staging_folders(out, study.clean_staging,
+                                                   [&res](const std::string& w) { res.warn(w); });
+    }
+    run_collapse_study(res, study, r, out, nullptr, progress);
+}
+
+/// granvisc_resume: the study in `dir` opened (collapse::open_resume), its scene resolved from its
+/// state with the run-control keys of `overrides` (any other refused), and run on in `dir`.
+void resume_collapse(granvisc_result& res, const std::string& dir, const json& overrides, UserProgress& progress) {
+    if (dir.empty()) throw std::invalid_argument("folder '': expected the output folder of a stopped collapse run");
+    const std::string named = "--resume " + granvisc::io::quote(dir) + ": ";  // the command line's words
+    const std::vector<std::string>& allowed = co::resume_keys();
+    if (!overrides.is_null() && !overrides.is_object())
+        throw std::invalid_argument(named + "the scene keys must be a JSON object of sections");
+    if (overrides.is_object())
+        for (auto sec = overrides.begin(); sec != overrides.end(); ++sec) {
+            if (!sec.value().is_object())
+                throw std::invalid_argument(named + sec.key() + ": expected an object of keys");
+            for (auto k = sec.value().begin(); k != sec.value().end(); ++k) {
+                const std::string path = sec.key() + "." + k.key();
+                if (std::find(allowed.begin(), allowed.end(), path) == allowed.end())
+                    throw std::invalid_argument(named + path +
+                                                " cannot be given: the scene comes from the run's restart state "
+                                                "(expected only numerics.max_steps, numerics.max_wall_s, "
+                                                "numerics.checkpoint_every_s, numerics.threads)");
+            }
+        }
+    std::string other_build;
+    co::StudyResume resume = co::open_resume(dir, other_build);
+    if (!other_build.empty()) res.warn(other_build);
+    if (!sc::at(resume.state.scene, "geometry.sweep_aspect").is_null())
+        throw std::invalid_argument(named +
+                                    "the folder of an aspect sweep: go on with it from the command line "
+                                    "(granvisc collapse --resume DIR)");
+    json file = resume.state.scene;
+    if (overrides.is_object())
+        for (auto sec = overrides.begin(); sec != overrides.end(); ++sec)
+            for (auto k = sec.value().begin(); k != sec.value().end(); ++k) file[sec.key()][k.key()] = k.value();
+    co::Inputs study;
+    granvisc::foam::Inputs foam;
+    co::SweepInputs sweep;
+    std::vector<sc::Parameter> foam_keys;
+    const sc::Schema schema = collapse_schema(study, foam, sweep, foam_keys);
+    const sc::Resolution r = sc::resolve(schema, file, as_run_with_json(schema));
+    std::string out = dir;
+    while (out.size() > 1 && out.back() == '/') out.pop_back();
+    study.out = out;
+    study.force = false;
+    run_collapse_study(res, study, r, out, &resume, progress);
 }
 
 /// The quasi-2D runs' depth profiles (layer.hpp, Station), stacked over the runs (the
@@ -339,12 +407,11 @@ void run_shallow(granvisc_result& res, const json& file, UserProgress& progress)
     progress.stop();
 }
 
-}  // namespace
-
-extern "C" {
-
-granvisc_result* granvisc_run(const char* command, const char* scene_file, const char* scene_json,
-                              granvisc_progress progress, void* user) {
+/// A new result filled by `run`, every exception caught: a refusal (std::invalid_argument) is
+/// GRANVISC_REFUSED, with neither document nor arrays, any other GRANVISC_FAILED. NULL only when
+/// the result itself cannot be allocated.
+template <class Run>
+granvisc_result* guarded(const Run& run) {
     granvisc_result* res = nullptr;
     try {
         res = new granvisc_result();
@@ -352,13 +419,7 @@ granvisc_result* granvisc_run(const char* command, const char* scene_file, const
         return nullptr;
     }
     try {
-        UserProgress p{progress, user};
-        const std::string cmd = command ? command : "";
-        if (cmd != "collapse" && cmd != "shallow")
-            throw std::invalid_argument("command '" + cmd + "': expected collapse or shallow");
-        const json file = scene_of(scene_file, scene_json);
-        if (cmd == "collapse") run_collapse(*res, file, p);
-        else run_shallow(*res, file, p);
+        run(*res);
     } catch (const std::invalid_argument& e) {
         res->status = GRANVISC_REFUSED;
         res->message = e.what();
@@ -377,6 +438,31 @@ granvisc_result* granvisc_run(const char* command, const char* scene_file, const
         res->arrays.clear();
     }
     return res;
+}
+
+}  // namespace
+
+extern "C" {
+
+granvisc_result* granvisc_run(const char* command, const char* scene_file, const char* scene_json,
+                              granvisc_progress progress, void* user) {
+    return guarded([&](granvisc_result& res) {
+        UserProgress p{progress, user};
+        const std::string cmd = command ? command : "";
+        if (cmd != "collapse" && cmd != "shallow")
+            throw std::invalid_argument("command '" + cmd + "': expected collapse or shallow");
+        const json file = scene_of(scene_file, scene_json);
+        if (cmd == "collapse") run_collapse(res, file, p);
+        else run_shallow(res, file, p);
+    });
+}
+
+granvisc_result* granvisc_resume(const char* folder, const char* scene_json, granvisc_progress progress, void* user) {
+    return guarded([&](granvisc_result& res) {
+        UserProgress p{progress, user};
+        const json over = scene_json ? sc::parse_scene_text(scene_json, "scene") : json(nullptr);
+        resume_collapse(res, folder ? folder : "", over, p);
+    });
 }
 
 int granvisc_result_status(const granvisc_result* r) { return r ? r->status : GRANVISC_REFUSED; }

@@ -95,6 +95,24 @@ void write_folder(io::StagedFolder& folder, const StudyOutput& s, const Collapse
 
 }  // namespace
 
+StudyResume open_resume(const std::string& dir, std::string& warning) {
+    StudyResume r;
+    r.folder = resumable_folder(dir);
+    r.state = read_state(state_folder(r.folder), dir);
+    warning.clear();
+    if (r.state.written_by != io::provenance())
+        warning = "--resume " + io::quote(dir) + ": the state was written by granvisc " + r.state.written_by.dump() +
+                  ", this is " + io::provenance().dump() + ": the run may differ from one never interrupted";
+    return r;
+}
+
+const std::vector<std::string>& resume_keys() {
+    static const std::vector<std::string> k = {
+        "numerics.max_steps", "numerics.max_wall_s", "numerics.checkpoint_every_s",
+        "numerics.threads",   "output.json",         "output.run"};
+    return k;
+}
+
 StudyOutput run_study(const CollapseCase& c, const Inputs& in, const scene::Resolution& res,
                       const RunSettings& settings, const std::string& out, const StudyHooks& hooks,
                       const StudyResume* resume) {

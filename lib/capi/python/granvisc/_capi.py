@@ -14,7 +14,7 @@ import os
 import warnings
 from typing import Any, Dict, Iterator, List, Mapping, Optional
 
-ABI = 3  # GRANVISC_C_ABI of the granvisc.h this package is written against
+ABI = 4  # GRANVISC_C_ABI of the granvisc.h this package is written against
 
 
 class GranviscWarning(UserWarning):
@@ -65,6 +65,8 @@ lib.granvisc_element.argtypes = [ctypes.c_void_p, _sz, _sz, _dbl, _dbl, _sz]
 PROGRESS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_double, ctypes.c_double, ctypes.c_void_p)
 lib.granvisc_run.restype = ctypes.c_void_p
 lib.granvisc_run.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, PROGRESS, ctypes.c_void_p]
+lib.granvisc_resume.restype = ctypes.c_void_p
+lib.granvisc_resume.argtypes = [ctypes.c_char_p, ctypes.c_char_p, PROGRESS, ctypes.c_void_p]
 lib.granvisc_result_status.restype = ctypes.c_int
 lib.granvisc_result_status.argtypes = [ctypes.c_void_p]
 for _f in ("granvisc_result_message", "granvisc_result_document", "granvisc_result_warnings"):

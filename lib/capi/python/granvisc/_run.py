@@ -1,5 +1,5 @@
 """The solvers from Python: granvisc.collapse and granvisc.shallow, through granvisc_run, the C
-interface's one entry point for both (a scene in; the document of `granvisc collapse --run
+interface's one entry point for both (and granvisc_resume for a stopped collapse) (a scene in; the document of `granvisc collapse --run
 --json` or `granvisc shallow --json` and named arrays out). The scene keys are the command
 line's; the package keeps no list of them: the C library checks every key and value."""
 
@@ -101,9 +101,11 @@ def _arrays(res: int) -> Dict[str, Tuple[np.ndarray, str]]:
 
 
 def run(command: str, function: str, scene: Scene, keys: Mapping[str, Any],
-        progress: Union[None, bool, ProgressCallback]) -> Tuple[int, str, Dict[str, Any], Dict[str, Any]]:
-    """granvisc_run: (status, message, document, arrays); Ctrl-C stops the run cleanly and raises
-    KeyboardInterrupt, a bad key or value raises ValueError in the command line's words."""
+        progress: Union[None, bool, ProgressCallback],
+        resume: Optional[str] = None) -> Tuple[int, str, Dict[str, Any], Dict[str, Any]]:
+    """granvisc_run (granvisc_resume for a folder to `resume`): (status, message, document,
+    arrays); Ctrl-C stops the run cleanly and raises KeyboardInterrupt, a bad key or value raises
+    ValueError in the command line's words."""
     path, text = _scene_args(function, scene, keys)
     if progress is None:
         progress = sys.stderr.isatty()
@@ -131,8 +133,12 @@ def run(command: str, function: str, scene: Scene, keys: Mapping[str, Any],
     if own_handler:
         previous = signal.signal(signal.SIGINT, on_sigint)
     try:
-        res = _capi.lib.granvisc_run(command.encode(), os.fsencode(path) if path is not None else None,
-                                     text.encode() if text is not None else None, c_callback, None)
+        if resume is not None:
+            res = _capi.lib.granvisc_resume(os.fsencode(resume), text.encode() if text is not None else None,
+                                            c_callback, None)
+        else:
+            res = _capi.lib.granvisc_run(command.encode(), os.fsencode(path) if path is not None else None,
+                                         text.encode() if text is not None else None, c_callback, None)
     finally:
         if own_handler:
             signal.signal(signal.SIGINT, previous)
@@ -165,7 +171,7 @@ def _finish(status: int, message: str, result: Fields) -> Fields:
 
 
 def collapse(scene: Scene = None, *, progress: Union[None, bool, ProgressCallback] = None,
-             **keys: Any) -> Fields:
+             resume: Union[None, str, "os.PathLike[str]"] = None, **keys: Any) -> Fields:
     """Run `granvisc collapse --run --json` in process: the axisymmetric collapse (paper
     section 4) of the scene, with granvisc's own solver, for each model of
     effects.yield_surface.
@@ -184,6 +190,12 @@ def collapse(scene: Scene = None, *, progress: Union[None, bool, ProgressCallbac
     "interrupted"). Ctrl-C stops the run after its current step and raises KeyboardInterrupt.
     A run that fails (a blow-up, max_steps or max_wall_s reached) raises RunError with the
     command line's message; its `result` holds what was computed.
+    resume: the output folder of a run stopped (by progress, Ctrl-C, max_steps, max_wall_s) or
+    killed, to go on with instead of a new run (`granvisc collapse --resume DIR`): its scene
+    comes from its restart state, so `scene` is not given and keys may set only
+    numerics.max_steps, max_wall_s, checkpoint_every_s and threads; the study then ends in the
+    folder as it would have never interrupted, and the fields returned are those of the runs of
+    this call (the resumed model's from where it went on).
 
     Returns a dict: "document" the --json document (a dict: case, runs, units, version, resolved
     scene), "model" the models run (names), coordinates "time" (n_t,) [s] (the write times, and
@@ -193,7 +205,11 @@ def collapse(scene: Scene = None, *, progress: Union[None, bool, ProgressCallbac
     (||D|| = sqrt(tr(D^2)/2), paper eq. 8), "theta_deg" [deg] (Lode angle, 0 at rest, NaN where there is
     no sand), "eta" [Pa s]; NaN where a model has no state at a time; "units" the unit of each array.
     granvisc.to_dataset turns it into an xarray Dataset."""
-    status, message, doc, arrays = run("collapse", "collapse", scene, keys, progress)
+    if resume is not None and scene is not None:
+        raise TypeError("collapse(): scene and resume=%r: choose one (a resumed run's scene comes from its "
+                        "restart state)" % (os.fspath(resume),))
+    status, message, doc, arrays = run("collapse", "collapse", scene, keys, progress,
+                                       os.fspath(resume) if resume is not None else None)
     return _finish(status, message, stack_models(doc, arrays) if doc else {"document": doc})
 
 

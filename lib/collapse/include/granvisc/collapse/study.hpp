@@ -57,6 +57,16 @@ struct StudyResume {
     StudyState state;
 };
 
+/// The study of the output folder `dir` opened to go on with (`granvisc collapse --resume DIR`,
+/// the C interface's granvisc_resume): resumable_folder(dir) and the state in it (read_state).
+/// `warning` is set when another build wrote the state: the resumed run is bitwise the same as
+/// one never interrupted only within one build. Throws std::invalid_argument naming `dir`.
+StudyResume open_resume(const std::string& dir, std::string& warning);
+
+/// The scene keys a resumed study may set: run control (max_steps, max_wall_s,
+/// checkpoint_every_s, threads), which does not change its result, and output.run, output.json.
+const std::vector<std::string>& resume_keys();
+
 /// The study of the checked case `c` (make_case) with `settings` (make_settings) and the models,
 /// contour levels and VTK format of `in`; `out`: the output folder, checked by the caller
 /// (io::check_output_target; "": none), replaced when in.force; `resume`: go on from its state
