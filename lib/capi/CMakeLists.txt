@@ -8,7 +8,8 @@
 # (install_python.cmake: where the package goes).
 include(GNUInstallDirs)
 set(GRANVISC_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/python/granvisc)
-add_library(granvisc_c SHARED src/granvisc_c.cpp src/evaluate.cpp src/element.cpp src/run.cpp)
+add_library(granvisc_c SHARED src/granvisc_c.cpp src/evaluate.cpp src/element.cpp src/run.cpp src/run_collapse.cpp
+                              src/run_shallow.cpp)
 target_include_directories(granvisc_c PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(granvisc_c PRIVATE granvisc::element granvisc::collapse granvisc::foam granvisc::shallow granvisc::scene
