@@ -303,7 +303,7 @@ def test_a_bad_shallow_key_or_value_raises_the_command_lines_message(cli, tmp_pa
     assert str(e.value) == expected
 
 
-def test_the_c_entry_point_refuses_an_unknown_command_and_frees_null():
+def test_the_c_entry_points_refuse_an_unknown_command_or_folder_and_free_null():
     lib = _capi.lib
     res = lib.granvisc_run(b"element", None, None, _capi.PROGRESS(), None)
     try:
@@ -315,6 +315,16 @@ def test_the_c_entry_point_refuses_an_unknown_command_and_frees_null():
         lib.granvisc_result_free(res)
     lib.granvisc_result_free(None)
     assert lib.granvisc_result_status(None) == _capi.REFUSED
+    for folder, keys, message in [(None, None, "folder '': expected the output folder of a stopped collapse run"),
+                                  (b"x", b"[1]", "--resume 'x': the scene keys must be a JSON object of sections"),
+                                  (b"x", b"{\"numerics\": 1}", "--resume 'x': numerics: expected an object of keys")]:
+        res = lib.granvisc_resume(folder, keys, _capi.PROGRESS(), None)
+        try:
+            assert lib.granvisc_result_status(res) == _capi.REFUSED
+            assert _capi.text(lib.granvisc_result_message(res)) == message
+            assert lib.granvisc_result_arrays(res) == 0 and _capi.text(lib.granvisc_result_document(res)) == ""
+        finally:
+            lib.granvisc_result_free(res)
 
 
 def test_the_c_entry_point_gives_named_arrays_with_units_and_shapes():
