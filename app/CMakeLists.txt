@@ -26,7 +26,7 @@ target_link_libraries(granvisc_cli PUBLIC granvisc::shallow)
 add_executable(granvisc main.cpp)
 target_link_libraries(granvisc PRIVATE granvisc_cli granvisc::warnings)
 install(TARGETS granvisc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The JSON schemas of the --json documents.
+# The JSON schemas of the --json documents and of shallow --out's profiles.json.
 install(DIRECTORY schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvisc/schemas FILES_MATCHING PATTERN "*.json")
 # The shell completions, generated at install time by the built command itself (`granvisc
 # completion bash|zsh`), where bash-completion and zsh look for them.

@@ -1,7 +1,8 @@
 // A small JSON Schema validator for tests (the subset granvisc's schemas in app/schemas use):
 // type (a name or a list, "integer" for whole numbers), const, enum, properties, required,
-// additionalProperties (false or a schema), items, minItems, maxItems, minimum, maximum, and
-// $ref to "#/$defs/<name>". Returns the violations, each with its JSON path.
+// additionalProperties (false or a schema), items, minItems, maxItems, minimum, maximum,
+// if/then/else, the schemas true and false, and $ref to "#/$defs/<name>". Returns the
+// violations, each with its JSON path.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -68,6 +69,12 @@ private:
             bool found = false;
             for (const auto& e : s["enum"]) found = found || e == v;
             if (!found) err.push_back(path + ": " + v.dump() + " is not one of " + s["enum"].dump());
+        }
+        if (s.contains("if")) {  // then where v meets if, else otherwise
+            std::vector<std::string> unmet;
+            check(v, s["if"], path, unmet);
+            const char* branch = unmet.empty() ? "then" : "else";
+            if (s.contains(branch)) check(v, s[branch], path, err);
         }
         if (v.is_number()) {
             if (s.contains("minimum") && v.get<double>() < s["minimum"].get<double>())

@@ -1,10 +1,12 @@
 // Self-describing results: every --json document validates against its schema in app/schemas,
 // records the build (version, commit), the resolved scene and a unit for every number in it, and
-// no unit for a number it does not hold;
+// no unit for a number it does not hold; so does profiles.json of `shallow --out`, whose schema
+// holds each key of each mode and refuses what belongs to the other;
 // numbers written for OpenFOAM and JSON carry no float noise.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -107,5 +109,55 @@ TEST_CASE("every --json document validates against its schema and has a unit for
     const double beyond = run["runs"][0]["sand_beyond_deposit"];
     CHECK(beyond >= 0);
     CHECK(beyond <= 1);
+    fs::remove_all(tmp);
+}
+
+TEST_CASE("shallow --out: profiles.json validates against its schema in 1D and quasi-2D, keys astray do not",
+          "[cli][schema]") {
+    const auto tmp = fs::temp_directory_path() / ("granvisc-profiles-schema-" + std::to_string(::getpid()));
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    const json schema =
+        json::parse(slurp(std::string(GRANVISC_SOURCE_DIR) + "/app/schemas/shallow-profiles.schema.json"));
+    auto errors = [&](const json& doc) { return SchemaValidator(schema).validate(doc); };
+    json profiles[2];
+    const std::string runs[2] = {"shallow --mode 1d --nz 16 --models dp,mn", "shallow --eps 0.05,0.1 --nz 8"};
+    for (int k = 0; k < 2; ++k) {
+        const fs::path dir = tmp / std::to_string(k);
+        const auto r = run_cli(runs[k] + " --json --out '" + dir.string() + "'");
+        INFO(runs[k] << "\n" << r.err);
+        REQUIRE(r.code == 0);
+        check_document(json::parse(r.out), k == 0 ? "shallow-1d" : "shallow-quasi2d");
+        profiles[k] = json::parse(slurp(dir / "profiles.json"));
+        check_document(profiles[k], "shallow-profiles");
+        CHECK(profiles[k]["scene"] == json::parse(r.out)["scene"]);
+    }
+    json& one_d = profiles[0];
+    json& quasi2d = profiles[1];
+    REQUIRE(one_d["mode"] == "1d");
+    REQUIRE(quasi2d["mode"] == "quasi2d");
+    // what one mode holds is refused in the other, and so is a key, a unit or a face list astray
+    auto refused = [&](json doc, const std::string& what, const std::function<void(json&)>& change) {
+        INFO(what);
+        change(doc);
+        CHECK_FALSE(errors(doc).empty());
+    };
+    refused(one_d, "1D with an eps", [](json& d) { d["runs"][0]["eps"] = 0.1; });
+    refused(one_d, "1D without u_exact", [](json& d) { d["runs"][0]["stations"][0].erase("u_exact"); });
+    refused(one_d, "1D, 2 stations", [](json& d) { d["runs"][0]["stations"].push_back(d["runs"][0]["stations"][0]); });
+    refused(quasi2d, "quasi-2D without eps", [](json& d) { d["runs"][1].erase("eps"); });
+    refused(quasi2d, "quasi-2D with u_exact", [](json& d) {
+        json& st = d["runs"][0]["stations"][0];
+        st["u_exact"] = st["u"];
+    });
+    refused(quasi2d, "quasi-2D, u_exact's unit", [](json& d) { d["units"]["runs[].stations[].u_exact[]"] = "m/s"; });
+    refused(one_d, "a new key", [](json& d) { d["runs"][0]["stations"][0]["w"] = 1.0; });
+    refused(one_d, "a new top-level key", [](json& d) { d["extra"] = 1; });
+    refused(one_d, "p in kPa", [](json& d) { d["units"]["runs[].stations[].p[]"] = "kPa"; });
+    refused(quasi2d, "a number for a face list", [](json& d) { d["runs"][0]["stations"][1]["tau_xz"] = 1.0; });
+    refused(quasi2d, "a null pressure", [](json& d) { d["runs"][0]["stations"][1]["p"][0] = nullptr; });
+    // and the unchanged documents pass (the cases above differ from them in one thing each)
+    CHECK(errors(one_d).empty());
+    CHECK(errors(quasi2d).empty());
     fs::remove_all(tmp);
 }

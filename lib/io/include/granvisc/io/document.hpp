@@ -3,8 +3,8 @@
 // "[]" for every element of an array, "1" dimensionless, "count" a count: the units the writer
 // gave where it wrote each number, io::Record), the resolved scene - and numbers without the
 // noise of binary arithmetic (io::denoise). The command line (--json, summary.json) and the C
-// interface (granvisc_run) give the same documents; their schemas are in
-// app/schemas/<command>.schema.json.
+// interface (granvisc_run) give the same documents; each document's schema is
+// app/schemas/<document>.schema.json, <document> the name it records in "document".
 #pragma once
 
 #include <nlohmann/json.hpp>
