@@ -258,7 +258,9 @@ TEST_CASE("figures: the Lode-angle map labels -30 TXC, 0 and +30 TXE on its colo
     REQUIRE(classes.size() == 1);
     CHECK(contains_text(texts(*classes[0]), "air (no sand)"));
     std::map<std::string, int> fills;
-    for (const XmlElement* c : of_class(s.root(), "cell")) ++fills[attr_or(*c, "fill")];
+    const auto cells = of_class(s.root(), "cells");
+    REQUIRE(cells.size() == 1);
+    for (const XmlElement* c : cells[0]->all("rect")) ++fills[attr_or(*c, "fill")];
     const std::string air = attr_or(*classes[0]->all("rect").at(0), "fill");
     CHECK(air != "#ffffff");
     CHECK(fills[air] > 0);

@@ -2,10 +2,12 @@
 // there: every line style and marker shape distinct, bars side by side in their bins, rules
 // across the plot, spans clipped to it, legends in order and inside the canvas, colour-bar ticks
 // at their values, every marker inside the plot, classed cells in their colours, maps without
-// seams.
+// seams, maps in bands of their colour bar's colours.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -33,6 +35,35 @@ plot::LegendEntry entry(const std::string& text, const std::string& colour, plot
     e.color = colour;
     e.dash = dash;
     return e;
+}
+
+/// A map's cell run in pixels, and its colour.
+struct Cell {
+    double x, y, w, h;
+    std::string fill;
+};
+/// The runs of a map's cells: the rects of its "cells" group, through the group's
+/// translate(tx ty) scale(sx sy) from cell units to pixels.
+std::vector<Cell> map_cells(const Svg& s) {
+    const auto g = of_class(s.root(), "cells");
+    REQUIRE(g.size() == 1);
+    double tx = 0, ty = 0, sx = 0, sy = 0;
+    REQUIRE(std::sscanf(attr_or(*g[0], "transform").c_str(), "translate(%lf %lf) scale(%lf %lf)", &tx, &ty, &sx, &sy) ==
+            4);
+    std::vector<Cell> v;
+    for (const XmlElement* r : g[0]->all("rect"))
+        v.push_back({tx + sx * num_attr(*r, "x"), ty + sy * num_attr(*r, "y"), sx * num_attr(*r, "width"),
+                     sy * num_attr(*r, "height"), attr_or(*r, "fill")});
+    return v;
+}
+
+/// A map's plot area in pixels: its frame, the first unfilled rect drawn.
+Box map_box(const Svg& s) {
+    for (const XmlElement* r : s.all("rect"))
+        if (attr_or(*r, "fill") == "none")
+            return {num_attr(*r, "x"), num_attr(*r, "y"), num_attr(*r, "width"), num_attr(*r, "height")};
+    FAIL("no frame");
+    return {};
 }
 
 /// The elements named `name` whose stroke is `colour`.
@@ -258,11 +289,46 @@ TEST_CASE("FieldMap: colour-bar ticks sit at their values with their texts, and 
     const double lo = num_attr(*labels[0], "y"), mid = num_attr(*labels[1], "y"), hi = num_attr(*labels[2], "y");
     CHECK(lo > hi);                                      // -30 at the bottom, +30 at the top
     CHECK(mid == Approx(0.5 * (lo + hi)).margin(0.02));  // 0 half-way
-    CHECK(of_class(s.root(), "cell").size() == 6);       // the finite values only
+    CHECK(map_cells(s).size() == 6);                     // the finite values only
     // without ticks given: vmin and vmax, as numbers
     m.colorbar_ticks.clear();
     CHECK(texts(*of_class(parse_svg(plot::to_svg(m)).root(), "colorbar-ticks").at(0)) ==
           std::vector<std::string>{"-30", "30"});
+}
+
+TEST_CASE("FieldMap: in bands, each cell has its band's colour on the bar, and a band is one run", "[plot]") {
+    plot::FieldMap m;
+    m.nx = 6;
+    m.ny = 1;
+    // bands of width 6 on [-30, 30]: -29 and -25 share the first, 0.5 and 5.5 the sixth;
+    // -1e-9 is in the fifth, 31 beyond the bar is in the last
+    m.value = {-29, -25, -1e-9, 0.5, 5.5, 31};
+    m.vmin = -30;
+    m.vmax = 30;
+    m.diverging = true;
+    m.bands = 10;
+    const Svg s = parse_svg(plot::to_svg(m));
+    std::vector<std::string> fills;
+    for (const Cell& c : map_cells(s)) fills.push_back(c.fill);
+    auto band = [](int k) { return plot::diverging_colour((k + 0.5) / 10); };
+    CHECK(fills == std::vector<std::string>{band(0), band(4), band(5), band(9)});
+    // the bar: the ten bands, from the bottom (vmin) up, so every map colour is on it
+    std::vector<std::pair<double, std::string>> bar;
+    for (const XmlElement* r : s.all("rect"))
+        if (attr_or(*r, "width") == "18" && attr_or(*r, "fill") != "none")
+            bar.emplace_back(-num_attr(*r, "y"), attr_or(*r, "fill"));
+    std::sort(bar.begin(), bar.end());
+    REQUIRE(bar.size() == 10);
+    for (int k = 0; k < 10; ++k) CHECK(bar[static_cast<std::size_t>(k)].second == band(k));
+    // without bands: each value its own colour, the bar in 50 bands
+    m.bands = 0;
+    const Svg smooth = parse_svg(plot::to_svg(m));
+    CHECK(map_cells(smooth).size() == 6);
+    CHECK(map_cells(smooth)[0].fill == plot::diverging_colour(1.0 / 60));
+    int bar_rects = 0;
+    for (const XmlElement* r : smooth.all("rect"))
+        bar_rects += attr_or(*r, "width") == "18" && attr_or(*r, "fill") != "none";
+    CHECK(bar_rects == 50);
 }
 
 TEST_CASE("Figure: axes from the data keep every marker inside the plot, on a decade's edge too", "[plot]") {
@@ -337,28 +403,34 @@ TEST_CASE("FieldMap: classed cells in their flat colours and named under the map
     m.vmax = 30;
     m.diverging = true;
     const Svg s = parse_svg(plot::to_svg(m));
-    const auto cells = of_class(s.root(), "cell");
+    const std::vector<Cell> cells = map_cells(s);
     // row 0: one run of 0 (three cells) and one of 10; row 1: air (two), 0 (two); row 2: air,
     // at rest, 20 (the unclassed NaN not drawn)
     std::vector<std::string> fills;
-    for (const XmlElement* c : cells) fills.push_back(attr_or(*c, "fill"));
+    for (const Cell& c : cells) fills.push_back(c.fill);
     const std::string white = plot::diverging_colour(0.5);
     CHECK(fills == std::vector<std::string>{white, plot::diverging_colour(40.0 / 60), "#c8c8c8", white, "#c8c8c8",
                                             "#6e6e6e", plot::diverging_colour(50.0 / 60)});
+    // the runs tile the plot: row 0 at its bottom, three of four cells wide, from its left edge
+    const Box b = map_box(s);
+    CHECK(cells[0].x == Approx(b.x).margin(0.005));
+    CHECK(cells[0].y + cells[0].h == Approx(b.y + b.h).margin(0.005));
+    CHECK(cells[1].x == Approx(b.x + 0.75 * b.w).margin(0.005));
+    CHECK(cells[6].y == Approx(b.y).margin(0.005));  // row 2 at the top
     // each run reaches half a pixel into its right neighbour and into the row below: no gap for a
     // seam (a run before an undrawn cell or at a row's end has no neighbour to reach)
     int adjacent = 0;
     for (std::size_t k = 0; k + 1 < cells.size(); ++k) {
-        const double end = num_attr(*cells[k], "x") + num_attr(*cells[k], "width");
-        const double gap = num_attr(*cells[k + 1], "x") - end;  // -0.5 where the next run adjoins
-        if (num_attr(*cells[k + 1], "y") != num_attr(*cells[k], "y") || gap > 0) continue;
+        const double end = cells[k].x + cells[k].w;
+        const double gap = cells[k + 1].x - end;  // -0.5 where the next run adjoins
+        if (cells[k + 1].y != cells[k].y || gap > 0) continue;
         CHECK(gap == Approx(-0.5).margin(0.011));
         ++adjacent;
     }
     CHECK(adjacent == 3);  // 0 | 10; air | 0; air | at rest
-    const double row_h = num_attr(*cells[0], "height");
-    CHECK(num_attr(*cells[2], "height") > row_h);  // row 1 overlaps row 0
-    CHECK(num_attr(*cells[2], "y") + num_attr(*cells[2], "height") > num_attr(*cells[0], "y"));
+    const double row_h = cells[0].h;
+    CHECK(cells[2].h == Approx(row_h + 0.5).margin(0.011));  // row 1 overlaps row 0
+    CHECK(cells[2].y + cells[2].h > cells[0].y);
     CHECK_THAT(plot::to_svg(m), Catch::Contains("shape-rendering=\"crispEdges\""));
     const auto legend = of_class(s.root(), "cell-classes");
     REQUIRE(legend.size() == 1);

@@ -35,6 +35,20 @@ std::string num(double v) {
     return b;
 }
 
+/// v in units of `px` pixels, to the decimals that keep it within 0.005 px, without trailing
+/// zeros ("3", "5.164").
+std::string unit_num(double v, double px) {
+    const int decimals = std::clamp(static_cast<int>(std::ceil(std::log10(std::max(px, 1e-9) / 0.005))), 0, 9);
+    char b[48];
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    std::string s = b;
+    if (s.find('.') != std::string::npos) {
+        while (s.back() == '0') s.pop_back();
+        if (s.back() == '.') s.pop_back();
+    }
+    return s == "-0" ? "0" : s;
+}
+
 std::string tick_label(double v) {
     char b[32];
     if (v == 0) return "0";
@@ -222,16 +236,18 @@ double colorbar_width(const std::vector<ColorbarTick>& ticks) {
     return 20 + 18 + 8 + tick_w + 34;
 }
 
-/// A vertical colour bar at x = bx, from y = top down bh pixels: 50 steps of colour_at(v) from
-/// vmin (bottom) to vmax (top), the ticks at their values, the label turned beside them.
+/// A vertical colour bar at x = bx, from y = top down bh pixels: `bands` equal bands from vmin
+/// (bottom) to vmax (top), each in colour_at(v) at its centre, the ticks at their values, the
+/// label turned beside them.
 void draw_colorbar(std::ostream& o, double bx, double top, double bh, double vmin, double vmax,
                    const std::vector<ColorbarTick>& ticks, const std::string& label,
-                   const std::function<std::string(double)>& colour_at) {
+                   const std::function<std::string(double)>& colour_at, int bands = 50) {
     double tick_w = 0;
     for (const auto& t : ticks) tick_w = std::max(tick_w, text_width(t.text));
-    for (int k = 0; k < 50; ++k)
-        o << "<rect x=\"" << bx << "\" y=\"" << num(top + bh * (1 - (k + 1) / 50.0)) << "\" width=\"18\" height=\""
-          << num(bh / 50 + 0.5) << "\" fill=\"" << colour_at(vmin + (vmax - vmin) * (k + 0.5) / 50.0) << "\"/>\n";
+    const double n = bands;
+    for (int k = 0; k < bands; ++k)
+        o << "<rect x=\"" << bx << "\" y=\"" << num(top + bh * (1 - (k + 1) / n)) << "\" width=\"18\" height=\""
+          << num(bh / n + 0.5) << "\" fill=\"" << colour_at(vmin + (vmax - vmin) * (k + 0.5) / n) << "\"/>\n";
     o << "<rect x=\"" << bx << "\" y=\"" << num(top) << "\" width=\"18\" height=\"" << num(bh)
       << "\" fill=\"none\" stroke=\"#333\"/>\n";
     o << "<g class=\"colorbar-ticks\">\n";
@@ -478,19 +494,25 @@ std::string to_svg(const FieldMap& m) {
         const int c = k < m.cell_class.size() ? m.cell_class[k] : 0;
         if (c > 0 && static_cast<std::size_t>(c) <= m.classes.size()) return m.classes[c - 1].color;
         const double v = m.value[k];
-        return std::isfinite(v) ? colour((v - m.vmin) / (m.vmax - m.vmin), m.diverging) : std::string();
+        if (!std::isfinite(v)) return std::string();
+        const double t = std::clamp((v - m.vmin) / (m.vmax - m.vmin), 0.0, 1.0);
+        if (m.bands <= 0) return colour(t, m.diverging);
+        const int band = std::min(m.bands - 1, static_cast<int>(t * m.bands));  // the bar's band of v
+        return colour((band + 0.5) / m.bands, m.diverging);
     };
-    const double cw = pw / m.nx, ch = ph / m.ny, overlap = 0.5;
-    o << "<g shape-rendering=\"crispEdges\">\n";
+    // the cells in cell units (x = i, y = rows from the top), scaled onto the plot: short numbers
+    const double cw = pw / m.nx, ch = ph / m.ny, overlap = 0.5;  // [px]
+    o << "<g class=\"cells\" shape-rendering=\"crispEdges\" transform=\"translate(" << left << ' ' << top << ") scale("
+      << cw << ' ' << ch << ")\">\n";
     for (int j = 0; j < m.ny; ++j)
         for (int i = 0; i < m.nx;) {
             const std::string col = cell_colour(i, j);
             int end = i + 1;
             while (end < m.nx && cell_colour(end, j) == col) ++end;
             if (!col.empty())
-                o << "<rect class=\"cell\" x=\"" << num(left + i * cw) << "\" y=\"" << num(top + ph - (j + 1) * ch)
-                  << "\" width=\"" << num((end - i) * cw + (end < m.nx ? overlap : 0.0)) << "\" height=\""
-                  << num(ch + (j > 0 ? overlap : 0.0)) << "\" fill=\"" << col << "\"/>\n";
+                o << "<rect x=\"" << i << "\" y=\"" << m.ny - 1 - j << "\" width=\""
+                  << unit_num((end - i) + (end < m.nx ? overlap / cw : 0.0), cw) << "\" height=\""
+                  << unit_num(1 + (j > 0 ? overlap / ch : 0.0), ch) << "\" fill=\"" << col << "\"/>\n";
             i = end;
         }
     o << "</g>\n";
@@ -527,8 +549,9 @@ std::string to_svg(const FieldMap& m) {
         }
         o << "</g>\n";
     }
-    draw_colorbar(o, left + pw + 20, top, ph, m.vmin, m.vmax, bar_ticks, m.colorbar_label,
-                  [&](double v) { return colour((v - m.vmin) / (m.vmax - m.vmin), m.diverging); });
+    auto bar_colour = [&](double v) { return colour((v - m.vmin) / (m.vmax - m.vmin), m.diverging); };
+    draw_colorbar(o, left + pw + 20, top, ph, m.vmin, m.vmax, bar_ticks, m.colorbar_label, bar_colour,
+                  m.bands > 0 ? m.bands : 50);
     o << "</svg>\n";
     return o.str();
 }

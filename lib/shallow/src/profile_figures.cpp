@@ -147,6 +147,7 @@ std::string lode_map_svg(const ProfileRun& run, const s1::LayerParams& layer, do
     m.vmin = -top;
     m.vmax = top;
     m.diverging = true;
+    m.bands = 100;  // steps of top / 50 on map and bar: smooth to the eye, long runs (a small file)
     for (int q = -2; q <= 2; ++q) m.colorbar_ticks.push_back({q * top / 2, io::significant(q * top / 2, 3)});
     plot::Series surface;
     surface.color = "#000000";

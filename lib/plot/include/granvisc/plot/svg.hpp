@@ -135,14 +135,20 @@ struct FieldMap {
     double vmin = 0, vmax = 1;
     bool diverging = false;                    ///< blue-white-red palette centred between vmin, vmax
     std::vector<ColorbarTick> colorbar_ticks;  ///< empty: vmin and vmax, as numbers
+    /// > 0: [vmin, vmax] cut into this many equal bands, each cell drawn in its value's band's
+    /// colour (the palette at the band's centre) and the colour bar drawn in the same bands, so
+    /// that a colour on the map is one on the bar and runs of one colour are long (a small file);
+    /// 0: each cell in its value's own colour, the bar in 50 bands
+    int bands = 0;
     std::string x_label = "r [m]", y_label = "z [m]";
     std::vector<Series> overlays;  ///< lines drawn on top (e.g. the free surface)
     double width = 900;
 };
 
 std::string to_svg(const Figure& fig);
-/// A map's rows are drawn as runs of cells of one colour (a rect per run, class "cell"), each run
-/// reaching half a pixel into the next, edges crisp: no seam shows between cells.
+/// A map's rows are drawn as runs of cells of one colour (a rect per run, in a group of class
+/// "cells" whose transform scales cell units - x the column, y the row from the top - onto the
+/// plot), each run reaching half a pixel into the next, edges crisp: no seam shows between cells.
 std::string to_svg(const FieldMap& map);
 
 /// The sequential palette (viridis-like, dark purple to yellow) at t in [0, 1] (clamped).

@@ -5,7 +5,8 @@
 //             interpolated linearly in x and in sigma = z / h onto a uniform grid, nothing above
 //             the free surface (drawn as a line), grey where the layer is not flowing
 //             (||D|| < flow_floor max ||D|| at the station, as the statistics count it), a
-//             diverging colour bar symmetric about theta = 0.
+//             diverging colour bar symmetric about theta = 0 in 100 bands, each cell in its
+//             band's colour (plot::FieldMap::bands: the bar's colours, runs of one colour long).
 #pragma once
 
 #include <string>
