@@ -40,11 +40,7 @@ void momentum_advection(const Grid& g, const std::vector<double>& u, const std::
                     &work.f_w_rad, &work.v_w_rad})
         v->resize(faces);
     const auto at = [&](int i, int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nr + 1) + i; };
-    auto rows = [&](int n, auto&& f) {
-        const std::ptrdiff_t work_size = static_cast<std::ptrdiff_t>(n) * nr;
-#pragma omp parallel for schedule(static) if (work_size >= kParallelThreshold)
-        for (int j = 0; j < n; ++j) f(j);
-    };
+    auto rows = [&](int n, auto&& f) { parallel_rows(n, static_cast<std::ptrdiff_t>(n) * nr, f); };
     rows(nz + 1, [&](int j) {
         if (j < nz)  // u: radial faces at the cell centres i = 0..nr-1 of row j
             for (int i = 0; i < nr; ++i) {

@@ -72,9 +72,7 @@ struct Level {
 
 template <class F>
 void for_rows(const Layout& lay, F&& f) {
-    const std::ptrdiff_t work = static_cast<std::ptrdiff_t>(lay.ni) * lay.nj;
-#pragma omp parallel for schedule(static) if (work >= kParallelThreshold)
-    for (int jp = 1; jp <= lay.nj; ++jp) f(jp);
+    parallel_rows(lay.nj, static_cast<std::ptrdiff_t>(lay.ni) * lay.nj, [&](int j) { f(j + 1); });
 }
 
 // The row kernels: unit-stride loops over the entries [kb, ke) of one row of a set, with the

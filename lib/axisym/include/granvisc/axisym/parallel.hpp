@@ -21,20 +21,47 @@ inline constexpr int kReductionChunks = 16;
 /// Loops shorter than this run on one thread (the fork/join would cost more than it saves).
 inline constexpr std::ptrdiff_t kParallelThreshold = 4096;
 
+/// Whether a loop of `work` items opens a parallel region: long enough to pay for the fork and
+/// join, and more than one thread to share it. Otherwise it runs as a plain loop, outside
+/// OpenMP: a region, even of one thread or with a false `if` clause, ends in libgomp's barrier,
+/// whose wake-up is a system call (futex) on every region (a 5 mm collapse on one thread made
+/// 580,000 of them, tests/bench/README.md).
+inline bool parallel_worth(std::ptrdiff_t work) { return work >= kParallelThreshold && threads() > 1; }
+
 template <class F>
 void parallel_for(std::ptrdiff_t n, F&& f) {
-#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
+    if (!parallel_worth(n)) {
+        for (std::ptrdiff_t k = 0; k < n; ++k) f(k);
+        return;
+    }
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) f(k);
 }
 
 /// Run f(chunk, begin, end) for a fixed partition of [0, n) into `chunks` contiguous ranges.
 template <class F>
 void parallel_chunks(std::ptrdiff_t n, int chunks, F&& f) {
-#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
-    for (int c = 0; c < chunks; ++c) {
+    auto chunk = [&](int c) {
         const std::ptrdiff_t b = n * c / chunks, e = n * (c + 1) / chunks;
         f(c, b, e);
+    };
+    if (!parallel_worth(n)) {
+        for (int c = 0; c < chunks; ++c) chunk(c);
+        return;
     }
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < chunks; ++c) chunk(c);
+}
+
+/// f(j) for j in [0, n), as parallel_for, for a loop whose `work` (items) is not n: rows of a grid.
+template <class F>
+void parallel_rows(int n, std::ptrdiff_t work, F&& f) {
+    if (!parallel_worth(work)) {
+        for (int j = 0; j < n; ++j) f(j);
+        return;
+    }
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < n; ++j) f(j);
 }
 
 /// Deterministic sum of g(k) over [0, n).
