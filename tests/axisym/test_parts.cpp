@@ -10,12 +10,13 @@
 //     regularised law, a law ill-posed at every I);
 //   - deposit differences of cones whose radius differs by 2%, and of a local bump;
 //   - the busy-core sample behind --threads 0 sees a thread that spins; parallel_for runs on
-//     the threads set_threads asks for;
+//     the threads set_threads asks for, and outside OpenMP on one thread or below its threshold;
 //   - a layer thinner than a cell gets the base friction mu rho_s g s of its own weight; a trace
 //     of sand (alpha subnormal) a finite corner viscosity under every friction law;
 //   - the base's shear stress of sliding sand: Coulomb's mu p_wall with the "wall" rule, up to
 //     2x that with "cell-mean".
 #include <catch2/catch.hpp>
+#include <omp.h>
 
 #include <cmath>
 #include <atomic>
@@ -560,9 +561,22 @@ TEST_CASE("parallel_for runs on the threads set_threads asks for, and below its 
         std::set<std::thread::id> ids(who.begin(), who.end());
         return ids.size();
     };
+    // Whether the loop's body ran inside an OpenMP region (omp_get_level counts inactive ones too:
+    // a region of one thread, or with a false if clause, still ends in libgomp's barrier and its
+    // futex system call, parallel.hpp)
+    auto in_region = [](std::ptrdiff_t n) {
+        int level = 0;
+        parallel_for(n, [&](std::ptrdiff_t k) {
+            if (k == 0) level = omp_get_level();
+        });
+        return level > 0;
+    };
     set_threads(2);
     CHECK(distinct_threads(4 * kParallelThreshold) == 2);  // static schedule: each thread a half
     CHECK(distinct_threads(kParallelThreshold - 1) == 1);
+    CHECK(in_region(4 * kParallelThreshold));
+    CHECK_FALSE(in_region(kParallelThreshold - 1));  // below the threshold: a plain loop
     set_threads(1);
     CHECK(distinct_threads(4 * kParallelThreshold) == 1);
+    CHECK_FALSE(in_region(4 * kParallelThreshold));  // one thread: a plain loop, however long
 }
