@@ -20,6 +20,17 @@ using nlohmann::json;
 
 namespace granvisc::capi {
 
+void merge_scene(json& file, const json& over) {
+    for (auto it = over.begin(); it != over.end(); ++it) {
+        json& sec = file[it.key()];
+        if (sec.is_object() && it.value().is_object()) {
+            for (auto jt = it.value().begin(); jt != it.value().end(); ++jt) sec[jt.key()] = jt.value();
+        } else {
+            sec = it.value();
+        }
+    }
+}
+
 std::map<std::string, sc::FlagText> as_run_with_json(const sc::Schema& schema) {
     std::map<std::string, sc::FlagText> flags;
     for (const char* path : {"output.run", "output.json"})
@@ -41,14 +52,7 @@ json scene_of(const char* scene_file, const char* overrides) {
     const json over = sc::parse_scene_text(overrides, "scene");
     if (!over.is_object() || file.is_null()) return over.is_null() ? file : over;
     if (!file.is_object()) return file;  // resolve refuses it
-    for (auto it = over.begin(); it != over.end(); ++it) {
-        json& sec = file[it.key()];
-        if (sec.is_object() && it.value().is_object()) {
-            for (auto jt = it.value().begin(); jt != it.value().end(); ++jt) sec[jt.key()] = jt.value();
-        } else {
-            sec = it.value();
-        }
-    }
+    granvisc::capi::merge_scene(file, over);
     return file;
 }
 

@@ -48,6 +48,10 @@ struct UserProgress {
 /// `shallow --json`), so that the recorded scene says what was done.
 std::map<std::string, scene::FlagText> as_run_with_json(const scene::Schema& schema);
 
+/// `over`'s sections over the scene object `file`, key by key where both are objects (a section
+/// that is no object replaces the file's).
+void merge_scene(nlohmann::json& file, const nlohmann::json& over);
+
 /// `collapse --run --json` on the scene `file` (run_collapse.cpp).
 void run_collapse(granvisc_result& res, const nlohmann::json& file, UserProgress& progress);
 /// `collapse --resume dir` with the run-control keys of `overrides` (run_collapse.cpp).

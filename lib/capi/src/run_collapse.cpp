@@ -191,22 +191,23 @@ void run_collapse(granvisc_result& res, const json& file, UserProgress& progress
 void resume_collapse(granvisc_result& res, const std::string& dir, const json& overrides, UserProgress& progress) {
     if (dir.empty()) throw std::invalid_argument("folder '': expected the output folder of a stopped collapse run");
     const std::string named = "--resume " + granvisc::io::quote(dir) + ": ";  // the command line's words
-    const std::vector<std::string>& allowed = co::resume_keys();
     if (!overrides.is_null() && !overrides.is_object())
         throw std::invalid_argument(named + "the scene keys must be a JSON object of sections");
-    if (overrides.is_object())
-        for (auto sec = overrides.begin(); sec != overrides.end(); ++sec) {
-            if (!sec.value().is_object())
-                throw std::invalid_argument(named + sec.key() + ": expected an object of keys");
-            for (auto k = sec.value().begin(); k != sec.value().end(); ++k) {
-                const std::string path = sec.key() + "." + k.key();
-                if (std::find(allowed.begin(), allowed.end(), path) == allowed.end())
-                    throw std::invalid_argument(named + path +
-                                                " cannot be given: the scene comes from the run's restart state "
-                                                "(expected only numerics.max_steps, numerics.max_wall_s, "
-                                                "numerics.checkpoint_every_s, numerics.threads)");
-            }
+    const std::vector<std::string>& allowed = co::resume_keys();
+    std::string expected;  // the run-control keys (output.run and output.json this call sets)
+    for (const std::string& k : allowed)
+        if (k.rfind("numerics.", 0) == 0) expected += (expected.empty() ? "" : ", ") + k;
+    for (auto sec = overrides.begin(); overrides.is_object() && sec != overrides.end(); ++sec) {
+        if (!sec.value().is_object()) throw std::invalid_argument(named + sec.key() + ": expected an object of keys");
+        for (auto k = sec.value().begin(); k != sec.value().end(); ++k) {
+            const std::string path = sec.key() + "." + k.key();
+            if (std::find(allowed.begin(), allowed.end(), path) == allowed.end())
+                throw std::invalid_argument(named + path +
+                                            " cannot be given: the scene comes from the run's restart state "
+                                            "(expected only " +
+                                            expected + ")");
         }
+    }
     std::string other_build;
     co::StudyResume resume = co::open_resume(dir, other_build);
     if (!other_build.empty()) res.warn(other_build);
@@ -215,9 +216,7 @@ void resume_collapse(granvisc_result& res, const std::string& dir, const json& o
                                     "the folder of an aspect sweep: go on with it from the command line "
                                     "(granvisc collapse --resume DIR)");
     json file = resume.state.scene;
-    if (overrides.is_object())
-        for (auto sec = overrides.begin(); sec != overrides.end(); ++sec)
-            for (auto k = sec.value().begin(); k != sec.value().end(); ++k) file[sec.key()][k.key()] = k.value();
+    if (overrides.is_object()) merge_scene(file, overrides);
     CollapseScene cs(file);
     std::string out = dir;
     while (out.size() > 1 && out.back() == '/') out.pop_back();
